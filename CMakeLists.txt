@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.22)
+project(sappo VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Planner for SAPPO ultrasonic indoor positioning deployments")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+option(SAPPO_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SAPPO_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+include(GNUInstallDirs)
+include(SappoHelpers)
+
+# Every dependency comes from a Debian 12 package; nothing is downloaded at build time.
+find_package(Boost 1.74 REQUIRED)
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(NLopt 2.7 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+find_package(Polyclipping REQUIRED)
+
+add_subdirectory(geometry)
+add_subdirectory(coverage)
+add_subdirectory(planner)
+
+if(SAPPO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SAPPO_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+sappo_install_package()

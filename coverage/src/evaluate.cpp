@@ -1,0 +1,229 @@
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "sappo/coverage/coverage.hpp"
+
+namespace sappo::coverage {
+namespace {
+
+bool boxes_meet(const Box& a, const Box& b) {
+  return !(a.max.x < b.min.x || b.max.x < a.min.x || a.max.y < b.min.y || b.max.y < a.min.y);
+}
+
+Box house_box(const Scene& scene) {
+  Box box{{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()},
+          {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}};
+  for (std::size_t r = 0; r < scene.room_count(); ++r) {
+    const Box b = scene.room_region(r).bounds();
+    box.min.x = std::min(box.min.x, b.min.x);
+    box.min.y = std::min(box.min.y, b.min.y);
+    box.max.x = std::max(box.max.x, b.max.x);
+    box.max.y = std::max(box.max.y, b.max.y);
+  }
+  return box;
+}
+
+// HDOP = sqrt(trace((HᵀH)⁻¹)) with rows ((x − x_b)/s, (y − y_b)/s) (SPEC §3).
+double hdop_at(Vec2 p, std::span<const Beacon> beacons, const int* hearing, int n, double ze) {
+  double a = 0.0, b = 0.0, c = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const Beacon& bc = beacons[static_cast<std::size_t>(hearing[k])];
+    const double dx = p.x - bc.x, dy = p.y - bc.y, dz = bc.z - ze;
+    const double s2 = dx * dx + dy * dy + dz * dz;
+    if (s2 <= 0.0) return std::numeric_limits<double>::infinity();
+    a += dx * dx / s2;
+    b += dx * dy / s2;
+    c += dy * dy / s2;
+  }
+  const double det = a * c - b * b;
+  // Relative test: collinear geometry leaves det at rounding level of (a + c)².
+  if (!(det > 1e-12 * (a + c) * (a + c))) return std::numeric_limits<double>::infinity();
+  return std::sqrt((a + c) / det);
+}
+
+}  // namespace
+
+bool CoverageOptions::IsValid(std::string* error) const {
+  if (!(cell_m >= 0.001 && cell_m <= 1.0)) {
+    if (error) *error = "cell_m: must be in [0.001, 1] m";
+    return false;
+  }
+  return true;
+}
+
+ExactCoverage exact_coverage(const Scene& scene, std::span<const Beacon> beacons) {
+  ExactCoverage out;
+  out.beacon_regions.reserve(beacons.size());
+  for (const auto& b : beacons) out.beacon_regions.push_back(scene.covered_region(b));
+  out.room_levels.resize(scene.room_count());
+  for (std::size_t r = 0; r < scene.room_count(); ++r) {
+    const Region& nav = scene.navigable(r);
+    if (nav.empty()) continue;
+    const Box nb = nav.bounds();
+    std::vector<Region> relevant;
+    for (const auto& region : out.beacon_regions) {
+      if (!region.empty() && boxes_meet(region.bounds(), nb)) {
+        relevant.push_back(intersection(region, nav));
+      }
+    }
+    for (int k = 1; k <= 3; ++k) {
+      out.room_levels[r][static_cast<std::size_t>(k - 1)] = Region::at_least(relevant, k);
+    }
+  }
+  return out;
+}
+
+CoverageGrid coverage_grid(const Scene& scene, std::span<const Beacon> beacons,
+                           std::span<const Region> beacon_regions, double cell_m,
+                           std::optional<std::size_t> only_room) {
+  CoverageGrid g;
+  g.grid = grid_covering(house_box(scene), cell_m);
+  const std::size_t cells = g.grid.size();
+  g.room.assign(cells, -1);
+  g.navigable.assign(cells, 0);
+  g.count.assign(cells, 0);
+  g.hdop.assign(cells, std::numeric_limits<float>::infinity());
+  g.ambiguous.assign(cells, 0);
+  g.localizable.assign(cells, 0);
+
+  for (std::size_t r = 0; r < scene.room_count(); ++r) {
+    const CellMask in_room = rasterize(scene.room_region(r), g.grid);
+    const CellMask nav = rasterize(scene.navigable(r), g.grid);
+    for (std::size_t i = 0; i < cells; ++i) {
+      if (in_room.test(i) && g.room[i] < 0) g.room[i] = static_cast<std::int16_t>(r);
+      if (nav.test(i)) g.navigable[i] = 1;
+    }
+  }
+  std::vector<CellMask> masks;
+  masks.reserve(beacons.size());
+  for (const auto& region : beacon_regions) masks.push_back(rasterize(region, g.grid));
+
+  const double ze = scene.system().emitter_height_m;
+  const double hdop_max = scene.system().hdop_max;
+  std::vector<int> hearing(beacons.size());
+  for (int j = 0; j < g.grid.ny; ++j) {
+    for (int i = 0; i < g.grid.nx; ++i) {
+      const std::size_t cell = g.grid.index(i, j);
+      if (g.room[cell] < 0) continue;
+      if (only_room && (static_cast<std::size_t>(g.room[cell]) != *only_room || !g.navigable[cell])) {
+        continue;
+      }
+      int n = 0;
+      for (std::size_t b = 0; b < masks.size(); ++b) {
+        if (masks[b].test(cell)) hearing[static_cast<std::size_t>(n++)] = static_cast<int>(b);
+      }
+      g.count[cell] = static_cast<std::uint8_t>(std::min(n, 255));
+      if (n < 2) continue;
+      const Vec2 p = g.grid.centre(i, j);
+      const double h = hdop_at(p, beacons, hearing.data(), n, ze);
+      g.hdop[cell] = static_cast<float>(h);
+      // Mirror ambiguity (SPEC §3): every hearing beacon on one line (always so for two),
+      // and the mirror image of p across it navigable and heard by all of them.
+      const Beacon& b0 = beacons[static_cast<std::size_t>(hearing[0])];
+      const Beacon& b1 = beacons[static_cast<std::size_t>(hearing[1])];
+      const Vec2 u0 = b0.position(), d = b1.position() - u0;
+      const double len = geometry::norm(d);
+      bool ambiguous = false;
+      if (len > 1e-9) {
+        const Vec2 u = (1.0 / len) * d;
+        bool collinear = true;
+        for (int k = 2; k < n && collinear; ++k) {
+          const Vec2 q = beacons[static_cast<std::size_t>(hearing[k])].position();
+          collinear = std::abs(geometry::cross(u, q - u0)) <= 1e-6;
+        }
+        if (collinear) {
+          const Vec2 rel = p - u0;
+          const Vec2 mirror = u0 + (2.0 * geometry::dot(rel, u)) * u - rel;
+          if (geometry::distance(mirror, p) > 1e-9) {
+            if (auto m = g.grid.cell_of(mirror); m && g.navigable[*m]) {
+              ambiguous = true;
+              for (int k = 0; k < n && ambiguous; ++k) {
+                ambiguous = masks[static_cast<std::size_t>(hearing[k])].test(*m);
+              }
+            }
+          }
+        }
+      }
+      g.ambiguous[cell] = ambiguous ? 1 : 0;
+      g.localizable[cell] = (!ambiguous && h <= hdop_max) ? 1 : 0;
+    }
+  }
+  return g;
+}
+
+double percentile(std::vector<double>& values, double p) {
+  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const double rank = std::ceil(p / 100.0 * static_cast<double>(values.size()));
+  const std::size_t k = static_cast<std::size_t>(std::clamp(rank, 1.0, static_cast<double>(values.size()))) - 1;
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+  return values[k];
+}
+
+CoverageReport summarize(const Scene& scene, const ExactCoverage& exact, const CoverageGrid& g,
+                         std::size_t beacon_count) {
+  CoverageReport report;
+  report.name = scene.plan().name;
+  report.beacons = beacon_count;
+  report.cell_m = g.grid.cell;
+  const double sigma = range_sigma_m(scene.system());
+  std::vector<std::size_t> nav_cells(scene.room_count(), 0), amb_cells(scene.room_count(), 0),
+      loc_cells(scene.room_count(), 0);
+  std::vector<std::vector<double>> hdops(scene.room_count());
+  for (std::size_t cell = 0; cell < g.grid.size(); ++cell) {
+    if (g.room[cell] < 0 || !g.navigable[cell]) continue;
+    const auto r = static_cast<std::size_t>(g.room[cell]);
+    ++nav_cells[r];
+    amb_cells[r] += g.ambiguous[cell];
+    if (g.localizable[cell]) {
+      ++loc_cells[r];
+      hdops[r].push_back(static_cast<double>(g.hdop[cell]));
+    }
+  }
+  for (std::size_t r = 0; r < scene.room_count(); ++r) {
+    const auto& room = scene.plan().rooms[r];
+    RoomCoverage rc;
+    rc.id = room.id;
+    rc.name = room.name;
+    rc.area_m2 = scene.room_region(r).area();
+    rc.navigable_m2 = scene.navigable(r).area();
+    for (std::size_t k = 0; k < 3; ++k) rc.covered_m2[k] = exact.room_levels[r][k].area();
+    rc.cells = nav_cells[r];
+    if (nav_cells[r] > 0) {
+      const double n = static_cast<double>(nav_cells[r]);
+      rc.localizable_fraction = static_cast<double>(loc_cells[r]) / n;
+      rc.localizable_m2 = rc.localizable_fraction * rc.navigable_m2;
+      rc.ambiguous_m2 = static_cast<double>(amb_cells[r]) / n * rc.navigable_m2;
+    }
+    auto& values = hdops[r];
+    if (!values.empty()) {
+      rc.hdop.valid = rc.expected_error_m.valid = true;
+      rc.hdop.max = *std::max_element(values.begin(), values.end());
+      rc.hdop.p50 = percentile(values, 50.0);
+      rc.hdop.p95 = percentile(values, 95.0);
+      rc.expected_error_m.p50 = rc.hdop.p50 * sigma;
+      rc.expected_error_m.p95 = rc.hdop.p95 * sigma;
+      rc.expected_error_m.max = rc.hdop.max * sigma;
+    }
+    HouseCoverage& h = report.house;
+    h.area_m2 += rc.area_m2;
+    h.navigable_m2 += rc.navigable_m2;
+    for (std::size_t k = 0; k < 3; ++k) h.covered_m2[k] += rc.covered_m2[k];
+    h.ambiguous_m2 += rc.ambiguous_m2;
+    h.localizable_m2 += rc.localizable_m2;
+    report.rooms.push_back(std::move(rc));
+  }
+  if (report.house.navigable_m2 > 0) {
+    report.house.localizable_fraction = report.house.localizable_m2 / report.house.navigable_m2;
+  }
+  return report;
+}
+
+CoverageReport evaluate(const Scene& scene, std::span<const Beacon> beacons,
+                        const CoverageOptions& options) {
+  const ExactCoverage exact = exact_coverage(scene, beacons);
+  const CoverageGrid grid = coverage_grid(scene, beacons, exact.beacon_regions, options.cell_m);
+  return summarize(scene, exact, grid, beacons.size());
+}
+
+}  // namespace sappo::coverage

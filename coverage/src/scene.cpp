@@ -1,0 +1,179 @@
+#include "sappo/coverage/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "line_of_sight.hpp"
+#include "sappo/geometry/walls.hpp"
+#include "visibility.hpp"
+
+namespace sappo::coverage {
+namespace {
+
+using geometry::Box;
+using geometry::Obstacle;
+using geometry::Ring;
+
+// A beacon closer than this to a wall hangs on it (the validation tolerance, SPEC §5).
+constexpr double kOnWall_m = 0.0101;
+
+bool boxes_meet(const Box& a, const Box& b) {
+  return !(a.max.x < b.min.x || b.max.x < a.min.x || a.max.y < b.min.y || b.max.y < a.min.y);
+}
+
+struct ObstacleRef {
+  const Obstacle* obstacle;
+  Box box;
+};
+
+// How an obstacle of height h shades a beacon at zb from an emitter at ze: the blocked
+// points are p = b + s·(q − b) for q in the footprint and s in [s_lo, s_hi] (SPEC §3: the
+// ray's height falls linearly from zb to ze; it is blocked where it passes below the top).
+struct ShadowSpan {
+  bool any = false;
+  double s_lo = 1.0;
+  double s_hi = std::numeric_limits<double>::infinity();
+};
+
+ShadowSpan shadow_span(double zb, double ze, double h) {
+  ShadowSpan span;
+  const double dz = zb - ze;
+  if (dz > 0.0) {
+    if (h <= ze) return span;
+    span.any = true;
+    // Over q at fraction t of the way the ray is at zb − dz·t; below h when t > (zb − h)/dz.
+    if (h < zb) span.s_hi = dz / (zb - h);
+  } else if (dz < 0.0) {
+    if (h <= zb) return span;
+    span.any = true;
+    // Rising ray: below h while t < (h − zb)/(ze − zb), so only far points are shaded.
+    if (h < ze) span.s_lo = (ze - zb) / (h - zb);
+  } else {
+    span.any = h > zb;
+  }
+  return span;
+}
+
+}  // namespace
+
+struct Scene::Impl {
+  FloorPlan plan;
+  std::vector<Segment> walls;
+  std::vector<Region> rooms;
+  std::vector<Region> navigable;
+  std::vector<ObstacleRef> obstacles;
+  detail::VisibilityIndex visibility;
+  detail::WallIndex wall_index;
+
+  explicit Impl(FloorPlan p)
+      : plan(std::move(p)),
+        walls(geometry::house_walls(plan)),
+        visibility(walls),
+        wall_index(walls) {
+    for (std::size_t i = 0; i < plan.rooms.size(); ++i) {
+      rooms.push_back(Region::from_ring(plan.rooms[i].polygon));
+      navigable.push_back(geometry::navigable_region(plan, i));
+      for (const auto& o : plan.rooms[i].obstacles) {
+        obstacles.push_back({&o, geometry::bounds_of(o.polygon)});
+      }
+    }
+  }
+};
+
+Scene::Scene(FloorPlan plan) : impl_(std::make_shared<Impl>(std::move(plan))) {}
+
+const FloorPlan& Scene::plan() const { return impl_->plan; }
+const Region& Scene::room_region(std::size_t room) const { return impl_->rooms[room]; }
+const Region& Scene::navigable(std::size_t room) const { return impl_->navigable[room]; }
+const std::vector<Segment>& Scene::walls() const { return impl_->walls; }
+
+Region Scene::visibility(const Beacon& beacon) const {
+  const double yaw = geometry::deg_to_rad(beacon.yaw_deg);
+  auto ring = impl_->visibility.visible_polygon(beacon.position(), {std::cos(yaw), std::sin(yaw)},
+                                                kOnWall_m);
+  return ring ? Region::from_ring(*ring) : Region();
+}
+
+Region Scene::obstacle_shadows(const Beacon& beacon, const Box& within) const {
+  const Vec2 b = beacon.position();
+  const HearingGeometry g = hearing_geometry(beacon, system());
+  const double reach = std::max(g.d_max, 0.0) + 1.0;
+  std::vector<Region> parts;
+  for (const auto& ref : impl_->obstacles) {
+    if (!boxes_meet(ref.box, within)) continue;
+    const ShadowSpan span = shadow_span(beacon.z, system().emitter_height_m, ref.obstacle->height_m);
+    if (!span.any) continue;
+    // Blocked set {b + s(q − b) : q ∈ F, s ∈ [s_lo, s_hi]} = s_lo-scaled copy of the sweep
+    // for s ∈ [1, s_hi/s_lo]: the footprint itself plus, for each edge the rays leave the
+    // footprint through (b on its inner side), the trapezoid that edge sweeps.
+    Ring footprint = ref.obstacle->polygon;
+    for (auto& v : footprint) v = b + span.s_lo * (v - b);
+    const double s_max = span.s_hi / span.s_lo;
+    parts.push_back(Region::from_ring(footprint));
+    for (std::size_t i = 0, n = footprint.size(); i < n; ++i) {
+      const Vec2 v0 = footprint[i], v1 = footprint[(i + 1) % n];
+      if (geometry::cross(v1 - v0, b - v0) <= 0.0) continue;  // rays enter here, or graze
+      const double near = geometry::distance_to_segment(b, {v0, v1});
+      if (near < 1e-9) continue;
+      const double s = std::isfinite(s_max) ? s_max : std::max(1.0, reach / near);
+      parts.push_back(Region::from_ring({v0, v1, b + s * (v1 - b), b + s * (v0 - b)}));
+    }
+  }
+  return Region::union_all(parts);
+}
+
+Region Scene::covered_region(const Beacon& beacon) const {
+  const HearingGeometry g = hearing_geometry(beacon, system());
+  if (g.hears_nothing()) return {};
+  const Region sector = geometry::annular_sector(
+      g.position, g.d_min, g.d_max, g.yaw_rad - g.arc_rad / 2.0, g.arc_rad, kArcStep_rad);
+  Region covered = intersection(sector, visibility(beacon));
+  if (covered.empty()) return covered;
+  return difference(covered, obstacle_shadows(beacon, covered.bounds()));
+}
+
+bool Scene::wall_between(Vec2 from, Vec2 to, double skip_m) const {
+  return impl_->wall_index.blocked(from, to, skip_m);
+}
+
+bool Scene::hears(const Beacon& beacon, Vec2 p) const {
+  const HearingGeometry g = hearing_geometry(beacon, system());
+  if (!in_range_and_arc(g, p)) return false;
+  const Vec2 b = beacon.position();
+  // A beacon hangs on its wall: the wall it touches does not block its own rays.
+  if (wall_between(b, p, kOnWall_m)) return false;
+  const double zb = beacon.z, ze = system().emitter_height_m;
+  for (const auto& ref : impl_->obstacles) {
+    const Obstacle& o = *ref.obstacle;
+    if (!shadow_span(zb, ze, o.height_m).any) continue;
+    const Box seg_box{{std::min(b.x, p.x), std::min(b.y, p.y)},
+                      {std::max(b.x, p.x), std::max(b.y, p.y)}};
+    if (!boxes_meet(ref.box, seg_box)) continue;
+    // Where the segment b→p lies over the footprint: [t_min, t_max] spans it.
+    double t_min = 2.0, t_max = -1.0;
+    auto take = [&](double t) {
+      t_min = std::min(t_min, t);
+      t_max = std::max(t_max, t);
+    };
+    if (geometry::point_in_ring(o.polygon, b)) take(0.0);
+    if (geometry::point_in_ring(o.polygon, p)) take(1.0);
+    const Vec2 r = p - b;
+    for (std::size_t i = 0, n = o.polygon.size(); i < n; ++i) {
+      const Vec2 a0 = o.polygon[i], a1 = o.polygon[(i + 1) % n];
+      const Vec2 s = a1 - a0;
+      const double den = geometry::cross(r, s);
+      if (den == 0.0) continue;
+      const double t = geometry::cross(a0 - b, s) / den;
+      const double u = geometry::cross(a0 - b, r) / den;
+      if (t >= 0.0 && t <= 1.0 && u >= 0.0 && u <= 1.0) take(t);
+    }
+    if (t_max < 0.0) continue;
+    // The ray's height is linear in t, so its lowest point over the footprint is at an end.
+    const double low = std::min(zb + (ze - zb) * t_min, zb + (ze - zb) * t_max);
+    if (o.height_m > low) return false;
+  }
+  return true;
+}
+
+}  // namespace sappo::coverage

@@ -1,0 +1,110 @@
+// The domain model: a floor plan (SPEC §4) and a set of beacons (SPEC §5), as plain values.
+// Files are read and validated by io.hpp; everything here is already checked and normalised
+// (outer rings counter-clockwise, system defaults resolved).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sappo/geometry/types.hpp"
+
+namespace sappo::geometry {
+
+// The physical model's parameters (SPEC §2). A floor plan's `system` block overrides them
+// by these exact names.
+struct SystemParams {
+  double beacon_height_m = 1.70;    // seed §6.1
+  double emitter_height_m = 1.45;   // seed §6.1, §11.2
+  double arc_deg = 90.0;            // 4 transducers of 22.5° each
+  double cone_deg = 30.0;           // full vertical cone of a beacon transducer
+  double tilt_deg = 0.0;            // beacon tilt down from horizontal
+  double emitter_cone_deg = 30.0;   // full vertical cone of the robot's ring transducers
+  double emitter_tilt_deg = 0.0;    // elevation of the ring transducers' axis (0 = horizontal)
+  std::string transducer = "hc-sr04";
+  double range_m = 9.0;             // slant range; follows `transducer` unless given
+  int ring_sides = 12;              // seed §12: DANI 12, RODI 8
+  double ring_side_m = 0.045;
+  double ring_gap_m = 0.0;
+  double beacon_side_m = 0.045;
+  double latency_us = 0.0;
+  double sigma_tof_us = 25.0;       // seed §13
+  double outlier_share = 0.10;      // seed §13
+  double temperature_c = 20.0;
+  std::optional<double> humidity_pct;
+  double min_cycle_ms = 30.0;       // seed §5, §11.1.1
+  double robot_radius_m = 0.20;
+  double ceiling_height_m = 2.50;   // seed §3
+  double hdop_max = 2.5;
+  double target_fraction = 0.95;
+  double cable_reach_m = 1.5;
+
+  // Checks ranges and consistency; on failure names the parameter and the rule.
+  bool IsValid(std::string* error) const;
+};
+
+struct Obstacle {
+  std::string name;
+  Ring polygon;            // counter-clockwise
+  double height_m = 3.0;   // default: floor to ceiling, e.g. a pillar
+};
+
+struct Room {
+  std::string id;
+  std::string name;
+  Ring polygon;                    // counter-clockwise
+  std::vector<Obstacle> obstacles;
+  std::vector<Segment> no_mount;   // wall stretches where no beacon may go
+};
+
+struct Opening {
+  std::string id;
+  std::array<std::string, 2> rooms;  // the segment lies on the first room's boundary
+  Segment segment;
+  double wall_thickness_m = 0.0;
+  bool closed = false;
+};
+
+struct FloorPlan {
+  std::string name;
+  std::string source;  // file it was read from, for messages
+  std::vector<Room> rooms;
+  std::vector<Opening> openings;
+  std::vector<Vec2> outlets;
+  SystemParams system;
+
+  // Index of the room with this id, or -1.
+  int room_index(std::string_view id) const;
+};
+
+enum class Power { mains, battery };
+std::string_view to_string(Power power);
+
+// Slant range of a named transducer (SPEC §2), or nullopt for an unknown name.
+std::optional<double> transducer_range_m(std::string_view transducer);
+
+struct Beacon {
+  std::string id;
+  std::string room;
+  double x = 0.0;
+  double y = 0.0;
+  double z = 1.70;
+  double yaw_deg = 0.0;
+  double arc_deg = 90.0;
+  double tilt_deg = 0.0;
+  double cone_deg = 30.0;
+  double range_m = 9.0;
+  std::string transducer = "hc-sr04";
+  Power power = Power::mains;
+
+  Vec2 position() const { return {x, y}; }
+  // Transducers in the receiver array: one per 22.5° of arc (seed §6.1).
+  int transducer_count() const;
+};
+
+// Mains when an outlet lies within system.cable_reach_m of the beacon (seed §10.4-10.5).
+Power power_for(const FloorPlan& plan, Vec2 position);
+
+}  // namespace sappo::geometry

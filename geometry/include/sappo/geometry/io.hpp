@@ -1,0 +1,57 @@
+// Reading and validating `sappo-floorplan` v1 (SPEC §4) and `sappo-beacons` v1 (SPEC §5).
+//
+// Every rule a user can break gives one Diagnostic naming the file, the JSON path and the rule
+// ("house.json: rooms[2].polygon: self-intersecting: edge 1-2 crosses edge 3-4 at (2, 1)").
+// Unknown keys are warnings. Nothing is repaired silently: input that is accepted is used as
+// given, except that rings are re-oriented counter-clockwise and a repeated closing vertex is
+// dropped, both of which leave the polygon itself unchanged.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sappo/geometry/floorplan.hpp"
+
+namespace sappo::geometry {
+
+struct Diagnostic {
+  std::string file;
+  std::string path;     // JSON path such as "rooms[2].polygon", or "line 3, column 7"
+  std::string message;  // the rule that was broken
+  std::string str() const;
+};
+
+template <class T>
+struct Loaded {
+  std::optional<T> value;
+  std::optional<Diagnostic> error;
+  std::vector<Diagnostic> warnings;
+  bool ok() const { return value.has_value(); }
+};
+
+// Reads a file; a file that cannot be read is an error naming it.
+Loaded<FloorPlan> load_floorplan(const std::string& path);
+Loaded<FloorPlan> parse_floorplan(std::string_view text, const std::string& source);
+
+// Beacons are checked against the floor plan they will be evaluated in; missing fields take
+// the plan's `system` values and SPEC §2 defaults, power follows the outlets when not given.
+Loaded<std::vector<Beacon>> load_beacons(const std::string& path, const FloorPlan& plan);
+Loaded<std::vector<Beacon>> parse_beacons(std::string_view text, const std::string& source,
+                                          const FloorPlan& plan);
+
+// The geometric rules for one beacon (in its room, not inside an obstacle taller than it,
+// not on an opening, arc facing into the room when on a wall). Returns the broken rule.
+std::optional<std::string> check_beacon_placement(const FloorPlan& plan, const Beacon& beacon);
+
+// Writes a floor plan as a `sappo-floorplan` v1 document (every system parameter spelled out).
+std::string floorplan_to_json(const FloorPlan& plan);
+
+// Writes beacons as a `sappo-beacons` v1 document with every field filled.
+std::string beacons_to_json(const std::vector<Beacon>& beacons);
+
+// Text of a whole file, or nullopt when it cannot be read.
+std::optional<std::string> read_text_file(const std::string& path);
+
+}  // namespace sappo::geometry

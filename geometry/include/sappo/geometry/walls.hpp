@@ -1,0 +1,28 @@
+// Walls and the navigable region (SPEC §3).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "sappo/geometry/floorplan.hpp"
+#include "sappo/geometry/region.hpp"
+
+namespace sappo::geometry {
+
+// The passage of an open or closed opening: its segment on the first room's boundary swept
+// along that room's outward normal by wall_thickness_m (the far side lies on the second room).
+Segment opening_far_side(const Opening& opening, const Room& first_room);
+
+// Walls of one room as the robot meets them: its boundary except where an open opening's
+// passage cuts it, plus the jambs of its open openings through thick walls.
+std::vector<Segment> room_walls(const FloorPlan& plan, std::size_t room);
+
+// Every wall of the house that sound cannot cross: the union of all rooms' walls (a wall
+// shared by two rooms appears in both lists; consumers merge overlaps exactly).
+std::vector<Segment> house_walls(const FloorPlan& plan);
+
+// Where the robot's centre can be: the room at distance ≥ robot_radius_m from its walls and
+// from every obstacle footprint (open openings stay passable).
+Region navigable_region(const FloorPlan& plan, std::size_t room);
+
+}  // namespace sappo::geometry

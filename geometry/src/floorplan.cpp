@@ -1,0 +1,109 @@
+#include "sappo/geometry/floorplan.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace sappo::geometry {
+namespace {
+
+bool fail(std::string* error, const std::string& message) {
+  if (error) *error = message;
+  return false;
+}
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+bool SystemParams::IsValid(std::string* error) const {
+  struct Rule {
+    const char* name;
+    double value;
+    double lo;
+    double hi;
+    bool lo_open;
+  };
+  const Rule rules[] = {
+      {"beacon_height_m", beacon_height_m, 0.0, 10.0, true},
+      {"emitter_height_m", emitter_height_m, 0.0, 10.0, false},
+      {"arc_deg", arc_deg, 0.0, 360.0, true},
+      {"cone_deg", cone_deg, 0.0, 180.0, true},
+      {"tilt_deg", tilt_deg, -90.0, 90.0, false},
+      {"emitter_cone_deg", emitter_cone_deg, 0.0, 180.0, true},
+      {"emitter_tilt_deg", emitter_tilt_deg, -90.0, 90.0, false},
+      {"range_m", range_m, 0.0, 100.0, true},
+      {"ring_side_m", ring_side_m, 0.0, 1.0, false},
+      {"ring_gap_m", ring_gap_m, 0.0, 1.0, false},
+      {"beacon_side_m", beacon_side_m, 0.0, 1.0, false},
+      {"latency_us", latency_us, -1e5, 1e5, false},
+      {"sigma_tof_us", sigma_tof_us, 0.0, 1e4, false},
+      {"outlier_share", outlier_share, 0.0, 1.0, false},
+      {"temperature_c", temperature_c, -40.0, 60.0, false},
+      {"min_cycle_ms", min_cycle_ms, 0.0, 1e4, true},
+      {"robot_radius_m", robot_radius_m, 0.0, 5.0, false},
+      {"ceiling_height_m", ceiling_height_m, 0.0, 20.0, true},
+      {"hdop_max", hdop_max, 0.0, 1e6, true},
+      {"target_fraction", target_fraction, 0.0, 1.0, true},
+      {"cable_reach_m", cable_reach_m, 0.0, 1e3, false},
+  };
+  for (const auto& r : rules) {
+    if (!std::isfinite(r.value)) return fail(error, std::string(r.name) + ": must be a finite number");
+    const bool below = r.lo_open ? r.value <= r.lo : r.value < r.lo;
+    if (below || r.value > r.hi) {
+      return fail(error, std::string(r.name) + ": must be in " + (r.lo_open ? "(" : "[") +
+                             fmt(r.lo) + ", " + fmt(r.hi) + "], got " + fmt(r.value));
+    }
+  }
+  if (std::fmod(arc_deg, 22.5) != 0.0) {
+    return fail(error, "arc_deg: must be a multiple of 22.5 (one transducer per 22.5°), got " +
+                           fmt(arc_deg));
+  }
+  if (ring_sides != 0 && (ring_sides < 3 || ring_sides > 64)) {
+    return fail(error, "ring_sides: must be 0 (point emitter) or 3..64, got " +
+                           std::to_string(ring_sides));
+  }
+  if (humidity_pct && !(*humidity_pct >= 0.0 && *humidity_pct <= 100.0)) {
+    return fail(error, "humidity_pct: must be in [0, 100], got " + fmt(*humidity_pct));
+  }
+  if (!transducer_range_m(transducer)) {
+    return fail(error, "transducer: unknown '" + transducer +
+                           "' (known: hc-sr04, srf02, long-range)");
+  }
+  if (beacon_height_m > ceiling_height_m) {
+    return fail(error, "beacon_height_m: " + fmt(beacon_height_m) +
+                           " is above ceiling_height_m " + fmt(ceiling_height_m));
+  }
+  return true;
+}
+
+int FloorPlan::room_index(std::string_view id) const {
+  for (std::size_t i = 0; i < rooms.size(); ++i) {
+    if (rooms[i].id == id) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+std::string_view to_string(Power power) { return power == Power::mains ? "mains" : "battery"; }
+
+std::optional<double> transducer_range_m(std::string_view transducer) {
+  if (transducer == "hc-sr04") return 9.0;   // seed §9.1: 4.5 m echo range, 9 m one way
+  if (transducer == "srf02") return 12.0;    // seed §9.1
+  if (transducer == "long-range") return 14.0;  // seed §6.1: up to 14 m sensors
+  return std::nullopt;
+}
+
+int Beacon::transducer_count() const { return static_cast<int>(std::lround(arc_deg / 22.5)); }
+
+Power power_for(const FloorPlan& plan, Vec2 position) {
+  for (const auto& outlet : plan.outlets) {
+    if (distance(outlet, position) <= plan.system.cable_reach_m) return Power::mains;
+  }
+  return Power::battery;
+}
+
+}  // namespace sappo::geometry

@@ -1,0 +1,47 @@
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "sappo/coverage/coverage.hpp"
+
+namespace sappo::cli {
+
+Runner add_coverage_command(CLI::App& app, const GlobalOptions& /*global*/) {
+  struct Args {
+    std::string floorplan;
+    std::string beacons;
+    bool json = false;
+    double cell_m = 0.02;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "coverage",
+      "Where the robot can be localized with a given beacon set (SPEC §3, §7). Without "
+      "FLOORPLAN: the built-in example house with its example beacons.");
+  cmd->add_option("FLOORPLAN", args->floorplan, "sappo-floorplan v1 JSON file");
+  cmd->add_option("--beacons", args->beacons, "sappo-beacons v1 JSON file");
+  cmd->add_flag("--json", args->json, "print the SPEC §7 JSON report instead of a table");
+  cmd->add_option("--cell", args->cell_m, "grid cell for HDOP-derived figures, metres")
+      ->capture_default_str();
+  return [cmd, args]() -> int {
+    if (!cmd->parsed()) return -1;
+    coverage::CoverageOptions options;
+    options.cell_m = args->cell_m;
+    std::string error;
+    if (!options.IsValid(&error)) throw UsageError("--cell: " + error.substr(error.find(':') + 2));
+    if (!args->floorplan.empty() && args->beacons.empty()) {
+      throw UsageError("coverage: --beacons BEACONS is required with a floor plan");
+    }
+    if (args->floorplan.empty() && !args->beacons.empty()) {
+      throw UsageError("coverage: --beacons needs the FLOORPLAN they belong to");
+    }
+    auto plan = load_floorplan_or_builtin(args->floorplan);
+    const auto beacons = load_beacons_or_builtin(args->beacons, plan);
+    const coverage::Scene scene(std::move(plan));
+    const auto report = coverage::evaluate(scene, beacons, options);
+    std::cout << (args->json ? coverage::to_json(report) : coverage::to_text(report));
+    return 0;
+  };
+}
+
+}  // namespace sappo::cli

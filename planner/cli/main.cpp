@@ -1,0 +1,45 @@
+// sappo: plan ultrasonic indoor positioning deployments (SPEC §6).
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+#include <vector>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  using namespace sappo::cli;
+  CLI::App app{"sappo: plan, map, configure and verify SAPPO ultrasonic positioning deployments"};
+  app.set_version_flag("--version", std::string("sappo ") + SAPPO_VERSION);
+  app.require_subcommand(1);
+  app.fallthrough();
+  GlobalOptions global;
+  app.add_flag("--quiet", global.quiet, "no progress output on stderr");
+  std::vector<Runner> runners;
+  runners.push_back(add_coverage_command(app, global));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "sappo: " << e.what() << "\n(run 'sappo --help' or 'sappo COMMAND --help')\n";
+    return 2;
+  }
+  try {
+    for (auto& run : runners) {
+      const int rc = run();
+      if (rc >= 0) return rc;
+    }
+    return 0;
+  } catch (const UsageError& e) {
+    std::cerr << "sappo: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "sappo: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}
