@@ -45,9 +45,6 @@ function(sappo_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE
-    SAPPO_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
-    SAPPO_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
   sappo_target_defaults(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -1,2 +1,16 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+
+add_library(sappo_test_support STATIC support.cpp)
+target_link_libraries(sappo_test_support PUBLIC sappo::coverage nlohmann_json::nlohmann_json GTest::gtest)
+target_compile_definitions(sappo_test_support PUBLIC
+  SAPPO_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+  SAPPO_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"
+  SAPPO_BINARY="$<TARGET_FILE:sappo>")
+add_dependencies(sappo_test_support sappo)
+
+sappo_add_test(test_reference SOURCES test_reference.cpp LIBS sappo_test_support)
+sappo_add_test(test_region SOURCES test_region.cpp LIBS sappo::coverage)
+sappo_add_test(test_hand_cases SOURCES test_hand_cases.cpp LIBS sappo_test_support)
+sappo_add_test(test_metamorphic SOURCES test_metamorphic.cpp LIBS sappo_test_support)
+sappo_add_test(test_consistency SOURCES test_consistency.cpp LIBS sappo_test_support)

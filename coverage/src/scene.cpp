@@ -150,14 +150,10 @@ bool Scene::hears(const Beacon& beacon, Vec2 p) const {
     const Box seg_box{{std::min(b.x, p.x), std::min(b.y, p.y)},
                       {std::max(b.x, p.x), std::max(b.y, p.y)}};
     if (!boxes_meet(ref.box, seg_box)) continue;
-    // Where the segment b→p lies over the footprint: [t_min, t_max] spans it.
-    double t_min = 2.0, t_max = -1.0;
-    auto take = [&](double t) {
-      t_min = std::min(t_min, t);
-      t_max = std::max(t_max, t);
-    };
-    if (geometry::point_in_ring(o.polygon, b)) take(0.0);
-    if (geometry::point_in_ring(o.polygon, p)) take(1.0);
+    // Where the segment b→p passes over the footprint's interior: cut it where it crosses
+    // the footprint's edges and keep the pieces whose middle is inside. (Touching a corner
+    // or running along an edge is not passing over it.)
+    std::vector<double> cuts{0.0, 1.0};
     const Vec2 r = p - b;
     for (std::size_t i = 0, n = o.polygon.size(); i < n; ++i) {
       const Vec2 a0 = o.polygon[i], a1 = o.polygon[(i + 1) % n];
@@ -166,7 +162,18 @@ bool Scene::hears(const Beacon& beacon, Vec2 p) const {
       if (den == 0.0) continue;
       const double t = geometry::cross(a0 - b, s) / den;
       const double u = geometry::cross(a0 - b, r) / den;
-      if (t >= 0.0 && t <= 1.0 && u >= 0.0 && u <= 1.0) take(t);
+      if (t > 0.0 && t < 1.0 && u >= 0.0 && u <= 1.0) cuts.push_back(t);
+    }
+    std::sort(cuts.begin(), cuts.end());
+    double t_min = 2.0, t_max = -1.0;
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+      if (cuts[k + 1] - cuts[k] <= 1e-12) continue;
+      const Vec2 mid = b + (0.5 * (cuts[k] + cuts[k + 1])) * r;
+      if (geometry::point_in_ring(o.polygon, mid) &&
+          geometry::distance_to_ring_boundary(o.polygon, mid) > 1e-12) {
+        t_min = std::min(t_min, cuts[k]);
+        t_max = std::max(t_max, cuts[k + 1]);
+      }
     }
     if (t_max < 0.0) continue;
     // The ray's height is linear in t, so its lowest point over the footprint is at an end.

@@ -90,7 +90,44 @@ std::vector<Segment> house_walls(const FloorPlan& plan) {
     auto w = room_walls(plan, i);
     all.insert(all.end(), w.begin(), w.end());
   }
-  return all;
+  // Weld endpoints: each point joins the first vertex within kWeld_m (walls number in the
+  // hundreds, so the quadratic search costs nothing next to what follows).
+  std::vector<Vec2> vertices;
+  auto vertex_of = [&](Vec2 p) {
+    for (std::size_t v = 0; v < vertices.size(); ++v) {
+      if (distance(vertices[v], p) <= kWeld_m) return v;
+    }
+    vertices.push_back(p);
+    return vertices.size() - 1;
+  };
+  std::vector<std::pair<std::size_t, std::size_t>> ends;
+  for (const auto& w : all) ends.emplace_back(vertex_of(w.a), vertex_of(w.b));
+  // Split every wall at the vertices lying on it, then keep each piece once.
+  std::vector<std::pair<std::size_t, std::size_t>> pieces;
+  for (const auto& [a, b] : ends) {
+    if (a == b) continue;
+    const Segment s{vertices[a], vertices[b]};
+    const Vec2 d = s.b - s.a;
+    const double len2 = dot(d, d);
+    std::vector<std::pair<double, std::size_t>> cuts{{0.0, a}, {1.0, b}};
+    for (std::size_t v = 0; v < vertices.size(); ++v) {
+      if (v == a || v == b) continue;
+      const double t = dot(vertices[v] - s.a, d) / len2;
+      if (t <= 0.0 || t >= 1.0) continue;
+      if (distance_to_segment(vertices[v], s) <= kWeld_m) cuts.emplace_back(t, v);
+    }
+    std::sort(cuts.begin(), cuts.end());
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+      const auto u = cuts[k].second, v = cuts[k + 1].second;
+      if (u != v) pieces.emplace_back(std::min(u, v), std::max(u, v));
+    }
+  }
+  std::sort(pieces.begin(), pieces.end());
+  pieces.erase(std::unique(pieces.begin(), pieces.end()), pieces.end());
+  std::vector<Segment> walls;
+  walls.reserve(pieces.size());
+  for (const auto& [u, v] : pieces) walls.push_back({vertices[u], vertices[v]});
+  return walls;
 }
 
 Region navigable_region(const FloorPlan& plan, std::size_t index) {

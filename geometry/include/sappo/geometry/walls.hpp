@@ -17,9 +17,13 @@ Segment opening_far_side(const Opening& opening, const Room& first_room);
 // passage cuts it, plus the jambs of its open openings through thick walls.
 std::vector<Segment> room_walls(const FloorPlan& plan, std::size_t room);
 
-// Every wall of the house that sound cannot cross: the union of all rooms' walls (a wall
-// shared by two rooms appears in both lists; consumers merge overlaps exactly).
+// Every wall of the house that sound cannot cross, as a clean planar graph: endpoints closer
+// than kWeld_m are one vertex, a wall is split wherever another wall's vertex lies on it, and
+// the pieces of a wall shared by two rooms appear once. (After rotating a house, two rooms'
+// copies of a shared wall are no longer exactly collinear; without welding they would bound
+// slivers a micrometre wide.)
 std::vector<Segment> house_walls(const FloorPlan& plan);
+inline constexpr double kWeld_m = 1e-6;
 
 // Where the robot's centre can be: the room at distance ≥ robot_radius_m from its walls and
 // from every obstacle footprint (open openings stay passable).

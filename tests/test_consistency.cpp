@@ -1,0 +1,73 @@
+// The exact covered regions against the definition evaluated point by point (SPEC §3).
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "support.hpp"
+
+namespace sappo::test {
+namespace {
+
+using coverage::Scene;
+using geometry::from_fixed;
+
+// Arcs are chords at most 0.5° apart on an equal-area radius: the boundary moves by less than
+// r·δ²/8 ≈ 0.09 mm at 9 m. Points this close to a region's boundary may go either way.
+constexpr double kBoundaryBand_m = 1e-3;
+
+double distance_to_boundary(const geometry::Region& region, Vec2 p) {
+  double best = 1e300;
+  for (const auto& path : region.paths()) {
+    for (std::size_t i = 0, n = path.size(); i < n; ++i) {
+      best = std::min(best, geometry::distance_to_segment(
+                                p, {from_fixed(path[i]), from_fixed(path[(i + 1) % n])}));
+    }
+  }
+  return best;
+}
+
+void check_plan(const FloorPlan& plan, const std::vector<Beacon>& beacons, int samples) {
+  const Scene scene(plan);
+  geometry::Box box = scene.room_region(0).bounds();
+  for (std::size_t r = 1; r < scene.room_count(); ++r) {
+    const auto b = scene.room_region(r).bounds();
+    box.min.x = std::min(box.min.x, b.min.x);
+    box.min.y = std::min(box.min.y, b.min.y);
+    box.max.x = std::max(box.max.x, b.max.x);
+    box.max.y = std::max(box.max.y, b.max.y);
+  }
+  std::mt19937_64 rng(12345);
+  std::uniform_real_distribution<double> ux(box.min.x, box.max.x), uy(box.min.y, box.max.y);
+  for (const auto& beacon : beacons) {
+    const geometry::Region region = scene.covered_region(beacon);
+    int heard = 0, mismatches = 0;
+    for (int k = 0; k < samples; ++k) {
+      const Vec2 p{ux(rng), uy(rng)};
+      const bool exact = region.contains(p);
+      const bool direct = scene.hears(beacon, p);
+      heard += direct;
+      if (exact != direct && distance_to_boundary(region, p) > kBoundaryBand_m) {
+        ++mismatches;
+        ADD_FAILURE() << beacon.id << " at (" << p.x << ", " << p.y << "): region says " << exact
+                      << ", ray casting says " << direct;
+      }
+    }
+    EXPECT_EQ(mismatches, 0) << beacon.id;
+    EXPECT_GT(heard, 0) << beacon.id << " hears none of the samples";
+  }
+}
+
+TEST(Consistency, ExampleHouseRegionsMatchRayCasting) {
+  const FloorPlan house = example_house();
+  check_plan(house, example_beacons(house), 4000);
+}
+
+TEST(Consistency, RotatedHouseRegionsMatchRayCasting) {
+  const FloorPlan house = example_house();
+  const Motion m{37.0, true, {5.0, -2.0}};
+  const FloorPlan turned = moved(house, m);
+  check_plan(turned, moved(example_beacons(house), m, turned), 2000);
+}
+
+}  // namespace
+}  // namespace sappo::test
