@@ -63,9 +63,11 @@ class TrackingSax {
     advance();
     return dom_.end_array();
   }
-  bool parse_error(std::size_t byte, const std::string&, const nlohmann::detail::exception& ex) {
+  bool parse_error(std::size_t byte, const std::string& token, const nlohmann::detail::exception& ex) {
     error_byte_ = byte;
     syntax_message_ = ex.what();
+    overflow_ = ex.id == 406;  // out_of_range.406: a number too large for a double
+    token_ = token;
     return false;
   }
 
@@ -79,6 +81,8 @@ class TrackingSax {
   std::optional<InputError> duplicate_;
   std::optional<std::size_t> error_byte_;
   std::string syntax_message_;
+  bool overflow_ = false;
+  std::string token_;
 
  private:
   struct Frame {
@@ -125,6 +129,10 @@ json parse_json_strict(std::string_view text) {
     throw InputError{"(document)", syntax_reason(ex.what())};
   }
   if (sax.duplicate_) throw *sax.duplicate_;
+  if (!ok && sax.overflow_) {
+    throw InputError{sax.current_path().empty() ? "(document)" : sax.current_path(),
+                     "number " + sax.token_ + " is not finite (too large for a double)"};
+  }
   if (!ok) {
     const std::size_t byte = sax.error_byte_.value_or(text.size());
     // The reported byte is one past the offending token.

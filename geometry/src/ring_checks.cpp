@@ -78,7 +78,10 @@ std::optional<std::string> ring_problem(const Ring& ring) {
   if (distinct.size() < 3) {
     return "needs at least 3 distinct vertices, has " + std::to_string(distinct.size());
   }
-  if (std::abs(signed_area(ring)) < 1e-6) return "has zero area";
+  // All vertices on one line: a zero-area polygon, whatever its folds.
+  bool collinear = true;
+  for (std::size_t i = 2; i < n && collinear; ++i) collinear = orient(q[0], q[1], q[i]) == 0;
+  if (collinear) return "has zero area (all vertices lie on one line)";
   for (std::size_t i = 0; i < n; ++i) {
     const FixedPoint a = q[i], b = q[(i + 1) % n];
     // Adjacent edges share a vertex; they are wrong only when they fold back on each other.
@@ -100,6 +103,7 @@ std::optional<std::string> ring_problem(const Ring& ring) {
       }
     }
   }
+  if (std::abs(signed_area(ring)) < 1e-6) return "has zero area";
   return std::nullopt;
 }
 

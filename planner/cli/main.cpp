@@ -17,6 +17,18 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", global.quiet, "no progress output on stderr");
   std::vector<Runner> runners;
   runners.push_back(add_coverage_command(app, global));
+  if (argc > 1 && argv[1][0] != '-') {
+    bool known = false;
+    std::string names;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      known = known || sub->get_name() == argv[1];
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "sappo: unknown command '" << argv[1] << "' (commands: " << names << ")\n";
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
