@@ -1,1 +1,11 @@
 find_package(benchmark REQUIRED)
+
+# sappo_add_benchmark(<name> <source> <libs...>)
+function(sappo_add_benchmark name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${ARGN} benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE SAPPO_EXAMPLES="${PROJECT_SOURCE_DIR}/examples")
+  sappo_target_defaults(${name})
+endfunction()
+
+sappo_add_benchmark(bench_coverage bench_coverage.cpp sappo::coverage)

@@ -15,3 +15,9 @@ sappo_add_test(test_hand_cases SOURCES test_hand_cases.cpp LIBS sappo_test_suppo
 sappo_add_test(test_metamorphic SOURCES test_metamorphic.cpp LIBS sappo_test_support)
 sappo_add_test(test_consistency SOURCES test_consistency.cpp LIBS sappo_test_support)
 sappo_add_test(test_cli SOURCES test_cli.cpp LIBS sappo_test_support)
+
+# A user's program built against `cmake --install`'s output.
+add_test(NAME InstalledPackage.ExampleProgram
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${PROJECT_BINARY_DIR}/install-example -P ${CMAKE_CURRENT_SOURCE_DIR}/install_example.cmake)
+set_tests_properties(InstalledPackage.ExampleProgram PROPERTIES TIMEOUT 600)

@@ -1,0 +1,37 @@
+#!/bin/sh
+# Set-up for a bare Debian 12 machine: installs what is missing, builds, then
+#   sh setup.sh run    plans the built-in example house
+#   sh setup.sh test   runs the whole test suite
+set -eu
+mode=${1:-run}
+case "$mode" in run|test) ;; *) echo "usage: sh setup.sh run|test" >&2; exit 2 ;; esac
+cd "$(dirname "$0")"
+
+# Debian 12 packages only; nothing is downloaded at build time.
+packages="g++ cmake make libcgal-dev libboost-dev libeigen3-dev libnlopt-cxx-dev libosmesa6-dev
+  libcli11-dev nlohmann-json3-dev libpng-dev libpolyclipping-dev"
+if [ "$mode" = test ]; then
+  packages="$packages libgtest-dev googletest libbenchmark-dev"
+fi
+missing=""
+for p in $packages; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing="$missing $p"
+done
+if [ -n "$missing" ]; then
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  echo "== installing:$missing"
+  $sudo apt-get update -q
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends $missing
+fi
+
+jobs=$(nproc 2>/dev/null || echo 2)
+if [ "$mode" = run ]; then
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSAPPO_BUILD_TESTS=OFF -DSAPPO_BUILD_BENCHMARKS=OFF
+  cmake --build build -j"$jobs" --target sappo
+  ./build/sappo coverage
+else
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSAPPO_BUILD_TESTS=ON -DSAPPO_BUILD_BENCHMARKS=ON
+  cmake --build build -j"$jobs"
+  ctest --test-dir build --output-on-failure -j"$jobs"
+fi
