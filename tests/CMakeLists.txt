@@ -14,6 +14,7 @@ sappo_add_test(test_region SOURCES test_region.cpp LIBS sappo::coverage)
 sappo_add_test(test_hand_cases SOURCES test_hand_cases.cpp LIBS sappo_test_support)
 sappo_add_test(test_metamorphic SOURCES test_metamorphic.cpp LIBS sappo_test_support)
 sappo_add_test(test_consistency SOURCES test_consistency.cpp LIBS sappo_test_support)
+sappo_add_test(test_io SOURCES test_io.cpp LIBS sappo_test_support)
 sappo_add_test(test_cli SOURCES test_cli.cpp LIBS sappo_test_support)
 
 # A user's program built against `cmake --install`'s output.

@@ -1,0 +1,71 @@
+// Loading: what the loaders fill in and normalise, as opposed to what they reject (test_cli).
+#include <gtest/gtest.h>
+
+#include "sappo/geometry/region.hpp"
+#include "support.hpp"
+
+namespace sappo::test {
+namespace {
+
+using nlohmann::json;
+
+json one_room(json polygon, json system = json::object()) {
+  return {{"format", "sappo-floorplan"}, {"version", 1},
+          {"rooms", json::array({{{"id", "r"}, {"polygon", std::move(polygon)}}})},
+          {"outlets", json::array({{0, 1}})}, {"system", std::move(system)}};
+}
+
+TEST(Loading, ClockwiseRingsBecomeCounterClockwise) {
+  const FloorPlan plan = plan_from_json(one_room({{0, 0}, {0, 4}, {5, 4}, {5, 0}}));
+  EXPECT_GT(geometry::signed_area(plan.rooms[0].polygon), 0.0);
+  EXPECT_DOUBLE_EQ(geometry::signed_area(plan.rooms[0].polygon), 20.0);
+}
+
+TEST(Loading, AClosingVertexIsTheSamePolygon) {
+  const FloorPlan plan = plan_from_json(one_room({{0, 0}, {5, 0}, {5, 4}, {0, 4}, {0, 0}}));
+  EXPECT_EQ(plan.rooms[0].polygon.size(), 4u);
+}
+
+TEST(Loading, BeaconsTakeTheirDefaultsFromTheSystemBlock) {
+  const FloorPlan plan = plan_from_json(one_room({{0, 0}, {5, 0}, {5, 4}, {0, 4}},
+                                                 {{"beacon_height_m", 1.8}, {"transducer", "srf02"}}));
+  EXPECT_DOUBLE_EQ(plan.system.range_m, 12.0);  // follows the transducer
+  const auto b = beacons_from_json(
+      json::array({{{"id", "A"}, {"room", "r"}, {"x", 0}, {"y", 0}, {"yaw_deg", 45}},
+                   {{"id", "B"}, {"room", "r"}, {"x", 5}, {"y", 4}, {"yaw_deg", 225},
+                    {"transducer", "long-range"}, {"z", 1.6}, {"arc_deg", 90}}}),
+      plan);
+  EXPECT_DOUBLE_EQ(b[0].z, 1.8);
+  EXPECT_DOUBLE_EQ(b[0].range_m, 12.0);
+  EXPECT_DOUBLE_EQ(b[0].arc_deg, 90.0);
+  EXPECT_EQ(b[0].transducer_count(), 4);
+  EXPECT_EQ(b[0].power, geometry::Power::mains);    // outlet at (0, 1), 1 m away
+  EXPECT_EQ(b[1].power, geometry::Power::battery);  // 5.8 m from it
+  EXPECT_DOUBLE_EQ(b[1].range_m, 14.0);
+  EXPECT_DOUBLE_EQ(b[1].z, 1.6);
+}
+
+TEST(Loading, ARangeGivenExplicitlyWins) {
+  const FloorPlan plan = plan_from_json(one_room({{0, 0}, {5, 0}, {5, 4}, {0, 4}},
+                                                 {{"transducer", "srf02"}, {"range_m", 10.5}}));
+  EXPECT_DOUBLE_EQ(plan.system.range_m, 10.5);
+}
+
+TEST(Loading, WrittenPlansReadBackTheSame) {
+  const FloorPlan house = example_house();
+  const FloorPlan again = plan_from_text(geometry::floorplan_to_json(house));
+  ASSERT_EQ(again.rooms.size(), house.rooms.size());
+  for (std::size_t r = 0; r < house.rooms.size(); ++r) {
+    EXPECT_EQ(again.rooms[r].polygon, house.rooms[r].polygon);
+    EXPECT_EQ(again.rooms[r].obstacles.size(), house.rooms[r].obstacles.size());
+  }
+  EXPECT_EQ(again.openings.size(), house.openings.size());
+  EXPECT_EQ(geometry::floorplan_to_json(again), geometry::floorplan_to_json(house));
+  const auto beacons = example_beacons(house);
+  auto loaded = geometry::parse_beacons(geometry::beacons_to_json(beacons), "b.json", house);
+  ASSERT_TRUE(loaded.ok());
+  EXPECT_EQ(geometry::beacons_to_json(*loaded.value), geometry::beacons_to_json(beacons));
+}
+
+}  // namespace
+}  // namespace sappo::test
