@@ -28,14 +28,7 @@ double distance_to_boundary(const geometry::Region& region, Vec2 p) {
 
 void check_plan(const FloorPlan& plan, const std::vector<Beacon>& beacons, int samples) {
   const Scene scene(plan);
-  geometry::Box box = scene.room_region(0).bounds();
-  for (std::size_t r = 1; r < scene.room_count(); ++r) {
-    const auto b = scene.room_region(r).bounds();
-    box.min.x = std::min(box.min.x, b.min.x);
-    box.min.y = std::min(box.min.y, b.min.y);
-    box.max.x = std::max(box.max.x, b.max.x);
-    box.max.y = std::max(box.max.y, b.max.y);
-  }
+  const geometry::Box box = scene.bounds();
   std::mt19937_64 rng(12345);
   std::uniform_real_distribution<double> ux(box.min.x, box.max.x), uy(box.min.y, box.max.y);
   for (const auto& beacon : beacons) {

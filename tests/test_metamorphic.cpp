@@ -63,11 +63,6 @@ TEST_P(Motions, LeaveEveryAreaUnchanged) {
   }
 }
 
-void PrintTo(const Motion& m, std::ostream* os) {
-  *os << "rotate " << m.angle_deg << "°" << (m.mirror ? ", mirrored" : "") << ", shift ("
-      << m.shift.x << ", " << m.shift.y << ")";
-}
-
 INSTANTIATE_TEST_SUITE_P(
     ExampleHouse, Motions,
     ::testing::Values(Motion{0.0, false, {1234.5, -987.25}}, Motion{90.0, false, {0.0, 0.0}},

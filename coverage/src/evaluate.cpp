@@ -7,23 +7,6 @@
 namespace sappo::coverage {
 namespace {
 
-bool boxes_meet(const Box& a, const Box& b) {
-  return !(a.max.x < b.min.x || b.max.x < a.min.x || a.max.y < b.min.y || b.max.y < a.min.y);
-}
-
-Box house_box(const Scene& scene) {
-  Box box{{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()},
-          {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}};
-  for (std::size_t r = 0; r < scene.room_count(); ++r) {
-    const Box b = scene.room_region(r).bounds();
-    box.min.x = std::min(box.min.x, b.min.x);
-    box.min.y = std::min(box.min.y, b.min.y);
-    box.max.x = std::max(box.max.x, b.max.x);
-    box.max.y = std::max(box.max.y, b.max.y);
-  }
-  return box;
-}
-
 // HDOP = sqrt(trace((HᵀH)⁻¹)) with rows ((x − x_b)/s, (y − y_b)/s) (SPEC §3).
 double hdop_at(Vec2 p, std::span<const Beacon> beacons, const int* hearing, int n, double ze) {
   double a = 0.0, b = 0.0, c = 0.0;
@@ -63,7 +46,7 @@ ExactCoverage exact_coverage(const Scene& scene, std::span<const Beacon> beacons
     const Box nb = nav.bounds();
     std::vector<Region> relevant;
     for (const auto& region : out.beacon_regions) {
-      if (!region.empty() && boxes_meet(region.bounds(), nb)) {
+      if (!region.empty() && geometry::overlaps(region.bounds(), nb)) {
         relevant.push_back(intersection(region, nav));
       }
     }
@@ -78,7 +61,7 @@ CoverageGrid coverage_grid(const Scene& scene, std::span<const Beacon> beacons,
                            std::span<const Region> beacon_regions, double cell_m,
                            std::optional<std::size_t> only_room) {
   CoverageGrid g;
-  g.grid = grid_covering(house_box(scene), cell_m);
+  g.grid = grid_covering(scene.bounds(), cell_m);
   const std::size_t cells = g.grid.size();
   g.room.assign(cells, -1);
   g.navigable.assign(cells, 0);

@@ -18,10 +18,6 @@ using geometry::Ring;
 // A beacon closer than this to a wall hangs on it (the validation tolerance, SPEC §5).
 constexpr double kOnWall_m = 0.0101;
 
-bool boxes_meet(const Box& a, const Box& b) {
-  return !(a.max.x < b.min.x || b.max.x < a.min.x || a.max.y < b.min.y || b.max.y < a.min.y);
-}
-
 struct ObstacleRef {
   const Obstacle* obstacle;
   Box box;
@@ -63,6 +59,7 @@ struct Scene::Impl {
   std::vector<Region> rooms;
   std::vector<Region> navigable;
   std::vector<ObstacleRef> obstacles;
+  Box bounds = Box::none();
   detail::VisibilityIndex visibility;
   detail::WallIndex wall_index;
 
@@ -73,6 +70,7 @@ struct Scene::Impl {
         wall_index(walls) {
     for (std::size_t i = 0; i < plan.rooms.size(); ++i) {
       rooms.push_back(Region::from_ring(plan.rooms[i].polygon));
+      bounds.extend(rooms.back().bounds());
       navigable.push_back(geometry::navigable_region(plan, i));
       for (const auto& o : plan.rooms[i].obstacles) {
         obstacles.push_back({&o, geometry::bounds_of(o.polygon)});
@@ -87,6 +85,7 @@ const FloorPlan& Scene::plan() const { return impl_->plan; }
 const Region& Scene::room_region(std::size_t room) const { return impl_->rooms[room]; }
 const Region& Scene::navigable(std::size_t room) const { return impl_->navigable[room]; }
 const std::vector<Segment>& Scene::walls() const { return impl_->walls; }
+const Box& Scene::bounds() const { return impl_->bounds; }
 
 Region Scene::visibility(const Beacon& beacon) const {
   const double yaw = geometry::deg_to_rad(beacon.yaw_deg);
@@ -101,7 +100,7 @@ Region Scene::obstacle_shadows(const Beacon& beacon, const Box& within) const {
   const double reach = std::max(g.d_max, 0.0) + 1.0;
   std::vector<Region> parts;
   for (const auto& ref : impl_->obstacles) {
-    if (!boxes_meet(ref.box, within)) continue;
+    if (!geometry::overlaps(ref.box, within)) continue;
     const ShadowSpan span = shadow_span(beacon.z, system().emitter_height_m, ref.obstacle->height_m);
     if (!span.any) continue;
     // Blocked set {b + s(q − b) : q ∈ F, s ∈ [s_lo, s_hi]} = s_lo-scaled copy of the sweep
@@ -147,9 +146,10 @@ bool Scene::hears(const Beacon& beacon, Vec2 p) const {
   for (const auto& ref : impl_->obstacles) {
     const Obstacle& o = *ref.obstacle;
     if (!shadow_span(zb, ze, o.height_m).any) continue;
-    const Box seg_box{{std::min(b.x, p.x), std::min(b.y, p.y)},
-                      {std::max(b.x, p.x), std::max(b.y, p.y)}};
-    if (!boxes_meet(ref.box, seg_box)) continue;
+    Box seg_box = Box::none();
+    seg_box.extend(b);
+    seg_box.extend(p);
+    if (!geometry::overlaps(ref.box, seg_box)) continue;
     // Where the segment b→p passes over the footprint's interior: cut it where it crosses
     // the footprint's edges and keep the pieces whose middle is inside. (Touching a corner
     // or running along an edge is not passing over it.)

@@ -135,16 +135,9 @@ double Region::area() const {
 }
 
 Box Region::bounds() const {
-  Box box{{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()},
-          {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}};
+  Box box = Box::none();
   for (const auto& path : paths_) {
-    for (const auto& q : path) {
-      Vec2 v = from_fixed(q);
-      box.min.x = std::min(box.min.x, v.x);
-      box.min.y = std::min(box.min.y, v.y);
-      box.max.x = std::max(box.max.x, v.x);
-      box.max.y = std::max(box.max.y, v.y);
-    }
+    for (const auto& q : path) box.extend(from_fixed(q));
   }
   return box;
 }
@@ -355,14 +348,8 @@ bool point_in_ring(const Ring& ring, Vec2 p) {
 }
 
 Box bounds_of(const Ring& ring) {
-  Box box{{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()},
-          {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}};
-  for (const auto& v : ring) {
-    box.min.x = std::min(box.min.x, v.x);
-    box.min.y = std::min(box.min.y, v.y);
-    box.max.x = std::max(box.max.x, v.x);
-    box.max.y = std::max(box.max.y, v.y);
-  }
+  Box box = Box::none();
+  for (const auto& v : ring) box.extend(v);
   return box;
 }
 

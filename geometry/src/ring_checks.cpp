@@ -60,7 +60,15 @@ std::string num(double v) {
   return s;
 }
 
-std::string point_text(Vec2 p) { return "(" + num(p.x) + ", " + num(p.y) + ")"; }
+std::string point_text(Vec2 p) {
+  // Appending (rather than "(" + ...) sidesteps GCC 12's false -Wrestrict (bug 105329).
+  std::string s = "(";
+  s += num(p.x);
+  s += ", ";
+  s += num(p.y);
+  s += ")";
+  return s;
+}
 
 std::optional<std::string> ring_problem(const Ring& ring) {
   const std::size_t n = ring.size();

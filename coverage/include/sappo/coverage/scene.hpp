@@ -27,6 +27,7 @@ class Scene {
   const Region& room_region(std::size_t room) const;
   const Region& navigable(std::size_t room) const;
   const std::vector<Segment>& walls() const;
+  const geometry::Box& bounds() const;  // of all rooms
 
   // The region visible from the beacon through walls and open openings (line of sight to
   // walls only, SPEC §3 condition 4 without obstacles).

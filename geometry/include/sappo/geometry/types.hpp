@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace sappo::geometry {
@@ -43,8 +44,28 @@ using MultiPolygon = std::vector<Polygon>;
 struct Box {
   Vec2 min{0.0, 0.0};
   Vec2 max{0.0, 0.0};
+
+  // The box holding nothing, which extend() grows from.
+  static Box none() {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    return {{inf, inf}, {-inf, -inf}};
+  }
   bool empty() const { return !(max.x >= min.x && max.y >= min.y); }
+  void extend(Vec2 p) {
+    min = {std::fmin(min.x, p.x), std::fmin(min.y, p.y)};
+    max = {std::fmax(max.x, p.x), std::fmax(max.y, p.y)};
+  }
+  void extend(const Box& b) {
+    if (b.empty()) return;
+    extend(b.min);
+    extend(b.max);
+  }
 };
+
+// Whether two boxes share a point (touching counts).
+inline bool overlaps(const Box& a, const Box& b) {
+  return !(a.max.x < b.min.x || b.max.x < a.min.x || a.max.y < b.min.y || b.max.y < a.min.y);
+}
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double deg_to_rad(double deg) { return deg * kPi / 180.0; }
