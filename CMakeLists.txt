@@ -27,6 +27,13 @@ find_package(Polyclipping REQUIRED)
 
 add_subdirectory(geometry)
 add_subdirectory(coverage)
+# Later stages: each folder joins the build once it has a CMakeLists.txt. The tool comes last
+# so that it can link whatever libraries exist.
+foreach(stage render firmware_config)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
+    add_subdirectory(${stage})
+  endif()
+endforeach()
 add_subdirectory(planner)
 
 if(SAPPO_BUILD_TESTS)

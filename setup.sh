@@ -9,9 +9,12 @@ cd "$(dirname "$0")"
 
 # Debian 12 packages only; nothing is downloaded at build time.
 packages="g++ cmake make libcgal-dev libboost-dev libeigen3-dev libnlopt-cxx-dev libosmesa6-dev
-  libcli11-dev nlohmann-json3-dev libpng-dev libpolyclipping-dev"
+  libcli11-dev nlohmann-json3-dev libpng-dev libpolyclipping-dev libfreetype-dev fonts-dejavu-core"
 if [ "$mode" = test ]; then
-  packages="$packages libgtest-dev googletest libbenchmark-dev"
+  # The tests also compile the generated firmware headers for the beacons' ATmega328 and a
+  # Cortex-M4 robot.
+  packages="$packages libgtest-dev googletest libbenchmark-dev gcc-avr avr-libc binutils-avr
+    gcc-arm-none-eabi libnewlib-arm-none-eabi"
 fi
 missing=""
 for p in $packages; do

@@ -9,3 +9,10 @@ function(sappo_add_benchmark name source)
 endfunction()
 
 sappo_add_benchmark(bench_coverage bench_coverage.cpp sappo::coverage)
+
+# Benchmarks of the later stages, each in bench/<area>.cmake.
+foreach(area planner render firmware_config verify)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
+    include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
+  endif()
+endforeach()

@@ -22,3 +22,10 @@ add_test(NAME InstalledPackage.ExampleProgram
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DWORK_DIR=${PROJECT_BINARY_DIR}/install-example -P ${CMAKE_CURRENT_SOURCE_DIR}/install_example.cmake)
 set_tests_properties(InstalledPackage.ExampleProgram PROPERTIES TIMEOUT 600)
+
+# Tests of the later stages live in their own folders.
+foreach(area planner render firmware_config verify)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()

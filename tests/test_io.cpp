@@ -1,6 +1,7 @@
 // Loading: what the loaders fill in and normalise, as opposed to what they reject (test_cli).
 #include <gtest/gtest.h>
 
+#include "sappo/geometry/plan_file.hpp"
 #include "sappo/geometry/region.hpp"
 #include "support.hpp"
 
@@ -65,6 +66,40 @@ TEST(Loading, WrittenPlansReadBackTheSame) {
   auto loaded = geometry::parse_beacons(geometry::beacons_to_json(beacons), "b.json", house);
   ASSERT_TRUE(loaded.ok());
   EXPECT_EQ(geometry::beacons_to_json(*loaded.value), geometry::beacons_to_json(beacons));
+}
+
+}  // namespace
+}  // namespace sappo::test
+
+namespace sappo::test {
+namespace {
+
+TEST(PlanFile, RoundTripsAndValidatesWhatItEmbeds) {
+  const FloorPlan house = example_house();
+  geometry::PlanFile plan;
+  plan.floorplan = house;
+  plan.beacons = example_beacons(house);
+  plan.floorplan_file = "examples/house.json";
+  plan.tool_version = "test";
+  plan.rooms_json = R"([{"id": "living", "beacons": 3}])";
+  const std::string text = geometry::plan_to_json(plan);
+  auto loaded = geometry::parse_plan(text, "plan.json");
+  ASSERT_TRUE(loaded.ok()) << loaded.error->str();
+  EXPECT_EQ(loaded.value->beacons.size(), plan.beacons.size());
+  EXPECT_EQ(loaded.value->floorplan.rooms.size(), house.rooms.size());
+  EXPECT_EQ(geometry::plan_to_json(*loaded.value), text);
+  EXPECT_TRUE(loaded.warnings.empty());
+
+  auto doc = nlohmann::json::parse(text);
+  doc["floorplan"]["rooms"][1]["polygon"] = {{0, 0}, {1, 1}, {0, 1}, {1, 0}};
+  auto bad = geometry::parse_plan(doc.dump(), "plan.json");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error->path, "floorplan.rooms[1].polygon");
+  doc = nlohmann::json::parse(text);
+  doc["beacons"][0]["x"] = 100;
+  bad = geometry::parse_plan(doc.dump(), "plan.json");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_EQ(bad.error->path, "beacons[0]");
 }
 
 }  // namespace

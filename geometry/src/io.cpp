@@ -10,6 +10,7 @@
 
 #include "json_reader.hpp"
 #include "ring_checks.hpp"
+#include "sappo/geometry/plan_file.hpp"
 #include "sappo/geometry/region.hpp"
 #include "sappo/geometry/walls.hpp"
 
@@ -340,6 +341,13 @@ Beacon read_beacon(const Node& node, const FloorPlan& plan) {
   return b;
 }
 
+std::vector<Beacon> read_beacon_array(const Node& array, const FloorPlan& plan) {
+  std::vector<Beacon> beacons;
+  for (std::size_t i = 0; i < array.size(); ++i) beacons.push_back(read_beacon(array[i], plan));
+  check_unique_ids(array, beacons, [](const Beacon& b) { return b.id; }, "beacon");
+  return beacons;
+}
+
 template <class T, class Reader>
 Loaded<T> run_loader(std::string_view text, const std::string& source, Reader reader) {
   Loaded<T> out;
@@ -388,12 +396,53 @@ Loaded<std::vector<Beacon>> parse_beacons(std::string_view text, const std::stri
   return run_loader<std::vector<Beacon>>(text, source, [&](const Node& root) {
     root.expect_object({"format", "version", "beacons"});
     check_format(root, "sappo-beacons");
-    const Node array = root.at("beacons");
-    std::vector<Beacon> beacons;
-    for (std::size_t i = 0; i < array.size(); ++i) beacons.push_back(read_beacon(array[i], plan));
-    check_unique_ids(array, beacons, [](const Beacon& b) { return b.id; }, "beacon");
-    return beacons;
+    return read_beacon_array(root.at("beacons"), plan);
   });
+}
+
+Loaded<PlanFile> parse_plan(std::string_view text, const std::string& source) {
+  auto out = run_loader<PlanFile>(text, source, [&](const Node& root) {
+    root.expect_object({"format", "version", "tool_version", "floorplan_file", "floorplan",
+                        "settings", "beacons", "coverage", "rooms"});
+    check_format(root, "sappo-plan");
+    PlanFile plan;
+    plan.floorplan = read_floorplan(root.at("floorplan"));
+    plan.floorplan.source = source;
+    plan.beacons = read_beacon_array(root.at("beacons"), plan.floorplan);
+    if (auto v = root.find("floorplan_file")) plan.floorplan_file = v->string();
+    if (auto v = root.find("tool_version")) plan.tool_version = v->string();
+    // The findings are the planner's record for people; they are kept, not interpreted.
+    if (auto v = root.find("settings")) plan.settings_json = v->json().dump();
+    if (auto v = root.find("coverage")) plan.coverage_json = v->json().dump();
+    if (auto v = root.find("rooms")) plan.rooms_json = v->json().dump();
+    return plan;
+  });
+  return out;
+}
+
+Loaded<PlanFile> load_plan(const std::string& path) {
+  auto text = read_text_file(path);
+  if (!text) {
+    Loaded<PlanFile> out;
+    out.error = Diagnostic{path, "(file)", "cannot be read"};
+    return out;
+  }
+  return parse_plan(*text, path);
+}
+
+std::string plan_to_json(const PlanFile& plan) {
+  using oj = nlohmann::ordered_json;
+  oj doc;
+  doc["format"] = "sappo-plan";
+  doc["version"] = 1;
+  doc["tool_version"] = plan.tool_version;
+  doc["floorplan_file"] = plan.floorplan_file;
+  doc["floorplan"] = oj::parse(floorplan_to_json(plan.floorplan));
+  doc["settings"] = oj::parse(plan.settings_json);
+  doc["beacons"] = oj::parse(beacons_to_json(plan.beacons))["beacons"];
+  doc["coverage"] = oj::parse(plan.coverage_json);
+  doc["rooms"] = oj::parse(plan.rooms_json);
+  return doc.dump(2) + "\n";
 }
 
 Loaded<std::vector<Beacon>> load_beacons(const std::string& path, const FloorPlan& plan) {

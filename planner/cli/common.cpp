@@ -1,6 +1,16 @@
 #include "common.hpp"
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <map>
+#include <system_error>
+
+#include "commands.hpp"
 
 namespace sappo::embedded {
 const char* example_house();
@@ -18,6 +28,93 @@ T take(geometry::Loaded<T>&& loaded) {
 }
 
 }  // namespace
+
+namespace {
+std::map<int, CommandFactory>& registry() {
+  static std::map<int, CommandFactory> commands;
+  return commands;
+}
+}  // namespace
+
+bool register_command(int order, CommandFactory add) {
+  registry()[order] = add;
+  return true;
+}
+
+std::vector<CommandEntry> registered_commands() {
+  std::vector<CommandEntry> out;
+  for (const auto& [order, add] : registry()) out.push_back({order, add});
+  return out;
+}
+
+void write_outputs(const std::string& dir,
+                   const std::vector<std::pair<std::string, std::string>>& files) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir)) {
+    throw UsageError(dir + ": cannot create the output directory" +
+                     (ec ? " (" + ec.message() + ")" : std::string()));
+  }
+  const std::string tag = ".sappo-tmp-" + std::to_string(::getpid());
+  std::vector<std::pair<fs::path, fs::path>> staged;
+  auto discard = [&] {
+    for (const auto& [tmp, final_path] : staged) fs::remove(tmp, ec);
+  };
+  for (const auto& [name, bytes] : files) {
+    const fs::path final_path = fs::path(dir) / name;
+    fs::create_directories(final_path.parent_path(), ec);
+    const fs::path tmp = final_path.string() + tag;
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.close();
+    if (!out) {
+      fs::remove(tmp, ec);
+      discard();
+      throw UsageError(final_path.string() + ": cannot be written");
+    }
+    staged.emplace_back(tmp, final_path);
+  }
+  for (const auto& [tmp, final_path] : staged) {
+    fs::rename(tmp, final_path, ec);
+    if (ec) {
+      discard();
+      throw UsageError(final_path.string() + ": cannot be written (" + ec.message() + ")");
+    }
+  }
+}
+
+void write_output_file(const std::string& path, const std::string& bytes) {
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  if (p.filename().empty()) throw UsageError(path + ": not a file name");
+  const fs::path parent = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  if (!fs::is_directory(parent)) throw UsageError(path + ": directory " + parent.string() + " does not exist");
+  write_outputs(parent.string(), {{p.filename().string(), bytes}});
+}
+
+Progress::Progress(const GlobalOptions& global, std::string what)
+    : enabled_(!global.quiet && ::isatty(STDERR_FILENO)), what_(std::move(what)) {}
+
+Progress::~Progress() { done(); }
+
+void Progress::update(double fraction, const std::string& detail) {
+  if (!enabled_) return;
+  const int width = 30;
+  const int filled = std::clamp(static_cast<int>(fraction * width + 0.5), 0, width);
+  std::fprintf(stderr, "\r%s [%s%s] %3d%% %-40.40s", what_.c_str(), std::string(filled, '#').c_str(),
+               std::string(width - filled, '.').c_str(), static_cast<int>(fraction * 100 + 0.5),
+               detail.c_str());
+  std::fflush(stderr);
+  drawn_ = true;
+}
+
+void Progress::done() {
+  if (enabled_ && drawn_) {
+    std::fprintf(stderr, "\n");
+    drawn_ = false;
+  }
+}
 
 geometry::FloorPlan load_floorplan_or_builtin(const std::string& path) {
   if (path.empty()) return take(geometry::parse_floorplan(embedded::example_house(), kBuiltinHouse));

@@ -26,6 +26,28 @@ geometry::FloorPlan load_floorplan_or_builtin(const std::string& path);
 std::vector<geometry::Beacon> load_beacons_or_builtin(const std::string& path,
                                                       const geometry::FloorPlan& plan);
 
+// Writes a set of files into `dir` (created if missing) so that either all of them appear or
+// none does: each goes to a temporary name first and is renamed once every write succeeded.
+// An unwritable directory or file is a UsageError naming it. `files` are (name, bytes).
+void write_outputs(const std::string& dir,
+                   const std::vector<std::pair<std::string, std::string>>& files);
+// The same for one file given by its path.
+void write_output_file(const std::string& path, const std::string& bytes);
+
+// Progress on stderr, shown only when stderr is a terminal and --quiet is not given.
+class Progress {
+ public:
+  Progress(const GlobalOptions& global, std::string what);
+  ~Progress();
+  void update(double fraction, const std::string& detail);
+  void done();
+
+ private:
+  bool enabled_;
+  std::string what_;
+  bool drawn_ = false;
+};
+
 // Name the built-in example uses in messages.
 inline constexpr const char* kBuiltinHouse = "(built-in example house)";
 inline constexpr const char* kBuiltinBeacons = "(built-in example beacons)";

@@ -6,6 +6,8 @@
 
 namespace sappo::cli {
 
+namespace {
+
 Runner add_coverage_command(CLI::App& app, const GlobalOptions& /*global*/) {
   struct Args {
     std::string floorplan;
@@ -44,5 +46,9 @@ Runner add_coverage_command(CLI::App& app, const GlobalOptions& /*global*/) {
     return 0;
   };
 }
+
+}  // namespace
+
+SAPPO_REGISTER_COMMAND(10, add_coverage_command);
 
 }  // namespace sappo::cli

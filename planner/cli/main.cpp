@@ -1,4 +1,4 @@
-// sappo: plan ultrasonic indoor positioning deployments (SPEC §6).
+// sappo: plan ultrasonic indoor positioning deployments (docs/spec.md §6).
 #include <CLI/CLI.hpp>
 
 #include <exception>
@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   GlobalOptions global;
   app.add_flag("--quiet", global.quiet, "no progress output on stderr");
   std::vector<Runner> runners;
-  runners.push_back(add_coverage_command(app, global));
+  for (const auto& command : registered_commands()) runners.push_back(command.add(app, global));
   if (argc > 1 && argv[1][0] != '-') {
     bool known = false;
     std::string names;
