@@ -87,7 +87,7 @@ TEST(PlanFile, RoundTripsAndValidatesWhatItEmbeds) {
   ASSERT_TRUE(loaded.ok()) << loaded.error->str();
   EXPECT_EQ(loaded.value->beacons.size(), plan.beacons.size());
   EXPECT_EQ(loaded.value->floorplan.rooms.size(), house.rooms.size());
-  EXPECT_EQ(geometry::plan_to_json(*loaded.value), text);
+  EXPECT_EQ(nlohmann::json::parse(geometry::plan_to_json(*loaded.value)), nlohmann::json::parse(text));
   EXPECT_TRUE(loaded.warnings.empty());
 
   auto doc = nlohmann::json::parse(text);

@@ -16,7 +16,7 @@ struct PlanFile {
   std::vector<Beacon> beacons;
   std::string floorplan_file;  // where the floor plan was read from, for the record
   std::string tool_version;    // the sappo version that wrote the plan
-  // The planner's findings as JSON text, kept verbatim ("{}"/"[]" when absent): settings,
+  // The planner's findings as JSON text, kept as read ("{}"/"[]" when absent): settings,
   // the coverage report of docs/spec.md §7, and the per-room results.
   std::string settings_json = "{}";
   std::string coverage_json = "{}";
