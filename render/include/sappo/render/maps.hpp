@@ -1,0 +1,162 @@
+// Coverage maps (SPEC §9): what a person looks at before reading the numbers.
+//
+// A top view is an orthographic plan of the house: the floor coloured by a layer, walls, doors,
+// obstacles shaded by height, each beacon with its arc and blind zone, room names, beacon ids,
+// a legend, a 1 m scale bar and a title. Beside it goes a JSON sidecar with the world-to-pixel
+// transform, so a point in metres can be found in the picture. The 3D view shows the same
+// house in perspective with walls to the ceiling and the beacons' emission cones.
+//
+// Inputs are the coverage engine's results; nothing is recomputed here. The grid must cover
+// the whole house (coverage_grid without only_room).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "sappo/coverage/coverage.hpp"
+#include "sappo/render/image.hpp"
+#include "sappo/render/target.hpp"
+
+namespace sappo::render {
+
+// What colours the floor.
+enum class Layer {
+  count,  // k(p): beacons hearing the robot, discrete palette 0, 1, 2, 3+
+  hdop,   // HDOP on viridis where localizable
+  error,  // expected 1σ error in mm (HDOP · c · σ_t) on viridis where localizable
+};
+enum class View { top, perspective };
+
+std::string_view to_string(Layer layer);
+std::string_view to_string(View view);  // "top", "3d"
+std::optional<Layer> parse_layer(std::string_view name);
+std::optional<View> parse_view(std::string_view name);
+
+// The flat colours a top view paints, so that a program can read a map back (the tests do):
+// a pixel wholly inside one area has exactly that area's colour.
+struct Colour {
+  std::uint8_t r = 0, g = 0, b = 0;
+  friend bool operator==(Colour, Colour) = default;
+};
+struct MapPalette {
+  Colour background;             // outside the house
+  Colour unreachable;            // in a room, beyond the robot's reach
+  std::array<Colour, 4> count;   // layer count: heard by 0, 1, 2, 3 or more beacons
+  Colour few_beacons;            // layers hdop, error: heard by fewer than two
+  Colour poor_geometry;          // layers hdop, error: HDOP above hdop_max
+  Colour hatch;                  // mirror ambiguity, on every layer
+  Colour wall;
+  Colour closed_door;
+  Colour beacon;
+};
+MapPalette map_palette();
+// The viridis colour of a localizable point of HDOP `hdop` (layers hdop and error).
+Colour hdop_colour(double hdop, double hdop_max);
+
+// Where the fonts come from: Debian's fonts-dejavu-core.
+inline constexpr const char* kDefaultFontDir = "/usr/share/fonts/truetype/dejavu";
+
+struct MapOptions {
+  Layer layer = Layer::count;
+  View view = View::top;
+  double px_per_m = 50.0;            // top view scale
+  int width = 1280;                  // 3D view size in pixels (a top view sizes itself)
+  int height = 960;
+  // Samples per pixel side for anti-aliasing (the picture is drawn this many times larger and
+  // box-filtered down); 0 picks 3 for a top view and 2 for the 3D view.
+  int supersample = 0;
+  std::optional<std::size_t> room;   // top view of this room only (index into the floor plan)
+  std::string title;                 // empty: "<floor plan name>: <what the layer shows>"
+  std::string font_dir = kDefaultFontDir;  // DejaVuSans.ttf and DejaVuSans-Bold.ttf
+
+  // Names the field and the rule on failure.
+  bool IsValid(std::string* error) const;
+};
+
+// Where a piece of text went, in output pixels [x0, x1) × [y0, y1).
+struct LabelBox {
+  enum class Kind { title, room, beacon, obstacle, legend };
+  Kind kind = Kind::legend;
+  std::string text;
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+struct RenderedMap {
+  // What went wrong: the options or inputs (a usage error), a font that cannot be read, or the
+  // GL backend.
+  enum class Failure { none, options, font, backend };
+  Failure failure = Failure::none;
+  std::string error;            // empty on success
+  Image image;
+  std::string png;              // image, encoded
+  std::string sidecar_json;     // the transform (SPEC §9), see docs/render.md
+  std::vector<LabelBox> labels;
+  bool ok() const { return failure == Failure::none; }
+};
+
+// Keeps one GL context and the fonts across maps: creating an OSMesa context costs more than
+// drawing a map. Not thread-safe; use one renderer per thread.
+class MapRenderer {
+ public:
+  // Draws into `target`; null creates an OSMesa context on first use.
+  explicit MapRenderer(std::unique_ptr<RenderTarget> target = nullptr);
+  ~MapRenderer();
+  MapRenderer(MapRenderer&&) noexcept;
+  MapRenderer& operator=(MapRenderer&&) noexcept;
+
+  RenderedMap render(const coverage::Scene& scene, std::span<const geometry::Beacon> beacons,
+                     const coverage::ExactCoverage& exact, const coverage::CoverageGrid& grid,
+                     const MapOptions& options);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// One map with a renderer of its own.
+RenderedMap render_map(const coverage::Scene& scene, std::span<const geometry::Beacon> beacons,
+                       const coverage::ExactCoverage& exact, const coverage::CoverageGrid& grid,
+                       const MapOptions& options);
+
+// The maps `sappo plan` writes.
+struct PlanMapOptions {
+  double px_per_m = 50.0;          // house maps
+  double room_px_per_m = 100.0;    // one map per room
+  Layer room_layer = Layer::error;
+  int width_3d = 1280;
+  int height_3d = 960;
+  std::string font_dir = kDefaultFontDir;
+  bool IsValid(std::string* error) const;
+};
+
+struct RenderedFile {
+  std::string name;   // relative file name, e.g. "house_count.png"
+  std::string bytes;
+};
+
+struct PlanMaps {
+  RenderedMap::Failure failure = RenderedMap::Failure::none;
+  std::string error;  // empty on success; then `files` holds every file
+  std::vector<RenderedFile> files;
+  bool ok() const { return failure == RenderedMap::Failure::none; }
+  // (name, bytes) pairs, as the CLI's atomic writer takes them.
+  std::vector<std::pair<std::string, std::string>> named_bytes() const;
+};
+
+// house_count.png, house_error.png, house_3d.png and room_<id>.png for every room (ids with
+// characters other than letters, digits, '-' and '_' have them replaced by '_'), each followed
+// by its sidecar (same name, .json). Nothing is written to disk: the caller writes the files
+// (atomically) where it wants them.
+PlanMaps render_plan_maps(const coverage::Scene& scene, std::span<const geometry::Beacon> beacons,
+                          const coverage::ExactCoverage& exact, const coverage::CoverageGrid& grid,
+                          const PlanMapOptions& options = {});
+
+}  // namespace sappo::render

@@ -1,0 +1,242 @@
+// The public entry points: option checks, the renderer that keeps a context, the plan's maps.
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "sappo/render/maps.hpp"
+#include "views.hpp"
+
+namespace sappo::render {
+
+std::string_view to_string(Layer layer) {
+  switch (layer) {
+    case Layer::count: return "count";
+    case Layer::hdop: return "hdop";
+    case Layer::error: return "error";
+  }
+  return "count";
+}
+
+std::string_view to_string(View view) { return view == View::top ? "top" : "3d"; }
+
+std::optional<Layer> parse_layer(std::string_view name) {
+  for (const Layer l : {Layer::count, Layer::hdop, Layer::error}) {
+    if (name == to_string(l)) return l;
+  }
+  return std::nullopt;
+}
+
+std::optional<View> parse_view(std::string_view name) {
+  if (name == "top") return View::top;
+  if (name == "3d") return View::perspective;
+  return std::nullopt;
+}
+
+namespace {
+
+Colour colour(Rgba c) { return {c.r, c.g, c.b}; }
+
+}  // namespace
+
+MapPalette map_palette() {
+  MapPalette p;
+  p.background = colour(palette::background);
+  p.unreachable = colour(palette::unreachable);
+  for (std::size_t k = 0; k < 4; ++k) p.count[k] = colour(palette::count[k]);
+  p.few_beacons = colour(palette::few_beacons);
+  p.poor_geometry = colour(palette::poor_geometry);
+  p.hatch = colour(palette::hatch);
+  p.wall = colour(palette::wall);
+  p.closed_door = colour(palette::closed_door);
+  p.beacon = colour(palette::beacon);
+  return p;
+}
+
+Colour hdop_colour(double hdop, double hdop_max) {
+  return colour(palette::for_hdop(hdop, hdop_max));
+}
+
+namespace {
+
+// Bounds keep the supersampled drawing within what llvmpipe draws (16384 pixels a side) and
+// a picture within what a person looks at.
+constexpr double kMaxPxPerM = 400.0;
+constexpr int kMaxSide = 4096;
+constexpr int kMaxSupersample = 4;
+
+int samples_for(const MapOptions& o) {
+  if (o.supersample > 0) return o.supersample;
+  return o.view == View::top ? 3 : 2;
+}
+
+}  // namespace
+
+bool MapOptions::IsValid(std::string* error) const {
+  if (!(std::isfinite(px_per_m) && px_per_m >= 5.0 && px_per_m <= kMaxPxPerM)) {
+    *error = "px_per_m: must be between 5 and " + std::to_string(static_cast<int>(kMaxPxPerM));
+    return false;
+  }
+  if (width < 64 || width > kMaxSide || height < 64 || height > kMaxSide) {
+    *error = "width, height: must be between 64 and " + std::to_string(kMaxSide) + " pixels";
+    return false;
+  }
+  if (supersample < 0 || supersample > kMaxSupersample) {
+    *error = "supersample: must be 0 (automatic) or 1 to " + std::to_string(kMaxSupersample);
+    return false;
+  }
+  if (font_dir.empty()) {
+    *error = "font_dir: must name the directory holding DejaVuSans.ttf";
+    return false;
+  }
+  return true;
+}
+
+bool PlanMapOptions::IsValid(std::string* error) const {
+  MapOptions house;
+  house.px_per_m = px_per_m;
+  house.width = width_3d;
+  house.height = height_3d;
+  house.font_dir = font_dir;
+  if (!house.IsValid(error)) return false;
+  if (!(std::isfinite(room_px_per_m) && room_px_per_m >= 5.0 && room_px_per_m <= kMaxPxPerM)) {
+    *error = "room_px_per_m: must be between 5 and " + std::to_string(static_cast<int>(kMaxPxPerM));
+    return false;
+  }
+  return true;
+}
+
+struct MapRenderer::Impl {
+  std::unique_ptr<RenderTarget> target;
+  std::unique_ptr<Fonts> fonts;
+};
+
+MapRenderer::MapRenderer(std::unique_ptr<RenderTarget> target) : impl_(std::make_unique<Impl>()) {
+  impl_->target = std::move(target);
+}
+MapRenderer::~MapRenderer() = default;
+MapRenderer::MapRenderer(MapRenderer&&) noexcept = default;
+MapRenderer& MapRenderer::operator=(MapRenderer&&) noexcept = default;
+
+RenderedMap MapRenderer::render(const coverage::Scene& scene, std::span<const geometry::Beacon> beacons,
+                                const coverage::ExactCoverage& exact, const coverage::CoverageGrid& grid,
+                                const MapOptions& options) {
+  using Failure = RenderedMap::Failure;
+  RenderedMap out;
+  auto fail = [&](Failure why) {
+    out.failure = why;
+    return out;
+  };
+  if (!options.IsValid(&out.error)) return fail(Failure::options);
+  if (options.room && *options.room >= scene.room_count()) {
+    out.error = "room: index " + std::to_string(*options.room) + " beyond the floor plan's " +
+                std::to_string(scene.room_count()) + " rooms";
+    return fail(Failure::options);
+  }
+  // The coverage must belong to this scene and these beacons.
+  const std::size_t cells = grid.grid.size();
+  if (exact.room_levels.size() != scene.room_count() || exact.beacon_regions.size() != beacons.size() ||
+      grid.room.size() != cells || grid.navigable.size() != cells || grid.count.size() != cells ||
+      grid.hdop.size() != cells || grid.ambiguous.size() != cells || grid.localizable.size() != cells) {
+    out.error = "the coverage given does not match the floor plan and beacons";
+    return fail(Failure::options);
+  }
+  if (!impl_->fonts || impl_->fonts->dir() != options.font_dir) {
+    impl_->fonts = Fonts::load(options.font_dir, &out.error);
+    if (!impl_->fonts) return fail(Failure::font);
+  }
+  if (!impl_->target) {
+    impl_->target = make_osmesa_target(&out.error);
+    if (!impl_->target) return fail(Failure::backend);
+  }
+  const coverage::CoverageReport report = coverage::summarize(scene, exact, grid, beacons.size());
+  const MapInputs in{scene, beacons, exact, grid, report};
+  out = options.view == View::top
+            ? draw_top_view(*impl_->target, *impl_->fonts, in, options, samples_for(options))
+            : draw_perspective_view(*impl_->target, *impl_->fonts, in, options, samples_for(options));
+  if (!out.ok()) return out;
+  out.png = encode_png(out.image);
+  if (out.png.empty()) {
+    out.error = "PNG encoding failed";
+    return fail(Failure::backend);
+  }
+  return out;
+}
+
+RenderedMap render_map(const coverage::Scene& scene, std::span<const geometry::Beacon> beacons,
+                       const coverage::ExactCoverage& exact, const coverage::CoverageGrid& grid,
+                       const MapOptions& options) {
+  MapRenderer renderer;
+  return renderer.render(scene, beacons, exact, grid, options);
+}
+
+std::vector<std::pair<std::string, std::string>> PlanMaps::named_bytes() const {
+  std::vector<std::pair<std::string, std::string>> out;
+  out.reserve(files.size());
+  for (const auto& f : files) out.emplace_back(f.name, f.bytes);
+  return out;
+}
+
+namespace {
+
+std::string file_safe(const std::string& id) {
+  std::string out = id;
+  for (char& c : out) {
+    const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                      c == '-' || c == '_';
+    if (!keep) c = '_';
+  }
+  return out.empty() ? std::string("_") : out;
+}
+
+}  // namespace
+
+PlanMaps render_plan_maps(const coverage::Scene& scene, std::span<const geometry::Beacon> beacons,
+                          const coverage::ExactCoverage& exact, const coverage::CoverageGrid& grid,
+                          const PlanMapOptions& options) {
+  PlanMaps out;
+  if (!options.IsValid(&out.error)) {
+    out.failure = RenderedMap::Failure::options;
+    return out;
+  }
+  MapRenderer renderer;
+  auto add = [&](const std::string& stem, const MapOptions& map_options) {
+    RenderedMap map = renderer.render(scene, beacons, exact, grid, map_options);
+    if (!map.ok()) {
+      out.failure = map.failure;
+      out.error = stem + ".png: " + map.error;
+      out.files.clear();
+      return false;
+    }
+    out.files.push_back({stem + ".png", std::move(map.png)});
+    out.files.push_back({stem + ".json", std::move(map.sidecar_json)});
+    return true;
+  };
+  MapOptions house;
+  house.px_per_m = options.px_per_m;
+  house.font_dir = options.font_dir;
+  house.layer = Layer::count;
+  if (!add("house_count", house)) return out;
+  house.layer = Layer::error;
+  if (!add("house_error", house)) return out;
+  MapOptions view = house;
+  view.layer = Layer::count;
+  view.view = View::perspective;
+  view.width = options.width_3d;
+  view.height = options.height_3d;
+  if (!add("house_3d", view)) return out;
+  std::set<std::string> taken;
+  for (std::size_t r = 0; r < scene.room_count(); ++r) {
+    std::string stem = "room_" + file_safe(scene.plan().rooms[r].id);
+    // Two ids that differ only in replaced characters still get two files.
+    for (int k = 2; taken.count(stem); ++k) stem = "room_" + file_safe(scene.plan().rooms[r].id) + "_" + std::to_string(k);
+    taken.insert(stem);
+    MapOptions room = house;
+    room.layer = options.room_layer;
+    room.px_per_m = options.room_px_per_m;
+    room.room = r;
+    if (!add(stem, room)) return out;
+  }
+  return out;
+}
+
+}  // namespace sappo::render

@@ -1,0 +1,255 @@
+#include "painter.hpp"
+
+#define GL_GLEXT_PROTOTYPES 1
+#include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+namespace sappo::render {
+namespace {
+
+void set_colour(Rgba c) { glColor4ub(c.r, c.g, c.b, c.a); }
+
+// Blending only for translucent colours: opaque ones are then written exactly.
+void blend_for(Rgba c) {
+  if (c.a == 255) glDisable(GL_BLEND);
+  else glEnable(GL_BLEND);
+}
+
+}  // namespace
+
+Painter::Painter(RenderTarget& target, int width, int height, int supersample)
+    : target_(target), width_(width), height_(height), ss_(supersample) {
+  if (!target_.bind(width * supersample, height * supersample, &error_)) return;
+  glDisable(GL_DITHER);  // dithering would make flat colours vary with position
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_LIGHTING);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glClearStencil(0);
+  glClearDepth(1.0);
+  glClear(GL_STENCIL_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  pixel_space();
+}
+
+Painter::~Painter() {
+  if (!textures_.empty()) glDeleteTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
+}
+
+void Painter::clear(Rgba c) {
+  glClearColor(c.r / 255.f, c.g / 255.f, c.b / 255.f, c.a / 255.f);
+  glClear(GL_COLOR_BUFFER_BIT);
+}
+
+void Painter::pixel_space() {
+  world_ = false;
+  glViewport(0, 0, width_ * ss_, height_ * ss_);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0.0, width_, height_, 0.0, -1.0, 1.0);
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  set_depth(false, false);
+}
+
+void Painter::world_space(const Matrix4& clip_from_world) {
+  world_ = true;
+  glViewport(0, 0, width_ * ss_, height_ * ss_);
+  glMatrixMode(GL_PROJECTION);
+  glLoadMatrixd(clip_from_world.data());
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glDepthFunc(GL_LEQUAL);
+  set_depth(true, true);
+}
+
+void Painter::set_depth(bool test, bool write) {
+  if (test) glEnable(GL_DEPTH_TEST);
+  else glDisable(GL_DEPTH_TEST);
+  glDepthMask(write ? GL_TRUE : GL_FALSE);
+}
+
+void Painter::set_colour_write(bool on) {
+  const GLboolean b = on ? GL_TRUE : GL_FALSE;
+  glColorMask(b, b, b, b);
+}
+
+void Painter::clip(int x, int y, int w, int h) {
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(x * ss_, (height_ - y - h) * ss_, w * ss_, h * ss_);
+}
+
+void Painter::unclip() { glDisable(GL_SCISSOR_TEST); }
+
+void Painter::stencil_rings(const Rings& rings, double z) {
+  // Front faces add one, back faces subtract one: the stencil holds the winding number.
+  GLboolean depth_on = glIsEnabled(GL_DEPTH_TEST);
+  GLboolean colour[4];
+  glGetBooleanv(GL_COLOR_WRITEMASK, colour);
+  glDisable(GL_DEPTH_TEST);
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  GLboolean depth_write;
+  glGetBooleanv(GL_DEPTH_WRITEMASK, &depth_write);
+  glDepthMask(GL_FALSE);
+  glEnable(GL_STENCIL_TEST);
+  glStencilMask(0x7F);
+  glStencilFunc(GL_ALWAYS, 0, 0x7F);
+  glStencilOpSeparate(GL_FRONT, GL_KEEP, GL_KEEP, GL_INCR_WRAP);
+  glStencilOpSeparate(GL_BACK, GL_KEEP, GL_KEEP, GL_DECR_WRAP);
+  const auto zf = static_cast<float>(z);
+  for (const auto& ring : rings) {
+    if (ring.size() < 3) continue;
+    scratch_.clear();
+    for (const Vec2 p : ring) {
+      scratch_.push_back(static_cast<float>(p.x));
+      scratch_.push_back(static_cast<float>(p.y));
+      scratch_.push_back(zf);
+    }
+    glVertexPointer(3, GL_FLOAT, 0, scratch_.data());
+    glDrawArrays(GL_TRIANGLE_FAN, 0, static_cast<GLsizei>(ring.size()));
+  }
+  glColorMask(colour[0], colour[1], colour[2], colour[3]);
+  glDepthMask(depth_write);
+  if (depth_on) glEnable(GL_DEPTH_TEST);
+}
+
+void Painter::quad(Vec2 p0, Vec2 p1, double z, const Texture* texture) {
+  const auto zf = static_cast<float>(z);
+  const float corners[] = {static_cast<float>(p0.x), static_cast<float>(p0.y), zf,
+                           static_cast<float>(p1.x), static_cast<float>(p0.y), zf,
+                           static_cast<float>(p1.x), static_cast<float>(p1.y), zf,
+                           static_cast<float>(p0.x), static_cast<float>(p1.y), zf};
+  const float uv[] = {0.f, 0.f, 1.f, 0.f, 1.f, 1.f, 0.f, 1.f};
+  if (texture) {
+    glEnable(GL_TEXTURE_2D);
+    glBindTexture(GL_TEXTURE_2D, texture->id);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    glTexCoordPointer(2, GL_FLOAT, 0, uv);
+  }
+  glVertexPointer(3, GL_FLOAT, 0, corners);
+  glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
+  if (texture) {
+    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    glDisable(GL_TEXTURE_2D);
+  }
+}
+
+void Painter::fill(const Rings& rings, Rgba colour, double z) {
+  geometry::Box box = geometry::Box::none();
+  for (const auto& ring : rings) {
+    for (const Vec2 p : ring) box.extend(p);
+  }
+  if (box.empty()) return;
+  stencil_rings(rings, z);
+  // Paints where the winding number is non-zero and resets the stencil there (the box covers
+  // every sample the rings touched), so the next fill starts from zero.
+  glStencilMask(0xFF);
+  glStencilFunc(GL_NOTEQUAL, 0, 0x7F);
+  glStencilOp(GL_ZERO, GL_ZERO, GL_ZERO);
+  set_colour(colour);
+  blend_for(colour);
+  quad(box.min, box.max, z, nullptr);
+  glDisable(GL_STENCIL_TEST);
+  glDisable(GL_BLEND);
+}
+
+void Painter::image(const Texture& texture, Vec2 p0, Vec2 p1, double z, bool blend) {
+  if (blend) glEnable(GL_BLEND);
+  else glDisable(GL_BLEND);
+  quad(p0, p1, z, &texture);
+  glDisable(GL_BLEND);
+}
+
+void Painter::vertices(unsigned mode, std::span<const Vertex> vertices, bool blend) {
+  if (vertices.empty()) return;
+  if (blend) glEnable(GL_BLEND);
+  else glDisable(GL_BLEND);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glVertexPointer(3, GL_FLOAT, sizeof(Vertex), &vertices[0].x);
+  glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), &vertices[0].colour);
+  glDrawArrays(mode, 0, static_cast<GLsizei>(vertices.size()));
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisable(GL_BLEND);
+}
+
+void Painter::triangles(std::span<const Vertex> v, bool blend) { vertices(GL_TRIANGLES, v, blend); }
+
+void Painter::lines(std::span<const Vertex> v, double width, bool blend) {
+  glLineWidth(static_cast<GLfloat>(width * ss_));
+  vertices(GL_LINES, v, blend);
+  glLineWidth(1.f);
+}
+
+void Painter::stroke(std::span<const Vec2> points, double width, Rgba colour, bool closed) {
+  if (points.size() < 2) return;
+  std::vector<Vertex> quads;
+  const double half = width / 2.0;
+  auto segment = [&](Vec2 a, Vec2 b) {
+    const double len = geometry::distance(a, b);
+    if (len <= 0.0) return;
+    const Vec2 d = (1.0 / len) * (b - a);
+    const Vec2 n{-d.y, d.x};
+    const Vec2 a0 = a - half * d, b0 = b + half * d;  // square caps close the joints
+    const Vec2 c[4] = {a0 + half * n, b0 + half * n, b0 - half * n, a0 - half * n};
+    for (int i : {0, 1, 2, 0, 2, 3}) {
+      quads.push_back({static_cast<float>(c[i].x), static_cast<float>(c[i].y), 0.f, colour});
+    }
+  };
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) segment(points[i], points[i + 1]);
+  if (closed) segment(points.back(), points.front());
+  triangles(quads, colour.a != 255);
+}
+
+Texture Painter::upload(int w, int h, std::span<const Rgba> texels, bool linear) {
+  GLuint id = 0;
+  glGenTextures(1, &id);
+  textures_.push_back(id);
+  glBindTexture(GL_TEXTURE_2D, id);
+  const GLint filter = linear ? GL_LINEAR : GL_NEAREST;
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+  return {id, w, h};
+}
+
+Image Painter::finish() {
+  Image image;
+  image.width = width_;
+  image.height = height_;
+  image.rgb.assign(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 3, 0);
+  const auto pixels = target_.pixels();
+  const std::size_t big_w = static_cast<std::size_t>(width_) * static_cast<std::size_t>(ss_);
+  const std::size_t big_h = static_cast<std::size_t>(height_) * static_cast<std::size_t>(ss_);
+  const auto ss = static_cast<std::size_t>(ss_);
+  const std::uint32_t n = static_cast<std::uint32_t>(ss * ss), half = n / 2;
+  std::vector<std::uint32_t> sums(static_cast<std::size_t>(width_) * 3);
+  for (std::size_t row = 0; row < static_cast<std::size_t>(height_); ++row) {
+    std::fill(sums.begin(), sums.end(), 0u);
+    for (std::size_t k = 0; k < ss; ++k) {
+      // GL rows run bottom up; output rows top down.
+      const std::uint8_t* src = pixels.data() + (big_h - 1 - (row * ss + k)) * big_w * 4;
+      for (std::size_t col = 0; col < static_cast<std::size_t>(width_); ++col) {
+        std::uint32_t* s = &sums[col * 3];
+        for (std::size_t j = 0; j < ss; ++j, src += 4) {
+          s[0] += src[0];
+          s[1] += src[1];
+          s[2] += src[2];
+        }
+      }
+    }
+    std::uint8_t* dst = image.rgb.data() + row * static_cast<std::size_t>(width_) * 3;
+    for (std::size_t i = 0; i < sums.size(); ++i) {
+      dst[i] = static_cast<std::uint8_t>((sums[i] + half) / n);
+    }
+  }
+  return image;
+}
+
+}  // namespace sappo::render

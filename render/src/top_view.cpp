@@ -1,0 +1,395 @@
+// The top view: an orthographic plan at px_per_m, legend on the right, scale bar below.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "sappo/coverage/hearing.hpp"
+#include "sappo/geometry/region.hpp"
+#include "sappo/geometry/walls.hpp"
+#include "views.hpp"
+
+namespace sappo::render {
+namespace {
+
+using geometry::Box;
+using geometry::kPi;
+using geometry::Ring;
+
+constexpr int kPad = 16;
+constexpr int kTitlePx = 18, kSubtitlePx = 12, kRoomPx = 13, kRoomNotePx = 11, kBeaconPx = 11;
+constexpr double kSymbolPx = 14.0;  // beacon wedge radius: a symbol, the same at every scale
+
+// World metres to output pixels (SPEC §9): column c0 + x·s, row r0 − y·s.
+struct ToPixels {
+  double s = 50.0;
+  double c0 = 0.0;
+  double r0 = 0.0;
+  Vec2 operator()(Vec2 p) const { return {c0 + p.x * s, r0 - p.y * s}; }
+};
+
+// A world direction (radians, counter-clockwise) in pixel space, where y points down.
+Vec2 pixel_direction(double theta) { return {std::cos(theta), -std::sin(theta)}; }
+
+std::string percent(double fraction) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%.0f %%", fraction * 100.0);
+  return buf;
+}
+
+std::string metres(double v, int decimals) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+Ring mapped(const Ring& ring, const ToPixels& to) {
+  Ring out;
+  out.reserve(ring.size());
+  for (const Vec2 p : ring) out.push_back(to(p));
+  return out;
+}
+
+double box_gap(const Box& a, const Box& b) {
+  const double dx = std::max({0.0, b.min.x - a.max.x, a.min.x - b.max.x});
+  const double dy = std::max({0.0, b.min.y - a.max.y, a.min.y - b.max.y});
+  return std::hypot(dx, dy);
+}
+
+bool boxes_overlap(const Box& a, const Box& b) {
+  return a.min.x < b.max.x && b.min.x < a.max.x && a.min.y < b.max.y && b.min.y < a.max.y;
+}
+
+// Centre for a w × h label inside the room: clear of walls, obstacles and `blockers`, and
+// among equally clear places the one nearest the room's centroid.
+Vec2 place_label(const Ring& room, const std::vector<Ring>& obstacles, const std::vector<Box>& blockers,
+                 double w, double h, double step) {
+  const Box bounds = geometry::bounds_of(room);
+  const Vec2 centroid = ring_centroid(room);
+  Vec2 best = centroid;
+  double best_score = -1e300;
+  constexpr double kEnough = 28.0;  // clearance beyond which the place no longer matters
+  for (double cy = bounds.min.y + h / 2; cy <= bounds.max.y - h / 2; cy += step) {
+    for (double cx = bounds.min.x + w / 2; cx <= bounds.max.x - w / 2; cx += step) {
+      const Box box{{cx - w / 2, cy - h / 2}, {cx + w / 2, cy + h / 2}};
+      bool fits = true;
+      for (const Vec2 v : room) {
+        fits = fits && !(v.x > box.min.x && v.x < box.max.x && v.y > box.min.y && v.y < box.max.y);
+      }
+      for (const Box& b : blockers) fits = fits && !boxes_overlap(box, b);
+      for (const Ring& o : obstacles) {
+        fits = fits && !boxes_overlap(box, geometry::bounds_of(o));
+      }
+      if (!fits) continue;
+      double clearance = kEnough;
+      for (int i = 0; i < 9 && fits; ++i) {
+        const Vec2 s{box.min.x + w * (i % 3) / 2.0, box.min.y + h * (i / 3) / 2.0};
+        if (!geometry::point_in_ring(room, s)) {
+          fits = false;
+          break;
+        }
+        clearance = std::min(clearance, geometry::distance_to_ring_boundary(room, s));
+        for (const Ring& o : obstacles) {
+          clearance = std::min(clearance, geometry::distance_to_ring_boundary(o, s));
+        }
+      }
+      if (!fits) continue;
+      for (const Box& b : blockers) clearance = std::min(clearance, box_gap(box, b));
+      const double score = clearance - 0.01 * geometry::distance({cx, cy}, centroid);
+      if (score > best_score) {
+        best_score = score;
+        best = {cx, cy};
+      }
+    }
+  }
+  return best;
+}
+
+struct Layout {
+  ToPixels to;
+  int map_x = 0, map_y = 0, map_w = 0, map_h = 0;
+  int legend_x = 0;
+  int width = 0, height = 0;
+};
+
+}  // namespace
+
+RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInputs& in,
+                          const MapOptions& o, int ss) {
+  const auto& plan = in.scene.plan();
+  const auto& system = in.scene.system();
+  const double s = o.px_per_m;
+  const Box world = o.room ? geometry::bounds_of(plan.rooms[*o.room].polygon) : in.scene.bounds();
+
+  // Title and subtitle.
+  std::string title = o.title;
+  if (title.empty()) {
+    title = plan.name.empty() ? std::string("Floor plan") : plan.name;
+    if (o.room) {
+      const auto& room = plan.rooms[*o.room];
+      title += ", " + (room.name.empty() ? room.id : room.name);
+    }
+    title += ": " + layer_caption(o.layer);
+  }
+  std::string subtitle;
+  {
+    double fraction = in.report.house.localizable_fraction;
+    double loc = in.report.house.localizable_m2, nav = in.report.house.navigable_m2;
+    std::size_t beacons = in.beacons.size();
+    if (o.room) {
+      const auto& rc = in.report.rooms[*o.room];
+      fraction = rc.localizable_fraction;
+      loc = rc.localizable_m2;
+      nav = rc.navigable_m2;
+      beacons = static_cast<std::size_t>(std::count_if(in.beacons.begin(), in.beacons.end(), [&](const auto& b) {
+        return b.room == plan.rooms[*o.room].id;
+      }));
+    }
+    subtitle = std::to_string(beacons) + (beacons == 1 ? " beacon" : " beacons") +
+               (o.room ? " in the room" : "") + ". The robot is localizable on " + percent(fraction) +
+               " of the floor it can reach (" + metres(loc, 1) + " of " + metres(nav, 1) + " m\u00b2).";
+  }
+
+  Layout L;
+  const double margin = std::round(std::max(24.0, 0.5 * s));
+  const int title_h = kPad + fonts.height(kTitlePx, true) + 2 + fonts.height(kSubtitlePx, false) + 12;
+  L.map_x = kPad;
+  L.map_y = title_h;
+  L.to.s = s;
+  L.to.c0 = std::round(L.map_x + margin - world.min.x * s);
+  L.to.r0 = std::round(L.map_y + margin + world.max.y * s);
+  L.map_w = static_cast<int>(std::ceil(L.to.c0 + world.max.x * s + margin)) - L.map_x;
+  L.map_h = static_cast<int>(std::ceil(L.to.r0 - world.min.y * s + margin)) - L.map_y;
+  L.legend_x = L.map_x + L.map_w + 20;
+  const double sigma_mm = coverage::range_sigma_m(system) * 1000.0;
+  LegendSpec spec;
+  spec.layer = o.layer;
+  spec.hdop_max = system.hdop_max;
+  spec.sigma_mm = sigma_mm;
+  spec.ceiling_m = system.ceiling_height_m;
+  if (!in.beacons.empty()) {
+    spec.blind_radius_m = coverage::blind_radius(in.beacons.front(), system);
+    spec.arc_deg = in.beacons.front().arc_deg;
+  }
+  constexpr int kFooter = 40;
+  const int title_w = std::max(fonts.width(title, kTitlePx, true), fonts.width(subtitle, kSubtitlePx, false));
+  L.width = std::max(L.legend_x + kLegendWidth + kPad, title_w + 2 * kPad);
+  const int legend_h = legend(nullptr, nullptr, fonts, spec, 0, 0);
+  L.height = std::max(L.map_y + L.map_h + kFooter, L.map_y + legend_h) + kPad;
+
+  // llvmpipe draws at most 16384 pixels a side, supersampling included.
+  constexpr int kMaxDrawn = 16384;
+  if (L.width * ss > kMaxDrawn || L.height * ss > kMaxDrawn) {
+    return failed(RenderedMap::Failure::options,
+                  "px_per_m: a map of " + std::to_string(L.width) + " x " + std::to_string(L.height) + " pixels at " +
+                      metres(s, 0) + " px/m is larger than the " + std::to_string(kMaxDrawn / ss) +
+                      " pixels a side that can be drawn; use a smaller scale");
+  }
+  Painter p(target, L.width, L.height, ss);
+  if (!p.ok()) return failed(RenderedMap::Failure::backend, p.error());
+  Labeller labels(p, fonts);
+  const ToPixels to = L.to;
+  p.clear(palette::background);
+  p.clip(L.map_x, L.map_y, L.map_w, L.map_h);
+
+  // Floor: one texel per sample of the map area, rows bottom first as the world's y.
+  coverage::GridSpec samples;
+  samples.cell = 1.0 / (s * ss);
+  samples.nx = L.map_w * ss;
+  samples.ny = L.map_h * ss;
+  samples.origin = {(L.map_x - to.c0) / s, (to.r0 - (L.map_y + L.map_h)) / s};
+  const int hatch_period = static_cast<int>(std::lround(kHatchPx * ss));
+  const int hatch_width = static_cast<int>(std::lround(kHatchWidthPx * ss * std::sqrt(2.0)));
+  const Texture floor =
+      p.upload(samples.nx, samples.ny, floor_texels(in, o.layer, samples, hatch_period, hatch_width, palette::background));
+  p.image(floor, {static_cast<double>(L.map_x), static_cast<double>(L.map_y + L.map_h)},
+          {static_cast<double>(L.map_x + L.map_w), static_cast<double>(L.map_y)});
+
+  // Obstacles, shaded by height.
+  for (const auto& room : plan.rooms) {
+    for (const auto& obstacle : room.obstacles) {
+      const Ring ring = mapped(obstacle.polygon, to);
+      const Rgba c = palette::obstacle(obstacle.height_m, system.ceiling_height_m);
+      p.fill({ring}, c);
+      p.stroke(ring, 1.0, palette::shaded(c, 0.7), true);
+    }
+  }
+
+  // Walls, then the doors over them.
+  const double wall_px = std::max(2.5, 0.05 * s);
+  for (const auto& wall : in.scene.walls()) {
+    p.stroke(std::vector<Vec2>{to(wall.a), to(wall.b)}, wall_px, palette::wall);
+  }
+  for (const auto& opening : plan.openings) {
+    const int ri = plan.room_index(opening.rooms[0]);
+    if (ri < 0) continue;
+    const auto& room = plan.rooms[static_cast<std::size_t>(ri)];
+    const geometry::Segment seg = opening.segment;
+    const geometry::Segment far = geometry::opening_far_side(opening, room);
+    const double width = seg.length();
+    if (width <= 0.0) continue;
+    const Vec2 u = (1.0 / width) * (seg.b - seg.a);
+    Vec2 n{-u.y, u.x};
+    if (!geometry::point_in_ring(room.polygon, 0.5 * (seg.a + seg.b) + 0.02 * n)) n = -1.0 * n;
+    if (opening.closed) {
+      if (opening.wall_thickness_m > 0.0) {
+        p.fill({mapped({seg.a, seg.b, far.b, far.a}, to)}, palette::closed_door);
+      } else {
+        p.stroke(std::vector<Vec2>{to(seg.a), to(seg.b)}, wall_px + 1.5, palette::closed_door);
+      }
+    } else if (width <= 1.2) {
+      // A door leaf swung open into the first room, hinged at one jamb, and its swing.
+      const Vec2 leaf_end = seg.a + width * n;
+      p.stroke(std::vector<Vec2>{to(seg.a), to(leaf_end)}, 1.3, palette::door_mark);
+      const double start = std::atan2(u.y, u.x);
+      double sweep = std::atan2(n.y, n.x) - start;
+      while (sweep > kPi) sweep -= 2 * kPi;
+      while (sweep <= -kPi) sweep += 2 * kPi;
+      auto arc = arc_points(seg.a, width, start, sweep, 0.02);
+      for (auto& q : arc) q = to(q);
+      p.stroke(arc, 1.0, palette::door_mark);
+    } else {
+      // A wide passage (an arch): its thresholds, dashed.
+      for (const auto& line : {seg, far}) {
+        const std::vector<Vec2> pts{to(line.a), to(line.b)};
+        for (const auto& d : dashes(pts, 5.0, 4.0)) p.stroke(d, 1.0, palette::door_mark);
+      }
+    }
+  }
+
+  // Beacons: blind zone (dashed), then the wedge of the arc.
+  std::vector<Box> blockers;
+  struct BeaconMark {
+    Vec2 at;
+    double yaw;
+  };
+  std::vector<BeaconMark> marks;
+  for (const auto& beacon : in.beacons) {
+    const auto g = coverage::hearing_geometry(beacon, system);
+    const Vec2 at = to(beacon.position());
+    const bool all_round = g.arc_rad >= 2 * kPi - 1e-9;
+    const double lo = g.yaw_rad - g.arc_rad / 2, hi = g.yaw_rad + g.arc_rad / 2;
+    if (g.d_min > 0.0) {
+      std::vector<Vec2> outline;
+      if (all_round) {
+        outline = arc_points(beacon.position(), g.d_min, 0.0, 2 * kPi, 0.02);
+      } else {
+        const double inner = kSymbolPx / s;
+        outline.push_back(beacon.position() + inner * Vec2{std::cos(lo), std::sin(lo)});
+        for (const Vec2 q : arc_points(beacon.position(), g.d_min, lo, g.arc_rad, 0.02)) outline.push_back(q);
+        outline.push_back(beacon.position() + inner * Vec2{std::cos(hi), std::sin(hi)});
+      }
+      for (auto& q : outline) q = to(q);
+      for (const auto& d : dashes(outline, 5.0, 3.5)) p.stroke(d, 1.3, palette::beacon);
+    }
+    std::vector<Vec2> wedge;
+    if (all_round) {
+      for (const Vec2 q : arc_points({0, 0}, 0.6 * kSymbolPx, 0.0, 2 * kPi, 0.1)) wedge.push_back(at + q);
+    } else {
+      wedge.push_back(at);
+      const int steps = std::max(2, static_cast<int>(std::ceil(g.arc_rad / 0.1)));
+      for (int i = 0; i <= steps; ++i) wedge.push_back(at + kSymbolPx * pixel_direction(lo + g.arc_rad * i / steps));
+    }
+    p.fill({wedge}, palette::beacon);
+    p.stroke(wedge, 1.3, palette::beacon_edge, true);
+    blockers.push_back({{at.x - kSymbolPx, at.y - kSymbolPx}, {at.x + kSymbolPx, at.y + kSymbolPx}});
+    marks.push_back({at, g.yaw_rad});
+  }
+  p.unclip();
+
+  // Labels.
+  const Box map_box{{static_cast<double>(L.map_x), static_cast<double>(L.map_y)},
+                    {static_cast<double>(L.map_x + L.map_w), static_cast<double>(L.map_y + L.map_h)}};
+  auto inside_map = [&](const Box& b) {
+    return b.min.x >= map_box.min.x && b.min.y >= map_box.min.y && b.max.x <= map_box.max.x &&
+           b.max.y <= map_box.max.y;
+  };
+  struct Pending {
+    std::string text;
+    int x, y;
+  };
+  std::vector<Pending> beacon_labels;
+  for (std::size_t i = 0; i < in.beacons.size(); ++i) {
+    const auto [w, h] = labels.size(in.beacons[i].id, kBeaconPx, true);
+    const Vec2 d = pixel_direction(marks[i].yaw);
+    const double reach = kSymbolPx + 2.0 + 0.5 * w * std::fabs(d.x) + 0.5 * h * std::fabs(d.y);
+    const Vec2 c = marks[i].at + reach * d;
+    const int x = static_cast<int>(std::lround(c.x - w / 2.0));
+    const int y = static_cast<int>(std::lround(c.y - h / 2.0));
+    const Box box{{static_cast<double>(x), static_cast<double>(y)}, {static_cast<double>(x + w), static_cast<double>(y + h)}};
+    if (!inside_map(box)) continue;
+    blockers.push_back(box);
+    beacon_labels.push_back({in.beacons[i].id, x, y});
+  }
+  // Obstacle heights, where they fit inside the obstacle.
+  for (const auto& room : plan.rooms) {
+    for (const auto& obstacle : room.obstacles) {
+      const Box b = geometry::bounds_of(mapped(obstacle.polygon, to));
+      const std::string text = metres(obstacle.height_m, 1) + " m";
+      const auto [w, h] = labels.size(text, 10, false, 1);
+      if (w + 2 > b.max.x - b.min.x || h > b.max.y - b.min.y) continue;
+      const int x = static_cast<int>(std::lround((b.min.x + b.max.x - w) / 2));
+      const int y = static_cast<int>(std::lround((b.min.y + b.max.y - h) / 2));
+      const Box box{{static_cast<double>(x), static_cast<double>(y)}, {static_cast<double>(x + w), static_cast<double>(y + h)}};
+      if (!inside_map(box) ||
+          std::any_of(blockers.begin(), blockers.end(), [&](const Box& k) { return boxes_overlap(box, k); })) {
+        continue;
+      }
+      labels.draw(text, 10, false, x, y, LabelBox::Kind::obstacle, palette::text, 1);
+    }
+  }
+  for (std::size_t r = 0; r < plan.rooms.size(); ++r) {
+    if (o.room && *o.room != r) continue;
+    const auto& room = plan.rooms[r];
+    const std::string name = room.name.empty() ? room.id : room.name;
+    const auto& rc = in.report.rooms[r];
+    const std::string note = rc.navigable_m2 > 0.0 ? "localizable " + percent(rc.localizable_fraction)
+                                                   : "out of the robot's reach";
+    const auto [w1, h1] = labels.size(name, kRoomPx, true);
+    const auto [w2, h2] = labels.size(note, kRoomNotePx, false);
+    const double w = std::max(w1, w2), h = h1 + h2 - 2;
+    std::vector<Ring> obstacles;
+    for (const auto& ob : room.obstacles) obstacles.push_back(mapped(ob.polygon, to));
+    const Vec2 c = place_label(mapped(room.polygon, to), obstacles, blockers, w + 4, h + 2, std::max(5.0, s / 10.0));
+    const int x1 = static_cast<int>(std::lround(c.x - w1 / 2.0));
+    const int y1 = static_cast<int>(std::lround(c.y - h / 2.0));
+    const int x2 = static_cast<int>(std::lround(c.x - w2 / 2.0));
+    labels.draw(name, kRoomPx, true, x1, y1, LabelBox::Kind::room);
+    labels.draw(note, kRoomNotePx, false, x2, y1 + h1 - 2, LabelBox::Kind::room, palette::faint_text);
+  }
+  for (const auto& b : beacon_labels) {
+    labels.draw(b.text, kBeaconPx, true, b.x, b.y, LabelBox::Kind::beacon, palette::shaded(palette::beacon, 0.72));
+  }
+
+
+  // Title, legend, scale bar.
+  labels.draw(title, kTitlePx, true, kPad - Labeller::kHalo, kPad - Labeller::kHalo, LabelBox::Kind::title,
+              palette::text, 0);
+  labels.draw(subtitle, kSubtitlePx, false, kPad, kPad + fonts.height(kTitlePx, true) + 2, LabelBox::Kind::title,
+              palette::faint_text, 0);
+  legend(&p, &labels, fonts, spec, L.legend_x, L.map_y);
+  {
+    const double x0 = L.map_x + 4, y0 = L.map_y + L.map_h + 14, half = s / 2;
+    const std::vector<Vec2> left{{x0, y0}, {x0 + half, y0}, {x0 + half, y0 + 6}, {x0, y0 + 6}};
+    const std::vector<Vec2> right{{x0 + half, y0}, {x0 + s, y0}, {x0 + s, y0 + 6}, {x0 + half, y0 + 6}};
+    p.fill({left}, palette::text);
+    p.fill({right}, palette::background);
+    p.stroke(std::vector<Vec2>{{x0, y0}, {x0 + s, y0}, {x0 + s, y0 + 6}, {x0, y0 + 6}}, 1.0, palette::text, true);
+    labels.draw("1 m", 12, false, static_cast<int>(x0 + s + 6), static_cast<int>(y0) - 5, LabelBox::Kind::legend,
+                palette::text, 0);
+    const int nx = static_cast<int>(x0 + s + 6 + labels.size("1 m", 12, false, 0).first + 18);
+    labels.draw("\u2191 N", 12, true, nx, static_cast<int>(y0) - 5, LabelBox::Kind::legend, palette::text, 0);
+  }
+
+  labels.flush();
+  RenderedMap out;
+  out.image = p.finish();
+  out.labels = std::move(labels.boxes);
+  nlohmann::ordered_json sidecar = sidecar_head(View::top, o.layer, out.image.width, out.image.height);
+  sidecar["px_per_m"] = s;
+  sidecar["origin_px"] = {to.c0, to.r0};
+  sidecar["y_down"] = true;
+  out.sidecar_json = sidecar.dump(2) + "\n";
+  return out;
+}
+
+}  // namespace sappo::render

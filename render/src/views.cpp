@@ -1,0 +1,289 @@
+#include "views.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace sappo::render {
+
+Labeller::Labeller(Painter& painter, const Fonts& fonts)
+    : painter_(painter),
+      fonts_(fonts),
+      layer_(static_cast<std::size_t>(painter.width()) * static_cast<std::size_t>(painter.height()), Rgba{0, 0, 0, 0}) {}
+
+void Labeller::composite(int x, int y, const TextBitmap& bitmap, Rgba colour) {
+  const int w = painter_.width(), h = painter_.height();
+  for (int r = 0; r < bitmap.height; ++r) {
+    const int py = y + r;
+    if (py < 0 || py >= h) continue;
+    for (int c = 0; c < bitmap.width; ++c) {
+      const int px = x + c;
+      const std::uint32_t a = bitmap.alpha[static_cast<std::size_t>(r * bitmap.width + c)];
+      if (px < 0 || px >= w || a == 0) continue;
+      // "Over" in straight alpha, integers only so that every run gives the same bytes.
+      Rgba& d = layer_[static_cast<std::size_t>(py) * static_cast<std::size_t>(w) + static_cast<std::size_t>(px)];
+      const std::uint32_t da = d.a * (255 - a);  // scaled by 255
+      const std::uint32_t out = a * 255 + da;    // scaled by 255
+      auto mix = [&](std::uint8_t src, std::uint8_t dst) {
+        return static_cast<std::uint8_t>((src * a * 255 + dst * da + out / 2) / out);
+      };
+      d = {mix(colour.r, d.r), mix(colour.g, d.g), mix(colour.b, d.b), static_cast<std::uint8_t>((out + 127) / 255)};
+    }
+  }
+  dirty_ = true;
+}
+
+LabelBox Labeller::draw(std::string_view text, int px, bool bold, int x, int y, LabelBox::Kind kind,
+                        Rgba colour, int halo) {
+  const TextBitmap bitmap = fonts_.render(text, px, bold);
+  if (halo > 0) composite(x, y, halo_of(bitmap, halo), palette::halo);
+  composite(x + halo, y + halo, bitmap, colour);
+  LabelBox box{kind, std::string(text), x, y, x + bitmap.width + 2 * halo, y + bitmap.height + 2 * halo};
+  boxes.push_back(box);
+  return box;
+}
+
+std::pair<int, int> Labeller::size(std::string_view text, int px, bool bold, int halo) const {
+  return {fonts_.render(text, px, bold).width + 2 * halo, fonts_.height(px, bold) + 2 * halo};
+}
+
+void Labeller::flush() {
+  if (!dirty_) return;
+  const Texture texture = painter_.upload(painter_.width(), painter_.height(), layer_);
+  painter_.image(texture, {0.0, 0.0}, {static_cast<double>(painter_.width()), static_cast<double>(painter_.height())},
+                 0.0, true);
+  std::fill(layer_.begin(), layer_.end(), Rgba{0, 0, 0, 0});
+  dirty_ = false;
+}
+
+RenderedMap failed(RenderedMap::Failure why, std::string error) {
+  RenderedMap out;
+  out.failure = why;
+  out.error = std::move(error);
+  return out;
+}
+
+nlohmann::ordered_json sidecar_head(View view, Layer layer, int width, int height) {
+  nlohmann::ordered_json j;
+  j["format"] = "sappo-map";
+  j["version"] = 1;
+  j["view"] = std::string(to_string(view));
+  j["layer"] = std::string(to_string(layer));
+  j["width"] = width;
+  j["height"] = height;
+  return j;
+}
+
+std::string layer_caption(Layer layer) {
+  switch (layer) {
+    case Layer::count: return "beacons that hear the robot";
+    case Layer::hdop: return "HDOP where the robot is localizable";
+    case Layer::error: return "expected position error (1\u03c3)";
+  }
+  return {};
+}
+
+Vec2 ring_centroid(const geometry::Ring& ring) {
+  double a = 0.0, cx = 0.0, cy = 0.0;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Vec2 p = ring[i], q = ring[(i + 1) % ring.size()];
+    const double w = geometry::cross(p, q);
+    a += w;
+    cx += (p.x + q.x) * w;
+    cy += (p.y + q.y) * w;
+  }
+  if (std::fabs(a) < 1e-12) return ring.empty() ? Vec2{} : ring.front();
+  return {cx / (3.0 * a), cy / (3.0 * a)};
+}
+
+std::vector<Vec2> arc_points(Vec2 centre, double radius, double start, double sweep, double max_step) {
+  const int steps = std::max(1, static_cast<int>(std::ceil(std::fabs(sweep) / max_step)));
+  std::vector<Vec2> out;
+  out.reserve(static_cast<std::size_t>(steps) + 1);
+  for (int i = 0; i <= steps; ++i) {
+    const double t = start + sweep * i / steps;
+    out.push_back({centre.x + radius * std::cos(t), centre.y + radius * std::sin(t)});
+  }
+  return out;
+}
+
+std::vector<std::vector<Vec2>> dashes(std::span<const Vec2> points, double dash, double gap) {
+  std::vector<std::vector<Vec2>> out;
+  std::vector<Vec2> current;
+  bool on = true;
+  double left = dash;  // of the current dash or gap
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    Vec2 a = points[i];
+    const Vec2 b = points[i + 1];
+    double len = geometry::distance(a, b);
+    while (len > 0.0) {
+      const double step = std::min(left, len);
+      const Vec2 m = a + (step / len) * (b - a);
+      if (on) {
+        if (current.empty()) current.push_back(a);
+        current.push_back(m);
+      }
+      a = m;
+      len -= step;
+      left -= step;
+      if (left <= 1e-12) {
+        if (on && current.size() >= 2) out.push_back(std::move(current));
+        current.clear();
+        on = !on;
+        left = on ? dash : gap;
+      }
+    }
+  }
+  if (on && current.size() >= 2) out.push_back(std::move(current));
+  return out;
+}
+
+namespace {
+
+std::vector<Vec2> rect(double x0, double y0, double x1, double y1) {
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
+
+std::string format_number(double v, int decimals) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+// Round tick values across [lo, hi], at most eight.
+std::vector<double> ticks(double lo, double hi, int* decimals) {
+  const double steps[] = {0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100};
+  double step = steps[0];
+  for (double s : steps) {
+    step = s;
+    if ((hi - lo) / s <= 7.0) break;
+  }
+  *decimals = step >= 1.0 ? 0 : 1;
+  std::vector<double> out;
+  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + 1e-9; t += step) out.push_back(t);
+  return out;
+}
+
+}  // namespace
+
+int legend(Painter* painter, Labeller* labeller, const Fonts& fonts, const LegendSpec& spec, int x, int y) {
+  constexpr int kText = 12, kRow = 21, kSwatchW = 26, kSwatchH = 13;
+  const bool draw = painter != nullptr && labeller != nullptr;
+  Painter* p = painter;
+  const int text_h = fonts.height(kText, false);
+  int cy = y;
+  auto header = [&](const std::string& text) {
+    if (draw) labeller->draw(text, kText + 1, true, x, cy, LabelBox::Kind::legend, palette::text, 0);
+    cy += kRow + 2;
+  };
+  // A swatch drawn by `paint(x0, y0, x1, y1)`, then its caption.
+  auto row = [&](const std::string& caption, auto&& paint) {
+    if (draw) {
+      const int sy = cy + (text_h - kSwatchH) / 2;
+      paint(static_cast<double>(x), static_cast<double>(sy), static_cast<double>(x + kSwatchW),
+            static_cast<double>(sy + kSwatchH));
+      labeller->draw(caption, kText, false, x + kSwatchW + 8, cy, LabelBox::Kind::legend, palette::text, 0);
+    }
+    cy += kRow;
+  };
+  auto flat = [&](Rgba colour, bool outline = true) {
+    return [p, colour, outline](double x0, double y0, double x1, double y1) {
+      p->fill({rect(x0, y0, x1, y1)}, colour);
+      if (outline) p->stroke(rect(x0, y0, x1, y1), 1.0, palette::shaded(colour, 0.75), true);
+    };
+  };
+
+  if (spec.layer == Layer::count) {
+    header("Beacons that hear the robot");
+    row("none", flat(palette::count[0]));
+    row("one: a range, no position", flat(palette::count[1]));
+    row("two: a position fix", flat(palette::count[2]));
+    row("three or more", flat(palette::count[3]));
+  } else {
+    const bool error = spec.layer == Layer::error;
+    header(error ? "Expected error, 1\u03c3 (mm)" : "HDOP (no unit)");
+    const double scale = error ? spec.sigma_mm : 1.0;
+    const double lo = kHdopFloor * scale, hi = spec.hdop_max * scale;
+    constexpr int kBarW = 200, kBarH = 14;
+    if (draw) {
+      std::vector<Rgba> texels(256);
+      for (int i = 0; i < 256; ++i) texels[static_cast<std::size_t>(i)] = palette::viridis(i / 255.0);
+      const Texture bar = p->upload(256, 1, texels);
+      const double x0 = x, y0 = cy, x1 = x + kBarW, y1 = cy + kBarH;
+      p->image(bar, {x0, y0}, {x1, y1});
+      p->stroke(rect(x0, y0, x1, y1), 1.0, palette::faint_text, true);
+      int decimals = 0;
+      for (const double t : ticks(lo, hi, &decimals)) {
+        const double tx = x0 + (t - lo) / (hi - lo) * kBarW;
+        const std::vector<Vec2> tick{{tx, y1}, {tx, y1 + 4}};
+        p->stroke(tick, 1.0, palette::text);
+        const std::string label = format_number(t, decimals);
+        const int w = labeller->size(label, kText - 1, false, 0).first;
+        labeller->draw(label, kText - 1, false, static_cast<int>(std::lround(tx)) - w / 2,
+                    static_cast<int>(y1) + 5, LabelBox::Kind::legend, palette::text, 0);
+      }
+    }
+    cy += kBarH + 5 + text_h + 8;
+    row("heard by fewer than 2 beacons", flat(palette::few_beacons));
+    row("HDOP above " + format_number(spec.hdop_max, 1) + ": poor geometry", flat(palette::poor_geometry));
+  }
+  const Rgba hatch_base = spec.layer == Layer::count ? palette::count[2] : palette::ambiguous_base;
+  row("mirror ambiguity: no fix", [&](double x0, double y0, double x1, double y1) {
+    p->fill({rect(x0, y0, x1, y1)}, hatch_base);
+    // The floor's hatching: lines along x + y (world) are "/" on the page, kHatchPx apart.
+    p->clip(static_cast<int>(x0), static_cast<int>(y0), static_cast<int>(x1 - x0), static_cast<int>(y1 - y0));
+    for (double c = x0 - (y1 - y0); c < x1; c += kHatchPx) {
+      p->stroke(std::vector<Vec2>{{c, y1}, {c + (y1 - y0), y0}}, kHatchWidthPx, palette::hatch);
+    }
+    p->unclip();
+    p->stroke(rect(x0, y0, x1, y1), 1.0, palette::shaded(hatch_base, 0.75), true);
+  });
+  row("beyond the robot's reach", flat(palette::unreachable));
+  if (!spec.plan_items) return cy - y;
+
+  cy += 6;
+  header("Plan");
+  row("wall", [&](double x0, double y0, double x1, double y1) {
+    const double m = (y0 + y1) / 2;
+    p->stroke(std::vector<Vec2>{{x0, m}, {x1, m}}, 3.0, palette::wall);
+  });
+  row("open door", [&](double x0, double /*y0*/, double x1, double y1) {
+    p->stroke(std::vector<Vec2>{{x0, y1}, {x0 + 5, y1}}, 3.0, palette::wall);
+    p->stroke(std::vector<Vec2>{{x1 - 5, y1}, {x1, y1}}, 3.0, palette::wall);
+    const double r = x1 - x0 - 10;
+    p->stroke(std::vector<Vec2>{{x0 + 5, y1}, {x0 + 5, y1 - r}}, 1.0, palette::door_mark);
+    p->stroke(arc_points({x0 + 5, y1}, r, -geometry::kPi / 2, geometry::kPi / 2), 1.0, palette::door_mark);
+  });
+  row("closed door", [&](double x0, double y0, double x1, double y1) {
+    const double m = (y0 + y1) / 2;
+    p->stroke(std::vector<Vec2>{{x0, m}, {x0 + 5, m}}, 3.0, palette::wall);
+    p->stroke(std::vector<Vec2>{{x0 + 5, m}, {x1 - 5, m}}, 4.0, palette::closed_door);
+    p->stroke(std::vector<Vec2>{{x1 - 5, m}, {x1, m}}, 3.0, palette::wall);
+  });
+  row("obstacle, darker is taller (0 to " + format_number(spec.ceiling_m, 1) + " m)",
+      [&](double x0, double y0, double x1, double y1) {
+        const int n = 4;
+        for (int i = 0; i < n; ++i) {
+          const double a = x0 + (x1 - x0) * i / n, b = x0 + (x1 - x0) * (i + 1) / n;
+          p->fill({rect(a, y0, b, y1)}, palette::obstacle(spec.ceiling_m * (i + 0.5) / n, spec.ceiling_m));
+        }
+        p->stroke(rect(x0, y0, x1, y1), 1.0, palette::shaded(palette::obstacle(spec.ceiling_m, spec.ceiling_m), 0.8), true);
+      });
+  row("beacon, " + format_number(spec.arc_deg, 0) + "\u00b0 arc", [&](double x0, double /*y0*/, double x1, double y1) {
+    const Vec2 c{(x0 + x1) / 2 - 6, y1 + 1};
+    const double half = geometry::deg_to_rad(std::min(spec.arc_deg, 359.0)) / 2;
+    std::vector<Vec2> wedge{c};
+    for (const Vec2 q : arc_points(c, 13.0, -geometry::kPi / 2 - half, 2 * half)) wedge.push_back(q);
+    p->fill({wedge}, palette::beacon);
+    p->stroke(wedge, 1.2, palette::beacon_edge, true);
+  });
+  row("blind zone under a beacon (" + format_number(spec.blind_radius_m, 2) + " m)",
+      [&](double x0, double /*y0*/, double x1, double y1) {
+        const Vec2 c{(x0 + x1) / 2, y1 + 4};
+        const auto arc = arc_points(c, 15.0, -geometry::kPi * 0.8, geometry::kPi * 0.6);
+        for (const auto& d : dashes(arc, 4.0, 3.0)) p->stroke(d, 1.3, palette::beacon);
+      });
+  return cy - y;
+}
+
+}  // namespace sappo::render
