@@ -11,7 +11,7 @@ endfunction()
 sappo_add_benchmark(bench_coverage bench_coverage.cpp sappo::coverage)
 
 # Benchmarks of the later stages, each in bench/<area>.cmake.
-foreach(area planner render firmware_config verify)
+foreach(area planner ${SAPPO_STAGES} verify)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
   endif()

@@ -8,6 +8,7 @@ target_compile_definitions(sappo_test_support PUBLIC
   SAPPO_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"
   SAPPO_BINARY="$<TARGET_FILE:sappo>")
 add_dependencies(sappo_test_support sappo)
+target_include_directories(sappo_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 sappo_add_test(test_reference SOURCES test_reference.cpp LIBS sappo_test_support)
 sappo_add_test(test_region SOURCES test_region.cpp LIBS sappo::coverage)
@@ -24,7 +25,7 @@ add_test(NAME InstalledPackage.ExampleProgram
 set_tests_properties(InstalledPackage.ExampleProgram PROPERTIES TIMEOUT 600)
 
 # Tests of the later stages live in their own folders.
-foreach(area planner render firmware_config verify)
+foreach(area planner ${SAPPO_STAGES} verify)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

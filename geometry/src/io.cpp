@@ -403,7 +403,7 @@ Loaded<std::vector<Beacon>> parse_beacons(std::string_view text, const std::stri
 Loaded<PlanFile> parse_plan(std::string_view text, const std::string& source) {
   auto out = run_loader<PlanFile>(text, source, [&](const Node& root) {
     root.expect_object({"format", "version", "tool_version", "floorplan_file", "floorplan",
-                        "settings", "beacons", "coverage", "rooms"});
+                        "settings", "beacons", "coverage", "rooms", "doorways"});
     check_format(root, "sappo-plan");
     PlanFile plan;
     plan.floorplan = read_floorplan(root.at("floorplan"));
@@ -415,6 +415,7 @@ Loaded<PlanFile> parse_plan(std::string_view text, const std::string& source) {
     if (auto v = root.find("settings")) plan.settings_json = v->json().dump();
     if (auto v = root.find("coverage")) plan.coverage_json = v->json().dump();
     if (auto v = root.find("rooms")) plan.rooms_json = v->json().dump();
+    if (auto v = root.find("doorways")) plan.doorways_json = v->json().dump();
     return plan;
   });
   return out;
@@ -442,6 +443,7 @@ std::string plan_to_json(const PlanFile& plan) {
   doc["beacons"] = oj::parse(beacons_to_json(plan.beacons))["beacons"];
   doc["coverage"] = oj::parse(plan.coverage_json);
   doc["rooms"] = oj::parse(plan.rooms_json);
+  doc["doorways"] = oj::parse(plan.doorways_json);
   return doc.dump(2) + "\n";
 }
 

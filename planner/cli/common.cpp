@@ -84,6 +84,28 @@ void write_outputs(const std::string& dir,
   }
 }
 
+void check_output_dir(const std::string& dir) {
+  namespace fs = std::filesystem;
+  if (dir.empty()) throw UsageError("-o: an output directory is required");
+  std::error_code ec;
+  fs::path p = fs::absolute(dir, ec);
+  if (fs::exists(p, ec)) {
+    if (!fs::is_directory(p, ec)) throw UsageError(dir + ": exists and is not a directory");
+    if (::access(p.c_str(), W_OK) != 0) throw UsageError(dir + ": directory is not writable");
+    return;
+  }
+  // The nearest existing ancestor must be a writable directory for create_directories.
+  for (fs::path up = p.parent_path(); !up.empty(); up = up.parent_path()) {
+    if (fs::exists(up, ec)) {
+      if (!fs::is_directory(up, ec)) throw UsageError(dir + ": cannot be created: " + up.string() + " is not a directory");
+      if (::access(up.c_str(), W_OK) != 0) throw UsageError(dir + ": cannot be created in " + up.string() + " (not writable)");
+      return;
+    }
+    if (up == up.parent_path()) break;
+  }
+  throw UsageError(dir + ": cannot be created");
+}
+
 void write_output_file(const std::string& path, const std::string& bytes) {
   namespace fs = std::filesystem;
   const fs::path p(path);

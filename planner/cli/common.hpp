@@ -31,6 +31,9 @@ std::vector<geometry::Beacon> load_beacons_or_builtin(const std::string& path,
 // An unwritable directory or file is a UsageError naming it. `files` are (name, bytes).
 void write_outputs(const std::string& dir,
                    const std::vector<std::pair<std::string, std::string>>& files);
+// Checks, before any long work, that write_outputs(dir, ...) can succeed: dir is a writable
+// directory, or could be created in a writable one. Creates nothing.
+void check_output_dir(const std::string& dir);
 // The same for one file given by its path.
 void write_output_file(const std::string& path, const std::string& bytes);
 

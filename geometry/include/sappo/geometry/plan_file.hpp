@@ -17,10 +17,11 @@ struct PlanFile {
   std::string floorplan_file;  // where the floor plan was read from, for the record
   std::string tool_version;    // the sappo version that wrote the plan
   // The planner's findings as JSON text, kept as read ("{}"/"[]" when absent): settings,
-  // the coverage report of docs/spec.md §7, and the per-room results.
+  // the coverage report of docs/spec.md §7, the per-room results and the doorway crossings.
   std::string settings_json = "{}";
   std::string coverage_json = "{}";
   std::string rooms_json = "[]";
+  std::string doorways_json = "[]";
 };
 
 // Reads and validates a plan: the embedded floor plan by every floor plan rule (paths start

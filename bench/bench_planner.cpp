@@ -1,0 +1,83 @@
+// The planner on the example house (the figure: < 30 s on 2 cores), and the
+// measurement behind the choice of NLopt algorithms.
+//   ./build/bench/bench_planner --benchmark_filter=House
+//   ./build/bench/bench_planner --benchmark_filter=Algorithms
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <iostream>
+
+#include "sappo/geometry/io.hpp"
+#include "sappo/planner/planner.hpp"
+
+namespace {
+
+using namespace sappo;
+
+geometry::FloorPlan load(const char* name) {
+  auto plan = geometry::load_floorplan(std::string(SAPPO_EXAMPLES) + "/" + name);
+  if (!plan.ok()) throw std::runtime_error(plan.error->str());
+  return *plan.value;
+}
+
+// The whole house on two threads, as `sappo plan --threads 2` runs it. Counters: objective
+// evaluations and beacons placed; per-room times are printed once.
+void BM_PlanHouse2Threads(benchmark::State& state) {
+  const auto house = load("house.json");
+  planner::PlannerOptions options;
+  options.threads = 2;
+  planner::PlanResult result;
+  for (auto _ : state) {
+    result = planner::plan_house(house, options);
+    benchmark::DoNotOptimize(result);
+  }
+  std::size_t evaluations = 0;
+  for (const auto& rp : result.rooms) {
+    evaluations += rp.evaluations;
+    std::cerr << "  " << rp.id << ": " << rp.beacons.size() << " beacons, " << rp.fraction * 100.0
+              << " % localizable, " << rp.evaluations << " evaluations, " << rp.seconds << " s\n";
+  }
+  state.counters["evaluations"] = static_cast<double>(evaluations);
+  state.counters["beacons"] = static_cast<double>(result.beacons.size());
+}
+BENCHMARK(BM_PlanHouse2Threads)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+// Algorithm pairs on the seed's room in the default model and on two rooms of the house.
+// Counters: beacons needed, their share, evaluations; fewer beacons, then a higher share, win.
+const char* kGlobal[] = {"GN_DIRECT_L", "GN_CRS2_LM", "GN_ISRES", "GN_DIRECT_L_RAND"};
+const char* kLocal[] = {"LN_SBPLX", "LN_COBYLA", "LN_NELDERMEAD"};
+
+void BM_Algorithms(benchmark::State& state) {
+  const auto global = kGlobal[state.range(0)];
+  const auto local = kLocal[state.range(1)];
+  const auto seed_room = load("seed_room.json");
+  const auto house = load("house.json");
+  const coverage::Scene seed_scene(seed_room), house_scene(house);
+  planner::PlannerOptions options;
+  options.global_algorithm = global;
+  options.local_algorithm = local;
+  double beacons = 0, share = 0, evaluations = 0;
+  for (auto _ : state) {
+    beacons = share = evaluations = 0;
+    for (auto [scene, room] : {std::pair{&seed_scene, std::size_t{0}}, std::pair{&house_scene, std::size_t{0}},
+                               std::pair{&house_scene, std::size_t{5}}}) {
+      const auto rp = planner::plan_room(*scene, room, options);
+      beacons += static_cast<double>(rp.beacons.size());
+      share += rp.fraction;
+      evaluations += static_cast<double>(rp.evaluations);
+    }
+  }
+  state.SetLabel(std::string(global) + " + " + local);
+  state.counters["beacons"] = beacons;
+  state.counters["share_sum"] = share;
+  state.counters["evaluations"] = evaluations;
+}
+BENCHMARK(BM_Algorithms)
+    ->ArgsProduct({{0, 1, 2, 3}, {0, 1, 2}})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

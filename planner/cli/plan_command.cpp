@@ -1,0 +1,140 @@
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "commands.hpp"
+#include "sappo/planner/report.hpp"
+
+namespace sappo::cli {
+namespace {
+
+// "90,180" → {90, 180}.
+std::vector<double> parse_arcs(const std::string& text) {
+  std::vector<double> arcs;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size()) throw UsageError("--arcs: '" + item + "' is not a number");
+    arcs.push_back(v);
+  }
+  if (arcs.empty()) throw UsageError("--arcs: give at least one arc, e.g. 90 or 90,180");
+  return arcs;
+}
+
+Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
+  struct Args {
+    std::string floorplan;
+    std::string out;
+    double target = -1.0;
+    int max_per_room = 8;
+    std::uint64_t seed = 1;
+    int threads = 1;
+    std::string arcs = "90";
+    bool simplified = false;
+    double search_cell = 0.10;
+    double battery_mah = 2000.0;
+    double active_minutes = 30.0;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "plan",
+      "Place the fewest wall beacons per room that make the target share of it localizable; "
+      "writes plan.json, report.md and beacons.json into DIR. Without FLOORPLAN: the built-in "
+      "example house.");
+  cmd->add_option("FLOORPLAN", args->floorplan, "sappo-floorplan v1 JSON file");
+  cmd->add_option("-o,--out", args->out, "output directory (created if missing)")->required();
+  cmd->add_option("--target", args->target,
+                  "share of each room's navigable area to make localizable, in (0, 1] "
+                  "(default: the floor plan's target_fraction, 0.95)");
+  cmd->add_option("--max-per-room", args->max_per_room, "most beacons per room")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "seed of the search; a seed always gives the same plan")
+      ->capture_default_str();
+  cmd->add_option("--threads", args->threads, "rooms planned in parallel")->capture_default_str();
+  cmd->add_option("--arcs", args->arcs, "arc variants allowed, degrees, e.g. 90 or 90,180")
+      ->capture_default_str();
+  cmd->add_flag("--simplified", args->simplified,
+                "the seed's simplified mode: beacon and emitter at one height, robot radius 0, "
+                "two-beacon coverage as the criterion");
+  cmd->add_option("--search-cell", args->search_cell, "grid the optimiser scores on, metres")
+      ->capture_default_str();
+  cmd->add_option("--battery-mah", args->battery_mah, "battery pack assumed for battery beacons")
+      ->capture_default_str();
+  cmd->add_option("--active-minutes", args->active_minutes,
+                  "minutes a day a robot works within reach of a battery beacon")
+      ->capture_default_str();
+  return [cmd, args, &global]() -> int {
+    if (!cmd->parsed()) return -1;
+    const auto plan = load_floorplan_or_builtin(args->floorplan);
+    planner::PlannerOptions options;
+    options.target = cmd->count("--target") ? args->target : plan.system.target_fraction;
+    options.max_per_room = args->max_per_room;
+    options.seed = args->seed;
+    options.threads = args->threads;
+    options.arcs = parse_arcs(args->arcs);
+    options.simplified = args->simplified;
+    options.search_cell_m = args->search_cell;
+    std::string error;
+    if (!options.IsValid(&error)) {
+      // Name the flag the user typed rather than the field.
+      const std::string field = error.substr(0, error.find(':'));
+      const std::string flag = field == "max_per_room" ? "--max-per-room"
+                               : field == "search_cell_m" ? "--search-cell"
+                                                          : "--" + field;
+      throw UsageError(flag + error.substr(error.find(':')));
+    }
+    planner::PowerModel power;
+    power.battery_mAh = args->battery_mah;
+    power.active_minutes_per_day = args->active_minutes;
+    if (!power.IsValid(&error)) {
+      throw UsageError(error.rfind("battery", 0) == 0 ? "--battery-mah: must be positive"
+                                                      : "--active-minutes: must be in [0, 1440]");
+    }
+
+    check_output_dir(args->out);
+    Progress bar(global, "planning");
+    const auto started = std::chrono::steady_clock::now();
+    const auto result = planner::plan_house(
+        plan, options, [&](std::size_t done, std::size_t total, const std::string& room, int k) {
+          bar.update(total ? static_cast<double>(done) / static_cast<double>(total) : 0.0,
+                     std::to_string(done) + "/" + std::to_string(total) + " rooms, " + room + ": " +
+                         std::to_string(k) + " beacons");
+        });
+    bar.done();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const std::string source = args->floorplan.empty() ? kBuiltinHouse : args->floorplan;
+    const auto outputs = planner::plan_outputs(result, source, SAPPO_VERSION, power);
+    write_outputs(args->out, {{"plan.json", outputs.plan_json},
+                              {"report.md", outputs.report_md},
+                              {"beacons.json", outputs.beacons_json}});
+    if (!global.quiet) {
+      std::fprintf(stderr, "%-12s %8s %10s %12s %9s\n", "room", "beacons", "localizable", "evaluations",
+                   "seconds");
+      std::size_t evaluations = 0;
+      for (const auto& rp : result.rooms) {
+        evaluations += rp.evaluations;
+        std::fprintf(stderr, "%-12s %8zu %9.1f%% %12zu %9.2f%s\n", rp.id.c_str(), rp.beacons.size(),
+                     rp.fraction * 100.0, rp.evaluations, rp.seconds, rp.target_met ? "" : "  target missed");
+      }
+      std::fprintf(stderr, "house: %zu beacons, %.1f%% localizable; %zu evaluations in %.1f s; wrote %s/\n",
+                   result.beacons.size(), result.house.house.localizable_fraction * 100.0, evaluations,
+                   seconds, args->out.c_str());
+    }
+    return 0;
+  };
+}
+
+}  // namespace
+
+SAPPO_REGISTER_COMMAND(20, add_plan_command);
+
+}  // namespace sappo::cli

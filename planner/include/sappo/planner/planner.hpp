@@ -1,0 +1,105 @@
+// The planner: the fewest wall beacons per room that reach a coverage target (docs/spec.md §8).
+//
+// Per room, for k = 2, 3, … it maximises the room's localizable share over the poses of k
+// beacons on the room's mountable walls with NLopt (a discrete seeding over corners and wall
+// points, DIRECT-L over all k poses, then Sbplx polishing the best points), checks the best
+// layouts on the fine grid, and stops at the first k that reaches the target. The best share
+// found with one beacon fewer is kept as the evidence that k is minimal.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sappo/coverage/coverage.hpp"
+#include "sappo/planner/evaluator.hpp"
+
+namespace sappo::planner {
+
+using geometry::FloorPlan;
+
+struct PlannerOptions {
+  double target = 0.95;       // share of each room's navigable area to make localizable
+  int max_per_room = 8;
+  std::uint64_t seed = 1;     // seeds the discrete sampling; runs are deterministic per seed
+  int threads = 1;            // rooms planned in parallel
+  std::vector<double> arcs{90.0};  // arc variants a beacon may use
+  // The seed's simplified mode: beacon and emitter at the same height, a robot of no size,
+  // and two-beacon coverage (not localizability) as the criterion, to compare with its claims.
+  bool simplified = false;
+  double search_cell_m = 0.10;  // grid the optimiser scores on
+  double final_cell_m = 0.02;   // grid the chosen layouts are checked and reported on
+  int global_evals_per_dim = 250;  // DIRECT-L budget per optimisation variable
+  int local_evals_per_dim = 80;    // Sbplx budget per variable and start
+  int seed_combinations = 2500;    // discrete layouts tried before the continuous search
+  int final_checks = 6;            // best search-grid layouts checked on the final grid
+  // NLopt algorithms by name (nlopt::algorithm_from_string): chosen by measurement, see
+  // bench/bench_planner.cpp; kept as options so the comparison can be rerun.
+  std::string global_algorithm = "GN_DIRECT_L";
+  std::string local_algorithm = "LN_SBPLX";
+
+  bool IsValid(std::string* error) const;
+};
+
+// What the optimiser found for one room.
+struct RoomPlan {
+  std::size_t room = 0;
+  std::string id;
+  std::vector<coverage::Beacon> beacons;  // ids assigned by plan_house
+  bool target_met = false;
+  double fraction = 0.0;            // on the final grid, this room's beacons alone
+  double p95_hdop = 0.0;
+  double best_with_one_fewer = 0.0; // best share found with one beacon less
+  std::vector<double> best_by_count;  // best share found with 1, 2, … beacons
+  std::size_t evaluations = 0;      // objective evaluations on the search grid
+  double seconds = 0.0;             // wall time (reported on stderr, never in files)
+  std::string note;                 // why a room has no plan, if it has none
+};
+
+// What the robot meets crossing an open doorway: samples along the line through the middle
+// of the passage, from 0.6 m inside one room to 0.6 m inside the other.
+struct DoorwayCrossing {
+  std::string id;
+  std::array<std::string, 2> rooms;
+  std::size_t samples = 0;       // navigable samples on the crossing
+  double localizable_share = 0.0;
+  int min_heard = 0;
+  int max_heard = 0;
+  double worst_hdop = 0.0;       // over localizable samples
+};
+
+struct PlanResult {
+  FloorPlan floorplan;  // as planned (the simplified mode changes heights and radius)
+  PlannerOptions options;
+  std::vector<RoomPlan> rooms;
+  std::vector<coverage::Beacon> beacons;  // every room's, ids B1, B2, … in room order
+  coverage::ExactCoverage exact;          // of the whole house with every beacon
+  coverage::CoverageGrid grid;            // on the final grid
+  coverage::CoverageReport house;
+  std::vector<DoorwayCrossing> doorways;
+};
+
+// Called as rooms and beacon counts progress (from the planning threads, serialised).
+using PlanProgress = std::function<void(std::size_t rooms_done, std::size_t rooms_total,
+                                        const std::string& room, int beacons)>;
+
+// The floor plan the planner works on: unchanged, or in the seed's simplified mode.
+FloorPlan planning_floorplan(const FloorPlan& plan, const PlannerOptions& options);
+
+PlanResult plan_house(const FloorPlan& plan, const PlannerOptions& options,
+                      const PlanProgress& progress = {});
+
+// Plans one room of a prepared scene (plan_house does this for every room).
+RoomPlan plan_room(const coverage::Scene& scene, std::size_t room, const PlannerOptions& options,
+                   const PlanProgress& progress = {});
+
+// The room's share and p95 HDOP on the final grid for a set of its beacons.
+struct RoomCheck {
+  double fraction = 0.0;
+  double p95_hdop = 0.0;
+};
+RoomCheck check_room(const coverage::Scene& scene, std::size_t room,
+                     std::span<const coverage::Beacon> beacons, const PlannerOptions& options);
+
+}  // namespace sappo::planner
