@@ -1,0 +1,122 @@
+// SAPPO localization core: the per-beacon range filters of seed §13.
+//
+// Each filters one beacon's distances; all three start from the first value they see, keep
+// their state in the object (no heap) and return the filtered value from update().
+#pragma once
+
+namespace sappo::core {
+
+// Seed eq. 26: the mean of the last `window` values (fewer until that many arrived).
+// kMaxWindow is the storage; the window is chosen at run time, 1..kMaxWindow.
+template <class T, int kMaxWindow>
+class MovingAverage {
+  static_assert(kMaxWindow >= 1, "a moving average needs room for one value");
+
+ public:
+  explicit MovingAverage(int window = kMaxWindow) { set_window(window); }
+
+  // Clamped to 1..kMaxWindow; clears the history.
+  void set_window(int window) {
+    window_ = window < 1 ? 1 : (window > kMaxWindow ? kMaxWindow : window);
+    reset();
+  }
+  void reset() {
+    count_ = 0;
+    next_ = 0;
+    sum_ = T(0);
+  }
+  T update(T x) {
+    if (count_ == window_) {
+      sum_ -= values_[next_];
+    } else {
+      ++count_;
+    }
+    values_[next_] = x;
+    sum_ += x;
+    next_ = next_ + 1 == window_ ? 0 : next_ + 1;
+    // A running sum drifts in float after many updates: recompute it once per window.
+    if (next_ == 0) {
+      sum_ = T(0);
+      for (int i = 0; i < count_; ++i) sum_ += values_[i];
+    }
+    return sum_ / T(count_);
+  }
+  int window() const { return window_; }
+  int count() const { return count_; }
+
+ private:
+  T values_[kMaxWindow] = {};
+  T sum_ = T(0);
+  int window_ = kMaxWindow;
+  int count_ = 0;
+  int next_ = 0;
+};
+
+// Seed eq. 27: S(0) = Y(0), S(k) = α·Y(k) + (1 − α)·S(k − 1), α in (0, 1]; a smaller α smooths
+// more and lags more.
+template <class T>
+class Ema {
+ public:
+  explicit Ema(T alpha = T(0.5)) : alpha_(alpha) {}
+  void set_alpha(T alpha) { alpha_ = alpha; }
+  void reset() { started_ = false; }
+  T update(T y) {
+    s_ = started_ ? alpha_ * y + (T(1) - alpha_) * s_ : y;
+    started_ = true;
+    return s_;
+  }
+  T value() const { return s_; }
+
+ private:
+  T alpha_;
+  T s_ = T(0);
+  bool started_ = false;
+};
+
+// Seed eqs. 28-32, a static-state Kalman filter with the gain corrected (SPEC §13):
+//   K = P / (P + r);  x = x + K·(z − x);  P = (1 − K)·P;  then the prediction x stays, P += q.
+// r is the measurement variance, q the process variance per update (how far the true distance
+// may wander between two readings). Without reset(x0, p0) the first measurement starts it with
+// x = z, P = r, followed by the prediction step.
+template <class T>
+class ScalarKalman {
+ public:
+  ScalarKalman(T q = T(1e-4), T r = T(1e-4)) : q_(q), r_(r) {}
+  void set_noise(T q, T r) {
+    q_ = q;
+    r_ = r;
+  }
+  void reset() { started_ = false; }
+  void reset(T x0, T p0) {
+    x_ = x0;
+    p_ = p0;
+    started_ = true;
+  }
+  T update(T z) {
+    if (!started_) {
+      x_ = z;
+      p_ = r_;
+      k_ = T(1);
+      started_ = true;
+    } else {
+      k_ = p_ / (p_ + r_);  // eq. 30, corrected
+      x_ = x_ + k_ * (z - x_);  // eq. 28
+      p_ = (T(1) - k_) * p_;    // eq. 31
+    }
+    p_ = p_ + q_;  // eqs. 29, 32: the state prediction is the estimate itself
+    return x_;
+  }
+  T value() const { return x_; }
+  T gain() const { return k_; }        // of the last update
+  T variance() const { return p_; }    // predicted, P(n+1, n)
+
+ private:
+  T q_;
+  T r_;
+  T x_ = T(0);
+  T p_ = T(0);
+  T k_ = T(0);
+  bool started_ = false;
+};
+
+}  // namespace sappo::core
