@@ -1,0 +1,31 @@
+// The localization core's Deployment made from a plan, for the tool's own use of the core
+// (`sappo verify` replays logs through it). Values go through the very integers the headers
+// carry (millimetres, hundredths of a degree), so the tool sees what the robot sees.
+#pragma once
+
+#include <optional>
+
+#include "sappo/core/deployment.hpp"
+#include "sappo/core/localizer.hpp"
+#include "sappo/geometry/io.hpp"
+#include "sappo/geometry/plan_file.hpp"
+
+namespace sappo::firmware_config {
+
+// Room for any plan the headers accept.
+using HostLimits = core::Limits<254, 255, 16384, 254, 16>;
+using HostDeployment = core::Deployment<double, HostLimits>;
+using HostLocalizer = core::Localizer<double, HostLimits>;
+using HostFix = core::Fix<double, HostLimits>;
+
+// Fills *out (large: allocate it, e.g. std::make_unique<HostDeployment>()) with the plan's
+// beacons in plan order (index i is plan.beacons[i], radio id i + 1), its rooms in floor plan
+// order, the ring and receiver geometry and the emitter height. Returns the first rule the
+// plan breaks, as generate_firmware() would.
+std::optional<geometry::Diagnostic> build_deployment(const geometry::PlanFile& plan,
+                                                     HostDeployment* out);
+
+// Options matching the plan: sigma_range_m = c(temperature_c)·sigma_tof_us, its humidity.
+core::LocalizerOptions<double> localizer_options(const geometry::PlanFile& plan);
+
+}  // namespace sappo::firmware_config

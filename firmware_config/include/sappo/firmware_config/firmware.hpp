@@ -1,0 +1,63 @@
+// Firmware configuration (SPEC §10): from a plan to the headers that go onto the beacons'
+// ATmega328 and into the robot's firmware, plus the localization core they run with.
+//
+// generate_firmware() returns the files to write, or one Diagnostic naming the file, the plan
+// path and the rule when the plan does not fit the headers (more beacons than the one-byte id
+// space, a coordinate beyond the int32 millimetre range, ...). It writes nothing itself:
+// `sappo firmware` and `sappo plan` hand the files to cli::write_outputs. Output is a pure
+// function of the plan and the options (no dates), so regenerating changes nothing.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sappo/geometry/io.hpp"
+#include "sappo/geometry/plan_file.hpp"
+
+namespace sappo::firmware_config {
+
+// Radio ids are one byte: 0 is the robot, 255 a broadcast, so 254 beacons per house.
+inline constexpr int kMaxBeacons = 254;
+// Room indices are one byte, 255 meaning none.
+inline constexpr int kMaxRooms = 255;
+// Vertex indices in the robot header are 16-bit.
+inline constexpr int kMaxVertices = 65535;
+
+// The version of this library, "0.1.0".
+const char* default_tool_version();
+
+struct FirmwareOptions {
+  std::string tool_version = default_tool_version();  // who made the headers
+  // How the headers name the plan they came from; empty: the plan's source file.
+  std::string plan_label;
+  // The seed of the house's radio identity (nRF24L01 channel, pipe addresses, 433 MHz house
+  // code); empty: the floor plan's name. Give two neighbouring houses different keys.
+  std::string radio_key;
+  // nRF24L01 channel 0..125 instead of the derived one (74..81).
+  std::optional<int> nrf_channel;
+  // Coldest air the time-of-flight timeout must allow for, °C (sound is slowest then).
+  double coldest_c = -10.0;
+  // Added to the longest flight for the timeout, as a fraction of it.
+  double timeout_margin = 0.10;
+
+  bool IsValid(std::string* error) const;
+};
+
+struct FirmwareOutput {
+  // (path relative to the output directory, text): beacon_<id>.h in plan order,
+  // sappo_deployment.h, then sappo/core/*.hpp.
+  std::vector<std::pair<std::string, std::string>> files;
+  std::optional<geometry::Diagnostic> error;  // set: nothing may be written
+  std::vector<geometry::Diagnostic> warnings;
+  bool ok() const { return !error.has_value(); }
+};
+
+FirmwareOutput generate_firmware(const geometry::PlanFile& plan,
+                                 const FirmwareOptions& options = FirmwareOptions());
+
+// The core's headers as embedded in the tool: (path such as "sappo/core/localizer.hpp", text).
+std::vector<std::pair<std::string, std::string>> core_header_files();
+
+}  // namespace sappo::firmware_config

@@ -1,0 +1,67 @@
+#include "sappo/firmware_config/deployment.hpp"
+
+#include <cmath>
+#include <variant>
+
+#include "model.hpp"
+#include "sappo/core/ranging.hpp"
+
+namespace sappo::firmware_config {
+
+// The same conversions as sappo_deployment::load() in the robot header, in double.
+std::optional<geometry::Diagnostic> build_deployment(const geometry::PlanFile& plan,
+                                                     HostDeployment* out) {
+  std::vector<geometry::Diagnostic> warnings;
+  auto built = detail::build_model(plan, FirmwareOptions(), &warnings);
+  if (auto* error = std::get_if<geometry::Diagnostic>(&built)) return *error;
+  const detail::FirmwareModel& m = std::get<detail::FirmwareModel>(built);
+  const std::string file = plan.floorplan.source.empty() ? "(plan)" : plan.floorplan.source;
+  auto fail = [&](const std::string& path, const char* why) {
+    return geometry::Diagnostic{file, path, why ? why : "rejected by the core"};
+  };
+  out->clear();
+  out->emitter_z_m = m.emitter_z_mm / 1000.0;
+  out->ring.sides = m.ring_sides;
+  out->ring.side_m = m.ring_side_um / 1e6;
+  out->ring.gap_m = m.ring_gap_um / 1e6;
+  out->receivers.faces_per_turn = m.receiver_faces;
+  out->receivers.side_m = m.receiver_side_um / 1e6;
+  const char* why = nullptr;
+  std::vector<core::Vec2<double>> v;
+  for (std::size_t r = 0; r < m.rooms.size(); ++r) {
+    const auto& mm = m.rooms[r].vertices_mm;
+    v.clear();
+    for (std::size_t i = 0; i + 1 < mm.size(); i += 2) v.push_back({mm[i] / 1000.0, mm[i + 1] / 1000.0});
+    if (!out->add_room(v.data(), static_cast<int>(v.size()), &why)) {
+      return fail("floorplan.rooms[" + std::to_string(r) + "]", why);
+    }
+  }
+  for (std::size_t i = 0; i < m.beacons.size(); ++i) {
+    const auto& b = m.beacons[i];
+    core::BeaconSite<double> site;
+    site.id = b.id;
+    site.position_m = {b.x_mm / 1000.0, b.y_mm / 1000.0};
+    site.z_m = b.z_mm / 1000.0;
+    site.yaw_rad = b.yaw_cdeg * core::kPi<double> / 18000.0;
+    site.arc_rad = b.arc_cdeg * core::kPi<double> / 18000.0;
+    site.transducers = b.transducers;
+    site.range_m = b.range_mm / 1000.0;
+    site.latency_us = b.latency_us;
+    site.room = b.room;
+    if (!out->add_beacon(site, &why)) return fail("beacons[" + std::to_string(i) + "]", why);
+  }
+  if (!out->IsValid(&why)) return fail("(plan)", why);
+  return std::nullopt;
+}
+
+core::LocalizerOptions<double> localizer_options(const geometry::PlanFile& plan) {
+  // Rounded as the robot header rounds them (SAPPO_SIGMA_TOF_NS, _TEMPERATURE_CDEGC, ...).
+  const auto& sys = plan.floorplan.system;
+  const double temperature_c = std::nearbyint(sys.temperature_c * 100.0) / 100.0;
+  core::LocalizerOptions<double> o;
+  o.sigma_range_m = std::nearbyint(sys.sigma_tof_us * 1000.0) * 1e-9 * core::speed_of_sound(temperature_c);
+  o.humidity_pct = sys.humidity_pct ? std::nearbyint(*sys.humidity_pct * 10.0) / 10.0 : -1.0;
+  return o;
+}
+
+}  // namespace sappo::firmware_config

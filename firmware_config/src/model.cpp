@@ -1,0 +1,268 @@
+#include "model.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <type_traits>
+
+#include "sappo/core/ranging.hpp"
+
+namespace sappo::firmware_config::detail {
+namespace {
+
+using geometry::Diagnostic;
+
+// A float holds every integer up to 2^24: beyond ±16777.215 m the robot's single-precision
+// core cannot tell millimetres apart.
+constexpr double kFloatExactMm = 16777216.0;
+
+std::string num(double v) {
+  std::ostringstream os;
+  os.precision(12);
+  os << v;
+  return os.str();
+}
+
+struct Failure {
+  Diagnostic diagnostic;
+};
+
+class Converter {
+ public:
+  Converter(std::string file, std::vector<Diagnostic>* warnings)
+      : file_(std::move(file)), warnings_(warnings) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& message) const {
+    throw Failure{Diagnostic{file_, path, message}};
+  }
+  void warn(const std::string& path, const std::string& message) const {
+    warnings_->push_back(Diagnostic{file_, path, message});
+  }
+
+  // Rounds value·scale to the nearest integer of type I, or fails naming the header's range.
+  template <class I>
+  I integer(double value, double scale, const std::string& path, const char* what,
+            const char* unit) const {
+    const double scaled = value * scale;
+    constexpr auto lo = static_cast<double>(std::numeric_limits<I>::min());
+    constexpr auto hi = static_cast<double>(std::numeric_limits<I>::max());
+    const double rounded = std::isfinite(scaled) ? std::nearbyint(scaled) : scaled;
+    if (!(rounded >= lo && rounded <= hi)) {
+      fail(path, std::string(what) + " " + num(value) + " is beyond the headers' " +
+                     type_name<I>() + " range of " + num(lo / scale) + ".." + num(hi / scale) +
+                     " " + unit + " (stored in units of " + num(1.0 / scale) + " " + unit + ")");
+    }
+    return static_cast<I>(rounded);
+  }
+
+  // A coordinate in mm, with the float-precision warning given once.
+  std::int32_t coordinate_mm(double value_m, const std::string& path, const char* what) {
+    const auto mm = integer<std::int32_t>(value_m, 1000.0, path, what, "m");
+    if (!warned_float_ && std::fabs(static_cast<double>(mm)) > kFloatExactMm) {
+      warned_float_ = true;
+      warn(path, std::string(what) + " " + num(value_m) +
+                     " m is beyond ±16777.216 m, where a float no longer holds every millimetre:"
+                     " the robot's single-precision core loses precision; move the floor "
+                     "plan's origin into the house");
+    }
+    return mm;
+  }
+
+ private:
+  template <class I>
+  static const char* type_name() {
+    if constexpr (std::is_same_v<I, std::int16_t>) return "int16";
+    else if constexpr (std::is_same_v<I, std::uint16_t>) return "uint16";
+    else if constexpr (std::is_same_v<I, std::int32_t>) return "int32";
+    else if constexpr (std::is_same_v<I, std::uint32_t>) return "uint32";
+    else return "integer";
+  }
+
+  std::string file_;
+  std::vector<Diagnostic>* warnings_;
+  bool warned_float_ = false;
+};
+
+std::uint16_t angle_cdeg(double deg) {
+  double d = std::fmod(deg, 360.0);
+  if (d < 0) d += 360.0;
+  auto c = static_cast<long>(std::lround(d * 100.0));
+  return static_cast<std::uint16_t>(c % 36000);
+}
+
+// beacon_<id>.h with anything but letters, digits, '-' and '_' made '_'.
+std::string header_name(const std::string& id) {
+  std::string out = "beacon_";
+  for (unsigned char c : id) {
+    out += (std::isalnum(c) || c == '-' || c == '_') ? static_cast<char>(c) : '_';
+  }
+  return out + ".h";
+}
+
+FirmwareModel build(const geometry::PlanFile& plan, const FirmwareOptions& options,
+                    Converter& cv) {
+  const geometry::FloorPlan& fp = plan.floorplan;
+  const geometry::SystemParams& sys = fp.system;
+  FirmwareModel model;
+  if (fp.rooms.size() > static_cast<std::size_t>(kMaxRooms)) {
+    cv.fail("floorplan.rooms[" + std::to_string(kMaxRooms) + "]",
+            "room " + std::to_string(kMaxRooms + 1) + " of " + std::to_string(fp.rooms.size()) +
+                ": the headers' room index is one byte, so a house holds at most " +
+                std::to_string(kMaxRooms) + " rooms");
+  }
+  if (plan.beacons.size() > static_cast<std::size_t>(kMaxBeacons)) {
+    cv.fail("beacons[" + std::to_string(kMaxBeacons) + "]",
+            "beacon " + std::to_string(kMaxBeacons + 1) + " of " +
+                std::to_string(plan.beacons.size()) +
+                ": radio ids are one byte (0 is the robot, 255 a broadcast), so a house holds "
+                "at most " + std::to_string(kMaxBeacons) + " beacons");
+  }
+  if (plan.beacons.empty()) cv.fail("beacons", "the plan has no beacons: nothing to configure");
+
+  // Rooms.
+  std::size_t vertices = 0;
+  for (std::size_t r = 0; r < fp.rooms.size(); ++r) {
+    const auto& room = fp.rooms[r];
+    RoomModel rm;
+    rm.id = room.id;
+    rm.name = room.name;
+    const std::string path = "floorplan.rooms[" + std::to_string(r) + "].polygon";
+    vertices += room.polygon.size();
+    if (vertices > static_cast<std::size_t>(kMaxVertices)) {
+      cv.fail(path, "the rooms have more than " + std::to_string(kMaxVertices) +
+                        " vertices in all, beyond the robot header's 16-bit vertex index");
+    }
+    for (std::size_t v = 0; v < room.polygon.size(); ++v) {
+      const std::string vp = path + "[" + std::to_string(v) + "]";
+      rm.vertices_mm.push_back(cv.coordinate_mm(room.polygon[v].x, vp, "x"));
+      rm.vertices_mm.push_back(cv.coordinate_mm(room.polygon[v].y, vp, "y"));
+    }
+    model.rooms.push_back(std::move(rm));
+  }
+  for (const auto& opening : fp.openings) {
+    if (opening.closed) continue;
+    const int a = fp.room_index(opening.rooms[0]);
+    const int b = fp.room_index(opening.rooms[1]);
+    if (a < 0 || b < 0 || a == b) continue;
+    auto link = [&](int from, int to) {
+      auto& list = model.rooms[static_cast<std::size_t>(from)].neighbours;
+      const auto id = static_cast<std::uint8_t>(to);
+      if (std::find(list.begin(), list.end(), id) == list.end()) list.push_back(id);
+    };
+    link(a, b);
+    link(b, a);
+  }
+
+  // Air, arrays, timing.
+  model.coldest_c = options.coldest_c;
+  model.coldest_speed_mps = core::speed_of_sound(options.coldest_c);
+  model.timeout_margin = options.timeout_margin;
+  model.ring_sides = static_cast<std::uint8_t>(sys.ring_sides);
+  model.ring_side_um = cv.integer<std::uint32_t>(sys.ring_side_m, 1e6, "floorplan.system.ring_side_m", "ring_side_m", "m");
+  model.ring_gap_um = cv.integer<std::uint32_t>(sys.ring_gap_m, 1e6, "floorplan.system.ring_gap_m", "ring_gap_m", "m");
+  model.receiver_side_um = cv.integer<std::uint32_t>(sys.beacon_side_m, 1e6, "floorplan.system.beacon_side_m", "beacon_side_m", "m");
+  model.emitter_z_mm = cv.integer<std::int16_t>(sys.emitter_height_m, 1000.0, "floorplan.system.emitter_height_m", "emitter_height_m", "m");
+  model.sigma_tof_ns = cv.integer<std::uint32_t>(sys.sigma_tof_us, 1000.0, "floorplan.system.sigma_tof_us", "sigma_tof_us", "us");
+  model.temperature_cdegc = cv.integer<std::int16_t>(sys.temperature_c, 100.0, "floorplan.system.temperature_c", "temperature_c", "°C");
+  if (sys.humidity_pct) {
+    model.humidity_permille = cv.integer<std::int16_t>(*sys.humidity_pct, 10.0, "floorplan.system.humidity_pct", "humidity_pct", "%");
+  }
+  model.min_cycle_ms = cv.integer<std::uint16_t>(sys.min_cycle_ms, 1.0, "floorplan.system.min_cycle_ms", "min_cycle_ms", "ms");
+  const auto latency_us = cv.integer<std::int32_t>(sys.latency_us, 1.0, "floorplan.system.latency_us", "latency_us", "us");
+
+  // Beacons.
+  std::map<std::string, std::size_t> files;
+  for (std::size_t i = 0; i < plan.beacons.size(); ++i) {
+    const auto& b = plan.beacons[i];
+    const std::string path = "beacons[" + std::to_string(i) + "]";
+    BeaconModel bm;
+    bm.id = static_cast<std::uint8_t>(i + 1);
+    bm.name = b.id;
+    bm.file = header_name(b.id);
+    if (auto [it, fresh] = files.emplace(bm.file, i); !fresh) {
+      cv.fail(path + ".id", "'" + b.id + "' and beacons[" + std::to_string(it->second) + "] '" +
+                                plan.beacons[it->second].id + "' would both be written to " +
+                                bm.file + "; rename one");
+    }
+    const int room = fp.room_index(b.room);
+    if (room < 0) cv.fail(path + ".room", "unknown room '" + b.room + "'");
+    bm.room = static_cast<std::uint8_t>(room);
+    bm.x_mm = cv.coordinate_mm(b.x, path + ".x", "x");
+    bm.y_mm = cv.coordinate_mm(b.y, path + ".y", "y");
+    bm.z_mm = cv.integer<std::int16_t>(b.z, 1000.0, path + ".z", "z", "m");
+    bm.yaw_cdeg = angle_cdeg(b.yaw_deg);
+    bm.arc_cdeg = cv.integer<std::uint16_t>(b.arc_deg, 100.0, path + ".arc_deg", "arc_deg", "°");
+    bm.tilt_cdeg = cv.integer<std::int16_t>(b.tilt_deg, 100.0, path + ".tilt_deg", "tilt_deg", "°");
+    bm.cone_cdeg = cv.integer<std::uint16_t>(b.cone_deg, 100.0, path + ".cone_deg", "cone_deg", "°");
+    const int transducers = b.transducer_count();
+    if (transducers < 1 || transducers > 16) {
+      cv.fail(path + ".arc_deg", "gives " + std::to_string(transducers) +
+                                     " transducers; a beacon has 1..16 (one per 22.5°)");
+    }
+    bm.transducers = static_cast<std::uint8_t>(transducers);
+    for (int j = 0; j < transducers; ++j) {
+      bm.axis_cdeg.push_back(
+          angle_cdeg(b.yaw_deg - b.arc_deg / 2.0 + (j + 0.5) * b.arc_deg / transducers));
+    }
+    bm.transducer = b.transducer;
+    bm.range_mm = cv.integer<std::uint32_t>(b.range_m, 1000.0, path + ".range_m", "range_m", "m");
+    // The longest flight: the whole range at the coldest temperature, plus the margin, plus a
+    // late sync detection.
+    const double flight_us = b.range_m / model.coldest_speed_mps * 1e6 * (1.0 + options.timeout_margin) +
+                             std::max(0.0, static_cast<double>(latency_us));
+    bm.tof_timeout_us = cv.integer<std::uint32_t>(std::ceil(flight_us), 1.0, path + ".range_m",
+                                                  "time-of-flight timeout", "us");
+    bm.latency_us = latency_us;
+    bm.battery = b.power == geometry::Power::battery;
+    if (bm.battery) model.rooms[static_cast<std::size_t>(room)].wake_ids.push_back(bm.id);
+    model.beacons.push_back(std::move(bm));
+  }
+
+  // Radio.
+  const std::string key = !options.radio_key.empty() ? options.radio_key
+                          : !fp.name.empty()        ? fp.name
+                                                    : std::string("sappo");
+  model.radio = plan_radio(key, static_cast<int>(plan.beacons.size()), options.nrf_channel);
+  for (std::size_t i = 0; i < model.beacons.size(); ++i) {
+    model.beacons[i].address = model.radio.beacon_addresses[i];
+  }
+  if (options.nrf_channel) {
+    const int ch = *options.nrf_channel;
+    if (overlaps_busy_wifi(ch)) {
+      cv.warn("(options)", "nRF24L01 channel " + std::to_string(ch) + " (" +
+                               std::to_string(2400 + ch) +
+                               " MHz) overlaps Wi-Fi channel 1, 6 or 11; 74..81 are clear");
+    } else if (ch > 83) {
+      cv.warn("(options)", "nRF24L01 channel " + std::to_string(ch) + " (" +
+                               std::to_string(2400 + ch) +
+                               " MHz) is above the 2400-2483.5 MHz ISM band most countries allow");
+    }
+  }
+  return model;
+}
+
+}  // namespace
+
+std::variant<FirmwareModel, geometry::Diagnostic> build_model(
+    const geometry::PlanFile& plan, const FirmwareOptions& options,
+    std::vector<geometry::Diagnostic>* warnings) {
+  std::string file = plan.floorplan.source;
+  if (file.empty()) file = options.plan_label.empty() ? "(plan)" : options.plan_label;
+  std::vector<Diagnostic> local;
+  Converter cv(file, &local);
+  std::string why;
+  if (!options.IsValid(&why)) return Diagnostic{file, "(options)", why};
+  try {
+    FirmwareModel model = build(plan, options, cv);
+    warnings->insert(warnings->end(), local.begin(), local.end());
+    return model;
+  } catch (const Failure& f) {
+    return f.diagnostic;
+  }
+}
+
+}  // namespace sappo::firmware_config::detail
