@@ -1,0 +1,84 @@
+// `sappo firmware PLAN -o DIR`: the beacons' and the robot's configuration headers and the
+// localization core (SPEC §10, docs/firmware.md).
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "commands.hpp"
+#include "sappo/firmware_config/firmware.hpp"
+#include "sappo/geometry/plan_file.hpp"
+
+namespace sappo::cli {
+
+namespace {
+
+template <class T>
+T take_loaded(geometry::Loaded<T>&& loaded) {
+  for (const auto& w : loaded.warnings) std::cerr << "sappo: warning: " << w.str() << "\n";
+  if (!loaded.ok()) throw UsageError(loaded.error->str());
+  return std::move(*loaded.value);
+}
+
+Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
+  struct Args {
+    std::string plan;
+    std::string beacons;
+    std::string out_dir;
+    std::optional<int> channel;
+    std::string radio_key;
+    double coldest_c = -10.0;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "firmware",
+      "Configuration headers for every beacon (beacon_<id>.h, ATmega328) and for the robot "
+      "(sappo_deployment.h), plus the localization core (sappo/core/*.hpp) they run with.");
+  cmd->add_option("PLAN", args->plan,
+                  "sappo-plan v1 file (plan.json); with --beacons, a sappo-floorplan v1 file")
+      ->required();
+  cmd->add_option("--beacons", args->beacons, "sappo-beacons v1 file: use it instead of a plan");
+  cmd->add_option("-o,--out", args->out_dir, "output directory (created if missing)")->required();
+  cmd->add_option("--channel", args->channel,
+                  "nRF24L01 channel 0..125 instead of the one derived from the house (74..81)");
+  cmd->add_option("--radio-key", args->radio_key,
+                  "seed of the house's radio channel and addresses (default: the floor plan's "
+                  "name); give neighbouring houses different keys");
+  cmd->add_option("--coldest", args->coldest_c,
+                  "coldest air temperature the time-of-flight timeout allows for, °C")
+      ->capture_default_str();
+  return [cmd, args, &global]() -> int {
+    if (!cmd->parsed()) return -1;
+    firmware_config::FirmwareOptions options;
+    options.nrf_channel = args->channel;
+    options.radio_key = args->radio_key;
+    options.coldest_c = args->coldest_c;
+    std::string error;
+    if (!options.IsValid(&error)) throw UsageError("firmware: " + error);
+
+    geometry::PlanFile plan;
+    if (args->beacons.empty()) {
+      plan = take_loaded(geometry::load_plan(args->plan));
+    } else {
+      plan.floorplan = take_loaded(geometry::load_floorplan(args->plan));
+      plan.beacons = take_loaded(geometry::load_beacons(args->beacons, plan.floorplan));
+      plan.floorplan_file = args->plan;
+      options.plan_label = args->plan + " + " + args->beacons;
+    }
+    const auto output = firmware_config::generate_firmware(plan, options);
+    for (const auto& w : output.warnings) std::cerr << "sappo: warning: " << w.str() << "\n";
+    if (!output.ok()) throw UsageError(output.error->str());
+    write_outputs(args->out_dir, output.files);
+    if (!global.quiet) {
+      std::cout << "sappo firmware: wrote " << plan.beacons.size()
+                << " beacon headers, sappo_deployment.h and " << firmware_config::core_header_files().size()
+                << " core headers (sappo/core/) to " << args->out_dir << "\n";
+    }
+    return 0;
+  };
+}
+
+}  // namespace
+
+SAPPO_REGISTER_COMMAND(40, add_firmware_command);
+
+}  // namespace sappo::cli
