@@ -1,0 +1,429 @@
+// The Localizer end to end: noiseless flights give the true position, noisy ones the
+// Cramér-Rao accuracy, the mirror root is told apart, outliers are gated, filters apply.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "sappo/core/core.hpp"
+
+namespace sappo::core {
+namespace {
+
+constexpr double kDeg = kPi<double> / 180.0;
+
+struct Site {
+  double x, y, yaw_deg, arc_deg = 90;
+};
+
+// A deployment in one or more rectangles, and the flights its beacons would time.
+template <class T, class L = DefaultLimits>
+struct Bench {
+  Deployment<T, L> deployment;
+  double temperature_c = 20.0;
+
+  void add_room(double x0, double y0, double x1, double y1) {
+    const Vec2<T> v[4] = {{T(x0), T(y0)}, {T(x1), T(y0)}, {T(x1), T(y1)}, {T(x0), T(y1)}};
+    ASSERT_TRUE(deployment.add_room(v, 4));
+  }
+  void add(const Site& s, double latency_us = 0.0, int room = 0) {
+    BeaconSite<T> b;
+    b.id = static_cast<std::uint8_t>(deployment.beacon_count() + 1);
+    b.position_m = {T(s.x), T(s.y)};
+    b.yaw_rad = T(s.yaw_deg * kDeg);
+    b.arc_rad = T(s.arc_deg * kDeg);
+    b.transducers = static_cast<int>(s.arc_deg / 22.5);
+    b.latency_us = T(latency_us);
+    b.room = room;
+    ASSERT_TRUE(deployment.add_beacon(b));
+  }
+  // The flight the model assumes (aligned path): centre distance less both apothems, lifted
+  // to the slant, at the speed of sound, plus the latency. `emitter_apothem` < 0: the mean.
+  double tof_us(int beacon, double x, double y, double emitter_apothem = -1.0) const {
+    const BeaconSite<T>& b = deployment.beacon(beacon);
+    const double d = std::hypot(x - double(b.position_m.x), y - double(b.position_m.y));
+    const double a_r = emitter_apothem >= 0 ? emitter_apothem : double(deployment.ring.mean_apothem());
+    const double h = d - a_r - double(deployment.receivers.apothem());
+    const double dh = double(b.z_m) - double(deployment.emitter_z_m);
+    return flight_from_horizontal_us(h, dh, double(b.latency_us), speed_of_sound(temperature_c));
+  }
+  std::vector<Reading<T>> readings(const std::vector<int>& beacons, double x, double y) const {
+    std::vector<Reading<T>> out;
+    for (int b : beacons) out.push_back({b, T(tof_us(b, x, y)), T(temperature_c)});
+    return out;
+  }
+};
+
+// The seed's test room (10 × 4.5 m) with a beacon in each corner facing the room.
+template <class T, class L = DefaultLimits>
+Bench<T, L> seed_room() {
+  Bench<T, L> s;
+  s.add_room(0, 0, 10, 4.5);
+  s.add({0, 0, 45}, 120.0);
+  s.add({0, 4.5, -45}, 80.0);
+  s.add({10, 0, 135}, 0.0);
+  s.add({10, 4.5, 225}, 200.0);
+  return s;
+}
+
+template <class T, class L>
+Fix<T, L> run(Localizer<T, L>& loc, const std::vector<Reading<T>>& r, double t = 0.0) {
+  Fix<T, L> fix;
+  loc.update(Cycle<T>{T(t), r.data(), static_cast<int>(r.size())}, &fix);
+  return fix;
+}
+
+TEST(Localizer, NoiselessFlightsGiveTheTruePositionFor2And3And4Beacons) {
+  const auto s = seed_room<double>();
+  const std::vector<std::vector<int>> sets = {{0, 1}, {0, 2}, {0, 1, 2}, {1, 2, 3}, {0, 1, 2, 3}};
+  for (const auto& set : sets) {
+    for (const Vec2<double> p : {Vec2<double>{3.0, 2.0}, Vec2<double>{6.5, 1.2}, Vec2<double>{8.0, 3.3}}) {
+      Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+      const auto fix = run(loc, s.readings(set, p.x, p.y));
+      ASSERT_TRUE(fix.usable()) << set.size() << " beacons at " << p.x << ", " << p.y;
+      EXPECT_EQ(fix.status, FixStatus::kOk);
+      EXPECT_NEAR(fix.position.x, p.x, 1e-6);
+      EXPECT_NEAR(fix.position.y, p.y, 1e-6);
+      EXPECT_EQ(fix.used, static_cast<int>(set.size()));
+      EXPECT_EQ(fix.room, 0);
+      EXPECT_GT(fix.hdop, 0.5);
+      EXPECT_LT(fix.final_cost, 1e-9);
+    }
+  }
+}
+
+TEST(Localizer, FloatOnTheRobotKeepsASubMillimetreFix) {
+  const auto s = seed_room<float>();
+  Localizer<float> loc(s.deployment, LocalizerOptions<float>());
+  for (const auto& set : std::vector<std::vector<int>>{{0, 1}, {0, 1, 2, 3}}) {
+    const auto fix = run(loc, s.readings(set, 4.2, 2.9));
+    ASSERT_TRUE(fix.usable());
+    EXPECT_NEAR(fix.position.x, 4.2f, 2e-4f);
+    EXPECT_NEAR(fix.position.y, 2.9f, 2e-4f);
+  }
+}
+
+// SPEC §3's HDOP and the exact Cramér-Rao bound of this measurement model (the noise is on the
+// transducer slant, whose sensitivity to the position is its horizontal part over itself).
+struct Bounds {
+  double hdop_spec;
+  double crb_m;
+};
+Bounds bounds(const Bench<double>& s, const std::vector<int>& set, Vec2<double> p, double sigma) {
+  Sym2<double> spec, exact;
+  for (int b : set) {
+    const auto& site = s.deployment.beacon(b);
+    const Vec2<double> d = p - site.position_m;
+    const double dh = site.z_m - s.deployment.emitter_z_m;
+    const double dist = norm(d);
+    const double slant = std::hypot(dist, dh);
+    spec.xx += d.x * d.x / (slant * slant);
+    spec.xy += d.x * d.y / (slant * slant);
+    spec.yy += d.y * d.y / (slant * slant);
+    const double h = dist - s.deployment.ring.mean_apothem() - s.deployment.receivers.apothem();
+    const double k = h / std::hypot(h, dh) / dist;
+    exact.xx += k * k * d.x * d.x;
+    exact.xy += k * k * d.x * d.y;
+    exact.yy += k * k * d.y * d.y;
+  }
+  Sym2<double> inv_spec, inv_exact;
+  spec.invert(&inv_spec);
+  exact.invert(&inv_exact);
+  return {std::sqrt(inv_spec.trace()), sigma * std::sqrt(inv_exact.trace())};
+}
+
+TEST(Localizer, RmseOf10000NoisyFixesIsWithin10PercentOfTheCramerRaoBound) {
+  const auto s = seed_room<double>();
+  const double sigma = 0.0086;  // 25 µs at 343 m/s
+  const double c = speed_of_sound(20.0);
+  LocalizerOptions<double> options;
+  options.sigma_range_m = sigma;
+  options.max_speed_mps = 0;  // independent trials: no gating against the previous one
+  std::mt19937_64 rng(20240601);
+  std::normal_distribution<double> noise(0.0, sigma);
+  struct Case {
+    std::vector<int> set;
+    Vec2<double> p;
+  };
+  const std::vector<Case> cases = {{{0, 2}, {5.0, 2.5}},     {{0, 1}, {4.0, 2.25}},
+                                   {{0, 1, 2}, {3.0, 1.5}},  {{1, 2, 3}, {6.0, 2.0}},
+                                   {{0, 1, 2, 3}, {5.0, 2.25}}, {{0, 1, 2, 3}, {2.5, 3.0}}};
+  for (const auto& k : cases) {
+    const Bounds b = bounds(s, k.set, k.p, sigma);
+    ASSERT_LE(b.hdop_spec, 2.5) << "pick points that SPEC §3 calls localizable";
+    Localizer<double> loc(s.deployment, options);
+    double sum2 = 0;
+    const int trials = 10000;
+    for (int t = 0; t < trials; ++t) {
+      auto r = s.readings(k.set, k.p.x, k.p.y);
+      for (auto& reading : r) reading.tof_us += noise(rng) / c * 1e6;
+      loc.reset();
+      const auto fix = run(loc, r);
+      ASSERT_TRUE(fix.usable()) << "trial " << t;
+      sum2 += squared_norm(fix.position - k.p);
+    }
+    const double rmse = std::sqrt(sum2 / trials);
+    std::printf("%zu beacons at (%.2f, %.2f): HDOP %.2f, RMSE %.2f mm, bound %.2f mm, ratio %.3f\n",
+                k.set.size(), k.p.x, k.p.y, b.hdop_spec, rmse * 1e3, b.crb_m * 1e3, rmse / b.crb_m);
+    EXPECT_NEAR(rmse / b.crb_m, 1.0, 0.10)
+        << k.set.size() << " beacons at (" << k.p.x << ", " << k.p.y << "): RMSE " << rmse * 1e3
+        << " mm, bound " << b.crb_m * 1e3 << " mm, HDOP·σ " << b.hdop_spec * sigma * 1e3 << " mm";
+    EXPECT_NEAR(b.crb_m / (b.hdop_spec * sigma), 1.0, 0.05);  // SPEC's HDOP is that bound
+  }
+}
+
+// Two 360° beacons in the middle of a room: only the room polygon can reject a root.
+Bench<double> posts() {
+  Bench<double> s;
+  s.add_room(0, 0, 10, 4.5);
+  s.add({2, 1, 0, 360});
+  s.add({6, 1, 0, 360});
+  return s;
+}
+
+TEST(Localizer, MirrorRootOutsideTheRoomIsRejected) {
+  const auto s = posts();
+  Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+  const auto fix = run(loc, s.readings({0, 1}, 4.0, 3.5));  // the mirror is at y = -1.5
+  EXPECT_EQ(fix.status, FixStatus::kOk);
+  EXPECT_NEAR(fix.position.x, 4.0, 1e-6);
+  EXPECT_NEAR(fix.position.y, 3.5, 1e-6);
+  ASSERT_TRUE(fix.has_alternative);
+  EXPECT_NEAR(fix.alternative.y, -1.5, 1e-6);
+  // The same with the beacons' order swapped (the roots come out the other way round).
+  const auto swapped = run(loc, s.readings({1, 0}, 4.0, 3.5));
+  EXPECT_NEAR(swapped.position.y, 3.5, 1e-6);
+}
+
+TEST(Localizer, BothRootsInTheRoomAreAmbiguousUntilALastFixDecides) {
+  const auto s = posts();
+  Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+  auto fix = run(loc, s.readings({0, 1}, 4.0, 1.6));  // mirror at y = 0.4, also in the room
+  EXPECT_EQ(fix.status, FixStatus::kAmbiguous);
+  EXPECT_FALSE(fix.usable());
+  ASSERT_TRUE(fix.has_alternative);
+  EXPECT_NEAR(fix.position.y + fix.alternative.y, 2.0, 1e-6);  // both roots, either order
+  EXPECT_FALSE(loc.has_fix());
+  // A three-beacon fix nearby settles it; then the two-beacon fix takes the nearer root.
+  Bench<double> s3 = posts();
+  s3.add({4, 4.5, 270, 180});
+  Localizer<double> loc3(s3.deployment, LocalizerOptions<double>());
+  ASSERT_TRUE(run(loc3, s3.readings({0, 1, 2}, 4.0, 1.7)).usable());
+  fix = run(loc3, s3.readings({0, 1}, 4.0, 1.6), 0.1);
+  EXPECT_EQ(fix.status, FixStatus::kOk);
+  EXPECT_NEAR(fix.position.y, 1.6, 1e-6);
+  EXPECT_NEAR(fix.alternative.y, 0.4, 1e-6);
+}
+
+TEST(Localizer, MirrorBehindTheWallIsOutsideTheBeaconsArcs) {
+  // Two rooms sharing the wall y = 0; both beacons on it face north: the mirror root lies in
+  // the south room, a room, but behind both beacons.
+  Bench<double> s;
+  s.add_room(0, 0, 10, 4.5);
+  s.add_room(0, -4, 10, 0);
+  s.add({1, 0, 90, 180});
+  s.add({7, 0, 90, 180});
+  Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+  const auto fix = run(loc, s.readings({0, 1}, 4.0, 2.0));
+  EXPECT_EQ(fix.status, FixStatus::kOk);
+  EXPECT_NEAR(fix.position.y, 2.0, 1e-6);
+  EXPECT_EQ(fix.room, 0);
+}
+
+TEST(Localizer, CollinearBeaconsTakeTheirMirrorChoiceFromTheArcs) {
+  Bench<double> s;
+  s.add_room(0, 0, 10, 4.5);
+  s.add({0, 0, 45});
+  s.add({5, 0, 90, 180});
+  s.add({10, 0, 135});
+  Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+  const auto fix = run(loc, s.readings({0, 1, 2}, 3.0, 2.0));
+  EXPECT_EQ(fix.status, FixStatus::kOk);
+  EXPECT_NEAR(fix.position.x, 3.0, 1e-6);
+  EXPECT_NEAR(fix.position.y, 2.0, 1e-6);
+  ASSERT_TRUE(fix.has_alternative);
+  EXPECT_NEAR(fix.alternative.y, -2.0, 1e-6);
+}
+
+TEST(Localizer, AGatedOutlierDoesNotMoveTheFix) {
+  const auto s = seed_room<double>();
+  Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+  const Vec2<double> p{4.0, 2.0};
+  ASSERT_TRUE(run(loc, s.readings({0, 1, 2, 3}, p.x, p.y), 0.0).usable());
+  // 30 ms later, beacon 2 reports a reflection 0.5 m long: beyond 1 m/s · 0.03 s + 5 cm.
+  auto r = s.readings({0, 1, 2, 3}, p.x, p.y);
+  r[2].tof_us += 0.5 / speed_of_sound(20.0) * 1e6;
+  auto fix = run(loc, r, 0.03);
+  EXPECT_EQ(fix.reading_status[2], ReadingStatus::kGated);
+  EXPECT_EQ(fix.used, 3);
+  EXPECT_EQ(fix.status, FixStatus::kOk);
+  EXPECT_NEAR(fix.position.x, p.x, 1e-9);
+  EXPECT_NEAR(fix.position.y, p.y, 1e-9);
+  // With only two beacons the outlier leaves one reading: no fix, and the last one stays.
+  r = s.readings({0, 1}, p.x, p.y);
+  r[1].tof_us += 0.5 / speed_of_sound(20.0) * 1e6;
+  fix = run(loc, r, 0.06);
+  EXPECT_EQ(fix.status, FixStatus::kTooFewReadings);
+  EXPECT_EQ(fix.reading_status[1], ReadingStatus::kGated);
+  EXPECT_NEAR(loc.last_position().x, p.x, 1e-9);
+  EXPECT_NEAR(loc.last_position().y, p.y, 1e-9);
+  // Ungated, the same outlier would have moved it by centimetres.
+  LocalizerOptions<double> open;
+  open.max_speed_mps = 0;
+  Localizer<double> naive(s.deployment, open);
+  auto all = s.readings({0, 1, 2, 3}, p.x, p.y);
+  all[2].tof_us += 0.5 / speed_of_sound(20.0) * 1e6;
+  EXPECT_GT(norm(run(naive, all).position - p), 0.05);
+}
+
+TEST(Localizer, GateWidensWithTimeAndForgetsAWrongFix) {
+  const auto s = seed_room<double>();
+  Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+  ASSERT_TRUE(run(loc, s.readings({0, 1, 2, 3}, 2.0, 2.0), 0.0).usable());
+  // Two seconds later the robot is 1.5 m away: within 1 m/s · 2 s.
+  EXPECT_EQ(run(loc, s.readings({0, 1, 2, 3}, 3.5, 2.0), 2.0).status, FixStatus::kOk);
+  // Carried 5 m in 0.1 s (kidnapped): gated; after 5 such cycles the Localizer lets go.
+  double t = 2.0;
+  for (int i = 0; i < 5; ++i) {
+    t += 0.1;
+    EXPECT_EQ(run(loc, s.readings({0, 1, 2, 3}, 8.5, 2.0), t).status, FixStatus::kTooFewReadings);
+  }
+  EXPECT_FALSE(loc.has_fix());
+  const auto fix = run(loc, s.readings({0, 1, 2, 3}, 8.5, 2.0), t + 0.1);
+  EXPECT_EQ(fix.status, FixStatus::kOk);
+  EXPECT_NEAR(fix.position.x, 8.5, 1e-6);
+}
+
+TEST(Localizer, MovingAverageFilterAveragesABeaconsRanges) {
+  const auto s = seed_room<double>();
+  LocalizerOptions<double> options;
+  options.filter = RangeFilter::kMovingAverage;
+  options.window = 2;
+  Localizer<double> loc(s.deployment, options);
+  const double c = speed_of_sound(20.0);
+  auto r = s.readings({0, 1, 2}, 5.0, 2.0);
+  r[0].tof_us += 0.01 / c * 1e6;  // +1 cm (slant)
+  auto first = run(loc, r, 0.0);
+  EXPECT_GT(norm(first.position - Vec2<double>{5.0, 2.0}), 1e-3);
+  r = s.readings({0, 1, 2}, 5.0, 2.0);
+  // −1 cm on the slant is not exactly −1 cm on the floor; the mean is off by micrometres.
+  r[0].tof_us -= 0.01 / c * 1e6;
+  auto second = run(loc, r, 0.03);
+  EXPECT_LT(norm(second.position - Vec2<double>{5.0, 2.0}), 1e-4);
+}
+
+TEST(Localizer, KnownHeadingUsesEachEmittersModifiedApothem) {
+  auto s = seed_room<double>();
+  s.deployment.ring = RingGeometry<double>{12, 0.045, 0.04};  // halves 4 cm apart
+  const Vec2<double> p{3.0, 2.0};
+  const double heading = 30 * kDeg;
+  std::vector<Reading<double>> r;
+  for (int b : {0, 1, 2, 3}) {
+    const Vec2<double> d = s.deployment.beacon(b).position_m - p;
+    const int k = s.deployment.ring.facing_emitter(std::atan2(d.y, d.x) - heading);
+    r.push_back({b, s.tof_us(b, p.x, p.y, s.deployment.ring.modified_apothem(k)), 20.0});
+  }
+  Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+  Fix<double> blind, told;
+  loc.update(Cycle<double>{0.0, r.data(), 4}, &blind);  // heading unknown: the mean apothem
+  EXPECT_GT(norm(blind.position - p), 1e-4);
+  loc.reset();
+  loc.update(Cycle<double>{0.0, r.data(), 4, true, heading}, &told);
+  EXPECT_NEAR(told.position.x, p.x, 1e-6);
+  EXPECT_NEAR(told.position.y, p.y, 1e-6);
+}
+
+TEST(Localizer, EveryBadReadingHasItsStatus) {
+  const auto s = seed_room<double>();
+  Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+  auto r = s.readings({0, 1, 2}, 5.0, 2.0);
+  r.push_back({7, 9000.0, 20.0});                     // no such beacon
+  r.push_back({0, 9000.0, 20.0});                     // beacon 0 again
+  r.push_back({3, std::nan(""), 20.0});               // not a number
+  r[2].tof_us = 300.0;                                // 0.1 m slant < 0.25 m of height
+  const auto fix = run(loc, r);
+  EXPECT_EQ(fix.reading_status[0], ReadingStatus::kUsed);
+  EXPECT_EQ(fix.reading_status[2], ReadingStatus::kBelowHeight);
+  EXPECT_EQ(fix.reading_status[3], ReadingStatus::kUnknownBeacon);
+  EXPECT_EQ(fix.reading_status[4], ReadingStatus::kDuplicate);
+  EXPECT_EQ(fix.reading_status[5], ReadingStatus::kInvalidTime);
+  EXPECT_EQ(fix.used, 2);
+  EXPECT_EQ(fix.status, FixStatus::kOk);
+  EXPECT_NEAR(fix.position.x, 5.0, 1e-6);
+  // Beacon 0 has 120 µs of latency: a flight of 100 µs is impossible.
+  const Reading<double> early[2] = {{0, 100.0, 20.0}, {1, s.tof_us(1, 5.0, 2.0), 20.0}};
+  Fix<double> f;
+  loc.update(Cycle<double>{1.0, early, 2}, &f);
+  EXPECT_EQ(f.reading_status[0], ReadingStatus::kInvalidTime);
+  EXPECT_EQ(f.status, FixStatus::kTooFewReadings);
+}
+
+TEST(Localizer, TooManyReadingsAreCountedNotRead) {
+  auto s = seed_room<double, Limits<4, 1, 4, 2>>();
+  Localizer<double, Limits<4, 1, 4, 2>> loc(s.deployment, LocalizerOptions<double>());
+  const auto r = s.readings({0, 2, 1, 3}, 5.0, 2.0);
+  Fix<double, Limits<4, 1, 4, 2>> fix;
+  loc.update(Cycle<double>{0.0, r.data(), 4}, &fix);
+  EXPECT_EQ(fix.reading_count, 2);
+  EXPECT_EQ(fix.readings_dropped, 2);
+  EXPECT_EQ(fix.status, FixStatus::kOk);
+}
+
+TEST(Localizer, CirclesThatMissTooFarGiveNoIntersection) {
+  const auto s = seed_room<double>();
+  Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+  auto r = s.readings({0, 2}, 5.0, 0.3);
+  r[0].tof_us -= 0.6 / speed_of_sound(20.0) * 1e6;
+  r[1].tof_us -= 0.6 / speed_of_sound(20.0) * 1e6;
+  EXPECT_EQ(run(loc, r).status, FixStatus::kNoIntersection);
+}
+
+TEST(Localizer, InvalidSetupIsAStatusAndOptionsNameTheRule) {
+  Deployment<double> empty;
+  Localizer<double> loc(empty, LocalizerOptions<double>());
+  Fix<double> fix;
+  loc.update(Cycle<double>{}, &fix);
+  EXPECT_EQ(fix.status, FixStatus::kInvalidSetup);
+  const char* why = nullptr;
+  EXPECT_FALSE(empty.IsValid(&why));
+  EXPECT_STREQ(why, "no beacons");
+  LocalizerOptions<double> o;
+  o.ema_alpha = 0;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_STREQ(why, "ema_alpha: must be in (0, 1]");
+  o = LocalizerOptions<double>();
+  o.solver.max_iterations = 0;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_STREQ(why, "max_iterations: must be >= 1");
+}
+
+TEST(Deployment, CapacitiesAndIdsAreChecked) {
+  Deployment<double, Limits<2, 1, 4, 2>> d;
+  BeaconSite<double> b;
+  const char* why = nullptr;
+  b.id = 0;
+  EXPECT_FALSE(d.add_beacon(b, &why));
+  EXPECT_STREQ(why, "add_beacon: id must be 1..254");
+  b.id = 1;
+  EXPECT_TRUE(d.add_beacon(b, &why));
+  EXPECT_FALSE(d.add_beacon(b, &why));
+  EXPECT_STREQ(why, "add_beacon: id already used");
+  b.id = 2;
+  EXPECT_TRUE(d.add_beacon(b));
+  b.id = 3;
+  EXPECT_FALSE(d.add_beacon(b, &why));
+  EXPECT_STREQ(why, "add_beacon: Limits::kMaxBeacons reached");
+  const Vec2<double> five[5] = {{0, 0}, {1, 0}, {2, 1}, {1, 2}, {0, 1}};
+  EXPECT_FALSE(d.add_room(five, 5, &why));
+  EXPECT_STREQ(why, "add_room: Limits::kMaxVertices reached");
+  EXPECT_TRUE(d.add_room(five, 4));
+  EXPECT_EQ(d.index_of_id(2), 1);
+  EXPECT_EQ(d.index_of_id(9), -1);
+  EXPECT_EQ(d.room_at({0.5, 0.5}), 0);
+  EXPECT_EQ(d.room_at({5, 5}), -1);
+}
+
+}  // namespace
+}  // namespace sappo::core

@@ -1,0 +1,142 @@
+// `sappo firmware` through the real binary: what it writes, and exit 2 with nothing written for
+// every input it must refuse.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "support.hpp"
+#include "sappo/geometry/plan_file.hpp"
+
+namespace sappo::test {
+namespace {
+
+namespace fs = std::filesystem;
+using geometry::PlanFile;
+
+std::string write_plan(const std::string& dir, const PlanFile& plan, const std::string& name = "plan.json") {
+  const std::string path = dir + "/" + name;
+  write_file(path, geometry::plan_to_json(plan));
+  return path;
+}
+
+PlanFile example_plan() {
+  PlanFile plan;
+  plan.floorplan = example_house();
+  plan.beacons = example_beacons(plan.floorplan);
+  plan.tool_version = "0.1.0";
+  return plan;
+}
+
+int count_files(const std::string& dir) {
+  if (!fs::exists(dir)) return 0;
+  int n = 0;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) n += e.is_regular_file();
+  return n;
+}
+
+TEST(FirmwareCli, WritesBeaconHeadersTheRobotHeaderAndTheCore) {
+  const std::string dir = temp_dir("fw-cli");
+  const std::string plan = write_plan(dir, example_plan());
+  const auto r = run_sappo({"firmware", plan, "-o", dir + "/out"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_NE(r.out.find("13 beacon headers"), std::string::npos) << r.out;
+  for (const char* f : {"beacon_L1.h", "beacon_S2.h", "sappo_deployment.h", "sappo/core/localizer.hpp",
+                        "sappo/core/core.hpp"}) {
+    EXPECT_TRUE(fs::is_regular_file(dir + "/out/" + f)) << f;
+  }
+  EXPECT_EQ(count_files(dir + "/out"), 13 + 1 + 8);
+  EXPECT_NE(read_file(dir + "/out/beacon_L1.h").find("Plan: \"" + plan + "\""), std::string::npos);
+  // No temporary files left behind, and running again gives the same bytes.
+  const std::string first = read_file(dir + "/out/sappo_deployment.h");
+  ASSERT_EQ(run_sappo({"firmware", plan, "-o", dir + "/out"}).exit_code, 0);
+  EXPECT_EQ(read_file(dir + "/out/sappo_deployment.h"), first);
+  EXPECT_EQ(count_files(dir + "/out"), 22);
+  fs::remove_all(dir);
+}
+
+TEST(FirmwareCli, TakesAFloorPlanAndBeaconsBeforeThePlannerExists) {
+  const std::string dir = temp_dir("fw-cli");
+  const auto r = run_sappo({"firmware", example_path("seed_room.json"), "--beacons",
+                            example_path("seed_room.beacons.json"), "-o", dir + "/out",
+                            "--channel", "80"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string b1 = read_file(dir + "/out/beacon_B1.h");
+  EXPECT_NE(b1.find("#define SAPPO_NRF_CHANNEL        80U"), std::string::npos);
+  EXPECT_EQ(count_files(dir + "/out"), 2 + 1 + 8);
+  fs::remove_all(dir);
+}
+
+// Every refusal: exit 2, one message naming the file and the place, nothing on stdout,
+// nothing written.
+void expect_refused(const std::vector<std::string>& args, const std::string& out_dir,
+                    const std::string& message_part) {
+  const auto r = run_sappo(args);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_NE(r.err.find(message_part), std::string::npos) << r.err;
+  EXPECT_EQ(count_files(out_dir), 0) << "something was written to " << out_dir;
+}
+
+TEST(FirmwareCli, MoreBeaconsThanTheIdSpaceIsRefused) {
+  const std::string dir = temp_dir("fw-cli");
+  PlanFile plan;
+  plan.floorplan = plan_from_json({{"format", "sappo-floorplan"}, {"version", 1}, {"name", "hall"},
+                                   {"rooms", {{{"id", "hall"}, {"polygon", {{0, 0}, {17, 0}, {17, 17}, {0, 17}}}}}}});
+  nlohmann::json beacons = nlohmann::json::array();
+  for (int i = 0; i < 255; ++i) {
+    beacons.push_back({{"id", "B" + std::to_string(i)}, {"room", "hall"}, {"x", 1 + i % 16},
+                       {"y", 1 + i / 16}, {"yaw_deg", 0}, {"arc_deg", 360}});
+  }
+  plan.beacons = beacons_from_json(beacons, plan.floorplan);
+  const std::string path = write_plan(dir, plan);
+  expect_refused({"firmware", path, "-o", dir + "/out"}, dir + "/out",
+                 path + ": beacons[254]: beacon 255 of 255: radio ids are one byte");
+  fs::remove_all(dir);
+}
+
+TEST(FirmwareCli, PositionsBeyondTheHeadersIntegersAreRefused) {
+  const std::string dir = temp_dir("fw-cli");
+  const double x0 = 2147480.0;  // + 5 m passes int32 millimetres
+  PlanFile plan;
+  plan.floorplan = plan_from_json({{"format", "sappo-floorplan"}, {"version", 1}, {"name", "far"},
+                                   {"rooms", {{{"id", "r"}, {"polygon", {{x0, 0}, {x0 + 5, 0}, {x0 + 5, 4}, {x0, 4}}}}}}});
+  plan.beacons = beacons_from_json({{{"id", "A"}, {"room", "r"}, {"x", x0}, {"y", 0}, {"yaw_deg", 45}}}, plan.floorplan);
+  const std::string path = write_plan(dir, plan);
+  expect_refused({"firmware", path, "-o", dir + "/out"}, dir + "/out",
+                 path + ": floorplan.rooms[0].polygon[1]: x 2147485 is beyond the headers' int32 range");
+  fs::remove_all(dir);
+}
+
+TEST(FirmwareCli, UnreadableOrInvalidPlansAreRefused) {
+  const std::string dir = temp_dir("fw-cli");
+  expect_refused({"firmware", dir + "/missing.json", "-o", dir + "/out"}, dir + "/out",
+                 dir + "/missing.json: (file): cannot be read");
+  write_file(dir + "/bad.json", "{\"format\": \"sappo-plan\", \"version\": 1,");
+  expect_refused({"firmware", dir + "/bad.json", "-o", dir + "/out"}, dir + "/out", dir + "/bad.json: ");
+  // A floor plan is not a plan.
+  expect_refused({"firmware", example_path("seed_room.json"), "-o", dir + "/out"}, dir + "/out",
+                 "seed_room.json");
+  const std::string plan = write_plan(dir, example_plan());
+  expect_refused({"firmware", plan, "-o", dir + "/out", "--channel", "126"}, dir + "/out",
+                 "firmware: nrf_channel: must be 0..125");
+  fs::remove_all(dir);
+}
+
+TEST(FirmwareCli, UnwritableOutputDirectoryIsRefused) {
+  const std::string dir = temp_dir("fw-cli");
+  const std::string plan = write_plan(dir, example_plan());
+  write_file(dir + "/file", "not a directory");
+  expect_refused({"firmware", plan, "-o", dir + "/file/out"}, dir + "/file/out",
+                 dir + "/file/out: cannot create the output directory");
+  // sappo/core/ cannot be made where a file named sappo already is: nothing else appears.
+  fs::create_directories(dir + "/out");
+  write_file(dir + "/out/sappo", "in the way");
+  const auto r = run_sappo({"firmware", plan, "-o", dir + "/out"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(count_files(dir + "/out"), 1);  // only the obstacle
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sappo::test
