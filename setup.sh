@@ -1,6 +1,6 @@
 #!/bin/sh
 # Set-up for a bare Debian 12 machine: installs what is missing, builds, then
-#   sh setup.sh run    plans the built-in example house
+#   sh setup.sh run    plans the built-in example house into out/
 #   sh setup.sh test   runs the whole test suite
 set -eu
 mode=${1:-run}
@@ -32,7 +32,8 @@ jobs=$(nproc 2>/dev/null || echo 2)
 if [ "$mode" = run ]; then
   cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSAPPO_BUILD_TESTS=OFF -DSAPPO_BUILD_BENCHMARKS=OFF
   cmake --build build -j"$jobs" --target sappo
-  ./build/sappo coverage
+  ./build/sappo plan -o out --threads "$jobs"
+  echo "== the plan is in out/: report.md for the installer, plan.json, beacons.json"
 else
   cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSAPPO_BUILD_TESTS=ON -DSAPPO_BUILD_BENCHMARKS=ON
   cmake --build build -j"$jobs"
