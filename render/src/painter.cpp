@@ -1,8 +1,6 @@
 #include "painter.hpp"
 
-#define GL_GLEXT_PROTOTYPES 1
-#include <GL/gl.h>
-#include <GL/glext.h>
+#include "gl_api.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,12 +9,11 @@
 namespace sappo::render {
 namespace {
 
-void set_colour(Rgba c) { glColor4ub(c.r, c.g, c.b, c.a); }
-
 // Blending only for translucent colours: opaque ones are then written exactly.
-void blend_for(Rgba c) {
-  if (c.a == 255) glDisable(GL_BLEND);
-  else glEnable(GL_BLEND);
+void set_colour(const GlApi& gl, Rgba c) {
+  gl.Color4ub(c.r, c.g, c.b, c.a);
+  if (c.a == 255) gl.Disable(GL_BLEND);
+  else gl.Enable(GL_BLEND);
 }
 
 }  // namespace
@@ -24,82 +21,83 @@ void blend_for(Rgba c) {
 Painter::Painter(RenderTarget& target, int width, int height, int supersample)
     : target_(target), width_(width), height_(height), ss_(supersample) {
   if (!target_.bind(width * supersample, height * supersample, &error_)) return;
-  glDisable(GL_DITHER);  // dithering would make flat colours vary with position
-  glDisable(GL_CULL_FACE);
-  glDisable(GL_LIGHTING);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glClearStencil(0);
-  glClearDepth(1.0);
-  glClear(GL_STENCIL_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (!gl_.load(target_, &error_)) return;
+  gl_.Disable(GL_DITHER);  // dithering would make flat colours vary with position
+  gl_.Disable(GL_CULL_FACE);
+  gl_.Disable(GL_LIGHTING);
+  gl_.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl_.EnableClientState(GL_VERTEX_ARRAY);
+  gl_.ClearStencil(0);
+  gl_.ClearDepth(1.0);
+  gl_.Clear(GL_STENCIL_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   pixel_space();
 }
 
 Painter::~Painter() {
-  if (!textures_.empty()) glDeleteTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
+  if (!textures_.empty() && gl_.DeleteTextures) gl_.DeleteTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
 }
 
 void Painter::clear(Rgba c) {
-  glClearColor(c.r / 255.f, c.g / 255.f, c.b / 255.f, c.a / 255.f);
-  glClear(GL_COLOR_BUFFER_BIT);
+  gl_.ClearColor(c.r / 255.f, c.g / 255.f, c.b / 255.f, c.a / 255.f);
+  gl_.Clear(GL_COLOR_BUFFER_BIT);
 }
 
 void Painter::pixel_space() {
   world_ = false;
-  glViewport(0, 0, width_ * ss_, height_ * ss_);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0.0, width_, height_, 0.0, -1.0, 1.0);
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
+  gl_.Viewport(0, 0, width_ * ss_, height_ * ss_);
+  gl_.MatrixMode(GL_PROJECTION);
+  gl_.LoadIdentity();
+  gl_.Ortho(0.0, width_, height_, 0.0, -1.0, 1.0);
+  gl_.MatrixMode(GL_MODELVIEW);
+  gl_.LoadIdentity();
   set_depth(false, false);
 }
 
 void Painter::world_space(const Matrix4& clip_from_world) {
   world_ = true;
-  glViewport(0, 0, width_ * ss_, height_ * ss_);
-  glMatrixMode(GL_PROJECTION);
-  glLoadMatrixd(clip_from_world.data());
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glDepthFunc(GL_LEQUAL);
+  gl_.Viewport(0, 0, width_ * ss_, height_ * ss_);
+  gl_.MatrixMode(GL_PROJECTION);
+  gl_.LoadMatrixd(clip_from_world.data());
+  gl_.MatrixMode(GL_MODELVIEW);
+  gl_.LoadIdentity();
+  gl_.DepthFunc(GL_LEQUAL);
   set_depth(true, true);
 }
 
 void Painter::set_depth(bool test, bool write) {
-  if (test) glEnable(GL_DEPTH_TEST);
-  else glDisable(GL_DEPTH_TEST);
-  glDepthMask(write ? GL_TRUE : GL_FALSE);
+  if (test) gl_.Enable(GL_DEPTH_TEST);
+  else gl_.Disable(GL_DEPTH_TEST);
+  gl_.DepthMask(write ? GL_TRUE : GL_FALSE);
 }
 
 void Painter::set_colour_write(bool on) {
   const GLboolean b = on ? GL_TRUE : GL_FALSE;
-  glColorMask(b, b, b, b);
+  gl_.ColorMask(b, b, b, b);
 }
 
 void Painter::clip(int x, int y, int w, int h) {
-  glEnable(GL_SCISSOR_TEST);
-  glScissor(x * ss_, (height_ - y - h) * ss_, w * ss_, h * ss_);
+  gl_.Enable(GL_SCISSOR_TEST);
+  gl_.Scissor(x * ss_, (height_ - y - h) * ss_, w * ss_, h * ss_);
 }
 
-void Painter::unclip() { glDisable(GL_SCISSOR_TEST); }
+void Painter::unclip() { gl_.Disable(GL_SCISSOR_TEST); }
 
 void Painter::stencil_rings(const Rings& rings, double z) {
   // Front faces add one, back faces subtract one: the stencil holds the winding number.
-  GLboolean depth_on = glIsEnabled(GL_DEPTH_TEST);
+  GLboolean depth_on = gl_.IsEnabled(GL_DEPTH_TEST);
   GLboolean colour[4];
-  glGetBooleanv(GL_COLOR_WRITEMASK, colour);
-  glDisable(GL_DEPTH_TEST);
-  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  gl_.GetBooleanv(GL_COLOR_WRITEMASK, colour);
+  gl_.Disable(GL_DEPTH_TEST);
+  gl_.ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   GLboolean depth_write;
-  glGetBooleanv(GL_DEPTH_WRITEMASK, &depth_write);
-  glDepthMask(GL_FALSE);
-  glEnable(GL_STENCIL_TEST);
-  glStencilMask(0x7F);
-  glStencilFunc(GL_ALWAYS, 0, 0x7F);
-  glStencilOpSeparate(GL_FRONT, GL_KEEP, GL_KEEP, GL_INCR_WRAP);
-  glStencilOpSeparate(GL_BACK, GL_KEEP, GL_KEEP, GL_DECR_WRAP);
+  gl_.GetBooleanv(GL_DEPTH_WRITEMASK, &depth_write);
+  gl_.DepthMask(GL_FALSE);
+  gl_.Enable(GL_STENCIL_TEST);
+  gl_.StencilMask(0x7F);
+  gl_.StencilFunc(GL_ALWAYS, 0, 0x7F);
+  gl_.StencilOpSeparate(GL_FRONT, GL_KEEP, GL_KEEP, GL_INCR_WRAP);
+  gl_.StencilOpSeparate(GL_BACK, GL_KEEP, GL_KEEP, GL_DECR_WRAP);
   const auto zf = static_cast<float>(z);
   for (const auto& ring : rings) {
     if (ring.size() < 3) continue;
@@ -109,12 +107,12 @@ void Painter::stencil_rings(const Rings& rings, double z) {
       scratch_.push_back(static_cast<float>(p.y));
       scratch_.push_back(zf);
     }
-    glVertexPointer(3, GL_FLOAT, 0, scratch_.data());
-    glDrawArrays(GL_TRIANGLE_FAN, 0, static_cast<GLsizei>(ring.size()));
+    gl_.VertexPointer(3, GL_FLOAT, 0, scratch_.data());
+    gl_.DrawArrays(GL_TRIANGLE_FAN, 0, static_cast<GLsizei>(ring.size()));
   }
-  glColorMask(colour[0], colour[1], colour[2], colour[3]);
-  glDepthMask(depth_write);
-  if (depth_on) glEnable(GL_DEPTH_TEST);
+  gl_.ColorMask(colour[0], colour[1], colour[2], colour[3]);
+  gl_.DepthMask(depth_write);
+  if (depth_on) gl_.Enable(GL_DEPTH_TEST);
 }
 
 void Painter::quad(Vec2 p0, Vec2 p1, double z, const Texture* texture) {
@@ -125,17 +123,17 @@ void Painter::quad(Vec2 p0, Vec2 p1, double z, const Texture* texture) {
                            static_cast<float>(p0.x), static_cast<float>(p1.y), zf};
   const float uv[] = {0.f, 0.f, 1.f, 0.f, 1.f, 1.f, 0.f, 1.f};
   if (texture) {
-    glEnable(GL_TEXTURE_2D);
-    glBindTexture(GL_TEXTURE_2D, texture->id);
-    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
-    glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-    glTexCoordPointer(2, GL_FLOAT, 0, uv);
+    gl_.Enable(GL_TEXTURE_2D);
+    gl_.BindTexture(GL_TEXTURE_2D, texture->id);
+    gl_.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    gl_.EnableClientState(GL_TEXTURE_COORD_ARRAY);
+    gl_.TexCoordPointer(2, GL_FLOAT, 0, uv);
   }
-  glVertexPointer(3, GL_FLOAT, 0, corners);
-  glDrawArrays(GL_TRIANGLE_FAN, 0, 4);
+  gl_.VertexPointer(3, GL_FLOAT, 0, corners);
+  gl_.DrawArrays(GL_TRIANGLE_FAN, 0, 4);
   if (texture) {
-    glDisableClientState(GL_TEXTURE_COORD_ARRAY);
-    glDisable(GL_TEXTURE_2D);
+    gl_.DisableClientState(GL_TEXTURE_COORD_ARRAY);
+    gl_.Disable(GL_TEXTURE_2D);
   }
 }
 
@@ -148,41 +146,40 @@ void Painter::fill(const Rings& rings, Rgba colour, double z) {
   stencil_rings(rings, z);
   // Paints where the winding number is non-zero and resets the stencil there (the box covers
   // every sample the rings touched), so the next fill starts from zero.
-  glStencilMask(0xFF);
-  glStencilFunc(GL_NOTEQUAL, 0, 0x7F);
-  glStencilOp(GL_ZERO, GL_ZERO, GL_ZERO);
-  set_colour(colour);
-  blend_for(colour);
+  gl_.StencilMask(0xFF);
+  gl_.StencilFunc(GL_NOTEQUAL, 0, 0x7F);
+  gl_.StencilOp(GL_ZERO, GL_ZERO, GL_ZERO);
+  set_colour(gl_, colour);
   quad(box.min, box.max, z, nullptr);
-  glDisable(GL_STENCIL_TEST);
-  glDisable(GL_BLEND);
+  gl_.Disable(GL_STENCIL_TEST);
+  gl_.Disable(GL_BLEND);
 }
 
 void Painter::image(const Texture& texture, Vec2 p0, Vec2 p1, double z, bool blend) {
-  if (blend) glEnable(GL_BLEND);
-  else glDisable(GL_BLEND);
+  if (blend) gl_.Enable(GL_BLEND);
+  else gl_.Disable(GL_BLEND);
   quad(p0, p1, z, &texture);
-  glDisable(GL_BLEND);
+  gl_.Disable(GL_BLEND);
 }
 
 void Painter::vertices(unsigned mode, std::span<const Vertex> vertices, bool blend) {
   if (vertices.empty()) return;
-  if (blend) glEnable(GL_BLEND);
-  else glDisable(GL_BLEND);
-  glEnableClientState(GL_COLOR_ARRAY);
-  glVertexPointer(3, GL_FLOAT, sizeof(Vertex), &vertices[0].x);
-  glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), &vertices[0].colour);
-  glDrawArrays(mode, 0, static_cast<GLsizei>(vertices.size()));
-  glDisableClientState(GL_COLOR_ARRAY);
-  glDisable(GL_BLEND);
+  if (blend) gl_.Enable(GL_BLEND);
+  else gl_.Disable(GL_BLEND);
+  gl_.EnableClientState(GL_COLOR_ARRAY);
+  gl_.VertexPointer(3, GL_FLOAT, sizeof(Vertex), &vertices[0].x);
+  gl_.ColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), &vertices[0].colour);
+  gl_.DrawArrays(mode, 0, static_cast<GLsizei>(vertices.size()));
+  gl_.DisableClientState(GL_COLOR_ARRAY);
+  gl_.Disable(GL_BLEND);
 }
 
 void Painter::triangles(std::span<const Vertex> v, bool blend) { vertices(GL_TRIANGLES, v, blend); }
 
 void Painter::lines(std::span<const Vertex> v, double width, bool blend) {
-  glLineWidth(static_cast<GLfloat>(width * ss_));
+  gl_.LineWidth(static_cast<GLfloat>(width * ss_));
   vertices(GL_LINES, v, blend);
-  glLineWidth(1.f);
+  gl_.LineWidth(1.f);
 }
 
 void Painter::stroke(std::span<const Vec2> points, double width, Rgba colour, bool closed) {
@@ -207,15 +204,15 @@ void Painter::stroke(std::span<const Vec2> points, double width, Rgba colour, bo
 
 Texture Painter::upload(int w, int h, std::span<const Rgba> texels, bool linear) {
   GLuint id = 0;
-  glGenTextures(1, &id);
+  gl_.GenTextures(1, &id);
   textures_.push_back(id);
-  glBindTexture(GL_TEXTURE_2D, id);
+  gl_.BindTexture(GL_TEXTURE_2D, id);
   const GLint filter = linear ? GL_LINEAR : GL_NEAREST;
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl_.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  gl_.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
   return {id, w, h};
 }
 

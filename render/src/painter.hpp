@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "gl_api.hpp"
 #include "sappo/geometry/types.hpp"
 #include "sappo/render/image.hpp"
 #include "sappo/render/target.hpp"
@@ -101,6 +102,7 @@ class Painter {
   void vertices(unsigned mode, std::span<const Vertex> vertices, bool blend);  // a GL primitive mode
 
   RenderTarget& target_;
+  GlApi gl_;
   int width_;
   int height_;
   int ss_;
