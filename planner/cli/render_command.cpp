@@ -1,0 +1,125 @@
+// `sappo render`: one coverage map (SPEC §9) as FILE.png with its sidecar FILE.json.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+
+#include "commands.hpp"
+#include "sappo/coverage/coverage.hpp"
+#include "sappo/render/maps.hpp"
+
+namespace sappo::cli {
+
+namespace {
+
+Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
+  struct Args {
+    std::string floorplan;
+    std::string beacons;
+    std::string output;
+    std::string layer = "count";
+    std::string view = "top";
+    double px_per_m = 50.0;
+    int width = 1280;
+    int height = 960;
+    double cell_m = 0.02;
+    std::string font_dir = render::kDefaultFontDir;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "render",
+      "Draw a coverage map: the floor coloured by the beacons that hear the robot (count), by "
+      "HDOP or by the expected error, with walls, doors, furniture, beacons, labels, legend and "
+      "scale; or the house in 3D. Writes FILE.png and FILE.json (the world-to-pixel transform). "
+      "Without FLOORPLAN: the built-in example house with its example beacons.");
+  cmd->add_option("FLOORPLAN", args->floorplan, "sappo-floorplan v1 JSON file");
+  cmd->add_option("--beacons", args->beacons, "sappo-beacons v1 JSON file");
+  cmd->add_option("-o,--output", args->output, "the PNG to write (FILE.png; FILE.json goes beside it)")
+      ->required();
+  CLI::Option* layer = cmd->add_option("--layer", args->layer, "count, hdop or error")->capture_default_str();
+  cmd->add_option("--view", args->view, "top (a plan) or 3d")->capture_default_str();
+  CLI::Option* scale = cmd->add_option("--px-per-m", args->px_per_m, "top view scale, pixels per metre")
+                           ->capture_default_str();
+  CLI::Option* width = cmd->add_option("--width", args->width, "3D view width, pixels")->capture_default_str();
+  CLI::Option* height = cmd->add_option("--height", args->height, "3D view height, pixels")->capture_default_str();
+  cmd->add_option("--cell", args->cell_m, "grid cell for HDOP, ambiguity and error, metres")->capture_default_str();
+  cmd->add_option("--font-dir", args->font_dir, "directory with DejaVuSans.ttf and DejaVuSans-Bold.ttf")
+      ->capture_default_str();
+  return [cmd, args, layer, scale, width, height, &global]() -> int {
+    if (!cmd->parsed()) return -1;
+    // Every flag and the output path are checked before any work, so that a mistake costs
+    // nothing and leaves nothing behind.
+    render::MapOptions options;
+    const auto parsed_layer = render::parse_layer(args->layer);
+    if (!parsed_layer) throw UsageError("--layer: '" + args->layer + "' is not one of count, hdop, error");
+    const auto parsed_view = render::parse_view(args->view);
+    if (!parsed_view) throw UsageError("--view: '" + args->view + "' is not one of top, 3d");
+    options.layer = *parsed_layer;
+    options.view = *parsed_view;
+    options.px_per_m = args->px_per_m;
+    options.width = args->width;
+    options.height = args->height;
+    options.font_dir = args->font_dir;
+    if (options.view == render::View::perspective) {
+      if (layer->count() > 0 && options.layer != render::Layer::count) {
+        throw UsageError("--layer: the 3D view shows the count layer only");
+      }
+      if (scale->count() > 0) throw UsageError("--px-per-m: applies to --view top; the 3D view takes --width and --height");
+    } else if (width->count() > 0 || height->count() > 0) {
+      throw UsageError("--width, --height: apply to --view 3d; a top view is sized by --px-per-m");
+    }
+    std::string error;
+    if (!options.IsValid(&error)) {
+      const std::string field = error.substr(0, error.find(':'));
+      const std::string flag = field == "px_per_m" ? "--px-per-m" : field == "font_dir" ? "--font-dir" : "--width, --height";
+      throw UsageError(flag + error.substr(error.find(':')));
+    }
+    coverage::CoverageOptions coverage_options;
+    coverage_options.cell_m = args->cell_m;
+    if (!coverage_options.IsValid(&error)) throw UsageError("--cell: " + error.substr(error.find(':') + 2));
+
+    namespace fs = std::filesystem;
+    const fs::path png(args->output);
+    if (png.extension() != ".png" || png.stem().empty()) {
+      throw UsageError(args->output + ": the output must be a FILE.png");
+    }
+    const fs::path dir = png.has_parent_path() ? png.parent_path() : fs::path(".");
+    if (!fs::is_directory(dir)) throw UsageError(args->output + ": directory " + dir.string() + " does not exist");
+    if (fs::is_directory(png)) throw UsageError(args->output + ": is a directory");
+    fs::path sidecar = png;
+    sidecar.replace_extension(".json");
+
+    if (!args->floorplan.empty() && args->beacons.empty()) {
+      throw UsageError("render: --beacons BEACONS is required with a floor plan");
+    }
+    if (args->floorplan.empty() && !args->beacons.empty()) {
+      throw UsageError("render: --beacons needs the FLOORPLAN they belong to");
+    }
+    auto plan = load_floorplan_or_builtin(args->floorplan);
+    const auto beacons = load_beacons_or_builtin(args->beacons, plan);
+    Progress progress(global, "render");
+    progress.update(0.0, "coverage");
+    const coverage::Scene scene(std::move(plan));
+    const auto exact = coverage::exact_coverage(scene, beacons);
+    progress.update(0.4, "grid");
+    const auto grid = coverage::coverage_grid(scene, beacons, exact.beacon_regions, coverage_options.cell_m);
+    progress.update(0.8, "drawing");
+    const auto map = render::render_map(scene, beacons, exact, grid, options);
+    progress.done();
+    if (!map.ok()) {
+      if (map.failure == render::RenderedMap::Failure::backend) throw std::runtime_error(map.error);
+      throw UsageError(map.error);
+    }
+    write_outputs(dir.string(), {{png.filename().string(), map.png}, {sidecar.filename().string(), map.sidecar_json}});
+    std::cout << png.string() << ": " << map.image.width << " x " << map.image.height << " pixels";
+    if (options.view == render::View::top) std::cout << ", " << options.px_per_m << " px/m";
+    std::cout << "; transform in " << sidecar.string() << "\n";
+    return 0;
+  };
+}
+
+}  // namespace
+
+SAPPO_REGISTER_COMMAND(30, add_render_command);
+
+}  // namespace sappo::cli
