@@ -6,6 +6,7 @@
 // milliseconds, and GL draws the result as one texture.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "views.hpp"
 
@@ -14,35 +15,23 @@ namespace {
 
 using coverage::GridSpec;
 
-// Colour of each coverage cell for the hdop and error layers. Cells outside the navigable
-// region take the colour of a navigable neighbour (up to three cells away), so that a sample
-// inside the exact region but nearest to a cell just outside it never shows a foreign colour.
-std::vector<Rgba> cell_colours(const coverage::CoverageGrid& g, double hdop_max) {
-  const std::size_t n = g.grid.size();
-  std::vector<Rgba> colour(n, palette::few_beacons);
-  std::vector<std::uint8_t> known(n, 0);
-  for (std::size_t c = 0; c < n; ++c) {
-    if (g.room[c] < 0 || !g.navigable[c]) continue;
-    known[c] = 1;
-    if (g.localizable[c]) colour[c] = palette::for_hdop(static_cast<double>(g.hdop[c]), hdop_max);
-    else if (g.ambiguous[c]) colour[c] = palette::ambiguous_base;
-    else if (g.count[c] < 2) colour[c] = palette::few_beacons;
-    else colour[c] = palette::poor_geometry;
-  }
-  const int nx = g.grid.nx, ny = g.grid.ny;
+// Copies each known cell's value into unknown neighbours, three rings deep, neighbours in a
+// fixed order so that every run gives the same field.
+template <class T>
+void grow(const GridSpec& g, std::vector<T>& value, std::vector<std::uint8_t>& known) {
   for (int pass = 0; pass < 3; ++pass) {
     std::vector<std::uint8_t> next = known;
-    for (int j = 0; j < ny; ++j) {
-      for (int i = 0; i < nx; ++i) {
-        const std::size_t c = g.grid.index(i, j);
+    for (int j = 0; j < g.ny; ++j) {
+      for (int i = 0; i < g.nx; ++i) {
+        const std::size_t c = g.index(i, j);
         if (known[c]) continue;
-        const int di[] = {-1, 1, 0, 0}, dj[] = {0, 0, -1, 1};  // a fixed order: same result every run
+        const int di[] = {-1, 1, 0, 0}, dj[] = {0, 0, -1, 1};
         for (int k = 0; k < 4; ++k) {
           const int a = i + di[k], b = j + dj[k];
-          if (a < 0 || b < 0 || a >= nx || b >= ny) continue;
-          const std::size_t o = g.grid.index(a, b);
+          if (a < 0 || b < 0 || a >= g.nx || b >= g.ny) continue;
+          const std::size_t o = g.index(a, b);
           if (!known[o]) continue;
-          colour[c] = colour[o];
+          value[c] = value[o];
           next[c] = 1;
           break;
         }
@@ -50,17 +39,38 @@ std::vector<Rgba> cell_colours(const coverage::CoverageGrid& g, double hdop_max)
     }
     known.swap(next);
   }
-  return colour;
 }
 
-// For each sample column (or row), the coverage cell column (row) under its centre, or −1.
-std::vector<int> cell_lines(double sample_origin, double sample_cell, int samples, double grid_origin,
-                            double grid_cell, int cells) {
-  std::vector<int> out(static_cast<std::size_t>(samples));
+// HDOP where two or more beacons hear the cell centre, grown into the cells around so that
+// the samples just inside the exact two-beacon region, whose nearest centres lie outside it,
+// interpolate between real values. NaN where nothing is known.
+std::vector<float> hdop_field(const coverage::CoverageGrid& g) {
+  const std::size_t n = g.grid.size();
+  std::vector<float> value(n, std::numeric_limits<float>::quiet_NaN());
+  std::vector<std::uint8_t> known(n, 0);
+  for (std::size_t c = 0; c < n; ++c) {
+    if (g.room[c] >= 0 && g.navigable[c] && g.count[c] >= 2) {
+      value[c] = g.hdop[c];  // +inf where the geometry is singular: poor geometry
+      known[c] = 1;
+    }
+  }
+  grow(g.grid, value, known);
+  return value;
+}
+
+// For each sample column (or row), the coverage cell column (row) under its centre, or −1,
+// and the position in cell units from the first cell centre, for interpolation.
+struct CellLine {
+  int cell = -1;
+  double at = 0.0;
+};
+std::vector<CellLine> cell_lines(double sample_origin, double sample_cell, int samples, double grid_origin,
+                                 double grid_cell, int cells) {
+  std::vector<CellLine> out(static_cast<std::size_t>(samples));
   for (int k = 0; k < samples; ++k) {
-    const double at = sample_origin + (k + 0.5) * sample_cell;
-    const int c = static_cast<int>(std::floor((at - grid_origin) / grid_cell));
-    out[static_cast<std::size_t>(k)] = c >= 0 && c < cells ? c : -1;
+    const double u = (sample_origin + (k + 0.5) * sample_cell - grid_origin) / grid_cell;
+    const int c = static_cast<int>(std::floor(u));
+    out[static_cast<std::size_t>(k)] = {c >= 0 && c < cells ? c : -1, u - 0.5};
   }
   return out;
 }
@@ -71,14 +81,29 @@ std::vector<Rgba> floor_texels(const MapInputs& in, Layer layer, const GridSpec&
                                int hatch_width, Rgba outside) {
   std::vector<Rgba> out(samples.size(), outside);
   const auto& cg = in.grid.grid;
-  const std::vector<int> col = cell_lines(samples.origin.x, samples.cell, samples.nx, cg.origin.x, cg.cell, cg.nx);
-  const std::vector<int> row = cell_lines(samples.origin.y, samples.cell, samples.ny, cg.origin.y, cg.cell, cg.ny);
+  const auto col = cell_lines(samples.origin.x, samples.cell, samples.nx, cg.origin.x, cg.cell, cg.nx);
+  const auto row = cell_lines(samples.origin.y, samples.cell, samples.ny, cg.origin.y, cg.cell, cg.ny);
   auto cell_at = [&](int i, int j) -> long {
-    const int a = col[static_cast<std::size_t>(i)], b = row[static_cast<std::size_t>(j)];
+    const int a = col[static_cast<std::size_t>(i)].cell, b = row[static_cast<std::size_t>(j)].cell;
     return a < 0 || b < 0 ? -1 : static_cast<long>(cg.index(a, b));
   };
-  const std::vector<Rgba> cells = layer == Layer::count ? std::vector<Rgba>() : cell_colours(in.grid, in.scene.system().hdop_max);
-
+  const double hdop_max = in.scene.system().hdop_max;
+  const std::vector<float> hdop = layer == Layer::count ? std::vector<float>() : hdop_field(in.grid);
+  // HDOP at a sample, bilinear between the four cell centres around it (a smooth HDOP = max
+  // contour at any scale); the nearest known value where a neighbour is unknown.
+  auto hdop_at = [&](int i, int j, long nearest) {
+    if (cg.nx < 2 || cg.ny < 2) return static_cast<double>(hdop[static_cast<std::size_t>(nearest)]);
+    const double u = col[static_cast<std::size_t>(i)].at, v = row[static_cast<std::size_t>(j)].at;
+    const int a = std::clamp(static_cast<int>(std::floor(u)), 0, cg.nx - 2);
+    const int b = std::clamp(static_cast<int>(std::floor(v)), 0, cg.ny - 2);
+    const double fu = std::clamp(u - a, 0.0, 1.0), fv = std::clamp(v - b, 0.0, 1.0);
+    const double h00 = hdop[cg.index(a, b)], h10 = hdop[cg.index(a + 1, b)];
+    const double h01 = hdop[cg.index(a, b + 1)], h11 = hdop[cg.index(a + 1, b + 1)];
+    if (!(std::isfinite(h00) && std::isfinite(h10) && std::isfinite(h01) && std::isfinite(h11))) {
+      return static_cast<double>(hdop[static_cast<std::size_t>(nearest)]);
+    }
+    return (h00 * (1 - fu) + h10 * fu) * (1 - fv) + (h01 * (1 - fu) + h11 * fu) * fv;
+  };
   std::vector<std::uint8_t> ambiguous_rooms(in.scene.room_count(), 0);
   for (std::size_t c = 0; c < cg.size(); ++c) {
     if (in.grid.ambiguous[c] && in.grid.room[c] >= 0) ambiguous_rooms[static_cast<std::size_t>(in.grid.room[c])] = 1;
@@ -97,7 +122,7 @@ std::vector<Rgba> floor_texels(const MapInputs& in, Layer layer, const GridSpec&
     sub.cell = samples.cell;
     sub.nx = i1 - i0;
     sub.ny = j1 - j0;
-    // Calls paint(colour&, i, j) for the samples inside the region, (i, j) on the full grid.
+    // Calls paint(texel, i, j) for the samples inside the region, (i, j) on the full grid.
     auto each = [&](const geometry::Region& region, auto&& paint) {
       if (region.empty()) return;
       const coverage::CellMask mask = coverage::rasterize(region, sub);
@@ -116,9 +141,17 @@ std::vector<Rgba> floor_texels(const MapInputs& in, Layer layer, const GridSpec&
       each(navigable, flat(palette::count[0]));
       for (std::size_t k = 0; k < 3; ++k) each(in.exact.room_levels[r][k], flat(palette::count[k + 1]));
     } else {
-      each(navigable, [&](Rgba& texel, int i, int j) {
+      // Fewer than two beacons: exact, from the k-levels. Within two: the grid's verdicts.
+      each(navigable, flat(palette::few_beacons));
+      each(in.exact.room_levels[r][1], [&](Rgba& texel, int i, int j) {
         const long c = cell_at(i, j);
-        texel = c < 0 ? palette::few_beacons : cells[static_cast<std::size_t>(c)];
+        if (c < 0 || std::isnan(hdop[static_cast<std::size_t>(c)])) return;
+        if (in.grid.ambiguous[static_cast<std::size_t>(c)]) {
+          texel = palette::ambiguous_base;
+          return;
+        }
+        const double h = hdop_at(i, j, c);
+        texel = h <= hdop_max ? palette::for_hdop(h, hdop_max) : palette::poor_geometry;
       });
     }
     if (hatch_period > 0 && ambiguous_rooms[r]) {

@@ -385,8 +385,10 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
   out.image = p.finish();
   out.labels = std::move(labels.boxes);
   nlohmann::ordered_json sidecar = sidecar_head(View::top, o.layer, out.image.width, out.image.height);
-  sidecar["px_per_m"] = s;
-  sidecar["origin_px"] = {to.c0, to.r0};
+  // The origin is a whole pixel by construction; the scale is written as given.
+  if (s == std::round(s)) sidecar["px_per_m"] = static_cast<long>(s);
+  else sidecar["px_per_m"] = s;
+  sidecar["origin_px"] = {static_cast<long>(to.c0), static_cast<long>(to.r0)};
   sidecar["y_down"] = true;
   out.sidecar_json = sidecar.dump(2) + "\n";
   return out;

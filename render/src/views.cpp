@@ -196,8 +196,8 @@ int legend(Painter* painter, Labeller* labeller, const Fonts& fonts, const Legen
   if (spec.layer == Layer::count) {
     header("Beacons that hear the robot");
     row("none", flat(palette::count[0]));
-    row("one: a range, no position", flat(palette::count[1]));
-    row("two: a position fix", flat(palette::count[2]));
+    row("one: a range, not a fix", flat(palette::count[1]));
+    row("two: enough for a fix", flat(palette::count[2]));
     row("three or more", flat(palette::count[3]));
   } else {
     const bool error = spec.layer == Layer::error;

@@ -68,7 +68,8 @@ std::string layer_caption(Layer layer);
 
 // The floor at every sample of `samples` (RGBA, rows bottom first like the grid): each room out
 // of the robot's reach, its navigable part by the layer (count: the exact k-level regions;
-// hdop, error: the colour of the grid cell under the sample), mirror ambiguity hatched with
+// hdop, error: the exact two-beacon region, inside it the HDOP interpolated between the grid's
+// cell centres, or the grid cell's ambiguity), mirror ambiguity hatched with
 // lines `hatch_period` samples apart and `hatch_width` wide (period 0: none), and `outside`
 // beyond every room. A sample is inside a region when its centre is (coverage::rasterize), so
 // that drawing one texel per sample of the supersampled picture, and box-filtering it, gives
