@@ -144,6 +144,8 @@ class Localizer {
       : deployment_(&deployment), options_(options) {
     valid_ = deployment.IsValid(nullptr) && options.IsValid(nullptr);
     receiver_apothem_ = deployment.receivers.apothem();
+    inverse_sigma_ = T(1) / options.sigma_range_m;
+    inverse_variance_ = inverse_sigma_ * inverse_sigma_;
     ring_mean_apothem_ = deployment.ring.mean_apothem();
     const int emitters = deployment.ring.emitter_count();
     per_emitter_ = deployment.ring.gap_m > T(0) && emitters > 1 && emitters <= kMaxEmitters;
@@ -216,7 +218,7 @@ class Localizer {
       fix->room = deployment_->room_at(fix->position, last_room_);
       if (fix->usable()) {
         const T trace = fix->covariance.trace();
-        fix->hdop = std::sqrt(trace) / options_.sigma_range_m;
+        fix->hdop = std::sqrt(trace) * inverse_sigma_;
       }
     }
     if (fix->usable()) {
@@ -278,11 +280,13 @@ class Localizer {
     if (!project_to_floor(slant, s.dh_m, &horizontal)) return ReadingStatus::kBelowHeight;
     const T apothems = ring_mean_apothem_ + receiver_apothem_;
     if (has_last_ && options_.max_speed_mps > T(0)) {
-      const T predicted = norm(last_position_ - site.position_m);
+      // |range − |last − beacon|| > allowed, on squares (no square root per reading).
+      const T predicted2 = squared_norm(last_position_ - site.position_m);
       const T dt = t_s > last_t_ ? t_s - last_t_ : T(0);
-      const T change = horizontal + apothems - predicted;
       const T allowed = options_.max_speed_mps * dt + options_.gate_margin_m;
-      if (change > allowed || -change > allowed) return ReadingStatus::kGated;
+      const T hi = horizontal + apothems + allowed;
+      const T lo = horizontal + apothems - allowed;
+      if (predicted2 > hi * hi || (lo > T(0) && predicted2 < lo * lo)) return ReadingStatus::kGated;
     }
     if (s.has_reading && t_s - s.last_reading_s > options_.filter_reset_s) reset_filter(s);
     s.has_reading = true;
@@ -295,8 +299,7 @@ class Localizer {
     }
     // Variance of the horizontal range: the slant's, scaled by (s/b)² through eq. 14.
     const T ratio = horizontal > T(1e-3) * slant ? horizontal / slant : T(1e-3);
-    const T sigma = options_.sigma_range_m;
-    obs_[slot] = {site.position_m, horizontal + apothems, ratio * ratio / (sigma * sigma)};
+    obs_[slot] = {site.position_m, horizontal + apothems, ratio * ratio * inverse_variance_};
     horizontal_[slot] = horizontal;
     index_[slot] = b;
     return ReadingStatus::kUsed;
@@ -365,8 +368,30 @@ class Localizer {
     }
     fix->status = status;
     fix->position = ci.roots[chosen];
-    range_covariance(obs_, 2, fix->position, &fix->covariance);
-    fix->final_cost = final_cost(2, fix->position);
+    if (ci.kind == CircleCase::kTwoPoints) {
+      // On both circles: no residual, and the Jacobian rows need no square root.
+      Sym2<T> a;
+      for (int j = 0; j < 2; ++j) {
+        const Vec2<T> u = (T(1) / obs_[j].range_m) * (fix->position - obs_[j].beacon);
+        a.xx += obs_[j].weight * u.x * u.x;
+        a.xy += obs_[j].weight * u.x * u.y;
+        a.yy += obs_[j].weight * u.y * u.y;
+      }
+      a.invert(&fix->covariance);
+      fix->initial_cost = fix->final_cost = T(0);
+    } else {
+      covariance_and_cost(2, fix);
+    }
+  }
+
+  // The Cramér-Rao covariance and the cost at a position found without least squares.
+  void covariance_and_cost(int m, Fix<T, L>* fix) const {
+    Vec2<T> g;
+    Sym2<T> a;
+    const Vec2<T> ref = obs_[0].beacon;
+    fix->final_cost = detail::evaluate_ranges(obs_, m, ref, fix->position - ref, &g, &a);
+    fix->initial_cost = fix->final_cost;
+    a.invert(&fix->covariance);
   }
 
   // Three or more: least squares from the closed-form start. Beacons on one line leave the
@@ -426,15 +451,6 @@ class Localizer {
     }
   }
 
-  T final_cost(int m, Vec2<T> p) const {
-    T cost = T(0);
-    for (int j = 0; j < m; ++j) {
-      const T r = norm(p - obs_[j].beacon) - obs_[j].range_m;
-      cost += obs_[j].weight * r * r;
-    }
-    return cost / T(2);
-  }
-
   // With a gap between the ring's halves and a known heading: each range gets the modified
   // apothem of the emitter that faces its beacon from the first solution, and the fix is
   // solved again from there.
@@ -452,8 +468,7 @@ class Localizer {
       // The root on the side of the first solution.
       const bool second = squared_norm(ci.roots[1] - first) < squared_norm(ci.roots[0] - first);
       fix->position = ci.roots[second ? 1 : 0];
-      range_covariance(obs_, 2, fix->position, &fix->covariance);
-      fix->final_cost = final_cost(2, fix->position);
+      covariance_and_cost(2, fix);
     } else {
       least_squares(m, fix);
     }
@@ -464,6 +479,8 @@ class Localizer {
   bool valid_ = false;
   T receiver_apothem_ = T(0);
   T ring_mean_apothem_ = T(0);
+  T inverse_sigma_ = T(1);     // 1/sigma_range_m
+  T inverse_variance_ = T(1);  // of a range, 1/sigma_range_m²
   bool per_emitter_ = false;
   T emitter_apothem_[kMaxEmitters] = {};
   BeaconState beacons_[L::kMaxBeacons];

@@ -35,42 +35,53 @@ struct CircleIntersection {
 };
 
 // Circles (c1, r1) and (c2, r2). Roots closer together than 2·tangent_tolerance_m count as one
-// (kTangent). Computed relative to c1, with h² = (r1 − a)(r1 + a), to keep float precision.
+// (kTangent). Relative to c1 and without normalising c2 − c1: with D² = |c2 − c1|², the roots
+// are c1 + (a'·(c2 − c1) ± h'·perp(c2 − c1)) / D², where a' = (D² + r1² − r2²)/2 and
+// 4h'² = ((r1 + r2)² − D²)(D² − (r1 − r2)²) (Heron's product, free of cancellation): one square
+// root and one division, which is what a two-beacon fix costs.
 template <class T>
 CircleIntersection<T> intersect_circles(Vec2<T> c1, T r1, Vec2<T> c2, T r2,
                                         T tangent_tolerance_m = T(0)) {
   CircleIntersection<T> out;
   const Vec2<T> d = c2 - c1;
-  const T dist = norm(d);
-  if (!(dist > T(0))) {
+  const T d2 = squared_norm(d);
+  if (!(d2 > T(0))) {
     out.kind = CircleCase::kConcentric;
     out.roots[0] = out.roots[1] = c1;
     return out;
   }
-  const Vec2<T> u = (T(1) / dist) * d;
-  const Vec2<T> left{-u.y, u.x};
-  T along;  // distance from c1 along u of the radical line, or of the gap's middle
-  if (dist > r1 + r2) {
-    out.kind = CircleCase::kApart;
-    out.gap_m = dist - r1 - r2;
-    along = r1 + out.gap_m / T(2);
-  } else if (dist < (r1 > r2 ? r1 - r2 : r2 - r1)) {
-    out.kind = CircleCase::kNested;
-    out.gap_m = (r1 > r2 ? r1 - r2 : r2 - r1) - dist;
-    along = r1 > r2 ? r1 - out.gap_m / T(2) : -(r1 + out.gap_m / T(2));
-  } else {
-    along = (dist * dist + (r1 - r2) * (r1 + r2)) / (T(2) * dist);
-    const T h2 = (r1 - along) * (r1 + along);
-    const T h = h2 > T(0) ? std::sqrt(h2) : T(0);
-    if (h > tangent_tolerance_m) {
-      out.kind = CircleCase::kTwoPoints;
-      out.roots[0] = c1 + along * u + h * left;
-      out.roots[1] = c1 + along * u - h * left;
-      return out;
+  const T sum = r1 + r2;
+  const T diff = r1 - r2;
+  if (d2 > sum * sum || d2 < diff * diff) {
+    // No crossing: the point on the line of centres in the middle of the gap.
+    const T dist = std::sqrt(d2);
+    T along;
+    if (dist > sum) {
+      out.kind = CircleCase::kApart;
+      out.gap_m = dist - sum;
+      along = r1 + out.gap_m / T(2);
+    } else {
+      out.kind = CircleCase::kNested;
+      out.gap_m = (diff > T(0) ? diff : -diff) - dist;
+      along = diff > T(0) ? r1 - out.gap_m / T(2) : -(r1 + out.gap_m / T(2));
     }
-    out.kind = CircleCase::kTangent;
+    out.roots[0] = out.roots[1] = c1 + (along / dist) * d;
+    return out;
   }
-  out.roots[0] = out.roots[1] = c1 + along * u;
+  const T inv = T(1) / d2;
+  const T a = (d2 + sum * diff) / T(2);                  // along·D
+  const T q = (sum * sum - d2) * (d2 - diff * diff);      // (2·h·D)², ≥ 0 here
+  const T h = std::sqrt(q > T(0) ? q : T(0)) / T(2);      // h·D
+  const Vec2<T> base = c1 + (a * inv) * d;
+  if (h * h > tangent_tolerance_m * tangent_tolerance_m * d2 && h > T(0)) {
+    const Vec2<T> offset = (h * inv) * Vec2<T>{-d.y, d.x};
+    out.kind = CircleCase::kTwoPoints;
+    out.roots[0] = base + offset;
+    out.roots[1] = base - offset;
+    return out;
+  }
+  out.kind = CircleCase::kTangent;
+  out.roots[0] = out.roots[1] = base;
   return out;
 }
 
@@ -102,7 +113,8 @@ struct Sym2 {
       *out = {inf, T(0), inf};
       return false;
     }
-    *out = {yy / d, -xy / d, xx / d};
+    const T inv = T(1) / d;
+    *out = {yy * inv, -xy * inv, xx * inv};
     return true;
   }
 };
