@@ -22,11 +22,21 @@ Painter::Painter(RenderTarget& target, int width, int height, int supersample)
     : target_(target), width_(width), height_(height), ss_(supersample) {
   if (!target_.bind(width * supersample, height * supersample, &error_)) return;
   if (!gl_.load(target_, &error_)) return;
-  gl_.Disable(GL_DITHER);  // dithering would make flat colours vary with position
-  gl_.Disable(GL_CULL_FACE);
-  gl_.Disable(GL_LIGHTING);
+  // Every state a drawing may change, set afresh: the context outlives the picture, and the
+  // next one must not depend on what came before (a depth mask left off would keep the old
+  // depth buffer through the clear below).
+  for (const GLenum cap : {GL_DITHER, GL_CULL_FACE, GL_LIGHTING, GL_BLEND, GL_SCISSOR_TEST, GL_STENCIL_TEST,
+                           GL_ALPHA_TEST, GL_TEXTURE_2D, GL_DEPTH_TEST}) {
+    gl_.Disable(cap);  // dithering, in particular, would make flat colours vary with position
+  }
+  gl_.ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  gl_.DepthMask(GL_TRUE);
+  gl_.StencilMask(0xFF);
+  gl_.LineWidth(1.f);
   gl_.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   gl_.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl_.DisableClientState(GL_COLOR_ARRAY);
+  gl_.DisableClientState(GL_TEXTURE_COORD_ARRAY);
   gl_.EnableClientState(GL_VERTEX_ARRAY);
   gl_.ClearStencil(0);
   gl_.ClearDepth(1.0);

@@ -266,16 +266,23 @@ TEST(RenderTopView, LabelsAreDrawnWhereTheyAreSaidToBe) {
 
 TEST(RenderTopView, SameInputsGiveTheSameBytes) {
   const Case& h = house();
-  for (const auto layer : {render::Layer::count, render::Layer::error}) {
-    render::MapOptions options;
-    options.layer = layer;
-    const auto first = draw(h, options);
-    // A second renderer: a fresh GL context, fresh fonts.
-    render::MapRenderer other;
-    const auto second = other.render(h.scene, h.beacons, h.exact, h.grid, options);
-    ASSERT_TRUE(second.ok()) << second.error;
-    EXPECT_TRUE(first.png == second.png) << "layer " << render::to_string(layer);
-    EXPECT_EQ(first.sidecar_json, second.sidecar_json);
+  render::MapOptions count, error, view;
+  error.layer = render::Layer::error;
+  view.view = render::View::perspective;
+  view.width = 640;
+  view.height = 480;
+  // One renderer draws the three in turn; a fresh one (new GL context, new fonts) each alone,
+  // in the opposite order: neither the run nor what the context drew before may matter.
+  std::vector<render::RenderedMap> in_turn;
+  for (const auto* o : {&count, &error, &view}) in_turn.push_back(draw(h, *o));
+  const std::vector<const render::MapOptions*> reversed{&view, &error, &count};
+  for (std::size_t k = 0; k < reversed.size(); ++k) {
+    render::MapRenderer fresh;
+    const auto alone = fresh.render(h.scene, h.beacons, h.exact, h.grid, *reversed[k]);
+    ASSERT_TRUE(alone.ok()) << alone.error;
+    const auto& first = in_turn[in_turn.size() - 1 - k];
+    EXPECT_TRUE(first.png == alone.png) << "map " << k << " of the reversed order";
+    EXPECT_EQ(first.sidecar_json, alone.sidecar_json);
   }
 }
 
