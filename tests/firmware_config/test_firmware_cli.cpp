@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "plans.hpp"
 #include "support.hpp"
 #include "sappo/geometry/plan_file.hpp"
 
@@ -17,14 +18,6 @@ std::string write_plan(const std::string& dir, const PlanFile& plan, const std::
   const std::string path = dir + "/" + name;
   write_file(path, geometry::plan_to_json(plan));
   return path;
-}
-
-PlanFile example_plan() {
-  PlanFile plan;
-  plan.floorplan = example_house();
-  plan.beacons = example_beacons(plan.floorplan);
-  plan.tool_version = "0.1.0";
-  return plan;
 }
 
 int count_files(const std::string& dir) {
@@ -80,15 +73,7 @@ void expect_refused(const std::vector<std::string>& args, const std::string& out
 
 TEST(FirmwareCli, MoreBeaconsThanTheIdSpaceIsRefused) {
   const std::string dir = temp_dir("fw-cli");
-  PlanFile plan;
-  plan.floorplan = plan_from_json({{"format", "sappo-floorplan"}, {"version", 1}, {"name", "hall"},
-                                   {"rooms", {{{"id", "hall"}, {"polygon", {{0, 0}, {17, 0}, {17, 17}, {0, 17}}}}}}});
-  nlohmann::json beacons = nlohmann::json::array();
-  for (int i = 0; i < 255; ++i) {
-    beacons.push_back({{"id", "B" + std::to_string(i)}, {"room", "hall"}, {"x", 1 + i % 16},
-                       {"y", 1 + i / 16}, {"yaw_deg", 0}, {"arc_deg", 360}});
-  }
-  plan.beacons = beacons_from_json(beacons, plan.floorplan);
+  const PlanFile plan = crowded_plan(255);
   const std::string path = write_plan(dir, plan);
   expect_refused({"firmware", path, "-o", dir + "/out"}, dir + "/out",
                  path + ": beacons[254]: beacon 255 of 255: radio ids are one byte");
@@ -97,11 +82,7 @@ TEST(FirmwareCli, MoreBeaconsThanTheIdSpaceIsRefused) {
 
 TEST(FirmwareCli, PositionsBeyondTheHeadersIntegersAreRefused) {
   const std::string dir = temp_dir("fw-cli");
-  const double x0 = 2147480.0;  // + 5 m passes int32 millimetres
-  PlanFile plan;
-  plan.floorplan = plan_from_json({{"format", "sappo-floorplan"}, {"version", 1}, {"name", "far"},
-                                   {"rooms", {{{"id", "r"}, {"polygon", {{x0, 0}, {x0 + 5, 0}, {x0 + 5, 4}, {x0, 4}}}}}}});
-  plan.beacons = beacons_from_json({{{"id", "A"}, {"room", "r"}, {"x", x0}, {"y", 0}, {"yaw_deg", 45}}}, plan.floorplan);
+  const PlanFile plan = far_plan(2147480.0);  // + 5 m passes int32 millimetres
   const std::string path = write_plan(dir, plan);
   expect_refused({"firmware", path, "-o", dir + "/out"}, dir + "/out",
                  path + ": floorplan.rooms[0].polygon[1]: x 2147485 is beyond the headers' int32 range");

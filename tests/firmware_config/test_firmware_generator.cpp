@@ -10,6 +10,7 @@
 #include "sappo/firmware_config/deployment.hpp"
 #include "sappo/firmware_config/firmware.hpp"
 #include "sappo/firmware_config/radio.hpp"
+#include "plans.hpp"
 #include "support.hpp"
 
 namespace sappo::test {
@@ -18,15 +19,6 @@ namespace {
 using firmware_config::FirmwareOptions;
 using firmware_config::generate_firmware;
 using geometry::PlanFile;
-
-PlanFile example_plan() {
-  PlanFile plan;
-  plan.floorplan = example_house();
-  plan.beacons = example_beacons(plan.floorplan);
-  plan.floorplan.source = "plan.json";
-  plan.tool_version = "0.1.0";
-  return plan;
-}
 
 // The #define NAME VALUE lines of a header, values without their integer suffixes/parentheses.
 std::map<std::string, std::string> defines(const std::string& text) {
@@ -225,25 +217,6 @@ TEST(FirmwareGenerator, HostDeploymentHoldsTheHeadersNumbers) {
   EXPECT_FALSE(localizer.has_fix());
 }
 
-// A 16 × 16 m hall with 360° beacons on a 1 m grid.
-PlanFile crowded_plan(int beacons) {
-  PlanFile plan;
-  plan.floorplan = plan_from_json({{"format", "sappo-floorplan"}, {"version", 1}, {"name", "hall"},
-                                   {"rooms", {{{"id", "hall"}, {"polygon", {{0, 0}, {17, 0}, {17, 17}, {0, 17}}}}}}});
-  plan.floorplan.source = "crowded.json";
-  for (int i = 0; i < beacons; ++i) {
-    geometry::Beacon b;
-    b.id = "B" + std::to_string(i);
-    b.room = "hall";
-    b.x = 1 + i % 16;
-    b.y = 1 + i / 16;
-    b.arc_deg = 360;
-    b.power = geometry::Power::battery;
-    plan.beacons.push_back(b);
-  }
-  return plan;
-}
-
 TEST(FirmwareGenerator, MoreBeaconsThanTheIdSpaceIsAnError) {
   EXPECT_TRUE(generate_firmware(crowded_plan(254)).ok());
   const auto out = generate_firmware(crowded_plan(255));
@@ -254,15 +227,6 @@ TEST(FirmwareGenerator, MoreBeaconsThanTheIdSpaceIsAnError) {
   EXPECT_NE(out.error->message.find("at most 254 beacons"), std::string::npos) << out.error->message;
   auto dep = std::make_unique<firmware_config::HostDeployment>();
   EXPECT_EQ(firmware_config::build_deployment(crowded_plan(255), dep.get())->path, "beacons[254]");
-}
-
-PlanFile far_plan(double x0) {
-  PlanFile plan;
-  plan.floorplan = plan_from_json({{"format", "sappo-floorplan"}, {"version", 1}, {"name", "far"},
-                                   {"rooms", {{{"id", "r"}, {"polygon", {{x0, 0}, {x0 + 5, 0}, {x0 + 5, 4}, {x0, 4}}}}}}});
-  plan.floorplan.source = "far.json";
-  plan.beacons = beacons_from_json({{{"id", "A"}, {"room", "r"}, {"x", x0}, {"y", 0}, {"yaw_deg", 45}}}, plan.floorplan);
-  return plan;
 }
 
 TEST(FirmwareGenerator, CoordinatesBeyondTheInt32MillimetreRangeAreAnError) {

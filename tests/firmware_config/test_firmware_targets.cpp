@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <regex>
 
+#include "plans.hpp"
 #include "support.hpp"
 #include "sappo/geometry/plan_file.hpp"
 
@@ -53,11 +54,7 @@ class FirmwareTargets : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new std::string(temp_dir("fw-targets"));
-    geometry::PlanFile plan;
-    plan.floorplan = example_house();
-    plan.beacons = example_beacons(plan.floorplan);
-    plan.tool_version = "0.1.0";
-    write_file(*dir_ + "/plan.json", geometry::plan_to_json(plan));
+    write_file(*dir_ + "/plan.json", geometry::plan_to_json(example_plan()));
     const auto r = run_sappo({"firmware", *dir_ + "/plan.json", "-o", *dir_ + "/fw"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
