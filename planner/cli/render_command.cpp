@@ -88,6 +88,13 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
     if (fs::is_directory(png)) throw UsageError(args->output + ": is a directory");
     fs::path sidecar = png;
     sidecar.replace_extension(".json");
+    // `sappo render house.json ... -o house.png` must not replace the floor plan by the sidecar.
+    for (const std::string* input : {&args->floorplan, &args->beacons}) {
+      std::error_code ec;
+      if (!input->empty() && fs::equivalent(*input, sidecar, ec)) {
+        throw UsageError(args->output + ": its sidecar " + sidecar.string() + " would overwrite the input " + *input);
+      }
+    }
 
     if (!args->floorplan.empty() && args->beacons.empty()) {
       throw UsageError("render: --beacons BEACONS is required with a floor plan");

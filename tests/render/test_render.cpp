@@ -444,6 +444,7 @@ TEST(RenderCli, BadFlagsAndPathsAreUsageErrorsThatWriteNothing) {
       {{"-o", ok, "--view", "3d", "--layer", "error"}, "--layer"},
       {{"-o", ok, "--width", "800"}, "--width"},
       {{"-o", ok, "--font-dir", f.dir}, "fonts-dejavu-core"},
+      {{"-o", f.dir + "/room.png"}, "would overwrite the input"},  // room.json is the floor plan
   };
   for (const auto& [extra, message] : cases) {
     std::vector<std::string> args{"render", f.plan, "--beacons", f.beacons};
@@ -456,6 +457,8 @@ TEST(RenderCli, BadFlagsAndPathsAreUsageErrorsThatWriteNothing) {
     EXPECT_EQ(f.outputs(), std::vector<std::string>{"taken.png"}) << shown;
   }
   EXPECT_FALSE(fs::exists("/proc/map.png"));
+  EXPECT_FALSE(fs::exists(f.dir + "/room.png"));
+  EXPECT_NE(read_file(f.plan).find("sappo-floorplan"), std::string::npos);
 }
 
 }  // namespace
