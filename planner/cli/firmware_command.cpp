@@ -12,8 +12,10 @@ namespace sappo::cli {
 
 namespace {
 
-template <class T>
-T take_loaded(geometry::Loaded<T>&& loaded) {
+// A plan file, its warnings on stderr, its error as a UsageError (as common.cpp's loaders do
+// for floor plans and beacons).
+geometry::PlanFile load_plan_or_fail(const std::string& path) {
+  auto loaded = geometry::load_plan(path);
   for (const auto& w : loaded.warnings) std::cerr << "sappo: warning: " << w.str() << "\n";
   if (!loaded.ok()) throw UsageError(loaded.error->str());
   return std::move(*loaded.value);
@@ -57,10 +59,10 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
 
     geometry::PlanFile plan;
     if (args->beacons.empty()) {
-      plan = take_loaded(geometry::load_plan(args->plan));
+      plan = load_plan_or_fail(args->plan);
     } else {
-      plan.floorplan = take_loaded(geometry::load_floorplan(args->plan));
-      plan.beacons = take_loaded(geometry::load_beacons(args->beacons, plan.floorplan));
+      plan.floorplan = load_floorplan_or_builtin(args->plan);
+      plan.beacons = load_beacons_or_builtin(args->beacons, plan.floorplan);
       plan.floorplan_file = args->plan;
       options.plan_label = args->plan + " + " + args->beacons;
     }
