@@ -166,9 +166,14 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
   spec.hdop_max = system.hdop_max;
   spec.sigma_mm = sigma_mm;
   spec.ceiling_m = system.ceiling_height_m;
-  if (!in.beacons.empty()) {
-    spec.blind_radius_m = coverage::blind_radius(in.beacons.front(), system);
-    spec.arc_deg = in.beacons.front().arc_deg;
+  // The legend gives a beacon's arc and blind radius when all beacons share them.
+  for (const auto& b : in.beacons) {
+    const double r = coverage::blind_radius(b, system);
+    const double r0 = coverage::blind_radius(in.beacons.front(), system);
+    if (std::fabs(r - r0) > 0.005) spec.blind_radius_m = 0.0;
+    else if (spec.blind_radius_m > 0.0) spec.blind_radius_m = r0;
+    if (b.arc_deg != in.beacons.front().arc_deg) spec.arc_deg = 0.0;
+    else if (spec.arc_deg > 0.0) spec.arc_deg = b.arc_deg;
   }
   constexpr int kFooter = 40;
   const int title_w = std::max(fonts.width(title, kTitlePx, true), fonts.width(subtitle, kSubtitlePx, false));

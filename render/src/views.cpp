@@ -269,20 +269,27 @@ int legend(Painter* painter, Labeller* labeller, const Fonts& fonts, const Legen
         }
         p->stroke(rect(x0, y0, x1, y1), 1.0, palette::shaded(palette::obstacle(spec.ceiling_m, spec.ceiling_m), 0.8), true);
       });
-  row("beacon, " + format_number(spec.arc_deg, 0) + "\u00b0 arc", [&](double x0, double /*y0*/, double x1, double y1) {
-    const Vec2 c{(x0 + x1) / 2 - 6, y1 + 1};
-    const double half = geometry::deg_to_rad(std::min(spec.arc_deg, 359.0)) / 2;
-    std::vector<Vec2> wedge{c};
-    for (const Vec2 q : arc_points(c, 13.0, -geometry::kPi / 2 - half, 2 * half)) wedge.push_back(q);
-    p->fill({wedge}, palette::beacon);
-    p->stroke(wedge, 1.2, palette::beacon_edge, true);
+  const std::string arc = spec.arc_deg > 0.0 ? format_number(spec.arc_deg, 0) + "\u00b0 arc" : "arc";
+  row("beacon and its " + arc, [&](double x0, double /*y0*/, double x1, double y1) {
+    std::vector<Vec2> symbol;
+    if (spec.arc_deg >= 360.0) {
+      symbol = arc_points({(x0 + x1) / 2, y1 - 6}, 7.0, 0.0, 2 * geometry::kPi, 0.2);
+    } else {
+      // The map's wedge, opening downwards; 90° when the beacons' arcs differ.
+      const Vec2 c{(x0 + x1) / 2, y1 - 13};
+      const double half = geometry::deg_to_rad(spec.arc_deg > 0.0 ? spec.arc_deg : 90.0) / 2;
+      symbol.push_back(c);
+      for (const Vec2 q : arc_points(c, 13.0, geometry::kPi / 2 - half, 2 * half)) symbol.push_back(q);
+    }
+    p->fill({symbol}, palette::beacon);
+    p->stroke(symbol, 1.2, palette::beacon_edge, true);
   });
-  row("blind zone under a beacon (" + format_number(spec.blind_radius_m, 2) + " m)",
-      [&](double x0, double /*y0*/, double x1, double y1) {
-        const Vec2 c{(x0 + x1) / 2, y1 + 4};
-        const auto arc = arc_points(c, 15.0, -geometry::kPi * 0.8, geometry::kPi * 0.6);
-        for (const auto& d : dashes(arc, 4.0, 3.0)) p->stroke(d, 1.3, palette::beacon);
-      });
+  const std::string reach = spec.blind_radius_m > 0.0 ? " (" + format_number(spec.blind_radius_m, 2) + " m)" : "";
+  row("blind zone under a beacon" + reach, [&](double x0, double /*y0*/, double x1, double y1) {
+    const Vec2 c{(x0 + x1) / 2, y1 + 4};
+    const auto outline = arc_points(c, 15.0, -geometry::kPi * 0.8, geometry::kPi * 0.6);
+    for (const auto& d : dashes(outline, 4.0, 3.0)) p->stroke(d, 1.3, palette::beacon);
+  });
   return cy - y;
 }
 

@@ -87,9 +87,9 @@ struct LegendSpec {
   Layer layer = Layer::count;
   double hdop_max = 2.5;
   double sigma_mm = 8.6;       // expected error per unit HDOP
-  double blind_radius_m = 0.93;
+  double blind_radius_m = 0.93;  // 0 when the beacons' differ
   double ceiling_m = 2.5;
-  double arc_deg = 90.0;
+  double arc_deg = 90.0;         // 0 when the beacons' differ
   bool plan_items = true;      // walls, doors, obstacles, beacons
 };
 
