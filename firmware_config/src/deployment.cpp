@@ -27,12 +27,13 @@ std::optional<geometry::Diagnostic> build_deployment(const geometry::PlanFile& p
   out->receivers.faces_per_turn = m.receiver_faces;
   out->receivers.side_m = m.receiver_side_um / 1e6;
   const char* why = nullptr;
-  std::vector<core::Vec2<double>> v;
   for (std::size_t r = 0; r < m.rooms.size(); ++r) {
     const auto& mm = m.rooms[r].vertices_mm;
-    v.clear();
-    for (std::size_t i = 0; i + 1 < mm.size(); i += 2) v.push_back({mm[i] / 1000.0, mm[i + 1] / 1000.0});
-    if (!out->add_room(v.data(), static_cast<int>(v.size()), &why)) {
+    const auto vertex = [&mm](int i) {
+      const auto k = 2 * static_cast<std::size_t>(i);
+      return core::Vec2<double>{mm[k] / 1000.0, mm[k + 1] / 1000.0};
+    };
+    if (!out->add_room_with(static_cast<int>(mm.size() / 2), vertex, &why)) {
       return fail("floorplan.rooms[" + std::to_string(r) + "]", why);
     }
   }

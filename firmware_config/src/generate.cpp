@@ -267,13 +267,11 @@ inline bool load(Deployment<T>* out, const char** error = nullptr) {
   out->receivers.faces_per_turn = SAPPO_RECEIVER_FACES_PER_TURN;
   out->receivers.side_m = T(SAPPO_RECEIVER_SIDE_UM) / T(1000000);
   for (unsigned r = 0; r < SAPPO_DEPLOYMENT_ROOMS; ++r) {
-    sappo::core::Vec2<T> v[SAPPO_DEPLOYMENT_MAX_ROOM_VERTICES];
-    const sappo_room_t& room = sappo_rooms[r];
-    for (unsigned i = 0; i < room.vertex_count; ++i) {
-      v[i] = {T(sappo_room_vertices_mm[room.first_vertex + i][0]) / T(1000),
-              T(sappo_room_vertices_mm[room.first_vertex + i][1]) / T(1000)};
-    }
-    if (!out->add_room(v, room.vertex_count, error)) return false;
+    const int32_t(*v)[2] = sappo_room_vertices_mm + sappo_rooms[r].first_vertex;
+    const auto vertex = [v](int i) {
+      return sappo::core::Vec2<T>{T(v[i][0]) / T(1000), T(v[i][1]) / T(1000)};
+    };
+    if (!out->add_room_with(sappo_rooms[r].vertex_count, vertex, error)) return false;
   }
   for (unsigned i = 0; i < SAPPO_DEPLOYMENT_BEACONS; ++i) {
     const sappo_beacon_t& b = sappo_beacons[i];

@@ -250,8 +250,10 @@ FirmwareModel build(const geometry::PlanFile& plan, const FirmwareOptions& optio
 std::variant<FirmwareModel, geometry::Diagnostic> build_model(
     const geometry::PlanFile& plan, const FirmwareOptions& options,
     std::vector<geometry::Diagnostic>* warnings) {
-  std::string file = plan.floorplan.source;
-  if (file.empty()) file = options.plan_label.empty() ? "(plan)" : options.plan_label;
+  // The paths are the plan's ("beacons[3]", "floorplan.rooms[0]"): name the plan's file.
+  std::string file = !options.plan_label.empty() ? options.plan_label
+                     : !plan.floorplan.source.empty() ? plan.floorplan.source
+                                                      : std::string("(plan)");
   std::vector<Diagnostic> local;
   Converter cv(file, &local);
   std::string why;

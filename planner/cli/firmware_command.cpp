@@ -68,7 +68,19 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
     }
     const auto output = firmware_config::generate_firmware(plan, options);
     for (const auto& w : output.warnings) std::cerr << "sappo: warning: " << w.str() << "\n";
-    if (!output.ok()) throw UsageError(output.error->str());
+    if (!output.ok()) {
+      geometry::Diagnostic refusal = *output.error;
+      if (!args->beacons.empty()) {
+        // Point at the input file the rule is about, with its own path.
+        if (refusal.path.rfind("beacons", 0) == 0) {
+          refusal.file = args->beacons;
+        } else if (refusal.path.rfind("floorplan.", 0) == 0) {
+          refusal.file = args->plan;
+          refusal.path.erase(0, std::string("floorplan.").size());
+        }
+      }
+      throw UsageError(refusal.str());
+    }
     write_outputs(args->out_dir, output.files);
     if (!global.quiet) {
       std::cout << "sappo firmware: wrote " << plan.beacons.size()

@@ -89,6 +89,21 @@ TEST(FirmwareCli, PositionsBeyondTheHeadersIntegersAreRefused) {
   fs::remove_all(dir);
 }
 
+TEST(FirmwareCli, RefusalsOfAFloorPlanAndBeaconsNameTheFileTheRuleIsAbout) {
+  const std::string dir = temp_dir("fw-cli");
+  const PlanFile plan = far_plan(2147480.0);
+  write_file(dir + "/far.json", geometry::floorplan_to_json(plan.floorplan));
+  write_file(dir + "/far.beacons.json", geometry::beacons_to_json(plan.beacons));
+  expect_refused({"firmware", dir + "/far.json", "--beacons", dir + "/far.beacons.json", "-o", dir + "/out"},
+                 dir + "/out", dir + "/far.json: rooms[0].polygon[1]: x 2147485 is beyond");
+  const PlanFile crowded = crowded_plan(255);
+  write_file(dir + "/hall.json", geometry::floorplan_to_json(crowded.floorplan));
+  write_file(dir + "/hall.beacons.json", geometry::beacons_to_json(crowded.beacons));
+  expect_refused({"firmware", dir + "/hall.json", "--beacons", dir + "/hall.beacons.json", "-o", dir + "/out"},
+                 dir + "/out", dir + "/hall.beacons.json: beacons[254]: beacon 255 of 255");
+  fs::remove_all(dir);
+}
+
 TEST(FirmwareCli, UnreadableOrInvalidPlansAreRefused) {
   const std::string dir = temp_dir("fw-cli");
   expect_refused({"firmware", dir + "/missing.json", "-o", dir + "/out"}, dir + "/out",

@@ -72,6 +72,13 @@ class Deployment {
 
   // Appends a room polygon (either orientation, no repeated closing vertex).
   bool add_room(const Vec2<T>* vertices, int count, const char** error = nullptr) {
+    return add_room_with(count, [vertices](int i) { return vertices[i]; }, error);
+  }
+
+  // The same with vertex i given by vertex_at(i), e.g. converted from a table on the fly, so
+  // that no buffer is needed.
+  template <class VertexAt>
+  bool add_room_with(int count, VertexAt vertex_at, const char** error = nullptr) {
     const char* why = nullptr;
     if (room_count_ >= L::kMaxRooms) why = "add_room: Limits::kMaxRooms reached";
     else if (count < 3) why = "add_room: a polygon needs 3 or more vertices";
@@ -83,8 +90,9 @@ class Deployment {
     room.count = count;
     room.box = Box2<T>();
     for (int i = 0; i < count; ++i) {
-      vertices_[vertex_count_++] = vertices[i];
-      room.box.extend(vertices[i]);
+      const Vec2<T> v = vertex_at(i);
+      vertices_[vertex_count_++] = v;
+      room.box.extend(v);
     }
     return true;
   }
