@@ -14,9 +14,10 @@ sappo_add_test(test_firmware_cli SOURCES test_firmware_cli.cpp LIBS sappo_test_s
 find_program(SAPPO_AVR_GCC avr-gcc)
 find_program(SAPPO_AVR_GXX avr-g++)
 find_program(SAPPO_AVR_SIZE avr-size)
+find_program(SAPPO_ARM_GCC arm-none-eabi-gcc)
 find_program(SAPPO_ARM_GXX arm-none-eabi-g++)
 find_program(SAPPO_ARM_NM arm-none-eabi-nm)
-foreach(tool SAPPO_AVR_GCC SAPPO_AVR_GXX SAPPO_AVR_SIZE SAPPO_ARM_GXX SAPPO_ARM_NM)
+foreach(tool SAPPO_AVR_GCC SAPPO_AVR_GXX SAPPO_AVR_SIZE SAPPO_ARM_GCC SAPPO_ARM_GXX SAPPO_ARM_NM)
   if(NOT ${tool})
     message(WARNING "${tool} not found: the firmware cross-compile tests will fail "
                     "(install gcc-avr avr-libc binutils-avr gcc-arm-none-eabi libnewlib-arm-none-eabi)")
@@ -26,6 +27,6 @@ endforeach()
 sappo_add_test(test_firmware_targets SOURCES test_firmware_targets.cpp LIBS sappo_test_support)
 target_compile_definitions(test_firmware_targets PRIVATE
   SAPPO_AVR_GCC="${SAPPO_AVR_GCC}" SAPPO_AVR_GXX="${SAPPO_AVR_GXX}"
-  SAPPO_AVR_SIZE="${SAPPO_AVR_SIZE}" SAPPO_ARM_GXX="${SAPPO_ARM_GXX}"
+  SAPPO_AVR_SIZE="${SAPPO_AVR_SIZE}" SAPPO_ARM_GCC="${SAPPO_ARM_GCC}" SAPPO_ARM_GXX="${SAPPO_ARM_GXX}"
   SAPPO_ARM_NM="${SAPPO_ARM_NM}" SAPPO_HOST_CXX="${CMAKE_CXX_COMPILER}"
   SAPPO_FIRMWARE_TARGETS="${CMAKE_CURRENT_SOURCE_DIR}/targets")

@@ -33,6 +33,7 @@ void require(const Tool& tool) {
 const Tool kAvrGcc{SAPPO_AVR_GCC, "gcc-avr avr-libc"};
 const Tool kAvrGxx{SAPPO_AVR_GXX, "gcc-avr avr-libc"};
 const Tool kAvrSize{SAPPO_AVR_SIZE, "binutils-avr"};
+const Tool kArmGcc{SAPPO_ARM_GCC, "gcc-arm-none-eabi libnewlib-arm-none-eabi"};
 const Tool kArmGxx{SAPPO_ARM_GXX, "gcc-arm-none-eabi libnewlib-arm-none-eabi"};
 const Tool kArmNm{SAPPO_ARM_NM, "binutils-arm-none-eabi"};
 
@@ -107,17 +108,25 @@ TEST_F(FirmwareTargets, EveryBeaconHeaderBuildsForTheAtmega328AndLeavesItsRamAlo
 }
 
 TEST_F(FirmwareTargets, RobotHeaderAndCoreBuildForCortexM4WithoutHeapOrDoubles) {
+  require(kArmGcc);
   require(kArmGxx);
   require(kArmNm);
   const std::string work = scratch("arm");
+  const std::string object = work + "/robot.o";
   const std::string elf = work + "/robot.elf";
-  auto r = shell(std::string(kArmGxx.path) +
-                     " -std=c++17 -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -fno-exceptions -fno-rtti -Os"
+  const std::string target = " -mcpu=cortex-m4 -mthumb -mfloat-abi=hard";
+  // Compiled without the C++ standard library's headers (-nostdinc++) and linked by the C
+  // driver without libstdc++: the core needs newlib's C headers and libm only.
+  auto r = shell(std::string(kArmGxx.path) + target +
+                     " -std=c++17 -fno-exceptions -fno-rtti -Os -nostdinc++"
                      " -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wdouble-promotion -Werror"
-                     " -ffunction-sections -fdata-sections -Wl,--gc-sections --specs=nosys.specs -I" +
-                     q(fw()) + " " + q(std::string(SAPPO_FIRMWARE_TARGETS) + "/robot_main.cpp") +
-                     " -o " + q(elf),
+                     " -ffunction-sections -fdata-sections -I" + q(fw()) + " -c " +
+                     q(std::string(SAPPO_FIRMWARE_TARGETS) + "/robot_main.cpp") + " -o " + q(object),
                  work);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = shell(std::string(kArmGcc.path) + target + " -Wl,--gc-sections --specs=nosys.specs " + q(object) +
+                " -lm -o " + q(elf),
+            work);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = shell(std::string(kArmNm.path) + " " + q(elf), work);
   ASSERT_EQ(r.exit_code, 0) << r.output;

@@ -55,7 +55,7 @@ int main() {
     const sappo_room_t& room = sappo_rooms[r];
     for (unsigned w = 0; w < room.wake_count; ++w) {
       const unsigned id = sappo_wake_ids[room.first_wake + w];
-      const int index = the_deployment.index_of_id(static_cast<std::uint8_t>(id));
+      const int index = the_deployment.index_of_id(static_cast<uint8_t>(id));
       if (index < 0 || sappo_beacons[index].power != SAPPO_POWER_BATTERY) return 4;
       sink = Real(sappo_beacons[index].pipe_address[0]);
     }

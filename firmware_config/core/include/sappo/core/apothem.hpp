@@ -18,9 +18,9 @@
 // beacon holds 4), the polygon centred on the beacon's plan position.
 #pragma once
 
-#include <cmath>
 
 #include "sappo/core/geometry.hpp"
+#include "sappo/core/scalar.hpp"
 
 namespace sappo::core {
 
@@ -28,7 +28,7 @@ namespace sappo::core {
 template <class T>
 T polygon_circumradius(int sides, T side_m) {
   if (sides < 3) return T(0);
-  return side_m / (T(2) * std::sin(kPi<T> / T(sides)));
+  return side_m / (T(2) * math::sin(kPi<T> / T(sides)));
 }
 
 // Seed eq. 20: apothem a = sqrt(r² − (l/2)²) = l / (2 tan(180°/n)); 0 for a point transducer
@@ -38,7 +38,7 @@ T polygon_apothem(int sides, T side_m) {
   if (sides < 3) return T(0);
   const T r = polygon_circumradius(sides, side_m);
   const T half = side_m / T(2);
-  return std::sqrt((r - half) * (r + half));
+  return math::sqrt((r - half) * (r + half));
 }
 
 template <class T>
@@ -68,10 +68,10 @@ struct RingGeometry {
   Vec2<T> emitter_offset(int k) const {
     if (sides < 3) return {T(0), T(0)};
     const T phi = emitter_normal_rad(k);
-    const T s = std::sin(phi);
+    const T s = math::sin(phi);
     const T a = apothem();
     const T shift = s > T(1e-6) ? gap_m / T(2) : (s < T(-1e-6) ? -gap_m / T(2) : T(0));
-    return {a * std::cos(phi), a * s + shift};
+    return {a * math::cos(phi), a * s + shift};
   }
 
   // Seed eqs. 22-25: the distance from the ring centre to emitter k.
@@ -92,8 +92,8 @@ struct RingGeometry {
     const int n = emitter_count();
     // Emitter k faces (k + ½)·360°/n, so it is the nearest for bearings in [k, k + 1)·360°/n.
     T turns = bearing_rad / (T(2) * kPi<T>);
-    turns -= std::floor(turns);
-    int k = static_cast<int>(std::floor(turns * T(n)));
+    turns -= math::floor(turns);
+    int k = static_cast<int>(math::floor(turns * T(n)));
     if (k < 0) k = 0;
     if (k >= n) k = n - 1;
     return k;
@@ -125,8 +125,8 @@ T apothem_correction_error(T apothem_robot_m, T apothem_beacon_m, T distance_m,
                            T robot_deviation_rad, T beacon_deviation_rad) {
   const Vec2<T> emitter = apothem_robot_m * unit_vector(robot_deviation_rad);
   const Vec2<T> receiver = Vec2<T>{distance_m, T(0)} +
-                           apothem_beacon_m * Vec2<T>{-std::cos(beacon_deviation_rad),
-                                                      std::sin(beacon_deviation_rad)};
+                           apothem_beacon_m * Vec2<T>{-math::cos(beacon_deviation_rad),
+                                                      math::sin(beacon_deviation_rad)};
   return norm(receiver - emitter) + apothem_robot_m + apothem_beacon_m - distance_m;
 }
 
@@ -138,12 +138,12 @@ template <class T>
 T shortest_flight_m(const RingGeometry<T>& ring, Vec2<T> robot_m, T heading_rad, T emitter_z_m,
                     const ReceiverArray<T>& array, Vec2<T> beacon_m, T beacon_z_m, T yaw_rad,
                     T arc_rad, int transducers) {
-  const T c = std::cos(heading_rad);
-  const T s = std::sin(heading_rad);
+  const T c = math::cos(heading_rad);
+  const T s = math::sin(heading_rad);
   const T dh = beacon_z_m - emitter_z_m;
   const T ab = array.apothem();
   const int nr = transducers > 0 ? transducers : 1;
-  T best = std::numeric_limits<T>::max();
+  T best = math::limits<T>::max();
   for (int j = 0; j < nr; ++j) {
     const T normal = yaw_rad - arc_rad / T(2) + (T(j) + T(0.5)) * arc_rad / T(nr);
     const Vec2<T> receiver = beacon_m + ab * unit_vector(normal);
@@ -154,7 +154,7 @@ T shortest_flight_m(const RingGeometry<T>& ring, Vec2<T> robot_m, T heading_rad,
       if (d2 < best) best = d2;
     }
   }
-  return std::sqrt(best);
+  return math::sqrt(best);
 }
 
 }  // namespace sappo::core

@@ -8,10 +8,10 @@
 // rooms in the plan's order.
 #pragma once
 
-#include <cstdint>
 
 #include "sappo/core/apothem.hpp"
 #include "sappo/core/geometry.hpp"
+#include "sappo/core/scalar.hpp"
 
 namespace sappo::core {
 
@@ -32,7 +32,7 @@ using DefaultLimits = Limits<32, 16, 256, 16, 8>;
 
 template <class T>
 struct BeaconSite {
-  std::uint8_t id = 0;       // numeric radio id, 1..254 (0 is the robot, 255 broadcast)
+  uint8_t id = 0;       // numeric radio id, 1..254 (0 is the robot, 255 broadcast)
   Vec2<T> position_m;       // centre of its receiver polygon, floor plan frame
   T z_m = T(1.70);
   T yaw_rad = T(0);          // centre of its arc, counter-clockwise from +x
@@ -100,7 +100,7 @@ class Deployment {
   int beacon_count() const { return beacon_count_; }
   const BeaconSite<T>& beacon(int index) const { return beacons_[index]; }
   // Index of the beacon with this radio id, or -1.
-  int index_of_id(std::uint8_t id) const {
+  int index_of_id(uint8_t id) const {
     for (int i = 0; i < beacon_count_; ++i) {
       if (beacons_[i].id == id) return i;
     }

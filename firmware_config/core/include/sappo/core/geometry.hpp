@@ -2,12 +2,10 @@
 //
 // Part of the portable core (docs/firmware.md): header-only C++17, no heap, no exceptions, no
 // I/O; the same code runs on the robot's microcontroller (T = float) and in the `sappo` tool
-// (T = double). Depends on nothing but <cmath>, <cstdint> and <limits>.
+// (T = double). Depends on nothing but the C headers <math.h>, <float.h> and <stdint.h>.
 #pragma once
 
-#include <cmath>
-#include <cstdint>
-#include <limits>
+#include "sappo/core/scalar.hpp"
 
 // Bumped when a type or function of the core changes incompatibly; sappo_deployment.h checks it.
 #define SAPPO_CORE_API_VERSION 1
@@ -35,14 +33,14 @@ constexpr T cross(Vec2<T> a, Vec2<T> b) { return a.x * b.y - a.y * b.x; }
 template <class T>
 constexpr T squared_norm(Vec2<T> a) { return a.x * a.x + a.y * a.y; }
 template <class T>
-inline T norm(Vec2<T> a) { return std::sqrt(a.x * a.x + a.y * a.y); }
+inline T norm(Vec2<T> a) { return math::sqrt(a.x * a.x + a.y * a.y); }
 template <class T>
-inline Vec2<T> unit_vector(T angle_rad) { return {std::cos(angle_rad), std::sin(angle_rad)}; }
+inline Vec2<T> unit_vector(T angle_rad) { return {math::cos(angle_rad), math::sin(angle_rad)}; }
 
 template <class T>
 struct Box2 {
-  Vec2<T> min{std::numeric_limits<T>::max(), std::numeric_limits<T>::max()};
-  Vec2<T> max{std::numeric_limits<T>::lowest(), std::numeric_limits<T>::lowest()};
+  Vec2<T> min{math::limits<T>::max(), math::limits<T>::max()};
+  Vec2<T> max{math::limits<T>::lowest(), math::limits<T>::lowest()};
 
   void extend(Vec2<T> p) {
     if (p.x < min.x) min.x = p.x;
@@ -107,7 +105,7 @@ class ArcTest {
   }
 
  private:
-  enum class Kind : std::uint8_t { kAll, kNarrow, kWide };
+  enum class Kind : uint8_t { kAll, kNarrow, kWide };
   Kind kind_ = Kind::kAll;
   Vec2<T> lo_;
   Vec2<T> hi_;

@@ -16,19 +16,18 @@
 // never fails loudly: every outcome is a status.
 #pragma once
 
-#include <cmath>
-#include <cstdint>
 
 #include "sappo/core/apothem.hpp"
 #include "sappo/core/deployment.hpp"
 #include "sappo/core/filters.hpp"
 #include "sappo/core/geometry.hpp"
 #include "sappo/core/ranging.hpp"
+#include "sappo/core/scalar.hpp"
 #include "sappo/core/trilateration.hpp"
 
 namespace sappo::core {
 
-enum class RangeFilter : std::uint8_t { kNone, kMovingAverage, kEma, kKalman };
+enum class RangeFilter : uint8_t { kNone, kMovingAverage, kEma, kKalman };
 
 template <class T>
 struct LocalizerOptions {
@@ -94,7 +93,7 @@ struct Cycle {
   T heading_rad = T(0);
 };
 
-enum class FixStatus : std::uint8_t {
+enum class FixStatus : uint8_t {
   kOk,               // position usable
   kNotConverged,     // least squares stopped at max_iterations; position usable
   kAmbiguous,        // both mirror roots possible and no last fix: position and alternative
@@ -105,7 +104,7 @@ enum class FixStatus : std::uint8_t {
   kInvalidSetup,     // the Deployment or the options fail IsValid
 };
 
-enum class ReadingStatus : std::uint8_t {
+enum class ReadingStatus : uint8_t {
   kUsed,
   kUnknownBeacon,  // index outside the deployment
   kDuplicate,      // a second reading of one beacon in this cycle (the first counts)
@@ -218,7 +217,7 @@ class Localizer {
       fix->room = deployment_->room_at(fix->position, last_room_);
       if (fix->usable()) {
         const T trace = fix->covariance.trace();
-        fix->hdop = std::sqrt(trace) * inverse_sigma_;
+        fix->hdop = math::sqrt(trace) * inverse_sigma_;
       }
     }
     if (fix->usable()) {
@@ -238,7 +237,7 @@ class Localizer {
   struct BeaconState {
     T dh_m = T(0);
     ArcTest<T> arc;
-    std::uint32_t seen_cycle = 0;
+    uint32_t seen_cycle = 0;
     T last_reading_s = T(0);
     bool has_reading = false;
     MovingAverage<T, L::kMaxWindow> moving_average;
@@ -273,7 +272,7 @@ class Localizer {
     const BeaconSite<T>& site = deployment_->beacon(b);
     const T slant = slant_from_flight_m(reading.tof_us, site.latency_us,
                                         speed_of_sound_at(reading.temperature_c));
-    if (!(slant > T(0)) || !(slant < std::numeric_limits<T>::max())) {
+    if (!(slant > T(0)) || !(slant < math::limits<T>::max())) {
       return ReadingStatus::kInvalidTime;
     }
     T horizontal;
@@ -458,7 +457,7 @@ class Localizer {
     const Vec2<T> first = fix->position;
     for (int j = 0; j < m; ++j) {
       const Vec2<T> d = obs_[j].beacon - first;
-      const T bearing = std::atan2(d.y, d.x) - cycle.heading_rad;
+      const T bearing = math::atan2(d.y, d.x) - cycle.heading_rad;
       const int k = deployment_->ring.facing_emitter(bearing);
       obs_[j].range_m = horizontal_[j] + emitter_apothem_[k] + receiver_apothem_;
     }
@@ -487,13 +486,13 @@ class Localizer {
   RangeObservation<T> obs_[L::kMaxReadings];
   T horizontal_[L::kMaxReadings] = {};
   int index_[L::kMaxReadings] = {};
-  std::uint32_t cycle_number_ = 0;
+  uint32_t cycle_number_ = 0;
   bool has_last_ = false;
   Vec2<T> last_position_;
   T last_t_ = T(0);
   int last_room_ = -1;
   int rejected_cycles_ = 0;
-  T cached_temperature_c_ = std::numeric_limits<T>::quiet_NaN();
+  T cached_temperature_c_ = math::limits<T>::quiet_nan();
   T cached_speed_ = T(0);
 };
 

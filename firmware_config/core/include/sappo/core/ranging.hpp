@@ -7,14 +7,14 @@
 // is in apothem.hpp. Models and sources: docs/firmware.md.
 #pragma once
 
-#include <cmath>
+#include "sappo/core/scalar.hpp"
 
 namespace sappo::core {
 
 // Speed of sound in dry air, m/s: c = 331.3·sqrt(1 + T/273.15) (SPEC §2; 343.2 m/s at 20 °C).
 template <class T>
 T speed_of_sound(T temperature_c) {
-  return T(331.3) * std::sqrt(T(1) + temperature_c / T(273.15));
+  return T(331.3) * math::sqrt(T(1) + temperature_c / T(273.15));
 }
 
 // Cramer's (1993) speed of sound in humid air, m/s, at temperature t (°C), relative humidity
@@ -23,7 +23,7 @@ T speed_of_sound(T temperature_c) {
 template <class T>
 T cramer_speed_of_sound(T t, T rh, T p = T(101325), T xc = T(0.0004)) {
   const T tk = t + T(273.15);
-  const T psv = std::exp(T(1.2811805e-5) * tk * tk - T(1.9509874e-2) * tk + T(34.04926034) -
+  const T psv = math::exp(T(1.2811805e-5) * tk * tk - T(1.9509874e-2) * tk + T(34.04926034) -
                          T(6.3536311e3) / tk);
   const T f = T(1.00062) + T(3.14e-8) * p + T(5.6e-7) * t * t;
   const T xw = rh / T(100) * f * psv / p;
@@ -60,7 +60,7 @@ bool project_to_floor(T slant_m, T dh_m, T* horizontal_m) {
     *horizontal_m = T(0);
     return false;
   }
-  *horizontal_m = std::sqrt(b2);
+  *horizontal_m = math::sqrt(b2);
   return true;
 }
 
@@ -68,7 +68,7 @@ bool project_to_floor(T slant_m, T dh_m, T* horizontal_m) {
 // reports when the horizontal distance between the two transducers is horizontal_m.
 template <class T>
 T flight_from_horizontal_us(T horizontal_m, T dh_m, T latency_us, T speed_mps) {
-  return std::sqrt(horizontal_m * horizontal_m + dh_m * dh_m) / speed_mps * T(1e6) + latency_us;
+  return math::sqrt(horizontal_m * horizontal_m + dh_m * dh_m) / speed_mps * T(1e6) + latency_us;
 }
 
 }  // namespace sappo::core

@@ -7,17 +7,15 @@
 // no allocation, a summary with the termination reason, the costs and the covariance.
 #pragma once
 
-#include <cmath>
-#include <cstdint>
-#include <limits>
 
 #include "sappo/core/geometry.hpp"
+#include "sappo/core/scalar.hpp"
 
 namespace sappo::core {
 
 // ---- two circles ------------------------------------------------------------------------------
 
-enum class CircleCase : std::uint8_t {
+enum class CircleCase : uint8_t {
   kTwoPoints,   // the circles cross: two roots, mirror images across the line of centres
   kTangent,     // they touch (within the tolerance): one root, given twice
   kApart,       // too far apart to meet
@@ -54,7 +52,7 @@ CircleIntersection<T> intersect_circles(Vec2<T> c1, T r1, Vec2<T> c2, T r2,
   const T diff = r1 - r2;
   if (d2 > sum * sum || d2 < diff * diff) {
     // No crossing: the point on the line of centres in the middle of the gap.
-    const T dist = std::sqrt(d2);
+    const T dist = math::sqrt(d2);
     T along;
     if (dist > sum) {
       out.kind = CircleCase::kApart;
@@ -71,7 +69,7 @@ CircleIntersection<T> intersect_circles(Vec2<T> c1, T r1, Vec2<T> c2, T r2,
   const T inv = T(1) / d2;
   const T a = (d2 + sum * diff) / T(2);                  // along·D
   const T q = (sum * sum - d2) * (d2 - diff * diff);      // (2·h·D)², ≥ 0 here
-  const T h = std::sqrt(q > T(0) ? q : T(0)) / T(2);      // h·D
+  const T h = math::sqrt(q > T(0) ? q : T(0)) / T(2);      // h·D
   const Vec2<T> base = c1 + (a * inv) * d;
   if (h * h > tangent_tolerance_m * tangent_tolerance_m * d2 && h > T(0)) {
     const Vec2<T> offset = (h * inv) * Vec2<T>{-d.y, d.x};
@@ -108,8 +106,8 @@ struct Sym2 {
   bool invert(Sym2* out) const {
     const T d = det();
     const T scale = trace() * trace();
-    if (!(d > scale * std::numeric_limits<T>::epsilon() * T(16))) {
-      const T inf = std::numeric_limits<T>::infinity();
+    if (!(d > scale * math::limits<T>::epsilon() * T(16))) {
+      const T inf = math::limits<T>::infinity();
       *out = {inf, T(0), inf};
       return false;
     }
@@ -124,7 +122,7 @@ struct SolverOptions {
   int max_iterations = 20;
   // Stop when a step is shorter than parameter_tolerance·(|x − p₀| + parameter_tolerance),
   // p₀ the first beacon: sqrt(ε) gives close to full precision in two more quadratic steps.
-  T parameter_tolerance = std::sqrt(std::numeric_limits<T>::epsilon());
+  T parameter_tolerance = math::sqrt(math::limits<T>::epsilon());
   // Stop when the gradient's largest component falls below this, in cost units per metre.
   T gradient_tolerance = T(0);
   T initial_lambda = T(1e-4);  // Levenberg-Marquardt damping, relative to diag(JᵀWJ)
@@ -140,7 +138,7 @@ struct SolverOptions {
   }
 };
 
-enum class SolverStatus : std::uint8_t {
+enum class SolverStatus : uint8_t {
   kConverged,           // a step or the gradient fell below its tolerance
   kMaxIterations,       // stopped by max_iterations; the position is the best found
   kSingular,            // the ranges do not fix a point (all beacons on one line through it…)
