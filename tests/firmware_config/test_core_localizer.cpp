@@ -232,6 +232,17 @@ TEST(Localizer, MirrorBehindTheWallIsOutsideTheBeaconsArcs) {
   EXPECT_EQ(fix.room, 0);
 }
 
+TEST(Localizer, WithoutRoomsTheArcsAloneChooseTheRoot) {
+  Bench<double> s;
+  s.add({0, 0, 45}, 0.0, -1);
+  s.add({6, 0, 135}, 0.0, -1);
+  Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+  const auto fix = run(loc, s.readings({0, 1}, 3.0, 2.0));
+  EXPECT_EQ(fix.status, FixStatus::kOk);
+  EXPECT_NEAR(fix.position.y, 2.0, 1e-6);
+  EXPECT_EQ(fix.room, -1);
+}
+
 TEST(Localizer, CollinearBeaconsTakeTheirMirrorChoiceFromTheArcs) {
   Bench<double> s;
   s.add_room(0, 0, 10, 4.5);

@@ -304,10 +304,10 @@ class Localizer {
     return ReadingStatus::kUsed;
   }
 
-  // Whether a root is where the robot can be: in a room and within the arcs of the beacons
-  // that heard it.
+  // Whether a root is where the robot can be: in a room (when the deployment has rooms) and
+  // within the arcs of the beacons that heard it.
   bool feasible(Vec2<T> p, int m) const {
-    if (deployment_->room_at(p, last_room_) < 0) return false;
+    if (deployment_->room_count() > 0 && deployment_->room_at(p, last_room_) < 0) return false;
     for (int j = 0; j < m; ++j) {
       if (!beacons_[index_[j]].arc.contains(p - obs_[j].beacon)) return false;
     }
