@@ -203,8 +203,10 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
     samples.origin = b.min;
     samples.nx = static_cast<int>(std::ceil((b.max.x - b.min.x) / kCell));
     samples.ny = static_cast<int>(std::ceil((b.max.y - b.min.y) / kCell));
-    const Texture floor = p.upload(samples.nx, samples.ny,
-                                   floor_texels(in, Layer::count, samples, 14, 3, Rgba{255, 255, 255, 0}), true);
+    constexpr int kHatchPeriod = 14, kHatchWidth = 3;  // texels: lines 14 cm apart, 3 cm wide across x
+    const Texture floor = p.upload(
+        samples.nx, samples.ny,
+        floor_texels(in, Layer::count, samples, kHatchPeriod, kHatchWidth, Rgba{255, 255, 255, 0}), true);
     p.image(floor, samples.origin, samples.origin + Vec2{samples.nx * kCell, samples.ny * kCell}, 0.0, true);
   }
   p.set_depth(true, true);
@@ -233,7 +235,7 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
   }
 
   // Beacons: small red boxes on their walls.
-  std::vector<Vertex> beacon_boxes, unused_tops;
+  std::vector<Vertex> beacon_boxes;
   for (const auto& b : in.beacons) {
     const auto g = coverage::hearing_geometry(b, system);
     const Vec2 d{std::cos(g.yaw_rad), std::sin(g.yaw_rad)};
