@@ -58,11 +58,13 @@ std::vector<float> hdop_field(const coverage::CoverageGrid& g) {
   return value;
 }
 
-// For each sample column (or row), the coverage cell column (row) under its centre, or −1,
-// and the position in cell units from the first cell centre, for interpolation.
+// For each sample column (or row): the coverage cell column (row) under its centre, or −1;
+// and for interpolation the cell centre at or before it (`first`, clamped so that first + 1
+// exists) with the sample's fraction of the way to the next.
 struct CellLine {
   int cell = -1;
-  double at = 0.0;
+  int first = 0;
+  double fraction = 0.0;
 };
 std::vector<CellLine> cell_lines(double sample_origin, double sample_cell, int samples, double grid_origin,
                                  double grid_cell, int cells) {
@@ -70,16 +72,17 @@ std::vector<CellLine> cell_lines(double sample_origin, double sample_cell, int s
   for (int k = 0; k < samples; ++k) {
     const double u = (sample_origin + (k + 0.5) * sample_cell - grid_origin) / grid_cell;
     const int c = static_cast<int>(std::floor(u));
-    out[static_cast<std::size_t>(k)] = {c >= 0 && c < cells ? c : -1, u - 0.5};
+    const int first = std::clamp(static_cast<int>(std::floor(u - 0.5)), 0, std::max(cells - 2, 0));
+    out[static_cast<std::size_t>(k)] = {c >= 0 && c < cells ? c : -1, first, std::clamp(u - 0.5 - first, 0.0, 1.0)};
   }
   return out;
 }
 
 }  // namespace
 
-std::vector<Rgba> floor_texels(const MapInputs& in, Layer layer, const GridSpec& samples, int hatch_period,
-                               int hatch_width, Rgba outside) {
-  std::vector<Rgba> out(samples.size(), outside);
+void floor_texels(const MapInputs& in, Layer layer, const GridSpec& samples, int hatch_period, int hatch_width,
+                  Rgba outside, std::vector<Rgba>& out) {
+  out.assign(samples.size(), outside);
   const auto& cg = in.grid.grid;
   const auto col = cell_lines(samples.origin.x, samples.cell, samples.nx, cg.origin.x, cg.cell, cg.nx);
   const auto row = cell_lines(samples.origin.y, samples.cell, samples.ny, cg.origin.y, cg.cell, cg.ny);
@@ -92,16 +95,16 @@ std::vector<Rgba> floor_texels(const MapInputs& in, Layer layer, const GridSpec&
   // HDOP at a sample, bilinear between the four cell centres around it (a smooth HDOP = max
   // contour at any scale); the nearest known value where a neighbour is unknown.
   auto hdop_at = [&](int i, int j, long nearest) {
+    const CellLine& x = col[static_cast<std::size_t>(i)];
+    const CellLine& y = row[static_cast<std::size_t>(j)];
     if (cg.nx < 2 || cg.ny < 2) return static_cast<double>(hdop[static_cast<std::size_t>(nearest)]);
-    const double u = col[static_cast<std::size_t>(i)].at, v = row[static_cast<std::size_t>(j)].at;
-    const int a = std::clamp(static_cast<int>(std::floor(u)), 0, cg.nx - 2);
-    const int b = std::clamp(static_cast<int>(std::floor(v)), 0, cg.ny - 2);
-    const double fu = std::clamp(u - a, 0.0, 1.0), fv = std::clamp(v - b, 0.0, 1.0);
-    const double h00 = hdop[cg.index(a, b)], h10 = hdop[cg.index(a + 1, b)];
-    const double h01 = hdop[cg.index(a, b + 1)], h11 = hdop[cg.index(a + 1, b + 1)];
+    const std::size_t c00 = cg.index(x.first, y.first);
+    const double h00 = hdop[c00], h10 = hdop[c00 + 1];
+    const double h01 = hdop[c00 + static_cast<std::size_t>(cg.nx)], h11 = hdop[c00 + static_cast<std::size_t>(cg.nx) + 1];
     if (!(std::isfinite(h00) && std::isfinite(h10) && std::isfinite(h01) && std::isfinite(h11))) {
       return static_cast<double>(hdop[static_cast<std::size_t>(nearest)]);
     }
+    const double fu = x.fraction, fv = y.fraction;
     return (h00 * (1 - fu) + h10 * fu) * (1 - fv) + (h01 * (1 - fu) + h11 * fu) * fv;
   };
   std::vector<std::uint8_t> ambiguous_rooms(in.scene.room_count(), 0);
@@ -163,7 +166,6 @@ std::vector<Rgba> floor_texels(const MapInputs& in, Layer layer, const GridSpec&
       });
     }
   }
-  return out;
 }
 
 }  // namespace sappo::render

@@ -108,6 +108,7 @@ bool PlanMapOptions::IsValid(std::string* error) const {
 struct MapRenderer::Impl {
   std::unique_ptr<RenderTarget> target;
   std::unique_ptr<Fonts> fonts;
+  Scratch scratch;
 };
 
 MapRenderer::MapRenderer(std::unique_ptr<RenderTarget> target) : impl_(std::make_unique<Impl>()) {
@@ -149,7 +150,7 @@ RenderedMap MapRenderer::render(const coverage::Scene& scene, std::span<const ge
     if (!impl_->target) return fail(Failure::backend);
   }
   const coverage::CoverageReport report = coverage::summarize(scene, exact, grid, beacons.size());
-  const MapInputs in{scene, beacons, exact, grid, report};
+  const MapInputs in{scene, beacons, exact, grid, report, impl_->scratch};
   out = options.view == View::top
             ? draw_top_view(*impl_->target, *impl_->fonts, in, options, samples_for(options))
             : draw_perspective_view(*impl_->target, *impl_->fonts, in, options, samples_for(options));

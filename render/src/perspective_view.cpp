@@ -204,9 +204,8 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
     samples.nx = static_cast<int>(std::ceil((b.max.x - b.min.x) / kCell));
     samples.ny = static_cast<int>(std::ceil((b.max.y - b.min.y) / kCell));
     constexpr int kHatchPeriod = 14, kHatchWidth = 3;  // texels: lines 14 cm apart, 3 cm wide across x
-    const Texture floor = p.upload(
-        samples.nx, samples.ny,
-        floor_texels(in, Layer::count, samples, kHatchPeriod, kHatchWidth, Rgba{255, 255, 255, 0}), true);
+    floor_texels(in, Layer::count, samples, kHatchPeriod, kHatchWidth, Rgba{255, 255, 255, 0}, in.scratch.floor);
+    const Texture floor = p.upload(samples.nx, samples.ny, in.scratch.floor, true);
     p.image(floor, samples.origin, samples.origin + Vec2{samples.nx * kCell, samples.ny * kCell}, 0.0, true);
   }
   p.set_depth(true, true);
@@ -310,7 +309,7 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
 
   // Overlays in pixels: room names, beacon ids, title, legend.
   p.pixel_space();
-  Labeller labels(p, fonts);
+  Labeller labels(p, fonts, in.scratch.labels);
   for (std::size_t r = 0; r < plan.rooms.size(); ++r) {
     const auto& room = plan.rooms[r];
     Vec2 c = ring_centroid(room.polygon);

@@ -191,7 +191,7 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
   }
   Painter p(target, L.width, L.height, ss);
   if (!p.ok()) return failed(RenderedMap::Failure::backend, p.error());
-  Labeller labels(p, fonts);
+  Labeller labels(p, fonts, in.scratch.labels);
   const ToPixels to = L.to;
   p.clear(palette::background);
   p.clip(L.map_x, L.map_y, L.map_w, L.map_h);
@@ -204,8 +204,8 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
   samples.origin = {(L.map_x - to.c0) / s, (to.r0 - (L.map_y + L.map_h)) / s};
   const int hatch_period = static_cast<int>(std::lround(kHatchPx * ss));
   const int hatch_width = static_cast<int>(std::lround(kHatchWidthPx * ss * std::sqrt(2.0)));
-  const Texture floor =
-      p.upload(samples.nx, samples.ny, floor_texels(in, o.layer, samples, hatch_period, hatch_width, palette::background));
+  floor_texels(in, o.layer, samples, hatch_period, hatch_width, palette::background, in.scratch.floor);
+  const Texture floor = p.upload(samples.nx, samples.ny, in.scratch.floor);
   p.image(floor, {static_cast<double>(L.map_x), static_cast<double>(L.map_y + L.map_h)},
           {static_cast<double>(L.map_x + L.map_w), static_cast<double>(L.map_y)});
 

@@ -6,10 +6,10 @@
 
 namespace sappo::render {
 
-Labeller::Labeller(Painter& painter, const Fonts& fonts)
-    : painter_(painter),
-      fonts_(fonts),
-      layer_(static_cast<std::size_t>(painter.width()) * static_cast<std::size_t>(painter.height()), Rgba{0, 0, 0, 0}) {}
+Labeller::Labeller(Painter& painter, const Fonts& fonts, std::vector<Rgba>& layer)
+    : painter_(painter), fonts_(fonts), layer_(layer) {
+  layer_.assign(static_cast<std::size_t>(painter.width()) * static_cast<std::size_t>(painter.height()), Rgba{0, 0, 0, 0});
+}
 
 void Labeller::composite(int x, int y, const TextBitmap& bitmap, Rgba colour) {
   const int w = painter_.width(), h = painter_.height();

@@ -16,12 +16,20 @@
 
 namespace sappo::render {
 
+// Large buffers kept from one map to the next: allocating them afresh each time costs more in
+// page faults than filling them.
+struct Scratch {
+  std::vector<Rgba> floor;
+  std::vector<Rgba> labels;
+};
+
 struct MapInputs {
   const coverage::Scene& scene;
   std::span<const geometry::Beacon> beacons;
   const coverage::ExactCoverage& exact;
   const coverage::CoverageGrid& grid;
   const coverage::CoverageReport& report;
+  Scratch& scratch;
 };
 
 RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInputs& in,
@@ -40,7 +48,8 @@ nlohmann::ordered_json sidecar_head(View view, Layer layer, int width, int heigh
 // texture instead of one per text keeps llvmpipe from stopping to draw at every label.
 class Labeller {
  public:
-  Labeller(Painter& painter, const Fonts& fonts);
+  // `layer` holds the composited texts (its storage is reused).
+  Labeller(Painter& painter, const Fonts& fonts, std::vector<Rgba>& layer);
   static constexpr int kHalo = 2;
 
   // Top-left corner of the box (halo included) at (x, y).
@@ -59,7 +68,7 @@ class Labeller {
 
   Painter& painter_;
   const Fonts& fonts_;
-  std::vector<Rgba> layer_;  // straight alpha, rows top first
+  std::vector<Rgba>& layer_;  // straight alpha, rows top first
   bool dirty_ = false;
 };
 
@@ -74,8 +83,8 @@ std::string layer_caption(Layer layer);
 // beyond every room. A sample is inside a region when its centre is (coverage::rasterize), so
 // that drawing one texel per sample of the supersampled picture, and box-filtering it, gives
 // every boundary exact and anti-aliased.
-std::vector<Rgba> floor_texels(const MapInputs& in, Layer layer, const coverage::GridSpec& samples,
-                               int hatch_period, int hatch_width, Rgba outside);
+void floor_texels(const MapInputs& in, Layer layer, const coverage::GridSpec& samples, int hatch_period,
+                  int hatch_width, Rgba outside, std::vector<Rgba>& out);
 
 // Hatching of the top view in output pixels: the gap between lines along x + y, and their width.
 inline constexpr double kHatchPx = 7.0;
