@@ -159,7 +159,7 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
   L.to.r0 = std::round(L.map_y + margin + world.max.y * s);
   L.map_w = static_cast<int>(std::ceil(L.to.c0 + world.max.x * s + margin)) - L.map_x;
   L.map_h = static_cast<int>(std::ceil(L.to.r0 - world.min.y * s + margin)) - L.map_y;
-  L.legend_x = L.map_x + L.map_w + 20;
+  L.legend_x = L.map_x + L.map_w + 28;
   const double sigma_mm = coverage::range_sigma_m(system) * 1000.0;
   LegendSpec spec;
   spec.layer = o.layer;
@@ -219,6 +219,14 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
     }
   }
 
+  if (o.room) {
+    // A room's map shows its neighbours faded: the crop is the room's box, not the room.
+    // Walls, doors and beacons stay sharp over the veil.
+    const double x0 = L.map_x, y0 = L.map_y, x1 = L.map_x + L.map_w, y1 = L.map_y + L.map_h;
+    Ring room = mapped(plan.rooms[*o.room].polygon, to);
+    std::reverse(room.begin(), room.end());
+    p.fill({{{x0, y0}, {x0, y1}, {x1, y1}, {x1, y0}}, room}, Rgba{255, 255, 255, 150});
+  }
   // Walls, then the doors over them.
   const double wall_px = std::max(2.5, 0.05 * s);
   for (const auto& wall : in.scene.walls()) {
@@ -300,6 +308,11 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
     marks.push_back({at, g.yaw_rad});
   }
   p.unclip();
+  if (o.room) {
+    // The crop cuts through the neighbours: a frame says where the picture ends.
+    const double x0 = L.map_x - 0.5, y0 = L.map_y - 0.5, x1 = L.map_x + L.map_w + 0.5, y1 = L.map_y + L.map_h + 0.5;
+    p.stroke(std::vector<Vec2>{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, 1.0, Rgba{0xB0, 0xB0, 0xB0}, true);
+  }
 
   // Labels.
   const Box map_box{{static_cast<double>(L.map_x), static_cast<double>(L.map_y)},
