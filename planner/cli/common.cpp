@@ -151,4 +151,6 @@ std::vector<geometry::Beacon> load_beacons_or_builtin(const std::string& path,
   return take(geometry::load_beacons(path, plan));
 }
 
+geometry::PlanFile load_plan_file(const std::string& path) { return take(geometry::load_plan(path)); }
+
 }  // namespace sappo::cli

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sappo/geometry/io.hpp"
+#include "sappo/geometry/plan_file.hpp"
 
 namespace sappo::cli {
 
@@ -25,6 +26,8 @@ struct GlobalOptions {
 geometry::FloorPlan load_floorplan_or_builtin(const std::string& path);
 std::vector<geometry::Beacon> load_beacons_or_builtin(const std::string& path,
                                                       const geometry::FloorPlan& plan);
+// Loads a sappo-plan file the same way.
+geometry::PlanFile load_plan_file(const std::string& path);
 
 // Writes a set of files into `dir` (created if missing) so that either all of them appear or
 // none does: each goes to a temporary name first and is renamed once every write succeeded.

@@ -12,15 +12,6 @@ namespace sappo::cli {
 
 namespace {
 
-// A plan file, its warnings on stderr, its error as a UsageError (as common.cpp's loaders do
-// for floor plans and beacons).
-geometry::PlanFile load_plan_or_fail(const std::string& path) {
-  auto loaded = geometry::load_plan(path);
-  for (const auto& w : loaded.warnings) std::cerr << "sappo: warning: " << w.str() << "\n";
-  if (!loaded.ok()) throw UsageError(loaded.error->str());
-  return std::move(*loaded.value);
-}
-
 Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
   struct Args {
     std::string plan;
@@ -59,7 +50,7 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
 
     geometry::PlanFile plan;
     if (args->beacons.empty()) {
-      plan = load_plan_or_fail(args->plan);
+      plan = load_plan_file(args->plan);
     } else {
       plan.floorplan = load_floorplan_or_builtin(args->plan);
       plan.beacons = load_beacons_or_builtin(args->beacons, plan.floorplan);

@@ -5,7 +5,9 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "sappo/firmware_config/firmware.hpp"
 #include "sappo/planner/report.hpp"
+#include "sappo/render/maps.hpp"
 
 namespace sappo::cli {
 namespace {
@@ -48,8 +50,8 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
   CLI::App* cmd = app.add_subcommand(
       "plan",
       "Place the fewest wall beacons per room that make the target share of it localizable; "
-      "writes plan.json, report.md and beacons.json into DIR. Without FLOORPLAN: the built-in "
-      "example house.");
+      "writes plan.json, report.md, beacons.json, coverage maps (maps/) and the firmware "
+      "headers (firmware/) into DIR. Without FLOORPLAN: the built-in example house.");
   cmd->add_option("FLOORPLAN", args->floorplan, "sappo-floorplan v1 JSON file");
   cmd->add_option("-o,--out", args->out, "output directory (created if missing)")->required();
   cmd->add_option("--target", args->target,
@@ -108,14 +110,31 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
                      std::to_string(done) + "/" + std::to_string(total) + " rooms, " + room + ": " +
                          std::to_string(k) + " beacons");
         });
-    bar.done();
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const std::string source = args->floorplan.empty() ? kBuiltinHouse : args->floorplan;
     const auto outputs = planner::plan_outputs(result, source, SAPPO_VERSION, power);
-    write_outputs(args->out, {{"plan.json", outputs.plan_json},
-                              {"report.md", outputs.report_md},
-                              {"beacons.json", outputs.beacons_json}});
+    std::vector<std::pair<std::string, std::string>> files{{"plan.json", outputs.plan_json},
+                                                          {"report.md", outputs.report_md},
+                                                          {"beacons.json", outputs.beacons_json}};
+    // The maps of the house and of every room, and the firmware, in the same atomic write.
+    bar.update(1.0, "drawing the maps");
+    const coverage::Scene scene(result.floorplan);
+    const auto maps = render::render_plan_maps(scene, result.beacons, result.exact, result.grid);
+    if (!maps.ok()) {
+      if (maps.failure == render::RenderedMap::Failure::backend) throw std::runtime_error(maps.error);
+      throw UsageError(maps.error);
+    }
+    for (auto& [name, bytes] : maps.named_bytes()) files.emplace_back("maps/" + name, std::move(bytes));
+    firmware_config::FirmwareOptions firmware;
+    firmware.tool_version = SAPPO_VERSION;
+    firmware.plan_label = args->out + "/plan.json";
+    const auto headers = firmware_config::generate_firmware(planner::plan_file(result, source, SAPPO_VERSION), firmware);
+    for (const auto& w : headers.warnings) std::cerr << "sappo: warning: " << w.str() << "\n";
+    if (!headers.ok()) throw UsageError(headers.error->str());
+    for (const auto& [name, text] : headers.files) files.emplace_back("firmware/" + name, text);
+    bar.done();
+    write_outputs(args->out, files);
     if (!global.quiet) {
       std::fprintf(stderr, "%-12s %8s %10s %12s %9s\n", "room", "beacons", "localizable", "evaluations",
                    "seconds");
@@ -125,9 +144,11 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
         std::fprintf(stderr, "%-12s %8zu %9.1f%% %12zu %9.2f%s\n", rp.id.c_str(), rp.beacons.size(),
                      rp.fraction * 100.0, rp.evaluations, rp.seconds, rp.target_met ? "" : "  target missed");
       }
-      std::fprintf(stderr, "house: %zu beacons, %.1f%% localizable; %zu evaluations in %.1f s; wrote %s/\n",
+      std::fprintf(stderr, "house: %zu beacons, %.1f%% localizable; %zu evaluations in %.1f s\n",
                    result.beacons.size(), result.house.house.localizable_fraction * 100.0, evaluations,
-                   seconds, args->out.c_str());
+                   seconds);
+      std::fprintf(stderr, "wrote %s/: plan.json, report.md, beacons.json, %zu maps in maps/, %zu firmware files in firmware/\n",
+                   args->out.c_str(), maps.files.size() / 2, headers.files.size());
     }
     return 0;
   };

@@ -15,7 +15,9 @@ TEST(PlanCli, BuiltInHouseProducesTheFullOutputDirectory) {
   const std::string dir = temp_dir("plan") + "/out";
   const RunResult r = run_sappo({"plan", "-o", dir, "--threads", "2"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* f : {"plan.json", "report.md", "beacons.json"}) {
+  for (const char* f : {"plan.json", "report.md", "beacons.json", "maps/house_count.png", "maps/house_count.json",
+                        "maps/house_error.png", "maps/house_3d.png", "maps/room_living.png", "maps/room_hall.json",
+                        "firmware/sappo_deployment.h", "firmware/beacon_B1.h", "firmware/sappo/core/localizer.hpp"}) {
     EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
   }
   const auto plan = geometry::load_plan(dir + "/plan.json");
