@@ -37,6 +37,25 @@ std::optional<geometry::Diagnostic> build_deployment(const geometry::PlanFile& p
       return fail("floorplan.rooms[" + std::to_string(r) + "]", why);
     }
   }
+  out->robot_radius_m = m.robot_radius_mm / 1000.0;
+  out->emitter_cone_rad = m.emitter_cone_cdeg * core::kPi<double> / 18000.0;
+  out->emitter_tilt_rad = m.emitter_tilt_cdeg * core::kPi<double> / 18000.0;
+  for (std::size_t i = 0; i < m.openings.size(); ++i) {
+    const auto& o = m.openings[i].mm;
+    if (!out->add_opening({o[0] / 1000.0, o[1] / 1000.0}, {o[2] / 1000.0, o[3] / 1000.0}, &why)) {
+      return fail("floorplan.openings", why);
+    }
+  }
+  for (const auto& ob : m.obstacles) {
+    const auto& mm = ob.vertices_mm;
+    const auto vertex = [&mm](int i) {
+      const auto k = 2 * static_cast<std::size_t>(i);
+      return core::Vec2<double>{mm[k] / 1000.0, mm[k + 1] / 1000.0};
+    };
+    if (!out->add_obstacle_with(static_cast<int>(mm.size() / 2), vertex, ob.height_mm / 1000.0, &why)) {
+      return fail("floorplan.rooms[" + std::to_string(ob.room) + "].obstacles", why);
+    }
+  }
   for (std::size_t i = 0; i < m.beacons.size(); ++i) {
     const auto& b = m.beacons[i];
     core::BeaconSite<double> site;
@@ -49,6 +68,8 @@ std::optional<geometry::Diagnostic> build_deployment(const geometry::PlanFile& p
     site.range_m = b.range_mm / 1000.0;
     site.latency_us = b.latency_us;
     site.room = b.room;
+    site.cone_rad = b.cone_cdeg * core::kPi<double> / 18000.0;
+    site.tilt_rad = b.tilt_cdeg * core::kPi<double> / 18000.0;
     if (!out->add_beacon(site, &why)) return fail("beacons[" + std::to_string(i) + "]", why);
   }
   if (!out->IsValid(&why)) return fail("(plan)", why);

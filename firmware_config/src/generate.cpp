@@ -244,14 +244,16 @@ const char* kRobotCpp = R"(
 #if defined(__cplusplus) && !defined(__AVR__)
 #include "sappo/core/deployment.hpp"
 #include "sappo/core/localizer.hpp"
-#if SAPPO_CORE_API_VERSION != 1
-#error "sappo_deployment.h was written for core API 1: use the sappo/core/ written beside it"
+#if SAPPO_CORE_API_VERSION != 2
+#error "sappo_deployment.h was written for core API 2: use the sappo/core/ written beside it"
 #endif
 
 namespace sappo_deployment {
 
 using Limits = sappo::core::Limits<SAPPO_DEPLOYMENT_BEACONS, SAPPO_DEPLOYMENT_ROOMS,
-                                   SAPPO_DEPLOYMENT_VERTICES, SAPPO_DEPLOYMENT_BEACONS>;
+                                   SAPPO_DEPLOYMENT_VERTICES, SAPPO_DEPLOYMENT_BEACONS, 8,
+                                   SAPPO_DEPLOYMENT_OPENINGS_CAPACITY, SAPPO_DEPLOYMENT_OBSTACLES_CAPACITY,
+                                   SAPPO_DEPLOYMENT_OBSTACLE_VERTICES_CAPACITY>;
 template <class T> using Deployment = sappo::core::Deployment<T, Limits>;
 template <class T> using Localizer = sappo::core::Localizer<T, Limits>;
 template <class T> using Fix = sappo::core::Fix<T, Limits>;
@@ -266,6 +268,25 @@ inline bool load(Deployment<T>* out, const char** error = nullptr) {
   out->ring.gap_m = T(SAPPO_RING_GAP_UM) / T(1000000);
   out->receivers.faces_per_turn = SAPPO_RECEIVER_FACES_PER_TURN;
   out->receivers.side_m = T(SAPPO_RECEIVER_SIDE_UM) / T(1000000);
+  out->robot_radius_m = T(SAPPO_ROBOT_RADIUS_MM) / T(1000);
+  out->emitter_cone_rad = T(SAPPO_EMITTER_CONE_CDEG) * sappo::core::kPi<T> / T(18000);
+  out->emitter_tilt_rad = T(SAPPO_EMITTER_TILT_CDEG) * sappo::core::kPi<T> / T(18000);
+  for (unsigned i = 0; i < SAPPO_DEPLOYMENT_OPENINGS; ++i) {
+    const int32_t* o = sappo_openings_mm[i];
+    if (!out->add_opening({T(o[0]) / T(1000), T(o[1]) / T(1000)}, {T(o[2]) / T(1000), T(o[3]) / T(1000)}, error)) {
+      return false;
+    }
+  }
+  for (unsigned k = 0; k < SAPPO_DEPLOYMENT_OBSTACLES; ++k) {
+    const int32_t(*v)[2] = sappo_obstacle_vertices_mm + sappo_obstacles[k].first_vertex;
+    const auto vertex = [v](int i) {
+      return sappo::core::Vec2<T>{T(v[i][0]) / T(1000), T(v[i][1]) / T(1000)};
+    };
+    if (!out->add_obstacle_with(sappo_obstacles[k].vertex_count, vertex,
+                                T(sappo_obstacles[k].height_mm) / T(1000), error)) {
+      return false;
+    }
+  }
   for (unsigned r = 0; r < SAPPO_DEPLOYMENT_ROOMS; ++r) {
     const int32_t(*v)[2] = sappo_room_vertices_mm + sappo_rooms[r].first_vertex;
     const auto vertex = [v](int i) {
@@ -285,6 +306,8 @@ inline bool load(Deployment<T>* out, const char** error = nullptr) {
     site.range_m = T(b.range_mm) / T(1000);
     site.latency_us = T(b.latency_us);
     site.room = b.room;
+    site.cone_rad = T(b.cone_cdeg) * sappo::core::kPi<T> / T(18000);
+    site.tilt_rad = T(b.tilt_cdeg) * sappo::core::kPi<T> / T(18000);
     if (!out->add_beacon(site, error)) return false;
   }
   return out->IsValid(error);
@@ -331,10 +354,22 @@ std::string robot_header(const Context& ctx) {
   house.add("SAPPO_DEPLOYMENT_MAX_ROOM_VERTICES", c_uint16(max_room));
   house.add("SAPPO_DEPLOYMENT_WAKE_IDS", c_uint16(wakes), "battery beacons");
   house.add("SAPPO_DEPLOYMENT_NEIGHBOURS", c_uint16(neighbours), "room links through open doors");
+  std::size_t obstacle_vertices = 0;
+  for (const auto& o : m.obstacles) obstacle_vertices += o.vertices_mm.size() / 2;
+  house.add("SAPPO_DEPLOYMENT_OPENINGS", c_uint16(m.openings.size()), "where sound crosses a wall");
+  house.add("SAPPO_DEPLOYMENT_OBSTACLES", c_uint16(m.obstacles.size()), "furniture that can block a ray");
+  house.add("SAPPO_DEPLOYMENT_OBSTACLE_VERTICES", c_uint16(obstacle_vertices));
+  // The core's capacities must be at least 1 even where a table is empty.
+  house.add("SAPPO_DEPLOYMENT_OPENINGS_CAPACITY", c_uint16(std::max<std::size_t>(1, m.openings.size())));
+  house.add("SAPPO_DEPLOYMENT_OBSTACLES_CAPACITY", c_uint16(std::max<std::size_t>(1, m.obstacles.size())));
+  house.add("SAPPO_DEPLOYMENT_OBSTACLE_VERTICES_CAPACITY", c_uint16(std::max<std::size_t>(3, obstacle_vertices)));
   out += "\n/* House */\n" + house.str();
 
   DefineBlock robot;
   robot.add("SAPPO_EMITTER_Z_MM", c_int16(m.emitter_z_mm), "height of the emitter ring");
+  robot.add("SAPPO_EMITTER_CONE_CDEG", c_uint16(m.emitter_cone_cdeg), "full vertical cone of the emitters");
+  robot.add("SAPPO_ROBOT_RADIUS_MM", c_uint32(m.robot_radius_mm), "its centre keeps this far from walls");
+  robot.add("SAPPO_EMITTER_TILT_CDEG", c_int16(m.emitter_tilt_cdeg), "their axis above horizontal");
   robot.add("SAPPO_RING_SIDES", c_uint16(m.ring_sides), "0: a point emitter");
   robot.add("SAPPO_RING_SIDE_UM", c_uint32(m.ring_side_um));
   robot.add("SAPPO_RING_GAP_UM", c_uint32(m.ring_gap_um), "between the two halves");
@@ -373,6 +408,8 @@ typedef struct {
   uint32_t tof_timeout_us;
   int32_t latency_us;   /* subtract from its flights */
   uint8_t pipe_address[5]; /* least significant byte first */
+  uint16_t cone_cdeg;   /* full vertical cone of the receivers */
+  int16_t tilt_cdeg;    /* down from horizontal */
 } sappo_beacon_t;
 
 )";
@@ -383,8 +420,8 @@ typedef struct {
            c_uint16(b.transducers) + ", " + c_int32(b.x_mm) + ", " + c_int32(b.y_mm) + ", " +
            c_int16(b.z_mm) + ", " + c_uint16(b.yaw_cdeg) + ", " + c_uint16(b.arc_cdeg) + ", " +
            c_uint32(b.range_mm) + ", " + c_uint32(b.tof_timeout_us) + ", " +
-           c_int32(b.latency_us) + ", " + address_bytes(b.address) + "}, /* " +
-           c_comment_text(b.name) + " */\n";
+           c_int32(b.latency_us) + ", " + address_bytes(b.address) + ", " + c_uint16(b.cone_cdeg) +
+           ", " + c_int16(b.tilt_cdeg) + "}, /* " + c_comment_text(b.name) + " */\n";
   }
   out += "};\n";
   std::vector<std::string> names;
@@ -437,6 +474,44 @@ typedef struct {
          detail::c_initializer(wake_ids, 4) + ";\n";
   out += "static const uint8_t sappo_room_neighbours[] SAPPO_PROGMEM SAPPO_UNUSED =\n    " +
          detail::c_initializer(links, 4) + ";\n";
+
+  out += R"(
+/* Line of sight and the navigable region, as the planner models them (SPEC §3): open openings
+ * let sound (and the robot) through the room boundaries (through a thick wall, both sides of
+ * the passage); furniture taller than the lower end of a ray blocks it where the ray passes
+ * below its top, and all furniture keeps the robot's centre SAPPO_ROBOT_RADIUS_MM away. */
+typedef struct {
+  uint16_t first_vertex;  /* into sappo_obstacle_vertices_mm */
+  uint16_t vertex_count;
+  uint16_t height_mm;
+  uint8_t room;
+} sappo_obstacle_t;
+
+)";
+  std::vector<std::string> openings, obstacles, obstacle_verts;
+  for (const auto& o : m.openings) {
+    openings.push_back("{" + c_int32(o.mm[0]) + ", " + c_int32(o.mm[1]) + ", " + c_int32(o.mm[2]) + ", " +
+                       c_int32(o.mm[3]) + "} /* " + c_comment_text(o.id) + " */");
+  }
+  std::size_t ov = 0;
+  for (const auto& o : m.obstacles) {
+    const std::size_t nv = o.vertices_mm.size() / 2;
+    obstacles.push_back("{" + c_uint16(ov) + ", " + c_uint16(nv) + ", " + c_uint16(o.height_mm) + ", " +
+                        c_uint16(o.room) + "} /* " + c_comment_text(o.name) + " */");
+    for (std::size_t i = 0; i < nv; ++i) {
+      obstacle_verts.push_back("{" + c_int32(o.vertices_mm[2 * i]) + ", " + c_int32(o.vertices_mm[2 * i + 1]) + "}");
+    }
+    ov += nv;
+  }
+  if (openings.empty()) openings.push_back("{0, 0, 0, 0} /* none */");
+  if (obstacles.empty()) obstacles.push_back("{0U, 0U, 0U, 0U} /* none */");
+  while (obstacle_verts.size() < 3) obstacle_verts.push_back("{0, 0} /* none */");
+  out += "static const int32_t sappo_openings_mm[SAPPO_DEPLOYMENT_OPENINGS_CAPACITY][4] SAPPO_PROGMEM SAPPO_UNUSED =\n    " +
+         detail::c_initializer(openings, 4) + ";\n";
+  out += "static const sappo_obstacle_t sappo_obstacles[SAPPO_DEPLOYMENT_OBSTACLES_CAPACITY] SAPPO_PROGMEM SAPPO_UNUSED =\n    " +
+         detail::c_initializer(obstacles, 4) + ";\n";
+  out += "static const int32_t sappo_obstacle_vertices_mm[SAPPO_DEPLOYMENT_OBSTACLE_VERTICES_CAPACITY][2] SAPPO_PROGMEM "
+         "SAPPO_UNUSED =\n    " + detail::c_initializer(obstacle_verts, 4) + ";\n";
   out += kRobotCpp;
   out += "\n#endif /* SAPPO_DEPLOYMENT_H */\n";
   return out;

@@ -1,5 +1,7 @@
 #include "model.hpp"
 
+#include "sappo/geometry/walls.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -143,6 +145,52 @@ FirmwareModel build(const geometry::PlanFile& plan, const FirmwareOptions& optio
     }
     model.rooms.push_back(std::move(rm));
   }
+  // Openings and obstacles, for the core's hearing model (line of sight through doors, the
+  // height rule over furniture).
+  for (std::size_t i = 0; i < fp.openings.size(); ++i) {
+    const auto& o = fp.openings[i];
+    if (o.closed) continue;
+    const std::string path = "floorplan.openings[" + std::to_string(i) + "].segment";
+    const auto& first = fp.rooms[static_cast<std::size_t>(fp.room_index(o.rooms[0]))];
+    std::vector<geometry::Segment> sides{o.segment};
+    if (o.wall_thickness_m > 0.0) sides.push_back(geometry::opening_far_side(o, first));
+    for (const auto& side : sides) {
+      OpeningModel om;
+      om.id = o.id;
+      om.mm[0] = cv.coordinate_mm(side.a.x, path, "x");
+      om.mm[1] = cv.coordinate_mm(side.a.y, path, "y");
+      om.mm[2] = cv.coordinate_mm(side.b.x, path, "x");
+      om.mm[3] = cv.coordinate_mm(side.b.y, path, "y");
+      model.openings.push_back(om);
+    }
+  }
+  // Every obstacle: the tall ones block rays, all of them keep the robot's centre away.
+  std::size_t obstacle_vertices = 0;
+  for (std::size_t r = 0; r < fp.rooms.size(); ++r) {
+    for (std::size_t k = 0; k < fp.rooms[r].obstacles.size(); ++k) {
+      const auto& o = fp.rooms[r].obstacles[k];
+      const std::string path = "floorplan.rooms[" + std::to_string(r) + "].obstacles[" + std::to_string(k) + "]";
+      ObstacleModel om;
+      om.name = o.name;
+      om.room = static_cast<std::uint8_t>(r);
+      om.height_mm = cv.integer<std::uint16_t>(o.height_m, 1000.0, path + ".height_m", "height_m", "m");
+      obstacle_vertices += o.polygon.size();
+      if (obstacle_vertices > static_cast<std::size_t>(kMaxVertices)) {
+        cv.fail(path, "the obstacles have more than " + std::to_string(kMaxVertices) +
+                          " vertices in all, beyond the robot header's 16-bit vertex index");
+      }
+      for (std::size_t v = 0; v < o.polygon.size(); ++v) {
+        const std::string vp = path + ".polygon[" + std::to_string(v) + "]";
+        om.vertices_mm.push_back(cv.coordinate_mm(o.polygon[v].x, vp, "x"));
+        om.vertices_mm.push_back(cv.coordinate_mm(o.polygon[v].y, vp, "y"));
+      }
+      model.obstacles.push_back(std::move(om));
+    }
+  }
+  model.robot_radius_mm = cv.integer<std::uint32_t>(sys.robot_radius_m, 1000.0, "floorplan.system.robot_radius_m", "robot_radius_m", "m");
+  model.emitter_cone_cdeg = cv.integer<std::uint16_t>(sys.emitter_cone_deg, 100.0, "floorplan.system.emitter_cone_deg", "emitter_cone_deg", "°");
+  model.emitter_tilt_cdeg = cv.integer<std::int16_t>(sys.emitter_tilt_deg, 100.0, "floorplan.system.emitter_tilt_deg", "emitter_tilt_deg", "°");
+
   for (const auto& opening : fp.openings) {
     if (opening.closed) continue;
     const int a = fp.room_index(opening.rooms[0]);

@@ -43,9 +43,29 @@ struct RoomModel {
   std::vector<std::uint8_t> neighbours;   // rooms reached through an open opening
 };
 
+// Where sound crosses a room's boundary: an open opening's segment (and, through a thick wall,
+// its passage's far side), x0, y0, x1, y1.
+struct OpeningModel {
+  std::string id;
+  std::int32_t mm[4] = {0, 0, 0, 0};
+};
+
+// Furniture that can block a ray between a beacon and the robot (taller than the lower end).
+struct ObstacleModel {
+  std::string name;
+  std::uint8_t room = 0;
+  std::uint16_t height_mm = 0;
+  std::vector<std::int32_t> vertices_mm;  // x0, y0, x1, y1, ...
+};
+
 struct FirmwareModel {
   std::vector<BeaconModel> beacons;
   std::vector<RoomModel> rooms;
+  std::vector<OpeningModel> openings;
+  std::vector<ObstacleModel> obstacles;
+  std::uint32_t robot_radius_mm = 0;
+  std::uint16_t emitter_cone_cdeg = 3000;
+  std::int16_t emitter_tilt_cdeg = 0;
   RadioPlan radio;
   std::uint8_t ring_sides = 0;
   std::uint32_t ring_side_um = 0;

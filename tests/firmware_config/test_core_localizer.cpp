@@ -295,9 +295,10 @@ TEST(Localizer, GateWidensWithTimeAndForgetsAWrongFix) {
   ASSERT_TRUE(run(loc, s.readings({0, 1, 2, 3}, 2.0, 2.0), 0.0).usable());
   // Two seconds later the robot is 1.5 m away: within 1 m/s · 2 s.
   EXPECT_EQ(run(loc, s.readings({0, 1, 2, 3}, 3.5, 2.0), 2.0).status, FixStatus::kOk);
-  // Carried 5 m in 0.1 s (kidnapped): gated; after 5 such cycles the Localizer lets go.
+  // Carried 5 m in 0.1 s (kidnapped): gated; when every reading disagrees with the last fix
+  // for reset_after_outvoted_cycles cycles (3), the Localizer lets go of it.
   double t = 2.0;
-  for (int i = 0; i < 5; ++i) {
+  for (int i = 0; i < LocalizerOptions<double>().reset_after_outvoted_cycles; ++i) {
     t += 0.1;
     EXPECT_EQ(run(loc, s.readings({0, 1, 2, 3}, 8.5, 2.0), t).status, FixStatus::kTooFewReadings);
   }

@@ -30,26 +30,44 @@ int main() {
   sappo_deployment::Localizer<Real> localizer(the_deployment, sappo_deployment::options<Real>());
   int good = 0;
   for (int r = 0; r < the_deployment.room_count(); ++r) {
-    // The room's vertex mean, and the beacons mounted in it.
-    Vec2<Real> centre;
-    const int n = the_deployment.room_vertex_count(r);
-    for (int i = 0; i < n; ++i) centre = centre + the_deployment.room_vertices(r)[i];
-    centre = (Real(1) / Real(n)) * centre;
-    sappo::core::Reading<Real> readings[SAPPO_DEPLOYMENT_BEACONS];
-    int count = 0;
-    for (int b = 0; b < the_deployment.beacon_count(); ++b) {
-      if (the_deployment.beacon(b).room == r) {
-        readings[count++] = {b, flight_us(the_deployment.beacon(b), centre), Real(20)};
+    // Points of a 0.5 m grid over the room where the robot fits and two or more beacons hear
+    // it: from a cold start (no last fix) each must give the exact position and the room, or,
+    // when two beacons leave both mirror roots possible, offer the truth as one of them.
+    Vec2<Real> lo = the_deployment.room_vertices(r)[0], hi = lo;
+    for (int i = 1; i < the_deployment.room_vertex_count(r); ++i) {
+      const Vec2<Real> v = the_deployment.room_vertices(r)[i];
+      lo = {v.x < lo.x ? v.x : lo.x, v.y < lo.y ? v.y : lo.y};
+      hi = {v.x > hi.x ? v.x : hi.x, v.y > hi.y ? v.y : hi.y};
+    }
+    int good_here = 0;
+    sappo_deployment::Fix<Real> fix;
+    for (Real y = lo.y + Real(0.25); y < hi.y; y += Real(0.5)) {
+      for (Real x = lo.x + Real(0.25); x < hi.x; x += Real(0.5)) {
+        const Vec2<Real> p{x, y};
+        if (the_deployment.room_at(p) != r || !the_deployment.navigable(p, Real(0))) continue;
+        sappo::core::Reading<Real> readings[SAPPO_DEPLOYMENT_BEACONS];
+        int count = 0;
+        for (int b = 0; b < the_deployment.beacon_count(); ++b) {
+          if (the_deployment.hears(b, p)) readings[count++] = {b, flight_us(the_deployment.beacon(b), p), Real(20)};
+        }
+        if (count < 2) continue;
+        localizer.reset();
+        localizer.update(sappo::core::Cycle<Real>{Real(r), readings, count}, &fix);
+        if (fix.status == sappo::core::FixStatus::kPoorGeometry) continue;  // HDOP above the limit
+        if (fix.status == sappo::core::FixStatus::kAmbiguous) {
+          // Two beacons and both mirror roots in reach: the truth must be one of them.
+          if (sappo::core::norm(fix.position - p) > Real(1e-3) &&
+              sappo::core::norm(fix.alternative - p) > Real(1e-3)) return 2;
+          ++good_here;
+          continue;
+        }
+        if (!fix.usable() || sappo::core::norm(fix.position - p) > Real(1e-3)) return 2;  // wrong fix
+        if (fix.room != r) return 3;
+        ++good_here;
       }
     }
-    localizer.reset();
-    sappo_deployment::Fix<Real> fix;
-    localizer.update(sappo::core::Cycle<Real>{Real(r), readings, count}, &fix);
-    if (fix.usable()) {
-      if (sappo::core::norm(fix.position - centre) > Real(1e-3)) return 2;  // wrong fix
-      if (fix.room != r) return 3;
-      ++good;
-    }
+    if (good_here == 0) return 5;
+    good += good_here;
     sink = fix.position.x + fix.position.y;
     // What the firmware does on entering room r: wake its battery beacons (seed §10.5).
     const sappo_room_t& room = sappo_rooms[r];

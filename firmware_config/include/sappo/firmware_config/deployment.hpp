@@ -13,7 +13,7 @@
 namespace sappo::firmware_config {
 
 // Room for any plan the headers accept.
-using HostLimits = core::Limits<254, 255, 16384, 254, 16>;
+using HostLimits = core::Limits<254, 255, 16384, 254, 16, 1024, 1024, 16384>;
 using HostDeployment = core::Deployment<double, HostLimits>;
 using HostLocalizer = core::Localizer<double, HostLimits>;
 using HostFix = core::Fix<double, HostLimits>;

@@ -1,8 +1,10 @@
 // SAPPO localization core: the deployment a Localizer works in.
 //
-// Everything the core knows about the house: each beacon's numeric id, position, height, arc
-// and latency; the room polygons (to tell a fix from its mirror image); the robot's emitter
-// ring and the beacons' receiver arrays. Capacities are compile-time (Limits), storage is
+// Everything the core knows about the house: each beacon's numeric id, position, height, arc,
+// vertical cone and latency; the room polygons, the open openings through their walls and the
+// furniture tall enough to block a ray (to tell a fix from its mirror image and an echo from a
+// direct reading: hears() is SPEC §3's definition); the robot's emitter ring and the beacons'
+// receiver arrays. Capacities are compile-time (Limits), storage is
 // inside the object. The robot fills it from sappo_deployment.h (its sappo_deployment::load()),
 // the `sappo` tool from a plan (sappo/firmware_config/deployment.hpp); both number beacons and
 // rooms in the plan's order.
@@ -15,17 +17,22 @@
 
 namespace sappo::core {
 
-// Compile-time capacities: beacons, rooms, room vertices in all, readings per cycle, and the
-// longest moving-average window.
-template <int Beacons, int Rooms, int Vertices, int Readings = Beacons, int Window = 8>
+// Compile-time capacities: beacons, rooms, room vertices in all, readings per cycle, the
+// longest moving-average window, openings, obstacles and obstacle vertices in all.
+template <int Beacons, int Rooms, int Vertices, int Readings = Beacons, int Window = 8,
+          int Openings = 64, int Obstacles = 64, int ObstacleVertices = 512>
 struct Limits {
-  static_assert(Beacons >= 1 && Rooms >= 1 && Vertices >= 3 && Readings >= 2 && Window >= 1,
+  static_assert(Beacons >= 1 && Rooms >= 1 && Vertices >= 3 && Readings >= 2 && Window >= 1 &&
+                    Openings >= 1 && Obstacles >= 1 && ObstacleVertices >= 3,
                 "capacities too small to localize anything");
   static constexpr int kMaxBeacons = Beacons;
   static constexpr int kMaxRooms = Rooms;
   static constexpr int kMaxVertices = Vertices;
   static constexpr int kMaxReadings = Readings;
   static constexpr int kMaxWindow = Window;
+  static constexpr int kMaxOpenings = Openings;
+  static constexpr int kMaxObstacles = Obstacles;
+  static constexpr int kMaxObstacleVertices = ObstacleVertices;
 };
 
 using DefaultLimits = Limits<32, 16, 256, 16, 8>;
@@ -41,6 +48,8 @@ struct BeaconSite {
   T range_m = T(9);          // slant range
   T latency_us = T(0);       // sync detection delay, subtracted from its flights (seed §8)
   int room = -1;             // index of the room it is mounted in
+  T cone_rad = kPi<T> / T(6);  // full vertical cone of its receivers (30°)
+  T tilt_rad = T(0);           // down from horizontal
 };
 
 template <class T, class L = DefaultLimits>
@@ -49,11 +58,151 @@ class Deployment {
   RingGeometry<T> ring;        // the robot's emitters
   ReceiverArray<T> receivers;  // every beacon's receivers
   T emitter_z_m = T(1.45);     // height of the robot's ring
+  T emitter_cone_rad = kPi<T> / T(6);  // full vertical cone of the ring's emitters
+  T emitter_tilt_rad = T(0);           // their axis above horizontal
+  T robot_radius_m = T(0);             // the robot's centre keeps this far from walls and furniture
 
   void clear() {
     beacon_count_ = 0;
     room_count_ = 0;
     vertex_count_ = 0;
+    opening_count_ = 0;
+    obstacle_count_ = 0;
+    obstacle_vertex_count_ = 0;
+  }
+
+  // An open opening: where a room's boundary lets sound through (a doorway's segment, and the
+  // far side of its passage through a thick wall).
+  bool add_opening(Vec2<T> a, Vec2<T> b, const char** error = nullptr) {
+    const char* why = opening_count_ >= L::kMaxOpenings ? "add_opening: Limits::kMaxOpenings reached" : nullptr;
+    if (error) *error = why;
+    if (why) return false;
+    openings_[opening_count_++] = {a, b};
+    return true;
+  }
+
+  // An obstacle footprint (either orientation) and its height above the floor.
+  template <class VertexAt>
+  bool add_obstacle_with(int count, VertexAt vertex_at, T height_m, const char** error = nullptr) {
+    const char* why = nullptr;
+    if (obstacle_count_ >= L::kMaxObstacles) why = "add_obstacle: Limits::kMaxObstacles reached";
+    else if (count < 3) why = "add_obstacle: a footprint needs 3 or more vertices";
+    else if (obstacle_vertex_count_ + count > L::kMaxObstacleVertices) why = "add_obstacle: Limits::kMaxObstacleVertices reached";
+    if (error) *error = why;
+    if (why) return false;
+    Obstacle& o = obstacles_[obstacle_count_++];
+    o.first = obstacle_vertex_count_;
+    o.count = count;
+    o.height_m = height_m;
+    o.box = Box2<T>();
+    for (int i = 0; i < count; ++i) {
+      const Vec2<T> v = vertex_at(i);
+      obstacle_vertices_[obstacle_vertex_count_++] = v;
+      o.box.extend(v);
+    }
+    return true;
+  }
+
+  int opening_count() const { return opening_count_; }
+  int obstacle_count() const { return obstacle_count_; }
+
+  // SPEC §3, "beacon b hears p": within its slant range, its arc, both vertical cones, and in
+  // line of sight: the path crosses no room boundary except through an opening, and passes
+  // over no obstacle whose top is above the ray there (the ray falls linearly from the
+  // beacon's height to the emitter's). The beacon's own wall (its first centimetre) is not in
+  // the way. Without rooms every path is clear of walls.
+  //
+  // `slack` widens (> 0) or narrows (< 0) the range, arc and cone limits, in metres and, for
+  // the angles, radians: near a limit a noisy position may fall on either side of it.
+  bool hears(int beacon, Vec2<T> p, T slack = T(0)) const {
+    const BeaconSite<T>& b = beacons_[beacon];
+    const Vec2<T> d = p - b.position_m;
+    const T d2 = squared_norm(d);
+    const T dz = b.z_m - emitter_z_m;
+    const T range = b.range_m + slack;
+    if (d2 + dz * dz > range * range) return false;
+    if (!ArcTest<T>(b.yaw_rad, b.arc_rad + T(2) * slack).contains(d)) return false;
+    // Elevation of the beacon seen from the robot, atan2(dz, d), inside both cones.
+    const T horizontal = math::sqrt(d2);
+    const T elevation = math::atan2(dz, horizontal);
+    const T half = b.cone_rad / T(2) + slack, ring_half = emitter_cone_rad / T(2) + slack;
+    if (elevation < b.tilt_rad - half || elevation > b.tilt_rad + half) return false;
+    if (elevation < emitter_tilt_rad - ring_half || elevation > emitter_tilt_rad + ring_half) return false;
+    return clear_path(beacon, p);
+  }
+
+  // The line-of-sight part of hears(): walls (room boundaries but for open openings) and the
+  // obstacles' height rule between the beacon and p.
+  bool clear_path(int beacon, Vec2<T> p) const {
+    const BeaconSite<T>& b = beacons_[beacon];
+    const Vec2<T> d = p - b.position_m;
+    const T horizontal = norm(d);
+    if (horizontal <= T(0)) return true;
+    const T skip = T(0.0101) / horizontal;  // the beacon hangs on its own wall
+    for (int r = 0; r < room_count_; ++r) {
+      const Vec2<T>* v = vertices_ + rooms_[r].first;
+      for (int i = 0, n = rooms_[r].count; i < n; ++i) {
+        const Vec2<T> a = v[i], e = v[i + 1 < n ? i + 1 : 0];
+        T t;
+        if (!crosses(b.position_m, d, a, e, &t) || t <= skip) continue;
+        if (!through_opening(b.position_m + t * d)) return false;
+      }
+    }
+    for (int o = 0; o < obstacle_count_; ++o) {
+      if (blocks(obstacles_[o], b.position_m, p, b.z_m)) return false;
+    }
+    return true;
+  }
+
+  // SPEC §3's navigable region: p at least robot_radius_m − tolerance from every wall (a room
+  // boundary not covered by an open opening) and outside every obstacle footprint by as much.
+  // Rooms are the caller's business (room_at).
+  bool navigable(Vec2<T> p, T tolerance) const {
+    const T clearance = robot_radius_m - tolerance;
+    const T c2 = clearance > T(0) ? clearance * clearance : T(0);
+    for (int r = 0; r < room_count_; ++r) {
+      Box2<T> near = rooms_[r].box;
+      near.min = near.min - Vec2<T>{clearance, clearance};
+      near.max = near.max + Vec2<T>{clearance, clearance};
+      if (!near.contains(p)) continue;
+      const Vec2<T>* v = vertices_ + rooms_[r].first;
+      for (int i = 0, n = rooms_[r].count; i < n; ++i) {
+        const Vec2<T> q = closest_on_segment(p, v[i], v[i + 1 < n ? i + 1 : 0]);
+        if (squared_norm(p - q) < c2 && !through_opening(q)) return false;
+      }
+    }
+    for (int o = 0; o < obstacle_count_; ++o) {
+      const Obstacle& ob = obstacles_[o];
+      Box2<T> near = ob.box;
+      near.min = near.min - Vec2<T>{clearance, clearance};
+      near.max = near.max + Vec2<T>{clearance, clearance};
+      if (!near.contains(p)) continue;
+      const Vec2<T>* v = obstacle_vertices_ + ob.first;
+      if (inside_polygon(v, ob.count, p)) return false;
+      for (int i = 0; i < ob.count; ++i) {
+        if (squared_norm(p - closest_on_segment(p, v[i], v[i + 1 < ob.count ? i + 1 : 0])) < c2) return false;
+      }
+    }
+    return true;
+  }
+
+  // Whether every path between two points of room r stays inside it and over no obstacle:
+  // a convex room no obstacle footprint reaches into. (For the core's shortcuts.)
+  bool room_is_open(int r) const {
+    const Vec2<T>* v = vertices_ + rooms_[r].first;
+    const int n = rooms_[r].count;
+    int sign = 0;
+    for (int i = 0; i < n; ++i) {
+      const T c = cross(v[(i + 1) % n] - v[i], v[(i + 2) % n] - v[(i + 1) % n]);
+      const int s_i = c > T(0) ? 1 : (c < T(0) ? -1 : 0);
+      if (s_i == 0) continue;
+      if (sign == 0) sign = s_i;
+      if (s_i != sign) return false;
+    }
+    for (int o = 0; o < obstacle_count_; ++o) {
+      if (obstacles_[o].box.overlaps(rooms_[r].box)) return false;
+    }
+    return true;
   }
 
   // Appends a beacon (its index is the number added before it). Fails when full, or for an
@@ -108,6 +257,7 @@ class Deployment {
   }
 
   int room_count() const { return room_count_; }
+  int obstacle_vertex_count() const { return obstacle_vertex_count_; }
   int room_vertex_count(int room) const { return rooms_[room].count; }
   const Vec2<T>* room_vertices(int room) const { return vertices_ + rooms_[room].first; }
 
@@ -146,6 +296,91 @@ class Deployment {
     int count = 0;
     Box2<T> box;
   };
+  struct Opening {
+    Vec2<T> a, b;
+  };
+  struct Obstacle {
+    int first = 0;
+    int count = 0;
+    T height_m = T(0);
+    Box2<T> box;
+  };
+
+  static Vec2<T> closest_on_segment(Vec2<T> p, Vec2<T> a, Vec2<T> b) {
+    const Vec2<T> s = b - a;
+    const T len2 = squared_norm(s);
+    T t = len2 > T(0) ? dot(p - a, s) / len2 : T(0);
+    t = t < T(0) ? T(0) : (t > T(1) ? T(1) : t);
+    return a + t * s;
+  }
+
+  // Whether the ray from o along d (parameter t in [0, 1]) crosses segment a→e, and where.
+  // Parallel segments never count: a grazing ray is not blocked.
+  static bool crosses(Vec2<T> o, Vec2<T> d, Vec2<T> a, Vec2<T> e, T* t) {
+    const Vec2<T> s = e - a;
+    const T den = cross(d, s);
+    if (den == T(0)) return false;
+    const T u = cross(a - o, d) / den;
+    *t = cross(a - o, s) / den;
+    return *t >= T(0) && *t <= T(1) && u >= T(0) && u <= T(1);
+  }
+
+  // A point on a wall lets sound through when it lies on an open opening (within 1 cm).
+  bool through_opening(Vec2<T> q) const {
+    for (int i = 0; i < opening_count_; ++i) {
+      const Vec2<T> a = openings_[i].a, s = openings_[i].b - a;
+      const T len2 = squared_norm(s);
+      if (len2 <= T(0)) continue;
+      T t = dot(q - a, s) / len2;
+      if (t < T(0) || t > T(1)) continue;
+      if (squared_norm(q - (a + t * s)) <= T(1e-4)) return true;
+    }
+    return false;
+  }
+
+  // SPEC §3's height rule for one obstacle on the path b → p.
+  bool blocks(const Obstacle& o, Vec2<T> b, Vec2<T> p, T zb) const {
+    const T ze = emitter_z_m;
+    if (o.height_m <= (zb < ze ? zb : ze)) return false;  // lower than both ends
+    Box2<T> path;
+    path.extend(b);
+    path.extend(p);
+    if (!o.box.overlaps(path)) return false;
+    // Cut the path where it crosses the footprint's edges; the pieces whose middle is inside
+    // pass over it (touching a corner or running along an edge does not).
+    const Vec2<T> d = p - b;
+    const Vec2<T>* v = obstacle_vertices_ + o.first;
+    T cuts[2 + 2 * 32];
+    int n = 0;
+    cuts[n++] = T(0);
+    cuts[n++] = T(1);
+    for (int i = 0; i < o.count && n < 2 + 2 * 32; ++i) {
+      T t;
+      if (crosses(b, d, v[i], v[i + 1 < o.count ? i + 1 : 0], &t) && t > T(0) && t < T(1)) cuts[n++] = t;
+    }
+    for (int i = 1; i < n; ++i) {  // insertion sort: a handful of values
+      const T x = cuts[i];
+      int j = i - 1;
+      while (j >= 0 && cuts[j] > x) {
+        cuts[j + 1] = cuts[j];
+        --j;
+      }
+      cuts[j + 1] = x;
+    }
+    T t_min = T(2), t_max = T(-1);
+    for (int i = 0; i + 1 < n; ++i) {
+      if (cuts[i + 1] - cuts[i] <= T(1e-9)) continue;
+      const Vec2<T> mid = b + ((cuts[i] + cuts[i + 1]) / T(2)) * d;
+      if (inside_polygon(v, o.count, mid)) {
+        if (cuts[i] < t_min) t_min = cuts[i];
+        if (cuts[i + 1] > t_max) t_max = cuts[i + 1];
+      }
+    }
+    if (t_max < T(0)) return false;
+    // The ray's height is linear in t: its lowest point over the footprint is at an end.
+    const T z0 = zb + (ze - zb) * t_min, z1 = zb + (ze - zb) * t_max;
+    return o.height_m > (z0 < z1 ? z0 : z1);
+  }
   bool in_room(int r, Vec2<T> p) const {
     return rooms_[r].box.contains(p) && inside_polygon(vertices_ + rooms_[r].first, rooms_[r].count, p);
   }
@@ -153,9 +388,15 @@ class Deployment {
   BeaconSite<T> beacons_[L::kMaxBeacons];
   Room rooms_[L::kMaxRooms];
   Vec2<T> vertices_[L::kMaxVertices];
+  Opening openings_[L::kMaxOpenings];
+  Obstacle obstacles_[L::kMaxObstacles];
+  Vec2<T> obstacle_vertices_[L::kMaxObstacleVertices];
   int beacon_count_ = 0;
   int room_count_ = 0;
   int vertex_count_ = 0;
+  int opening_count_ = 0;
+  int obstacle_count_ = 0;
+  int obstacle_vertex_count_ = 0;
 };
 
 }  // namespace sappo::core

@@ -41,6 +41,7 @@ class MovingAverage {
     }
     return sum_ / T(count_);
   }
+  T value() const { return count_ > 0 ? sum_ / T(count_) : T(0); }
   int window() const { return window_; }
   int count() const { return count_; }
 
@@ -50,6 +51,95 @@ class MovingAverage {
   int window_ = kMaxWindow;
   int count_ = 0;
   int next_ = 0;
+};
+
+// Not in the seed: the median of the last `window` values (fewer until that many arrived).
+// A late detection (seed §13: about one reading in ten, several centimetres long) moves it
+// not at all, where it shifts a mean by its share of the window. Same storage as the moving
+// average; the median is taken over a sorted copy (a window is a handful of values).
+template <class T, int kMaxWindow>
+class MovingMedian {
+  static_assert(kMaxWindow >= 1, "a moving median needs room for one value");
+
+ public:
+  explicit MovingMedian(int window = kMaxWindow) { set_window(window); }
+  void set_window(int window) {
+    window_ = window < 1 ? 1 : (window > kMaxWindow ? kMaxWindow : window);
+    reset();
+  }
+  void reset() {
+    count_ = 0;
+    next_ = 0;
+  }
+  T update(T x) {
+    values_[next_] = x;
+    next_ = next_ + 1 == window_ ? 0 : next_ + 1;
+    if (count_ < window_) ++count_;
+    value_ = median();
+    return value_;
+  }
+  T value() const { return value_; }
+  int count() const { return count_; }
+
+ private:
+  T median() const {
+    T sorted[kMaxWindow];
+    for (int i = 0; i < count_; ++i) {
+      const T x = values_[i];
+      int j = i - 1;
+      while (j >= 0 && sorted[j] > x) {
+        sorted[j + 1] = sorted[j];
+        --j;
+      }
+      sorted[j + 1] = x;
+    }
+    const int h = count_ / 2;
+    return count_ % 2 ? sorted[h] : (sorted[h - 1] + sorted[h]) / T(2);
+  }
+  T values_[kMaxWindow] = {};
+  T value_ = T(0);
+  int window_ = kMaxWindow;
+  int count_ = 0;
+  int next_ = 0;
+};
+
+// Not in the seed: an alpha-beta tracker of one beacon's range and range rate, for gating.
+// It predicts where the next reading should fall (range + rate·dt); a reading that arrives
+// much later than predicted is a late detection or an echo (seed §13), one much earlier
+// cannot be (nothing beats the direct path) but for noise. Only accepted readings update it.
+template <class T>
+class RangeTracker {
+ public:
+  RangeTracker(T alpha = T(0.5), T beta = T(0.2)) : alpha_(alpha), beta_(beta) {}
+  void set_gains(T alpha, T beta) {
+    alpha_ = alpha;
+    beta_ = beta;
+  }
+  void reset() { count_ = 0; }
+  void start(T z, T t_s) {
+    range_ = z;
+    rate_ = T(0);
+    t_ = t_s;
+    count_ = 1;
+  }
+  int count() const { return count_; }  // readings taken since it started
+  T predict(T t_s) const { return range_ + rate_ * (t_s - t_); }
+  void update(T z, T t_s) {
+    const T dt = t_s - t_;
+    const T predicted = range_ + rate_ * dt;
+    const T innovation = z - predicted;
+    range_ = predicted + alpha_ * innovation;
+    if (dt > T(0)) rate_ += beta_ * innovation / dt;
+    t_ = t_s;
+    ++count_;
+  }
+
+ private:
+  T alpha_, beta_;
+  T range_ = T(0);
+  T rate_ = T(0);
+  T t_ = T(0);
+  int count_ = 0;
 };
 
 // Seed eq. 27: S(0) = Y(0), S(k) = α·Y(k) + (1 − α)·S(k − 1), α in (0, 1]; a smaller α smooths
@@ -66,6 +156,7 @@ class Ema {
     return s_;
   }
   T value() const { return s_; }
+  bool started() const { return started_; }
 
  private:
   T alpha_;
@@ -107,6 +198,7 @@ class ScalarKalman {
     return x_;
   }
   T value() const { return x_; }
+  bool started() const { return started_; }
   T gain() const { return k_; }        // of the last update
   T variance() const { return p_; }    // predicted, P(n+1, n)
 

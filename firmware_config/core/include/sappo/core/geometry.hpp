@@ -8,7 +8,7 @@
 #include "sappo/core/scalar.hpp"
 
 // Bumped when a type or function of the core changes incompatibly; sappo_deployment.h checks it.
-#define SAPPO_CORE_API_VERSION 1
+#define SAPPO_CORE_API_VERSION 2
 
 namespace sappo::core {
 
@@ -50,6 +50,9 @@ struct Box2 {
   }
   bool contains(Vec2<T> p) const {
     return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y;
+  }
+  bool overlaps(const Box2& b) const {
+    return !(max.x < b.min.x || b.max.x < min.x || max.y < b.min.y || b.max.y < min.y);
   }
 };
 
@@ -110,5 +113,35 @@ class ArcTest {
   Vec2<T> lo_;
   Vec2<T> hi_;
 };
+
+// Horizontal distances d > 0 at which the elevation atan2(dz, d) lies in [lo, hi] (radians,
+// within ±π/2): an interval, since the elevation is monotonic in d. Empty: d_lo > d_hi.
+template <class T>
+void elevation_distances(T dz, T lo, T hi, T* d_lo, T* d_hi) {
+  const T half_pi = kPi<T> / T(2);
+  const T huge = math::limits<T>::max();
+  if (lo > hi) {
+    *d_lo = huge;
+    *d_hi = T(0);
+    return;
+  }
+  if (dz == T(0)) {  // the elevation is 0 at every distance
+    const bool all = lo <= T(0) && T(0) <= hi;
+    *d_lo = all ? T(0) : huge;
+    *d_hi = all ? huge : T(0);
+    return;
+  }
+  if (dz < T(0)) {  // mirror: ε ↦ −ε
+    elevation_distances(-dz, -hi, -lo, d_lo, d_hi);
+    return;
+  }
+  if (hi <= T(0)) {
+    *d_lo = huge;
+    *d_hi = T(0);
+    return;
+  }
+  *d_lo = hi >= half_pi ? T(0) : dz / math::tan(hi);
+  *d_hi = lo <= T(0) ? huge : dz / math::tan(lo);
+}
 
 }  // namespace sappo::core

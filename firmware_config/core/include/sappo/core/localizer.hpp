@@ -27,7 +27,7 @@
 
 namespace sappo::core {
 
-enum class RangeFilter : uint8_t { kNone, kMovingAverage, kEma, kKalman };
+enum class RangeFilter : uint8_t { kNone, kMovingAverage, kEma, kKalman, kMedian };
 
 template <class T>
 struct LocalizerOptions {
@@ -37,19 +37,57 @@ struct LocalizerOptions {
   T humidity_pct = T(-1);
   // Gating (seed §11.1.2): a reading whose horizontal range differs from the distance between
   // the last fix and its beacon by more than max_speed_mps·Δt + gate_margin_m is dropped.
-  // 0 disables gating.
+  // 0: the robot stands still (only the margin); negative disables gating. A last fix older
+  // than fix_expiry_s gates nothing (the robot may have been carried anywhere).
   T max_speed_mps = T(1);
   T gate_margin_m = T(0.05);
+  T fix_expiry_s = T(1);
   // After this many cycles in a row that gated readings and produced no usable fix, the last
   // fix is forgotten (it was probably wrong) and the next readings are taken ungated.
   int reset_after_rejected_cycles = 5;
+  // A fix whose HDOP exceeds this (the beacons nearly in line with the robot) is reported as
+  // kPoorGeometry: its position stays in the Fix, but it is not usable and gates nothing.
+  T max_hdop = T(5);
   // Two circles that miss each other by less than this (noise near the line of the two
   // beacons) are read as touching; by more, the cycle gives kNoIntersection.
   T max_circle_gap_m = T(0.05);
   // A root must lie within each hearing beacon's arc widened by this much on both sides.
   T arc_margin_rad = T(0.1745329);  // 10°
+  // Consistency (seed §11.1.2): with three or more readings, a reading farther than
+  // consistency_sigmas·σ (at least consistency_floor_m) from the fix marks the cycle as holding
+  // a bad reading; the largest subset that fits is kept, provided every dropped reading is
+  // longer than its beacon's distance (an echo or a late detection: nothing arrives before
+  // the direct path). 0 disables the check.
+  T consistency_sigmas = T(4);
+  T consistency_floor_m = T(0.02);
+  // How much longer than the direct path a late detection makes a reading of a beacon that
+  // does hear the robot directly (seed §13: whole 40 kHz cycles of 8.6 mm; six of them). A
+  // reading longer than that comes from a beacon that cannot hear the position directly: an echo.
+  T late_detection_m = T(0.06);
+  // Margin on the range, arc and cone limits when the hearing model judges a reading: a
+  // kept beacon may hear a position this far outside them, a dropped one must not hear it
+  // even this far inside to be taken for an echo (metres; radians for the angles).
+  T hearing_slack = T(0.035);
+  // A root must be where the robot's centre can be (the deployment's navigable region), give
+  // or take this much: the mirror image of a position near a wall is often not.
+  T navigable_tolerance_m = T(0.05);
+  // A cycle in which more readings are gated than used, repeated this many times, means the
+  // last fix is the one that is wrong: it is forgotten.
+  int reset_after_outvoted_cycles = 3;
+  // Range gate (any filter, or none): each beacon's range is tracked (alpha-beta on range and
+  // rate); once the tracker has gate_after readings, a reading later than its prediction by
+  // more than gate_late_sigmas·σ, or earlier by more than gate_early_sigmas·σ, is rejected
+  // (kGated): a late detection or an echo. After gate_restart_after rejections in a row the
+  // readings agree with each other and not with the tracker, so it (and the filter) restarts
+  // from the median of the last three. 0 sigmas: no gate.
+  T gate_late_sigmas = T(3);
+  T gate_early_sigmas = T(4);
+  int gate_after = 3;
+  int gate_restart_after = 3;
+  T track_alpha = T(0.4);
+  T track_beta = T(0.1);
   RangeFilter filter = RangeFilter::kNone;
-  int window = 4;             // moving average, 1..Limits::kMaxWindow
+  int window = 4;             // moving average and median, 1..Limits::kMaxWindow
   T ema_alpha = T(0.5);       // EMA, (0, 1]
   T kalman_q_m2 = T(1e-4);    // Kalman process variance per reading; r is sigma_range_m²
   T filter_reset_s = T(1);    // a beacon silent for longer restarts its filter
@@ -59,15 +97,25 @@ struct LocalizerOptions {
     const char* why = nullptr;
     if (!(sigma_range_m > T(0))) why = "sigma_range_m: must be > 0";
     else if (!(humidity_pct <= T(100))) why = "humidity_pct: must be <= 100 (negative: unknown)";
-    else if (!(max_speed_mps >= T(0))) why = "max_speed_mps: must be >= 0";
+    else if (!(max_speed_mps == max_speed_mps)) why = "max_speed_mps: must be a number";
+    else if (!(fix_expiry_s > T(0))) why = "fix_expiry_s: must be > 0";
     else if (!(gate_margin_m >= T(0))) why = "gate_margin_m: must be >= 0";
     else if (reset_after_rejected_cycles < 1) why = "reset_after_rejected_cycles: must be >= 1";
+    else if (!(max_hdop > T(0))) why = "max_hdop: must be > 0";
     else if (!(max_circle_gap_m >= T(0))) why = "max_circle_gap_m: must be >= 0";
     else if (!(arc_margin_rad >= T(0))) why = "arc_margin_rad: must be >= 0";
     else if (window < 1) why = "window: must be >= 1";
     else if (!(ema_alpha > T(0) && ema_alpha <= T(1))) why = "ema_alpha: must be in (0, 1]";
     else if (!(kalman_q_m2 >= T(0))) why = "kalman_q_m2: must be >= 0";
     else if (!(filter_reset_s >= T(0))) why = "filter_reset_s: must be >= 0";
+    else if (!(consistency_sigmas >= T(0))) why = "consistency_sigmas: must be >= 0";
+    else if (!(consistency_floor_m >= T(0))) why = "consistency_floor_m: must be >= 0";
+    else if (!(late_detection_m >= T(0))) why = "late_detection_m: must be >= 0";
+    else if (!(hearing_slack >= T(0))) why = "hearing_slack: must be >= 0";
+    else if (reset_after_outvoted_cycles < 1) why = "reset_after_outvoted_cycles: must be >= 1";
+    else if (!(gate_late_sigmas >= T(0)) || !(gate_early_sigmas >= T(0))) why = "gate sigmas: must be >= 0";
+    else if (gate_after < 1 || gate_restart_after < 1) why = "gate_after, gate_restart_after: must be >= 1";
+    else if (!(track_alpha > T(0) && track_alpha <= T(1)) || !(track_beta >= T(0) && track_beta <= T(1))) why = "track_alpha in (0, 1], track_beta in [0, 1]";
     else solver.IsValid(&why);
     if (error) *error = why;
     return why == nullptr;
@@ -102,6 +150,7 @@ enum class FixStatus : uint8_t {
   kNoFeasibleRoot,   // neither root lies in a room and in both beacons' arcs
   kSingular,         // coincident beacons, or a degenerate least-squares problem
   kInvalidSetup,     // the Deployment or the options fail IsValid
+  kPoorGeometry,     // a position, but HDOP above max_hdop: too uncertain to use or to gate by
 };
 
 enum class ReadingStatus : uint8_t {
@@ -111,6 +160,7 @@ enum class ReadingStatus : uint8_t {
   kInvalidTime,    // not finite, or not later than the beacon's latency
   kBelowHeight,    // slant shorter than the height difference
   kGated,          // farther from the last fix than the robot can have moved
+  kInconsistent,   // longer than the other readings allow: an echo or a late detection
 };
 
 template <class T, class L = DefaultLimits>
@@ -151,12 +201,29 @@ class Localizer {
     for (int k = 0; k < emitters && k < kMaxEmitters; ++k) {
       emitter_apothem_[k] = deployment.ring.modified_apothem(k);
     }
+    for (int r = 0; r < deployment.room_count() && r < L::kMaxRooms; ++r) room_open_[r] = deployment.room_is_open(r);
     for (int i = 0; i < deployment.beacon_count() && i < L::kMaxBeacons; ++i) {
       const BeaconSite<T>& b = deployment.beacon(i);
       BeaconState& s = beacons_[i];
       s.dh_m = b.z_m - deployment.emitter_z_m;
       s.arc = ArcTest<T>(b.yaw_rad, b.arc_rad + T(2) * options.arc_margin_rad);
+      // The hearing model's limits, widened (kept readings) and narrowed (echoes) by the slack.
+      for (int v = 0; v < 2; ++v) {
+        const T slack = v == 0 ? options.hearing_slack : -options.hearing_slack;
+        HearingLimits& h = s.hearing[v];
+        h.arc = ArcTest<T>(b.yaw_rad, b.arc_rad + T(2) * slack);
+        const T range = b.range_m + slack;
+        h.range2 = range * range;
+        T lo = b.tilt_rad - b.cone_rad / T(2) - slack, hi = b.tilt_rad + b.cone_rad / T(2) + slack;
+        const T rlo = deployment.emitter_tilt_rad - deployment.emitter_cone_rad / T(2) - slack;
+        const T rhi = deployment.emitter_tilt_rad + deployment.emitter_cone_rad / T(2) + slack;
+        if (rlo > lo) lo = rlo;
+        if (rhi < hi) hi = rhi;
+        elevation_distances(s.dh_m, lo, hi, &h.d_lo, &h.d_hi);
+      }
       s.moving_average.set_window(options.window);
+      s.moving_median.set_window(options.window);
+      s.tracker.set_gains(options.track_alpha, options.track_beta);
       s.ema.set_alpha(options.ema_alpha);
       s.kalman.set_noise(options.kalman_q_m2, options.sigma_range_m * options.sigma_range_m);
     }
@@ -167,6 +234,7 @@ class Localizer {
     has_last_ = false;
     last_room_ = -1;
     rejected_cycles_ = 0;
+    outvoted_cycles_ = 0;
     for (int i = 0; i < L::kMaxBeacons; ++i) reset_filter(beacons_[i]);
   }
 
@@ -195,18 +263,26 @@ class Localizer {
       return;
     }
     ++cycle_number_;
+    cycle_t_ = cycle.t_s;
     bool gated = false;
+    int gated_count = 0;
     int m = 0;  // usable readings, in obs_/horizontal_/index_
     for (int i = 0; i < n; ++i) {
       fix->range_m[i] = T(0);
       const ReadingStatus status = prepare(cycle.readings[i], cycle.t_s, m);
       fix->reading_status[i] = status;
-      if (status == ReadingStatus::kUsed) fix->range_m[i] = obs_[m++].range_m;
+      if (status == ReadingStatus::kUsed) {
+        reading_of_[m] = i;
+        fix->range_m[i] = obs_[m++].range_m;
+      }
       gated = gated || status == ReadingStatus::kGated;
+      gated_count += status == ReadingStatus::kGated;
     }
     fix->used = m;
     if (m >= 2) {
       solve(m, fix);
+      if (m >= 3 && options_.consistency_sigmas > T(0)) m = keep_consistent(m, n, fix);
+      fix->used = m;
       if (fix->usable() && cycle.has_heading && per_emitter_) refine_for_heading(cycle, m, fix);
       // Report the ranges actually used (the refinement may have changed them).
       for (int i = 0, j = 0; i < n && j < m; ++i) {
@@ -217,12 +293,24 @@ class Localizer {
       fix->room = deployment_->room_at(fix->position, last_room_);
       if (fix->usable()) {
         const T trace = fix->covariance.trace();
-        fix->hdop = math::sqrt(trace) * inverse_sigma_;
+        fix->hdop = trace >= T(0) ? math::sqrt(trace) * inverse_sigma_ : math::limits<T>::max();
+        if (!(fix->hdop <= options_.max_hdop)) fix->status = FixStatus::kPoorGeometry;
       }
+    }
+    // More readings gated than used, cycle after cycle: the beacons agree with each other
+    // and not with the last fix, so the last fix is wrong (it locked onto a bad solution).
+    if (gated_count > 0 && gated_count >= fix->used) {
+      if (++outvoted_cycles_ >= options_.reset_after_outvoted_cycles) {
+        reset();
+        return;
+      }
+    } else {
+      outvoted_cycles_ = 0;
     }
     if (fix->usable()) {
       has_last_ = true;
       last_position_ = fix->position;
+      last_uncertainty_m_ = T(3) * math::sqrt(fix->covariance.trace() > T(0) ? fix->covariance.trace() : T(0));
       last_t_ = cycle.t_s;
       last_room_ = fix->room;
       rejected_cycles_ = 0;
@@ -234,22 +322,96 @@ class Localizer {
  private:
   static constexpr int kMaxEmitters = 64;
 
+  struct HearingLimits {
+    ArcTest<T> arc;
+    T range2 = T(0);  // slant range, squared
+    T d_lo = T(0);    // horizontal distances the vertical cones allow
+    T d_hi = T(0);
+  };
+
   struct BeaconState {
     T dh_m = T(0);
     ArcTest<T> arc;
+    HearingLimits hearing[2];  // [0] widened, [1] narrowed by hearing_slack
     uint32_t seen_cycle = 0;
     T last_reading_s = T(0);
     bool has_reading = false;
     MovingAverage<T, L::kMaxWindow> moving_average;
+    MovingMedian<T, L::kMaxWindow> moving_median;
     Ema<T> ema;
     ScalarKalman<T> kalman;
+    T raw[3] = {};         // the last three readings before filtering, for restarts
+    int raw_count = 0;
+    int raw_next = 0;
+    RangeTracker<T> tracker;
+    int gated_in_row = 0;  // readings the gate rejected in a row
+    bool restarted = false;
+    T restart_value = T(0);
   };
 
   void reset_filter(BeaconState& s) {
     s.has_reading = false;
     s.moving_average.reset();
+    s.moving_median.reset();
     s.ema.reset();
     s.kalman.reset();
+    s.raw_count = 0;
+    s.raw_next = 0;
+    s.gated_in_row = 0;
+    s.tracker.reset();
+  }
+
+  T filter_update(BeaconState& s, T x) {
+    switch (options_.filter) {
+      case RangeFilter::kMovingAverage: return s.moving_average.update(x);
+      case RangeFilter::kMedian: return s.moving_median.update(x);
+      case RangeFilter::kEma: return s.ema.update(x);
+      case RangeFilter::kKalman: return s.kalman.update(x);
+      default: return x;
+    }
+  }
+
+  // The range gate (see LocalizerOptions): false rejects the reading. Keeps the tracker.
+  bool pass_gate(BeaconState& s, T horizontal, T t_s) {
+    if (s.tracker.count() == 0) {
+      s.tracker.start(horizontal, t_s);
+      return true;
+    }
+    const bool gate = (options_.gate_late_sigmas > T(0) || options_.gate_early_sigmas > T(0)) &&
+                      s.tracker.count() >= options_.gate_after;
+    if (gate) {
+      const T innovation = horizontal - s.tracker.predict(t_s);
+      const T late = options_.gate_late_sigmas * options_.sigma_range_m;
+      const T early = options_.gate_early_sigmas * options_.sigma_range_m;
+      if ((options_.gate_late_sigmas > T(0) && innovation > late) ||
+          (options_.gate_early_sigmas > T(0) && -innovation > early)) {
+        if (++s.gated_in_row < options_.gate_restart_after) return false;
+        // The readings agree with each other and not with the tracker: it is the tracker
+        // that is wrong (the robot turned, or it started on a bad reading). Start again from
+        // the median of the last three.
+        const T median = s.raw_count >= 3 ? median3(s.raw) : horizontal;
+        s.moving_average.reset();
+        s.moving_median.reset();
+        s.ema.reset();
+        s.kalman.reset();
+        s.tracker.start(median, t_s);
+        s.gated_in_row = 0;
+        s.restart_value = median;
+        s.restarted = true;
+        return true;
+      }
+    }
+    s.gated_in_row = 0;
+    s.tracker.update(horizontal, t_s);
+    return true;
+  }
+
+  static T median3(const T v[3]) {
+    T a = v[0], b = v[1], c = v[2];
+    if (a > b) { const T t = a; a = b; b = t; }
+    if (b > c) { const T t = b; b = c; c = t; }
+    if (a > b) { const T t = a; a = b; b = t; }
+    return b;
   }
 
   T speed_of_sound_at(T temperature_c) {
@@ -278,24 +440,28 @@ class Localizer {
     T horizontal;
     if (!project_to_floor(slant, s.dh_m, &horizontal)) return ReadingStatus::kBelowHeight;
     const T apothems = ring_mean_apothem_ + receiver_apothem_;
-    if (has_last_ && options_.max_speed_mps > T(0)) {
+    if (has_last_ && options_.max_speed_mps >= T(0) && t_s - last_t_ <= options_.fix_expiry_s) {
       // |range − |last − beacon|| > allowed, on squares (no square root per reading).
       const T predicted2 = squared_norm(last_position_ - site.position_m);
       const T dt = t_s > last_t_ ? t_s - last_t_ : T(0);
-      const T allowed = options_.max_speed_mps * dt + options_.gate_margin_m;
+      // The last fix is itself uncertain: three of its standard deviations widen the gate.
+      const T allowed = options_.max_speed_mps * dt + options_.gate_margin_m + last_uncertainty_m_;
       const T hi = horizontal + apothems + allowed;
       const T lo = horizontal + apothems - allowed;
       if (predicted2 > hi * hi || (lo > T(0) && predicted2 < lo * lo)) return ReadingStatus::kGated;
     }
     if (s.has_reading && t_s - s.last_reading_s > options_.filter_reset_s) reset_filter(s);
+    const T since = s.has_reading && t_s > s.last_reading_s ? t_s - s.last_reading_s : T(0);
     s.has_reading = true;
     s.last_reading_s = t_s;
-    switch (options_.filter) {
-      case RangeFilter::kNone: break;
-      case RangeFilter::kMovingAverage: horizontal = s.moving_average.update(horizontal); break;
-      case RangeFilter::kEma: horizontal = s.ema.update(horizontal); break;
-      case RangeFilter::kKalman: horizontal = s.kalman.update(horizontal); break;
-    }
+    s.raw[s.raw_next] = horizontal;
+    s.raw_next = (s.raw_next + 1) % 3;
+    if (s.raw_count < 3) ++s.raw_count;
+    (void)since;
+    s.restarted = false;
+    if (!pass_gate(s, horizontal, t_s)) return ReadingStatus::kGated;
+    if (s.restarted) horizontal = s.restart_value;
+    if (options_.filter != RangeFilter::kNone) horizontal = filter_update(s, horizontal);
     // Variance of the horizontal range: the slant's, scaled by (s/b)² through eq. 14.
     const T ratio = horizontal > T(1e-3) * slant ? horizontal / slant : T(1e-3);
     obs_[slot] = {site.position_m, horizontal + apothems, ratio * ratio * inverse_variance_};
@@ -308,6 +474,7 @@ class Localizer {
   // within the arcs of the beacons that heard it.
   bool feasible(Vec2<T> p, int m) const {
     if (deployment_->room_count() > 0 && deployment_->room_at(p, last_room_) < 0) return false;
+    if (deployment_->robot_radius_m > T(0) && !deployment_->navigable(p, options_.navigable_tolerance_m)) return false;
     for (int j = 0; j < m; ++j) {
       if (!beacons_[index_[j]].arc.contains(p - obs_[j].beacon)) return false;
     }
@@ -316,22 +483,220 @@ class Localizer {
 
   T distance_to_last(Vec2<T> p) const { return squared_norm(p - last_position_); }
 
-  // Picks one of two candidate roots (seed §11.2): feasible ones first, then the one nearer
-  // the last fix. Returns 0 or 1, and the status the choice leaves.
+  // Whether every beacon that gave one of the m readings hears p directly (SPEC §3, through
+  // the walls, openings and furniture the deployment knows).
+  bool hearable(Vec2<T> p, int m) const {
+    const int room = deployment_->room_count() > 0 ? deployment_->room_at(p, last_room_) : -1;
+    for (int j = 0; j < m; ++j) {
+      if (!hears(index_[j], p, room, true)) return false;
+    }
+    return true;
+  }
+
+  // Deployment::hears() with the limits cached and widened (kept readings) or narrowed (to
+  // call a reading an echo); a path inside one open room needs no wall or obstacle test.
+  bool hears(int beacon, Vec2<T> p, int room_of_p, bool widened) const {
+    const BeaconState& s = beacons_[beacon];
+    const HearingLimits& h = s.hearing[widened ? 0 : 1];
+    const BeaconSite<T>& b = deployment_->beacon(beacon);
+    const Vec2<T> d = p - b.position_m;
+    const T d2 = squared_norm(d);
+    if (d2 + s.dh_m * s.dh_m > h.range2) return false;
+    if (d2 < h.d_lo * h.d_lo || d2 > h.d_hi * h.d_hi) return false;
+    if (!h.arc.contains(d)) return false;
+    if (room_of_p >= 0 && room_of_p == b.room && room_of_p < L::kMaxRooms && room_open_[room_of_p]) return true;
+    return deployment_->clear_path(beacon, p);
+  }
+
+  // Whether the last fix is recent enough to say where the robot is now (gating on).
+  bool last_fix_recent() const {
+    if (!has_last_) return false;
+    const T dt = cycle_t_ > last_t_ ? cycle_t_ - last_t_ : T(0);
+    return options_.max_speed_mps >= T(0) && dt <= options_.fix_expiry_s && options_.max_speed_mps * dt <= T(0.5);
+  }
+
+  // Which of two positions the last fix picks: the nearer one, when the other is farther than
+  // the robot can have moved since (with gating off, always the nearer). -1: it cannot tell.
+  int last_fix_picks(Vec2<T> p0, Vec2<T> p1) const {
+    if (!has_last_) return -1;
+    const T d0 = distance_to_last(p0), d1 = distance_to_last(p1);
+    const int nearer = d1 < d0 ? 1 : 0;
+    if (options_.max_speed_mps < T(0)) return nearer;
+    if (!last_fix_recent()) return -1;
+    const T dt = cycle_t_ > last_t_ ? cycle_t_ - last_t_ : T(0);
+    const T allowed = options_.max_speed_mps * dt + options_.gate_margin_m;
+    return (nearer ? d0 : d1) > allowed * allowed ? nearer : -1;
+  }
+
+  // Whether p is where the robot can be now, given a recent last fix and its top speed.
+  bool within_reach(Vec2<T> p) const {
+    if (!last_fix_recent()) return true;
+    const T dt = cycle_t_ > last_t_ ? cycle_t_ - last_t_ : T(0);
+    const T allowed = options_.max_speed_mps * dt + options_.gate_margin_m;
+    return distance_to_last(p) <= allowed * allowed;
+  }
+
+  // Picks one of two candidate roots (seed §11.2): the one in a room, in the hearing beacons'
+  // arcs and within the robot's reach of a recent last fix; if both are, the one both beacons
+  // can hear (line of sight); if still both, the one near the last fix when the other is out
+  // of the robot's reach since. Returns 0 or 1, and the status the choice leaves.
   int choose(const Vec2<T> roots[2], int m, FixStatus* status) const {
-    const bool f0 = feasible(roots[0], m);
-    const bool f1 = feasible(roots[1], m);
+    bool f0 = feasible(roots[0], m) && within_reach(roots[0]);
+    bool f1 = feasible(roots[1], m) && within_reach(roots[1]);
+    // Without a recent last fix nothing else vouches for a lone survivor: its beacons must
+    // hear it (an echo can put one root in a room and in the arcs).
+    if (f0 != f1 && !last_fix_recent()) {
+      if (f0) f0 = hearable(roots[0], m);
+      if (f1) f1 = hearable(roots[1], m);
+    }
+    if (f0 && f1) {
+      const bool h0 = hearable(roots[0], m), h1 = hearable(roots[1], m);
+      if (h0 != h1) {
+        f0 = h0;
+        f1 = h1;
+      }
+    }
     if (f0 != f1) {
       *status = FixStatus::kOk;
       return f0 ? 0 : 1;
     }
-    const int nearer = has_last_ && distance_to_last(roots[1]) < distance_to_last(roots[0]) ? 1 : 0;
+    const int picked = last_fix_picks(roots[0], roots[1]);
     if (!f0) {
       *status = FixStatus::kNoFeasibleRoot;
-    } else {
-      *status = has_last_ ? FixStatus::kOk : FixStatus::kAmbiguous;
+      return picked < 0 ? 0 : picked;
     }
-    return nearer;
+    *status = picked < 0 ? FixStatus::kAmbiguous : FixStatus::kOk;
+    return picked < 0 ? 0 : picked;
+  }
+
+  // How reading j sits against a position: +1 within the tolerance, 0 longer (an echo or a
+  // late detection can be), -1 shorter (nothing arrives before the direct path).
+  int consistency(Vec2<T> p, int j, T* excess_out = nullptr) const {
+    const RangeObservation<T>& o = obs_[j];
+    const T sigma = T(1) / math::sqrt(o.weight);
+    T tolerance = options_.consistency_sigmas * sigma;
+    if (tolerance < options_.consistency_floor_m) tolerance = options_.consistency_floor_m;
+    const T excess = o.range_m - norm(p - o.beacon);
+    if (excess_out) *excess_out = excess - tolerance;
+    if (excess <= tolerance && -excess <= tolerance) return 1;
+    return excess > T(0) ? 0 : -1;
+  }
+
+  // With three or more readings: if some reading does not fit the fix, or the fix lies
+  // outside every room or outside a hearing beacon's arc (a mirror image that an echo made
+  // look consistent), keep the largest subset that fits (smallest cost among equals),
+  // dropping only readings that are longer than the distance the subset's fix gives them. Returns the readings kept; obs_ and the
+  // statuses are rearranged accordingly. Subsets are searched only up to kMaxConsistencyReadings
+  // readings (enough for one room; beyond, the plain solution stands).
+  static constexpr int kMaxConsistencyReadings = 8;
+  int keep_consistent(int m, int n, Fix<T, L>* fix) {
+    if (fix->usable() && feasible(fix->position, m) && hearable(fix->position, m)) {
+      bool all = true;
+      for (int j = 0; j < m && all; ++j) all = consistency(fix->position, j) == 1;
+      if (all) return m;
+    }
+    if (m > kMaxConsistencyReadings) return m;
+    unsigned best_mask = 0;
+    bool best_both_roots = false;  // both roots of a two-reading subset fit: still a mirror choice
+    Vec2<T> best_position;
+    T best_cost = math::limits<T>::max();
+    RangeObservation<T> sub[kMaxConsistencyReadings];
+    for (int size = m - 1; size >= 2 && best_mask == 0; --size) {
+      for (unsigned mask = 0; mask < (1u << m); ++mask) {
+        if (__builtin_popcount(mask) != size) continue;
+        int k = 0;
+        for (int j = 0; j < m; ++j) {
+          if (mask & (1u << j)) sub[k++] = obs_[j];
+        }
+        Vec2<T> candidates[2];
+        int count = 0;
+        if (size == 2) {
+          const CircleIntersection<T> ci = intersect_circles(sub[0].beacon, sub[0].range_m, sub[1].beacon, sub[1].range_m);
+          if (ci.kind == CircleCase::kConcentric) continue;
+          candidates[count++] = ci.roots[0];
+          if (ci.kind == CircleCase::kTwoPoints) candidates[count++] = ci.roots[1];
+        } else {
+          Vec2<T> x;
+          if (!linearized_position(sub, size, &x)) continue;
+          const SolverSummary<T> summary = solve_ranges(sub, size, &x, options_.solver);
+          if (summary.status != SolverStatus::kConverged && summary.status != SolverStatus::kMaxIterations) continue;
+          candidates[count++] = x;
+        }
+        int fitting = 0;
+        for (int c = 0; c < count; ++c) {
+          const Vec2<T> p = candidates[c];
+          const int room = deployment_->room_count() > 0 ? deployment_->room_at(p, last_room_) : -1;
+          if (deployment_->room_count() > 0 && room < 0) continue;
+          if (!within_reach(p)) continue;
+          bool fits = true;
+          T cost = T(0);
+          T excess = T(0);
+          for (int j = 0; j < m && fits; ++j) {
+            T beyond = T(0);  // how far a longer reading exceeds the tolerance
+            const int verdict = consistency(p, j, &beyond);
+            if (mask & (1u << j)) {
+              // A kept reading fits and its beacon hears the position directly.
+              fits = verdict == 1 && hears(index_[j], p, room, true);
+              const T r = norm(p - obs_[j].beacon) - obs_[j].range_m;
+              cost += obs_[j].weight * r * r;
+            } else {
+              // A dropped one is longer: a late detection if its beacon hears the position,
+              // else an echo.
+              fits = verdict == 0 && (beyond <= options_.late_detection_m || !hears(index_[j], p, room, false));
+              excess += beyond;
+            }
+          }
+          if (!fits) continue;
+          ++fitting;
+          // Between layouts that fit equally, a recent last fix knows where the robot is; two
+          // readings fit their own circles exactly, so without it the smaller excess decides.
+          cost = has_last_ && last_fix_recent() ? distance_to_last(p) : cost + excess * excess;
+          if (cost < best_cost) {
+            best_cost = cost;
+            best_mask = mask;
+            best_position = p;
+          }
+        }
+        if (best_mask == mask) best_both_roots = fitting == 2;
+      }
+    }
+    if (best_mask == 0) {
+      // Nothing fits: with no consistent subset, a solution outside the rooms or the arcs is
+      // no fix at all.
+      if (fix->usable() && !feasible(fix->position, m)) fix->status = FixStatus::kNoFeasibleRoot;
+      return m;
+    }
+    // Compact the kept readings, mark the others, and solve again with the kept ones.
+    int k = 0;
+    for (int j = 0; j < m; ++j) {
+      if (best_mask & (1u << j)) {
+        obs_[k] = obs_[j];
+        horizontal_[k] = horizontal_[j];
+        index_[k] = index_[j];
+        reading_of_[k] = reading_of_[j];
+        ++k;
+      } else if (reading_of_[j] < n) {
+        fix->reading_status[reading_of_[j]] = ReadingStatus::kInconsistent;
+        fix->range_m[reading_of_[j]] = T(0);
+      }
+    }
+    fix->position = best_position;
+    if (k == 2) {
+      solve_two(fix);
+      // When the dropped readings rule out one root, the other is the fix.
+      if (!best_both_roots && fix->has_alternative) {
+        if (squared_norm(fix->alternative - best_position) < squared_norm(fix->position - best_position)) {
+          const Vec2<T> t = fix->position;
+          fix->position = fix->alternative;
+          fix->alternative = t;
+          covariance_and_cost(2, fix);
+        }
+        fix->status = FixStatus::kOk;
+      }
+    } else {
+      least_squares(k, fix);
+    }
+    return k;
   }
 
   void solve(int m, Fix<T, L>* fix) {
@@ -483,15 +848,20 @@ class Localizer {
   bool per_emitter_ = false;
   T emitter_apothem_[kMaxEmitters] = {};
   BeaconState beacons_[L::kMaxBeacons];
+  bool room_open_[L::kMaxRooms] = {};
   RangeObservation<T> obs_[L::kMaxReadings];
   T horizontal_[L::kMaxReadings] = {};
   int index_[L::kMaxReadings] = {};
+  int reading_of_[L::kMaxReadings] = {};  // which of the cycle's readings fills each slot
   uint32_t cycle_number_ = 0;
   bool has_last_ = false;
   Vec2<T> last_position_;
   T last_t_ = T(0);
+  T cycle_t_ = T(0);  // time of the cycle being solved
+  T last_uncertainty_m_ = T(0);  // 3σ of the last fix
   int last_room_ = -1;
   int rejected_cycles_ = 0;
+  int outvoted_cycles_ = 0;
   T cached_temperature_c_ = math::limits<T>::quiet_nan();
   T cached_speed_ = T(0);
 };

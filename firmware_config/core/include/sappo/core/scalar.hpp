@@ -21,6 +21,8 @@ inline float cos(float x) { return ::cosf(x); }
 inline double cos(double x) { return ::cos(x); }
 inline float atan2(float y, float x) { return ::atan2f(y, x); }
 inline double atan2(double y, double x) { return ::atan2(y, x); }
+inline float tan(float x) { return ::tanf(x); }
+inline double tan(double x) { return ::tan(x); }
 inline float floor(float x) { return ::floorf(x); }
 inline double floor(double x) { return ::floor(x); }
 inline float exp(float x) { return ::expf(x); }

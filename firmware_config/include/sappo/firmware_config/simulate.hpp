@@ -1,0 +1,75 @@
+// Synthetic time-of-flight logs (docs/spec.md §11; seed §11-§13): what the beacons of a plan
+// would report to a robot moving along a path, burst by burst.
+//
+// Every beacon that hears the robot (the coverage engine's model, coverage::Scene::hears) times
+// the real geometry: the shortest path between the robot's nearest emitter (its heading
+// matters) and the beacon's nearest receiver (seed §12), at the speed of sound of the moment.
+// On top of that, each effect can be switched off: Gaussian jitter, late detections that slip
+// whole 40 kHz cycles, first-order wall reflections (image sources) where the direct path is
+// blocked, echoes of the previous burst under the confirmation algorithm, lost reply packets,
+// and a slow temperature drift. The same seed always gives the same log.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sappo/coverage/scene.hpp"
+#include "sappo/firmware_config/logs.hpp"
+
+namespace sappo::firmware_config {
+
+// The seed's two cycle algorithms (§11.1).
+enum class CycleAlgorithm {
+  echo_wait,     // a fixed cycle (min_cycle_ms) long enough for the echoes to die out
+  confirmation,  // the next burst as soon as every hearing beacon has answered
+};
+
+struct SimulationOptions {
+  std::uint64_t seed = 1;
+  CycleAlgorithm cycle = CycleAlgorithm::echo_wait;
+  // Flights between the nearest emitter and the nearest receiver (seed §12). Off: between the
+  // centres less both apothems, exactly the core's model (a noiseless log then gives exact fixes).
+  bool transducer_geometry = true;
+  double jitter_us = 25.0;          // 1σ Gaussian timing noise (seed §13); 0: off
+  double outlier_share = 0.10;      // readings detected late (seed §13: about 10 %); 0: off
+  int max_slip_cycles = 6;          // a late detection slips 1..this many 25 µs carrier cycles
+  bool reflections = true;          // first-order wall reflections where the direct path is blocked
+  double reflection_loss_db = 3.0;  // lost at each wall bounce
+  double absorption_db_per_m = 1.3;  // air at 40 kHz, 20 °C, 50 % RH (ISO 9613-1)
+  double loss_share = 0.02;         // reply packets lost on the radio; 0: off
+  double drift_c_per_min = 0.0;     // temperature drift; 0: off
+  double reply_slot_ms = 0.5;       // one nRF24L01 reply with its ACK (confirmation cycles)
+  std::string robot = "R1";
+
+  bool IsValid(std::string* error) const;
+  // Every effect off: jitter, outliers, reflections, losses, drift, transducer geometry.
+  static SimulationOptions noiseless();
+};
+
+// Where the robot is: a path followed in time, or stations held for a number of bursts each
+// (with a pause between them long enough for the core's filters to start afresh).
+struct Trajectory {
+  std::vector<PathPoint> path;
+  bool stations = false;
+  int bursts_per_station = 20;
+  double pause_s = 5.0;
+};
+
+struct Simulation {
+  std::vector<LogRow> log;
+  std::vector<PathPoint> truth;  // one row per burst: where the robot was
+  std::size_t bursts = 0;
+};
+
+Simulation simulate(const coverage::Scene& scene, const geometry::PlanFile& plan,
+                    const Trajectory& trajectory, const SimulationOptions& options);
+
+// Generated trajectories over a house. `grid_stations`: one station at the centre of every
+// navigable cell of a `spacing` grid, heading random. `random_walk`: from a random navigable
+// point at `speed_mps` for `duration_s`, turning smoothly, through open doors, never closer
+// to a wall or furniture than the robot's radius.
+Trajectory grid_stations(const coverage::Scene& scene, double spacing_m, int bursts, std::uint64_t seed);
+Trajectory random_walk(const coverage::Scene& scene, double speed_mps, double duration_s, std::uint64_t seed);
+
+}  // namespace sappo::firmware_config

@@ -1,0 +1,86 @@
+// Offline verification (docs/spec.md §11): a time-of-flight log replayed through the very
+// localization core the robot runs (sappo::core::Localizer, built from the plan as the robot's
+// sappo_deployment.h describes it), and the fixes compared with the truth.
+#pragma once
+
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sappo/core/localizer.hpp"
+#include "sappo/coverage/coverage.hpp"
+#include "sappo/firmware_config/logs.hpp"
+
+namespace sappo::firmware_config {
+
+struct VerifyOptions {
+  core::RangeFilter filter = core::RangeFilter::kNone;
+  // Overrides of the core's options (docs/firmware.md); unset: the core's defaults.
+  std::optional<double> max_speed_mps;  // the robot's top speed, for gating
+  std::optional<int> window;            // moving average
+  std::optional<double> ema_alpha;
+  std::optional<double> kalman_q_m2;
+  bool IsValid(std::string* error) const;
+};
+
+// One cycle's outcome.
+struct FixRecord {
+  std::string robot;
+  long long cycle = 0;
+  double t_s = 0.0;
+  core::FixStatus status = core::FixStatus::kTooFewReadings;
+  double x = 0.0;
+  double y = 0.0;
+  double hdop = 0.0;
+  int used = 0;
+  int room = -1;                // the core's room of the fix, -1 when none
+  std::vector<int> beacons;     // plan indices of the readings the fix used
+  bool usable() const {
+    return status == core::FixStatus::kOk || status == core::FixStatus::kNotConverged;
+  }
+};
+
+// Replays the log robot by robot, cycle by cycle, exactly as the robot would.
+std::vector<FixRecord> replay(const geometry::PlanFile& plan, const std::vector<LogRow>& log,
+                              const VerifyOptions& options);
+
+struct ErrorStats {
+  std::size_t fixes = 0;
+  double mean = 0.0, p50 = 0.0, p90 = 0.0, p99 = 0.0, max = 0.0;
+  double within_1cm = 0.0, within_2cm = 0.0;
+  double rmse = 0.0;
+  double crlb_rmse = 0.0;  // the Cramér–Rao bound at the true positions, as an RMSE
+};
+
+struct Verification {
+  std::size_t cycles = 0;
+  std::size_t fixes = 0;  // usable fixes
+  std::map<std::string, std::size_t> statuses;  // cycles by outcome
+  // With truth: every usable fix, and those whose true position the plan calls localizable.
+  std::optional<ErrorStats> all;
+  std::optional<ErrorStats> localizable;
+  struct Room {
+    std::string id;
+    ErrorStats stats;  // usable fixes whose true position is in the room
+  };
+  std::vector<Room> rooms;
+  std::vector<double> errors;  // per record (NaN where unusable or no truth), for maps
+  std::vector<double> truth_x, truth_y;
+  std::vector<int> truth_localizable;  // 1 where the plan calls the true position localizable
+};
+
+// Statistics against a truth path (interpolated at each fix's time). The coverage grid is the
+// plan's own (all beacons, final cell), which says where the plan calls a point localizable.
+Verification evaluate_fixes(const geometry::PlanFile& plan, const coverage::Scene& scene,
+                            const coverage::CoverageGrid& grid, const std::vector<FixRecord>& fixes,
+                            const std::vector<PathPoint>* truth);
+
+std::string status_name(core::FixStatus status);
+std::string positions_csv(const std::vector<FixRecord>& fixes, const Verification& v);
+// docs/spec.md §11 JSON (stable key order) and a readable summary.
+std::string verification_json(const Verification& v);
+std::string verification_text(const Verification& v, const std::string& filter);
+
+}  // namespace sappo::firmware_config

@@ -1,0 +1,229 @@
+#include "sappo/firmware_config/logs.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <optional>
+
+namespace sappo::firmware_config {
+namespace {
+
+using geometry::Diagnostic;
+using geometry::Loaded;
+
+struct LineError {
+  std::size_t line;
+  std::string message;
+};
+
+// Splits text into lines (LF or CRLF), numbering from 1.
+std::vector<std::pair<std::size_t, std::string_view>> lines_of(std::string_view text) {
+  std::vector<std::pair<std::size_t, std::string_view>> out;
+  std::size_t number = 1, start = 0;
+  while (start <= text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string_view::npos) end = text.size();
+    std::string_view line = text.substr(start, end - start);
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (!(end == text.size() && line.empty())) out.emplace_back(number, line);
+    ++number;
+    start = end + 1;
+  }
+  return out;
+}
+
+std::vector<std::string_view> fields_of(std::string_view line) {
+  std::vector<std::string_view> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = line.find(',', start);
+    std::string_view f = line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
+    while (!f.empty() && (f.front() == ' ' || f.front() == '\t')) f.remove_prefix(1);
+    while (!f.empty() && (f.back() == ' ' || f.back() == '\t')) f.remove_suffix(1);
+    out.push_back(f);
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+double number(std::string_view field, const char* name, std::size_t line) {
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
+  if (ec != std::errc() || end != field.data() + field.size() || field.empty()) {
+    throw LineError{line, std::string(name) + ": '" + std::string(field) + "' is not a number"};
+  }
+  if (!std::isfinite(v)) throw LineError{line, std::string(name) + ": must be finite"};
+  return v;
+}
+
+long long integer(std::string_view field, const char* name, std::size_t line) {
+  long long v = 0;
+  const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
+  if (ec != std::errc() || end != field.data() + field.size() || field.empty()) {
+    throw LineError{line, std::string(name) + ": '" + std::string(field) + "' is not a whole number"};
+  }
+  return v;
+}
+
+template <class T, class Parse>
+Loaded<T> parse_csv(std::string_view text, const std::string& source, std::string_view header,
+                    Parse parse_rows) {
+  Loaded<T> out;
+  try {
+    const auto lines = lines_of(text);
+    if (lines.empty()) throw LineError{1, "empty file: expected the header '" + std::string(header) + "'"};
+    if (lines[0].second != header) {
+      throw LineError{1, "header must be '" + std::string(header) + "', got '" + std::string(lines[0].second) + "'"};
+    }
+    out.value = parse_rows(lines);
+  } catch (const LineError& e) {
+    out.error = Diagnostic{source, "line " + std::to_string(e.line), e.message};
+    out.value.reset();
+  }
+  return out;
+}
+
+template <class T, class F>
+Loaded<T> load_with(const std::string& path, F parse) {
+  auto text = geometry::read_text_file(path);
+  if (!text) {
+    Loaded<T> out;
+    out.error = Diagnostic{path, "(file)", "cannot be read"};
+    return out;
+  }
+  return parse(*text);
+}
+
+std::string fixed(double v, int decimals) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  std::string s = buf;
+  if (s == "-0" || s.rfind("-0.", 0) == 0) {
+    // Keep "-0.000" out of files: it reads back the same, but looks like a sign error.
+    bool zero = true;
+    for (char c : s) zero = zero && (c == '-' || c == '0' || c == '.');
+    if (zero) s.erase(0, 1);
+  }
+  return s;
+}
+
+}  // namespace
+
+Loaded<std::vector<LogRow>> parse_log(std::string_view text, const std::string& source,
+                                      const geometry::PlanFile& plan) {
+  std::map<std::string, int, std::less<>> index;
+  for (std::size_t i = 0; i < plan.beacons.size(); ++i) index[plan.beacons[i].id] = static_cast<int>(i);
+  return parse_csv<std::vector<LogRow>>(text, source, kLogHeader, [&](const auto& lines) {
+    std::vector<LogRow> rows;
+    rows.reserve(lines.size());
+    std::optional<LogRow> previous;
+    for (std::size_t k = 1; k < lines.size(); ++k) {
+      const auto& [line, content] = lines[k];
+      if (content.empty()) throw LineError{line, "empty line"};
+      const auto f = fields_of(content);
+      if (f.size() != 6) {
+        throw LineError{line, "expected 6 fields (" + std::string(kLogHeader) + "), got " + std::to_string(f.size())};
+      }
+      LogRow r;
+      r.cycle = integer(f[0], "cycle", line);
+      if (r.cycle < 0) throw LineError{line, "cycle: must be >= 0"};
+      r.t_s = number(f[1], "t_s", line);
+      r.robot = std::string(f[2]);
+      if (r.robot.empty()) throw LineError{line, "robot: must not be empty"};
+      const auto it = index.find(f[3]);
+      if (it == index.end()) {
+        throw LineError{line, "beacon: '" + std::string(f[3]) + "' is not a beacon of the plan"};
+      }
+      r.beacon = it->second;
+      r.tof_us = number(f[4], "tof_us", line);
+      if (!(r.tof_us > 0.0)) throw LineError{line, "tof_us: must be > 0"};
+      r.temperature_c = number(f[5], "temperature_c", line);
+      if (r.temperature_c < -40.0 || r.temperature_c > 60.0) {
+        throw LineError{line, "temperature_c: must be in [-40, 60] °C"};
+      }
+      if (previous) {
+        if (r.t_s < previous->t_s) {
+          throw LineError{line, "t_s goes backwards (" + fixed(r.t_s, 6) + " after " + fixed(previous->t_s, 6) + ")"};
+        }
+        if (r.cycle < previous->cycle) throw LineError{line, "cycle goes backwards"};
+        if (r.cycle == previous->cycle && r.t_s != previous->t_s) {
+          throw LineError{line, "cycle " + std::to_string(r.cycle) + " has two times"};
+        }
+        if (r.cycle != previous->cycle && r.t_s == previous->t_s && r.robot == previous->robot) {
+          throw LineError{line, "two cycles of robot '" + r.robot + "' at one time"};
+        }
+      }
+      previous = r;
+      rows.push_back(std::move(r));
+    }
+    return rows;
+  });
+}
+
+Loaded<std::vector<LogRow>> load_log(const std::string& path, const geometry::PlanFile& plan) {
+  return load_with<std::vector<LogRow>>(path, [&](const std::string& text) { return parse_log(text, path, plan); });
+}
+
+std::string log_to_csv(const std::vector<LogRow>& rows, const geometry::PlanFile& plan) {
+  std::string out(kLogHeader);
+  out += '\n';
+  for (const auto& r : rows) {
+    out += std::to_string(r.cycle) + ',' + fixed(r.t_s, 6) + ',' + r.robot + ',' +
+           plan.beacons[static_cast<std::size_t>(r.beacon)].id + ',' + fixed(r.tof_us, 3) + ',' +
+           fixed(r.temperature_c, 3) + '\n';
+  }
+  return out;
+}
+
+Loaded<std::vector<PathPoint>> parse_path(std::string_view text, const std::string& source) {
+  return parse_csv<std::vector<PathPoint>>(text, source, kPathHeader, [&](const auto& lines) {
+    std::vector<PathPoint> path;
+    for (std::size_t k = 1; k < lines.size(); ++k) {
+      const auto& [line, content] = lines[k];
+      if (content.empty()) throw LineError{line, "empty line"};
+      const auto f = fields_of(content);
+      if (f.size() != 4) {
+        throw LineError{line, "expected 4 fields (" + std::string(kPathHeader) + "), got " + std::to_string(f.size())};
+      }
+      PathPoint p{number(f[0], "t_s", line), number(f[1], "x", line), number(f[2], "y", line),
+                  number(f[3], "heading_deg", line)};
+      if (!path.empty() && !(p.t_s > path.back().t_s)) {
+        throw LineError{line, "t_s must increase (" + fixed(p.t_s, 6) + " after " + fixed(path.back().t_s, 6) + ")"};
+      }
+      path.push_back(p);
+    }
+    if (path.empty()) throw LineError{1, "no points after the header"};
+    return path;
+  });
+}
+
+Loaded<std::vector<PathPoint>> load_path(const std::string& path) {
+  return load_with<std::vector<PathPoint>>(path, [&](const std::string& text) { return parse_path(text, path); });
+}
+
+std::string path_to_csv(const std::vector<PathPoint>& path) {
+  std::string out(kPathHeader);
+  out += '\n';
+  for (const auto& p : path) {
+    out += fixed(p.t_s, 6) + ',' + fixed(p.x, 6) + ',' + fixed(p.y, 6) + ',' + fixed(p.heading_deg, 3) + '\n';
+  }
+  return out;
+}
+
+PathPoint path_at(const std::vector<PathPoint>& path, double t_s) {
+  if (path.empty()) return {};
+  if (t_s <= path.front().t_s) return path.front();
+  if (t_s >= path.back().t_s) return path.back();
+  const auto it = std::upper_bound(path.begin(), path.end(), t_s,
+                                   [](double t, const PathPoint& p) { return t < p.t_s; });
+  const PathPoint& b = *it;
+  const PathPoint& a = *(it - 1);
+  const double f = (t_s - a.t_s) / (b.t_s - a.t_s);
+  double turn = std::remainder(b.heading_deg - a.heading_deg, 360.0);
+  return {t_s, a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.heading_deg + f * turn};
+}
+
+}  // namespace sappo::firmware_config

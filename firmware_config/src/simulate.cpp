@@ -1,0 +1,312 @@
+#include "sappo/firmware_config/simulate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <random>
+#include <stdexcept>
+
+#include "sappo/core/apothem.hpp"
+#include "sappo/core/ranging.hpp"
+#include "sappo/coverage/grid.hpp"
+#include "sappo/coverage/hearing.hpp"
+#include "sappo/firmware_config/deployment.hpp"
+#include "sappo/geometry/walls.hpp"
+
+namespace sappo::firmware_config {
+namespace {
+
+using geometry::Vec2;
+constexpr double kPi = geometry::kPi;
+
+// A 64-bit generator with our own uniform and normal draws: std::mt19937_64 is specified
+// bit for bit, the standard distributions are not, and logs must not change between libraries.
+class Random {
+ public:
+  explicit Random(std::uint64_t seed) : engine_(seed) {}
+  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+  double normal() {
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_;
+    }
+    double u = uniform();
+    while (u <= 0.0) u = uniform();
+    const double v = uniform();
+    const double r = std::sqrt(-2.0 * std::log(u));
+    spare_ = r * std::sin(2.0 * kPi * v);
+    has_spare_ = true;
+    return r * std::cos(2.0 * kPi * v);
+  }
+  int integer(int lo, int hi) {  // inclusive
+    return lo + static_cast<int>(std::floor(uniform() * (hi - lo + 1)));
+  }
+
+ private:
+  std::mt19937_64 engine_;
+  bool has_spare_ = false;
+  double spare_ = 0.0;
+};
+
+// One 40 kHz carrier cycle: a late detection slips whole cycles.
+constexpr double kCarrierCycle_us = 25.0;
+
+double path_loss_db(double slant_m, double absorption_db_per_m) {
+  return 20.0 * std::log10(std::max(slant_m, 1e-3)) + absorption_db_per_m * slant_m;
+}
+
+struct BeaconModel {
+  const geometry::Beacon* beacon;
+  coverage::HearingGeometry hearing;
+  core::BeaconSite<double> site;
+  double timeout_us;
+};
+
+// The first-order reflections of the path from p to beacon b off every wall (image sources):
+// unfolded horizontal lengths (centre to centre), for the paths the beacon can hear and that
+// are loud enough.
+std::vector<double> reflections(const coverage::Scene& scene, const BeaconModel& m, Vec2 p,
+                                const SimulationOptions& o) {
+  std::vector<double> out;
+  const Vec2 b = m.beacon->position();
+  const double dz = m.beacon->z - scene.system().emitter_height_m;
+  const double budget = path_loss_db(m.beacon->range_m, o.absorption_db_per_m);
+  for (const auto& w : scene.walls()) {
+    const Vec2 d = w.b - w.a;
+    const double len = geometry::norm(d);
+    if (len < 0.02) continue;
+    const double sp = geometry::cross(d, p - w.a), sb = geometry::cross(d, b - w.a);
+    if (!(sp * sb > 0.0)) continue;  // a mirror needs both on the same side
+    const Vec2 u = (1.0 / len) * d;
+    const Vec2 foot = w.a + geometry::dot(p - w.a, u) * u;
+    const Vec2 image = 2.0 * foot - p;
+    // The beacon sees the image in the direction of the bounce, at the unfolded distance.
+    if (!coverage::in_range_and_arc(m.hearing, image)) continue;
+    // Where the path meets the wall: on the segment b → image, inside the wall (1 cm margin).
+    const double si = geometry::cross(d, image - w.a);
+    const double t = sb / (sb - si);
+    const Vec2 q = b + t * (image - b);
+    const double along = geometry::dot(q - w.a, u);
+    if (along < 0.01 || along > len - 0.01) continue;
+    const double horizontal = geometry::distance(b, image);
+    const double slant = std::hypot(horizontal, dz);
+    if (path_loss_db(slant, o.absorption_db_per_m) + o.reflection_loss_db > budget) continue;
+    // Both legs clear of other walls (stopping a millimetre short of the bounce).
+    const Vec2 qb = q + (1e-3 / std::max(geometry::distance(q, b), 1e-9)) * (b - q);
+    const Vec2 qp = q + (1e-3 / std::max(geometry::distance(q, p), 1e-9)) * (p - q);
+    if (scene.wall_between(b, qb, 0.0101) || scene.wall_between(p, qp, 0.0)) continue;
+    out.push_back(horizontal);
+  }
+  return out;
+}
+
+}  // namespace
+
+bool SimulationOptions::IsValid(std::string* error) const {
+  auto fail = [&](const char* m) {
+    if (error) *error = m;
+    return false;
+  };
+  if (!(jitter_us >= 0.0 && jitter_us <= 1e4)) return fail("jitter_us: must be in [0, 10000]");
+  if (!(outlier_share >= 0.0 && outlier_share <= 1.0)) return fail("outlier_share: must be in [0, 1]");
+  if (max_slip_cycles < 1 || max_slip_cycles > 100) return fail("max_slip_cycles: must be in 1..100");
+  if (!(loss_share >= 0.0 && loss_share <= 1.0)) return fail("loss_share: must be in [0, 1]");
+  if (!(reflection_loss_db >= 0.0)) return fail("reflection_loss_db: must be >= 0");
+  if (!(absorption_db_per_m >= 0.0)) return fail("absorption_db_per_m: must be >= 0");
+  if (!std::isfinite(drift_c_per_min) || std::abs(drift_c_per_min) > 10.0) {
+    return fail("drift_c_per_min: must be within ±10 °C per minute");
+  }
+  if (!(reply_slot_ms >= 0.0 && reply_slot_ms <= 100.0)) return fail("reply_slot_ms: must be in [0, 100]");
+  if (robot.empty() || robot.find(',') != std::string::npos) return fail("robot: a name without commas");
+  return true;
+}
+
+SimulationOptions SimulationOptions::noiseless() {
+  SimulationOptions o;
+  o.transducer_geometry = false;
+  o.jitter_us = 0.0;
+  o.outlier_share = 0.0;
+  o.reflections = false;
+  o.loss_share = 0.0;
+  o.drift_c_per_min = 0.0;
+  return o;
+}
+
+Simulation simulate(const coverage::Scene& scene, const geometry::PlanFile& plan,
+                    const Trajectory& trajectory, const SimulationOptions& o) {
+  Simulation sim;
+  if (trajectory.path.empty()) return sim;
+  const auto& sys = scene.system();
+  // The core's own view of the hardware, so that a noiseless log matches its model exactly.
+  auto deployment = std::make_unique<HostDeployment>();
+  if (auto error = build_deployment(plan, deployment.get())) throw std::runtime_error(error->str());
+  const double apothems = deployment->ring.mean_apothem() + deployment->receivers.apothem();
+  std::vector<BeaconModel> beacons;
+  for (std::size_t i = 0; i < plan.beacons.size(); ++i) {
+    const auto& b = plan.beacons[i];
+    // The beacons' own timeout: the range at −10 °C plus 10 % (docs/firmware.md).
+    const double timeout = b.range_m / core::speed_of_sound(-10.0) * 1e6 * 1.10;
+    beacons.push_back({&b, coverage::hearing_geometry(b, sys), deployment->beacon(static_cast<int>(i)), timeout});
+  }
+  Random rng(o.seed);
+  const double humidity = sys.humidity_pct.value_or(-1.0);
+  std::vector<std::vector<double>> echoes(beacons.size());  // previous burst's reflections
+  double previous_t = -1e9;
+  long long cycle = 0;
+
+  auto burst = [&](double t, const PathPoint& at) -> double {
+    const Vec2 p{at.x, at.y};
+    const double temperature = sys.temperature_c + o.drift_c_per_min * (t - trajectory.path.front().t_s) / 60.0;
+    const double c = humidity >= 0.0 ? core::speed_of_sound(temperature, humidity) : core::speed_of_sound(temperature);
+    const double heading = geometry::deg_to_rad(at.heading_deg);
+    std::vector<LogRow> rows;
+    double longest_us = 0.0;
+    for (std::size_t i = 0; i < beacons.size(); ++i) {
+      const BeaconModel& m = beacons[i];
+      const geometry::Beacon& b = *m.beacon;
+      const double dz = b.z - sys.emitter_height_m;
+      std::optional<double> slant;
+      if (scene.hears(b, p)) {
+        if (o.transducer_geometry) {
+          slant = core::shortest_flight_m(deployment->ring, core::Vec2<double>{p.x, p.y}, heading,
+                                          deployment->emitter_z_m, deployment->receivers,
+                                          m.site.position_m, m.site.z_m, m.site.yaw_rad,
+                                          m.site.arc_rad, m.site.transducers);
+        } else {
+          slant = std::hypot(std::max(geometry::distance(p, b.position()) - apothems, 0.0), dz);
+        }
+      }
+      std::vector<double> bounces;
+      if (o.reflections && (o.cycle == CycleAlgorithm::confirmation || !slant)) {
+        bounces = reflections(scene, m, p, o);
+      }
+      // Unfolded centre-to-centre paths; the transducers sit an apothem closer at each end.
+      for (auto& h : bounces) h = std::hypot(std::max(h - apothems, 0.0), dz);
+      // Without the direct path the beacon times the shortest loud-enough bounce.
+      if (!slant && !bounces.empty()) slant = *std::min_element(bounces.begin(), bounces.end());
+      double tof = slant ? *slant / c * 1e6 + m.site.latency_us : -1.0;
+      // Under the confirmation algorithm an echo of the previous burst may still be in the
+      // air: the beacon times whichever arrives first after the new sync (seed §11.1.2).
+      for (double echo : echoes[i]) {
+        const double early = (previous_t + echo / c - t) * 1e6;
+        if (early > 0.0 && (tof < 0.0 || early < tof)) tof = early + m.site.latency_us;
+      }
+      echoes[i] = bounces;
+      if (tof < 0.0) continue;
+      if (o.jitter_us > 0.0) tof += o.jitter_us * rng.normal();
+      if (o.outlier_share > 0.0 && rng.uniform() < o.outlier_share) {
+        tof += kCarrierCycle_us * rng.integer(1, o.max_slip_cycles);
+      }
+      const bool lost = o.loss_share > 0.0 && rng.uniform() < o.loss_share;
+      if (lost || !(tof > 0.0) || tof > m.timeout_us) continue;
+      longest_us = std::max(longest_us, tof);
+      rows.push_back({cycle, t, o.robot, static_cast<int>(i), tof, temperature});
+    }
+    previous_t = t;
+    sim.log.insert(sim.log.end(), rows.begin(), rows.end());
+    sim.truth.push_back({t, at.x, at.y, at.heading_deg});
+    ++sim.bursts;
+    ++cycle;
+    if (o.cycle == CycleAlgorithm::echo_wait) return sys.min_cycle_ms * 1e-3;
+    // Confirmation: the last reply ends the cycle; with no reply the robot waits the timeout.
+    if (rows.empty()) return beacons.empty() ? sys.min_cycle_ms * 1e-3 : beacons[0].timeout_us * 1e-6;
+    return longest_us * 1e-6 + static_cast<double>(rows.size()) * o.reply_slot_ms * 1e-3;
+  };
+
+  double t = trajectory.path.front().t_s;
+  if (trajectory.stations) {
+    for (const auto& station : trajectory.path) {
+      for (int k = 0; k < trajectory.bursts_per_station; ++k) t += burst(t, station);
+      t += trajectory.pause_s;
+    }
+  } else {
+    while (t <= trajectory.path.back().t_s) t += burst(t, path_at(trajectory.path, t));
+  }
+  return sim;
+}
+
+namespace {
+
+// Where the robot's centre may go in the house: every room's navigable region and the open
+// passages through thick walls, on a fine grid.
+struct Walkable {
+  coverage::GridSpec grid;
+  coverage::CellMask mask;
+  bool at(Vec2 p) const {
+    auto c = grid.cell_of(p);
+    return c && mask.test(*c);
+  }
+};
+
+Walkable walkable(const coverage::Scene& scene, double cell) {
+  std::vector<geometry::Region> parts;
+  for (std::size_t r = 0; r < scene.room_count(); ++r) parts.push_back(scene.navigable(r));
+  const auto& plan = scene.plan();
+  const double radius = plan.system.robot_radius_m;
+  for (const auto& o : plan.openings) {
+    if (o.closed || o.wall_thickness_m <= 0.0) continue;
+    const auto& first = plan.rooms[static_cast<std::size_t>(plan.room_index(o.rooms[0]))];
+    const auto far = geometry::opening_far_side(o, first);
+    geometry::Region passage = geometry::Region::from_ring({o.segment.a, o.segment.b, far.b, far.a});
+    const geometry::Segment jambs[] = {{o.segment.a, far.a}, {o.segment.b, far.b}};
+    parts.push_back(difference(passage, geometry::Region::around_segments(jambs, radius)));
+  }
+  Walkable w;
+  w.grid = coverage::grid_covering(scene.bounds(), cell);
+  w.mask = coverage::rasterize(geometry::Region::union_all(parts), w.grid);
+  return w;
+}
+
+}  // namespace
+
+Trajectory grid_stations(const coverage::Scene& scene, double spacing, int bursts, std::uint64_t seed) {
+  Trajectory tr;
+  tr.stations = true;
+  tr.bursts_per_station = bursts;
+  const auto grid = coverage::grid_covering(scene.bounds(), spacing);
+  std::vector<geometry::Region> nav;
+  for (std::size_t r = 0; r < scene.room_count(); ++r) nav.push_back(scene.navigable(r));
+  const auto mask = coverage::rasterize(geometry::Region::union_all(nav), grid);
+  Random rng(seed ^ 0x5EEDull);
+  for (int j = 0; j < grid.ny; ++j) {
+    for (int i = 0; i < grid.nx; ++i) {
+      if (!mask.test(grid.index(i, j))) continue;
+      const Vec2 p = grid.centre(i, j);
+      tr.path.push_back({0.0, p.x, p.y, 360.0 * rng.uniform()});
+    }
+  }
+  return tr;
+}
+
+Trajectory random_walk(const coverage::Scene& scene, double speed, double duration, std::uint64_t seed) {
+  Trajectory tr;
+  const Walkable w = walkable(scene, 0.05);
+  std::vector<std::size_t> cells;
+  for (std::size_t c = 0; c < w.grid.size(); ++c) {
+    if (w.mask.test(c)) cells.push_back(c);
+  }
+  if (cells.empty()) return tr;
+  Random rng(seed ^ 0xA11Cull);
+  const std::size_t start = cells[static_cast<std::size_t>(rng.uniform() * static_cast<double>(cells.size()))];
+  Vec2 p = w.grid.centre(static_cast<int>(start % static_cast<std::size_t>(w.grid.nx)),
+                         static_cast<int>(start / static_cast<std::size_t>(w.grid.nx)));
+  double heading = 2.0 * kPi * rng.uniform();
+  const double dt = 0.1;
+  for (double t = 0.0; t <= duration + 1e-9; t += dt) {
+    tr.path.push_back({t, p.x, p.y, geometry::rad_to_deg(heading)});
+    // Wander: a random turn rate of about 30°/s; at a wall or a doorway's post, a new heading.
+    heading += 0.5 * std::sqrt(dt) * rng.normal();
+    for (int attempt = 0; attempt < 32; ++attempt) {
+      const Vec2 next = p + (speed * dt) * Vec2{std::cos(heading), std::sin(heading)};
+      if (w.at(next) && !scene.wall_between(p, next, 0.0)) {
+        p = next;
+        break;
+      }
+      heading = 2.0 * kPi * rng.uniform();
+    }
+  }
+  return tr;
+}
+
+}  // namespace sappo::firmware_config

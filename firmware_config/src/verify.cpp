@@ -1,0 +1,307 @@
+#include "sappo/firmware_config/verify.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "sappo/firmware_config/deployment.hpp"
+
+namespace sappo::firmware_config {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct Sample {
+  double error;
+  double crlb_variance;
+};
+
+ErrorStats stats_of(std::vector<Sample> samples) {
+  ErrorStats s;
+  s.fixes = samples.size();
+  if (samples.empty()) return s;
+  std::vector<double> e;
+  double sum = 0, sum2 = 0, var = 0;
+  std::size_t in1 = 0, in2 = 0;
+  for (const auto& x : samples) {
+    e.push_back(x.error);
+    sum += x.error;
+    sum2 += x.error * x.error;
+    var += x.crlb_variance;
+    in1 += x.error <= 0.01;
+    in2 += x.error <= 0.02;
+  }
+  const double n = static_cast<double>(samples.size());
+  s.mean = sum / n;
+  s.rmse = std::sqrt(sum2 / n);
+  s.crlb_rmse = std::sqrt(var / n);
+  s.within_1cm = static_cast<double>(in1) / n;
+  s.within_2cm = static_cast<double>(in2) / n;
+  s.max = *std::max_element(e.begin(), e.end());
+  s.p50 = coverage::percentile(e, 50.0);
+  s.p90 = coverage::percentile(e, 90.0);
+  s.p99 = coverage::percentile(e, 99.0);
+  return s;
+}
+
+double rounded(double v, double unit) {
+  const double scale = std::round(1.0 / unit);
+  return std::round(v * scale) / scale;
+}
+
+nlohmann::ordered_json stats_json(const ErrorStats& s) {
+  nlohmann::ordered_json j;
+  j["fixes"] = s.fixes;
+  j["error_m"] = {{"mean", rounded(s.mean, 1e-6)}, {"p50", rounded(s.p50, 1e-6)},
+                  {"p90", rounded(s.p90, 1e-6)},   {"p99", rounded(s.p99, 1e-6)},
+                  {"max", rounded(s.max, 1e-6)}};
+  j["within_1cm"] = rounded(s.within_1cm, 1e-6);
+  j["within_2cm"] = rounded(s.within_2cm, 1e-6);
+  j["rmse_m"] = rounded(s.rmse, 1e-6);
+  j["crlb_rmse_m"] = rounded(s.crlb_rmse, 1e-6);
+  return j;
+}
+
+std::string mm(double m) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", m * 1000.0);
+  return buf;
+}
+
+std::string pct(double f) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f %%", f * 100.0);
+  return buf;
+}
+
+}  // namespace
+
+std::string status_name(core::FixStatus s) {
+  switch (s) {
+    case core::FixStatus::kOk: return "ok";
+    case core::FixStatus::kNotConverged: return "not_converged";
+    case core::FixStatus::kAmbiguous: return "ambiguous";
+    case core::FixStatus::kTooFewReadings: return "too_few_readings";
+    case core::FixStatus::kNoIntersection: return "no_intersection";
+    case core::FixStatus::kNoFeasibleRoot: return "no_feasible_root";
+    case core::FixStatus::kSingular: return "singular";
+    case core::FixStatus::kInvalidSetup: return "invalid_setup";
+    case core::FixStatus::kPoorGeometry: return "poor_geometry";
+  }
+  return "unknown";
+}
+
+bool VerifyOptions::IsValid(std::string* error) const {
+  auto fail = [&](const char* m) {
+    if (error) *error = m;
+    return false;
+  };
+  if (max_speed_mps && !(*max_speed_mps >= 0.0 && *max_speed_mps <= 20.0)) return fail("max_speed_mps: must be in [0, 20] m/s");
+  if (window && (*window < 1 || *window > HostLimits::kMaxWindow)) return fail("window: must be in 1..16");
+  if (ema_alpha && !(*ema_alpha > 0.0 && *ema_alpha <= 1.0)) return fail("ema_alpha: must be in (0, 1]");
+  if (kalman_q_m2 && !(*kalman_q_m2 >= 0.0 && *kalman_q_m2 <= 1.0)) return fail("kalman_q_m2: must be in [0, 1] m²");
+  return true;
+}
+
+std::vector<FixRecord> replay(const geometry::PlanFile& plan, const std::vector<LogRow>& log,
+                              const VerifyOptions& options) {
+  auto deployment = std::make_unique<HostDeployment>();
+  if (auto error = build_deployment(plan, deployment.get())) throw std::runtime_error(error->str());
+  auto localizer_opts = localizer_options(plan);
+  localizer_opts.filter = options.filter;
+  if (options.max_speed_mps) localizer_opts.max_speed_mps = *options.max_speed_mps;
+  if (options.window) localizer_opts.window = *options.window;
+  if (options.ema_alpha) localizer_opts.ema_alpha = *options.ema_alpha;
+  if (options.kalman_q_m2) localizer_opts.kalman_q_m2 = *options.kalman_q_m2;
+  struct RobotState {
+    std::unique_ptr<HostLocalizer> localizer;
+    std::unique_ptr<HostFix> fix;
+  };
+  std::map<std::string, RobotState> robots;
+  std::vector<FixRecord> out;
+  std::vector<core::Reading<double>> readings;
+  std::vector<int> indices;
+  for (std::size_t i = 0; i < log.size();) {
+    // One cycle: the consecutive rows of one robot and cycle number.
+    std::size_t j = i;
+    readings.clear();
+    indices.clear();
+    while (j < log.size() && log[j].cycle == log[i].cycle && log[j].robot == log[i].robot) {
+      readings.push_back({log[j].beacon, log[j].tof_us, log[j].temperature_c});
+      indices.push_back(log[j].beacon);
+      ++j;
+    }
+    auto& state = robots[log[i].robot];
+    if (!state.localizer) {
+      state.localizer = std::make_unique<HostLocalizer>(*deployment, localizer_opts);
+      state.fix = std::make_unique<HostFix>();
+    }
+    HostFix& fix = *state.fix;
+    state.localizer->update(core::Cycle<double>{log[i].t_s, readings.data(), static_cast<int>(readings.size())}, &fix);
+    FixRecord r;
+    r.robot = log[i].robot;
+    r.cycle = log[i].cycle;
+    r.t_s = log[i].t_s;
+    r.status = fix.status;
+    r.x = fix.position.x;
+    r.y = fix.position.y;
+    r.hdop = fix.hdop;
+    r.used = fix.used;
+    r.room = fix.room;
+    for (int k = 0; k < fix.reading_count; ++k) {
+      if (fix.reading_status[k] == core::ReadingStatus::kUsed) r.beacons.push_back(indices[static_cast<std::size_t>(k)]);
+    }
+    out.push_back(std::move(r));
+    i = j;
+  }
+  // Keep the deployment alive as long as the localizers: they point into it.
+  robots.clear();
+  return out;
+}
+
+Verification evaluate_fixes(const geometry::PlanFile& plan, const coverage::Scene& scene,
+                            const coverage::CoverageGrid& grid, const std::vector<FixRecord>& fixes,
+                            const std::vector<PathPoint>* truth) {
+  Verification v;
+  v.cycles = fixes.size();
+  v.errors.assign(fixes.size(), kNaN);
+  v.truth_x.assign(fixes.size(), kNaN);
+  v.truth_y.assign(fixes.size(), kNaN);
+  v.truth_localizable.assign(fixes.size(), 0);
+  for (const auto& f : fixes) {
+    ++v.statuses[status_name(f.status)];
+    v.fixes += f.usable();
+  }
+  if (!truth || truth->empty()) return v;
+  const double sigma = localizer_options(plan).sigma_range_m;
+  const double ze = plan.floorplan.system.emitter_height_m;
+  std::vector<Sample> all, localizable;
+  std::vector<std::vector<Sample>> per_room(scene.room_count());
+  for (std::size_t i = 0; i < fixes.size(); ++i) {
+    const FixRecord& f = fixes[i];
+    const PathPoint at = path_at(*truth, f.t_s);
+    v.truth_x[i] = at.x;
+    v.truth_y[i] = at.y;
+    const auto truth_cell = grid.grid.cell_of({at.x, at.y});
+    v.truth_localizable[i] = truth_cell && grid.localizable[*truth_cell] && grid.navigable[*truth_cell];
+    if (!f.usable()) continue;
+    const double error = std::hypot(f.x - at.x, f.y - at.y);
+    v.errors[i] = error;
+    // Cramér–Rao at the true position for the beacons this fix used (SPEC §3's HDOP).
+    double a = 0, b = 0, c = 0;
+    for (int k : f.beacons) {
+      const auto& bc = plan.beacons[static_cast<std::size_t>(k)];
+      const double dx = at.x - bc.x, dy = at.y - bc.y, dz = bc.z - ze;
+      const double s2 = dx * dx + dy * dy + dz * dz;
+      a += dx * dx / s2;
+      b += dx * dy / s2;
+      c += dy * dy / s2;
+    }
+    const double det = a * c - b * b;
+    const double variance = det > 1e-12 ? sigma * sigma * (a + c) / det : kNaN;
+    const Sample sample{error, std::isfinite(variance) ? variance : 0.0};
+    all.push_back(sample);
+    if (v.truth_localizable[i]) localizable.push_back(sample);
+    if (truth_cell && grid.room[*truth_cell] >= 0) per_room[static_cast<std::size_t>(grid.room[*truth_cell])].push_back(sample);
+  }
+  v.all = stats_of(all);
+  v.localizable = stats_of(localizable);
+  for (std::size_t r = 0; r < per_room.size(); ++r) {
+    if (per_room[r].empty()) continue;
+    v.rooms.push_back({plan.floorplan.rooms[r].id, stats_of(per_room[r])});
+  }
+  return v;
+}
+
+std::string positions_csv(const std::vector<FixRecord>& fixes, const Verification& v) {
+  std::string out = "robot,cycle,t_s,status,x,y,hdop,used,room,truth_x,truth_y,error_m,plan_localizable\n";
+  char buf[256];
+  for (std::size_t i = 0; i < fixes.size(); ++i) {
+    const auto& f = fixes[i];
+    const bool has_position = f.usable() || f.status == core::FixStatus::kAmbiguous;
+    out += f.robot + ',' + std::to_string(f.cycle) + ',';
+    std::snprintf(buf, sizeof buf, "%.6f,%s,", f.t_s, status_name(f.status).c_str());
+    out += buf;
+    if (has_position) {
+      std::snprintf(buf, sizeof buf, "%.6f,%.6f,%.4f,", f.x, f.y, f.hdop);
+      out += buf;
+    } else {
+      out += ",,,";
+    }
+    out += std::to_string(f.used) + ',' + std::to_string(f.room) + ',';
+    if (i < v.truth_x.size() && std::isfinite(v.truth_x[i])) {
+      std::snprintf(buf, sizeof buf, "%.6f,%.6f,", v.truth_x[i], v.truth_y[i]);
+      out += buf;
+      if (std::isfinite(v.errors[i])) {
+        std::snprintf(buf, sizeof buf, "%.6f", v.errors[i]);
+        out += buf;
+      }
+      out += ',' + std::to_string(v.truth_localizable[i]);
+    } else {
+      out += ",,";
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+std::string verification_json(const Verification& v) {
+  nlohmann::ordered_json j;
+  j["fixes"] = v.fixes;
+  j["cycles"] = v.cycles;
+  if (v.all) {
+    const auto s = stats_json(*v.all);
+    j["error_m"] = s["error_m"];
+    j["within_1cm"] = s["within_1cm"];
+    j["within_2cm"] = s["within_2cm"];
+    j["rmse_m"] = s["rmse_m"];
+    j["crlb_rmse_m"] = s["crlb_rmse_m"];
+    j["localizable"] = stats_json(*v.localizable);
+    j["rooms"] = nlohmann::ordered_json::array();
+    for (const auto& r : v.rooms) {
+      nlohmann::ordered_json entry;
+      entry["id"] = r.id;
+      const auto stats = stats_json(r.stats);
+      for (const auto& [key, value] : stats.items()) entry[key] = value;
+      j["rooms"].push_back(std::move(entry));
+    }
+  }
+  nlohmann::ordered_json statuses;
+  for (const auto& [name, n] : v.statuses) statuses[name] = n;
+  j["statuses"] = statuses;
+  return j.dump(2) + "\n";
+}
+
+std::string verification_text(const Verification& v, const std::string& filter) {
+  std::ostringstream os;
+  os << "Replayed " << v.cycles << " cycles through the localization core (range filter: " << filter
+     << "): " << v.fixes << " usable fixes.\n";
+  os << "Cycle outcomes:";
+  for (const auto& [name, n] : v.statuses) os << " " << name << " " << n << ";";
+  os << "\n";
+  if (!v.all) {
+    os << "No truth given (--truth PATH.csv): no errors to report.\n";
+    return os.str();
+  }
+  auto row = [&](const char* label, const ErrorStats& s) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "  %-28s %7zu  %6s %6s %6s %6s %7s  %8s %8s  %6s / %-6s\n", label, s.fixes,
+                  mm(s.p50).c_str(), mm(s.p90).c_str(), mm(s.p99).c_str(), mm(s.max).c_str(), mm(s.mean).c_str(),
+                  pct(s.within_1cm).c_str(), pct(s.within_2cm).c_str(), mm(s.rmse).c_str(), mm(s.crlb_rmse).c_str());
+    os << buf;
+  };
+  os << "\nError against the truth (mm)   fixes     p50    p90    p99    max    mean   ≤ 1 cm   ≤ 2 cm    RMSE / CRLB\n";
+  row("all fixes", *v.all);
+  row("where the plan localizes", *v.localizable);
+  for (const auto& r : v.rooms) row(("room " + r.id).c_str(), r.stats);
+  os << "\nCRLB: the Cramér–Rao bound at the true positions for the beacons each fix used, as an RMSE.\n";
+  return os.str();
+}
+
+}  // namespace sappo::firmware_config

@@ -1,0 +1,164 @@
+// `sappo simulate PLAN --path PATH.csv -o LOG.csv`: a synthetic time-of-flight log
+// (docs/spec.md §11, docs/verify.md).
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "commands.hpp"
+#include "sappo/firmware_config/simulate.hpp"
+
+namespace sappo::cli {
+namespace {
+
+double parse_positive(const std::string& text, const std::string& what) {
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !(v > 0.0) || !std::isfinite(v)) {
+    throw UsageError(what + ": '" + text + "' is not a positive number");
+  }
+  return v;
+}
+
+Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
+  struct Args {
+    std::string plan;
+    std::string path;
+    std::string out;
+    std::string truth_out;
+    std::uint64_t seed = 1;
+    int bursts = 20;
+    double duration_s = 120.0;
+    std::string cycle = "echo";
+    double jitter_us = 25.0;
+    double outliers = 0.10;
+    double losses = 0.02;
+    double drift = 0.0;
+    bool no_reflections = false;
+    bool no_geometry = false;
+    bool noiseless = false;
+    std::string robot = "R1";
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* cmd = app.add_subcommand(
+      "simulate",
+      "A synthetic time-of-flight log of the plan's beacons for a robot on a path: the real "
+      "transducer geometry, jitter, late detections, wall reflections, lost replies.");
+  cmd->add_option("PLAN", args->plan, "sappo-plan v1 file (plan.json)")->required();
+  cmd->add_option("--path", args->path,
+                  "PATH.csv (t_s,x,y,heading_deg), grid:SPACING (stations on a grid, --bursts "
+                  "each) or walk:SPEED (a random walk at SPEED m/s for --duration)")
+      ->required();
+  cmd->add_option("-o,--out", args->out, "LOG.csv to write")->required();
+  cmd->add_option("--truth-out", args->truth_out,
+                  "where the robot was at each burst (default: LOG.truth.csv beside LOG.csv)");
+  cmd->add_option("--seed", args->seed, "seed: the same seed gives the same log")->capture_default_str();
+  cmd->add_option("--bursts", args->bursts, "bursts per grid station")->capture_default_str();
+  cmd->add_option("--duration", args->duration_s, "seconds of random walk")->capture_default_str();
+  cmd->add_option("--cycle", args->cycle,
+                  "echo: wait for the echo to die out (30 ms); confirm: next burst when every "
+                  "beacon has answered (seed §11.1)")
+      ->capture_default_str();
+  cmd->add_option("--jitter-us", args->jitter_us, "1σ timing jitter (0: off)")->capture_default_str();
+  cmd->add_option("--outliers", args->outliers, "share of late detections (0: off)")->capture_default_str();
+  cmd->add_option("--losses", args->losses, "share of lost reply packets (0: off)")->capture_default_str();
+  cmd->add_option("--drift", args->drift, "temperature drift, °C per minute (0: off)")->capture_default_str();
+  cmd->add_flag("--no-reflections", args->no_reflections, "no wall reflections");
+  cmd->add_flag("--no-transducer-geometry", args->no_geometry,
+                "flights between the centres less the apothems (the core's own model)");
+  cmd->add_flag("--noiseless", args->noiseless, "every effect off");
+  cmd->add_option("--robot", args->robot, "robot name in the log")->capture_default_str();
+  return [cmd, args, &global]() -> int {
+    if (!cmd->parsed()) return -1;
+    firmware_config::SimulationOptions o;
+    if (args->noiseless) {
+      o = firmware_config::SimulationOptions::noiseless();
+    } else {
+      o.jitter_us = args->jitter_us;
+      o.outlier_share = args->outliers;
+      o.loss_share = args->losses;
+      o.drift_c_per_min = args->drift;
+      o.reflections = !args->no_reflections;
+      o.transducer_geometry = !args->no_geometry;
+    }
+    o.seed = args->seed;
+    o.robot = args->robot;
+    if (args->cycle == "echo") {
+      o.cycle = firmware_config::CycleAlgorithm::echo_wait;
+    } else if (args->cycle == "confirm") {
+      o.cycle = firmware_config::CycleAlgorithm::confirmation;
+    } else {
+      throw UsageError("--cycle: must be echo or confirm, got '" + args->cycle + "'");
+    }
+    std::string error;
+    if (!o.IsValid(&error)) {
+      const std::string field = error.substr(0, error.find(':'));
+      const std::string flag = field == "jitter_us" ? "--jitter-us" : field == "outlier_share" ? "--outliers"
+                               : field == "loss_share" ? "--losses" : field == "drift_c_per_min" ? "--drift"
+                                                                                                 : "--" + field;
+      throw UsageError(flag + error.substr(error.find(':')));
+    }
+    if (args->bursts < 1 || args->bursts > 100000) throw UsageError("--bursts: must be in 1..100000");
+    if (!(args->duration_s > 0.0 && args->duration_s <= 86400.0)) throw UsageError("--duration: must be in (0, 86400] s");
+    const std::string truth_out = !args->truth_out.empty() ? args->truth_out
+                                  : std::filesystem::path(args->out).replace_extension("").string() + ".truth.csv";
+    if (std::filesystem::absolute(truth_out) == std::filesystem::absolute(args->out)) {
+      throw UsageError("--truth-out: must differ from the log file");
+    }
+    const auto plan = load_plan_file(args->plan);
+    const coverage::Scene scene(plan.floorplan);
+    firmware_config::Trajectory trajectory;
+    if (args->path.rfind("grid:", 0) == 0) {
+      trajectory = firmware_config::grid_stations(scene, parse_positive(args->path.substr(5), "--path grid:"),
+                                                  args->bursts, args->seed);
+    } else if (args->path.rfind("walk:", 0) == 0) {
+      trajectory = firmware_config::random_walk(scene, parse_positive(args->path.substr(5), "--path walk:"),
+                                                args->duration_s, args->seed);
+    } else {
+      auto loaded = firmware_config::load_path(args->path);
+      if (!loaded.ok()) throw UsageError(loaded.error->str());
+      // A robot is somewhere in the house: a point outside every room is a mistake.
+      for (std::size_t i = 0; i < loaded.value->size(); ++i) {
+        const auto& p = (*loaded.value)[i];
+        bool inside = false;
+        for (std::size_t r = 0; r < scene.room_count() && !inside; ++r) inside = scene.room_region(r).contains({p.x, p.y});
+        if (!inside) {
+          char buf[96];
+          std::snprintf(buf, sizeof buf, "(%.3f, %.3f) is outside every room", p.x, p.y);
+          throw UsageError(args->path + ": line " + std::to_string(i + 2) + ": " + buf);
+        }
+      }
+      trajectory.path = std::move(*loaded.value);
+    }
+    if (trajectory.path.empty()) throw UsageError("--path: the house has no navigable point for it");
+    std::filesystem::path log_path(args->out);
+    const std::string dir = log_path.has_parent_path() ? log_path.parent_path().string() : ".";
+    check_output_dir(dir);
+    const auto sim = firmware_config::simulate(scene, plan, trajectory, o);
+    const std::filesystem::path truth_path(truth_out);
+    // Both files in one go when they share a directory; the log last otherwise.
+    if (truth_path.parent_path() == log_path.parent_path()) {
+      write_outputs(dir, {{log_path.filename().string(), firmware_config::log_to_csv(sim.log, plan)},
+                          {truth_path.filename().string(), firmware_config::path_to_csv(sim.truth)}});
+    } else {
+      write_output_file(truth_out, firmware_config::path_to_csv(sim.truth));
+      write_output_file(args->out, firmware_config::log_to_csv(sim.log, plan));
+    }
+    if (!global.quiet) {
+      std::fprintf(stderr, "sappo simulate: %zu bursts, %zu readings over %.1f s; wrote %s and %s\n", sim.bursts,
+                   sim.log.size(), sim.truth.empty() ? 0.0 : sim.truth.back().t_s - sim.truth.front().t_s,
+                   args->out.c_str(), truth_out.c_str());
+    }
+    return 0;
+  };
+}
+
+}  // namespace
+
+SAPPO_REGISTER_COMMAND(50, add_simulate_command);
+
+}  // namespace sappo::cli
