@@ -83,6 +83,7 @@ core::LocalizerOptions<double> localizer_options(const geometry::PlanFile& plan)
   core::LocalizerOptions<double> o;
   o.sigma_range_m = std::nearbyint(sys.sigma_tof_us * 1000.0) * 1e-9 * core::speed_of_sound(temperature_c);
   o.humidity_pct = sys.humidity_pct ? std::nearbyint(*sys.humidity_pct * 10.0) / 10.0 : -1.0;
+  o.max_hdop = std::nearbyint(sys.hdop_max * 1000.0) / 1000.0;
   return o;
 }
 

@@ -313,13 +313,15 @@ inline bool load(Deployment<T>* out, const char** error = nullptr) {
   return out->IsValid(error);
 }
 
-// Localizer options for this house: the plan's timing noise at its temperature and humidity.
+// Localizer options for this house: the plan's timing noise at its temperature and humidity,
+// and its HDOP limit (a fix above it is kPoorGeometry, as the planner counts it unlocalizable).
 template <class T>
 inline sappo::core::LocalizerOptions<T> options() {
   sappo::core::LocalizerOptions<T> o;
   const T c = sappo::core::speed_of_sound(T(SAPPO_TEMPERATURE_CDEGC) / T(100));
   o.sigma_range_m = T(SAPPO_SIGMA_TOF_NS) * T(1e-9) * c;
   o.humidity_pct = SAPPO_HUMIDITY_PERMILLE < 0 ? T(-1) : T(SAPPO_HUMIDITY_PERMILLE) / T(10);
+  o.max_hdop = T(SAPPO_HDOP_MAX_MILLI) / T(1000);
   return o;
 }
 
@@ -380,6 +382,7 @@ std::string robot_header(const Context& ctx) {
   robot.add("SAPPO_TEMPERATURE_CDEGC", c_int16(m.temperature_cdegc), "when no sensor reads it");
   robot.add("SAPPO_HUMIDITY_PERMILLE", c_int16(m.humidity_permille), "-1: not known");
   robot.add("SAPPO_SIGMA_TOF_NS", c_uint32(m.sigma_tof_ns), "flight-time noise, 1 sigma");
+  robot.add("SAPPO_HDOP_MAX_MILLI", c_uint32(m.hdop_max_milli), "a fix with a higher HDOP is poor geometry");
   robot.add("SAPPO_MIN_CYCLE_MS", c_uint16(m.min_cycle_ms), "bursts at least this far apart");
   robot.add("SAPPO_WAKE_BURST_MS", c_uint16(kWakeBurstMs), "repeat wake requests this long");
   out += "\n/* Robot, air and timing */\n" + robot.str();

@@ -215,6 +215,7 @@ FirmwareModel build(const geometry::PlanFile& plan, const FirmwareOptions& optio
   model.receiver_side_um = cv.integer<std::uint32_t>(sys.beacon_side_m, 1e6, "floorplan.system.beacon_side_m", "beacon_side_m", "m");
   model.emitter_z_mm = cv.integer<std::int16_t>(sys.emitter_height_m, 1000.0, "floorplan.system.emitter_height_m", "emitter_height_m", "m");
   model.sigma_tof_ns = cv.integer<std::uint32_t>(sys.sigma_tof_us, 1000.0, "floorplan.system.sigma_tof_us", "sigma_tof_us", "us");
+  model.hdop_max_milli = cv.integer<std::uint32_t>(sys.hdop_max, 1000.0, "floorplan.system.hdop_max", "hdop_max", "");
   model.temperature_cdegc = cv.integer<std::int16_t>(sys.temperature_c, 100.0, "floorplan.system.temperature_c", "temperature_c", "°C");
   if (sys.humidity_pct) {
     model.humidity_permille = cv.integer<std::int16_t>(*sys.humidity_pct, 10.0, "floorplan.system.humidity_pct", "humidity_pct", "%");

@@ -74,6 +74,7 @@ struct FirmwareModel {
   std::uint32_t receiver_side_um = 0;
   std::int16_t emitter_z_mm = 0;
   std::uint32_t sigma_tof_ns = 0;
+  std::uint32_t hdop_max_milli = 0;  // fixes with a higher HDOP are not localizable (SPEC §3)
   std::int16_t temperature_cdegc = 0;
   std::int16_t humidity_permille = -1;  // -1: not given
   std::uint16_t min_cycle_ms = 0;

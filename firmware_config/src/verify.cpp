@@ -153,6 +153,7 @@ std::vector<FixRecord> replay(const geometry::PlanFile& plan, const std::vector<
     r.y = fix.position.y;
     r.hdop = fix.hdop;
     r.used = fix.used;
+    r.settled = fix.settled;
     r.room = fix.room;
     for (int k = 0; k < fix.reading_count; ++k) {
       if (fix.reading_status[k] == core::ReadingStatus::kUsed) r.beacons.push_back(indices[static_cast<std::size_t>(k)]);
@@ -181,7 +182,7 @@ Verification evaluate_fixes(const geometry::PlanFile& plan, const coverage::Scen
   if (!truth || truth->empty()) return v;
   const double sigma = localizer_options(plan).sigma_range_m;
   const double ze = plan.floorplan.system.emitter_height_m;
-  std::vector<Sample> all, localizable;
+  std::vector<Sample> all, localizable, settled;
   std::vector<std::vector<Sample>> per_room(scene.room_count());
   for (std::size_t i = 0; i < fixes.size(); ++i) {
     const FixRecord& f = fixes[i];
@@ -208,10 +209,12 @@ Verification evaluate_fixes(const geometry::PlanFile& plan, const coverage::Scen
     const Sample sample{error, std::isfinite(variance) ? variance : 0.0};
     all.push_back(sample);
     if (v.truth_localizable[i]) localizable.push_back(sample);
+    if (v.truth_localizable[i] && f.settled) settled.push_back(sample);
     if (truth_cell && grid.room[*truth_cell] >= 0) per_room[static_cast<std::size_t>(grid.room[*truth_cell])].push_back(sample);
   }
   v.all = stats_of(all);
   v.localizable = stats_of(localizable);
+  v.settled = stats_of(settled);
   for (std::size_t r = 0; r < per_room.size(); ++r) {
     if (per_room[r].empty()) continue;
     v.rooms.push_back({plan.floorplan.rooms[r].id, stats_of(per_room[r])});
@@ -220,7 +223,7 @@ Verification evaluate_fixes(const geometry::PlanFile& plan, const coverage::Scen
 }
 
 std::string positions_csv(const std::vector<FixRecord>& fixes, const Verification& v) {
-  std::string out = "robot,cycle,t_s,status,x,y,hdop,used,room,truth_x,truth_y,error_m,plan_localizable\n";
+  std::string out = "robot,cycle,t_s,status,x,y,hdop,used,room,truth_x,truth_y,error_m,plan_localizable,settled\n";
   char buf[256];
   for (std::size_t i = 0; i < fixes.size(); ++i) {
     const auto& f = fixes[i];
@@ -242,10 +245,11 @@ std::string positions_csv(const std::vector<FixRecord>& fixes, const Verificatio
         std::snprintf(buf, sizeof buf, "%.6f", v.errors[i]);
         out += buf;
       }
-      out += ',' + std::to_string(v.truth_localizable[i]);
+      out += ',' + std::to_string(v.truth_localizable[i]) + ',';
     } else {
-      out += ",,";
+      out += ",,,,";
     }
+    out += f.usable() ? (f.settled ? "1" : "0") : "";
     out += '\n';
   }
   return out;
@@ -263,6 +267,7 @@ std::string verification_json(const Verification& v) {
     j["rmse_m"] = s["rmse_m"];
     j["crlb_rmse_m"] = s["crlb_rmse_m"];
     j["localizable"] = stats_json(*v.localizable);
+    j["settled"] = stats_json(*v.settled);
     j["rooms"] = nlohmann::ordered_json::array();
     for (const auto& r : v.rooms) {
       nlohmann::ordered_json entry;
@@ -299,8 +304,10 @@ std::string verification_text(const Verification& v, const std::string& filter) 
   os << "\nError against the truth (mm)   fixes     p50    p90    p99    max    mean   ≤ 1 cm   ≤ 2 cm    RMSE / CRLB\n";
   row("all fixes", *v.all);
   row("where the plan localizes", *v.localizable);
+  row("  of those, settled", *v.settled);
   for (const auto& r : v.rooms) row(("room " + r.id).c_str(), r.stats);
-  os << "\nCRLB: the Cramér–Rao bound at the true positions for the beacons each fix used, as an RMSE.\n";
+  os << "\nCRLB: the Cramér–Rao bound at the true positions for the beacons each fix used, as an RMSE.\n"
+        "Settled: every reading's range filter had warmed up (settle_readings since it started).\n";
   return os.str();
 }
 

@@ -326,6 +326,40 @@ TEST(Localizer, MovingAverageFilterAveragesABeaconsRanges) {
   EXPECT_LT(norm(second.position - Vec2<double>{5.0, 2.0}), 1e-4);
 }
 
+TEST(Localizer, AFixIsSettledOnceEveryFilterHasItsWindowBehindIt) {
+  const auto s = seed_room<double>();
+  const auto r = s.readings({0, 1, 2}, 5.0, 2.0);
+  {
+    Localizer<double> loc(s.deployment, LocalizerOptions<double>());  // no filter: always settled
+    EXPECT_TRUE(run(loc, r, 0.0).settled);
+  }
+  LocalizerOptions<double> options;
+  options.filter = RangeFilter::kMovingAverage;
+  options.window = 3;
+  EXPECT_EQ(options.settle_length(16), 3);
+  Localizer<double> loc(s.deployment, options);
+  EXPECT_FALSE(run(loc, r, 0.00).settled);
+  EXPECT_FALSE(run(loc, r, 0.03).settled);
+  const auto third = run(loc, r, 0.06);
+  EXPECT_TRUE(third.usable());
+  EXPECT_TRUE(third.settled);
+  // A beacon silent for longer than filter_reset_s starts its filter again: unsettled.
+  const auto after = run(loc, r, 2.0);
+  EXPECT_TRUE(after.usable());
+  EXPECT_FALSE(after.settled);
+  // The other filters' lengths: 2/alpha - 1 for the EMA, sqrt(r/q) for the Kalman filter.
+  options.filter = RangeFilter::kEma;
+  options.ema_alpha = 0.2;
+  EXPECT_EQ(options.settle_length(16), 9);
+  options.filter = RangeFilter::kKalman;
+  options.kalman_q_m2 = options.sigma_range_m * options.sigma_range_m / 25.0;
+  EXPECT_EQ(options.settle_length(16), 5);
+  options.kalman_q_m2 = 0.0;
+  EXPECT_EQ(options.settle_length(16), 16);
+  options.settle_readings = 2;
+  EXPECT_EQ(options.settle_length(16), 2);
+}
+
 TEST(Localizer, KnownHeadingUsesEachEmittersModifiedApothem) {
   auto s = seed_room<double>();
   s.deployment.ring = RingGeometry<double>{12, 0.045, 0.04};  // halves 4 cm apart

@@ -152,6 +152,7 @@ TEST(FirmwareGenerator, RobotHeaderListsBeaconsRoomsWakeListsAndTheRing) {
   EXPECT_EQ(d.at("SAPPO_RING_GAP_UM"), "0");
   EXPECT_EQ(d.at("SAPPO_EMITTER_Z_MM"), "1450");
   EXPECT_EQ(d.at("SAPPO_SIGMA_TOF_NS"), "25000");
+  EXPECT_EQ(d.at("SAPPO_HDOP_MAX_MILLI"), "2500");
   EXPECT_EQ(d.at("SAPPO_HUMIDITY_PERMILLE"), "-1");
   EXPECT_EQ(robot.rfind("/* sappo_deployment.h: ", 0), 0u);
   // Every beacon's row, and per room the battery beacons to wake and the open doors.

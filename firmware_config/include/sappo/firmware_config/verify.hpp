@@ -35,6 +35,7 @@ struct FixRecord {
   double y = 0.0;
   double hdop = 0.0;
   int used = 0;
+  bool settled = false;         // every used reading's filter had warmed up (core Fix::settled)
   int room = -1;                // the core's room of the fix, -1 when none
   std::vector<int> beacons;     // plan indices of the readings the fix used
   bool usable() const {
@@ -61,6 +62,10 @@ struct Verification {
   // With truth: every usable fix, and those whose true position the plan calls localizable.
   std::optional<ErrorStats> all;
   std::optional<ErrorStats> localizable;
+  // Of those, the settled fixes: each reading had been through its filter settle_readings
+  // times (with a filter; without one every fix is settled). What a robot standing at a point
+  // sees once its filters have warmed up, not in the first bursts after it was put there.
+  std::optional<ErrorStats> settled;
   struct Room {
     std::string id;
     ErrorStats stats;  // usable fixes whose true position is in the room

@@ -91,7 +91,31 @@ struct LocalizerOptions {
   T ema_alpha = T(0.5);       // EMA, (0, 1]
   T kalman_q_m2 = T(1e-4);    // Kalman process variance per reading; r is sigma_range_m²
   T filter_reset_s = T(1);    // a beacon silent for longer restarts its filter
+  // A fix is settled (Fix::settled) when every reading in it has been through its beacon's
+  // filter at least this many times since the filter (re)started: before that the filter has
+  // not averaged anything yet (after a start, a kidnap, a silence). 0: the filter's own
+  // length (settle_length()): the window, 2/α − 1 for the EMA, √(r/q) for the Kalman filter,
+  // at most Limits::kMaxWindow. Without a filter every fix is settled.
+  int settle_readings = 0;
   SolverOptions<T> solver;
+
+  int settle_length(int max_window) const {
+    if (settle_readings > 0) return settle_readings;
+    T n = T(1);
+    switch (filter) {
+      case RangeFilter::kMovingAverage:
+      case RangeFilter::kMedian: n = T(window); break;
+      case RangeFilter::kEma: n = T(2) / ema_alpha - T(1); break;
+      case RangeFilter::kKalman:
+        n = kalman_q_m2 > T(0) ? math::sqrt(sigma_range_m * sigma_range_m / kalman_q_m2) : T(max_window);
+        break;
+      default: break;
+    }
+    if (!(n < T(max_window))) return max_window;  // also NaN
+    int k = static_cast<int>(n);
+    if (T(k) < n) ++k;  // ceil
+    return k < 1 ? 1 : k;
+  }
 
   bool IsValid(const char** error) const {
     const char* why = nullptr;
@@ -108,6 +132,7 @@ struct LocalizerOptions {
     else if (!(ema_alpha > T(0) && ema_alpha <= T(1))) why = "ema_alpha: must be in (0, 1]";
     else if (!(kalman_q_m2 >= T(0))) why = "kalman_q_m2: must be >= 0";
     else if (!(filter_reset_s >= T(0))) why = "filter_reset_s: must be >= 0";
+    else if (settle_readings < 0) why = "settle_readings: must be >= 0";
     else if (!(consistency_sigmas >= T(0))) why = "consistency_sigmas: must be >= 0";
     else if (!(consistency_floor_m >= T(0))) why = "consistency_floor_m: must be >= 0";
     else if (!(late_detection_m >= T(0))) why = "late_detection_m: must be >= 0";
@@ -174,6 +199,7 @@ struct Fix {
   T hdop = T(0);         // sqrt(trace(covariance)) / sigma_range_m
   int room = -1;         // room containing the position, -1 when none
   int used = 0;          // readings that went into the fix
+  bool settled = true;   // every used reading's filter has settle_readings behind it
   int iterations = 0;    // least-squares iterations (0 for two beacons)
   T initial_cost = T(0);
   T final_cost = T(0);   // ½ Σ wᵢ rᵢ²: about (used − 2)/2 when the noise is as assumed
@@ -192,6 +218,7 @@ class Localizer {
   Localizer(const Deployment<T, L>& deployment, const LocalizerOptions<T>& options)
       : deployment_(&deployment), options_(options) {
     valid_ = deployment.IsValid(nullptr) && options.IsValid(nullptr);
+    settle_ = options.settle_length(L::kMaxWindow);
     receiver_apothem_ = deployment.receivers.apothem();
     inverse_sigma_ = T(1) / options.sigma_range_m;
     inverse_variance_ = inverse_sigma_ * inverse_sigma_;
@@ -250,6 +277,7 @@ class Localizer {
     fix->covariance = {};
     fix->hdop = T(0);
     fix->used = 0;
+    fix->settled = false;
     fix->iterations = 0;
     fix->initial_cost = fix->final_cost = T(0);
     fix->position = has_last_ ? last_position_ : Vec2<T>{};
@@ -288,6 +316,10 @@ class Localizer {
       for (int i = 0, j = 0; i < n && j < m; ++i) {
         if (fix->reading_status[i] == ReadingStatus::kUsed) fix->range_m[i] = obs_[j++].range_m;
       }
+    }
+    fix->settled = m >= 2;
+    if (options_.filter != RangeFilter::kNone) {
+      for (int j = 0; j < m; ++j) fix->settled = fix->settled && beacons_[index_[j]].filtered >= settle_;
     }
     if (fix->usable() || fix->status == FixStatus::kAmbiguous) {
       fix->room = deployment_->room_at(fix->position, last_room_);
@@ -347,6 +379,7 @@ class Localizer {
     int gated_in_row = 0;  // readings the gate rejected in a row
     bool restarted = false;
     T restart_value = T(0);
+    int filtered = 0;      // readings through the filter since it (re)started
   };
 
   void reset_filter(BeaconState& s) {
@@ -358,6 +391,7 @@ class Localizer {
     s.raw_count = 0;
     s.raw_next = 0;
     s.gated_in_row = 0;
+    s.filtered = 0;
     s.tracker.reset();
   }
 
@@ -394,6 +428,7 @@ class Localizer {
         s.moving_median.reset();
         s.ema.reset();
         s.kalman.reset();
+        s.filtered = 0;
         s.tracker.start(median, t_s);
         s.gated_in_row = 0;
         s.restart_value = median;
@@ -461,7 +496,10 @@ class Localizer {
     s.restarted = false;
     if (!pass_gate(s, horizontal, t_s)) return ReadingStatus::kGated;
     if (s.restarted) horizontal = s.restart_value;
-    if (options_.filter != RangeFilter::kNone) horizontal = filter_update(s, horizontal);
+    if (options_.filter != RangeFilter::kNone) {
+      horizontal = filter_update(s, horizontal);
+      if (s.filtered < settle_) ++s.filtered;
+    }
     // Variance of the horizontal range: the slant's, scaled by (s/b)² through eq. 14.
     const T ratio = horizontal > T(1e-3) * slant ? horizontal / slant : T(1e-3);
     obs_[slot] = {site.position_m, horizontal + apothems, ratio * ratio * inverse_variance_};
@@ -852,6 +890,7 @@ class Localizer {
   RangeObservation<T> obs_[L::kMaxReadings];
   T horizontal_[L::kMaxReadings] = {};
   int index_[L::kMaxReadings] = {};
+  int settle_ = 1;  // options_.settle_length()
   int reading_of_[L::kMaxReadings] = {};  // which of the cycle's readings fills each slot
   uint32_t cycle_number_ = 0;
   bool has_last_ = false;
