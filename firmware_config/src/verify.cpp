@@ -58,6 +58,11 @@ double rounded(double v, double unit) {
 nlohmann::ordered_json stats_json(const ErrorStats& s) {
   nlohmann::ordered_json j;
   j["fixes"] = s.fixes;
+  if (s.fixes == 0) {
+    // No fixes, no figures: null rather than a misleading zero error.
+    for (const char* key : {"error_m", "within_1cm", "within_2cm", "rmse_m", "crlb_rmse_m"}) j[key] = nullptr;
+    return j;
+  }
   j["error_m"] = {{"mean", rounded(s.mean, 1e-6)}, {"p50", rounded(s.p50, 1e-6)},
                   {"p90", rounded(s.p90, 1e-6)},   {"p99", rounded(s.p99, 1e-6)},
                   {"max", rounded(s.max, 1e-6)}};
@@ -216,7 +221,6 @@ Verification evaluate_fixes(const geometry::PlanFile& plan, const coverage::Scen
   v.localizable = stats_of(localizable);
   v.settled = stats_of(settled);
   for (std::size_t r = 0; r < per_room.size(); ++r) {
-    if (per_room[r].empty()) continue;
     v.rooms.push_back({plan.floorplan.rooms[r].id, stats_of(per_room[r])});
   }
   return v;
@@ -296,6 +300,11 @@ std::string verification_text(const Verification& v, const std::string& filter) 
   }
   auto row = [&](const char* label, const ErrorStats& s) {
     char buf[256];
+    if (s.fixes == 0) {
+      std::snprintf(buf, sizeof buf, "  %-28s %7zu  (no usable fix)\n", label, s.fixes);
+      os << buf;
+      return;
+    }
     std::snprintf(buf, sizeof buf, "  %-28s %7zu  %6s %6s %6s %6s %7s  %8s %8s  %6s / %-6s\n", label, s.fixes,
                   mm(s.p50).c_str(), mm(s.p90).c_str(), mm(s.p99).c_str(), mm(s.max).c_str(), mm(s.mean).c_str(),
                   pct(s.within_1cm).c_str(), pct(s.within_2cm).c_str(), mm(s.rmse).c_str(), mm(s.crlb_rmse).c_str());
@@ -307,7 +316,7 @@ std::string verification_text(const Verification& v, const std::string& filter) 
   row("  of those, settled", *v.settled);
   for (const auto& r : v.rooms) row(("room " + r.id).c_str(), r.stats);
   os << "\nCRLB: the Cramér–Rao bound at the true positions for the beacons each fix used, as an RMSE.\n"
-        "Settled: every reading's range filter had warmed up (settle_readings since it started).\n";
+        "Settled: every reading's range filter had warmed up (its length in readings since it started).\n";
   return os.str();
 }
 

@@ -68,7 +68,7 @@ struct Verification {
   std::optional<ErrorStats> settled;
   struct Room {
     std::string id;
-    ErrorStats stats;  // usable fixes whose true position is in the room
+    ErrorStats stats;  // usable fixes whose true position is in the room (every room, 0 fixes too)
   };
   std::vector<Room> rooms;
   std::vector<double> errors;  // per record (NaN where unusable or no truth), for maps

@@ -1,0 +1,4 @@
+# `sappo simulate` and `sappo verify` (docs/verify.md): what the replayed fixes show against the
+# truth, and every malformed log refused.
+sappo_add_test(test_verify SOURCES test_verify.cpp LIBS sappo::firmware_config sappo_test_support)
+target_include_directories(test_verify PRIVATE ${PROJECT_SOURCE_DIR}/tests/firmware_config)
