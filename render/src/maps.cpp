@@ -109,7 +109,28 @@ struct MapRenderer::Impl {
   std::unique_ptr<RenderTarget> target;
   std::unique_ptr<Fonts> fonts;
   Scratch scratch;
+
+  // The fonts of `font_dir` and a context, kept from the last picture when they serve.
+  RenderedMap::Failure ready(const std::string& font_dir, std::string* error) {
+    if (!fonts || fonts->dir() != font_dir) {
+      fonts = Fonts::load(font_dir, error);
+      if (!fonts) return RenderedMap::Failure::font;
+    }
+    if (!target) {
+      target = make_osmesa_target(error);
+      if (!target) return RenderedMap::Failure::backend;
+    }
+    return RenderedMap::Failure::none;
+  }
 };
+
+RendererAccess::Parts RendererAccess::ready(MapRenderer& renderer, const std::string& font_dir,
+                                            RenderedMap::Failure* failure, std::string* error) {
+  MapRenderer::Impl& impl = *renderer.impl_;
+  *failure = impl.ready(font_dir, error);
+  if (*failure != RenderedMap::Failure::none) return {};
+  return {impl.target.get(), impl.fonts.get(), &impl.scratch};
+}
 
 MapRenderer::MapRenderer(std::unique_ptr<RenderTarget> target) : impl_(std::make_unique<Impl>()) {
   impl_->target = std::move(target);
@@ -118,9 +139,11 @@ MapRenderer::~MapRenderer() = default;
 MapRenderer::MapRenderer(MapRenderer&&) noexcept = default;
 MapRenderer& MapRenderer::operator=(MapRenderer&&) noexcept = default;
 
-RenderedMap MapRenderer::render(const coverage::Scene& scene, std::span<const geometry::Beacon> beacons,
-                                const coverage::ExactCoverage& exact, const coverage::CoverageGrid& grid,
-                                const MapOptions& options) {
+RenderedMap RendererAccess::render(MapRenderer& renderer, const coverage::Scene& scene,
+                                   std::span<const geometry::Beacon> beacons, const coverage::ExactCoverage& exact,
+                                   const coverage::CoverageGrid& grid, const MapOptions& options,
+                                   const TopOverlay* overlay) {
+  MapRenderer::Impl& impl = *renderer.impl_;
   using Failure = RenderedMap::Failure;
   RenderedMap out;
   auto fail = [&](Failure why) {
@@ -141,19 +164,12 @@ RenderedMap MapRenderer::render(const coverage::Scene& scene, std::span<const ge
     out.error = "the coverage given does not match the floor plan and beacons";
     return fail(Failure::options);
   }
-  if (!impl_->fonts || impl_->fonts->dir() != options.font_dir) {
-    impl_->fonts = Fonts::load(options.font_dir, &out.error);
-    if (!impl_->fonts) return fail(Failure::font);
-  }
-  if (!impl_->target) {
-    impl_->target = make_osmesa_target(&out.error);
-    if (!impl_->target) return fail(Failure::backend);
-  }
+  if (const Failure why = impl.ready(options.font_dir, &out.error); why != Failure::none) return fail(why);
   const coverage::CoverageReport report = coverage::summarize(scene, exact, grid, beacons.size());
-  const MapInputs in{scene, beacons, exact, grid, report, impl_->scratch};
+  const MapInputs in{scene, beacons, exact, grid, report, impl.scratch};
   out = options.view == View::top
-            ? draw_top_view(*impl_->target, *impl_->fonts, in, options, samples_for(options))
-            : draw_perspective_view(*impl_->target, *impl_->fonts, in, options, samples_for(options));
+            ? draw_top_view(*impl.target, *impl.fonts, in, options, samples_for(options), overlay)
+            : draw_perspective_view(*impl.target, *impl.fonts, in, options, samples_for(options));
   if (!out.ok()) return out;
   out.png = encode_png(out.image);
   if (out.png.empty()) {
@@ -161,6 +177,12 @@ RenderedMap MapRenderer::render(const coverage::Scene& scene, std::span<const ge
     return fail(Failure::backend);
   }
   return out;
+}
+
+RenderedMap MapRenderer::render(const coverage::Scene& scene, std::span<const geometry::Beacon> beacons,
+                                const coverage::ExactCoverage& exact, const coverage::CoverageGrid& grid,
+                                const MapOptions& options) {
+  return RendererAccess::render(*this, scene, beacons, exact, grid, options, nullptr);
 }
 
 RenderedMap render_map(const coverage::Scene& scene, std::span<const geometry::Beacon> beacons,

@@ -19,14 +19,6 @@ constexpr int kPad = 16;
 constexpr int kTitlePx = 18, kSubtitlePx = 12, kRoomPx = 13, kRoomNotePx = 11, kBeaconPx = 11;
 constexpr double kSymbolPx = 14.0;  // beacon wedge radius: a symbol, the same at every scale
 
-// World metres to output pixels (SPEC §9): column c0 + x·s, row r0 − y·s.
-struct ToPixels {
-  double s = 50.0;
-  double c0 = 0.0;
-  double r0 = 0.0;
-  Vec2 operator()(Vec2 p) const { return {c0 + p.x * s, r0 - p.y * s}; }
-};
-
 // A world direction (radians, counter-clockwise) in pixel space, where y points down.
 Vec2 pixel_direction(double theta) { return {std::cos(theta), -std::sin(theta)}; }
 
@@ -114,7 +106,7 @@ struct Layout {
 }  // namespace
 
 RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInputs& in,
-                          const MapOptions& o, int ss) {
+                          const MapOptions& o, int ss, const TopOverlay* overlay) {
   const auto& plan = in.scene.plan();
   const auto& system = in.scene.system();
   const double s = o.px_per_m;
@@ -131,7 +123,10 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
     title += ": " + layer_caption(o.layer);
   }
   std::string subtitle;
-  {
+  if (overlay) {
+    title = overlay->title;
+    subtitle = overlay->subtitle;
+  } else {
     double fraction = in.report.house.localizable_fraction;
     double loc = in.report.house.localizable_m2, nav = in.report.house.navigable_m2;
     std::size_t beacons = in.beacons.size();
@@ -166,6 +161,10 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
   spec.hdop_max = system.hdop_max;
   spec.sigma_mm = sigma_mm;
   spec.ceiling_m = system.ceiling_height_m;
+  if (overlay) {
+    spec.floor_fade = overlay->floor_fade;
+    spec.head = overlay->legend_head;
+  }
   // The legend gives a beacon's arc and blind radius when all beacons share them.
   for (const auto& b : in.beacons) {
     const double r = coverage::blind_radius(b, system);
@@ -205,6 +204,9 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
   const int hatch_period = static_cast<int>(std::lround(kHatchPx * ss));
   const int hatch_width = static_cast<int>(std::lround(kHatchWidthPx * ss * std::sqrt(2.0)));
   floor_texels(in, o.layer, samples, hatch_period, hatch_width, palette::background, in.scratch.floor);
+  if (overlay && overlay->floor_fade > 0.0) {
+    for (Rgba& t : in.scratch.floor) t = faded(t, overlay->floor_fade);
+  }
   const Texture floor = p.upload(samples.nx, samples.ny, in.scratch.floor);
   p.image(floor, {static_cast<double>(L.map_x), static_cast<double>(L.map_y + L.map_h)},
           {static_cast<double>(L.map_x + L.map_w), static_cast<double>(L.map_y)});
@@ -307,6 +309,7 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
     blockers.push_back({{at.x - kSymbolPx, at.y - kSymbolPx}, {at.x + kSymbolPx, at.y + kSymbolPx}});
     marks.push_back({at, g.yaw_rad});
   }
+  if (overlay && overlay->draw) overlay->draw(p, to);
   p.unclip();
   if (o.room) {
     // The crop cuts through the neighbours: a frame says where the picture ends.
@@ -408,6 +411,7 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
   else sidecar["px_per_m"] = s;
   sidecar["origin_px"] = {static_cast<long>(to.c0), static_cast<long>(to.r0)};
   sidecar["y_down"] = true;
+  if (overlay && overlay->sidecar) overlay->sidecar(sidecar);
   out.sidecar_json = sidecar.dump(2) + "\n";
   return out;
 }

@@ -138,8 +138,6 @@ std::vector<std::vector<Vec2>> dashes(std::span<const Vec2> points, double dash,
   return out;
 }
 
-namespace {
-
 std::vector<Vec2> rect(double x0, double y0, double x1, double y1) {
   return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
 }
@@ -150,13 +148,12 @@ std::string format_number(double v, int decimals) {
   return buf;
 }
 
-// Round tick values across [lo, hi], at most eight.
-std::vector<double> ticks(double lo, double hi, int* decimals) {
-  const double steps[] = {0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100};
+std::vector<double> ticks(double lo, double hi, int* decimals, double most) {
+  const double steps[] = {0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000};
   double step = steps[0];
   for (double s : steps) {
     step = s;
-    if ((hi - lo) / s <= 7.0) break;
+    if ((hi - lo) / s <= most) break;
   }
   *decimals = step >= 1.0 ? 0 : 1;
   std::vector<double> out;
@@ -164,28 +161,69 @@ std::vector<double> ticks(double lo, double hi, int* decimals) {
   return out;
 }
 
-}  // namespace
+Rgba faded(Rgba c, double fade) {
+  const auto f = static_cast<std::uint32_t>(std::lround(std::clamp(fade, 0.0, 1.0) * 256.0));
+  auto mix = [f](std::uint8_t v) { return static_cast<std::uint8_t>((v * (256u - f) + 255u * f + 128u) >> 8); };
+  return {mix(c.r), mix(c.g), mix(c.b), c.a};
+}
+
+int colour_bar(Painter* painter, Labeller* labeller, const Fonts& fonts, int x, int y, const ColourBar& bar) {
+  constexpr int kText = 11;
+  if (painter != nullptr && labeller != nullptr) {
+    Painter* p = painter;
+    std::vector<Rgba> texels(256);
+    for (int i = 0; i < 256; ++i) texels[static_cast<std::size_t>(i)] = faded(bar.colour(i / 255.0), bar.fade);
+    const Texture texture = p->upload(256, 1, texels);
+    const double x0 = x, y0 = y, x1 = x + kColourBarW, y1 = y + kColourBarH;
+    p->image(texture, {x0, y0}, {x1, y1});
+    p->stroke(rect(x0, y0, x1, y1), 1.0, palette::faint_text, true);
+    int decimals = 0;
+    const std::vector<double> at = ticks(bar.lo, bar.hi, &decimals);
+    for (std::size_t i = 0; i < at.size(); ++i) {
+      const double t = at[i];
+      const double tx = x0 + (t - bar.lo) / (bar.hi - bar.lo) * kColourBarW;
+      const std::vector<Vec2> tick{{tx, y1}, {tx, y1 + 4}};
+      p->stroke(tick, 1.0, palette::text);
+      std::string label = format_number(t, decimals);
+      const bool last = i + 1 == at.size() && std::fabs(t - bar.hi) < 1e-9;
+      if (last && !bar.last_prefix.empty()) label = bar.last_prefix + label;
+      const int w = labeller->size(label, kText, false, 0).first;
+      // The last label, when it says "≥ 50", would stick out of the bar: it ends at its tick.
+      const int lx = last && !bar.last_prefix.empty() ? static_cast<int>(std::lround(tx)) - w + 3
+                                                      : static_cast<int>(std::lround(tx)) - w / 2;
+      labeller->draw(label, kText, false, lx, static_cast<int>(y1) + 5, LabelBox::Kind::legend, palette::text, 0);
+    }
+  }
+  // Room under the ticks for a line of the legend's text (12 px), whatever the labels' size.
+  return kColourBarH + 5 + fonts.height(kText + 1, false);
+}
+
+LegendRows::LegendRows(Painter* painter, Labeller* labeller, const Fonts& fonts, int x, int y)
+    : painter_(painter), labeller_(labeller), fonts_(fonts), x_(x), y_(y) {}
+
+void LegendRows::header(const std::string& text) {
+  if (drawing()) labeller_->draw(text, kText + 1, true, x_, y_, LabelBox::Kind::legend, palette::text, 0);
+  y_ += kRow + 2;
+}
+
+void LegendRows::row(const std::string& caption, const std::function<void(double, double, double, double)>& paint) {
+  if (drawing()) {
+    const int sy = y_ + (fonts_.height(kText, false) - kSwatchH) / 2;
+    paint(static_cast<double>(x_), static_cast<double>(sy), static_cast<double>(x_ + kSwatchW),
+          static_cast<double>(sy + kSwatchH));
+    labeller_->draw(caption, kText, false, x_ + kSwatchW + 8, y_, LabelBox::Kind::legend, palette::text, 0);
+  }
+  y_ += kRow;
+}
 
 int legend(Painter* painter, Labeller* labeller, const Fonts& fonts, const LegendSpec& spec, int x, int y) {
-  constexpr int kText = 12, kRow = 21, kSwatchW = 26, kSwatchH = 13;
-  const bool draw = painter != nullptr && labeller != nullptr;
   Painter* p = painter;
-  const int text_h = fonts.height(kText, false);
-  int cy = y;
-  auto header = [&](const std::string& text) {
-    if (draw) labeller->draw(text, kText + 1, true, x, cy, LabelBox::Kind::legend, palette::text, 0);
-    cy += kRow + 2;
-  };
-  // A swatch drawn by `paint(x0, y0, x1, y1)`, then its caption.
-  auto row = [&](const std::string& caption, auto&& paint) {
-    if (draw) {
-      const int sy = cy + (text_h - kSwatchH) / 2;
-      paint(static_cast<double>(x), static_cast<double>(sy), static_cast<double>(x + kSwatchW),
-            static_cast<double>(sy + kSwatchH));
-      labeller->draw(caption, kText, false, x + kSwatchW + 8, cy, LabelBox::Kind::legend, palette::text, 0);
-    }
-    cy += kRow;
-  };
+  LegendRows rows(painter, labeller, fonts, x, y);
+  if (spec.head) rows.skip(spec.head(painter, labeller, x, y));
+  auto header = [&](const std::string& text) { rows.header(text); };
+  auto row = [&](const std::string& caption, auto&& paint) { rows.row(caption, paint); };
+  // The floor's colours, faded as the floor is.
+  auto floor = [&](Rgba c) { return faded(c, spec.floor_fade); };
   auto flat = [&](Rgba colour, bool outline = true) {
     return [p, colour, outline](double x0, double y0, double x1, double y1) {
       p->fill({rect(x0, y0, x1, y1)}, colour);
@@ -195,53 +233,38 @@ int legend(Painter* painter, Labeller* labeller, const Fonts& fonts, const Legen
 
   if (spec.layer == Layer::count) {
     header("Beacons that hear the robot");
-    row("none", flat(palette::count[0]));
-    row("one: a range, not a fix", flat(palette::count[1]));
-    row("two: enough for a fix", flat(palette::count[2]));
-    row("three or more", flat(palette::count[3]));
+    row("none", flat(floor(palette::count[0])));
+    row("one: a range, not a fix", flat(floor(palette::count[1])));
+    row("two: enough for a fix", flat(floor(palette::count[2])));
+    row("three or more", flat(floor(palette::count[3])));
   } else {
     const bool error = spec.layer == Layer::error;
     header(error ? "Expected error, 1\u03c3 (mm)" : "HDOP (no unit)");
     const double scale = error ? spec.sigma_mm : 1.0;
-    const double lo = kHdopFloor * scale, hi = spec.hdop_max * scale;
-    constexpr int kBarW = 200, kBarH = 14;
-    if (draw) {
-      std::vector<Rgba> texels(256);
-      for (int i = 0; i < 256; ++i) texels[static_cast<std::size_t>(i)] = palette::viridis(i / 255.0);
-      const Texture bar = p->upload(256, 1, texels);
-      const double x0 = x, y0 = cy, x1 = x + kBarW, y1 = cy + kBarH;
-      p->image(bar, {x0, y0}, {x1, y1});
-      p->stroke(rect(x0, y0, x1, y1), 1.0, palette::faint_text, true);
-      int decimals = 0;
-      for (const double t : ticks(lo, hi, &decimals)) {
-        const double tx = x0 + (t - lo) / (hi - lo) * kBarW;
-        const std::vector<Vec2> tick{{tx, y1}, {tx, y1 + 4}};
-        p->stroke(tick, 1.0, palette::text);
-        const std::string label = format_number(t, decimals);
-        const int w = labeller->size(label, kText - 1, false, 0).first;
-        labeller->draw(label, kText - 1, false, static_cast<int>(std::lround(tx)) - w / 2,
-                    static_cast<int>(y1) + 5, LabelBox::Kind::legend, palette::text, 0);
-      }
-    }
-    cy += kBarH + 5 + text_h + 8;
-    row("heard by fewer than 2 beacons", flat(palette::few_beacons));
-    row("HDOP above " + format_number(spec.hdop_max, 1) + ": poor geometry", flat(palette::poor_geometry));
+    ColourBar bar;
+    bar.lo = kHdopFloor * scale;
+    bar.hi = spec.hdop_max * scale;
+    bar.colour = [](double t) { return palette::viridis(t); };
+    bar.fade = spec.floor_fade;
+    rows.skip(colour_bar(p, labeller, fonts, x, rows.y(), bar) + 8);
+    row("heard by fewer than 2 beacons", flat(floor(palette::few_beacons)));
+    row("HDOP above " + format_number(spec.hdop_max, 1) + ": poor geometry", flat(floor(palette::poor_geometry)));
   }
-  const Rgba hatch_base = spec.layer == Layer::count ? palette::count[2] : palette::ambiguous_base;
+  const Rgba hatch_base = floor(spec.layer == Layer::count ? palette::count[2] : palette::ambiguous_base);
   row("mirror ambiguity: no fix", [&](double x0, double y0, double x1, double y1) {
     p->fill({rect(x0, y0, x1, y1)}, hatch_base);
     // The floor's hatching: lines along x + y (world) are "/" on the page, kHatchPx apart.
     p->clip(static_cast<int>(x0), static_cast<int>(y0), static_cast<int>(x1 - x0), static_cast<int>(y1 - y0));
     for (double c = x0 - (y1 - y0); c < x1; c += kHatchPx) {
-      p->stroke(std::vector<Vec2>{{c, y1}, {c + (y1 - y0), y0}}, kHatchWidthPx, palette::hatch);
+      p->stroke(std::vector<Vec2>{{c, y1}, {c + (y1 - y0), y0}}, kHatchWidthPx, floor(palette::hatch));
     }
     p->unclip();
     p->stroke(rect(x0, y0, x1, y1), 1.0, palette::shaded(hatch_base, 0.75), true);
   });
-  row("beyond the robot's reach", flat(palette::unreachable));
-  if (!spec.plan_items) return cy - y;
+  row("beyond the robot's reach", flat(floor(palette::unreachable)));
+  if (!spec.plan_items) return rows.y() - y;
 
-  cy += 6;
+  rows.skip(6);
   header("Plan");
   row("wall", [&](double x0, double y0, double x1, double y1) {
     const double m = (y0 + y1) / 2;
@@ -290,7 +313,7 @@ int legend(Painter* painter, Labeller* labeller, const Fonts& fonts, const Legen
     const auto outline = arc_points(c, 15.0, -geometry::kPi * 0.8, geometry::kPi * 0.6);
     for (const auto& d : dashes(outline, 4.0, 3.0)) p->stroke(d, 1.3, palette::beacon);
   });
-  return cy - y;
+  return rows.y() - y;
 }
 
 }  // namespace sappo::render

@@ -117,6 +117,7 @@ class MapRenderer {
                      const MapOptions& options);
 
  private:
+  friend struct RendererAccess;  // the verification pictures share the context (verify_maps.hpp)
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
