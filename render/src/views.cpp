@@ -43,6 +43,30 @@ LabelBox Labeller::draw(std::string_view text, int px, bool bold, int x, int y, 
   return box;
 }
 
+LabelBox Labeller::draw_up(std::string_view text, int px, bool bold, int x, int y, LabelBox::Kind kind,
+                           Rgba colour, int halo) {
+  // Column c of the text becomes row (width − 1 − c) of the turned bitmap, row r its column r.
+  auto turned = [](const TextBitmap& b) {
+    TextBitmap t;
+    t.width = b.height;
+    t.height = b.width;
+    t.alpha.assign(b.alpha.size(), 0);
+    for (int r = 0; r < b.height; ++r) {
+      for (int c = 0; c < b.width; ++c) {
+        t.alpha[static_cast<std::size_t>((b.width - 1 - c) * t.width + r)] =
+            b.alpha[static_cast<std::size_t>(r * b.width + c)];
+      }
+    }
+    return t;
+  };
+  const TextBitmap bitmap = turned(fonts_.render(text, px, bold));
+  if (halo > 0) composite(x, y, halo_of(bitmap, halo), palette::halo);
+  composite(x + halo, y + halo, bitmap, colour);
+  LabelBox box{kind, std::string(text), x, y, x + bitmap.width + 2 * halo, y + bitmap.height + 2 * halo};
+  boxes.push_back(box);
+  return box;
+}
+
 std::pair<int, int> Labeller::size(std::string_view text, int px, bool bold, int halo) const {
   return {fonts_.render(text, px, bold).width + 2 * halo, fonts_.height(px, bold) + 2 * halo};
 }
@@ -157,7 +181,9 @@ std::vector<double> ticks(double lo, double hi, int* decimals, double most) {
   }
   *decimals = step >= 1.0 ? 0 : 1;
   std::vector<double> out;
-  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + 1e-9; t += step) out.push_back(t);
+  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + 1e-9; t += step) {
+    out.push_back(t == 0.0 ? 0.0 : t);  // never "-0"
+  }
   return out;
 }
 
@@ -219,7 +245,7 @@ void LegendRows::row(const std::string& caption, const std::function<void(double
 int legend(Painter* painter, Labeller* labeller, const Fonts& fonts, const LegendSpec& spec, int x, int y) {
   Painter* p = painter;
   LegendRows rows(painter, labeller, fonts, x, y);
-  if (spec.head) rows.skip(spec.head(painter, labeller, x, y));
+  if (spec.head) rows.skip(spec.head(painter, labeller, fonts, x, y));
   auto header = [&](const std::string& text) { rows.header(text); };
   auto row = [&](const std::string& caption, auto&& paint) { rows.row(caption, paint); };
   // The floor's colours, faded as the floor is.

@@ -55,7 +55,7 @@ struct TopOverlay {
   std::function<void(Painter&, const ToPixels&)> draw;
   // A legend block above the floor's (the legend() protocol: draws when given a painter and a
   // labeller, else only measures; returns its height).
-  std::function<int(Painter*, Labeller*, int x, int y)> legend_head;
+  std::function<int(Painter*, Labeller*, const Fonts&, int x, int y)> legend_head;
   // Keys added to, or replaced in, the sidecar.
   std::function<void(nlohmann::ordered_json&)> sidecar;
 };
@@ -83,6 +83,10 @@ class Labeller {
   // Top-left corner of the box (halo included) at (x, y).
   LabelBox draw(std::string_view text, int px, bool bold, int x, int y, LabelBox::Kind kind,
                 Rgba colour = palette::text, int halo = kHalo);
+  // The same turned a quarter counter-clockwise, reading upwards (an axis caption); (x, y) is
+  // the top-left corner of the turned box.
+  LabelBox draw_up(std::string_view text, int px, bool bold, int x, int y, LabelBox::Kind kind,
+                   Rgba colour = palette::text, int halo = kHalo);
   // Width and height draw() would take.
   std::pair<int, int> size(std::string_view text, int px, bool bold, int halo = kHalo) const;
   // Draws the texts so far over the picture.
@@ -130,7 +134,7 @@ struct LegendSpec {
   bool plan_items = true;      // walls, doors, obstacles, beacons
   double floor_fade = 0.0;     // floor swatches mixed this far towards white (TopOverlay)
   // Drawn first, above the floor's block (TopOverlay::legend_head).
-  std::function<int(Painter*, Labeller*, int x, int y)> head;
+  std::function<int(Painter*, Labeller*, const Fonts&, int x, int y)> head;
 };
 
 // A horizontal colour bar with ticks under it, kColourBarW wide: value lo at its left end, hi at

@@ -1,0 +1,193 @@
+// The track map: the top view's floor plan over the count layer faded, the true path as a thin
+// dark line, and every usable fix as a dot coloured by its error against the truth.
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "verify_views.hpp"
+#include "views.hpp"
+
+namespace sappo::render {
+namespace {
+
+using geometry::kPi;
+
+constexpr double kFloorFade = 0.6;   // the count layer stays legible but gives way to the dots
+constexpr double kDotPx = 3.0;       // fix radius: a pixel holding the fix is wholly inside
+constexpr double kRimPx = 0.8;       // a darker rim parts dots that overlap
+constexpr double kPathPx = 1.4;
+constexpr double kStationPx = 5.5;   // ring where the robot stood still, around its dots
+constexpr Rgba kPath{0x1A, 0x1A, 0x1A};
+// Where the log says nothing about the way between two places no line joins them: after a
+// pause in the cycles longer than this (a grid path's drive between stations, lost cycles),
+// or a move faster than any robot (the core gates at 1 m/s by default).
+constexpr double kGapS = 1.0;
+constexpr double kJumpMps = 3.0;
+constexpr double kStillM = 0.01;     // a piece of path within this is a place the robot stood
+constexpr int kDiscSides = 20;
+
+// The truth at the cycles' times as pieces of polyline, broken where time goes back (the next
+// robot of the log), pauses or the truth jumps; repeated positions dropped.
+std::vector<std::vector<Vec2>> truth_pieces(std::span<const TrackPoint> points) {
+  std::vector<std::vector<Vec2>> pieces;
+  double last_t = 0.0;
+  for (const TrackPoint& p : points) {
+    if (!std::isfinite(p.truth_x) || !std::isfinite(p.truth_y)) continue;
+    const Vec2 at{p.truth_x, p.truth_y};
+    if (!pieces.empty()) {
+      const Vec2 last = pieces.back().back();
+      const double d = geometry::distance(at, last), dt = p.t_s - last_t;
+      const bool jump = dt < 0.0 || dt > kGapS || (d > 1e-9 && (dt <= 0.0 || d / dt > kJumpMps));
+      if (jump) pieces.emplace_back();
+      if (jump || d > 1e-6) pieces.back().push_back(at);
+    } else {
+      pieces.push_back({at});
+    }
+    last_t = p.t_s;
+  }
+  return pieces;
+}
+
+bool still(const std::vector<Vec2>& piece) {
+  return std::all_of(piece.begin(), piece.end(),
+                     [&](Vec2 q) { return geometry::distance(q, piece.front()) <= kStillM; });
+}
+
+// A disc as a fan of triangles: convex, so GL fills it exactly without the stencil, and all
+// dots go in one call in the order given.
+void disc(std::vector<Vertex>& out, Vec2 c, double r, Rgba colour) {
+  auto at = [&](int i) {
+    const double a = 2.0 * kPi * i / kDiscSides;
+    return Vertex{static_cast<float>(c.x + r * std::cos(a)), static_cast<float>(c.y + r * std::sin(a)), 0.f, colour};
+  };
+  const Vertex centre{static_cast<float>(c.x), static_cast<float>(c.y), 0.f, colour};
+  for (int i = 0; i < kDiscSides; ++i) {
+    out.push_back(centre);
+    out.push_back(at(i));
+    out.push_back(at(i + 1));
+  }
+}
+
+Rgba fix_colour(double error_m, double error_max_m) {
+  const Colour c = track_error_colour(error_m, error_max_m);
+  return {c.r, c.g, c.b};
+}
+
+void draw_ring(Painter& p, Vec2 c) {
+  p.stroke(arc_points(c, kStationPx, 0.0, 2.0 * kPi, 0.2), 1.2, kPath, true);
+}
+
+}  // namespace
+
+RenderedMap render_track_map(MapRenderer& renderer, const coverage::Scene& scene,
+                             std::span<const geometry::Beacon> beacons, const coverage::ExactCoverage& exact,
+                             const coverage::CoverageGrid& grid, std::span<const TrackPoint> points,
+                             const TrackMapOptions& options) {
+  std::string error;
+  if (!options.IsValid(&error)) return failed(RenderedMap::Failure::options, error);
+  const ErrorSets errors = error_sets(points);
+  const auto pieces = truth_pieces(points);
+  const bool stations = std::any_of(pieces.begin(), pieces.end(), still);
+  // Worst on top: the fixes to look at must not hide under good ones.
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (counted(points[i])) order.push_back(i);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return points[a].error_m < points[b].error_m; });
+  const double error_max = options.error_max_m;
+
+  TopOverlay overlay;
+  const std::string& name = scene.plan().name;
+  overlay.title = !options.title.empty() ? options.title
+                                         : (name.empty() ? std::string("Floor plan") : name) +
+                                               ": fixes coloured by error against the truth";
+  const std::string cycles = std::to_string(points.size()) + (points.size() == 1 ? " cycle" : " cycles");
+  if (errors.all.empty()) {
+    overlay.subtitle = "No usable fixes in the " + cycles + ": nothing to colour; the line is the true path.";
+  } else {
+    overlay.subtitle = std::to_string(errors.all.size()) + (errors.all.size() == 1 ? " usable fix" : " usable fixes") +
+                       " in " + cycles + ": error median " + mm_text(nearest_rank(errors.all, 50.0)) + ", p99 " +
+                       mm_text(nearest_rank(errors.all, 99.0));
+    if (!errors.localizable.empty() && errors.localizable.size() != errors.all.size()) {
+      overlay.subtitle += "; where the plan localizes, median " + mm_text(nearest_rank(errors.localizable, 50.0)) +
+                          ", p99 " + mm_text(nearest_rank(errors.localizable, 99.0));
+    }
+    overlay.subtitle += ".";
+  }
+  overlay.floor_fade = kFloorFade;
+  overlay.draw = [&](Painter& p, const ToPixels& to) {
+    for (const auto& piece : pieces) {
+      if (still(piece)) {
+        draw_ring(p, to(piece.front()));
+        continue;
+      }
+      std::vector<Vec2> line;
+      line.reserve(piece.size());
+      for (const Vec2 q : piece) line.push_back(to(q));
+      p.stroke(line, kPathPx, kPath);
+    }
+    std::vector<Vertex> dots;
+    dots.reserve(order.size() * 2 * 3 * kDiscSides);  // a rim and a dot per fix
+    for (const std::size_t i : order) {
+      const Vec2 at = to({points[i].x, points[i].y});
+      const Rgba c = fix_colour(points[i].error_m, error_max);
+      disc(dots, at, kDotPx + kRimPx, palette::shaded(c, 0.55));
+      disc(dots, at, kDotPx, c);
+    }
+    p.triangles(dots);
+  };
+  overlay.legend_head = [&](Painter* p, Labeller* l, const Fonts& fonts, int x, int y) {
+    LegendRows rows(p, l, fonts, x, y);
+    rows.header("Error against the truth (mm)");
+    ColourBar bar;
+    bar.lo = 0.0;
+    bar.hi = error_max * 1000.0;
+    bar.colour = [](double t) { return palette::viridis(t); };
+    bar.last_prefix = "\u2265 ";
+    rows.skip(colour_bar(p, l, fonts, x, rows.y(), bar) + 8);
+    rows.row("a usable fix, where the core put it", [&](double x0, double y0, double x1, double y1) {
+      const Vec2 c{(x0 + x1) / 2, (y0 + y1) / 2};
+      std::vector<Vertex> v;
+      for (const double e : {-0.6, 0.0, 0.6}) {
+        const Vec2 at = c + Vec2{e * 10.0, 0.0};
+        const Rgba colour = fix_colour((e + 0.6) / 1.2 * error_max, error_max);
+        disc(v, at, kDotPx + kRimPx, palette::shaded(colour, 0.55));
+        disc(v, at, kDotPx, colour);
+      }
+      p->triangles(v);
+    });
+    rows.row("the true path", [&](double x0, double y0, double x1, double y1) {
+      const double m = (y0 + y1) / 2;
+      p->stroke(std::vector<Vec2>{{x0, m + 3}, {(x0 + x1) / 2, m - 3}, {x1, m + 1}}, kPathPx, kPath);
+    });
+    if (stations) {
+      rows.row("where the robot stood still", [&](double x0, double y0, double x1, double y1) {
+        draw_ring(*p, {(x0 + x1) / 2, (y0 + y1) / 2});
+      });
+    }
+    rows.skip(10);
+    return rows.y() - y;
+  };
+  overlay.sidecar = [&](nlohmann::ordered_json& j) {
+    j["layer"] = "track";
+    j["floor"] = "count";
+    j["floor_fade"] = kFloorFade;
+    j["error_max_mm"] = sidecar_mm(error_max);
+    j["cycles"] = points.size();
+    j["fixes"] = errors.all.size();
+    // null without fixes: no statistic, rather than a number that means none.
+    auto statistic = [&](double p) {
+      return errors.all.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(sidecar_mm(nearest_rank(errors.all, p)));
+    };
+    j["median_mm"] = statistic(50.0);
+    j["p99_mm"] = statistic(99.0);
+  };
+  MapOptions map;
+  map.layer = Layer::count;
+  map.px_per_m = options.px_per_m;
+  map.font_dir = options.font_dir;
+  return RendererAccess::render(renderer, scene, beacons, exact, grid, map, &overlay);
+}
+
+}  // namespace sappo::render

@@ -1,0 +1,147 @@
+// The verification pictures' entry points: option checks, colours, both pictures with one
+// renderer.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "verify_views.hpp"
+#include "views.hpp"
+
+namespace sappo::render {
+namespace {
+
+// The bounds of MapOptions: what llvmpipe draws, and what a person looks at.
+constexpr double kMaxPxPerM = 400.0;
+constexpr int kMaxSide = 4096;
+
+bool font_dir_ok(const std::string& dir, std::string* error) {
+  if (!dir.empty()) return true;
+  *error = "font_dir: must name the directory holding DejaVuSans.ttf";
+  return false;
+}
+
+}  // namespace
+
+bool counted(const TrackPoint& p) {
+  return p.usable && std::isfinite(p.error_m) && std::isfinite(p.x) && std::isfinite(p.y);
+}
+
+ErrorSets error_sets(std::span<const TrackPoint> points) {
+  ErrorSets out;
+  for (const TrackPoint& p : points) {
+    if (!counted(p)) continue;
+    out.all.push_back(p.error_m);
+    if (p.plan_localizable) out.localizable.push_back(p.error_m);
+    if (p.plan_localizable && p.settled) out.settled.push_back(p.error_m);
+  }
+  for (auto* v : {&out.all, &out.localizable, &out.settled}) std::sort(v->begin(), v->end());
+  return out;
+}
+
+double nearest_rank(const std::vector<double>& sorted, double p) {
+  std::vector<double> copy = sorted;
+  return coverage::percentile(copy, p);
+}
+
+double share_within(const std::vector<double>& sorted, double limit) {
+  if (sorted.empty()) return 0.0;
+  const auto n = std::upper_bound(sorted.begin(), sorted.end(), limit) - sorted.begin();
+  return static_cast<double>(n) / static_cast<double>(sorted.size());
+}
+
+std::string mm_text(double metres) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f mm", metres * 1000.0);
+  return buf;
+}
+
+double sidecar_mm(double metres) { return std::round(metres * 1e6) / 1e3; }
+
+Colour track_error_colour(double error_m, double error_max_m) {
+  const Rgba c = palette::viridis(error_m / std::max(error_max_m, 1e-12));
+  return {c.r, c.g, c.b};
+}
+
+CdfPalette cdf_palette() {
+  // Okabe and Ito's colours, told apart by colour-blind readers and in grey.
+  return {{0x00, 0x72, 0xB2}, {0xD5, 0x5E, 0x00}, {0x00, 0x9E, 0x73}};
+}
+
+bool TrackMapOptions::IsValid(std::string* error) const {
+  if (!(std::isfinite(px_per_m) && px_per_m >= 5.0 && px_per_m <= kMaxPxPerM)) {
+    *error = "px_per_m: must be between 5 and " + std::to_string(static_cast<int>(kMaxPxPerM));
+    return false;
+  }
+  if (!(std::isfinite(error_max_m) && error_max_m >= 0.001 && error_max_m <= 10.0)) {
+    *error = "error_max_m: must be between 0.001 and 10";
+    return false;
+  }
+  return font_dir_ok(font_dir, error);
+}
+
+bool CdfOptions::IsValid(std::string* error) const {
+  if (width < 640 || width > kMaxSide || height < 360 || height > kMaxSide) {
+    *error = "width, height: must be 640 to " + std::to_string(kMaxSide) + " by 360 to " +
+             std::to_string(kMaxSide) + " pixels";
+    return false;
+  }
+  if (!(error_max_m == 0.0 || (std::isfinite(error_max_m) && error_max_m >= 0.001 && error_max_m <= 100.0))) {
+    *error = "error_max_m: must be 0 (automatic) or between 0.001 and 100";
+    return false;
+  }
+  return font_dir_ok(font_dir, error);
+}
+
+bool VerifyMapOptions::IsValid(std::string* error) const {
+  TrackMapOptions track;
+  track.px_per_m = px_per_m;
+  track.error_max_m = error_max_m;
+  track.font_dir = font_dir;
+  CdfOptions cdf;
+  cdf.width = cdf_width;
+  cdf.height = cdf_height;
+  cdf.font_dir = font_dir;
+  if (!track.IsValid(error)) return false;
+  if (!cdf.IsValid(error)) {
+    *error = "cdf_" + *error;  // "cdf_width, height: ..."
+    return false;
+  }
+  return true;
+}
+
+PlanMaps render_verify_maps(const coverage::Scene& scene, std::span<const geometry::Beacon> beacons,
+                            const coverage::ExactCoverage& exact, const coverage::CoverageGrid& grid,
+                            std::span<const TrackPoint> points, const VerifyMapOptions& options) {
+  PlanMaps out;
+  if (!options.IsValid(&out.error)) {
+    out.failure = RenderedMap::Failure::options;
+    return out;
+  }
+  MapRenderer renderer;
+  auto add = [&](const std::string& stem, RenderedMap map) {
+    if (!map.ok()) {
+      out.failure = map.failure;
+      out.error = stem + ".png: " + map.error;
+      out.files.clear();
+      return false;
+    }
+    out.files.push_back({stem + ".png", std::move(map.png)});
+    out.files.push_back({stem + ".json", std::move(map.sidecar_json)});
+    return true;
+  };
+  TrackMapOptions track;
+  track.px_per_m = options.px_per_m;
+  track.error_max_m = options.error_max_m;
+  track.font_dir = options.font_dir;
+  if (!add("track", render_track_map(renderer, scene, beacons, exact, grid, points, track))) return out;
+  CdfOptions cdf;
+  cdf.width = options.cdf_width;
+  cdf.height = options.cdf_height;
+  cdf.font_dir = options.font_dir;
+  const std::string& name = scene.plan().name;
+  cdf.title = (name.empty() ? std::string("Floor plan") : name) + ": share of fixes within an error of the truth";
+  add("error_cdf", render_error_cdf(renderer, points, cdf));
+  return out;
+}
+
+}  // namespace sappo::render
