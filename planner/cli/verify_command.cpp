@@ -1,10 +1,14 @@
 // `sappo verify PLAN --log LOG.csv [--truth PATH.csv]`: the log replayed through the robot's
-// localization core, positions and error statistics (docs/spec.md §11, docs/verify.md).
+// localization core, positions and error statistics (docs/spec.md §11, docs/verify.md); with
+// the truth, and the render stage built, the track map and the error's CDF (docs/render.md).
 #include <iostream>
 #include <memory>
 
 #include "commands.hpp"
 #include "sappo/firmware_config/verify.hpp"
+#if SAPPO_WITH_RENDER
+#include "sappo/render/verify_maps.hpp"
+#endif
 
 namespace sappo::cli {
 namespace {
@@ -21,6 +25,7 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
     std::optional<int> window;
     std::optional<double> ema_alpha;
     std::optional<double> kalman_q;
+    std::string font_dir;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -30,7 +35,13 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("PLAN", args->plan, "sappo-plan v1 file (plan.json)")->required();
   cmd->add_option("--log", args->log, "LOG.csv (cycle,t_s,robot,beacon,tof_us,temperature_c)")->required();
   cmd->add_option("--truth", args->truth, "PATH.csv (t_s,x,y,heading_deg): where the robot really was");
+#if SAPPO_WITH_RENDER
+  cmd->add_option("-o,--out", args->out,
+                  "directory for positions.csv and, with --truth, track.png and error_cdf.png")
+      ->capture_default_str();
+#else
   cmd->add_option("-o,--out", args->out, "directory for positions.csv")->capture_default_str();
+#endif
   cmd->add_option("--filter", args->filter, "range filter per beacon: none, ma (moving average), ema, kalman (seed §13), median")
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "print the statistics as JSON");
@@ -38,6 +49,11 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--window", args->window, "moving-average window, readings (default 4)");
   cmd->add_option("--ema-alpha", args->ema_alpha, "EMA smoothing factor in (0, 1] (default 0.5)");
   cmd->add_option("--kalman-q", args->kalman_q, "Kalman process variance per reading, m² (default 1e-4)");
+#if SAPPO_WITH_RENDER
+  args->font_dir = render::kDefaultFontDir;
+  cmd->add_option("--font-dir", args->font_dir, "directory with DejaVuSans.ttf and DejaVuSans-Bold.ttf, for the pictures")
+      ->capture_default_str();
+#endif
   return [cmd, args, &global]() -> int {
     if (!cmd->parsed()) return -1;
     firmware_config::VerifyOptions options;
@@ -58,6 +74,11 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
                                : field == "ema_alpha" ? "--ema-alpha" : "--window";
       throw UsageError(flag + error.substr(error.find(':')));
     }
+#if SAPPO_WITH_RENDER
+    render::VerifyMapOptions map_options;
+    map_options.font_dir = args->font_dir;
+    if (!map_options.IsValid(&error)) throw UsageError("--font-dir" + error.substr(error.find(':')));
+#endif
     const auto plan = load_plan_file(args->plan);
     auto log = firmware_config::load_log(args->log, plan);
     if (!log.ok()) throw UsageError(log.error->str());
@@ -73,10 +94,36 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
     const auto grid = coverage::coverage_grid(scene, plan.beacons, exact.beacon_regions, 0.02);
     const auto fixes = firmware_config::replay(plan, *log.value, options);
     const auto v = firmware_config::evaluate_fixes(plan, scene, grid, fixes, truth ? &*truth : nullptr);
-    write_outputs(args->out, {{"positions.csv", firmware_config::positions_csv(fixes, v)}});
+    std::vector<std::pair<std::string, std::string>> files{{"positions.csv", firmware_config::positions_csv(fixes, v)}};
+#if SAPPO_WITH_RENDER
+    // The pictures go in the same atomic write: a failure to draw leaves nothing behind.
+    if (truth) {
+      std::vector<render::TrackPoint> track(fixes.size());
+      for (std::size_t i = 0; i < fixes.size(); ++i) {
+        const auto& f = fixes[i];
+        track[i] = {f.t_s, f.x, f.y, f.usable(), v.errors[i], v.truth_x[i], v.truth_y[i],
+                    v.truth_localizable[i] != 0, f.settled};
+      }
+      const auto maps = render::render_verify_maps(scene, plan.beacons, exact, grid, track, map_options);
+      if (!maps.ok()) {
+        if (maps.failure == render::RenderedMap::Failure::backend) throw std::runtime_error(maps.error);
+        throw UsageError(maps.error);
+      }
+      for (auto& [name, bytes] : maps.named_bytes()) files.emplace_back(name, std::move(bytes));
+    }
+#endif
+    write_outputs(args->out, files);
     std::cout << (args->json ? firmware_config::verification_json(v)
                              : firmware_config::verification_text(v, args->filter));
-    if (!global.quiet && !args->json) std::cerr << "sappo verify: wrote " << args->out << "/positions.csv\n";
+    if (!global.quiet && !args->json) {
+      // The pictures, not their sidecars, are what a person opens.
+      std::string names;
+      for (const auto& [name, bytes] : files) {
+        if (name.size() > 5 && name.compare(name.size() - 5, 5, ".json") == 0) continue;
+        names += (names.empty() ? "" : ", ") + args->out + "/" + name;
+      }
+      std::cerr << "sappo verify: wrote " << names << "\n";
+    }
     return 0;
   };
 }
