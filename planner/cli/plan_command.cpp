@@ -7,7 +7,9 @@
 #include "commands.hpp"
 #include "sappo/firmware_config/firmware.hpp"
 #include "sappo/planner/report.hpp"
+#if SAPPO_WITH_RENDER
 #include "sappo/render/maps.hpp"
+#endif
 
 namespace sappo::cli {
 namespace {
@@ -117,7 +119,10 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     std::vector<std::pair<std::string, std::string>> files{{"plan.json", outputs.plan_json},
                                                           {"report.md", outputs.report_md},
                                                           {"beacons.json", outputs.beacons_json}};
-    // The maps of the house and of every room, and the firmware, in the same atomic write.
+    // The maps of the house and of every room (when the render stage is built), and the
+    // firmware, in the same atomic write.
+    std::size_t map_count = 0;
+#if SAPPO_WITH_RENDER
     bar.update(1.0, "drawing the maps");
     const coverage::Scene scene(result.floorplan);
     const auto maps = render::render_plan_maps(scene, result.beacons, result.exact, result.grid);
@@ -126,6 +131,8 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
       throw UsageError(maps.error);
     }
     for (auto& [name, bytes] : maps.named_bytes()) files.emplace_back("maps/" + name, std::move(bytes));
+    map_count = maps.files.size() / 2;
+#endif
     firmware_config::FirmwareOptions firmware;
     firmware.tool_version = SAPPO_VERSION;
     firmware.plan_label = args->out + "/plan.json";
@@ -148,7 +155,7 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
                    result.beacons.size(), result.house.house.localizable_fraction * 100.0, evaluations,
                    seconds);
       std::fprintf(stderr, "wrote %s/: plan.json, report.md, beacons.json, %zu maps in maps/, %zu firmware files in firmware/\n",
-                   args->out.c_str(), maps.files.size() / 2, headers.files.size());
+                   args->out.c_str(), map_count, headers.files.size());
     }
     return 0;
   };
