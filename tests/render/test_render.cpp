@@ -1,13 +1,13 @@
 // Coverage maps read back through their sidecar transform (SPEC §9): what is drawn where the
 // engine says it is, the same bytes every run, and the CLI's refusals.
 #include <gtest/gtest.h>
-#include <png.h>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
 
+#include "pictures.hpp"
 #include "sappo/render/maps.hpp"
 #include "support.hpp"
 
@@ -16,49 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using render::Colour;
-
-struct Picture {
-  int width = 0;
-  int height = 0;
-  std::vector<std::uint8_t> rgb;
-  Colour at(int c, int r) const {
-    const std::size_t i = (static_cast<std::size_t>(r) * static_cast<std::size_t>(width) + static_cast<std::size_t>(c)) * 3;
-    return {rgb[i], rgb[i + 1], rgb[i + 2]};
-  }
-};
-
-Picture decode(const std::string& png) {
-  png_image image{};
-  image.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_memory(&image, png.data(), png.size())) throw std::runtime_error("not a PNG");
-  image.format = PNG_FORMAT_RGB;
-  Picture p;
-  p.width = static_cast<int>(image.width);
-  p.height = static_cast<int>(image.height);
-  p.rgb.resize(PNG_IMAGE_SIZE(image));
-  if (!png_image_finish_read(&image, nullptr, p.rgb.data(), 0, nullptr)) throw std::runtime_error("bad PNG");
-  return p;
-}
-
-std::string to_text(Colour c) {
-  return "(" + std::to_string(c.r) + ", " + std::to_string(c.g) + ", " + std::to_string(c.b) + ")";
-}
-
-// The sidecar's transform: world (x, y) at column c0 + x·s, row r0 − y·s; the pixel holding a
-// point is the one whose square [c, c+1) × [r, r+1) contains it.
-struct Transform {
-  double s = 0, c0 = 0, r0 = 0;
-  explicit Transform(const std::string& sidecar) {
-    const auto j = nlohmann::json::parse(sidecar);
-    EXPECT_EQ(j.at("y_down"), true);
-    s = j.at("px_per_m").get<double>();
-    c0 = j.at("origin_px")[0].get<double>();
-    r0 = j.at("origin_px")[1].get<double>();
-  }
-  std::pair<int, int> pixel(Vec2 p) const {
-    return {static_cast<int>(std::floor(c0 + p.x * s)), static_cast<int>(std::floor(r0 - p.y * s))};
-  }
-};
 
 struct Case {
   coverage::Scene scene;
