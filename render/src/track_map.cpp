@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <unordered_set>
 
 #include "verify_views.hpp"
 #include "views.hpp"
@@ -16,6 +17,7 @@ constexpr double kFloorFade = 0.6;   // the count layer stays legible but gives 
 constexpr double kDotPx = 3.0;       // fix radius: a pixel holding the fix is wholly inside
 constexpr double kRimPx = 0.8;       // a darker rim parts dots that overlap
 constexpr double kPathPx = 1.4;
+constexpr double kThinPx = 0.25;     // path vertices closer than this to the last are dropped
 constexpr double kStationPx = 5.5;   // ring where the robot stood still, around its dots
 constexpr Rgba kPath{0x1A, 0x1A, 0x1A};
 // Where the log says nothing about the way between two places no line joins them: after a
@@ -116,20 +118,41 @@ RenderedMap render_track_map(MapRenderer& renderer, const coverage::Scene& scene
     overlay.subtitle += ".";
   }
   overlay.floor_fade = kFloorFade;
+  // Worst first, a dot is drawn unless a worse one already sits within half its
+  // radius (on a grid of that size): it would hide most of it. A million fixes on a
+  // small floor then cost what the picture can show, not what the log holds.
+  std::vector<std::size_t> shown;
+  {
+    const double cell_m = kDotPx / 2.0 / options.px_per_m;
+    std::unordered_set<std::uint64_t> taken;
+    for (auto it = order.rbegin(); it != order.rend(); ++it) {
+      const auto cx = static_cast<std::int64_t>(std::floor(points[*it].x / cell_m));
+      const auto cy = static_cast<std::int64_t>(std::floor(points[*it].y / cell_m));
+      const std::uint64_t key = (static_cast<std::uint64_t>(cx) << 32) ^ static_cast<std::uint32_t>(cy);
+      if (taken.insert(key).second) shown.push_back(*it);
+    }
+    std::reverse(shown.begin(), shown.end());
+  }
   overlay.draw = [&](Painter& p, const ToPixels& to) {
     for (const auto& piece : pieces) {
       if (still(piece)) {
         draw_ring(p, to(piece.front()));
         continue;
       }
+      // A long log puts many truth rows in one pixel: keep a vertex a quarter pixel from the
+      // last one kept (and the last), which draws the same line.
       std::vector<Vec2> line;
       line.reserve(piece.size());
-      for (const Vec2 q : piece) line.push_back(to(q));
+      for (std::size_t k = 0; k < piece.size(); ++k) {
+        const Vec2 q = to(piece[k]);
+        if (!line.empty() && k + 1 < piece.size() && geometry::distance(q, line.back()) < kThinPx) continue;
+        line.push_back(q);
+      }
       p.stroke(line, kPathPx, kPath);
     }
     std::vector<Vertex> dots;
-    dots.reserve(order.size() * 2 * 3 * kDiscSides);  // a rim and a dot per fix
-    for (const std::size_t i : order) {
+    dots.reserve(shown.size() * 2 * 3 * kDiscSides);  // a rim and a dot per fix
+    for (const std::size_t i : shown) {
       const Vec2 at = to({points[i].x, points[i].y});
       const Rgba c = fix_colour(points[i].error_m, error_max);
       disc(dots, at, kDotPx + kRimPx, palette::shaded(c, 0.55));
@@ -176,6 +199,7 @@ RenderedMap render_track_map(MapRenderer& renderer, const coverage::Scene& scene
     j["error_max_mm"] = sidecar_mm(error_max);
     j["cycles"] = points.size();
     j["fixes"] = errors.all.size();
+    j["dots_drawn"] = shown.size();  // fewer than fixes where worse ones cover them
     // null without fixes: no statistic, rather than a number that means none.
     auto statistic = [&](double p) {
       return errors.all.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(sidecar_mm(nearest_rank(errors.all, p)));
