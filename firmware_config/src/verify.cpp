@@ -111,6 +111,8 @@ bool VerifyOptions::IsValid(std::string* error) const {
   if (window && (*window < 1 || *window > HostLimits::kMaxWindow)) return fail("window: must be in 1..16");
   if (ema_alpha && !(*ema_alpha > 0.0 && *ema_alpha <= 1.0)) return fail("ema_alpha: must be in (0, 1]");
   if (kalman_q_m2 && !(*kalman_q_m2 >= 0.0 && *kalman_q_m2 <= 1.0)) return fail("kalman_q_m2: must be in [0, 1] m²");
+  if (track_alpha && !(*track_alpha > 0.0 && *track_alpha <= 1.0)) return fail("track_alpha: must be in (0, 1]");
+  if (track_beta && !(*track_beta >= 0.0 && *track_beta <= 1.0)) return fail("track_beta: must be in [0, 1]");
   return true;
 }
 
@@ -124,6 +126,8 @@ std::vector<FixRecord> replay(const geometry::PlanFile& plan, const std::vector<
   if (options.window) localizer_opts.window = *options.window;
   if (options.ema_alpha) localizer_opts.ema_alpha = *options.ema_alpha;
   if (options.kalman_q_m2) localizer_opts.kalman_q_m2 = *options.kalman_q_m2;
+  if (options.track_alpha) localizer_opts.track_alpha = *options.track_alpha;
+  if (options.track_beta) localizer_opts.track_beta = *options.track_beta;
   struct RobotState {
     std::unique_ptr<HostLocalizer> localizer;
     std::unique_ptr<HostFix> fix;

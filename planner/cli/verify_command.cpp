@@ -25,6 +25,8 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
     std::optional<int> window;
     std::optional<double> ema_alpha;
     std::optional<double> kalman_q;
+    std::optional<double> track_alpha;
+    std::optional<double> track_beta;
     std::string font_dir;
   };
   auto args = std::make_shared<Args>();
@@ -42,13 +44,15 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
 #else
   cmd->add_option("-o,--out", args->out, "directory for positions.csv")->capture_default_str();
 #endif
-  cmd->add_option("--filter", args->filter, "range filter per beacon: none, ma (moving average), ema, kalman (seed §13), median")
+  cmd->add_option("--filter", args->filter, "range filter per beacon: none, ma (moving average), median, ema, kalman (seed §13), track (the gate's alpha-beta tracker)")
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "print the statistics as JSON");
   cmd->add_option("--max-speed", args->max_speed, "the robot's top speed, m/s, for gating (default 1)");
   cmd->add_option("--window", args->window, "moving-average window, readings (default 4)");
   cmd->add_option("--ema-alpha", args->ema_alpha, "EMA smoothing factor in (0, 1] (default 0.5)");
   cmd->add_option("--kalman-q", args->kalman_q, "Kalman process variance per reading, m² (default 1e-4)");
+  cmd->add_option("--track-alpha", args->track_alpha, "range tracker's gain on the range, (0, 1] (default 0.4)");
+  cmd->add_option("--track-beta", args->track_beta, "range tracker's gain on the rate, [0, 1] (default 0.1)");
 #if SAPPO_WITH_RENDER
   args->font_dir = render::kDefaultFontDir;
   cmd->add_option("--font-dir", args->font_dir, "directory with DejaVuSans.ttf and DejaVuSans-Bold.ttf, for the pictures")
@@ -62,16 +66,21 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
     else if (args->filter == "ema") options.filter = core::RangeFilter::kEma;
     else if (args->filter == "kalman") options.filter = core::RangeFilter::kKalman;
     else if (args->filter == "median") options.filter = core::RangeFilter::kMedian;
-    else throw UsageError("--filter: must be none, ma, ema, kalman or median, got '" + args->filter + "'");
+    else if (args->filter == "track") options.filter = core::RangeFilter::kTrack;
+    else throw UsageError("--filter: must be none, ma, median, ema, kalman or track, got '" + args->filter + "'");
     options.max_speed_mps = args->max_speed;
     options.window = args->window;
     options.ema_alpha = args->ema_alpha;
     options.kalman_q_m2 = args->kalman_q;
+    options.track_alpha = args->track_alpha;
+    options.track_beta = args->track_beta;
     std::string error;
     if (!options.IsValid(&error)) {
       const std::string field = error.substr(0, error.find(':'));
       const std::string flag = field == "max_speed_mps" ? "--max-speed" : field == "kalman_q_m2" ? "--kalman-q"
-                               : field == "ema_alpha" ? "--ema-alpha" : "--window";
+                               : field == "ema_alpha" ? "--ema-alpha"
+                               : field == "track_alpha" ? "--track-alpha" : field == "track_beta" ? "--track-beta"
+                               : "--window";
       throw UsageError(flag + error.substr(error.find(':')));
     }
 #if SAPPO_WITH_RENDER

@@ -360,6 +360,43 @@ TEST(Localizer, AFixIsSettledOnceEveryFilterHasItsWindowBehindIt) {
   EXPECT_EQ(options.settle_length(16), 2);
 }
 
+TEST(Localizer, TrackFilterFollowsAMovingRobotWithLessNoiseAndNoLag) {
+  // The robot drives across the seed room at 0.3 m/s, one burst every 30 ms, 25 µs of jitter.
+  const auto s = seed_room<double>();
+  LocalizerOptions<double> track_options, slow_options;
+  track_options.filter = RangeFilter::kTrack;
+  EXPECT_EQ(track_options.settle_length(16), 4);  // 2/alpha - 1 at the default alpha 0.4
+  slow_options.filter = RangeFilter::kMovingAverage;
+  slow_options.window = 8;  // DefaultLimits' longest
+  Localizer<double> raw(s.deployment, LocalizerOptions<double>()), track(s.deployment, track_options),
+      slow(s.deployment, slow_options);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> jitter(0.0, 25.0);
+  double sq_raw = 0, sq_track = 0, along_track = 0, along_slow = 0;
+  int n = 0;
+  for (int k = 0; k < 400; ++k) {
+    const double t = 0.03 * k, x = 2.0 + 0.3 * t, y = 1.5;
+    auto r = s.readings({0, 1, 2, 3}, x, y);
+    for (auto& reading : r) reading.tof_us += jitter(rng);
+    const auto a = run(raw, r, t), b = run(track, r, t), m = run(slow, r, t);
+    // The gate turns down a reading now and then (3σ late), and two beacons alone
+    // sometimes fix poorly here: such cycles are left out of the comparison.
+    if (k < 20 || !a.usable() || !b.usable() || !m.usable()) continue;  // k < 20: past every filter's start
+    sq_raw += std::pow(norm(a.position - Vec2<double>{x, y}), 2);
+    sq_track += std::pow(norm(b.position - Vec2<double>{x, y}), 2);
+    along_track += b.position.x - x;
+    along_slow += m.position.x - x;
+    ++n;
+  }
+  ASSERT_GT(n, 350);
+  // Less noise than the raw fixes (about half their RMSE) ...
+  EXPECT_LT(std::sqrt(sq_track / n), 0.75 * std::sqrt(sq_raw / n));
+  // ... and no lag: the mean error along the track is a fraction of a millimetre, where a
+  // moving average of 8 readings trails the robot by 3.5 of them, 3.2 cm at 0.3 m/s.
+  EXPECT_LT(std::abs(along_track / n), 1e-3);
+  EXPECT_LT(along_slow / n, -0.025);
+}
+
 TEST(Localizer, KnownHeadingUsesEachEmittersModifiedApothem) {
   auto s = seed_room<double>();
   s.deployment.ring = RingGeometry<double>{12, 0.045, 0.04};  // halves 4 cm apart

@@ -108,6 +108,15 @@ TEST_F(Verify, SeedDefaultsAlongAWalkCostLittleOverJitterAlone) {
   // fix: jitter alone, unfiltered, reaches about 5.5 cm at HDOP 2.5; see docs/verify.md.)
   EXPECT_LE(a["error_m"]["p99"].get<double>(), 0.05) << a.dump();
   EXPECT_LE(a["error_m"]["max"].get<double>(), 0.12) << a.dump();
+  // The same log through the track filter (each beacon's range from the gate's alpha-beta
+  // tracker): a third less error, and no lag to pay for it. This walk's worst fix is 45 mm;
+  // other seeds and 600 s walks reach 68-78 mm, in the first fixes after a beacon comes into
+  // reach, before its tracker has settled (docs/verify.md).
+  const json tracked = verify("walk", {"--filter", "track"});
+  const json& t = tracked["localizable"];
+  EXPECT_LE(t["error_m"]["p50"].get<double>(), 0.8 * a["error_m"]["p50"].get<double>()) << t.dump();
+  EXPECT_LE(t["error_m"]["p99"].get<double>(), 0.03) << t.dump();
+  EXPECT_LE(t["error_m"]["max"].get<double>(), 0.08) << t.dump();
 }
 
 TEST_F(Verify, SimulateIsReproducibleBySeed) {
@@ -271,6 +280,10 @@ TEST_F(Verify, BadHeaderAndBadTruthAreRefusedWithTheirLine) {
   r = run_sappo({"verify", plan(), "--log", dir + "/log.csv", "--filter", "lowpass", "-o", dir});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--filter"), std::string::npos) << r.err;
+  r = run_sappo({"verify", plan(), "--log", dir + "/log.csv", "--filter", "track", "--track-alpha", "0", "-o", dir});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--track-alpha: must be in (0, 1]"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/positions.csv"));
 }
 
 }  // namespace

@@ -22,6 +22,8 @@ struct VerifyOptions {
   std::optional<int> window;            // moving average
   std::optional<double> ema_alpha;
   std::optional<double> kalman_q_m2;
+  std::optional<double> track_alpha;    // the range tracker's gains (gate and track filter)
+  std::optional<double> track_beta;
   bool IsValid(std::string* error) const;
 };
 

@@ -124,6 +124,7 @@ class RangeTracker {
   }
   int count() const { return count_; }  // readings taken since it started
   T predict(T t_s) const { return range_ + rate_ * (t_s - t_); }
+  T value() const { return range_; }  // the filtered range at the last reading
   void update(T z, T t_s) {
     const T dt = t_s - t_;
     const T predicted = range_ + rate_ * dt;

@@ -27,7 +27,10 @@
 
 namespace sappo::core {
 
-enum class RangeFilter : uint8_t { kNone, kMovingAverage, kEma, kKalman, kMedian };
+// The optional range filter per beacon (seed §13; kMedian and kTrack are ours). kTrack takes
+// the range from the gate's alpha-beta tracker (track_alpha, track_beta), which follows the
+// range's rate: no lag behind a robot moving at constant speed.
+enum class RangeFilter : uint8_t { kNone, kMovingAverage, kEma, kKalman, kMedian, kTrack };
 
 template <class T>
 struct LocalizerOptions {
@@ -106,6 +109,7 @@ struct LocalizerOptions {
       case RangeFilter::kMovingAverage:
       case RangeFilter::kMedian: n = T(window); break;
       case RangeFilter::kEma: n = T(2) / ema_alpha - T(1); break;
+      case RangeFilter::kTrack: n = T(2) / track_alpha - T(1); break;
       case RangeFilter::kKalman:
         n = kalman_q_m2 > T(0) ? math::sqrt(sigma_range_m * sigma_range_m / kalman_q_m2) : T(max_window);
         break;
@@ -496,7 +500,10 @@ class Localizer {
     s.restarted = false;
     if (!pass_gate(s, horizontal, t_s)) return ReadingStatus::kGated;
     if (s.restarted) horizontal = s.restart_value;
-    if (options_.filter != RangeFilter::kNone) {
+    if (options_.filter == RangeFilter::kTrack) {
+      horizontal = s.tracker.value();
+      if (s.filtered < settle_) ++s.filtered;
+    } else if (options_.filter != RangeFilter::kNone) {
       horizontal = filter_update(s, horizontal);
       if (s.filtered < settle_) ++s.filtered;
     }
