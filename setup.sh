@@ -33,7 +33,7 @@ if [ "$mode" = run ]; then
   cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSAPPO_BUILD_TESTS=OFF -DSAPPO_BUILD_BENCHMARKS=OFF
   cmake --build build -j"$jobs" --target sappo
   ./build/sappo plan -o out --threads "$jobs"
-  echo "== the plan is in out/: report.md for the installer, plan.json, beacons.json"
+  echo "== the plan is in out/: report.md for the installer, plan.json, beacons.json, the maps in maps/, the firmware headers in firmware/"
 else
   cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSAPPO_BUILD_TESTS=ON -DSAPPO_BUILD_BENCHMARKS=ON
   cmake --build build -j"$jobs"
