@@ -5,8 +5,10 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "sappo/firmware_config/firmware.hpp"
 #include "sappo/planner/report.hpp"
+#if SAPPO_WITH_FIRMWARE
+#include "sappo/firmware_config/firmware.hpp"
+#endif
 #if SAPPO_WITH_RENDER
 #include "sappo/render/maps.hpp"
 #endif
@@ -133,6 +135,8 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     for (auto& [name, bytes] : maps.named_bytes()) files.emplace_back("maps/" + name, std::move(bytes));
     map_count = maps.files.size() / 2;
 #endif
+    std::size_t firmware_count = 0;
+#if SAPPO_WITH_FIRMWARE
     firmware_config::FirmwareOptions firmware;
     firmware.tool_version = SAPPO_VERSION;
     firmware.plan_label = args->out + "/plan.json";
@@ -140,6 +144,8 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     for (const auto& w : headers.warnings) std::cerr << "sappo: warning: " << w.str() << "\n";
     if (!headers.ok()) throw UsageError(headers.error->str());
     for (const auto& [name, text] : headers.files) files.emplace_back("firmware/" + name, text);
+    firmware_count = headers.files.size();
+#endif
     bar.done();
     write_outputs(args->out, files);
     if (!global.quiet) {
@@ -155,7 +161,7 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
                    result.beacons.size(), result.house.house.localizable_fraction * 100.0, evaluations,
                    seconds);
       std::fprintf(stderr, "wrote %s/: plan.json, report.md, beacons.json, %zu maps in maps/, %zu firmware files in firmware/\n",
-                   args->out.c_str(), map_count, headers.files.size());
+                   args->out.c_str(), map_count, firmware_count);
     }
     return 0;
   };
