@@ -199,6 +199,18 @@ std::vector<std::pair<std::string, std::string>> PlanMaps::named_bytes() const {
   return out;
 }
 
+bool PlanMaps::add(const std::string& stem, RenderedMap map) {
+  if (!map.ok()) {
+    failure = map.failure;
+    error = stem + ".png: " + map.error;
+    files.clear();
+    return false;
+  }
+  files.push_back({stem + ".png", std::move(map.png)});
+  files.push_back({stem + ".json", std::move(map.sidecar_json)});
+  return true;
+}
+
 namespace {
 
 std::string file_safe(const std::string& id) {
@@ -223,16 +235,7 @@ PlanMaps render_plan_maps(const coverage::Scene& scene, std::span<const geometry
   }
   MapRenderer renderer;
   auto add = [&](const std::string& stem, const MapOptions& map_options) {
-    RenderedMap map = renderer.render(scene, beacons, exact, grid, map_options);
-    if (!map.ok()) {
-      out.failure = map.failure;
-      out.error = stem + ".png: " + map.error;
-      out.files.clear();
-      return false;
-    }
-    out.files.push_back({stem + ".png", std::move(map.png)});
-    out.files.push_back({stem + ".json", std::move(map.sidecar_json)});
-    return true;
+    return out.add(stem, renderer.render(scene, beacons, exact, grid, map_options));
   };
   MapOptions house;
   house.px_per_m = options.px_per_m;

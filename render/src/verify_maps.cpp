@@ -118,29 +118,18 @@ PlanMaps render_verify_maps(const coverage::Scene& scene, std::span<const geomet
     return out;
   }
   MapRenderer renderer;
-  auto add = [&](const std::string& stem, RenderedMap map) {
-    if (!map.ok()) {
-      out.failure = map.failure;
-      out.error = stem + ".png: " + map.error;
-      out.files.clear();
-      return false;
-    }
-    out.files.push_back({stem + ".png", std::move(map.png)});
-    out.files.push_back({stem + ".json", std::move(map.sidecar_json)});
-    return true;
-  };
   TrackMapOptions track;
   track.px_per_m = options.px_per_m;
   track.error_max_m = options.error_max_m;
   track.font_dir = options.font_dir;
-  if (!add("track", render_track_map(renderer, scene, beacons, exact, grid, points, track))) return out;
+  if (!out.add("track", render_track_map(renderer, scene, beacons, exact, grid, points, track))) return out;
   CdfOptions cdf;
   cdf.width = options.cdf_width;
   cdf.height = options.cdf_height;
   cdf.font_dir = options.font_dir;
   const std::string& name = scene.plan().name;
   cdf.title = (name.empty() ? std::string("Floor plan") : name) + ": share of fixes within an error of the truth";
-  add("error_cdf", render_error_cdf(renderer, points, cdf));
+  out.add("error_cdf", render_error_cdf(renderer, points, cdf));
   return out;
 }
 

@@ -1,4 +1,5 @@
-// Reading pictures back in the render tests: PNG decoding and the top view's sidecar transform.
+// Reading pictures back in the render tests: PNG decoding, the top view's sidecar transform,
+// and the small scenes they draw.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -13,8 +14,56 @@
 #include <vector>
 
 #include "sappo/render/maps.hpp"
+#include "support.hpp"
 
 namespace sappo::test {
+
+// Whether pixel PX lies within MARGIN pixels of a label's box.
+inline bool in_any_label(const render::RenderedMap& map, std::pair<int, int> px, int margin) {
+  for (const auto& b : map.labels) {
+    if (px.first >= b.x0 - margin && px.first < b.x1 + margin && px.second >= b.y0 - margin &&
+        px.second < b.y1 + margin) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// A scene with its beacons' exact coverage and its 2 cm grid, as the maps take them.
+struct Case {
+  coverage::Scene scene;
+  std::vector<Beacon> beacons;
+  coverage::ExactCoverage exact;
+  coverage::CoverageGrid grid;
+
+  Case(FloorPlan plan, std::vector<Beacon> b)
+      : scene(std::move(plan)),
+        beacons(std::move(b)),
+        exact(coverage::exact_coverage(scene, beacons)),
+        grid(coverage::coverage_grid(scene, beacons, exact.beacon_regions, 0.02)) {}
+
+  int k(geometry::Vec2 p) const {
+    int n = 0;
+    for (const auto& b : beacons) n += scene.hears(b, p) ? 1 : 0;
+    return n;
+  }
+};
+
+// A 6 × 4 m room with two corner beacons on its south wall, facing the diagonals.
+inline const Case& two_beacon_room() {
+  static const Case c = [] {
+    const auto plan = plan_from_json({{"format", "sappo-floorplan"},
+                                      {"version", 1},
+                                      {"name", "Test room"},
+                                      {"rooms", {{{"id", "box"}, {"name", "Box"},
+                                                  {"polygon", {{0, 0}, {6, 0}, {6, 4}, {0, 4}}}}}}});
+    auto beacons = beacons_from_json({{{"id", "A"}, {"room", "box"}, {"x", 0}, {"y", 0}, {"yaw_deg", 45}},
+                                      {{"id", "B"}, {"room", "box"}, {"x", 6}, {"y", 0}, {"yaw_deg", 135}}},
+                                     plan);
+    return Case(plan, beacons);
+  }();
+  return c;
+}
 
 struct Picture {
   int width = 0;

@@ -17,41 +17,6 @@ namespace {
 namespace fs = std::filesystem;
 using render::Colour;
 
-struct Case {
-  coverage::Scene scene;
-  std::vector<Beacon> beacons;
-  coverage::ExactCoverage exact;
-  coverage::CoverageGrid grid;
-
-  Case(FloorPlan plan, std::vector<Beacon> b)
-      : scene(std::move(plan)),
-        beacons(std::move(b)),
-        exact(coverage::exact_coverage(scene, beacons)),
-        grid(coverage::coverage_grid(scene, beacons, exact.beacon_regions, 0.02)) {}
-
-  int k(Vec2 p) const {
-    int n = 0;
-    for (const auto& b : beacons) n += scene.hears(b, p) ? 1 : 0;
-    return n;
-  }
-};
-
-// A 6 × 4 m room with two corner beacons on its south wall, facing the diagonals.
-const Case& two_beacon_room() {
-  static const Case c = [] {
-    const auto plan = plan_from_json({{"format", "sappo-floorplan"},
-                                      {"version", 1},
-                                      {"name", "Test room"},
-                                      {"rooms", {{{"id", "box"}, {"name", "Box"},
-                                                  {"polygon", {{0, 0}, {6, 0}, {6, 4}, {0, 4}}}}}}});
-    auto beacons = beacons_from_json({{{"id", "A"}, {"room", "box"}, {"x", 0}, {"y", 0}, {"yaw_deg", 45}},
-                                      {{"id", "B"}, {"room", "box"}, {"x", 6}, {"y", 0}, {"yaw_deg", 135}}},
-                                     plan);
-    return Case(plan, beacons);
-  }();
-  return c;
-}
-
 // Two rooms joined by a door, a beacon in each.
 const Case& two_rooms() {
   static const Case c = [] {
@@ -88,16 +53,6 @@ render::RenderedMap draw(const Case& c, render::MapOptions options = {}) {
   auto map = renderer().render(c.scene, c.beacons, c.exact, c.grid, options);
   EXPECT_TRUE(map.ok()) << map.error;
   return map;
-}
-
-bool in_any_label(const render::RenderedMap& map, std::pair<int, int> px, int margin) {
-  for (const auto& b : map.labels) {
-    if (px.first >= b.x0 - margin && px.first < b.x1 + margin && px.second >= b.y0 - margin &&
-        px.second < b.y1 + margin) {
-      return true;
-    }
-  }
-  return false;
 }
 
 // A point whose neighbourhood the beacons hear alike (so that its whole pixel has one colour),

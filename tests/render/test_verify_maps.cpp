@@ -24,35 +24,6 @@ using render::TrackPoint;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-struct Case {
-  coverage::Scene scene;
-  std::vector<Beacon> beacons;
-  coverage::ExactCoverage exact;
-  coverage::CoverageGrid grid;
-
-  Case(FloorPlan plan, std::vector<Beacon> b)
-      : scene(std::move(plan)),
-        beacons(std::move(b)),
-        exact(coverage::exact_coverage(scene, beacons)),
-        grid(coverage::coverage_grid(scene, beacons, exact.beacon_regions, 0.02)) {}
-};
-
-// A 6 × 4 m room with two corner beacons on its south wall.
-const Case& room() {
-  static const Case c = [] {
-    const auto plan = plan_from_json({{"format", "sappo-floorplan"},
-                                      {"version", 1},
-                                      {"name", "Test room"},
-                                      {"rooms", {{{"id", "box"}, {"name", "Box"},
-                                                  {"polygon", {{0, 0}, {6, 0}, {6, 4}, {0, 4}}}}}}});
-    auto beacons = beacons_from_json({{{"id", "A"}, {"room", "box"}, {"x", 0}, {"y", 0}, {"yaw_deg", 45}},
-                                      {{"id", "B"}, {"room", "box"}, {"x", 6}, {"y", 0}, {"yaw_deg", 135}}},
-                                     plan);
-    return Case(plan, beacons);
-  }();
-  return c;
-}
-
 render::MapRenderer& renderer() {
   static render::MapRenderer r;
   return r;
@@ -88,16 +59,6 @@ TrackPoint fix(double t, Vec2 at, double error_m, bool localizable = true, bool 
   return p;
 }
 
-bool in_any_label(const render::RenderedMap& map, std::pair<int, int> px, int margin) {
-  for (const auto& b : map.labels) {
-    if (px.first >= b.x0 - margin && px.first < b.x1 + margin && px.second >= b.y0 - margin &&
-        px.second < b.y1 + margin) {
-      return true;
-    }
-  }
-  return false;
-}
-
 bool has_label_starting(const render::RenderedMap& map, const std::string& text) {
   return std::any_of(map.labels.begin(), map.labels.end(), [&](const auto& b) { return b.text.rfind(text, 0) == 0; });
 }
@@ -105,7 +66,7 @@ bool has_label_starting(const render::RenderedMap& map, const std::string& text)
 int darkest(Colour c) { return std::max({c.r, c.g, c.b}); }
 
 TEST(TrackMap, FixDotHasTheColourItsErrorGivesOnTheScale) {
-  const Case& c = room();
+  const Case& c = two_beacon_room();
   // Four fixes north of the path and of the room's name, well apart; the last beyond the
   // scale's 50 mm.
   const std::vector<std::pair<Vec2, double>> fixes{
@@ -133,7 +94,7 @@ TEST(TrackMap, FixDotHasTheColourItsErrorGivesOnTheScale) {
 }
 
 TEST(TrackMap, TruePathIsADarkLine) {
-  const Case& c = room();
+  const Case& c = two_beacon_room();
   const auto map = render::render_track_map(renderer(), c.scene, c.beacons, c.exact, c.grid, drive());
   ASSERT_TRUE(map.ok()) << map.error;
   const Picture pic = decode(map.png);
@@ -156,7 +117,7 @@ TEST(TrackMap, TruePathIsADarkLine) {
 
 TEST(TrackMap, PauseInTheLogBreaksThePathAndStationsGetARing) {
   // Two grid stations 3 m apart, the drive between them not logged (5 s with no cycle).
-  const Case& c = room();
+  const Case& c = two_beacon_room();
   std::vector<TrackPoint> points;
   for (int k = 0; k < 2; ++k) {
     for (int i = 0; i < 5; ++i) {
@@ -190,7 +151,7 @@ TEST(TrackMap, PauseInTheLogBreaksThePathAndStationsGetARing) {
 }
 
 TEST(TrackMap, SidecarHoldsTheTransformAndTheStatistics) {
-  const Case& c = room();
+  const Case& c = two_beacon_room();
   auto points = drive();
   // Errors 1, 2, ..., 10 mm: nearest-rank median 5 mm, p99 10 mm.
   for (int i = 1; i <= 10; ++i) points.push_back(fix(30.0 + i, {0.5 + 0.5 * i, 3.0}, 0.001 * i));
@@ -229,7 +190,7 @@ TEST(TrackMap, SidecarHoldsTheTransformAndTheStatistics) {
 }
 
 TEST(TrackMap, NoUsableFixesIsSaidInThePicture) {
-  const Case& c = room();
+  const Case& c = two_beacon_room();
   const auto map = render::render_track_map(renderer(), c.scene, c.beacons, c.exact, c.grid, drive());
   ASSERT_TRUE(map.ok()) << map.error;
   EXPECT_TRUE(has_label_starting(map, "No usable fixes in the 161 cycles"));
@@ -375,7 +336,7 @@ TEST(ErrorCdf, NoUsableFixesIsSaidInThePlot) {
 }
 
 TEST(VerifyMaps, FourFilesOnOneRendererTheSameBytesEveryTime) {
-  const Case& c = room();
+  const Case& c = two_beacon_room();
   auto points = drive();
   for (int i = 1; i <= 10; ++i) points.push_back(fix(30.0 + i, {0.5 + 0.5 * i, 3.0}, 0.004 * i));
   const auto maps = render::render_verify_maps(c.scene, c.beacons, c.exact, c.grid, points);
@@ -394,7 +355,7 @@ TEST(VerifyMaps, FourFilesOnOneRendererTheSameBytesEveryTime) {
 }
 
 TEST(VerifyMaps, MissingFontsAndBadOptionsFailWithNoFiles) {
-  const Case& c = room();
+  const Case& c = two_beacon_room();
   render::VerifyMapOptions options;
   options.font_dir = "/nonexistent-fonts";
   const auto maps = render::render_verify_maps(c.scene, c.beacons, c.exact, c.grid, drive(), options);

@@ -150,6 +150,9 @@ struct PlanMaps {
   bool ok() const { return failure == RenderedMap::Failure::none; }
   // (name, bytes) pairs, as the CLI's atomic writer takes them.
   std::vector<std::pair<std::string, std::string>> named_bytes() const;
+  // Appends STEM.png and STEM.json; a map that failed instead clears every file, records its
+  // failure (named by STEM.png) and returns false: the set is all or nothing.
+  bool add(const std::string& stem, RenderedMap map);
 };
 
 // house_count.png, house_error.png, house_3d.png and room_<id>.png for every room (ids with
