@@ -397,6 +397,29 @@ TEST(Localizer, TrackFilterFollowsAMovingRobotWithLessNoiseAndNoLag) {
   EXPECT_LT(along_slow / n, -0.025);
 }
 
+TEST(Localizer, ALateReadingInsideTheGateMovesTheTrackerLittle) {
+  // A robot standing still; after five clean cycles beacon 0 answers 2.5σ late (inside the
+  // 3σ gate). With the track filter its range moves by at most alpha · 1.5σ, not alpha · 2.5σ.
+  const auto s = seed_room<double>();
+  const double c = speed_of_sound(20.0);
+  for (double clip : {0.0, 1.5}) {
+    LocalizerOptions<double> options;
+    options.filter = RangeFilter::kTrack;
+    options.track_late_clip_sigmas = clip;
+    Localizer<double> loc(s.deployment, options);
+    const auto r = s.readings({0, 1, 2, 3}, 5.0, 2.0);
+    Fix<double> before;
+    for (int k = 0; k < 5; ++k) before = run(loc, r, 0.03 * k);
+    auto late = r;
+    late[0].tof_us += 2.5 * options.sigma_range_m / c * 1e6;
+    const auto after = run(loc, late, 0.15);
+    ASSERT_EQ(after.reading_status[0], ReadingStatus::kUsed);
+    const double moved = after.range_m[0] - before.range_m[0];
+    const double limit = options.track_alpha * (clip > 0 ? clip : 2.5) * options.sigma_range_m;
+    EXPECT_NEAR(moved, limit, 0.1 * limit) << "clip " << clip;
+  }
+}
+
 TEST(Localizer, KnownHeadingUsesEachEmittersModifiedApothem) {
   auto s = seed_room<double>();
   s.deployment.ring = RingGeometry<double>{12, 0.045, 0.04};  // halves 4 cm apart

@@ -82,13 +82,17 @@ struct LocalizerOptions {
   // more than gate_late_sigmas·σ, or earlier by more than gate_early_sigmas·σ, is rejected
   // (kGated): a late detection or an echo. After gate_restart_after rejections in a row the
   // readings agree with each other and not with the tracker, so it (and the filter) restarts
-  // from the median of the last three. 0 sigmas: no gate.
+  // from the median of the last three. 0 sigmas: no gate. A reading the gate lets through
+  // moves the tracker as if it were at most track_late_clip_sigmas·σ later than predicted:
+  // a late detection of a cycle or two passes the gate, and would otherwise drag the tracker
+  // (and the next gate) after it; nothing limits an early reading. 0: no limit.
   T gate_late_sigmas = T(3);
   T gate_early_sigmas = T(4);
   int gate_after = 3;
   int gate_restart_after = 3;
   T track_alpha = T(0.4);
   T track_beta = T(0.1);
+  T track_late_clip_sigmas = T(1.5);
   RangeFilter filter = RangeFilter::kNone;
   int window = 4;             // moving average and median, 1..Limits::kMaxWindow
   T ema_alpha = T(0.5);       // EMA, (0, 1]
@@ -145,6 +149,7 @@ struct LocalizerOptions {
     else if (!(gate_late_sigmas >= T(0)) || !(gate_early_sigmas >= T(0))) why = "gate sigmas: must be >= 0";
     else if (gate_after < 1 || gate_restart_after < 1) why = "gate_after, gate_restart_after: must be >= 1";
     else if (!(track_alpha > T(0) && track_alpha <= T(1)) || !(track_beta >= T(0) && track_beta <= T(1))) why = "track_alpha in (0, 1], track_beta in [0, 1]";
+    else if (!(track_late_clip_sigmas >= T(0))) why = "track_late_clip_sigmas: must be >= 0";
     else solver.IsValid(&why);
     if (error) *error = why;
     return why == nullptr;
@@ -441,7 +446,12 @@ class Localizer {
       }
     }
     s.gated_in_row = 0;
-    s.tracker.update(horizontal, t_s);
+    T z = horizontal;
+    if (gate && options_.track_late_clip_sigmas > T(0)) {
+      const T most = s.tracker.predict(t_s) + options_.track_late_clip_sigmas * options_.sigma_range_m;
+      if (z > most) z = most;
+    }
+    s.tracker.update(z, t_s);
     return true;
   }
 
