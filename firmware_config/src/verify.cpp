@@ -309,10 +309,10 @@ std::string verification_text(const Verification& v, const std::string& filter) 
       os << buf;
       return;
     }
-    std::snprintf(buf, sizeof buf, "  %-28s %7zu  %6s %6s %6s %6s %7s  %8s %8s  %6s / %-6s\n", label, s.fixes,
+    std::snprintf(buf, sizeof buf, "  %-28s %7zu  %6s %6s %6s %6s %7s  %8s %8s  %6s / %s\n", label, s.fixes,
                   mm(s.p50).c_str(), mm(s.p90).c_str(), mm(s.p99).c_str(), mm(s.max).c_str(), mm(s.mean).c_str(),
                   pct(s.within_1cm).c_str(), pct(s.within_2cm).c_str(), mm(s.rmse).c_str(), mm(s.crlb_rmse).c_str());
-    os << buf;
+    os << buf;  // the last column unpadded: no trailing blanks
   };
   os << "\nError against the truth (mm)   fixes     p50    p90    p99    max    mean   ≤ 1 cm   ≤ 2 cm    RMSE / CRLB\n";
   row("all fixes", *v.all);
