@@ -3,6 +3,7 @@
 // the truth, and the render stage built, the track map and the error's CDF (docs/render.md).
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.hpp"
 #include "sappo/firmware_config/verify.hpp"
@@ -99,10 +100,16 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
     }
     check_output_dir(args->out);
     const coverage::Scene scene(plan.floorplan);
-    const auto exact = coverage::exact_coverage(scene, plan.beacons);
-    const auto grid = coverage::coverage_grid(scene, plan.beacons, exact.beacon_regions, 0.02);
+    // Where the plan localizes matters only against the truth: without it, no coverage grid.
+    std::optional<coverage::ExactCoverage> exact;
+    std::optional<coverage::CoverageGrid> grid;
+    if (truth) {
+      exact = coverage::exact_coverage(scene, plan.beacons);
+      grid = coverage::coverage_grid(scene, plan.beacons, exact->beacon_regions, 0.02);
+    }
     const auto fixes = firmware_config::replay(plan, *log.value, options);
-    const auto v = firmware_config::evaluate_fixes(plan, scene, grid, fixes, truth ? &*truth : nullptr);
+    const auto v = firmware_config::evaluate_fixes(plan, scene, grid ? *grid : coverage::CoverageGrid{}, fixes,
+                                                   truth ? &*truth : nullptr);
     std::vector<std::pair<std::string, std::string>> files{{"positions.csv", firmware_config::positions_csv(fixes, v)}};
 #if SAPPO_WITH_RENDER
     // The pictures go in the same atomic write: a failure to draw leaves nothing behind.
@@ -113,7 +120,7 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
         track[i] = {f.t_s, f.x, f.y, f.usable(), v.errors[i], v.truth_x[i], v.truth_y[i],
                     v.truth_localizable[i] != 0, f.settled};
       }
-      const auto maps = render::render_verify_maps(scene, plan.beacons, exact, grid, track, map_options);
+      const auto maps = render::render_verify_maps(scene, plan.beacons, *exact, *grid, track, map_options);
       if (!maps.ok()) {
         if (maps.failure == render::RenderedMap::Failure::backend) throw std::runtime_error(maps.error);
         throw UsageError(maps.error);
