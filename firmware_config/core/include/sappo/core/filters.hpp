@@ -6,51 +6,77 @@
 
 namespace sappo::core {
 
-// Seed eq. 26: the mean of the last `window` values (fewer until that many arrived).
-// kMaxWindow is the storage; the window is chosen at run time, 1..kMaxWindow.
+// The last `window` values (fewer until that many arrived), in a ring of kMaxWindow slots;
+// the window is chosen at run time, 1..kMaxWindow. The storage of the moving filters below.
 template <class T, int kMaxWindow>
-class MovingAverage {
-  static_assert(kMaxWindow >= 1, "a moving average needs room for one value");
+class RingWindow {
+  static_assert(kMaxWindow >= 1, "a window needs room for one value");
 
  public:
-  explicit MovingAverage(int window = kMaxWindow) { set_window(window); }
-
   // Clamped to 1..kMaxWindow; clears the history.
   void set_window(int window) {
     window_ = window < 1 ? 1 : (window > kMaxWindow ? kMaxWindow : window);
-    reset();
+    clear();
   }
-  void reset() {
+  int window() const { return window_; }
+  int count() const { return count_; }
+
+ protected:
+  void clear() {
     count_ = 0;
     next_ = 0;
-    sum_ = T(0);
   }
-  T update(T x) {
-    if (count_ == window_) {
-      sum_ -= values_[next_];
+  // Stores x; when the window was full, the value it replaces goes to *evicted (true).
+  bool push(T x, T* evicted) {
+    const bool full = count_ == window_;
+    if (full) {
+      *evicted = values_[next_];
     } else {
       ++count_;
     }
     values_[next_] = x;
-    sum_ += x;
     next_ = next_ + 1 == window_ ? 0 : next_ + 1;
-    // A running sum drifts in float after many updates: recompute it once per window.
-    if (next_ == 0) {
-      sum_ = T(0);
-      for (int i = 0; i < count_; ++i) sum_ += values_[i];
-    }
-    return sum_ / T(count_);
+    return full;
   }
-  T value() const { return count_ > 0 ? sum_ / T(count_) : T(0); }
-  int window() const { return window_; }
-  int count() const { return count_; }
+  bool wrapped() const { return next_ == 0; }  // the ring just came round
 
- private:
   T values_[kMaxWindow] = {};
-  T sum_ = T(0);
   int window_ = kMaxWindow;
   int count_ = 0;
   int next_ = 0;
+};
+
+// Seed eq. 26: the mean of the last `window` values (fewer until that many arrived).
+template <class T, int kMaxWindow>
+class MovingAverage : public RingWindow<T, kMaxWindow> {
+  using Ring = RingWindow<T, kMaxWindow>;
+
+ public:
+  explicit MovingAverage(int window = kMaxWindow) { set_window(window); }
+
+  void set_window(int window) {
+    Ring::set_window(window);
+    sum_ = T(0);
+  }
+  void reset() {
+    Ring::clear();
+    sum_ = T(0);
+  }
+  T update(T x) {
+    T evicted;
+    if (Ring::push(x, &evicted)) sum_ -= evicted;
+    sum_ += x;
+    // A running sum drifts in float after many updates: recompute it once per window.
+    if (Ring::wrapped()) {
+      sum_ = T(0);
+      for (int i = 0; i < Ring::count_; ++i) sum_ += Ring::values_[i];
+    }
+    return sum_ / T(Ring::count_);
+  }
+  T value() const { return Ring::count_ > 0 ? sum_ / T(Ring::count_) : T(0); }
+
+ private:
+  T sum_ = T(0);
 };
 
 // Not in the seed: the median of the last `window` values (fewer until that many arrived).
@@ -58,34 +84,26 @@ class MovingAverage {
 // not at all, where it shifts a mean by its share of the window. Same storage as the moving
 // average; the median is taken over a sorted copy (a window is a handful of values).
 template <class T, int kMaxWindow>
-class MovingMedian {
-  static_assert(kMaxWindow >= 1, "a moving median needs room for one value");
+class MovingMedian : public RingWindow<T, kMaxWindow> {
+  using Ring = RingWindow<T, kMaxWindow>;
 
  public:
-  explicit MovingMedian(int window = kMaxWindow) { set_window(window); }
-  void set_window(int window) {
-    window_ = window < 1 ? 1 : (window > kMaxWindow ? kMaxWindow : window);
-    reset();
-  }
-  void reset() {
-    count_ = 0;
-    next_ = 0;
-  }
+  explicit MovingMedian(int window = kMaxWindow) { Ring::set_window(window); }
+  void reset() { Ring::clear(); }
   T update(T x) {
-    values_[next_] = x;
-    next_ = next_ + 1 == window_ ? 0 : next_ + 1;
-    if (count_ < window_) ++count_;
+    T evicted;
+    Ring::push(x, &evicted);
     value_ = median();
     return value_;
   }
   T value() const { return value_; }
-  int count() const { return count_; }
 
  private:
   T median() const {
+    const int n = Ring::count_;
     T sorted[kMaxWindow];
-    for (int i = 0; i < count_; ++i) {
-      const T x = values_[i];
+    for (int i = 0; i < n; ++i) {
+      const T x = Ring::values_[i];
       int j = i - 1;
       while (j >= 0 && sorted[j] > x) {
         sorted[j + 1] = sorted[j];
@@ -93,14 +111,10 @@ class MovingMedian {
       }
       sorted[j + 1] = x;
     }
-    const int h = count_ / 2;
-    return count_ % 2 ? sorted[h] : (sorted[h - 1] + sorted[h]) / T(2);
+    const int h = n / 2;
+    return n % 2 ? sorted[h] : (sorted[h - 1] + sorted[h]) / T(2);
   }
-  T values_[kMaxWindow] = {};
   T value_ = T(0);
-  int window_ = kMaxWindow;
-  int count_ = 0;
-  int next_ = 0;
 };
 
 // Not in the seed: an alpha-beta tracker of one beacon's range and range rate, for gating.
