@@ -153,4 +153,13 @@ std::vector<geometry::Beacon> load_beacons_or_builtin(const std::string& path,
 
 geometry::PlanFile load_plan_file(const std::string& path) { return take(geometry::load_plan(path)); }
 
+geometry::PlanFile load_plan_or_beacons(const std::string& path, const std::string& beacons_path) {
+  if (beacons_path.empty()) return load_plan_file(path);
+  geometry::PlanFile plan;
+  plan.floorplan = take(geometry::load_floorplan(path));
+  plan.beacons = take(geometry::load_beacons(beacons_path, plan.floorplan));
+  plan.floorplan_file = path;
+  return plan;
+}
+
 }  // namespace sappo::cli

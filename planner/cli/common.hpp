@@ -28,6 +28,9 @@ std::vector<geometry::Beacon> load_beacons_or_builtin(const std::string& path,
                                                       const geometry::FloorPlan& plan);
 // Loads a sappo-plan file the same way.
 geometry::PlanFile load_plan_file(const std::string& path);
+// What the firmware, simulate and verify commands work on: a sappo-plan file, or (when
+// `beacons_path` is given) a sappo-floorplan file with a sappo-beacons file placed in it.
+geometry::PlanFile load_plan_or_beacons(const std::string& path, const std::string& beacons_path);
 
 // Writes a set of files into `dir` (created if missing) so that either all of them appear or
 // none does: each goes to a temporary name first and is renamed once every write succeeded.

@@ -48,15 +48,8 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
     std::string error;
     if (!options.IsValid(&error)) throw UsageError("firmware: " + error);
 
-    geometry::PlanFile plan;
-    if (args->beacons.empty()) {
-      plan = load_plan_file(args->plan);
-    } else {
-      plan.floorplan = load_floorplan_or_builtin(args->plan);
-      plan.beacons = load_beacons_or_builtin(args->beacons, plan.floorplan);
-      plan.floorplan_file = args->plan;
-      options.plan_label = args->plan + " + " + args->beacons;
-    }
+    const geometry::PlanFile plan = load_plan_or_beacons(args->plan, args->beacons);
+    if (!args->beacons.empty()) options.plan_label = args->plan + " + " + args->beacons;
     const auto output = firmware_config::generate_firmware(plan, options);
     for (const auto& w : output.warnings) std::cerr << "sappo: warning: " << w.str() << "\n";
     if (!output.ok()) {

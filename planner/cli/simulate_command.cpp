@@ -27,6 +27,7 @@ double parse_positive(const std::string& text, const std::string& what) {
 Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
   struct Args {
     std::string plan;
+    std::string beacons;
     std::string path;
     std::string out;
     std::string truth_out;
@@ -48,7 +49,9 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
       "simulate",
       "A synthetic time-of-flight log of the plan's beacons for a robot on a path: the real "
       "transducer geometry, jitter, late detections, wall reflections, lost replies.");
-  cmd->add_option("PLAN", args->plan, "sappo-plan v1 file (plan.json)")->required();
+  cmd->add_option("PLAN", args->plan, "sappo-plan v1 file (plan.json); with --beacons, a sappo-floorplan v1 file")
+      ->required();
+  cmd->add_option("--beacons", args->beacons, "sappo-beacons v1 file: beacons placed by hand, instead of a plan's");
   cmd->add_option("--path", args->path,
                   "PATH.csv (t_s,x,y,heading_deg), grid:SPACING (stations on a grid, --bursts "
                   "each) or walk:SPEED (a random walk at SPEED m/s for --duration)")
@@ -109,7 +112,7 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
     if (std::filesystem::absolute(truth_out) == std::filesystem::absolute(args->out)) {
       throw UsageError("--truth-out: must differ from the log file");
     }
-    const auto plan = load_plan_file(args->plan);
+    const auto plan = load_plan_or_beacons(args->plan, args->beacons);
     const coverage::Scene scene(plan.floorplan);
     firmware_config::Trajectory trajectory;
     if (args->path.rfind("grid:", 0) == 0) {

@@ -17,6 +17,7 @@ namespace {
 Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
   struct Args {
     std::string plan;
+    std::string beacons;
     std::string log;
     std::string truth;
     std::string out = ".";
@@ -35,7 +36,9 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
       "verify",
       "Replay a time-of-flight log through the robot's localization core; write positions.csv "
       "and, with the truth, print the error statistics.");
-  cmd->add_option("PLAN", args->plan, "sappo-plan v1 file (plan.json)")->required();
+  cmd->add_option("PLAN", args->plan, "sappo-plan v1 file (plan.json); with --beacons, a sappo-floorplan v1 file")
+      ->required();
+  cmd->add_option("--beacons", args->beacons, "sappo-beacons v1 file: beacons placed by hand, instead of a plan's");
   cmd->add_option("--log", args->log, "LOG.csv (cycle,t_s,robot,beacon,tof_us,temperature_c)")->required();
   cmd->add_option("--truth", args->truth, "PATH.csv (t_s,x,y,heading_deg): where the robot really was");
 #if SAPPO_WITH_RENDER
@@ -89,7 +92,7 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
     map_options.font_dir = args->font_dir;
     if (!map_options.IsValid(&error)) throw UsageError("--font-dir" + error.substr(error.find(':')));
 #endif
-    const auto plan = load_plan_file(args->plan);
+    const auto plan = load_plan_or_beacons(args->plan, args->beacons);
     auto log = firmware_config::load_log(args->log, plan);
     if (!log.ok()) throw UsageError(log.error->str());
     std::optional<std::vector<firmware_config::PathPoint>> truth;

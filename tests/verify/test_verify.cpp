@@ -133,6 +133,29 @@ TEST_F(Verify, SimulateIsReproducibleBySeed) {
   EXPECT_EQ(a.rfind("cycle,t_s,robot,beacon,tof_us,temperature_c\n", 0), 0u);
 }
 
+TEST_F(Verify, AFloorPlanWithBeaconsPlacedByHandWorksLikeTheirPlan) {
+  // The example house with its example beacons is what the fixture's plan holds: the same
+  // log from either, and verify takes either too.
+  const std::string house = example_path("house.json"), beacons = example_path("house.beacons.json");
+  auto r = run_sappo({"simulate", house, "--beacons", beacons, "--path", "grid:1.0", "--bursts", "2", "-o",
+                      path("byhand.csv"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_sappo({"simulate", plan(), "--path", "grid:1.0", "--bursts", "2", "-o", path("byplan.csv"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_file(path("byhand.csv")), read_file(path("byplan.csv")));
+  const auto a = run_sappo({"verify", house, "--beacons", beacons, "--log", path("byhand.csv"), "--truth",
+                            path("byhand.truth.csv"), "--json", "-o", path("byhand-out")});
+  const auto b = run_sappo({"verify", plan(), "--log", path("byplan.csv"), "--truth", path("byplan.truth.csv"),
+                            "--json", "-o", path("byplan-out")});
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_EQ(a.out, b.out);
+  // A plan given as the floor plan is refused, naming the rule.
+  r = run_sappo({"verify", plan(), "--beacons", beacons, "--log", path("byhand.csv"), "-o", path("refused")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("must be \"sappo-floorplan\""), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("refused")));
+}
+
 TEST_F(Verify, JsonHasTheSpecKeysAndPositionsHaveTheirColumns) {
   const json r = simulate_and_verify("keys", {"--path", "grid:0.5", "--bursts", "1"});
   for (const char* key : {"fixes", "cycles", "error_m", "within_1cm", "within_2cm", "rmse_m", "crlb_rmse_m",
