@@ -74,6 +74,23 @@ class Converter {
     return mm;
   }
 
+  // A polygon's vertices in mm, x0, y0, x1, ... appended to `out`; `count` sums the vertices of
+  // every polygon of a kind (`what`), which the robot header indexes in 16 bits. `where` names
+  // the element the count fails on, `vertex_path` the vertices ("...polygon", then "[v]").
+  void polygon_mm(const geometry::Ring& polygon, const std::string& where, const std::string& vertex_path,
+                  const char* what, std::size_t* count, std::vector<std::int32_t>* out) {
+    *count += polygon.size();
+    if (*count > static_cast<std::size_t>(kMaxVertices)) {
+      fail(where, std::string("the ") + what + " have more than " + std::to_string(kMaxVertices) +
+                      " vertices in all, beyond the robot header's 16-bit vertex index");
+    }
+    for (std::size_t v = 0; v < polygon.size(); ++v) {
+      const std::string vp = vertex_path + "[" + std::to_string(v) + "]";
+      out->push_back(coordinate_mm(polygon[v].x, vp, "x"));
+      out->push_back(coordinate_mm(polygon[v].y, vp, "y"));
+    }
+  }
+
  private:
   template <class I>
   static const char* type_name() {
@@ -133,16 +150,7 @@ FirmwareModel build(const geometry::PlanFile& plan, const FirmwareOptions& optio
     rm.id = room.id;
     rm.name = room.name;
     const std::string path = "floorplan.rooms[" + std::to_string(r) + "].polygon";
-    vertices += room.polygon.size();
-    if (vertices > static_cast<std::size_t>(kMaxVertices)) {
-      cv.fail(path, "the rooms have more than " + std::to_string(kMaxVertices) +
-                        " vertices in all, beyond the robot header's 16-bit vertex index");
-    }
-    for (std::size_t v = 0; v < room.polygon.size(); ++v) {
-      const std::string vp = path + "[" + std::to_string(v) + "]";
-      rm.vertices_mm.push_back(cv.coordinate_mm(room.polygon[v].x, vp, "x"));
-      rm.vertices_mm.push_back(cv.coordinate_mm(room.polygon[v].y, vp, "y"));
-    }
+    cv.polygon_mm(room.polygon, path, path, "rooms", &vertices, &rm.vertices_mm);
     model.rooms.push_back(std::move(rm));
   }
   // Openings and obstacles, for the core's hearing model (line of sight through doors, the
@@ -174,16 +182,7 @@ FirmwareModel build(const geometry::PlanFile& plan, const FirmwareOptions& optio
       om.name = o.name;
       om.room = static_cast<std::uint8_t>(r);
       om.height_mm = cv.integer<std::uint16_t>(o.height_m, 1000.0, path + ".height_m", "height_m", "m");
-      obstacle_vertices += o.polygon.size();
-      if (obstacle_vertices > static_cast<std::size_t>(kMaxVertices)) {
-        cv.fail(path, "the obstacles have more than " + std::to_string(kMaxVertices) +
-                          " vertices in all, beyond the robot header's 16-bit vertex index");
-      }
-      for (std::size_t v = 0; v < o.polygon.size(); ++v) {
-        const std::string vp = path + ".polygon[" + std::to_string(v) + "]";
-        om.vertices_mm.push_back(cv.coordinate_mm(o.polygon[v].x, vp, "x"));
-        om.vertices_mm.push_back(cv.coordinate_mm(o.polygon[v].y, vp, "y"));
-      }
+      cv.polygon_mm(o.polygon, path, path + ".polygon", "obstacles", &obstacle_vertices, &om.vertices_mm);
       model.obstacles.push_back(std::move(om));
     }
   }
