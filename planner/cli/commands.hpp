@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "common.hpp"
@@ -22,6 +23,14 @@ struct CommandEntry {
 
 bool register_command(int order, CommandFactory add);
 std::vector<CommandEntry> registered_commands();  // sorted by order
+
+// The PLAN argument and --beacons of the commands that work on a deployment (firmware,
+// simulate, verify); load them with load_plan_or_beacons().
+inline void add_plan_or_beacons(CLI::App* cmd, std::string* plan, std::string* beacons) {
+  cmd->add_option("PLAN", *plan, "sappo-plan v1 file (plan.json); with --beacons, a sappo-floorplan v1 file")
+      ->required();
+  cmd->add_option("--beacons", *beacons, "sappo-beacons v1 file: beacons placed by hand, instead of a plan's");
+}
 
 }  // namespace sappo::cli
 

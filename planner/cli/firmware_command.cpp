@@ -26,10 +26,7 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
       "firmware",
       "Configuration headers for every beacon (beacon_<id>.h, ATmega328) and for the robot "
       "(sappo_deployment.h), plus the localization core (sappo/core/*.hpp) they run with.");
-  cmd->add_option("PLAN", args->plan,
-                  "sappo-plan v1 file (plan.json); with --beacons, a sappo-floorplan v1 file")
-      ->required();
-  cmd->add_option("--beacons", args->beacons, "sappo-beacons v1 file: use it instead of a plan");
+  add_plan_or_beacons(cmd, &args->plan, &args->beacons);
   cmd->add_option("-o,--out", args->out_dir, "output directory (created if missing)")->required();
   cmd->add_option("--channel", args->channel,
                   "nRF24L01 channel 0..125 instead of the one derived from the house (74..81)");

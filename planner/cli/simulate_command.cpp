@@ -49,9 +49,7 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
       "simulate",
       "A synthetic time-of-flight log of the plan's beacons for a robot on a path: the real "
       "transducer geometry, jitter, late detections, wall reflections, lost replies.");
-  cmd->add_option("PLAN", args->plan, "sappo-plan v1 file (plan.json); with --beacons, a sappo-floorplan v1 file")
-      ->required();
-  cmd->add_option("--beacons", args->beacons, "sappo-beacons v1 file: beacons placed by hand, instead of a plan's");
+  add_plan_or_beacons(cmd, &args->plan, &args->beacons);
   cmd->add_option("--path", args->path,
                   "PATH.csv (t_s,x,y,heading_deg), grid:SPACING (stations on a grid, --bursts "
                   "each) or walk:SPEED (a random walk at SPEED m/s for --duration)")

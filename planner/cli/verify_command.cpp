@@ -36,9 +36,7 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
       "verify",
       "Replay a time-of-flight log through the robot's localization core; write positions.csv "
       "and, with the truth, print the error statistics.");
-  cmd->add_option("PLAN", args->plan, "sappo-plan v1 file (plan.json); with --beacons, a sappo-floorplan v1 file")
-      ->required();
-  cmd->add_option("--beacons", args->beacons, "sappo-beacons v1 file: beacons placed by hand, instead of a plan's");
+  add_plan_or_beacons(cmd, &args->plan, &args->beacons);
   cmd->add_option("--log", args->log, "LOG.csv (cycle,t_s,robot,beacon,tof_us,temperature_c)")->required();
   cmd->add_option("--truth", args->truth, "PATH.csv (t_s,x,y,heading_deg): where the robot really was");
 #if SAPPO_WITH_RENDER
