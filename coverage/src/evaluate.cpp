@@ -5,27 +5,6 @@
 #include "sappo/coverage/coverage.hpp"
 
 namespace sappo::coverage {
-namespace {
-
-// HDOP = sqrt(trace((HᵀH)⁻¹)) with rows ((x − x_b)/s, (y − y_b)/s) (SPEC §3).
-double hdop_at(Vec2 p, std::span<const Beacon> beacons, const int* hearing, int n, double ze) {
-  double a = 0.0, b = 0.0, c = 0.0;
-  for (int k = 0; k < n; ++k) {
-    const Beacon& bc = beacons[static_cast<std::size_t>(hearing[k])];
-    const double dx = p.x - bc.x, dy = p.y - bc.y, dz = bc.z - ze;
-    const double s2 = dx * dx + dy * dy + dz * dz;
-    if (s2 <= 0.0) return std::numeric_limits<double>::infinity();
-    a += dx * dx / s2;
-    b += dx * dy / s2;
-    c += dy * dy / s2;
-  }
-  const double det = a * c - b * b;
-  // Relative test: collinear geometry leaves det at rounding level of (a + c)².
-  if (!(det > 1e-12 * (a + c) * (a + c))) return std::numeric_limits<double>::infinity();
-  return std::sqrt((a + c) / det);
-}
-
-}  // namespace
 
 bool CoverageOptions::IsValid(std::string* error) const {
   if (!(cell_m >= 0.001 && cell_m <= 1.0)) {

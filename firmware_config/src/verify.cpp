@@ -203,19 +203,10 @@ Verification evaluate_fixes(const geometry::PlanFile& plan, const coverage::Scen
     if (!f.usable()) continue;
     const double error = std::hypot(f.x - at.x, f.y - at.y);
     v.errors[i] = error;
-    // Cramér–Rao at the true position for the beacons this fix used (SPEC §3's HDOP).
-    double a = 0, b = 0, c = 0;
-    for (int k : f.beacons) {
-      const auto& bc = plan.beacons[static_cast<std::size_t>(k)];
-      const double dx = at.x - bc.x, dy = at.y - bc.y, dz = bc.z - ze;
-      const double s2 = dx * dx + dy * dy + dz * dz;
-      a += dx * dx / s2;
-      b += dx * dy / s2;
-      c += dy * dy / s2;
-    }
-    const double det = a * c - b * b;
-    const double variance = det > 1e-12 ? sigma * sigma * (a + c) / det : kNaN;
-    const Sample sample{error, std::isfinite(variance) ? variance : 0.0};
+    // Cramér–Rao at the true position for the beacons this fix used: (σ·HDOP)², SPEC §3.
+    const double hdop = coverage::hdop_at({at.x, at.y}, plan.beacons, f.beacons.data(),
+                                          static_cast<int>(f.beacons.size()), ze);
+    const Sample sample{error, std::isfinite(hdop) ? sigma * sigma * hdop * hdop : 0.0};
     all.push_back(sample);
     if (v.truth_localizable[i]) localizable.push_back(sample);
     if (v.truth_localizable[i] && f.settled) settled.push_back(sample);

@@ -78,18 +78,8 @@ RoomScore RoomEvaluator::score(std::span<const Beacon> beacons) {
     const int i = static_cast<int>(cell % static_cast<std::uint32_t>(grid_.nx));
     const int j = static_cast<int>(cell / static_cast<std::uint32_t>(grid_.nx));
     const coverage::Vec2 p = grid_.centre(i, j);
-    double a = 0, bxy = 0, c = 0;
-    for (int k = 0; k < n; ++k) {
-      const Beacon& bc = beacons[static_cast<std::size_t>(hearing[static_cast<std::size_t>(k)])];
-      const double dx = p.x - bc.x, dy = p.y - bc.y, dz = bc.z - ze;
-      const double s2 = dx * dx + dy * dy + dz * dz;
-      a += dx * dx / s2;
-      bxy += dx * dy / s2;
-      c += dy * dy / s2;
-    }
-    const double det = a * c - bxy * bxy;
-    if (!(det > 1e-12 * (a + c) * (a + c))) continue;
-    const double hdop = std::sqrt((a + c) / det);
+    const double hdop = coverage::hdop_at(p, beacons, hearing.data(), n, ze);
+    if (!std::isfinite(hdop)) continue;
     // Mirror ambiguity within the room, as in the full engine (docs/spec.md §3).
     bool ambiguous = false;
     const Beacon& b0 = beacons[static_cast<std::size_t>(hearing[0])];

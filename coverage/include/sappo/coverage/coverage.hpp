@@ -3,7 +3,9 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -92,6 +94,26 @@ CoverageReport evaluate(const Scene& scene, std::span<const Beacon> beacons,
 // SPEC §7 JSON (stable key order) and a readable table.
 std::string to_json(const CoverageReport& report);
 std::string to_text(const CoverageReport& report);
+
+// HDOP at p (SPEC §3) for the n beacons hearing[0..n) of `beacons`, the emitter at height ze:
+// sqrt(trace((HᵀH)⁻¹)) with rows ((x − x_b)/s, (y − y_b)/s), s the slant range; +inf where
+// the geometry is singular. Inline: the planner calls it for every cell it scores.
+inline double hdop_at(Vec2 p, std::span<const Beacon> beacons, const int* hearing, int n, double ze) {
+  double a = 0.0, b = 0.0, c = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const Beacon& bc = beacons[static_cast<std::size_t>(hearing[k])];
+    const double dx = p.x - bc.x, dy = p.y - bc.y, dz = bc.z - ze;
+    const double s2 = dx * dx + dy * dy + dz * dz;
+    if (s2 <= 0.0) return std::numeric_limits<double>::infinity();
+    a += dx * dx / s2;
+    b += dx * dy / s2;
+    c += dy * dy / s2;
+  }
+  const double det = a * c - b * b;
+  // Relative test: collinear geometry leaves det at rounding level of (a + c)².
+  if (!(det > 1e-12 * (a + c) * (a + c))) return std::numeric_limits<double>::infinity();
+  return std::sqrt((a + c) / det);
+}
 
 // Nearest-rank percentile of unsorted values (p in [0, 100]); values are reordered.
 double percentile(std::vector<double>& values, double p);
