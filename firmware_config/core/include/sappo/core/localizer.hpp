@@ -386,8 +386,6 @@ class Localizer {
     int raw_next = 0;
     RangeTracker<T> tracker;
     int gated_in_row = 0;  // readings the gate rejected in a row
-    bool restarted = false;
-    T restart_value = T(0);
     int filtered = 0;      // readings through the filter since it (re)started
   };
 
@@ -414,8 +412,10 @@ class Localizer {
     }
   }
 
-  // The range gate (see LocalizerOptions): false rejects the reading. Keeps the tracker.
-  bool pass_gate(BeaconState& s, T horizontal, T t_s) {
+  // The range gate (see LocalizerOptions): false rejects the reading. Keeps the tracker; a
+  // restart replaces *reading by the value the tracker restarts from.
+  bool pass_gate(BeaconState& s, T* reading, T t_s) {
+    const T horizontal = *reading;
     if (s.tracker.count() == 0) {
       s.tracker.start(horizontal, t_s);
       return true;
@@ -440,8 +440,7 @@ class Localizer {
         s.filtered = 0;
         s.tracker.start(median, t_s);
         s.gated_in_row = 0;
-        s.restart_value = median;
-        s.restarted = true;
+        *reading = median;
         return true;
       }
     }
@@ -500,16 +499,12 @@ class Localizer {
       if (predicted2 > hi * hi || (lo > T(0) && predicted2 < lo * lo)) return ReadingStatus::kGated;
     }
     if (s.has_reading && t_s - s.last_reading_s > options_.filter_reset_s) reset_filter(s);
-    const T since = s.has_reading && t_s > s.last_reading_s ? t_s - s.last_reading_s : T(0);
     s.has_reading = true;
     s.last_reading_s = t_s;
     s.raw[s.raw_next] = horizontal;
     s.raw_next = (s.raw_next + 1) % 3;
     if (s.raw_count < 3) ++s.raw_count;
-    (void)since;
-    s.restarted = false;
-    if (!pass_gate(s, horizontal, t_s)) return ReadingStatus::kGated;
-    if (s.restarted) horizontal = s.restart_value;
+    if (!pass_gate(s, &horizontal, t_s)) return ReadingStatus::kGated;
     if (options_.filter == RangeFilter::kTrack) {
       horizontal = s.tracker.value();
       if (s.filtered < settle_) ++s.filtered;
