@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <utility>
 
 #include "commands.hpp"
 #include "sappo/firmware_config/verify.hpp"
@@ -78,11 +79,15 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
     options.track_beta = args->track_beta;
     std::string error;
     if (!options.IsValid(&error)) {
+      // VerifyOptions names its field; the user typed the flag.
+      static const std::pair<const char*, const char*> kFlagOf[] = {
+          {"max_speed_mps", "--max-speed"}, {"window", "--window"},           {"ema_alpha", "--ema-alpha"},
+          {"kalman_q_m2", "--kalman-q"},    {"track_alpha", "--track-alpha"}, {"track_beta", "--track-beta"}};
       const std::string field = error.substr(0, error.find(':'));
-      const std::string flag = field == "max_speed_mps" ? "--max-speed" : field == "kalman_q_m2" ? "--kalman-q"
-                               : field == "ema_alpha" ? "--ema-alpha"
-                               : field == "track_alpha" ? "--track-alpha" : field == "track_beta" ? "--track-beta"
-                               : "--window";
+      std::string flag = field;
+      for (const auto& [name, option] : kFlagOf) {
+        if (field == name) flag = option;
+      }
       throw UsageError(flag + error.substr(error.find(':')));
     }
 #if SAPPO_WITH_RENDER
