@@ -391,15 +391,20 @@ class Localizer {
 
   void reset_filter(BeaconState& s) {
     s.has_reading = false;
+    restart_smoothing(s);
+    s.raw_count = 0;
+    s.raw_next = 0;
+    s.gated_in_row = 0;
+    s.tracker.reset();
+  }
+
+  // Empties the range filters: nothing averaged, nothing settled.
+  static void restart_smoothing(BeaconState& s) {
     s.moving_average.reset();
     s.moving_median.reset();
     s.ema.reset();
     s.kalman.reset();
-    s.raw_count = 0;
-    s.raw_next = 0;
-    s.gated_in_row = 0;
     s.filtered = 0;
-    s.tracker.reset();
   }
 
   T filter_update(BeaconState& s, T x) {
@@ -433,11 +438,7 @@ class Localizer {
         // that is wrong (the robot turned, or it started on a bad reading). Start again from
         // the median of the last three.
         const T median = s.raw_count >= 3 ? median3(s.raw) : horizontal;
-        s.moving_average.reset();
-        s.moving_median.reset();
-        s.ema.reset();
-        s.kalman.reset();
-        s.filtered = 0;
+        restart_smoothing(s);
         s.tracker.start(median, t_s);
         s.gated_in_row = 0;
         *reading = median;
