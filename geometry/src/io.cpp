@@ -239,8 +239,9 @@ void check_unique_ids(const Node& array, const std::vector<T>& items, F id_of, c
 }
 
 FloorPlan read_floorplan(const Node& root) {
-  root.expect_object({"format", "version", "name", "rooms", "openings", "outlets", "system"});
+  // The format first: a file of another kind gets that one message, not its keys' warnings.
   check_format(root, "sappo-floorplan");
+  root.expect_object({"format", "version", "name", "rooms", "openings", "outlets", "system"});
   FloorPlan plan;
   plan.name = root.find("name") ? root.at("name").string() : std::string("Floor plan");
   if (auto system = root.find("system")) plan.system = read_system(*system);
@@ -394,17 +395,17 @@ Loaded<FloorPlan> load_floorplan(const std::string& path) {
 Loaded<std::vector<Beacon>> parse_beacons(std::string_view text, const std::string& source,
                                           const FloorPlan& plan) {
   return run_loader<std::vector<Beacon>>(text, source, [&](const Node& root) {
-    root.expect_object({"format", "version", "beacons"});
     check_format(root, "sappo-beacons");
+    root.expect_object({"format", "version", "beacons"});
     return read_beacon_array(root.at("beacons"), plan);
   });
 }
 
 Loaded<PlanFile> parse_plan(std::string_view text, const std::string& source) {
   auto out = run_loader<PlanFile>(text, source, [&](const Node& root) {
+    check_format(root, "sappo-plan");
     root.expect_object({"format", "version", "tool_version", "floorplan_file", "floorplan",
                         "settings", "beacons", "coverage", "rooms", "doorways"});
-    check_format(root, "sappo-plan");
     PlanFile plan;
     plan.floorplan = read_floorplan(root.at("floorplan"));
     plan.floorplan.source = source;

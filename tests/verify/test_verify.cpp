@@ -153,6 +153,7 @@ TEST_F(Verify, AFloorPlanWithBeaconsPlacedByHandWorksLikeTheirPlan) {
   r = run_sappo({"verify", plan(), "--beacons", beacons, "--log", path("byhand.csv"), "-o", path("refused")});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("must be \"sappo-floorplan\""), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;  // not the plan's keys, one by one
   EXPECT_FALSE(fs::exists(path("refused")));
 }
 
