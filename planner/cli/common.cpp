@@ -151,6 +151,19 @@ std::vector<geometry::Beacon> load_beacons_or_builtin(const std::string& path,
   return take(geometry::load_beacons(path, plan));
 }
 
+std::pair<geometry::FloorPlan, std::vector<geometry::Beacon>> load_house_and_beacons(
+    const std::string& command, const std::string& floorplan_path, const std::string& beacons_path) {
+  if (!floorplan_path.empty() && beacons_path.empty()) {
+    throw UsageError(command + ": --beacons BEACONS is required with a floor plan");
+  }
+  if (floorplan_path.empty() && !beacons_path.empty()) {
+    throw UsageError(command + ": --beacons needs the FLOORPLAN they belong to");
+  }
+  auto plan = load_floorplan_or_builtin(floorplan_path);
+  auto beacons = load_beacons_or_builtin(beacons_path, plan);
+  return {std::move(plan), std::move(beacons)};
+}
+
 geometry::PlanFile load_plan_file(const std::string& path) { return take(geometry::load_plan(path)); }
 
 geometry::PlanFile load_plan_or_beacons(const std::string& path, const std::string& beacons_path) {

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sappo/geometry/io.hpp"
@@ -26,6 +27,10 @@ struct GlobalOptions {
 geometry::FloorPlan load_floorplan_or_builtin(const std::string& path);
 std::vector<geometry::Beacon> load_beacons_or_builtin(const std::string& path,
                                                       const geometry::FloorPlan& plan);
+// FLOORPLAN and --beacons together, or neither (the built-in house with its example beacons):
+// the pair `command` (coverage, render) works on. One without the other is a usage error.
+std::pair<geometry::FloorPlan, std::vector<geometry::Beacon>> load_house_and_beacons(
+    const std::string& command, const std::string& floorplan_path, const std::string& beacons_path);
 // Loads a sappo-plan file the same way.
 geometry::PlanFile load_plan_file(const std::string& path);
 // What the firmware, simulate and verify commands work on: a sappo-plan file, or (when

@@ -32,14 +32,7 @@ Runner add_coverage_command(CLI::App& app, const GlobalOptions& /*global*/) {
     options.cell_m = args->cell_m;
     std::string error;
     if (!options.IsValid(&error)) throw UsageError("--cell: " + error.substr(error.find(':') + 2));
-    if (!args->floorplan.empty() && args->beacons.empty()) {
-      throw UsageError("coverage: --beacons BEACONS is required with a floor plan");
-    }
-    if (args->floorplan.empty() && !args->beacons.empty()) {
-      throw UsageError("coverage: --beacons needs the FLOORPLAN they belong to");
-    }
-    auto plan = load_floorplan_or_builtin(args->floorplan);
-    const auto beacons = load_beacons_or_builtin(args->beacons, plan);
+    auto [plan, beacons] = load_house_and_beacons("coverage", args->floorplan, args->beacons);
     const coverage::Scene scene(std::move(plan));
     const auto report = coverage::evaluate(scene, beacons, options);
     std::cout << (args->json ? coverage::to_json(report) : coverage::to_text(report));

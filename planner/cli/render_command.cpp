@@ -96,14 +96,7 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
       }
     }
 
-    if (!args->floorplan.empty() && args->beacons.empty()) {
-      throw UsageError("render: --beacons BEACONS is required with a floor plan");
-    }
-    if (args->floorplan.empty() && !args->beacons.empty()) {
-      throw UsageError("render: --beacons needs the FLOORPLAN they belong to");
-    }
-    auto plan = load_floorplan_or_builtin(args->floorplan);
-    const auto beacons = load_beacons_or_builtin(args->beacons, plan);
+    auto [plan, beacons] = load_house_and_beacons("render", args->floorplan, args->beacons);
     Progress progress(global, "render");
     progress.update(0.0, "coverage");
     const coverage::Scene scene(std::move(plan));
