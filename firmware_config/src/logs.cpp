@@ -97,6 +97,18 @@ Loaded<T> load_with(const std::string& path, F parse) {
   return parse(*text);
 }
 
+// A data row's fields: an empty line, or a row without the header's `count` fields, is refused.
+std::vector<std::string_view> row_fields(std::size_t line, std::string_view content, std::size_t count,
+                                         std::string_view header) {
+  if (content.empty()) throw LineError{line, "empty line"};
+  auto f = fields_of(content);
+  if (f.size() != count) {
+    throw LineError{line, "expected " + std::to_string(count) + " fields (" + std::string(header) + "), got " +
+                              std::to_string(f.size())};
+  }
+  return f;
+}
+
 std::string fixed(double v, int decimals) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
@@ -122,11 +134,7 @@ Loaded<std::vector<LogRow>> parse_log(std::string_view text, const std::string& 
     std::optional<LogRow> previous;
     for (std::size_t k = 1; k < lines.size(); ++k) {
       const auto& [line, content] = lines[k];
-      if (content.empty()) throw LineError{line, "empty line"};
-      const auto f = fields_of(content);
-      if (f.size() != 6) {
-        throw LineError{line, "expected 6 fields (" + std::string(kLogHeader) + "), got " + std::to_string(f.size())};
-      }
+      const auto f = row_fields(line, content, 6, kLogHeader);
       LogRow r;
       r.cycle = integer(f[0], "cycle", line);
       if (r.cycle < 0) throw LineError{line, "cycle: must be >= 0"};
@@ -183,11 +191,7 @@ Loaded<std::vector<PathPoint>> parse_path(std::string_view text, const std::stri
     std::vector<PathPoint> path;
     for (std::size_t k = 1; k < lines.size(); ++k) {
       const auto& [line, content] = lines[k];
-      if (content.empty()) throw LineError{line, "empty line"};
-      const auto f = fields_of(content);
-      if (f.size() != 4) {
-        throw LineError{line, "expected 4 fields (" + std::string(kPathHeader) + "), got " + std::to_string(f.size())};
-      }
+      const auto f = row_fields(line, content, 4, kPathHeader);
       PathPoint p{number(f[0], "t_s", line), number(f[1], "x", line), number(f[2], "y", line),
                   number(f[3], "heading_deg", line)};
       if (!path.empty() && !(p.t_s > path.back().t_s)) {
