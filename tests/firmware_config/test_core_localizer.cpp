@@ -420,6 +420,38 @@ TEST(Localizer, ALateReadingInsideTheGateMovesTheTrackerLittle) {
   }
 }
 
+TEST(Localizer, LateReadingsTheRangeGateCatchesDoNotForgetTheFixOrTheFilters) {
+  // Two beacons, a robot standing still, the track filter settled. Then beacon 1 falls silent
+  // and beacon 0 answers late, twice in every three cycles: the range gate rejects those
+  // readings (kOffTrack) and no cycle gives a fix. That says nothing against the last fix or
+  // the other filters: once beacon 1 is back, the fix is usable and settled at once.
+  const auto s = seed_room<double>();
+  LocalizerOptions<double> options;
+  options.filter = RangeFilter::kTrack;
+  Localizer<double> loc(s.deployment, options);
+  const auto both = s.readings({0, 1}, 5.0, 2.0);
+  double t = 0.0;
+  Fix<double> fix;
+  for (int k = 0; k < 8; ++k, t += 0.03) fix = run(loc, both, t);
+  ASSERT_TRUE(fix.usable() && fix.settled);
+  auto late = s.readings({0}, 5.0, 2.0);
+  late[0].tof_us += 5 * 25.0;  // five carrier cycles, 43 mm
+  const auto alone = s.readings({0}, 5.0, 2.0);
+  for (int k = 0; k < 12; ++k, t += 0.03) {
+    fix = run(loc, k % 3 == 2 ? alone : late, t);
+    EXPECT_FALSE(fix.usable());
+    if (k % 3 != 2) {
+      EXPECT_EQ(fix.reading_status[0], ReadingStatus::kOffTrack);
+    }
+  }
+  ASSERT_TRUE(loc.has_fix());
+  const auto back = run(loc, both, t);
+  EXPECT_TRUE(back.usable());
+  EXPECT_TRUE(back.settled);
+  EXPECT_NEAR(back.position.x, 5.0, 0.01);
+  EXPECT_NEAR(back.position.y, 2.0, 0.01);
+}
+
 TEST(Localizer, KnownHeadingUsesEachEmittersModifiedApothem) {
   auto s = seed_room<double>();
   s.deployment.ring = RingGeometry<double>{12, 0.045, 0.04};  // halves 4 cm apart

@@ -45,8 +45,9 @@ struct LocalizerOptions {
   T max_speed_mps = T(1);
   T gate_margin_m = T(0.05);
   T fix_expiry_s = T(1);
-  // After this many cycles in a row that gated readings and produced no usable fix, the last
-  // fix is forgotten (it was probably wrong) and the next readings are taken ungated.
+  // After this many cycles in a row that gated readings (kGated: against the last fix, not the
+  // range gate's kOffTrack) and produced no usable fix, the last fix is forgotten (it was
+  // probably wrong) and the next readings are taken ungated.
   int reset_after_rejected_cycles = 5;
   // A fix whose HDOP exceeds this (the beacons nearly in line with the robot) is reported as
   // kPoorGeometry: its position stays in the Fix, but it is not usable and gates nothing.
@@ -80,7 +81,7 @@ struct LocalizerOptions {
   // Range gate (any filter, or none): each beacon's range is tracked (alpha-beta on range and
   // rate); once the tracker has gate_after readings, a reading later than its prediction by
   // more than gate_late_sigmas·σ, or earlier by more than gate_early_sigmas·σ, is rejected
-  // (kGated): a late detection or an echo. After gate_restart_after rejections in a row the
+  // (kOffTrack): a late detection or an echo. After gate_restart_after rejections in a row the
   // readings agree with each other and not with the tracker, so it (and the filter) restarts
   // from the median of the last three. 0 sigmas: no gate. A reading the gate lets through
   // moves the tracker as if it were at most track_late_clip_sigmas·σ later than predicted:
@@ -195,6 +196,7 @@ enum class ReadingStatus : uint8_t {
   kBelowHeight,    // slant shorter than the height difference
   kGated,          // farther from the last fix than the robot can have moved
   kInconsistent,   // longer than the other readings allow: an echo or a late detection
+  kOffTrack,       // too far from its beacon's range track: a late detection or an echo
 };
 
 template <class T, class L = DefaultLimits>
@@ -505,7 +507,7 @@ class Localizer {
     s.raw[s.raw_next] = horizontal;
     s.raw_next = (s.raw_next + 1) % 3;
     if (s.raw_count < 3) ++s.raw_count;
-    if (!pass_gate(s, &horizontal, t_s)) return ReadingStatus::kGated;
+    if (!pass_gate(s, &horizontal, t_s)) return ReadingStatus::kOffTrack;
     if (options_.filter == RangeFilter::kTrack) {
       horizontal = s.tracker.value();
       if (s.filtered < settle_) ++s.filtered;
