@@ -239,6 +239,10 @@ struct Walkable {
   }
 };
 
+// The random walk's robot: how hard it speeds up and brakes, and how fast it turns on the spot.
+constexpr double kWalkAccel = 0.5;           // m/s²
+constexpr double kWalkTurnRate = kPi / 2.0;  // rad/s, 90°/s
+
 Walkable walkable(const coverage::Scene& scene, double cell) {
   std::vector<geometry::Region> parts;
   for (std::size_t r = 0; r < scene.room_count(); ++r) parts.push_back(scene.navigable(r));
@@ -291,19 +295,63 @@ Trajectory random_walk(const coverage::Scene& scene, double speed, double durati
   const std::size_t start = cells[static_cast<std::size_t>(rng.uniform() * static_cast<double>(cells.size()))];
   Vec2 p = w.grid.centre(static_cast<int>(start % static_cast<std::size_t>(w.grid.nx)),
                          static_cast<int>(start / static_cast<std::size_t>(w.grid.nx)));
-  double heading = 2.0 * kPi * rng.uniform();
   const double dt = 0.1;
+  // Whether the robot can drive `distance` straight ahead from p on `heading`.
+  auto clear = [&](double heading, double distance) {
+    const Vec2 u{std::cos(heading), std::sin(heading)};
+    for (double s = std::min(0.01, distance);; s = std::min(s + 0.01, distance)) {
+      const Vec2 q = p + s * u;
+      if (!w.at(q) || scene.wall_between(p, q, 0.0)) return false;
+      if (s >= distance) return true;
+    }
+  };
+  // A robot drives like one: it speeds up and slows down at kWalkAccel, and where a wall or a
+  // doorway's post comes within its stopping distance it brakes, stops, turns on the spot at
+  // kWalkTurnRate to a new heading with room ahead, and drives off.
+  auto new_heading = [&](double current) {
+    for (int attempt = 0; attempt < 64; ++attempt) {
+      const double h = 2.0 * kPi * rng.uniform();
+      if (clear(h, attempt < 48 ? 0.3 : speed * dt)) return h;
+    }
+    return current + kPi;
+  };
+  double heading = new_heading(0.0);
+  double v = 0.0;
+  double target = heading;
+  bool turning = false;
   for (double t = 0.0; t <= duration + 1e-9; t += dt) {
     tr.path.push_back({t, p.x, p.y, geometry::rad_to_deg(heading)});
-    // Wander: a random turn rate of about 30°/s; at a wall or a doorway's post, a new heading.
-    heading += 0.5 * std::sqrt(dt) * rng.normal();
-    for (int attempt = 0; attempt < 32; ++attempt) {
-      const Vec2 next = p + (speed * dt) * Vec2{std::cos(heading), std::sin(heading)};
-      if (w.at(next) && !scene.wall_between(p, next, 0.0)) {
-        p = next;
-        break;
-      }
-      heading = 2.0 * kPi * rng.uniform();
+    if (turning) {
+      const double left = std::remainder(target - heading, 2.0 * kPi);
+      const double step = kWalkTurnRate * dt;
+      heading = std::abs(left) <= step ? target : heading + std::copysign(step, left);
+      turning = heading != target;
+      continue;
+    }
+    // Wander: a random turn rate of about 30°/s while driving, unless it steers at a wall
+    // closer than the stopping distance (then straight on, braking if need be). The room
+    // needed: the next step at the higher speed, and braking from there.
+    const double up = std::min(v + kWalkAccel * dt, speed);
+    const double ahead = up * dt + up * up / (2.0 * kWalkAccel) + 0.01;
+    double h = v > 0.0 ? heading + 0.5 * std::sqrt(dt) * rng.normal() : heading;
+    bool room = clear(h, ahead);
+    if (!room) {
+      h = heading;
+      room = clear(h, ahead);
+    }
+    double v_next = room ? up : v - kWalkAccel * dt;
+    if (v_next < 1e-9) v_next = 0.0;  // stopped (not a rounding residue of a speed)
+    const Vec2 next = p + (v_next * dt) * Vec2{std::cos(h), std::sin(h)};
+    if (v_next > 0.0 && w.at(next) && !scene.wall_between(p, next, 0.0)) {
+      p = next;
+      heading = h;
+      v = v_next;
+    } else {
+      v = 0.0;
+    }
+    if (v == 0.0) {
+      target = new_heading(heading);
+      turning = true;
     }
   }
   return tr;

@@ -15,6 +15,7 @@
 #include "plans.hpp"
 #include "support.hpp"
 #include "sappo/coverage/scene.hpp"
+#include "sappo/firmware_config/simulate.hpp"
 #include "sappo/geometry/plan_file.hpp"
 
 namespace sappo::test {
@@ -117,6 +118,37 @@ TEST_F(Verify, SeedDefaultsAlongAWalkCostLittleOverJitterAlone) {
   EXPECT_LE(t["error_m"]["p50"].get<double>(), 0.8 * a["error_m"]["p50"].get<double>()) << t.dump();
   EXPECT_LE(t["error_m"]["p99"].get<double>(), 0.03) << t.dump();
   EXPECT_LE(t["error_m"]["max"].get<double>(), 0.08) << t.dump();
+}
+
+TEST(RandomWalk, DrivesLikeARobotBrakingAndTurningOnTheSpotAtWalls) {
+  // walk:V: never faster than V, speeding up and braking at no more than 0.5 m/s², turning
+  // only on the spot at 90°/s or while driving (the wander), never through a wall, and it
+  // gets around: it stops at walls and drives off again.
+  const geometry::PlanFile p = example_plan();
+  const coverage::Scene scene(p.floorplan);
+  const auto walk = firmware_config::random_walk(scene, 0.3, 300.0, 3);
+  ASSERT_GT(walk.path.size(), 2900u);
+  double distance = 0.0, previous_speed = 0.0;
+  int stops = 0;
+  for (std::size_t i = 1; i < walk.path.size(); ++i) {
+    const auto& a = walk.path[i - 1];
+    const auto& b = walk.path[i];
+    const double dt = b.t_s - a.t_s;
+    const double step = std::hypot(b.x - a.x, b.y - a.y);
+    const double speed = step / dt;
+    EXPECT_LE(speed, 0.3 + 1e-9) << "at " << b.t_s;
+    EXPECT_LE(std::abs(speed - previous_speed), 0.5 * dt + 1e-9) << "at " << b.t_s << " " << speed << " " << previous_speed;
+    EXPECT_FALSE(scene.wall_between({a.x, a.y}, {b.x, b.y}, 0.0)) << "at " << b.t_s;
+    const double turn = std::abs(std::remainder(b.heading_deg - a.heading_deg, 360.0));
+    if (step < 1e-12) {
+      EXPECT_LE(turn, 90.0 * dt + 1e-6) << "at " << b.t_s << " " << turn << " " << previous_speed;
+    }
+    stops += previous_speed > 0.0 && step < 1e-12;
+    distance += step;
+    previous_speed = speed;
+  }
+  EXPECT_GT(distance, 50.0);
+  EXPECT_GT(stops, 10);
 }
 
 TEST_F(Verify, SimulateIsReproducibleBySeed) {

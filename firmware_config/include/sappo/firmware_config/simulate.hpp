@@ -67,7 +67,8 @@ Simulation simulate(const coverage::Scene& scene, const geometry::PlanFile& plan
 
 // Generated trajectories over a house. `grid_stations`: one station at the centre of every
 // navigable cell of a `spacing` grid, heading random. `random_walk`: from a random navigable
-// point at `speed_mps` for `duration_s`, turning smoothly, through open doors, never closer
+// point at up to `speed_mps` for `duration_s`, driven like a robot (it wanders, brakes at
+// walls at 0.5 m/s², turns on the spot at 90°/s, drives off), through open doors, never closer
 // to a wall or furniture than the robot's radius.
 Trajectory grid_stations(const coverage::Scene& scene, double spacing_m, int bursts, std::uint64_t seed);
 Trajectory random_walk(const coverage::Scene& scene, double speed_mps, double duration_s, std::uint64_t seed);
