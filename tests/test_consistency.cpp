@@ -3,6 +3,7 @@
 
 #include <random>
 
+#include "sappo/coverage/coverage.hpp"
 #include "support.hpp"
 
 namespace sappo::test {
@@ -60,6 +61,31 @@ TEST(Consistency, RotatedHouseRegionsMatchRayCasting) {
   const Motion m{37.0, true, {5.0, -2.0}};
   const FloorPlan turned = moved(house, m);
   check_plan(turned, moved(example_beacons(house), m, turned), 2000);
+}
+
+TEST(Consistency, PointCoverageAgreesWithTheGridAtCellCentres) {
+  // coverage_at() evaluates SPEC §3 at a point by ray casting; the grid evaluates it at cell
+  // centres from the exact regions. They may differ only within a hair of a region's edge.
+  const FloorPlan house = example_house();
+  const auto beacons = example_beacons(house);
+  const Scene scene(house);
+  const auto exact = coverage::exact_coverage(scene, beacons);
+  const auto grid = coverage::coverage_grid(scene, beacons, exact.beacon_regions, 0.02);
+  int compared = 0, localizable = 0, mismatches = 0;
+  for (int j = 0; j < grid.grid.ny; j += 5) {
+    for (int i = 0; i < grid.grid.nx; i += 5) {
+      const std::size_t cell = grid.grid.index(i, j);
+      if (grid.room[cell] < 0) continue;
+      const auto at = coverage::coverage_at(scene, beacons, grid.grid.centre(i, j));
+      const bool by_grid = grid.localizable[cell] && grid.navigable[cell];
+      ++compared;
+      localizable += at.localizable;
+      mismatches += at.localizable != by_grid || at.count != grid.count[cell];
+    }
+  }
+  EXPECT_GT(compared, 3000);
+  EXPECT_GT(localizable, compared / 4);
+  EXPECT_LE(mismatches, compared / 500) << mismatches << " of " << compared;
 }
 
 }  // namespace

@@ -80,30 +80,12 @@ CoverageGrid coverage_grid(const Scene& scene, std::span<const Beacon> beacons,
       const Vec2 p = g.grid.centre(i, j);
       const double h = hdop_at(p, beacons, hearing.data(), n, ze);
       g.hdop[cell] = static_cast<float>(h);
-      // Mirror ambiguity (SPEC §3): every hearing beacon on one line (always so for two),
-      // and the mirror image of p across it navigable and heard by all of them.
-      const Beacon& b0 = beacons[static_cast<std::size_t>(hearing[0])];
-      const Beacon& b1 = beacons[static_cast<std::size_t>(hearing[1])];
-      const Vec2 u0 = b0.position(), d = b1.position() - u0;
-      const double len = geometry::norm(d);
       bool ambiguous = false;
-      if (len > 1e-9) {
-        const Vec2 u = (1.0 / len) * d;
-        bool collinear = true;
-        for (int k = 2; k < n && collinear; ++k) {
-          const Vec2 q = beacons[static_cast<std::size_t>(hearing[k])].position();
-          collinear = std::abs(geometry::cross(u, q - u0)) <= 1e-6;
-        }
-        if (collinear) {
-          const Vec2 rel = p - u0;
-          const Vec2 mirror = u0 + (2.0 * geometry::dot(rel, u)) * u - rel;
-          if (geometry::distance(mirror, p) > 1e-9) {
-            if (auto m = g.grid.cell_of(mirror); m && g.navigable[*m]) {
-              ambiguous = true;
-              for (int k = 0; k < n && ambiguous; ++k) {
-                ambiguous = masks[static_cast<std::size_t>(hearing[k])].test(*m);
-              }
-            }
+      if (const auto mirror = mirror_image(p, beacons, hearing.data(), n)) {
+        if (auto m = g.grid.cell_of(*mirror); m && g.navigable[*m]) {
+          ambiguous = true;
+          for (int k = 0; k < n && ambiguous; ++k) {
+            ambiguous = masks[static_cast<std::size_t>(hearing[k])].test(*m);
           }
         }
       }
@@ -112,6 +94,46 @@ CoverageGrid coverage_grid(const Scene& scene, std::span<const Beacon> beacons,
     }
   }
   return g;
+}
+
+std::optional<Vec2> mirror_image(Vec2 p, std::span<const Beacon> beacons, const int* hearing, int n) {
+  if (n < 2) return std::nullopt;
+  const Vec2 u0 = beacons[static_cast<std::size_t>(hearing[0])].position();
+  const Vec2 d = beacons[static_cast<std::size_t>(hearing[1])].position() - u0;
+  const double len = geometry::norm(d);
+  if (!(len > 1e-9)) return std::nullopt;
+  const Vec2 u = (1.0 / len) * d;
+  for (int k = 2; k < n; ++k) {
+    const Vec2 q = beacons[static_cast<std::size_t>(hearing[k])].position();
+    if (std::abs(geometry::cross(u, q - u0)) > 1e-6) return std::nullopt;
+  }
+  const Vec2 rel = p - u0;
+  const Vec2 mirror = u0 + (2.0 * geometry::dot(rel, u)) * u - rel;
+  if (!(geometry::distance(mirror, p) > 1e-9)) return std::nullopt;
+  return mirror;
+}
+
+PointCoverage coverage_at(const Scene& scene, std::span<const Beacon> beacons, Vec2 p) {
+  PointCoverage c;
+  auto navigable = [&](Vec2 q) {
+    for (std::size_t r = 0; r < scene.room_count(); ++r) {
+      if (scene.navigable(r).contains(q)) return true;
+    }
+    return false;
+  };
+  std::vector<int> hearing;
+  for (std::size_t b = 0; b < beacons.size(); ++b) {
+    if (scene.hears(beacons[b], p)) hearing.push_back(static_cast<int>(b));
+  }
+  c.count = static_cast<int>(hearing.size());
+  if (c.count < 2) return c;
+  c.hdop = hdop_at(p, beacons, hearing.data(), c.count, scene.system().emitter_height_m);
+  if (const auto mirror = mirror_image(p, beacons, hearing.data(), c.count); mirror && navigable(*mirror)) {
+    c.ambiguous = true;
+    for (int b : hearing) c.ambiguous = c.ambiguous && scene.hears(beacons[static_cast<std::size_t>(b)], *mirror);
+  }
+  c.localizable = navigable(p) && !c.ambiguous && c.hdop <= scene.system().hdop_max;
+  return c;
 }
 
 double percentile(std::vector<double>& values, double p) {

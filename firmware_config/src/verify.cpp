@@ -175,6 +175,29 @@ std::vector<FixRecord> replay(const geometry::PlanFile& plan, const std::vector<
   return out;
 }
 
+namespace {
+
+// Whether the plan localizes p, in cell: the grid's verdict of the cell's centre, except near
+// the edge of the localizable area (a neighbouring cell differs), where a point a centimetre
+// from the centre may lie on the other side: there, SPEC §3 decides at p itself.
+bool plan_localizes(const geometry::PlanFile& plan, const coverage::Scene& scene,
+                    const coverage::CoverageGrid& grid, geometry::Vec2 p, std::size_t cell) {
+  auto at = [&](std::size_t c) { return grid.localizable[c] && grid.navigable[c]; };
+  const bool here = at(cell);
+  const int nx = grid.grid.nx, ny = grid.grid.ny;
+  const int i = static_cast<int>(cell % static_cast<std::size_t>(nx)), j = static_cast<int>(cell / static_cast<std::size_t>(nx));
+  for (int dj = -1; dj <= 1; ++dj) {
+    for (int di = -1; di <= 1; ++di) {
+      const int a = i + di, b = j + dj;
+      if (a < 0 || b < 0 || a >= nx || b >= ny || at(grid.grid.index(a, b)) == here) continue;
+      return coverage::coverage_at(scene, plan.beacons, p).localizable;
+    }
+  }
+  return here;
+}
+
+}  // namespace
+
 Verification evaluate_fixes(const geometry::PlanFile& plan, const coverage::Scene& scene,
                             const coverage::CoverageGrid& grid, const std::vector<FixRecord>& fixes,
                             const std::vector<PathPoint>* truth) {
@@ -199,7 +222,7 @@ Verification evaluate_fixes(const geometry::PlanFile& plan, const coverage::Scen
     v.truth_x[i] = at.x;
     v.truth_y[i] = at.y;
     const auto truth_cell = grid.grid.cell_of({at.x, at.y});
-    v.truth_localizable[i] = truth_cell && grid.localizable[*truth_cell] && grid.navigable[*truth_cell];
+    v.truth_localizable[i] = truth_cell && plan_localizes(plan, scene, grid, {at.x, at.y}, *truth_cell);
     if (!f.usable()) continue;
     const double error = std::hypot(f.x - at.x, f.y - at.y);
     v.errors[i] = error;

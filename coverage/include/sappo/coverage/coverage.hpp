@@ -115,6 +115,20 @@ inline double hdop_at(Vec2 p, std::span<const Beacon> beacons, const int* hearin
   return std::sqrt((a + c) / det);
 }
 
+// Mirror ambiguity's candidate (SPEC §3): when the n beacons hearing[0..n) of `beacons` lie on
+// one line (always so for two), the mirror image of p across it; nothing otherwise.
+std::optional<Vec2> mirror_image(Vec2 p, std::span<const Beacon> beacons, const int* hearing, int n);
+
+// SPEC §3 evaluated exactly at one point, hearing by ray casting (Scene::hears): what the grid
+// says of a cell's centre, without the cell. For points near the edge of a region.
+struct PointCoverage {
+  int count = 0;  // beacons that hear p
+  double hdop = std::numeric_limits<double>::infinity();
+  bool ambiguous = false;
+  bool localizable = false;  // navigable, not ambiguous, HDOP within hdop_max
+};
+PointCoverage coverage_at(const Scene& scene, std::span<const Beacon> beacons, Vec2 p);
+
 // Nearest-rank percentile of unsorted values (p in [0, 100]); values are reordered.
 double percentile(std::vector<double>& values, double p);
 
