@@ -98,6 +98,7 @@ std::string status_name(core::FixStatus s) {
     case core::FixStatus::kSingular: return "singular";
     case core::FixStatus::kInvalidSetup: return "invalid_setup";
     case core::FixStatus::kPoorGeometry: return "poor_geometry";
+    case core::FixStatus::kContradicted: return "contradicted";
   }
   return "unknown";
 }

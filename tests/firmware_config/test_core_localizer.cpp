@@ -68,6 +68,15 @@ Bench<T, L> seed_room() {
   return s;
 }
 
+// Each reading taken as it comes, one cycle one fix: the tests of the geometry and the
+// gating do without the range tracker's start-up hold (tested on its own).
+template <class T>
+LocalizerOptions<T> at_once() {
+  LocalizerOptions<T> o;
+  o.hold_until_tracked = false;
+  return o;
+}
+
 template <class T, class L>
 Fix<T, L> run(Localizer<T, L>& loc, const std::vector<Reading<T>>& r, double t = 0.0) {
   Fix<T, L> fix;
@@ -80,7 +89,7 @@ TEST(Localizer, NoiselessFlightsGiveTheTruePositionFor2And3And4Beacons) {
   const std::vector<std::vector<int>> sets = {{0, 1}, {0, 2}, {0, 1, 2}, {1, 2, 3}, {0, 1, 2, 3}};
   for (const auto& set : sets) {
     for (const Vec2<double> p : {Vec2<double>{3.0, 2.0}, Vec2<double>{6.5, 1.2}, Vec2<double>{8.0, 3.3}}) {
-      Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+      Localizer<double> loc(s.deployment, at_once<double>());
       const auto fix = run(loc, s.readings(set, p.x, p.y));
       ASSERT_TRUE(fix.usable()) << set.size() << " beacons at " << p.x << ", " << p.y;
       EXPECT_EQ(fix.status, FixStatus::kOk);
@@ -96,7 +105,7 @@ TEST(Localizer, NoiselessFlightsGiveTheTruePositionFor2And3And4Beacons) {
 
 TEST(Localizer, FloatOnTheRobotKeepsASubMillimetreFix) {
   const auto s = seed_room<float>();
-  Localizer<float> loc(s.deployment, LocalizerOptions<float>());
+  Localizer<float> loc(s.deployment, at_once<float>());
   for (const auto& set : std::vector<std::vector<int>>{{0, 1}, {0, 1, 2, 3}}) {
     const auto fix = run(loc, s.readings(set, 4.2, 2.9));
     ASSERT_TRUE(fix.usable());
@@ -138,7 +147,7 @@ TEST(Localizer, RmseOf10000NoisyFixesIsWithin10PercentOfTheCramerRaoBound) {
   const auto s = seed_room<double>();
   const double sigma = 0.0086;  // 25 µs at 343 m/s
   const double c = speed_of_sound(20.0);
-  LocalizerOptions<double> options;
+  LocalizerOptions<double> options = at_once<double>();
   options.sigma_range_m = sigma;
   options.max_speed_mps = 0;  // independent trials: no gating against the previous one
   std::mt19937_64 rng(20240601);
@@ -185,7 +194,7 @@ Bench<double> posts() {
 
 TEST(Localizer, MirrorRootOutsideTheRoomIsRejected) {
   const auto s = posts();
-  Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+  Localizer<double> loc(s.deployment, at_once<double>());
   const auto fix = run(loc, s.readings({0, 1}, 4.0, 3.5));  // the mirror is at y = -1.5
   EXPECT_EQ(fix.status, FixStatus::kOk);
   EXPECT_NEAR(fix.position.x, 4.0, 1e-6);
@@ -199,7 +208,7 @@ TEST(Localizer, MirrorRootOutsideTheRoomIsRejected) {
 
 TEST(Localizer, BothRootsInTheRoomAreAmbiguousUntilALastFixDecides) {
   const auto s = posts();
-  Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+  Localizer<double> loc(s.deployment, at_once<double>());
   auto fix = run(loc, s.readings({0, 1}, 4.0, 1.6));  // mirror at y = 0.4, also in the room
   EXPECT_EQ(fix.status, FixStatus::kAmbiguous);
   EXPECT_FALSE(fix.usable());
@@ -209,12 +218,31 @@ TEST(Localizer, BothRootsInTheRoomAreAmbiguousUntilALastFixDecides) {
   // A three-beacon fix nearby settles it; then the two-beacon fix takes the nearer root.
   Bench<double> s3 = posts();
   s3.add({4, 4.5, 270, 180});
-  Localizer<double> loc3(s3.deployment, LocalizerOptions<double>());
+  Localizer<double> loc3(s3.deployment, at_once<double>());
   ASSERT_TRUE(run(loc3, s3.readings({0, 1, 2}, 4.0, 1.7)).usable());
   fix = run(loc3, s3.readings({0, 1}, 4.0, 1.6), 0.1);
   EXPECT_EQ(fix.status, FixStatus::kOk);
   EXPECT_NEAR(fix.position.y, 1.6, 1e-6);
   EXPECT_NEAR(fix.alternative.y, 0.4, 1e-6);
+}
+
+TEST(Localizer, ALastFixDoesNotVouchForARootItsBeaconsCannotHear) {
+  // Two posts; a tall cabinet hides (4, 0.4) from post 0. The last fix is there (from post 1
+  // and two wall beacons). Then posts 0 and 1 time the robot at (4, 1.6): the root near the last fix is the
+  // mirror (4, 0.4), which post 0 cannot hear, so it is no fix; the true root is farther than
+  // the robot can have moved. Following the last fix there would lock onto the mirror.
+  Bench<double> s = posts();
+  s.add({4, 4.5, 270, 180});
+  s.add({8, 4.5, 270, 180});
+  const Vec2<double> cabinet[4] = {{2.9, 0.6}, {3.1, 0.6}, {3.1, 0.8}, {2.9, 0.8}};
+  ASSERT_TRUE(s.deployment.add_obstacle_with(4, [&](int i) { return cabinet[i]; }, 2.0));
+  Localizer<double> loc(s.deployment, at_once<double>());
+  const auto before = run(loc, s.readings({1, 2, 3}, 4.0, 0.4), 0.0);
+  ASSERT_TRUE(before.usable());
+  ASSERT_NEAR(before.position.y, 0.4, 1e-6);
+  const auto fix = run(loc, s.readings({0, 1}, 4.0, 1.6), 0.03);
+  EXPECT_FALSE(fix.usable());
+  EXPECT_EQ(fix.status, FixStatus::kNoFeasibleRoot);
 }
 
 TEST(Localizer, MirrorBehindTheWallIsOutsideTheBeaconsArcs) {
@@ -225,7 +253,7 @@ TEST(Localizer, MirrorBehindTheWallIsOutsideTheBeaconsArcs) {
   s.add_room(0, -4, 10, 0);
   s.add({1, 0, 90, 180});
   s.add({7, 0, 90, 180});
-  Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+  Localizer<double> loc(s.deployment, at_once<double>());
   const auto fix = run(loc, s.readings({0, 1}, 4.0, 2.0));
   EXPECT_EQ(fix.status, FixStatus::kOk);
   EXPECT_NEAR(fix.position.y, 2.0, 1e-6);
@@ -236,7 +264,7 @@ TEST(Localizer, WithoutRoomsTheArcsAloneChooseTheRoot) {
   Bench<double> s;
   s.add({0, 0, 45}, 0.0, -1);
   s.add({6, 0, 135}, 0.0, -1);
-  Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+  Localizer<double> loc(s.deployment, at_once<double>());
   const auto fix = run(loc, s.readings({0, 1}, 3.0, 2.0));
   EXPECT_EQ(fix.status, FixStatus::kOk);
   EXPECT_NEAR(fix.position.y, 2.0, 1e-6);
@@ -249,7 +277,7 @@ TEST(Localizer, CollinearBeaconsTakeTheirMirrorChoiceFromTheArcs) {
   s.add({0, 0, 45});
   s.add({5, 0, 90, 180});
   s.add({10, 0, 135});
-  Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+  Localizer<double> loc(s.deployment, at_once<double>());
   const auto fix = run(loc, s.readings({0, 1, 2}, 3.0, 2.0));
   EXPECT_EQ(fix.status, FixStatus::kOk);
   EXPECT_NEAR(fix.position.x, 3.0, 1e-6);
@@ -260,7 +288,7 @@ TEST(Localizer, CollinearBeaconsTakeTheirMirrorChoiceFromTheArcs) {
 
 TEST(Localizer, AGatedOutlierDoesNotMoveTheFix) {
   const auto s = seed_room<double>();
-  Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+  Localizer<double> loc(s.deployment, at_once<double>());
   const Vec2<double> p{4.0, 2.0};
   ASSERT_TRUE(run(loc, s.readings({0, 1, 2, 3}, p.x, p.y), 0.0).usable());
   // 30 ms later, beacon 2 reports a reflection 0.5 m long: beyond 1 m/s · 0.03 s + 5 cm.
@@ -281,7 +309,7 @@ TEST(Localizer, AGatedOutlierDoesNotMoveTheFix) {
   EXPECT_NEAR(loc.last_position().x, p.x, 1e-9);
   EXPECT_NEAR(loc.last_position().y, p.y, 1e-9);
   // Ungated, the same outlier would have moved it by centimetres.
-  LocalizerOptions<double> open;
+  LocalizerOptions<double> open = at_once<double>();
   open.max_speed_mps = 0;
   Localizer<double> naive(s.deployment, open);
   auto all = s.readings({0, 1, 2, 3}, p.x, p.y);
@@ -291,14 +319,14 @@ TEST(Localizer, AGatedOutlierDoesNotMoveTheFix) {
 
 TEST(Localizer, GateWidensWithTimeAndForgetsAWrongFix) {
   const auto s = seed_room<double>();
-  Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+  Localizer<double> loc(s.deployment, at_once<double>());
   ASSERT_TRUE(run(loc, s.readings({0, 1, 2, 3}, 2.0, 2.0), 0.0).usable());
   // Two seconds later the robot is 1.5 m away: within 1 m/s · 2 s.
   EXPECT_EQ(run(loc, s.readings({0, 1, 2, 3}, 3.5, 2.0), 2.0).status, FixStatus::kOk);
   // Carried 5 m in 0.1 s (kidnapped): gated; when every reading disagrees with the last fix
   // for reset_after_outvoted_cycles cycles (3), the Localizer lets go of it.
   double t = 2.0;
-  for (int i = 0; i < LocalizerOptions<double>().reset_after_outvoted_cycles; ++i) {
+  for (int i = 0; i < at_once<double>().reset_after_outvoted_cycles; ++i) {
     t += 0.1;
     EXPECT_EQ(run(loc, s.readings({0, 1, 2, 3}, 8.5, 2.0), t).status, FixStatus::kTooFewReadings);
   }
@@ -310,7 +338,7 @@ TEST(Localizer, GateWidensWithTimeAndForgetsAWrongFix) {
 
 TEST(Localizer, MovingAverageFilterAveragesABeaconsRanges) {
   const auto s = seed_room<double>();
-  LocalizerOptions<double> options;
+  LocalizerOptions<double> options = at_once<double>();
   options.filter = RangeFilter::kMovingAverage;
   options.window = 2;
   Localizer<double> loc(s.deployment, options);
@@ -330,10 +358,10 @@ TEST(Localizer, AFixIsSettledOnceEveryFilterHasItsWindowBehindIt) {
   const auto s = seed_room<double>();
   const auto r = s.readings({0, 1, 2}, 5.0, 2.0);
   {
-    Localizer<double> loc(s.deployment, LocalizerOptions<double>());  // no filter: always settled
+    Localizer<double> loc(s.deployment, at_once<double>());  // no filter: always settled
     EXPECT_TRUE(run(loc, r, 0.0).settled);
   }
-  LocalizerOptions<double> options;
+  LocalizerOptions<double> options = at_once<double>();
   options.filter = RangeFilter::kMovingAverage;
   options.window = 3;
   EXPECT_EQ(options.settle_length(16), 3);
@@ -363,12 +391,12 @@ TEST(Localizer, AFixIsSettledOnceEveryFilterHasItsWindowBehindIt) {
 TEST(Localizer, TrackFilterFollowsAMovingRobotWithLessNoiseAndNoLag) {
   // The robot drives across the seed room at 0.3 m/s, one burst every 30 ms, 25 µs of jitter.
   const auto s = seed_room<double>();
-  LocalizerOptions<double> track_options, slow_options;
+  LocalizerOptions<double> track_options = at_once<double>(), slow_options = at_once<double>();
   track_options.filter = RangeFilter::kTrack;
   EXPECT_EQ(track_options.settle_length(16), 4);  // 2/alpha - 1 at the default alpha 0.4
   slow_options.filter = RangeFilter::kMovingAverage;
   slow_options.window = 8;  // DefaultLimits' longest
-  Localizer<double> raw(s.deployment, LocalizerOptions<double>()), track(s.deployment, track_options),
+  Localizer<double> raw(s.deployment, at_once<double>()), track(s.deployment, track_options),
       slow(s.deployment, slow_options);
   std::mt19937 rng(5);
   std::normal_distribution<double> jitter(0.0, 25.0);
@@ -403,7 +431,7 @@ TEST(Localizer, ALateReadingInsideTheGateMovesTheTrackerLittle) {
   const auto s = seed_room<double>();
   const double c = speed_of_sound(20.0);
   for (double clip : {0.0, 1.5}) {
-    LocalizerOptions<double> options;
+    LocalizerOptions<double> options = at_once<double>();
     options.filter = RangeFilter::kTrack;
     options.track_late_clip_sigmas = clip;
     Localizer<double> loc(s.deployment, options);
@@ -452,6 +480,117 @@ TEST(Localizer, LateReadingsTheRangeGateCatchesDoNotForgetTheFixOrTheFilters) {
   EXPECT_NEAR(back.position.y, 2.0, 0.01);
 }
 
+TEST(Localizer, ATrackerStartsFromTheMedianOfItsBeaconsFirstThreeReadings) {
+  // One reading in ten is late, and a reading alone cannot be judged: while cycles come
+  // often, a beacon that comes into reach has its first two readings held (kUntracked) and
+  // its tracker starts from the median of three.
+  const auto s = seed_room<double>();
+  const Vec2<double> p{4.0, 2.0};
+  const auto exact = s.readings({0, 1}, p.x, p.y);
+  auto late = exact;
+  late[0].tof_us += 5 * 25.0;  // five carrier cycles late, 43 mm
+  const auto before = s.readings({1}, p.x, p.y);  // beacon 0 not yet in reach
+  Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+  EXPECT_EQ(run(loc, before, 0.0).reading_status[0], ReadingStatus::kUsed);  // the first cycle: at once
+  for (int k = 1; k <= 2; ++k) {
+    const auto held = run(loc, k == 1 ? late : exact, 0.03 * k);
+    EXPECT_EQ(held.status, FixStatus::kTooFewReadings);
+    EXPECT_EQ(held.reading_status[0], ReadingStatus::kUntracked);
+    EXPECT_EQ(held.reading_status[1], ReadingStatus::kUsed);
+  }
+  const auto fix = run(loc, exact, 0.09);
+  ASSERT_TRUE(fix.usable());
+  EXPECT_NEAR(fix.position.x, p.x, 1e-6);
+  EXPECT_NEAR(fix.position.y, p.y, 1e-6);
+  // Taken at once, the late first reading is the fix: centimetres off.
+  Localizer<double> eager(s.deployment, at_once<double>());
+  run(eager, before, 0.0);
+  const auto first = run(eager, late, 0.03);
+  ASSERT_TRUE(first.usable());
+  EXPECT_GT(norm(first.position - p), 0.03);
+  // Cycles far apart (a log of single bursts): nothing to hold for, every reading counts.
+  Localizer<double> sparse(s.deployment, LocalizerOptions<double>());
+  run(sparse, before, 0.0);
+  EXPECT_TRUE(run(sparse, exact, 2.0).usable());
+}
+
+TEST(Localizer, ARunOfLateReadingsTakesLongerToRestartTheTrackerThanAnEarlyOne) {
+  // Late detections come in runs by chance; early readings do not. A settled tracker, then
+  // four late readings in a row: rejected, and the tracker stays where it was. Three early
+  // ones in a row: the tracker is wrong, and restarts from them.
+  const auto s = seed_room<double>();
+  const double c = speed_of_sound(20.0);
+  const Vec2<double> p{4.0, 2.0};
+  const auto exact = s.readings({0, 1}, p.x, p.y);
+  for (const double shift_m : {0.043, -0.043}) {
+    Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+    double t = 0.0;
+    Fix<double> settled;
+    for (int k = 0; k < 10; ++k, t += 0.03) settled = run(loc, exact, t);
+    ASSERT_TRUE(settled.usable());
+    auto shifted = exact;
+    shifted[0].tof_us += shift_m / c * 1e6;
+    const int run_length = shift_m > 0 ? 4 : 2;
+    for (int k = 0; k < run_length; ++k, t += 0.03) {
+      EXPECT_EQ(run(loc, shifted, t).reading_status[0], ReadingStatus::kOffTrack) << shift_m;
+    }
+    const auto next = run(loc, shift_m > 0 ? exact : shifted, t);
+    EXPECT_EQ(next.reading_status[0], ReadingStatus::kUsed) << shift_m;
+    ASSERT_TRUE(next.usable());
+    // Late: back on the exact range. Early: restarted on the shifted one.
+    const Vec2<double> b0 = s.deployment.beacon(0).position_m;
+    const double off = norm(next.position - b0) - norm(p - b0);
+    EXPECT_NEAR(off, shift_m > 0 ? 0.0 : shift_m, 0.005) << shift_m;
+  }
+}
+
+TEST(Localizer, OneGatedEchoDoesNotOutvoteTheLastFix) {
+  // Beacon 2 answers with an echo 0.5 m long, gated against the last fix; beacon 1 is lost
+  // and beacon 0 alone gives no fix. One gated reading is an echo, not the whole track gone
+  // wrong: the last fix stays.
+  const auto s = seed_room<double>();
+  const double c = speed_of_sound(20.0);
+  Localizer<double> loc(s.deployment, at_once<double>());
+  const Vec2<double> p{4.0, 2.0};
+  ASSERT_TRUE(run(loc, s.readings({0, 1, 2}, p.x, p.y), 0.0).usable());
+  auto echo = s.readings({0, 2}, p.x, p.y);
+  echo[1].tof_us += 0.5 / c * 1e6;
+  for (int k = 1; k <= 4; ++k) {
+    const auto fix = run(loc, echo, 0.03 * k);
+    EXPECT_EQ(fix.reading_status[1], ReadingStatus::kGated);
+    EXPECT_FALSE(fix.usable());
+  }
+  EXPECT_TRUE(loc.has_fix());
+}
+
+TEST(Localizer, AReadingShorterThanTheFixAllowsContradictsIt) {
+  // Nothing arrives before the direct path. Two beacons keep agreeing with the last fix (as
+  // an echo's solution would), a third is much shorter than that fix allows: the fix is
+  // contradicted at once, and after reset_after_outvoted_cycles the last fix is forgotten.
+  // For fix_expiry_s the same two beacons' solution stays contradicted.
+  const auto s = seed_room<double>();
+  const double c = speed_of_sound(20.0);
+  const LocalizerOptions<double> options = at_once<double>();
+  Localizer<double> loc(s.deployment, options);
+  const Vec2<double> p{4.0, 2.0};
+  ASSERT_TRUE(run(loc, s.readings({0, 1}, p.x, p.y), 0.0).usable());
+  auto r = s.readings({0, 1, 2}, p.x, p.y);
+  r[2].tof_us -= 0.5 / c * 1e6;
+  double t = 0.0;
+  for (int k = 0; k < options.reset_after_outvoted_cycles; ++k) {
+    t += 0.03;
+    const auto fix = run(loc, r, t);
+    EXPECT_EQ(fix.reading_status[2], ReadingStatus::kGated);
+    EXPECT_EQ(fix.status, FixStatus::kContradicted);
+    EXPECT_FALSE(fix.usable());
+  }
+  EXPECT_FALSE(loc.has_fix());
+  // The third beacon's reply lost: the same two still say the same, still not believed.
+  EXPECT_EQ(run(loc, s.readings({1, 0}, p.x, p.y), t + 0.03).status, FixStatus::kContradicted);
+  // Until fix_expiry_s has gone by without a contradiction.
+  EXPECT_EQ(run(loc, s.readings({0, 1}, p.x, p.y), t + 0.03 + 1.1 * options.fix_expiry_s).status, FixStatus::kOk);
+}
+
 TEST(Localizer, KnownHeadingUsesEachEmittersModifiedApothem) {
   auto s = seed_room<double>();
   s.deployment.ring = RingGeometry<double>{12, 0.045, 0.04};  // halves 4 cm apart
@@ -463,7 +602,7 @@ TEST(Localizer, KnownHeadingUsesEachEmittersModifiedApothem) {
     const int k = s.deployment.ring.facing_emitter(std::atan2(d.y, d.x) - heading);
     r.push_back({b, s.tof_us(b, p.x, p.y, s.deployment.ring.modified_apothem(k)), 20.0});
   }
-  Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+  Localizer<double> loc(s.deployment, at_once<double>());
   Fix<double> blind, told;
   loc.update(Cycle<double>{0.0, r.data(), 4}, &blind);  // heading unknown: the mean apothem
   EXPECT_GT(norm(blind.position - p), 1e-4);
@@ -475,7 +614,7 @@ TEST(Localizer, KnownHeadingUsesEachEmittersModifiedApothem) {
 
 TEST(Localizer, EveryBadReadingHasItsStatus) {
   const auto s = seed_room<double>();
-  Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+  Localizer<double> loc(s.deployment, at_once<double>());
   auto r = s.readings({0, 1, 2}, 5.0, 2.0);
   r.push_back({7, 9000.0, 20.0});                     // no such beacon
   r.push_back({0, 9000.0, 20.0});                     // beacon 0 again
@@ -500,7 +639,7 @@ TEST(Localizer, EveryBadReadingHasItsStatus) {
 
 TEST(Localizer, TooManyReadingsAreCountedNotRead) {
   auto s = seed_room<double, Limits<4, 1, 4, 2>>();
-  Localizer<double, Limits<4, 1, 4, 2>> loc(s.deployment, LocalizerOptions<double>());
+  Localizer<double, Limits<4, 1, 4, 2>> loc(s.deployment, at_once<double>());
   const auto r = s.readings({0, 2, 1, 3}, 5.0, 2.0);
   Fix<double, Limits<4, 1, 4, 2>> fix;
   loc.update(Cycle<double>{0.0, r.data(), 4}, &fix);
@@ -511,7 +650,7 @@ TEST(Localizer, TooManyReadingsAreCountedNotRead) {
 
 TEST(Localizer, CirclesThatMissTooFarGiveNoIntersection) {
   const auto s = seed_room<double>();
-  Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+  Localizer<double> loc(s.deployment, at_once<double>());
   auto r = s.readings({0, 2}, 5.0, 0.3);
   r[0].tof_us -= 0.6 / speed_of_sound(20.0) * 1e6;
   r[1].tof_us -= 0.6 / speed_of_sound(20.0) * 1e6;
@@ -520,7 +659,7 @@ TEST(Localizer, CirclesThatMissTooFarGiveNoIntersection) {
 
 TEST(Localizer, InvalidSetupIsAStatusAndOptionsNameTheRule) {
   Deployment<double> empty;
-  Localizer<double> loc(empty, LocalizerOptions<double>());
+  Localizer<double> loc(empty, at_once<double>());
   Fix<double> fix;
   loc.update(Cycle<double>{}, &fix);
   EXPECT_EQ(fix.status, FixStatus::kInvalidSetup);

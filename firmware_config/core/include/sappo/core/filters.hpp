@@ -130,11 +130,12 @@ class RangeTracker {
     beta_ = beta;
   }
   void reset() { count_ = 0; }
-  void start(T z, T t_s) {
+  // Starts at range z, rate 0, as if from `readings` readings (a median of three: 3).
+  void start(T z, T t_s, int readings = 1) {
     range_ = z;
     rate_ = T(0);
     t_ = t_s;
-    count_ = 1;
+    count_ = readings;
   }
   int count() const { return count_; }  // readings taken since it started
   T predict(T t_s) const { return range_ + rate_ * (t_s - t_); }

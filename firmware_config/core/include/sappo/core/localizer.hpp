@@ -75,22 +75,32 @@ struct LocalizerOptions {
   // A root must be where the robot's centre can be (the deployment's navigable region), give
   // or take this much: the mirror image of a position near a wall is often not.
   T navigable_tolerance_m = T(0.05);
-  // A cycle in which more readings are gated than used, repeated this many times, means the
-  // last fix is the one that is wrong: it is forgotten.
+  // A cycle in which at least two readings are gated and no fewer are used, or one reading is
+  // gated for being shorter than the last fix allows (an echo or a late detection is only
+  // ever longer), repeated this many times, means the last fix is the one that is wrong: it
+  // is forgotten. (One reading gated for being too long is more likely an echo.)
   int reset_after_outvoted_cycles = 3;
   // Range gate (any filter, or none): each beacon's range is tracked (alpha-beta on range and
   // rate); once the tracker has gate_after readings, a reading later than its prediction by
   // more than gate_late_sigmas·σ, or earlier by more than gate_early_sigmas·σ, is rejected
-  // (kOffTrack): a late detection or an echo. After gate_restart_after rejections in a row the
-  // readings agree with each other and not with the tracker, so it (and the filter) restarts
-  // from the median of the last three. 0 sigmas: no gate. A reading the gate lets through
+  // (kOffTrack): a late detection or an echo. After gate_restart_after early rejections in a
+  // row, or gate_restart_after_late late ones (late detections come in runs by chance, early
+  // readings do not), the readings agree with each other and not with the tracker, so it (and
+  // the filter) restarts from the median of the last three. With hold_until_tracked, while
+  // cycles come within filter_reset_s / 2 of each other, a tracker also starts from the
+  // median of its beacon's first three readings (a beacon coming into reach, back from a
+  // silence, after a reset), and the first two are held (kUntracked): no reading goes into a
+  // fix unjudged. When cycles are sparser (a log of single bursts, the first burst after a
+  // pause) every reading counts at once. 0 sigmas: no gate. A reading the gate lets through
   // moves the tracker as if it were at most track_late_clip_sigmas·σ later than predicted:
   // a late detection of a cycle or two passes the gate, and would otherwise drag the tracker
   // (and the next gate) after it; nothing limits an early reading. 0: no limit.
   T gate_late_sigmas = T(3);
   T gate_early_sigmas = T(4);
-  int gate_after = 3;
+  int gate_after = 2;
   int gate_restart_after = 3;
+  int gate_restart_after_late = 5;
+  bool hold_until_tracked = true;
   T track_alpha = T(0.4);
   T track_beta = T(0.1);
   T track_late_clip_sigmas = T(1.5);
@@ -148,7 +158,7 @@ struct LocalizerOptions {
     else if (!(hearing_slack >= T(0))) why = "hearing_slack: must be >= 0";
     else if (reset_after_outvoted_cycles < 1) why = "reset_after_outvoted_cycles: must be >= 1";
     else if (!(gate_late_sigmas >= T(0)) || !(gate_early_sigmas >= T(0))) why = "gate sigmas: must be >= 0";
-    else if (gate_after < 1 || gate_restart_after < 1) why = "gate_after, gate_restart_after: must be >= 1";
+    else if (gate_after < 1 || gate_restart_after < 1 || gate_restart_after_late < 1) why = "gate_after, gate_restart_after, gate_restart_after_late: must be >= 1";
     else if (!(track_alpha > T(0) && track_alpha <= T(1)) || !(track_beta >= T(0) && track_beta <= T(1))) why = "track_alpha in (0, 1], track_beta in [0, 1]";
     else if (!(track_late_clip_sigmas >= T(0))) why = "track_late_clip_sigmas: must be >= 0";
     else solver.IsValid(&why);
@@ -186,6 +196,9 @@ enum class FixStatus : uint8_t {
   kSingular,         // coincident beacons, or a degenerate least-squares problem
   kInvalidSetup,     // the Deployment or the options fail IsValid
   kPoorGeometry,     // a position, but HDOP above max_hdop: too uncertain to use or to gate by
+  kContradicted,     // a position, but a reading left out of it is shorter than it allows
+                     // (nothing arrives before the direct path), or the same two beacons
+                     // gave it so contradicted within fix_expiry_s: an echo's; not usable
 };
 
 enum class ReadingStatus : uint8_t {
@@ -197,6 +210,7 @@ enum class ReadingStatus : uint8_t {
   kGated,          // farther from the last fix than the robot can have moved
   kInconsistent,   // longer than the other readings allow: an echo or a late detection
   kOffTrack,       // too far from its beacon's range track: a late detection or an echo
+  kUntracked,      // its beacon's range track is starting (its first two readings): held
 };
 
 template <class T, class L = DefaultLimits>
@@ -267,13 +281,13 @@ class Localizer {
     }
   }
 
-  // Forgets the last fix, the gating history and every filter.
+  // Forgets the last fix, the gating history and every filter: the next cycle is taken as
+  // the first (its readings count at once).
   void reset() {
-    has_last_ = false;
-    last_room_ = -1;
-    rejected_cycles_ = 0;
-    outvoted_cycles_ = 0;
-    for (int i = 0; i < L::kMaxBeacons; ++i) reset_filter(beacons_[i]);
+    forget();
+    cycles_frequent_ = false;
+    has_cycle_ = false;
+    has_contradicted_ = false;
   }
 
   bool has_fix() const { return has_last_; }
@@ -302,9 +316,14 @@ class Localizer {
       return;
     }
     ++cycle_number_;
+    // Three cycles within filter_reset_s: a tracker can start from readings that are held.
+    cycles_frequent_ = has_cycle_ && T(2) * (cycle.t_s - cycle_t_) <= options_.filter_reset_s;
+    has_cycle_ = true;
     cycle_t_ = cycle.t_s;
     bool gated = false;
     int gated_count = 0;
+    short_gated_ = 0;
+    unused_count_ = 0;
     int m = 0;  // usable readings, in obs_/horizontal_/index_
     for (int i = 0; i < n; ++i) {
       fix->range_m[i] = T(0);
@@ -340,11 +359,36 @@ class Localizer {
         if (!(fix->hdop <= options_.max_hdop)) fix->status = FixStatus::kPoorGeometry;
       }
     }
-    // More readings gated than used, cycle after cycle: the beacons agree with each other
-    // and not with the last fix, so the last fix is wrong (it locked onto a bad solution).
-    if (gated_count > 0 && gated_count >= fix->used) {
+    // Nothing arrives before the direct path: a reading left out of the fix (gated, off its
+    // track, held) that is shorter than the fix allows says the fix is wrong, however well
+    // the used readings agree with it.
+    for (int k = 0; k < unused_count_ && fix->usable(); ++k) {
+      if (unused_[k].range_m + options_.gate_margin_m < norm(fix->position - unused_[k].beacon)) {
+        fix->status = FixStatus::kContradicted;
+      }
+    }
+    // A contradicted two-reading solution stays so for fix_expiry_s: the same two beacons
+    // putting the robot where a shorter reading said it is not are not believed because that
+    // reading was lost this time.
+    if (m == 2) {
+      const int lo = index_[0] < index_[1] ? index_[0] : index_[1], hi = index_[0] ^ index_[1] ^ lo;
+      if (fix->status == FixStatus::kContradicted) {
+        has_contradicted_ = true;
+        contradicted_ = fix->position;
+        contradicted_t_ = cycle.t_s;
+        contradicted_pair_[0] = lo;
+        contradicted_pair_[1] = hi;
+      } else if (fix->usable() && has_contradicted_ && lo == contradicted_pair_[0] && hi == contradicted_pair_[1] &&
+                 cycle.t_s - contradicted_t_ <= options_.fix_expiry_s) {
+        const T reach = options_.max_speed_mps * (cycle.t_s - contradicted_t_) + options_.gate_margin_m;
+        if (squared_norm(fix->position - contradicted_) <= reach * reach) fix->status = FixStatus::kContradicted;
+      }
+    }
+    // Gated readings outvote the used ones, or one is shorter than the last fix allows, cycle
+    // after cycle: the last fix is wrong (it locked onto a bad solution, such as an echo's).
+    if ((gated_count >= 2 && gated_count >= fix->used) || short_gated_ > 0) {
       if (++outvoted_cycles_ >= options_.reset_after_outvoted_cycles) {
-        reset();
+        forget();
         return;
       }
     } else {
@@ -358,7 +402,7 @@ class Localizer {
       last_room_ = fix->room;
       rejected_cycles_ = 0;
     } else if (gated && ++rejected_cycles_ >= options_.reset_after_rejected_cycles) {
-      reset();
+      forget();
     }
   }
 
@@ -387,9 +431,19 @@ class Localizer {
     int raw_count = 0;
     int raw_next = 0;
     RangeTracker<T> tracker;
-    int gated_in_row = 0;  // readings the gate rejected in a row
+    int gated_in_row = 0;  // readings the gate rejected in a row: > 0 late, < 0 early
     int filtered = 0;      // readings through the filter since it (re)started
   };
+
+  // What reset() forgets, short of the cycle history: the Localizer's own second thoughts
+  // (a wrong last fix) keep the cycles frequent, and the trackers restart from held readings.
+  void forget() {
+    has_last_ = false;
+    last_room_ = -1;
+    rejected_cycles_ = 0;
+    outvoted_cycles_ = 0;
+    for (int i = 0; i < L::kMaxBeacons; ++i) reset_filter(beacons_[i]);
+  }
 
   void reset_filter(BeaconState& s) {
     s.has_reading = false;
@@ -419,32 +473,44 @@ class Localizer {
     }
   }
 
-  // The range gate (see LocalizerOptions): false rejects the reading. Keeps the tracker; a
-  // restart replaces *reading by the value the tracker restarts from.
-  bool pass_gate(BeaconState& s, T* reading, T t_s) {
+  // The range gate (see LocalizerOptions): kUsed, kOffTrack (rejected) or kUntracked (held
+  // until the tracker can start). Keeps the tracker; a (re)start replaces *reading by the
+  // value the tracker starts from.
+  ReadingStatus pass_gate(BeaconState& s, T* reading, T t_s) {
     const T horizontal = *reading;
+    const bool gating = options_.gate_late_sigmas > T(0) || options_.gate_early_sigmas > T(0);
     if (s.tracker.count() == 0) {
-      s.tracker.start(horizontal, t_s);
-      return true;
+      if (!gating || !options_.hold_until_tracked || !cycles_frequent_) {
+        s.tracker.start(horizontal, t_s);
+        return ReadingStatus::kUsed;
+      }
+      // One reading alone cannot be judged (one in ten is late): while cycles come often,
+      // start from the median of the first three, and hold them until then.
+      if (s.raw_count < 3) return ReadingStatus::kUntracked;
+      *reading = median3(s.raw);
+      s.tracker.start(*reading, t_s, 3);
+      return ReadingStatus::kUsed;
     }
-    const bool gate = (options_.gate_late_sigmas > T(0) || options_.gate_early_sigmas > T(0)) &&
-                      s.tracker.count() >= options_.gate_after;
+    const bool gate = gating && s.tracker.count() >= options_.gate_after;
     if (gate) {
       const T innovation = horizontal - s.tracker.predict(t_s);
-      const T late = options_.gate_late_sigmas * options_.sigma_range_m;
-      const T early = options_.gate_early_sigmas * options_.sigma_range_m;
-      if ((options_.gate_late_sigmas > T(0) && innovation > late) ||
-          (options_.gate_early_sigmas > T(0) && -innovation > early)) {
-        if (++s.gated_in_row < options_.gate_restart_after) return false;
+      const bool late = options_.gate_late_sigmas > T(0) && innovation > options_.gate_late_sigmas * options_.sigma_range_m;
+      const bool early = options_.gate_early_sigmas > T(0) && -innovation > options_.gate_early_sigmas * options_.sigma_range_m;
+      if (late || early) {
+        // A run of rejections on one side (positive: late, negative: early).
+        s.gated_in_row = late ? (s.gated_in_row > 0 ? s.gated_in_row + 1 : 1) : (s.gated_in_row < 0 ? s.gated_in_row - 1 : -1);
+        if (late ? s.gated_in_row < options_.gate_restart_after_late : -s.gated_in_row < options_.gate_restart_after) {
+          return ReadingStatus::kOffTrack;
+        }
         // The readings agree with each other and not with the tracker: it is the tracker
         // that is wrong (the robot turned, or it started on a bad reading). Start again from
         // the median of the last three.
         const T median = s.raw_count >= 3 ? median3(s.raw) : horizontal;
         restart_smoothing(s);
-        s.tracker.start(median, t_s);
+        s.tracker.start(median, t_s, options_.hold_until_tracked && cycles_frequent_ ? 3 : 1);
         s.gated_in_row = 0;
         *reading = median;
-        return true;
+        return ReadingStatus::kUsed;
       }
     }
     s.gated_in_row = 0;
@@ -454,7 +520,7 @@ class Localizer {
       if (z > most) z = most;
     }
     s.tracker.update(z, t_s);
-    return true;
+    return ReadingStatus::kUsed;
   }
 
   static T median3(const T v[3]) {
@@ -499,7 +565,11 @@ class Localizer {
       const T allowed = options_.max_speed_mps * dt + options_.gate_margin_m + last_uncertainty_m_;
       const T hi = horizontal + apothems + allowed;
       const T lo = horizontal + apothems - allowed;
-      if (predicted2 > hi * hi || (lo > T(0) && predicted2 < lo * lo)) return ReadingStatus::kGated;
+      if (predicted2 > hi * hi || (lo > T(0) && predicted2 < lo * lo)) {
+        short_gated_ += predicted2 > hi * hi;
+        unused(site.position_m, horizontal + apothems);
+        return ReadingStatus::kGated;
+      }
     }
     if (s.has_reading && t_s - s.last_reading_s > options_.filter_reset_s) reset_filter(s);
     s.has_reading = true;
@@ -507,7 +577,12 @@ class Localizer {
     s.raw[s.raw_next] = horizontal;
     s.raw_next = (s.raw_next + 1) % 3;
     if (s.raw_count < 3) ++s.raw_count;
-    if (!pass_gate(s, &horizontal, t_s)) return ReadingStatus::kOffTrack;
+    const T raw = horizontal;
+    const ReadingStatus judged = pass_gate(s, &horizontal, t_s);
+    if (judged != ReadingStatus::kUsed) {
+      unused(site.position_m, raw + apothems);
+      return judged;
+    }
     if (options_.filter == RangeFilter::kTrack) {
       horizontal = s.tracker.value();
       if (s.filtered < settle_) ++s.filtered;
@@ -521,6 +596,12 @@ class Localizer {
     horizontal_[slot] = horizontal;
     index_[slot] = b;
     return ReadingStatus::kUsed;
+  }
+
+  // Keeps a reading that goes into no fix (gated, off the track, untracked) for the check
+  // that no reading is shorter than the fix allows.
+  void unused(Vec2<T> beacon, T range_m) {
+    if (unused_count_ < L::kMaxReadings) unused_[unused_count_++] = {beacon, range_m, T(0)};
   }
 
   // Whether a root is where the robot can be: in a room (when the deployment has rooms) and
@@ -558,7 +639,18 @@ class Localizer {
     if (d2 < h.d_lo * h.d_lo || d2 > h.d_hi * h.d_hi) return false;
     if (!h.arc.contains(d)) return false;
     if (room_of_p >= 0 && room_of_p == b.room && room_of_p < L::kMaxRooms && room_open_[room_of_p]) return true;
-    return deployment_->clear_path(beacon, p);
+    // Line of sight has the slack too: a noisy position a few centimetres from the edge of a
+    // shadow (a wall's end, a tall cabinet) may fall on either side of it. Widened, p is heard
+    // when the path to it or to a point the slack away is clear; narrowed, only when all are.
+    const bool clear = deployment_->clear_path(beacon, p);
+    const T e = options_.hearing_slack;
+    if (clear != widened && e > T(0)) {
+      const Vec2<T> near[4] = {{p.x + e, p.y}, {p.x - e, p.y}, {p.x, p.y + e}, {p.x, p.y - e}};
+      for (const Vec2<T>& q : near) {
+        if (deployment_->clear_path(beacon, q) == widened) return widened;
+      }
+    }
+    return clear;
   }
 
   // Whether the last fix is recent enough to say where the robot is now (gating on).
@@ -596,9 +688,9 @@ class Localizer {
   int choose(const Vec2<T> roots[2], int m, FixStatus* status) const {
     bool f0 = feasible(roots[0], m) && within_reach(roots[0]);
     bool f1 = feasible(roots[1], m) && within_reach(roots[1]);
-    // Without a recent last fix nothing else vouches for a lone survivor: its beacons must
-    // hear it (an echo can put one root in a room and in the arcs).
-    if (f0 != f1 && !last_fix_recent()) {
+    // A lone survivor must be where its beacons hear it: an echo can put one root in a room
+    // and in the arcs, and a last fix that followed the mirror image would keep choosing it.
+    if (f0 != f1) {
       if (f0) f0 = hearable(roots[0], m);
       if (f1) f1 = hearable(roots[1], m);
     }
@@ -912,9 +1004,18 @@ class Localizer {
   Vec2<T> last_position_;
   T last_t_ = T(0);
   T cycle_t_ = T(0);  // time of the cycle being solved
+  bool has_cycle_ = false;        // a cycle since the start or reset()
+  bool cycles_frequent_ = false;  // the cycle before came within filter_reset_s / 2
   T last_uncertainty_m_ = T(0);  // 3σ of the last fix
   int last_room_ = -1;
   int rejected_cycles_ = 0;
+  int short_gated_ = 0;  // readings this cycle gated for being shorter than the last fix allows
+  bool has_contradicted_ = false;  // the last kContradicted position, and when
+  Vec2<T> contradicted_;
+  T contradicted_t_ = T(0);
+  int contradicted_pair_[2] = {-1, -1};  // the two beacons that made it, lower index first
+  int unused_count_ = 0;  // readings this cycle that went into no fix, and their ranges
+  RangeObservation<T> unused_[L::kMaxReadings];
   int outvoted_cycles_ = 0;
   T cached_temperature_c_ = math::limits<T>::quiet_nan();
   T cached_speed_ = T(0);
