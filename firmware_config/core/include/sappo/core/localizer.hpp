@@ -401,7 +401,7 @@ class Localizer {
       last_t_ = cycle.t_s;
       last_room_ = fix->room;
       rejected_cycles_ = 0;
-    } else if (gated && ++rejected_cycles_ >= options_.reset_after_rejected_cycles) {
+    } else if ((gated_count >= 2 || short_gated_ > 0) && ++rejected_cycles_ >= options_.reset_after_rejected_cycles) {
       forget();
     }
   }
