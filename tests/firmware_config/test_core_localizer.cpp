@@ -547,7 +547,7 @@ TEST(Localizer, ARunOfLateReadingsTakesLongerToRestartTheTrackerThanAnEarlyOne) 
 TEST(Localizer, OneGatedEchoDoesNotOutvoteTheLastFix) {
   // Beacon 2 answers with an echo 0.5 m long, gated against the last fix; beacon 1 is lost
   // and beacon 0 alone gives no fix. One gated reading is an echo, not the whole track gone
-  // wrong: the last fix stays.
+  // wrong: the last fix stays, past reset_after_rejected_cycles (5) and the outvote's 3.
   const auto s = seed_room<double>();
   const double c = speed_of_sound(20.0);
   Localizer<double> loc(s.deployment, at_once<double>());
@@ -555,12 +555,24 @@ TEST(Localizer, OneGatedEchoDoesNotOutvoteTheLastFix) {
   ASSERT_TRUE(run(loc, s.readings({0, 1, 2}, p.x, p.y), 0.0).usable());
   auto echo = s.readings({0, 2}, p.x, p.y);
   echo[1].tof_us += 0.5 / c * 1e6;
-  for (int k = 1; k <= 4; ++k) {
+  for (int k = 1; k <= 8; ++k) {
     const auto fix = run(loc, echo, 0.03 * k);
     EXPECT_EQ(fix.reading_status[1], ReadingStatus::kGated);
     EXPECT_FALSE(fix.usable());
   }
   EXPECT_TRUE(loc.has_fix());
+  // Two echoes against two good readings are no majority either.
+  Localizer<double> four(s.deployment, at_once<double>());
+  ASSERT_TRUE(run(four, s.readings({0, 1, 2, 3}, p.x, p.y), 0.0).usable());
+  auto two = s.readings({0, 1, 2, 3}, p.x, p.y);
+  two[2].tof_us += 0.5 / c * 1e6;
+  two[3].tof_us += 0.7 / c * 1e6;
+  for (int k = 1; k <= 8; ++k) {
+    const auto fix = run(four, two, 0.03 * k);
+    EXPECT_EQ(fix.reading_status[3], ReadingStatus::kGated);
+    EXPECT_TRUE(fix.usable());
+    EXPECT_NEAR(fix.position.x, p.x, 1e-6);
+  }
 }
 
 TEST(Localizer, AReadingShorterThanTheFixAllowsContradictsIt) {

@@ -45,9 +45,10 @@ struct LocalizerOptions {
   T max_speed_mps = T(1);
   T gate_margin_m = T(0.05);
   T fix_expiry_s = T(1);
-  // After this many cycles in a row that gated readings (kGated: against the last fix, not the
-  // range gate's kOffTrack) and produced no usable fix, the last fix is forgotten (it was
-  // probably wrong) and the next readings are taken ungated.
+  // After this many cycles in a row that gated two readings or more, or one shorter than the
+  // last fix allows (kGated: against the last fix, not the range gate's kOffTrack), and
+  // produced no usable fix, the last fix is forgotten (it was probably wrong) and the next
+  // readings are taken ungated.
   int reset_after_rejected_cycles = 5;
   // A fix whose HDOP exceeds this (the beacons nearly in line with the robot) is reported as
   // kPoorGeometry: its position stays in the Fix, but it is not usable and gates nothing.
@@ -75,10 +76,10 @@ struct LocalizerOptions {
   // A root must be where the robot's centre can be (the deployment's navigable region), give
   // or take this much: the mirror image of a position near a wall is often not.
   T navigable_tolerance_m = T(0.05);
-  // A cycle in which at least two readings are gated and no fewer are used, or one reading is
+  // A cycle in which at least two readings are gated and fewer are used, or one reading is
   // gated for being shorter than the last fix allows (an echo or a late detection is only
   // ever longer), repeated this many times, means the last fix is the one that is wrong: it
-  // is forgotten. (One reading gated for being too long is more likely an echo.)
+  // is forgotten. (A reading gated for being too long is more likely an echo.)
   int reset_after_outvoted_cycles = 3;
   // Range gate (any filter, or none): each beacon's range is tracked (alpha-beta on range and
   // rate); once the tracker has gate_after readings, a reading later than its prediction by
@@ -386,7 +387,7 @@ class Localizer {
     }
     // Gated readings outvote the used ones, or one is shorter than the last fix allows, cycle
     // after cycle: the last fix is wrong (it locked onto a bad solution, such as an echo's).
-    if ((gated_count >= 2 && gated_count >= fix->used) || short_gated_ > 0) {
+    if ((gated_count >= 2 && gated_count > fix->used) || short_gated_ > 0) {
       if (++outvoted_cycles_ >= options_.reset_after_outvoted_cycles) {
         forget();
         return;
@@ -745,6 +746,10 @@ class Localizer {
     bool best_both_roots = false;  // both roots of a two-reading subset fit: still a mirror choice
     Vec2<T> best_position;
     T best_cost = math::limits<T>::max();
+    // Another layout of the same size that fits, at a position of its own: without a recent
+    // last fix nothing tells which readings are the echoes.
+    bool rival = false;
+    Vec2<T> rival_position;
     RangeObservation<T> sub[kMaxConsistencyReadings];
     for (int size = m - 1; size >= 2 && best_mask == 0; --size) {
       for (unsigned mask = 0; mask < (1u << m); ++mask) {
@@ -794,8 +799,14 @@ class Localizer {
           if (!fits) continue;
           ++fitting;
           // Between layouts that fit equally, a recent last fix knows where the robot is; two
-          // readings fit their own circles exactly, so without it the smaller excess decides.
+          // readings fit their own circles exactly, so without it the smaller excess decides,
+          // and a rival layout elsewhere leaves the fix kAmbiguous.
           cost = has_last_ && last_fix_recent() ? distance_to_last(p) : cost + excess * excess;
+          if (best_mask != 0 && squared_norm(p - best_position) > T(0.01) &&
+              !(has_last_ && last_fix_recent())) {
+            rival = true;
+            rival_position = cost < best_cost ? best_position : p;
+          }
           if (cost < best_cost) {
             best_cost = cost;
             best_mask = mask;
@@ -840,6 +851,11 @@ class Localizer {
       }
     } else {
       least_squares(k, fix);
+    }
+    if (rival && fix->usable()) {
+      fix->status = FixStatus::kAmbiguous;
+      fix->has_alternative = true;
+      fix->alternative = rival_position;
     }
     return k;
   }
