@@ -544,6 +544,26 @@ TEST(Localizer, ARunOfLateReadingsTakesLongerToRestartTheTrackerThanAnEarlyOne) 
   }
 }
 
+TEST(Localizer, EarlyReadingsThatPassDoNotEndARunOfEarlyRejections) {
+  // Nothing arrives early: once the tracker is too long, the readings the gate still lets
+  // through are early too, and they say the same as the rejected ones. Rejected (60 mm early)
+  // and passed (30 mm early) readings in turn: the third rejection restarts the tracker.
+  const auto s = seed_room<double>();
+  const double c = speed_of_sound(20.0);
+  const Vec2<double> p{4.0, 2.0};
+  const auto exact = s.readings({0, 1}, p.x, p.y);
+  Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+  double t = 0.0;
+  for (int k = 0; k < 10; ++k, t += 0.03) run(loc, exact, t);
+  const ReadingStatus expected[5] = {ReadingStatus::kOffTrack, ReadingStatus::kUsed, ReadingStatus::kOffTrack,
+                                     ReadingStatus::kUsed, ReadingStatus::kUsed};
+  for (int k = 0; k < 5; ++k, t += 0.03) {
+    auto r = exact;
+    r[0].tof_us -= (k % 2 == 0 ? 0.060 : 0.030) / c * 1e6;
+    EXPECT_EQ(run(loc, r, t).reading_status[0], expected[k]) << "reading " << k;
+  }
+}
+
 TEST(Localizer, OneGatedEchoDoesNotOutvoteTheLastFix) {
   // Beacon 2 answers with an echo 0.5 m long, gated against the last fix; beacon 1 is lost
   // and beacon 0 alone gives no fix. One gated reading is an echo, not the whole track gone

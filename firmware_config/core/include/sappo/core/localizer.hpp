@@ -514,7 +514,9 @@ class Localizer {
         return ReadingStatus::kUsed;
       }
     }
-    s.gated_in_row = 0;
+    // An early run goes on through readings that pass but are early too: nothing arrives
+    // early, so they say the same as the rejected ones (the tracker is too long).
+    if (!(gate && s.gated_in_row < 0 && horizontal < s.tracker.predict(t_s))) s.gated_in_row = 0;
     T z = horizontal;
     if (gate && options_.track_late_clip_sigmas > T(0)) {
       const T most = s.tracker.predict(t_s) + options_.track_late_clip_sigmas * options_.sigma_range_m;
