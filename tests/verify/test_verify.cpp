@@ -105,19 +105,30 @@ TEST_F(Verify, SeedDefaultsAlongAWalkCostLittleOverJitterAlone) {
   const json& j = jitter["localizable"];
   ASSERT_GT(a["fixes"].get<int>(), 3000);
   EXPECT_LE(a["error_m"]["p50"].get<double>(), 1.3 * j["error_m"]["p50"].get<double>());
-  // Late detections and echoes are caught: no gross error. (Not yet the 5 cm for every
-  // fix: jitter alone, unfiltered, reaches about 5.5 cm at HDOP 2.5; see docs/verify.md.)
+  // Late detections and echoes are caught: no gross error. (Not the 5 cm for every
+  // fix: jitter alone, unfiltered, reaches 47 mm on this walk; see docs/verify.md.)
   EXPECT_LE(a["error_m"]["p99"].get<double>(), 0.05) << a.dump();
-  EXPECT_LE(a["error_m"]["max"].get<double>(), 0.12) << a.dump();
+  EXPECT_LE(a["error_m"]["max"].get<double>(), 0.08) << a.dump();
   // The same log through the track filter (each beacon's range from the gate's alpha-beta
-  // tracker): a third less error, and no lag to pay for it. This walk's worst fix is 45 mm;
-  // other seeds and 600 s walks reach 68-78 mm, in the first fixes after a beacon comes into
-  // reach, before its tracker has settled (docs/verify.md).
+  // tracker): a third less error, and no lag to pay for it. This walk's worst fix is 53 mm.
   const json tracked = verify("walk", {"--filter", "track"});
   const json& t = tracked["localizable"];
   EXPECT_LE(t["error_m"]["p50"].get<double>(), 0.8 * a["error_m"]["p50"].get<double>()) << t.dump();
   EXPECT_LE(t["error_m"]["p99"].get<double>(), 0.03) << t.dump();
-  EXPECT_LE(t["error_m"]["max"].get<double>(), 0.08) << t.dump();
+  EXPECT_LE(t["error_m"]["max"].get<double>(), 0.06) << t.dump();
+}
+
+TEST_F(Verify, ALongWalkNeverLocksOntoAnEchosSolution) {
+  // Ten minutes through the house, where two beacons per room and echoes through the doors
+  // make two-beacon solutions that fit the readings metres from the robot: the core must not
+  // follow one (before it checked that a lone root is heard and that no reading left out is
+  // shorter than the fix allows, walks like this one had fixes metres off for seconds).
+  const json r = simulate_and_verify("long-walk", {"--path", "walk:0.3", "--duration", "600", "--seed", "2"},
+                                     {"--filter", "track"});
+  const json& l = r["localizable"];
+  ASSERT_GT(l["fixes"].get<int>(), 8000);
+  EXPECT_LE(l["error_m"]["p99"].get<double>(), 0.03) << l.dump();
+  EXPECT_LE(l["error_m"]["max"].get<double>(), 0.075) << l.dump();
 }
 
 TEST(RandomWalk, DrivesLikeARobotBrakingAndTurningOnTheSpotAtWalls) {
