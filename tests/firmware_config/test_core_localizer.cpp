@@ -623,6 +623,37 @@ TEST(Localizer, AReadingShorterThanTheFixAllowsContradictsIt) {
   EXPECT_EQ(run(loc, s.readings({0, 1}, p.x, p.y), t + 0.03 + 1.1 * options.fix_expiry_s).status, FixStatus::kOk);
 }
 
+TEST(Localizer, TwoSetsOfEchoesThatExplainTheReadingsEquallyAreAmbiguous) {
+  // The seed room with a tall slab in front of each short wall. Beacons 0 and 1 (left wall)
+  // time the robot at P = (7, 2.25); beacons 2 and 3 (right wall) time Q = (3, 2.25), which
+  // the slabs hide from the other pair. P's layout explains 2 and 3 as echoes (longer, and
+  // they cannot hear P), Q's explains 0 and 1 so: without a last fix nothing says which.
+  auto s = seed_room<double>();
+  const Vec2<double> left[4] = {{2.2, 1.2}, {2.6, 1.2}, {2.6, 3.3}, {2.2, 3.3}};
+  const Vec2<double> right[4] = {{7.4, 1.2}, {7.8, 1.2}, {7.8, 3.3}, {7.4, 3.3}};
+  ASSERT_TRUE(s.deployment.add_obstacle_with(4, [&](int i) { return left[i]; }, 2.5));
+  ASSERT_TRUE(s.deployment.add_obstacle_with(4, [&](int i) { return right[i]; }, 2.5));
+  ASSERT_TRUE(s.deployment.hears(0, {7.0, 2.25}) && !s.deployment.hears(0, {3.0, 2.25}));
+  ASSERT_TRUE(s.deployment.hears(2, {3.0, 2.25}) && !s.deployment.hears(2, {7.0, 2.25}));
+  auto r = s.readings({0, 1}, 7.0, 2.25);
+  for (const auto& q : s.readings({2, 3}, 3.0, 2.25)) r.push_back(q);
+  Localizer<double> loc(s.deployment, at_once<double>());
+  const auto fix = run(loc, r);
+  EXPECT_EQ(fix.status, FixStatus::kAmbiguous);
+  EXPECT_FALSE(fix.usable());
+  ASSERT_TRUE(fix.has_alternative);
+  // Both places on offer.
+  const bool p_first = std::abs(fix.position.x - 7.0) < 1e-6;
+  EXPECT_NEAR(fix.position.x, p_first ? 7.0 : 3.0, 1e-6);
+  EXPECT_NEAR(fix.alternative.x, p_first ? 3.0 : 7.0, 1e-6);
+  // A recent last fix at P settles it.
+  Localizer<double> tracked(s.deployment, at_once<double>());
+  ASSERT_TRUE(run(tracked, s.readings({0, 1}, 7.0, 2.25), 0.0).usable());
+  const auto decided = run(tracked, r, 0.03);
+  EXPECT_TRUE(decided.usable());
+  EXPECT_NEAR(decided.position.x, 7.0, 1e-6);
+}
+
 TEST(Localizer, KnownHeadingUsesEachEmittersModifiedApothem) {
   auto s = seed_room<double>();
   s.deployment.ring = RingGeometry<double>{12, 0.045, 0.04};  // halves 4 cm apart
