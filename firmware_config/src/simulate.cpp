@@ -296,12 +296,13 @@ Trajectory random_walk(const coverage::Scene& scene, double speed, double durati
   Vec2 p = w.grid.centre(static_cast<int>(start % static_cast<std::size_t>(w.grid.nx)),
                          static_cast<int>(start / static_cast<std::size_t>(w.grid.nx)));
   const double dt = 0.1;
+  // Whether the robot's centre can go straight from p to q.
+  auto open = [&](Vec2 q) { return w.at(q) && !scene.wall_between(p, q, 0.0); };
   // Whether the robot can drive `distance` straight ahead from p on `heading`.
   auto clear = [&](double heading, double distance) {
     const Vec2 u{std::cos(heading), std::sin(heading)};
     for (double s = std::min(0.01, distance);; s = std::min(s + 0.01, distance)) {
-      const Vec2 q = p + s * u;
-      if (!w.at(q) || scene.wall_between(p, q, 0.0)) return false;
+      if (!open(p + s * u)) return false;
       if (s >= distance) return true;
     }
   };
@@ -342,7 +343,7 @@ Trajectory random_walk(const coverage::Scene& scene, double speed, double durati
     double v_next = room ? up : v - kWalkAccel * dt;
     if (v_next < 1e-9) v_next = 0.0;  // stopped (not a rounding residue of a speed)
     const Vec2 next = p + (v_next * dt) * Vec2{std::cos(h), std::sin(h)};
-    if (v_next > 0.0 && w.at(next) && !scene.wall_between(p, next, 0.0)) {
+    if (v_next > 0.0 && open(next)) {
       p = next;
       heading = h;
       v = v_next;

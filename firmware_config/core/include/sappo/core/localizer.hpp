@@ -286,7 +286,6 @@ class Localizer {
   // the first (its readings count at once).
   void reset() {
     forget();
-    cycles_frequent_ = false;
     has_cycle_ = false;
     has_contradicted_ = false;
   }
@@ -321,7 +320,6 @@ class Localizer {
     cycles_frequent_ = has_cycle_ && T(2) * (cycle.t_s - cycle_t_) <= options_.filter_reset_s;
     has_cycle_ = true;
     cycle_t_ = cycle.t_s;
-    bool gated = false;
     int gated_count = 0;
     short_gated_ = 0;
     unused_count_ = 0;
@@ -334,7 +332,6 @@ class Localizer {
         reading_of_[m] = i;
         fix->range_m[i] = obs_[m++].range_m;
       }
-      gated = gated || status == ReadingStatus::kGated;
       gated_count += status == ReadingStatus::kGated;
     }
     fix->used = m;
@@ -752,6 +749,7 @@ class Localizer {
     // last fix nothing tells which readings are the echoes.
     bool rival = false;
     Vec2<T> rival_position;
+    const bool guided = last_fix_recent();  // a recent last fix decides between layouts
     RangeObservation<T> sub[kMaxConsistencyReadings];
     for (int size = m - 1; size >= 2 && best_mask == 0; --size) {
       for (unsigned mask = 0; mask < (1u << m); ++mask) {
@@ -803,9 +801,8 @@ class Localizer {
           // Between layouts that fit equally, a recent last fix knows where the robot is; two
           // readings fit their own circles exactly, so without it the smaller excess decides,
           // and a rival layout elsewhere leaves the fix kAmbiguous.
-          cost = has_last_ && last_fix_recent() ? distance_to_last(p) : cost + excess * excess;
-          if (best_mask != 0 && squared_norm(p - best_position) > T(0.01) &&
-              !(has_last_ && last_fix_recent())) {
+          cost = guided ? distance_to_last(p) : cost + excess * excess;
+          if (!guided && best_mask != 0 && squared_norm(p - best_position) > T(0.01)) {
             rival = true;
             rival_position = cost < best_cost ? best_position : p;
           }
