@@ -30,6 +30,7 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
     std::optional<double> kalman_q;
     std::optional<double> track_alpha;
     std::optional<double> track_beta;
+    std::optional<double> motion_q;
     std::string font_dir;
   };
   auto args = std::make_shared<Args>();
@@ -47,7 +48,7 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
 #else
   cmd->add_option("-o,--out", args->out, "directory for positions.csv")->capture_default_str();
 #endif
-  cmd->add_option("--filter", args->filter, "range filter per beacon: none, ma (moving average), median, ema, kalman (seed §13), track (the gate's alpha-beta tracker)")
+  cmd->add_option("--filter", args->filter, "range filter per beacon: none, ma (moving average), median, ema, kalman (seed §13), track (the gate's alpha-beta tracker), motion (a constant-velocity Kalman filter of the position)")
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "print the statistics as JSON");
   cmd->add_option("--max-speed", args->max_speed, "the robot's top speed, m/s, for gating (default 1)");
@@ -56,6 +57,7 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--kalman-q", args->kalman_q, "Kalman process variance per reading, m² (default 1e-4)");
   cmd->add_option("--track-alpha", args->track_alpha, "range tracker's gain on the range, (0, 1] (default 0.4)");
   cmd->add_option("--track-beta", args->track_beta, "range tracker's gain on the rate, [0, 1] (default 0.1)");
+  cmd->add_option("--motion-q", args->motion_q, "motion filter: the robot's acceleration noise density, m²/s³ (default 0.05)");
 #if SAPPO_WITH_RENDER
   args->font_dir = render::kDefaultFontDir;
   cmd->add_option("--font-dir", args->font_dir, "directory with DejaVuSans.ttf and DejaVuSans-Bold.ttf, for the pictures")
@@ -70,19 +72,22 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
     else if (args->filter == "kalman") options.filter = core::RangeFilter::kKalman;
     else if (args->filter == "median") options.filter = core::RangeFilter::kMedian;
     else if (args->filter == "track") options.filter = core::RangeFilter::kTrack;
-    else throw UsageError("--filter: must be none, ma, median, ema, kalman or track, got '" + args->filter + "'");
+    else if (args->filter == "motion") options.filter = core::RangeFilter::kMotion;
+    else throw UsageError("--filter: must be none, ma, median, ema, kalman, track or motion, got '" + args->filter + "'");
     options.max_speed_mps = args->max_speed;
     options.window = args->window;
     options.ema_alpha = args->ema_alpha;
     options.kalman_q_m2 = args->kalman_q;
     options.track_alpha = args->track_alpha;
     options.track_beta = args->track_beta;
+    options.motion_accel_psd = args->motion_q;
     std::string error;
     if (!options.IsValid(&error)) {
       // VerifyOptions names its field; the user typed the flag.
       static const std::pair<const char*, const char*> kFlagOf[] = {
           {"max_speed_mps", "--max-speed"}, {"window", "--window"},           {"ema_alpha", "--ema-alpha"},
-          {"kalman_q_m2", "--kalman-q"},    {"track_alpha", "--track-alpha"}, {"track_beta", "--track-beta"}};
+          {"kalman_q_m2", "--kalman-q"},    {"track_alpha", "--track-alpha"}, {"track_beta", "--track-beta"},
+          {"motion_accel_psd", "--motion-q"}};
       const std::string field = error.substr(0, error.find(':'));
       std::string flag = field;
       for (const auto& [name, option] : kFlagOf) {

@@ -24,6 +24,7 @@ struct VerifyOptions {
   std::optional<double> kalman_q_m2;
   std::optional<double> track_alpha;    // the range tracker's gains (gate and track filter)
   std::optional<double> track_beta;
+  std::optional<double> motion_accel_psd;
   bool IsValid(std::string* error) const;
 };
 

@@ -10,7 +10,8 @@
 //   ranging.hpp        speed of sound, time of flight to slant, height projection (eq. 14)
 //   apothem.hpp        the robot's ring and the beacons' arrays, apothem correction (§12)
 //   trilateration.hpp  two-circle intersection, least squares with covariance (§11.2)
-//   filters.hpp        moving average, EMA, scalar Kalman (§13)
+//   filters.hpp        moving average, EMA, scalar Kalman (§13), range tracker
+//   motion.hpp         the robot's motion filter (constant velocity, Kalman)
 //   deployment.hpp     beacons, rooms, arrays: what the Localizer works in
 //   localizer.hpp      one cycle of readings in, one fix out
 #pragma once
@@ -20,6 +21,7 @@
 #include "sappo/core/filters.hpp"
 #include "sappo/core/geometry.hpp"
 #include "sappo/core/localizer.hpp"
+#include "sappo/core/motion.hpp"
 #include "sappo/core/ranging.hpp"
 #include "sappo/core/scalar.hpp"
 #include "sappo/core/trilateration.hpp"

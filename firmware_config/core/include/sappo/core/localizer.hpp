@@ -21,6 +21,7 @@
 #include "sappo/core/deployment.hpp"
 #include "sappo/core/filters.hpp"
 #include "sappo/core/geometry.hpp"
+#include "sappo/core/motion.hpp"
 #include "sappo/core/ranging.hpp"
 #include "sappo/core/scalar.hpp"
 #include "sappo/core/trilateration.hpp"
@@ -30,7 +31,7 @@ namespace sappo::core {
 // The optional range filter per beacon (seed §13; kMedian and kTrack are ours). kTrack takes
 // the range from the gate's alpha-beta tracker (track_alpha, track_beta), which follows the
 // range's rate: no lag behind a robot moving at constant speed.
-enum class RangeFilter : uint8_t { kNone, kMovingAverage, kEma, kKalman, kMedian, kTrack };
+enum class RangeFilter : uint8_t { kNone, kMovingAverage, kEma, kKalman, kMedian, kTrack, kMotion };
 
 template <class T>
 struct LocalizerOptions {
@@ -105,6 +106,26 @@ struct LocalizerOptions {
   T track_alpha = T(0.4);
   T track_beta = T(0.1);
   T track_late_clip_sigmas = T(1.5);
+  // kMotion (motion.hpp): the ranges go unfiltered (but gated) into the cycle's fix, and the
+  // fix's ranges into a constant-velocity Kalman filter of the robot's position and velocity,
+  // whose position the Fix reports (covariance and HDOP stay the cycle's own). Cycles with
+  // one reading, or too poor a geometry for a fix, update the filter too. motion_accel_psd
+  // (m²/s³) is how briskly the robot may change its velocity. The filter starts at a fix,
+  // standing still give or take motion_start_speed_mps (1σ); it starts again after
+  // filter_reset_s without a fix, or when motion_restart_after fixes in a row lie farther
+  // than motion_restart_sigmas from its prediction (the fix's covariance and the filter's
+  // together: the robot was carried, or the filter followed a wrong fix). After a (re)start
+  // the first motion_confirm_fixes − 1 fixes are kTentative: one fix alone is the cycle's
+  // noise, the filter has nothing to average yet. A range farther than motion_gate_sigmas
+  // from the filter's prediction is left out of it; one longer than predicted counts as at
+  // most motion_late_clip_sigmas longer (late detections pass any gate; 0: no limit).
+  T motion_accel_psd = T(0.03);
+  T motion_start_speed_mps = T(0.2);
+  T motion_restart_sigmas = T(5);
+  int motion_restart_after = 2;
+  int motion_confirm_fixes = 2;
+  T motion_gate_sigmas = T(6);
+  T motion_late_clip_sigmas = T(1);
   RangeFilter filter = RangeFilter::kNone;
   int window = 4;             // moving average and median, 1..Limits::kMaxWindow
   T ema_alpha = T(0.5);       // EMA, (0, 1]
@@ -126,6 +147,7 @@ struct LocalizerOptions {
       case RangeFilter::kMedian: n = T(window); break;
       case RangeFilter::kEma: n = T(2) / ema_alpha - T(1); break;
       case RangeFilter::kTrack: n = T(2) / track_alpha - T(1); break;
+      case RangeFilter::kMotion: n = T(4); break;  // fixes since the motion filter started
       case RangeFilter::kKalman:
         n = kalman_q_m2 > T(0) ? math::sqrt(sigma_range_m * sigma_range_m / kalman_q_m2) : T(max_window);
         break;
@@ -162,6 +184,12 @@ struct LocalizerOptions {
     else if (gate_after < 1 || gate_restart_after < 1 || gate_restart_after_late < 1) why = "gate_after, gate_restart_after, gate_restart_after_late: must be >= 1";
     else if (!(track_alpha > T(0) && track_alpha <= T(1)) || !(track_beta >= T(0) && track_beta <= T(1))) why = "track_alpha in (0, 1], track_beta in [0, 1]";
     else if (!(track_late_clip_sigmas >= T(0))) why = "track_late_clip_sigmas: must be >= 0";
+    else if (!(motion_accel_psd > T(0))) why = "motion_accel_psd: must be > 0";
+    else if (!(motion_start_speed_mps > T(0))) why = "motion_start_speed_mps: must be > 0";
+    else if (!(motion_restart_sigmas > T(0))) why = "motion_restart_sigmas: must be > 0";
+    else if (motion_restart_after < 1 || motion_confirm_fixes < 1) why = "motion_restart_after, motion_confirm_fixes: must be >= 1";
+    else if (!(motion_gate_sigmas >= T(0))) why = "motion_gate_sigmas: must be >= 0";
+    else if (!(motion_late_clip_sigmas >= T(0))) why = "motion_late_clip_sigmas: must be >= 0";
     else solver.IsValid(&why);
     if (error) *error = why;
     return why == nullptr;
@@ -200,6 +228,8 @@ enum class FixStatus : uint8_t {
   kContradicted,     // a position, but a reading left out of it is shorter than it allows
                      // (nothing arrives before the direct path), or the same two beacons
                      // gave it so contradicted within fix_expiry_s: an echo's; not usable
+  kTentative,        // kMotion: the motion filter's position, but the filter (re)started
+                     // fewer than motion_confirm_cycles fixes ago; not usable yet
 };
 
 enum class ReadingStatus : uint8_t {
@@ -245,6 +275,7 @@ class Localizer {
       : deployment_(&deployment), options_(options) {
     valid_ = deployment.IsValid(nullptr) && options.IsValid(nullptr);
     settle_ = options.settle_length(L::kMaxWindow);
+    motion_.set_noise(options.motion_accel_psd, options.motion_start_speed_mps);
     receiver_apothem_ = deployment.receivers.apothem();
     inverse_sigma_ = T(1) / options.sigma_range_m;
     inverse_variance_ = inverse_sigma_ * inverse_sigma_;
@@ -346,7 +377,7 @@ class Localizer {
       }
     }
     fix->settled = m >= 2;
-    if (options_.filter != RangeFilter::kNone) {
+    if (options_.filter != RangeFilter::kNone && options_.filter != RangeFilter::kMotion) {
       for (int j = 0; j < m; ++j) fix->settled = fix->settled && beacons_[index_[j]].filtered >= settle_;
     }
     if (fix->usable() || fix->status == FixStatus::kAmbiguous) {
@@ -393,14 +424,23 @@ class Localizer {
       outvoted_cycles_ = 0;
     }
     if (fix->usable()) {
+      const Vec2<T> snapshot = fix->position;
+      if (options_.filter == RangeFilter::kMotion) follow_motion(cycle.t_s, m, fix);
       has_last_ = true;
-      last_position_ = fix->position;
+      last_position_ = snapshot;
       last_uncertainty_m_ = T(3) * math::sqrt(fix->covariance.trace() > T(0) ? fix->covariance.trace() : T(0));
       last_t_ = cycle.t_s;
       last_room_ = fix->room;
       rejected_cycles_ = 0;
     } else if ((gated_count >= 2 || short_gated_ > 0) && ++rejected_cycles_ >= options_.reset_after_rejected_cycles) {
       forget();
+    } else if (options_.filter == RangeFilter::kMotion && m >= 1 && motion_.started() &&
+               cycle.t_s - motion_fix_t_ <= options_.filter_reset_s &&
+               (fix->status == FixStatus::kTooFewReadings || fix->status == FixStatus::kPoorGeometry)) {
+      // One reading, or two nearly in line with the robot: no fix, but ranges the range gate
+      // passed, which the motion filter can use along their own directions.
+      motion_.predict(cycle.t_s);
+      motion_update(m);
     }
   }
 
@@ -437,10 +477,43 @@ class Localizer {
   // (a wrong last fix) keep the cycles frequent, and the trackers restart from held readings.
   void forget() {
     has_last_ = false;
+    motion_.reset();
     last_room_ = -1;
     rejected_cycles_ = 0;
     outvoted_cycles_ = 0;
     for (int i = 0; i < L::kMaxBeacons; ++i) reset_filter(beacons_[i]);
+  }
+
+  // kMotion: the fix (the cycle's own, from unfiltered ranges) into the motion filter, whose
+  // position it reports.
+  void follow_motion(T t_s, int m, Fix<T, L>* fix) {
+    bool restart = !motion_.started() || t_s - motion_fix_t_ > options_.filter_reset_s;
+    motion_fix_t_ = t_s;
+    if (!restart) {
+      motion_.predict(t_s);
+      const T k = options_.motion_restart_sigmas;
+      motion_far_ = motion_.distance2(fix->position, fix->covariance) <= k * k ? 0 : motion_far_ + 1;
+      restart = motion_far_ >= options_.motion_restart_after;
+    }
+    if (restart) {
+      motion_.start(fix->position, fix->covariance, t_s);
+      motion_far_ = 0;
+      motion_fixes_ = 0;
+    } else {
+      motion_update(m);
+    }
+    fix->position = motion_.position();
+    fix->room = deployment_->room_at(fix->position, last_room_);
+    if (motion_fixes_ < settle_ || motion_fixes_ < options_.motion_confirm_fixes) ++motion_fixes_;
+    fix->settled = motion_fixes_ >= settle_;
+    if (motion_fixes_ < options_.motion_confirm_fixes) fix->status = FixStatus::kTentative;
+  }
+
+  void motion_update(int m) {
+    for (int j = 0; j < m; ++j) {
+      motion_.update_range(obs_[j].beacon, obs_[j].range_m, T(1) / obs_[j].weight, options_.motion_gate_sigmas,
+                           options_.motion_late_clip_sigmas);
+    }
   }
 
   void reset_filter(BeaconState& s) {
@@ -586,7 +659,7 @@ class Localizer {
     if (options_.filter == RangeFilter::kTrack) {
       horizontal = s.tracker.value();
       if (s.filtered < settle_) ++s.filtered;
-    } else if (options_.filter != RangeFilter::kNone) {
+    } else if (options_.filter != RangeFilter::kNone && options_.filter != RangeFilter::kMotion) {
       horizontal = filter_update(s, horizontal);
       if (s.filtered < settle_) ++s.filtered;
     }
@@ -1017,6 +1090,10 @@ class Localizer {
   uint32_t cycle_number_ = 0;
   bool has_last_ = false;
   Vec2<T> last_position_;
+  MotionFilter<T> motion_;
+  int motion_far_ = 0;     // fixes in a row far from the motion filter's prediction
+  int motion_fixes_ = 0;   // fixes since it (re)started, counted up to what matters
+  T motion_fix_t_ = T(0);  // time of its last fix
   T last_t_ = T(0);
   T cycle_t_ = T(0);  // time of the cycle being solved
   bool has_cycle_ = false;        // a cycle since the start or reset()
