@@ -2,6 +2,7 @@
 // Cramér-Rao accuracy, the mirror root is told apart, outliers are gated, filters apply.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -423,6 +424,104 @@ TEST(Localizer, TrackFilterFollowsAMovingRobotWithLessNoiseAndNoLag) {
   // moving average of 8 readings trails the robot by 3.5 of them, 3.2 cm at 0.3 m/s.
   EXPECT_LT(std::abs(along_track / n), 1e-3);
   EXPECT_LT(along_slow / n, -0.025);
+}
+
+// The robot's position along a drive across the seed room: 0.3 m/s along x from (2, 1.5),
+// and from t_back on (if >= 0) back the way it came at the same speed.
+Vec2<double> drive(double t, double t_back = -1.0) {
+  if (t_back < 0 || t <= t_back) return {2.0 + 0.3 * t, 1.5};
+  return {2.0 + 0.3 * t_back - 0.3 * (t - t_back), 1.5};
+}
+
+TEST(Localizer, MotionFilterHoldsTwoBeaconFixesBetterThanARangeFilter) {
+  // Two beacons of the seed room, 25 µs of jitter, one burst every 30 ms: the fix's error
+  // along the poorly determined direction is HDOP times a range's. The motion filter shares
+  // one velocity between the two ranges and averages in the frame where the robot drives
+  // straight; the range tracker cannot average as long without lagging the curving ranges.
+  const auto s = seed_room<double>();
+  LocalizerOptions<double> track_options = at_once<double>(), motion_options = at_once<double>();
+  track_options.filter = RangeFilter::kTrack;
+  motion_options.filter = RangeFilter::kMotion;
+  Localizer<double> raw(s.deployment, at_once<double>()), track(s.deployment, track_options),
+      motion(s.deployment, motion_options);
+  std::mt19937 rng(11);
+  std::normal_distribution<double> jitter(0.0, 25.0);
+  double sq_raw = 0, sq_track = 0, sq_motion = 0, along = 0;
+  int n = 0;
+  for (int k = 0; k < 600; ++k) {
+    const double t = 0.03 * k;
+    const Vec2<double> p = drive(t);
+    auto r = s.readings({0, 2}, p.x, p.y);
+    for (auto& reading : r) reading.tof_us += jitter(rng);
+    const auto a = run(raw, r, t), b = run(track, r, t), m = run(motion, r, t);
+    if (k == 0) EXPECT_EQ(m.status, FixStatus::kTentative);  // one fix: nothing to average yet
+    if (k < 30 || !a.usable() || !b.usable() || !m.usable()) continue;
+    sq_raw += std::pow(norm(a.position - p), 2);
+    sq_track += std::pow(norm(b.position - p), 2);
+    sq_motion += std::pow(norm(m.position - p), 2);
+    along += m.position.x - p.x;
+    ++n;
+  }
+  ASSERT_GT(n, 500);
+  // RMSE 20.6 mm raw, 12.3 mm through the range tracker, 10.1 mm through the motion filter.
+  EXPECT_LT(std::sqrt(sq_motion / n), 0.55 * std::sqrt(sq_raw / n));
+  EXPECT_LT(std::sqrt(sq_motion / n), 0.9 * std::sqrt(sq_track / n));
+  EXPECT_LT(std::abs(along / n), 1e-3);  // and no lag at constant speed
+}
+
+TEST(Localizer, MotionFilterFollowsARobotThatBacksOffThroughItsAgileTwin) {
+  // Exact ranges; the robot bumps into something and backs off at once. The smooth filter
+  // alone expects it to go on and overshoots; with its agile twin it hands over while the
+  // fixes disagree with it.
+  const auto s = seed_room<double>();
+  LocalizerOptions<double> with = at_once<double>(), without = at_once<double>();
+  with.filter = without.filter = RangeFilter::kMotion;
+  without.motion_agile_accel_psd = 0.0;
+  Localizer<double> agile(s.deployment, with), stiff(s.deployment, without);
+  double worst_agile = 0, worst_stiff = 0;
+  for (int k = 0; k < 300; ++k) {
+    const double t = 0.03 * k;
+    const Vec2<double> p = drive(t, 4.0);
+    const auto r = s.readings({0, 1, 2, 3}, p.x, p.y);
+    const auto a = run(agile, r, t), b = run(stiff, r, t);
+    ASSERT_TRUE(k == 0 || (a.usable() && b.usable())) << k;
+    if (k == 0) continue;
+    worst_agile = std::max(worst_agile, norm(a.position - p));
+    worst_stiff = std::max(worst_stiff, norm(b.position - p));
+  }
+  // 14 mm against 22 mm; the fix itself is exact.
+  EXPECT_LT(worst_agile, 0.7 * worst_stiff);
+  EXPECT_LT(worst_agile, 0.016);
+}
+
+TEST(Localizer, MotionFilterStartsAgainWhenTheFixesLeaveIt) {
+  // Without gating (max_speed_mps < 0), the robot is carried 0.5 m between two bursts. The
+  // first fix there is taken for a wrong one (the filter stays); the second in a row starts
+  // the filter again at the new place, tentatively; the third is usable.
+  const auto s = seed_room<double>();
+  LocalizerOptions<double> o = at_once<double>();
+  o.filter = RangeFilter::kMotion;
+  o.max_speed_mps = -1.0;
+  o.gate_late_sigmas = o.gate_early_sigmas = 0.0;  // nor the range gate
+  Localizer<double> loc(s.deployment, o);
+  const std::vector<int> all = {0, 1, 2, 3};
+  for (int k = 0; k < 10; ++k) {
+    const auto f = run(loc, s.readings(all, 3.0, 2.0), 0.03 * k);
+    EXPECT_EQ(f.status, k == 0 ? FixStatus::kTentative : FixStatus::kOk) << k;
+    EXPECT_NEAR(f.position.x, 3.0, 1e-6);
+  }
+  auto f = run(loc, s.readings(all, 3.5, 2.0), 0.30);
+  EXPECT_EQ(f.status, FixStatus::kOk);
+  EXPECT_NEAR(f.position.x, 3.0, 1e-3);  // every range 6σ off the prediction: none taken
+  f = run(loc, s.readings(all, 3.5, 2.0), 0.33);
+  EXPECT_EQ(f.status, FixStatus::kTentative);
+  EXPECT_NEAR(f.position.x, 3.5, 1e-6);
+  f = run(loc, s.readings(all, 3.5, 2.0), 0.36);
+  EXPECT_EQ(f.status, FixStatus::kOk);
+  EXPECT_NEAR(f.position.x, 3.5, 1e-6);
+  // A silence longer than filter_reset_s starts it again too.
+  f = run(loc, s.readings(all, 3.5, 2.0), 2.0);
+  EXPECT_EQ(f.status, FixStatus::kTentative);
 }
 
 TEST(Localizer, ALateReadingInsideTheGateMovesTheTrackerLittle) {

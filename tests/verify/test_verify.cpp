@@ -116,6 +116,15 @@ TEST_F(Verify, SeedDefaultsAlongAWalkCostLittleOverJitterAlone) {
   EXPECT_LE(t["error_m"]["p50"].get<double>(), 0.8 * a["error_m"]["p50"].get<double>()) << t.dump();
   EXPECT_LE(t["error_m"]["p99"].get<double>(), 0.03) << t.dump();
   EXPECT_LE(t["error_m"]["max"].get<double>(), 0.06) << t.dump();
+  // And through the motion filter (one constant-velocity Kalman filter of the position fed
+  // every range): less error again, most where two beacons alone fix the robot, and the 5 cm
+  // of the issue on this walk (44 mm).
+  const json moved = verify("walk", {"--filter", "motion"});
+  const json& m = moved["localizable"];
+  EXPECT_GE(m["fixes"].get<int>(), t["fixes"].get<int>() - 10);  // the tentative first fixes
+  EXPECT_LE(m["error_m"]["p50"].get<double>(), t["error_m"]["p50"].get<double>()) << m.dump();
+  EXPECT_LE(m["error_m"]["p99"].get<double>(), 0.9 * t["error_m"]["p99"].get<double>()) << m.dump();
+  EXPECT_LE(m["error_m"]["max"].get<double>(), 0.05) << m.dump();
 }
 
 TEST_F(Verify, ALongWalkNeverLocksOntoAnEchosSolution) {
@@ -129,6 +138,10 @@ TEST_F(Verify, ALongWalkNeverLocksOntoAnEchosSolution) {
   ASSERT_GT(l["fixes"].get<int>(), 8000);
   EXPECT_LE(l["error_m"]["p99"].get<double>(), 0.03) << l.dump();
   EXPECT_LE(l["error_m"]["max"].get<double>(), 0.075) << l.dump();
+  // The motion filter on the same log: 48 mm at most.
+  const json m = verify("long-walk", {"--filter", "motion"});
+  EXPECT_LE(m["localizable"]["error_m"]["p99"].get<double>(), 0.025) << m.dump();
+  EXPECT_LE(m["localizable"]["error_m"]["max"].get<double>(), 0.05) << m.dump();
 }
 
 TEST(RandomWalk, DrivesLikeARobotBrakingAndTurningOnTheSpotAtWalls) {
@@ -350,6 +363,9 @@ TEST_F(Verify, BadHeaderAndBadTruthAreRefusedWithTheirLine) {
   r = run_sappo({"verify", plan(), "--log", dir + "/log.csv", "--filter", "track", "--track-alpha", "0", "-o", dir});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--track-alpha: must be in (0, 1]"), std::string::npos) << r.err;
+  r = run_sappo({"verify", plan(), "--log", dir + "/log.csv", "--filter", "motion", "--motion-q", "-1", "-o", dir});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--motion-q: must be in (0, 100]"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir + "/positions.csv"));
 }
 

@@ -119,7 +119,15 @@ struct LocalizerOptions {
   // noise, the filter has nothing to average yet. A range farther than motion_gate_sigmas
   // from the filter's prediction is left out of it; one longer than predicted counts as at
   // most motion_late_clip_sigmas longer (late detections pass any gate; 0: no limit).
+  // A turn or a stop is more than the filter's motion_accel_psd allows, and it would lag:
+  // a second, agile filter (motion_agile_accel_psd) takes the same ranges, and while the
+  // fixes' squared distance from the prediction (in σ², 2 on average when the robot moves
+  // as the filter assumes), averaged with weight motion_maneuver_gain, exceeds
+  // motion_maneuver_nis, the filter takes the agile one's state. 0 psd: no agile filter.
   T motion_accel_psd = T(0.03);
+  T motion_agile_accel_psd = T(0.5);
+  T motion_maneuver_nis = T(5);
+  T motion_maneuver_gain = T(0.3);
   T motion_start_speed_mps = T(0.2);
   T motion_restart_sigmas = T(5);
   int motion_restart_after = 2;
@@ -185,6 +193,9 @@ struct LocalizerOptions {
     else if (!(track_alpha > T(0) && track_alpha <= T(1)) || !(track_beta >= T(0) && track_beta <= T(1))) why = "track_alpha in (0, 1], track_beta in [0, 1]";
     else if (!(track_late_clip_sigmas >= T(0))) why = "track_late_clip_sigmas: must be >= 0";
     else if (!(motion_accel_psd > T(0))) why = "motion_accel_psd: must be > 0";
+    else if (!(motion_agile_accel_psd >= T(0))) why = "motion_agile_accel_psd: must be >= 0";
+    else if (!(motion_maneuver_nis > T(0))) why = "motion_maneuver_nis: must be > 0";
+    else if (!(motion_maneuver_gain > T(0) && motion_maneuver_gain <= T(1))) why = "motion_maneuver_gain: must be in (0, 1]";
     else if (!(motion_start_speed_mps > T(0))) why = "motion_start_speed_mps: must be > 0";
     else if (!(motion_restart_sigmas > T(0))) why = "motion_restart_sigmas: must be > 0";
     else if (motion_restart_after < 1 || motion_confirm_fixes < 1) why = "motion_restart_after, motion_confirm_fixes: must be >= 1";
@@ -276,6 +287,8 @@ class Localizer {
     valid_ = deployment.IsValid(nullptr) && options.IsValid(nullptr);
     settle_ = options.settle_length(L::kMaxWindow);
     motion_.set_noise(options.motion_accel_psd, options.motion_start_speed_mps);
+    agile_on_ = options.motion_agile_accel_psd > T(0);
+    agile_.set_noise(options.motion_agile_accel_psd, options.motion_start_speed_mps);
     receiver_apothem_ = deployment.receivers.apothem();
     inverse_sigma_ = T(1) / options.sigma_range_m;
     inverse_variance_ = inverse_sigma_ * inverse_sigma_;
@@ -439,7 +452,7 @@ class Localizer {
                (fix->status == FixStatus::kTooFewReadings || fix->status == FixStatus::kPoorGeometry)) {
       // One reading, or two nearly in line with the robot: no fix, but ranges the range gate
       // passed, which the motion filter can use along their own directions.
-      motion_.predict(cycle.t_s);
+      motion_predict(cycle.t_s);
       motion_update(m);
     }
   }
@@ -489,18 +502,27 @@ class Localizer {
   void follow_motion(T t_s, int m, Fix<T, L>* fix) {
     bool restart = !motion_.started() || t_s - motion_fix_t_ > options_.filter_reset_s;
     motion_fix_t_ = t_s;
+    bool maneuver = false;
     if (!restart) {
-      motion_.predict(t_s);
+      motion_predict(t_s);
       const T k = options_.motion_restart_sigmas;
-      motion_far_ = motion_.distance2(fix->position, fix->covariance) <= k * k ? 0 : motion_far_ + 1;
+      const T d2 = motion_.distance2(fix->position, fix->covariance);
+      motion_far_ = d2 <= k * k ? 0 : motion_far_ + 1;
       restart = motion_far_ >= options_.motion_restart_after;
+      // One wild fix moves the average by at most a bounded step (it may be an echo's).
+      const T bounded = d2 < T(10) * options_.motion_maneuver_nis ? d2 : T(10) * options_.motion_maneuver_nis;
+      motion_nis_ += options_.motion_maneuver_gain * (bounded - motion_nis_);
+      maneuver = agile_on_ && motion_nis_ > options_.motion_maneuver_nis;
     }
     if (restart) {
       motion_.start(fix->position, fix->covariance, t_s);
+      if (agile_on_) agile_.start(fix->position, fix->covariance, t_s);
+      motion_nis_ = T(2);
       motion_far_ = 0;
       motion_fixes_ = 0;
     } else {
       motion_update(m);
+      if (maneuver) motion_.follow(agile_);
     }
     fix->position = motion_.position();
     fix->room = deployment_->room_at(fix->position, last_room_);
@@ -509,10 +531,21 @@ class Localizer {
     if (motion_fixes_ < options_.motion_confirm_fixes) fix->status = FixStatus::kTentative;
   }
 
+  void motion_predict(T t_s) {
+    motion_.predict(t_s);
+    if (agile_on_) agile_.predict(t_s);
+  }
+
+  // The m readings in obs_ into the motion filter and the agile one.
   void motion_update(int m) {
     for (int j = 0; j < m; ++j) {
-      motion_.update_range(obs_[j].beacon, obs_[j].range_m, T(1) / obs_[j].weight, options_.motion_gate_sigmas,
+      const T variance = T(1) / obs_[j].weight;
+      motion_.update_range(obs_[j].beacon, obs_[j].range_m, variance, options_.motion_gate_sigmas,
                            options_.motion_late_clip_sigmas);
+      if (agile_on_) {
+        agile_.update_range(obs_[j].beacon, obs_[j].range_m, variance, options_.motion_gate_sigmas,
+                            options_.motion_late_clip_sigmas);
+      }
     }
   }
 
@@ -1091,6 +1124,9 @@ class Localizer {
   bool has_last_ = false;
   Vec2<T> last_position_;
   MotionFilter<T> motion_;
+  MotionFilter<T> agile_;  // the same ranges, more process noise: follows turns and stops
+  bool agile_on_ = false;
+  T motion_nis_ = T(2);    // the fixes' average squared distance from the prediction, σ²
   int motion_far_ = 0;     // fixes in a row far from the motion filter's prediction
   int motion_fixes_ = 0;   // fixes since it (re)started, counted up to what matters
   T motion_fix_t_ = T(0);  // time of its last fix

@@ -74,6 +74,16 @@ class MotionFilter {
     t_ = t_s;
   }
 
+  // Takes over another filter's state and covariance, keeping its own noise.
+  void follow(const MotionFilter& other) {
+    for (int i = 0; i < 4; ++i) {
+      x_[i] = other.x_[i];
+      for (int j = 0; j < 4; ++j) p_[i][j] = other.p_[i][j];
+    }
+    t_ = other.t_;
+    count_ = other.count_;
+    started_ = other.started_;
+  }
   Vec2<T> position() const { return {x_[0], x_[1]}; }
   Vec2<T> velocity() const { return {x_[2], x_[3]}; }
   Sym2<T> position_covariance() const { return {p_[0][0], p_[0][1], p_[1][1]}; }
