@@ -3,8 +3,8 @@
 // timed with 25 µs of jitter (8.6 mm), by two beacons on one wall or by all four corners.
 // Every fix goes through the whole Localizer: latency, speed of sound, height projection,
 // apothems, gating against the last fix, then circles or least squares, covariance and room.
-// Beside it, the bare solvers, and as the baseline least squares from the beacons' centroid
-// instead of the closed-form start.
+// The same loops through the motion filter (--filter motion). Beside them, the bare solvers,
+// and as the baseline least squares from the beacons' centroid instead of the closed-form start.
 //   ./build/bench/bench_firmware_config
 #include <benchmark/benchmark.h>
 
@@ -63,9 +63,11 @@ Workload<T> make_workload(int beacons) {
 }
 
 template <class T>
-void fixes(benchmark::State& state, int beacons) {
+void fixes(benchmark::State& state, int beacons, RangeFilter filter = RangeFilter::kNone) {
   const Workload<T> w = make_workload<T>(beacons);
-  Localizer<T> localizer(w.deployment, LocalizerOptions<T>());
+  LocalizerOptions<T> options;
+  options.filter = filter;
+  Localizer<T> localizer(w.deployment, options);
   Fix<T> fix;
   long cycle = 0;
   int usable = 0;
@@ -91,10 +93,15 @@ void BM_TwoBeaconFix_double(benchmark::State& s) { fixes<double>(s, 2); }
 void BM_TwoBeaconFix_float(benchmark::State& s) { fixes<float>(s, 2); }
 void BM_FourBeaconFix_double(benchmark::State& s) { fixes<double>(s, 4); }
 void BM_FourBeaconFix_float(benchmark::State& s) { fixes<float>(s, 4); }
+// The same loops through the motion filter (two Kalman filters of the position, every range).
+void BM_TwoBeaconFix_Motion_float(benchmark::State& s) { fixes<float>(s, 2, RangeFilter::kMotion); }
+void BM_FourBeaconFix_Motion_float(benchmark::State& s) { fixes<float>(s, 4, RangeFilter::kMotion); }
 BENCHMARK(BM_TwoBeaconFix_double);
 BENCHMARK(BM_TwoBeaconFix_float);
 BENCHMARK(BM_FourBeaconFix_double);
 BENCHMARK(BM_FourBeaconFix_float);
+BENCHMARK(BM_TwoBeaconFix_Motion_float);
+BENCHMARK(BM_FourBeaconFix_Motion_float);
 
 // The solvers alone, on the corrected ranges of the same workload.
 std::vector<RangeObservation<double>> observations(int beacons) {

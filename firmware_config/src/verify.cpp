@@ -311,7 +311,7 @@ std::string verification_json(const Verification& v) {
 
 std::string verification_text(const Verification& v, const std::string& filter) {
   std::ostringstream os;
-  os << "Replayed " << v.cycles << " cycles through the localization core (range filter: " << filter
+  os << "Replayed " << v.cycles << " cycles through the localization core (filter: " << filter
      << "): " << v.fixes << " usable fixes.\n";
   os << "Cycle outcomes:";
   for (const auto& [name, n] : v.statuses) os << " " << name << " " << n << ";";
