@@ -469,6 +469,56 @@ TEST(Localizer, MotionFilterHoldsTwoBeaconFixesBetterThanARangeFilter) {
   EXPECT_LT(std::abs(along / n), 1e-3);  // and no lag at constant speed
 }
 
+TEST(Localizer, MotionFilterInFloatMatchesDoubleOverAnHourOfDriving) {
+  // An hour of laps of the seed room at 0.3 m/s, half of it by two beacons, half by four,
+  // 25 µs of jitter: the filter's float covariance must stay sound (no drift, no NaN) and its
+  // error that of double.
+  const auto sd = seed_room<double>();
+  const auto sf = seed_room<float>();
+  LocalizerOptions<double> od = at_once<double>();
+  LocalizerOptions<float> of = at_once<float>();
+  od.filter = RangeFilter::kMotion;
+  of.filter = RangeFilter::kMotion;
+  Localizer<double> ld(sd.deployment, od);
+  Localizer<float> lf(sf.deployment, of);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> jitter(0.0, 25.0);
+  double sq_d = 0, sq_f = 0, worst_gap = 0;
+  int n = 0, differ = 0, apart = 0;
+  const int per_lap = 720;  // 21.6 s a lap
+  for (int k = 0; k < 120000; ++k) {
+    const int i = k % per_lap;
+    const double a = 2 * kPi<double> * i / per_lap, t = 0.03 * k;
+    const Vec2<double> p{5.0 + 2.0 * std::cos(a), 2.25 + 1.0 * std::sin(a)};
+    const std::vector<int> set = k < 60000 ? std::vector<int>{0, 2} : std::vector<int>{0, 1, 2, 3};
+    auto rd = sd.readings(set, p.x, p.y);
+    std::vector<Reading<float>> rf;
+    for (auto& r : rd) {
+      r.tof_us += jitter(rng);
+      rf.push_back({r.beacon, float(r.tof_us), float(r.temperature_c)});
+    }
+    const auto fd = run(ld, rd, t);
+    const auto ff = run(lf, rf, t);
+    if (fd.usable() != ff.usable()) ++differ;
+    if (!fd.usable() || !ff.usable()) continue;
+    ASSERT_TRUE(std::isfinite(ff.position.x) && std::isfinite(ff.position.y)) << k;
+    sq_d += std::pow(norm(fd.position - p), 2);
+    sq_f += std::pow(norm(Vec2<double>{ff.position.x, ff.position.y} - p), 2);
+    const double gap = norm(Vec2<double>{ff.position.x, ff.position.y} - fd.position);
+    worst_gap = std::max(worst_gap, gap);
+    apart += gap > 1e-4;
+    ++n;
+  }
+  ASSERT_GT(n, 110000);
+  // Both 7.6 mm. The two take the same decisions but for a handful of fixes at a threshold
+  // (a restart, a handover to the agile twin), after which they part by up to 14 mm for a
+  // few cycles and meet again: 670 of 115 000 fixes are more than 0.1 mm apart.
+  EXPECT_LT(std::abs(std::sqrt(sq_f / n) - std::sqrt(sq_d / n)), 0.01 * std::sqrt(sq_d / n));
+  EXPECT_LT(differ, 10);
+  EXPECT_LT(apart, n / 100);
+  EXPECT_LT(worst_gap, 0.03);
+}
+
 TEST(Localizer, MotionFilterFollowsARobotThatBacksOffThroughItsAgileTwin) {
   // Exact ranges; the robot bumps into something and backs off at once. The smooth filter
   // alone expects it to go on and overshoots; with its agile twin it hands over while the

@@ -30,7 +30,8 @@ namespace sappo::core {
 
 // The optional range filter per beacon (seed §13; kMedian and kTrack are ours). kTrack takes
 // the range from the gate's alpha-beta tracker (track_alpha, track_beta), which follows the
-// range's rate: no lag behind a robot moving at constant speed.
+// range's rate: no lag behind a robot moving at constant speed. kMotion filters no range but
+// the position (motion.hpp; the motion_* options).
 enum class RangeFilter : uint8_t { kNone, kMovingAverage, kEma, kKalman, kMedian, kTrack, kMotion };
 
 template <class T>
@@ -143,7 +144,8 @@ struct LocalizerOptions {
   // filter at least this many times since the filter (re)started: before that the filter has
   // not averaged anything yet (after a start, a kidnap, a silence). 0: the filter's own
   // length (settle_length()): the window, 2/α − 1 for the EMA, √(r/q) for the Kalman filter,
-  // at most Limits::kMaxWindow. Without a filter every fix is settled.
+  // at most Limits::kMaxWindow. With kMotion: this many fixes since the motion filter
+  // (re)started (0: four). Without a filter every fix is settled.
   int settle_readings = 0;
   SolverOptions<T> solver;
 
@@ -240,7 +242,7 @@ enum class FixStatus : uint8_t {
                      // (nothing arrives before the direct path), or the same two beacons
                      // gave it so contradicted within fix_expiry_s: an echo's; not usable
   kTentative,        // kMotion: the motion filter's position, but the filter (re)started
-                     // fewer than motion_confirm_cycles fixes ago; not usable yet
+                     // fewer than motion_confirm_fixes fixes ago; not usable yet
 };
 
 enum class ReadingStatus : uint8_t {

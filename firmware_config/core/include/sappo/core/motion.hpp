@@ -119,8 +119,9 @@ class MotionFilter {
       if (innovation > most) innovation = most;
     }
     for (int i = 0; i < 4; ++i) x_[i] += ph[i] / s * innovation;
+    // P − (PH)(PH)ᵀ/s, written to both halves from one: P stays exactly symmetric in float.
     for (int i = 0; i < 4; ++i) {
-      for (int j = 0; j < 4; ++j) p_[i][j] -= ph[i] * ph[j] / s;
+      for (int j = i; j < 4; ++j) p_[i][j] = p_[j][i] = p_[i][j] - ph[i] * ph[j] / s;
     }
     ++count_;
     return true;
@@ -130,8 +131,8 @@ class MotionFilter {
   T x_[4] = {};      // x, y, vx, vy
   T p_[4][4] = {};   // covariance
   T t_ = T(0);
-  T q_ = T(0.05);
-  T speed_sigma_ = T(0.5);
+  T q_ = T(0.03);
+  T speed_sigma_ = T(0.2);
   int count_ = 0;
   bool started_ = false;
 };
