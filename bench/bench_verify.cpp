@@ -88,6 +88,7 @@ BENCHMARK(BM_Replay)
     ->ArgName("filter")
     ->Arg(static_cast<int>(core::RangeFilter::kNone))
     ->Arg(static_cast<int>(core::RangeFilter::kKalman))
+    ->Arg(static_cast<int>(core::RangeFilter::kMotion))
     ->Unit(benchmark::kMillisecond);
 
 // What `sappo verify --truth` does once the plan is loaded: parse, the plan's coverage grid
