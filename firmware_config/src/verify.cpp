@@ -337,8 +337,12 @@ std::string verification_text(const Verification& v, const std::string& filter) 
   row("where the plan localizes", *v.localizable);
   row("  of those, settled", *v.settled);
   for (const auto& r : v.rooms) row(("room " + r.id).c_str(), r.stats);
-  os << "\nCRLB: the Cramér–Rao bound at the true positions for the beacons each fix used, as an RMSE.\n"
-        "Settled: every reading's range filter had warmed up (its length in readings since it started).\n";
+  os << "\nCRLB: the Cramér–Rao bound at the true positions for the beacons each fix used, as an RMSE.\n";
+  if (filter == "motion") {
+    os << "Settled: the motion filter had taken four fixes since it (re)started.\n";
+  } else {
+    os << "Settled: every reading's range filter had warmed up (its length in readings since it started).\n";
+  }
   return os.str();
 }
 
