@@ -1,6 +1,7 @@
 #include "sappo/firmware_config/deployment.hpp"
 
 #include <cmath>
+#include <utility>
 #include <variant>
 
 #include "model.hpp"
@@ -85,6 +86,30 @@ core::LocalizerOptions<double> localizer_options(const geometry::PlanFile& plan)
   o.humidity_pct = sys.humidity_pct ? std::nearbyint(*sys.humidity_pct * 10.0) / 10.0 : -1.0;
   o.max_hdop = std::nearbyint(sys.hdop_max * 1000.0) / 1000.0;
   return o;
+}
+
+namespace {
+constexpr std::pair<const char*, core::RangeFilter> kFilters[] = {
+    {"none", core::RangeFilter::kNone},     {"ma", core::RangeFilter::kMovingAverage},
+    {"median", core::RangeFilter::kMedian}, {"ema", core::RangeFilter::kEma},
+    {"kalman", core::RangeFilter::kKalman}, {"track", core::RangeFilter::kTrack},
+    {"motion", core::RangeFilter::kMotion}};
+}  // namespace
+
+const char* const kFilterNames = "none, ma, median, ema, kalman, track or motion";
+
+std::optional<core::RangeFilter> filter_from_name(const std::string& name) {
+  for (const auto& [n, f] : kFilters) {
+    if (name == n) return f;
+  }
+  return std::nullopt;
+}
+
+const char* filter_name(core::RangeFilter filter) {
+  for (const auto& [n, f] : kFilters) {
+    if (filter == f) return n;
+  }
+  return "unknown";
 }
 
 }  // namespace sappo::firmware_config

@@ -7,6 +7,7 @@
 #include "c_text.hpp"
 #include "core_headers.hpp"
 #include "model.hpp"
+#include "sappo/firmware_config/deployment.hpp"
 #include "sappo/firmware_config/firmware.hpp"
 
 namespace sappo::firmware_config {
@@ -26,6 +27,9 @@ bool FirmwareOptions::IsValid(std::string* error) const {
   }
   if (!(timeout_margin >= 0.0 && timeout_margin <= 1.0)) {
     return fail("timeout_margin: must be in [0, 1], got " + std::to_string(timeout_margin));
+  }
+  if (!filter_from_name(filter)) {
+    return fail(std::string("filter: must be ") + kFilterNames + ", got '" + filter + "'");
   }
   return true;
 }
@@ -314,7 +318,8 @@ inline bool load(Deployment<T>* out, const char** error = nullptr) {
 }
 
 // Localizer options for this house: the plan's timing noise at its temperature and humidity,
-// and its HDOP limit (a fix above it is kPoorGeometry, as the planner counts it unlocalizable).
+// its HDOP limit (a fix above it is kPoorGeometry, as the planner counts it unlocalizable)
+// and the filter `sappo firmware --filter` chose.
 template <class T>
 inline sappo::core::LocalizerOptions<T> options() {
   sappo::core::LocalizerOptions<T> o;
@@ -322,6 +327,7 @@ inline sappo::core::LocalizerOptions<T> options() {
   o.sigma_range_m = T(SAPPO_SIGMA_TOF_NS) * T(1e-9) * c;
   o.humidity_pct = SAPPO_HUMIDITY_PERMILLE < 0 ? T(-1) : T(SAPPO_HUMIDITY_PERMILLE) / T(10);
   o.max_hdop = T(SAPPO_HDOP_MAX_MILLI) / T(1000);
+  o.filter = static_cast<sappo::core::RangeFilter>(SAPPO_FILTER);
   return o;
 }
 
@@ -383,6 +389,9 @@ std::string robot_header(const Context& ctx) {
   robot.add("SAPPO_HUMIDITY_PERMILLE", c_int16(m.humidity_permille), "-1: not known");
   robot.add("SAPPO_SIGMA_TOF_NS", c_uint32(m.sigma_tof_ns), "flight-time noise, 1 sigma");
   robot.add("SAPPO_HDOP_MAX_MILLI", c_uint32(m.hdop_max_milli), "a fix with a higher HDOP is poor geometry");
+  const core::RangeFilter filter = filter_from_name(ctx.options.filter).value_or(core::RangeFilter::kNone);
+  robot.add("SAPPO_FILTER", c_uint16(static_cast<unsigned>(filter)),
+            std::string("the Localizer's filter, sappo::core::RangeFilter: ") + filter_name(filter));
   robot.add("SAPPO_MIN_CYCLE_MS", c_uint16(m.min_cycle_ms), "bursts at least this far apart");
   robot.add("SAPPO_WAKE_BURST_MS", c_uint16(kWakeBurstMs), "repeat wake requests this long");
   out += "\n/* Robot, air and timing */\n" + robot.str();

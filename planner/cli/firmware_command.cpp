@@ -20,6 +20,7 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
     std::optional<int> channel;
     std::string radio_key;
     double coldest_c = -10.0;
+    std::string filter = "none";
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -36,12 +37,17 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--coldest", args->coldest_c,
                   "coldest air temperature the time-of-flight timeout allows for, °C")
       ->capture_default_str();
+  cmd->add_option("--filter", args->filter,
+                  "the filter the robot's localizer runs: none, ma, median, ema, kalman, track or "
+                  "motion (as sappo verify --filter)")
+      ->capture_default_str();
   return [cmd, args, &global]() -> int {
     if (!cmd->parsed()) return -1;
     firmware_config::FirmwareOptions options;
     options.nrf_channel = args->channel;
     options.radio_key = args->radio_key;
     options.coldest_c = args->coldest_c;
+    options.filter = args->filter;
     std::string error;
     if (!options.IsValid(&error)) throw UsageError("firmware: " + error);
 

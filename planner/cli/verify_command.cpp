@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "commands.hpp"
+#include "sappo/firmware_config/deployment.hpp"
 #include "sappo/firmware_config/verify.hpp"
 #if SAPPO_WITH_RENDER
 #include "sappo/render/verify_maps.hpp"
@@ -66,14 +67,9 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
   return [cmd, args, &global]() -> int {
     if (!cmd->parsed()) return -1;
     firmware_config::VerifyOptions options;
-    if (args->filter == "none") options.filter = core::RangeFilter::kNone;
-    else if (args->filter == "ma") options.filter = core::RangeFilter::kMovingAverage;
-    else if (args->filter == "ema") options.filter = core::RangeFilter::kEma;
-    else if (args->filter == "kalman") options.filter = core::RangeFilter::kKalman;
-    else if (args->filter == "median") options.filter = core::RangeFilter::kMedian;
-    else if (args->filter == "track") options.filter = core::RangeFilter::kTrack;
-    else if (args->filter == "motion") options.filter = core::RangeFilter::kMotion;
-    else throw UsageError("--filter: must be none, ma, median, ema, kalman, track or motion, got '" + args->filter + "'");
+    const auto filter = firmware_config::filter_from_name(args->filter);
+    if (!filter) throw UsageError(std::string("--filter: must be ") + firmware_config::kFilterNames + ", got '" + args->filter + "'");
+    options.filter = *filter;
     options.max_speed_mps = args->max_speed;
     options.window = args->window;
     options.ema_alpha = args->ema_alpha;

@@ -116,6 +116,8 @@ TEST(FirmwareCli, UnreadableOrInvalidPlansAreRefused) {
   const std::string plan = write_plan(dir, example_plan());
   expect_refused({"firmware", plan, "-o", dir + "/out", "--channel", "126"}, dir + "/out",
                  "firmware: nrf_channel: must be 0..125");
+  expect_refused({"firmware", plan, "-o", dir + "/out", "--filter", "lowpass"}, dir + "/out",
+                 "firmware: filter: must be none, ma, median, ema, kalman, track or motion, got 'lowpass'");
   fs::remove_all(dir);
 }
 

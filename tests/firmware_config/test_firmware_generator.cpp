@@ -138,6 +138,16 @@ TEST(FirmwareGenerator, ChannelIsClearOfWifiAndDerivedFromTheHouse) {
   out = generate_firmware(example_plan(), options);
   ASSERT_FALSE(out.ok());
   EXPECT_EQ(out.error->message, "nrf_channel: must be 0..125 (2400..2525 MHz), got 126");
+  options.nrf_channel.reset();
+  options.filter = "motion";
+  out = generate_firmware(example_plan(), options);
+  ASSERT_TRUE(out.ok());
+  EXPECT_EQ(defines(files_of(out).at("sappo_deployment.h")).at("SAPPO_FILTER"),
+            std::to_string(static_cast<int>(core::RangeFilter::kMotion)));
+  options.filter = "lowpass";
+  out = generate_firmware(example_plan(), options);
+  ASSERT_FALSE(out.ok());
+  EXPECT_EQ(out.error->message, "filter: must be none, ma, median, ema, kalman, track or motion, got 'lowpass'");
 }
 
 TEST(FirmwareGenerator, RobotHeaderListsBeaconsRoomsWakeListsAndTheRing) {
@@ -154,6 +164,8 @@ TEST(FirmwareGenerator, RobotHeaderListsBeaconsRoomsWakeListsAndTheRing) {
   EXPECT_EQ(d.at("SAPPO_SIGMA_TOF_NS"), "25000");
   EXPECT_EQ(d.at("SAPPO_HDOP_MAX_MILLI"), "2500");
   EXPECT_EQ(d.at("SAPPO_HUMIDITY_PERMILLE"), "-1");
+  EXPECT_EQ(d.at("SAPPO_FILTER"), "0");  // none, unless sappo firmware --filter says otherwise
+  EXPECT_NE(robot.find("o.filter = static_cast<sappo::core::RangeFilter>(SAPPO_FILTER);"), std::string::npos);
   EXPECT_EQ(robot.rfind("/* sappo_deployment.h: ", 0), 0u);
   // Every beacon's row, and per room the battery beacons to wake and the open doors.
   const auto g = golden();

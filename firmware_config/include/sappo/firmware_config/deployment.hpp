@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 
 #include "sappo/core/deployment.hpp"
 #include "sappo/core/localizer.hpp"
@@ -27,5 +28,11 @@ std::optional<geometry::Diagnostic> build_deployment(const geometry::PlanFile& p
 
 // Options matching the plan: sigma_range_m = c(temperature_c)·sigma_tof_us, its humidity.
 core::LocalizerOptions<double> localizer_options(const geometry::PlanFile& plan);
+
+// The core's filters by the names the command line uses: none, ma, median, ema, kalman,
+// track, motion. kFilterNames lists them for messages ("none, ma, ... or motion").
+std::optional<core::RangeFilter> filter_from_name(const std::string& name);
+const char* filter_name(core::RangeFilter filter);
+extern const char* const kFilterNames;
 
 }  // namespace sappo::firmware_config

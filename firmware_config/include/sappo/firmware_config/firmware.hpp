@@ -41,6 +41,9 @@ struct FirmwareOptions {
   double coldest_c = -10.0;
   // Added to the longest flight for the timeout, as a fraction of it.
   double timeout_margin = 0.10;
+  // The filter the robot's Localizer runs (sappo_deployment::options(), SAPPO_FILTER), by
+  // its command-line name: none, ma, median, ema, kalman, track or motion.
+  std::string filter = "none";
 
   bool IsValid(std::string* error) const;
 };
