@@ -49,7 +49,7 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
 #else
   cmd->add_option("-o,--out", args->out, "directory for positions.csv")->capture_default_str();
 #endif
-  cmd->add_option("--filter", args->filter, "range filter per beacon: none, ma (moving average), median, ema, kalman (seed §13), track (the gate's alpha-beta tracker), motion (a constant-velocity Kalman filter of the position)")
+  cmd->add_option("--filter", args->filter, "a range filter per beacon, none, ma (moving average), median, ema, kalman (seed §13) or track (the gate's alpha-beta tracker), or motion (a constant-velocity Kalman filter of the robot's position)")
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "print the statistics as JSON");
   cmd->add_option("--max-speed", args->max_speed, "the robot's top speed, m/s, for gating (default 1)");
@@ -58,7 +58,7 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--kalman-q", args->kalman_q, "Kalman process variance per reading, m² (default 1e-4)");
   cmd->add_option("--track-alpha", args->track_alpha, "range tracker's gain on the range, (0, 1] (default 0.4)");
   cmd->add_option("--track-beta", args->track_beta, "range tracker's gain on the rate, [0, 1] (default 0.1)");
-  cmd->add_option("--motion-q", args->motion_q, "motion filter: the robot's acceleration noise density, m²/s³ (default 0.05)");
+  cmd->add_option("--motion-q", args->motion_q, "motion filter: the robot's acceleration noise density, m²/s³ (default 0.03)");
 #if SAPPO_WITH_RENDER
   args->font_dir = render::kDefaultFontDir;
   cmd->add_option("--font-dir", args->font_dir, "directory with DejaVuSans.ttf and DejaVuSans-Bold.ttf, for the pictures")
