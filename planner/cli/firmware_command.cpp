@@ -3,8 +3,10 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "commands.hpp"
+#include "sappo/firmware_config/deployment.hpp"
 #include "sappo/firmware_config/firmware.hpp"
 #include "sappo/geometry/plan_file.hpp"
 
@@ -38,8 +40,8 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
                   "coldest air temperature the time-of-flight timeout allows for, °C")
       ->capture_default_str();
   cmd->add_option("--filter", args->filter,
-                  "the filter the robot's localizer runs: none, ma, median, ema, kalman, track or "
-                  "motion (as sappo verify --filter)")
+                  std::string("the filter the robot's localizer runs: ") + firmware_config::kFilterNames +
+                      " (as sappo verify --filter)")
       ->capture_default_str();
   return [cmd, args, &global]() -> int {
     if (!cmd->parsed()) return -1;

@@ -454,7 +454,9 @@ TEST(Localizer, MotionFilterHoldsTwoBeaconFixesBetterThanARangeFilter) {
     auto r = s.readings({0, 2}, p.x, p.y);
     for (auto& reading : r) reading.tof_us += jitter(rng);
     const auto a = run(raw, r, t), b = run(track, r, t), m = run(motion, r, t);
-    if (k == 0) EXPECT_EQ(m.status, FixStatus::kTentative);  // one fix: nothing to average yet
+    if (k == 0) {
+      EXPECT_EQ(m.status, FixStatus::kTentative);  // one fix: nothing to average yet
+    }
     if (k < 30 || !a.usable() || !b.usable() || !m.usable()) continue;
     sq_raw += std::pow(norm(a.position - p), 2);
     sq_track += std::pow(norm(b.position - p), 2);

@@ -27,8 +27,6 @@ class MotionFilter {
   }
   void reset() { started_ = false; }
   bool started() const { return started_; }
-  int count() const { return count_; }  // range updates since it started
-  T t_s() const { return t_; }
 
   // At position p with covariance cov (a fix's), standing still as far as it knows.
   void start(Vec2<T> p, const Sym2<T>& cov, T t_s) {
@@ -43,7 +41,6 @@ class MotionFilter {
     p_[1][1] = cov.yy;
     p_[2][2] = p_[3][3] = speed_sigma_ * speed_sigma_;
     t_ = t_s;
-    count_ = 0;
     started_ = true;
   }
 
@@ -81,12 +78,9 @@ class MotionFilter {
       for (int j = 0; j < 4; ++j) p_[i][j] = other.p_[i][j];
     }
     t_ = other.t_;
-    count_ = other.count_;
     started_ = other.started_;
   }
   Vec2<T> position() const { return {x_[0], x_[1]}; }
-  Vec2<T> velocity() const { return {x_[2], x_[3]}; }
-  Sym2<T> position_covariance() const { return {p_[0][0], p_[0][1], p_[1][1]}; }
 
   // (p − position)ᵀ (cov + P)⁻¹ (p − position): how many σ² a fix p with covariance cov lies
   // from the (predicted) state; infinity when the sum is singular.
@@ -123,7 +117,6 @@ class MotionFilter {
     for (int i = 0; i < 4; ++i) {
       for (int j = i; j < 4; ++j) p_[i][j] = p_[j][i] = p_[i][j] - ph[i] * ph[j] / s;
     }
-    ++count_;
     return true;
   }
 
@@ -133,7 +126,6 @@ class MotionFilter {
   T t_ = T(0);
   T q_ = T(0.03);
   T speed_sigma_ = T(0.2);
-  int count_ = 0;
   bool started_ = false;
 };
 
