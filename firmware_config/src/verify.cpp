@@ -100,6 +100,7 @@ std::string status_name(core::FixStatus s) {
     case core::FixStatus::kPoorGeometry: return "poor_geometry";
     case core::FixStatus::kContradicted: return "contradicted";
     case core::FixStatus::kTentative: return "tentative";
+    case core::FixStatus::kUncertain: return "uncertain";
   }
   return "unknown";
 }
@@ -116,6 +117,7 @@ bool VerifyOptions::IsValid(std::string* error) const {
   if (track_alpha && !(*track_alpha > 0.0 && *track_alpha <= 1.0)) return fail("track_alpha: must be in (0, 1]");
   if (track_beta && !(*track_beta >= 0.0 && *track_beta <= 1.0)) return fail("track_beta: must be in [0, 1]");
   if (motion_accel_psd && !(*motion_accel_psd > 0.0 && *motion_accel_psd <= 100.0)) return fail("motion_accel_psd: must be in (0, 100] m²/s³");
+  if (motion_max_sigma_m && !(*motion_max_sigma_m >= 0.0 && *motion_max_sigma_m <= 1.0)) return fail("motion_max_sigma_m: must be in [0, 1] m");
   return true;
 }
 
@@ -132,6 +134,7 @@ std::vector<FixRecord> replay(const geometry::PlanFile& plan, const std::vector<
   if (options.track_alpha) localizer_opts.track_alpha = *options.track_alpha;
   if (options.track_beta) localizer_opts.track_beta = *options.track_beta;
   if (options.motion_accel_psd) localizer_opts.motion_accel_psd = *options.motion_accel_psd;
+  if (options.motion_max_sigma_m) localizer_opts.motion_max_sigma_m = *options.motion_max_sigma_m;
   struct RobotState {
     std::unique_ptr<HostLocalizer> localizer;
     std::unique_ptr<HostFix> fix;

@@ -32,6 +32,7 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
     std::optional<double> track_alpha;
     std::optional<double> track_beta;
     std::optional<double> motion_q;
+    std::optional<double> motion_max_sigma;
     std::string font_dir;
   };
   auto args = std::make_shared<Args>();
@@ -59,6 +60,8 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--track-alpha", args->track_alpha, "range tracker's gain on the range, (0, 1] (default 0.4)");
   cmd->add_option("--track-beta", args->track_beta, "range tracker's gain on the rate, [0, 1] (default 0.1)");
   cmd->add_option("--motion-q", args->motion_q, "motion filter: the robot's acceleration noise density, m²/s³ (default 0.03)");
+  cmd->add_option("--motion-max-sigma", args->motion_max_sigma,
+                  "motion filter: a fix whose own 1σ exceeds this many metres is 'uncertain', not usable; 0: never (default 0.012)");
 #if SAPPO_WITH_RENDER
   args->font_dir = render::kDefaultFontDir;
   cmd->add_option("--font-dir", args->font_dir, "directory with DejaVuSans.ttf and DejaVuSans-Bold.ttf, for the pictures")
@@ -77,13 +80,14 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
     options.track_alpha = args->track_alpha;
     options.track_beta = args->track_beta;
     options.motion_accel_psd = args->motion_q;
+    options.motion_max_sigma_m = args->motion_max_sigma;
     std::string error;
     if (!options.IsValid(&error)) {
       // VerifyOptions names its field; the user typed the flag.
       static const std::pair<const char*, const char*> kFlagOf[] = {
           {"max_speed_mps", "--max-speed"}, {"window", "--window"},           {"ema_alpha", "--ema-alpha"},
           {"kalman_q_m2", "--kalman-q"},    {"track_alpha", "--track-alpha"}, {"track_beta", "--track-beta"},
-          {"motion_accel_psd", "--motion-q"}};
+          {"motion_accel_psd", "--motion-q"}, {"motion_max_sigma_m", "--motion-max-sigma"}};
       const std::string field = error.substr(0, error.find(':'));
       std::string flag = field;
       for (const auto& [name, option] : kFlagOf) {

@@ -486,7 +486,7 @@ TEST(Localizer, MotionFilterInFloatMatchesDoubleOverAnHourOfDriving) {
   std::mt19937 rng(3);
   std::normal_distribution<double> jitter(0.0, 25.0);
   double sq_d = 0, sq_f = 0, worst_gap = 0;
-  int n = 0, differ = 0, apart = 0;
+  int n = 0, differ = 0, apart = 0, withheld = 0;
   const int per_lap = 720;  // 21.6 s a lap
   for (int k = 0; k < 120000; ++k) {
     const int i = k % per_lap;
@@ -502,6 +502,7 @@ TEST(Localizer, MotionFilterInFloatMatchesDoubleOverAnHourOfDriving) {
     const auto fd = run(ld, rd, t);
     const auto ff = run(lf, rf, t);
     if (fd.usable() != ff.usable()) ++differ;
+    withheld += fd.status == FixStatus::kUncertain;
     if (!fd.usable() || !ff.usable()) continue;
     ASSERT_TRUE(std::isfinite(ff.position.x) && std::isfinite(ff.position.y)) << k;
     sq_d += std::pow(norm(fd.position - p), 2);
@@ -511,10 +512,14 @@ TEST(Localizer, MotionFilterInFloatMatchesDoubleOverAnHourOfDriving) {
     apart += gap > 1e-4;
     ++n;
   }
-  ASSERT_GT(n, 110000);
-  // Both 7.6 mm. The two take the same decisions but for a handful of fixes at a threshold
-  // (a restart, a handover to the agile twin), after which they part by up to 14 mm for a
-  // few cycles and meet again: 670 of 115 000 fixes are more than 0.1 mm apart.
+  // Of 120 000 cycles, the first fix of each start is tentative, and in the two-beacon half
+  // (beacons 0 and 2 on one wall, HDOP up to 2.6) one fix in six is uncertain: the filter's
+  // 1σ above 1.2 cm.
+  ASSERT_GT(n + withheld, 110000);
+  EXPECT_LT(withheld, 12000);
+  // Both 7.1 mm. The two take the same decisions but for a handful of fixes at a threshold
+  // (a restart, the 1.2 cm limit), and part by up to 14 mm for a few cycles where the two
+  // models' weights differ in float: 505 of 108 000 fixes are more than 0.1 mm apart.
   EXPECT_LT(std::abs(std::sqrt(sq_f / n) - std::sqrt(sq_d / n)), 0.01 * std::sqrt(sq_d / n));
   EXPECT_LT(differ, 10);
   EXPECT_LT(apart, n / 100);
@@ -544,6 +549,103 @@ TEST(Localizer, MotionFilterFollowsARobotThatBacksOffThroughItsAgileTwin) {
   // 14 mm against 22 mm; the fix itself is exact.
   EXPECT_LT(worst_agile, 0.7 * worst_stiff);
   EXPECT_LT(worst_agile, 0.016);
+}
+
+TEST(Localizer, MotionFilterUsesEarlyReadingsTheRangeTrackerRejectsInATurn) {
+  // Ten minutes of wandering like `sappo simulate`'s walk (0.3 m/s, the heading a random
+  // walk of 0.5 rad/√s, reversing at the room's edges) with 25 µs of jitter and one reading
+  // in ten one to six cycles late, by two and by four beacons, ten seeds each. A late reading
+  // drags its range tracker's rate, a turn changes it, and the tracker then rejects good
+  // readings as early; the agile filter, which sees every beacon, expects them, and the
+  // motion filter uses them: fewer readings left out on every walk, the worst fix never
+  // worse, and on average 20 % better (measured: 45 against 56 mm).
+  const auto s = seed_room<double>();
+  LocalizerOptions<double> rescue = at_once<double>(), strict = at_once<double>();
+  rescue.filter = strict.filter = RangeFilter::kMotion;
+  strict.motion_early_sigmas = 0.0;
+  double sum_a = 0, sum_b = 0;
+  for (const std::vector<int>& set : {std::vector<int>{0, 2}, std::vector<int>{0, 1, 2, 3}}) {
+    for (unsigned seed = 1; seed <= 10; ++seed) {
+      Localizer<double> a(s.deployment, rescue), b(s.deployment, strict);
+      std::mt19937 rng(seed);
+      std::normal_distribution<double> normal(0.0, 1.0);
+      std::uniform_real_distribution<double> uniform(0.0, 1.0);
+      int rejected_a = 0, rejected_b = 0;
+      double worst_a = 0, worst_b = 0;
+      Vec2<double> p{2.0, 2.0};
+      double heading = 0.0;
+      for (int k = 0; k < 20000; ++k) {
+        const double t = 0.03 * k;
+        heading += 0.5 * std::sqrt(0.03) * normal(rng);
+        const Vec2<double> next{p.x + 0.009 * std::cos(heading), p.y + 0.009 * std::sin(heading)};
+        if (next.x < 1 || next.x > 9 || next.y < 0.8 || next.y > 3.7) {
+          heading += kPi<double>;  // turns on the spot: no burst meanwhile
+          continue;
+        }
+        p = next;
+        auto r = s.readings(set, p.x, p.y);
+        for (auto& reading : r) {
+          reading.tof_us += 25.0 * normal(rng);
+          if (uniform(rng) < 0.1) reading.tof_us += 25.0 * (1 + static_cast<int>(uniform(rng) * 6));
+        }
+        const auto fa = run(a, r, t), fb = run(b, r, t);
+        for (std::size_t i = 0; i < r.size(); ++i) {
+          rejected_a += fa.reading_status[i] == ReadingStatus::kOffTrack;
+          rejected_b += fb.reading_status[i] == ReadingStatus::kOffTrack;
+        }
+        if (k < 10) continue;
+        if (fa.usable()) worst_a = std::max(worst_a, norm(fa.position - p));
+        if (fb.usable()) worst_b = std::max(worst_b, norm(fb.position - p));
+      }
+      EXPECT_LT(rejected_a, rejected_b) << set.size() << " beacons, seed " << seed;
+      EXPECT_LE(worst_a, worst_b + 1e-4) << set.size() << " beacons, seed " << seed;
+      sum_a += worst_a;
+      sum_b += worst_b;
+    }
+  }
+  EXPECT_LT(sum_a, 0.9 * sum_b);
+}
+
+TEST(Localizer, MotionFilterCallsAFixUncertainWhenItsOwnSigmaIsTooLarge) {
+  // Exact ranges from all four beacons, then half a second without any (inside
+  // filter_reset_s: the filter goes on, its covariance growing), then two beacons: the first
+  // fixes after the gap carry the filter's doubt and are kUncertain until it has averaged
+  // enough again. With motion_max_sigma_m 0 they are kOk.
+  const auto s = seed_room<double>();
+  for (double most : {0.012, 0.0}) {
+    LocalizerOptions<double> o = at_once<double>();
+    o.filter = RangeFilter::kMotion;
+    o.motion_max_sigma_m = most;
+    Localizer<double> loc(s.deployment, o);
+    double t = 0;
+    for (int k = 0; k < 100; ++k, t += 0.03) {
+      const Vec2<double> p = drive(t);
+      const auto f = run(loc, s.readings({0, 1, 2, 3}, p.x, p.y), t);
+      if (k > 0) {
+        ASSERT_EQ(f.status, FixStatus::kOk) << k;
+      }
+    }
+    for (int k = 0; k < 16; ++k, t += 0.03) run(loc, {}, t);
+    int uncertain = 0, ok = 0;
+    for (int k = 0; k < 40; ++k, t += 0.03) {
+      const Vec2<double> p = drive(t);
+      const auto f = run(loc, s.readings({0, 2}, p.x, p.y), t);
+      if (f.status == FixStatus::kUncertain) {
+        ++uncertain;
+        EXPECT_EQ(ok, 0) << "uncertain again after " << ok << " good fixes";
+      } else {
+        ASSERT_EQ(f.status, FixStatus::kOk) << k;
+        ++ok;
+      }
+      EXPECT_LT(norm(f.position - p), 0.01) << k;  // the position is still given
+    }
+    if (most > 0) {
+      EXPECT_GT(uncertain, 0);
+      EXPECT_GT(ok, 20);
+    } else {
+      EXPECT_EQ(uncertain, 0);
+    }
+  }
 }
 
 TEST(Localizer, MotionFilterStartsAgainWhenTheFixesLeaveIt) {
@@ -916,5 +1018,7 @@ TEST(Deployment, CapacitiesAndIdsAreChecked) {
   EXPECT_EQ(d.room_at({5, 5}), -1);
 }
 
+
 }  // namespace
 }  // namespace sappo::core
+

@@ -121,7 +121,8 @@ TEST_F(Verify, SeedDefaultsAlongAWalkCostLittleOverJitterAlone) {
   // of the issue on this walk (44 mm).
   const json moved = verify("walk", {"--filter", "motion"});
   const json& m = moved["localizable"];
-  EXPECT_GE(m["fixes"].get<int>(), t["fixes"].get<int>() - 10);  // the tentative first fixes
+  // The tentative first fixes, and the few the filter itself calls uncertain (1σ > 1.2 cm).
+  EXPECT_GE(m["fixes"].get<int>(), 0.99 * t["fixes"].get<int>());
   EXPECT_LE(m["error_m"]["p50"].get<double>(), t["error_m"]["p50"].get<double>()) << m.dump();
   EXPECT_LE(m["error_m"]["p99"].get<double>(), 0.9 * t["error_m"]["p99"].get<double>()) << m.dump();
   EXPECT_LE(m["error_m"]["max"].get<double>(), 0.05) << m.dump();
@@ -366,6 +367,9 @@ TEST_F(Verify, BadHeaderAndBadTruthAreRefusedWithTheirLine) {
   r = run_sappo({"verify", plan(), "--log", dir + "/log.csv", "--filter", "motion", "--motion-q", "-1", "-o", dir});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--motion-q: must be in (0, 100]"), std::string::npos) << r.err;
+  r = run_sappo({"verify", plan(), "--log", dir + "/log.csv", "--filter", "motion", "--motion-max-sigma", "2", "-o", dir});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--motion-max-sigma: must be in [0, 1] m"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir + "/positions.csv"));
 }
 

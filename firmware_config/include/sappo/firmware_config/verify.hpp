@@ -25,6 +25,7 @@ struct VerifyOptions {
   std::optional<double> track_alpha;    // the range tracker's gains (gate and track filter)
   std::optional<double> track_beta;
   std::optional<double> motion_accel_psd;
+  std::optional<double> motion_max_sigma_m;  // 0: no fix withheld as uncertain
   bool IsValid(std::string* error) const;
 };
 

@@ -121,14 +121,22 @@ struct LocalizerOptions {
   // from the filter's prediction is left out of it; one longer than predicted counts as at
   // most motion_late_clip_sigmas longer (late detections pass any gate; 0: no limit).
   // A turn or a stop is more than the filter's motion_accel_psd allows, and it would lag:
-  // a second, agile filter (motion_agile_accel_psd) takes the same ranges, and while the
-  // fixes' squared distance from the prediction (in σ², 2 on average when the robot moves
-  // as the filter assumes), averaged with weight motion_maneuver_gain, exceeds
-  // motion_maneuver_nis, the filter takes the agile one's state. 0 psd: no agile filter.
+  // a second, agile filter (motion_agile_accel_psd) takes the same ranges, and the two are
+  // one interacting multiple model (motion.hpp's MotionModels): the robot switches from
+  // driving smoothly to manoeuvring at motion_to_agile_hz and back at motion_to_smooth_hz
+  // (rates per second), and how well each filter predicted a cycle's ranges weighs them.
+  // 0 psd: the smooth filter alone. In a turn the range tracker lags behind a range's rate
+  // and rejects good readings as early: one it rejects as early is used all the same when
+  // it lies within motion_early_sigmas of the agile filter's prediction (0: never). A fix
+  // whose 1σ (the root of the filter's position covariance's trace) exceeds
+  // motion_max_sigma_m is kUncertain, not usable: after a gap, a turn without ranges or a
+  // start, the filter's own covariance says it may be 4σ, 5 cm, off (0: no limit).
   T motion_accel_psd = T(0.03);
   T motion_agile_accel_psd = T(0.5);
-  T motion_maneuver_nis = T(5);
-  T motion_maneuver_gain = T(0.3);
+  T motion_to_agile_hz = T(0.5);
+  T motion_to_smooth_hz = T(2);
+  T motion_early_sigmas = T(4);
+  T motion_max_sigma_m = T(0.012);
   T motion_start_speed_mps = T(0.2);
   T motion_restart_sigmas = T(5);
   int motion_restart_after = 2;
@@ -196,8 +204,9 @@ struct LocalizerOptions {
     else if (!(track_late_clip_sigmas >= T(0))) why = "track_late_clip_sigmas: must be >= 0";
     else if (!(motion_accel_psd > T(0))) why = "motion_accel_psd: must be > 0";
     else if (!(motion_agile_accel_psd >= T(0))) why = "motion_agile_accel_psd: must be >= 0";
-    else if (!(motion_maneuver_nis > T(0))) why = "motion_maneuver_nis: must be > 0";
-    else if (!(motion_maneuver_gain > T(0) && motion_maneuver_gain <= T(1))) why = "motion_maneuver_gain: must be in (0, 1]";
+    else if (!(motion_to_agile_hz > T(0)) || !(motion_to_smooth_hz > T(0))) why = "motion_to_agile_hz, motion_to_smooth_hz: must be > 0";
+    else if (!(motion_early_sigmas >= T(0))) why = "motion_early_sigmas: must be >= 0";
+    else if (!(motion_max_sigma_m >= T(0))) why = "motion_max_sigma_m: must be >= 0";
     else if (!(motion_start_speed_mps > T(0))) why = "motion_start_speed_mps: must be > 0";
     else if (!(motion_restart_sigmas > T(0))) why = "motion_restart_sigmas: must be > 0";
     else if (motion_restart_after < 1 || motion_confirm_fixes < 1) why = "motion_restart_after, motion_confirm_fixes: must be >= 1";
@@ -243,6 +252,8 @@ enum class FixStatus : uint8_t {
                      // gave it so contradicted within fix_expiry_s: an echo's; not usable
   kTentative,        // kMotion: the motion filter's position, but the filter (re)started
                      // fewer than motion_confirm_fixes fixes ago; not usable yet
+  kUncertain,        // kMotion: the motion filter's position, but its own 1σ exceeds
+                     // motion_max_sigma_m; not usable
 };
 
 enum class ReadingStatus : uint8_t {
@@ -288,9 +299,8 @@ class Localizer {
       : deployment_(&deployment), options_(options) {
     valid_ = deployment.IsValid(nullptr) && options.IsValid(nullptr);
     settle_ = options.settle_length(L::kMaxWindow);
-    motion_.set_noise(options.motion_accel_psd, options.motion_start_speed_mps);
-    agile_on_ = options.motion_agile_accel_psd > T(0);
-    agile_.set_noise(options.motion_agile_accel_psd, options.motion_start_speed_mps);
+    motion_.set_noise(options.motion_accel_psd, options.motion_agile_accel_psd, options.motion_start_speed_mps,
+                      options.motion_to_agile_hz, options.motion_to_smooth_hz);
     receiver_apothem_ = deployment.receivers.apothem();
     inverse_sigma_ = T(1) / options.sigma_range_m;
     inverse_variance_ = inverse_sigma_ * inverse_sigma_;
@@ -504,51 +514,42 @@ class Localizer {
   void follow_motion(T t_s, int m, Fix<T, L>* fix) {
     bool restart = !motion_.started() || t_s - motion_fix_t_ > options_.filter_reset_s;
     motion_fix_t_ = t_s;
-    bool maneuver = false;
     if (!restart) {
       motion_predict(t_s);
       const T k = options_.motion_restart_sigmas;
       const T d2 = motion_.distance2(fix->position, fix->covariance);
       motion_far_ = d2 <= k * k ? 0 : motion_far_ + 1;
       restart = motion_far_ >= options_.motion_restart_after;
-      // One wild fix moves the average by at most a bounded step (it may be an echo's).
-      const T bounded = d2 < T(10) * options_.motion_maneuver_nis ? d2 : T(10) * options_.motion_maneuver_nis;
-      motion_nis_ += options_.motion_maneuver_gain * (bounded - motion_nis_);
-      maneuver = agile_on_ && motion_nis_ > options_.motion_maneuver_nis;
     }
     if (restart) {
       motion_.start(fix->position, fix->covariance, t_s);
-      if (agile_on_) agile_.start(fix->position, fix->covariance, t_s);
-      motion_nis_ = T(2);
       motion_far_ = 0;
       motion_fixes_ = 0;
     } else {
       motion_update(m);
-      if (maneuver) motion_.follow(agile_);
     }
     fix->position = motion_.position();
     fix->room = deployment_->room_at(fix->position, last_room_);
     if (motion_fixes_ < settle_ || motion_fixes_ < options_.motion_confirm_fixes) ++motion_fixes_;
     fix->settled = motion_fixes_ >= settle_;
     if (motion_fixes_ < options_.motion_confirm_fixes) fix->status = FixStatus::kTentative;
+    const T most = options_.motion_max_sigma_m;
+    if (fix->usable() && most > T(0) && !(motion_.position_covariance().trace() <= most * most)) {
+      fix->status = FixStatus::kUncertain;
+    }
   }
 
   void motion_predict(T t_s) {
     motion_.predict(t_s);
-    if (agile_on_) agile_.predict(t_s);
   }
 
-  // The m readings in obs_ into the motion filter and the agile one.
+  // The m readings in obs_ into the motion filters.
   void motion_update(int m) {
     for (int j = 0; j < m; ++j) {
-      const T variance = T(1) / obs_[j].weight;
-      motion_.update_range(obs_[j].beacon, obs_[j].range_m, variance, options_.motion_gate_sigmas,
+      motion_.update_range(obs_[j].beacon, obs_[j].range_m, T(1) / obs_[j].weight, options_.motion_gate_sigmas,
                            options_.motion_late_clip_sigmas);
-      if (agile_on_) {
-        agile_.update_range(obs_[j].beacon, obs_[j].range_m, variance, options_.motion_gate_sigmas,
-                            options_.motion_late_clip_sigmas);
-      }
     }
+    motion_.finish();
   }
 
   void reset_filter(BeaconState& s) {
@@ -686,7 +687,11 @@ class Localizer {
     s.raw_next = (s.raw_next + 1) % 3;
     if (s.raw_count < 3) ++s.raw_count;
     const T raw = horizontal;
-    const ReadingStatus judged = pass_gate(s, &horizontal, t_s);
+    ReadingStatus judged = pass_gate(s, &horizontal, t_s);
+    if (judged == ReadingStatus::kOffTrack && rescued_early(s, site.position_m, raw, slant, t_s)) {
+      judged = ReadingStatus::kUsed;
+      horizontal = raw;
+    }
     if (judged != ReadingStatus::kUsed) {
       unused(site.position_m, raw + apothems);
       return judged;
@@ -698,12 +703,30 @@ class Localizer {
       horizontal = filter_update(s, horizontal);
       if (s.filtered < settle_) ++s.filtered;
     }
-    // Variance of the horizontal range: the slant's, scaled by (s/b)² through eq. 14.
-    const T ratio = horizontal > T(1e-3) * slant ? horizontal / slant : T(1e-3);
-    obs_[slot] = {site.position_m, horizontal + apothems, ratio * ratio * inverse_variance_};
+    obs_[slot] = {site.position_m, horizontal + apothems, range_weight(horizontal / slant)};
     horizontal_[slot] = horizontal;
     index_[slot] = b;
     return ReadingStatus::kUsed;
+  }
+
+  // The weight (inverse variance) of a horizontal range b from a slant s, ratio = b / s: the
+  // slant's variance, scaled by (s/b)² through eq. 14.
+  T range_weight(T ratio) const {
+    const T r = ratio > T(1e-3) ? ratio : T(1e-3);
+    return r * r * inverse_variance_;
+  }
+
+  // kMotion: whether a reading the range tracker rejected as early is near enough the agile
+  // filter's prediction to use all the same (the tracker lags behind a turn; echoes of an
+  // earlier burst, the early readings it is there for, lie anywhere).
+  bool rescued_early(const BeaconState& s, Vec2<T> beacon, T horizontal, T slant, T t_s) {
+    if (options_.filter != RangeFilter::kMotion || !(options_.motion_early_sigmas > T(0))) return false;
+    if (!motion_.started() || t_s - motion_fix_t_ > options_.filter_reset_s) return false;
+    if (!(horizontal < s.tracker.predict(t_s))) return false;
+    motion_predict(t_s);
+    const T range_m = horizontal + ring_mean_apothem_ + receiver_apothem_;
+    const T z = motion_.agile().normalized_innovation(beacon, range_m, T(1) / range_weight(horizontal / slant));
+    return !(z < -options_.motion_early_sigmas);
   }
 
   // Keeps a reading that goes into no fix (gated, off the track, untracked) for the check
@@ -1125,10 +1148,7 @@ class Localizer {
   uint32_t cycle_number_ = 0;
   bool has_last_ = false;
   Vec2<T> last_position_;
-  MotionFilter<T> motion_;
-  MotionFilter<T> agile_;  // the same ranges, more process noise: follows turns and stops
-  bool agile_on_ = false;
-  T motion_nis_ = T(2);    // the fixes' average squared distance from the prediction, σ²
+  MotionModels<T> motion_;
   int motion_far_ = 0;     // fixes in a row far from the motion filter's prediction
   int motion_fixes_ = 0;   // fixes since it (re)started, counted up to what matters
   T motion_fix_t_ = T(0);  // time of its last fix

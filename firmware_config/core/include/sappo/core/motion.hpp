@@ -7,7 +7,8 @@
 // rate changes by v²/r per second even at constant speed), and it shares one velocity between
 // all beacons: two ranges alone give a position whose error along the line of the beacons is
 // HDOP times a range's, and the motion model is what holds it. The state lives in the object
-// (no heap); the Localizer decides when it starts and which ranges it sees.
+// (no heap); the Localizer decides when it starts and which ranges it sees. MotionModels runs
+// a smooth and an agile one as an interacting multiple model (turns, stops).
 #pragma once
 
 #include "sappo/core/geometry.hpp"
@@ -71,16 +72,17 @@ class MotionFilter {
     t_ = t_s;
   }
 
-  // Takes over another filter's state and covariance, keeping its own noise.
-  void follow(const MotionFilter& other) {
-    for (int i = 0; i < 4; ++i) {
-      x_[i] = other.x_[i];
-      for (int j = 0; j < 4; ++j) p_[i][j] = other.p_[i][j];
-    }
-    t_ = other.t_;
-    started_ = other.started_;
-  }
   Vec2<T> position() const { return {x_[0], x_[1]}; }
+
+  // A range's innovation in units of its σ: (range − predicted) / √(HPHᵀ + variance).
+  T normalized_innovation(Vec2<T> beacon, T range, T variance) const {
+    const T dx = x_[0] - beacon.x, dy = x_[1] - beacon.y;
+    const T predicted = math::sqrt(dx * dx + dy * dy);
+    if (!(predicted > T(1e-6))) return T(0);
+    const T h0 = dx / predicted, h1 = dy / predicted;
+    const T s = h0 * (p_[0][0] * h0 + p_[0][1] * h1) + h1 * (p_[1][0] * h0 + p_[1][1] * h1) + variance;
+    return (range - predicted) / math::sqrt(s);
+  }
 
   // (p − position)ᵀ (cov + P)⁻¹ (p − position): how many σ² a fix p with covariance cov lies
   // from the (predicted) state; infinity when the sum is singular.
@@ -97,7 +99,10 @@ class MotionFilter {
   // gate); one longer than predicted by more than late_clip_sigmas σ counts as only that much
   // longer (a late detection of a cycle or two passes any gate the noise needs; 0: no clip).
   // Returns false, changing nothing, for a range not taken or one at the beacon itself.
-  bool update_range(Vec2<T> beacon, T range, T variance, T gate_sigmas, T late_clip_sigmas) {
+  // log_likelihood, when given, gains the range's log-likelihood (less its constant) under
+  // this filter's prediction: a range the gate leaves out counts as one at the gate.
+  bool update_range(Vec2<T> beacon, T range, T variance, T gate_sigmas, T late_clip_sigmas,
+                    T* log_likelihood = nullptr) {
     const T dx = x_[0] - beacon.x, dy = x_[1] - beacon.y;
     const T predicted = math::sqrt(dx * dx + dy * dy);
     if (!(predicted > T(1e-6))) return false;
@@ -107,11 +112,21 @@ class MotionFilter {
     const T s = h0 * ph[0] + h1 * ph[1] + variance;
     if (!(s > T(0))) return false;
     T innovation = range - predicted;
-    if (gate_sigmas > T(0) && innovation * innovation > gate_sigmas * gate_sigmas * s) return false;
-    if (late_clip_sigmas > T(0)) {
-      const T most = late_clip_sigmas * math::sqrt(s);
-      if (innovation > most) innovation = most;
+    if (gate_sigmas > T(0) && innovation * innovation > gate_sigmas * gate_sigmas * s) {
+      if (log_likelihood) *log_likelihood -= T(0.5) * (gate_sigmas * gate_sigmas + math::log(s));
+      return false;
     }
+    // The likelihood: Gaussian, with a linear tail (Huber's) past the clip for late ranges.
+    T penalty = innovation * innovation / s;
+    if (late_clip_sigmas > T(0)) {
+      const T root = math::sqrt(s);
+      const T most = late_clip_sigmas * root;
+      if (innovation > most) {
+        penalty = late_clip_sigmas * (T(2) * innovation / root - late_clip_sigmas);
+        innovation = most;
+      }
+    }
+    if (log_likelihood) *log_likelihood -= T(0.5) * (penalty + math::log(s));
     for (int i = 0; i < 4; ++i) x_[i] += ph[i] / s * innovation;
     // P − (PH)(PH)ᵀ/s, written to both halves from one: P stays exactly symmetric in float.
     for (int i = 0; i < 4; ++i) {
@@ -121,12 +136,159 @@ class MotionFilter {
   }
 
  private:
+  template <class>
+  friend class MotionModels;
   T x_[4] = {};      // x, y, vx, vy
   T p_[4][4] = {};   // covariance
   T t_ = T(0);
   T q_ = T(0.03);
   T speed_sigma_ = T(0.2);
   bool started_ = false;
+};
+
+// Two motion filters, a smooth one and an agile one (more acceleration noise: turns, stops,
+// bumps), as an interacting multiple model: before each cycle their states are mixed by the
+// chance that the robot switched between driving smoothly and manoeuvring since the last
+// (rates per second), each takes the cycle's ranges, and how well each predicted them
+// (the product of the ranges' likelihoods) reweighs the two. The estimate is the weighted
+// mixture. Without an agile filter it is the smooth filter alone.
+template <class T>
+class MotionModels {
+ public:
+  void set_noise(T smooth_psd, T agile_psd, T speed_sigma_mps, T to_agile_hz, T to_smooth_hz) {
+    filter_[0].set_noise(smooth_psd, speed_sigma_mps);
+    filter_[1].set_noise(agile_psd, speed_sigma_mps);
+    two_ = agile_psd > T(0);
+    to_agile_hz_ = to_agile_hz;
+    to_smooth_hz_ = to_smooth_hz;
+  }
+  void reset() {
+    filter_[0].reset();
+    filter_[1].reset();
+  }
+  bool started() const { return filter_[0].started(); }
+
+  // At a fix, standing still as far as they know, driving smoothly as likely as not.
+  void start(Vec2<T> p, const Sym2<T>& cov, T t_s) {
+    filter_[0].start(p, cov, t_s);
+    filter_[1].start(p, cov, t_s);
+    weight_[0] = two_ ? T(0.5) : T(1);
+    weight_[1] = T(1) - weight_[0];
+    combine();
+  }
+
+  // Mixes the two states for the switches that may have happened since their time, then
+  // moves both to t_s (no-op for t_s not later than their time).
+  void predict(T t_s) {
+    const T dt = t_s - filter_[0].t_;
+    if (!(dt > T(0))) return;
+    if (two_) mix(dt);
+    filter_[0].predict(t_s);
+    if (two_) filter_[1].predict(t_s);
+    log_likelihood_[0] = log_likelihood_[1] = T(0);
+    combine();
+  }
+
+  // One range into both filters (see MotionFilter::update_range).
+  void update_range(Vec2<T> beacon, T range, T variance, T gate_sigmas, T late_clip_sigmas) {
+    filter_[0].update_range(beacon, range, variance, gate_sigmas, late_clip_sigmas, &log_likelihood_[0]);
+    if (two_) filter_[1].update_range(beacon, range, variance, gate_sigmas, late_clip_sigmas, &log_likelihood_[1]);
+  }
+
+  // After a cycle's ranges: reweighs the filters by how well each predicted them.
+  void finish() {
+    if (two_) {
+      const T top = log_likelihood_[0] > log_likelihood_[1] ? log_likelihood_[0] : log_likelihood_[1];
+      T w0 = weight_[0] * math::exp(log_likelihood_[0] - top);
+      T w1 = weight_[1] * math::exp(log_likelihood_[1] - top);
+      const T sum = w0 + w1;
+      if (sum > T(0)) {
+        weight_[0] = w0 / sum;
+        weight_[1] = w1 / sum;
+      }
+      // Neither drops to nothing: the other must be able to take over again.
+      const T floor = T(1e-4);
+      if (weight_[0] < floor) weight_[0] = floor, weight_[1] = T(1) - floor;
+      if (weight_[1] < floor) weight_[1] = floor, weight_[0] = T(1) - floor;
+    }
+    log_likelihood_[0] = log_likelihood_[1] = T(0);
+    combine();
+  }
+
+  Vec2<T> position() const { return {x_[0], x_[1]}; }
+  T agile_weight() const { return weight_[1]; }  // the chance that the robot is manoeuvring
+  const Sym2<T>& position_covariance() const { return pos_cov_; }
+  const MotionFilter<T>& agile() const { return filter_[two_ ? 1 : 0]; }
+
+  // (p − position)ᵀ (cov + P)⁻¹ (p − position) with the mixture's position covariance P:
+  // how many σ² a fix p with covariance cov lies from the (predicted) estimate.
+  T distance2(Vec2<T> p, const Sym2<T>& cov) const {
+    const Sym2<T> s{cov.xx + pos_cov_.xx, cov.xy + pos_cov_.xy, cov.yy + pos_cov_.yy};
+    Sym2<T> inv;
+    if (!s.invert(&inv)) return math::limits<T>::infinity();
+    const T dx = p.x - x_[0], dy = p.y - x_[1];
+    return dx * dx * inv.xx + T(2) * dx * dy * inv.xy + dy * dy * inv.yy;
+  }
+
+ private:
+  // The IMM's mixing step: filter j starts from the mixture of both, weighed by the chance
+  // that the robot is in j's mode now having been in i's.
+  void mix(T dt) {
+    const T up = T(1) - math::exp(-to_agile_hz_ * dt);    // smooth → agile
+    const T down = T(1) - math::exp(-to_smooth_hz_ * dt);  // agile → smooth
+    const T pi[2][2] = {{T(1) - up, up}, {down, T(1) - down}};
+    T prior[2];
+    T x0[2][4];
+    T p0[2][4][4];
+    for (int j = 0; j < 2; ++j) {
+      prior[j] = pi[0][j] * weight_[0] + pi[1][j] * weight_[1];
+      const T w0 = prior[j] > T(0) ? pi[0][j] * weight_[0] / prior[j] : T(j == 0);
+      const T w[2] = {w0, T(1) - w0};
+      for (int a = 0; a < 4; ++a) x0[j][a] = w[0] * filter_[0].x_[a] + w[1] * filter_[1].x_[a];
+      for (int a = 0; a < 4; ++a) {
+        for (int b = a; b < 4; ++b) {
+          T v = T(0);
+          for (int i = 0; i < 2; ++i) {
+            v += w[i] * (filter_[i].p_[a][b] + (filter_[i].x_[a] - x0[j][a]) * (filter_[i].x_[b] - x0[j][b]));
+          }
+          p0[j][a][b] = p0[j][b][a] = v;
+        }
+      }
+    }
+    for (int j = 0; j < 2; ++j) {
+      for (int a = 0; a < 4; ++a) {
+        filter_[j].x_[a] = x0[j][a];
+        for (int b = 0; b < 4; ++b) filter_[j].p_[a][b] = p0[j][a][b];
+      }
+      weight_[j] = prior[j];
+    }
+  }
+
+  // The estimate: the weighted mean of the filters' positions and its covariance.
+  void combine() {
+    const int n = two_ ? 2 : 1;
+    x_[0] = x_[1] = T(0);
+    for (int i = 0; i < n; ++i) {
+      x_[0] += weight_[i] * filter_[i].x_[0];
+      x_[1] += weight_[i] * filter_[i].x_[1];
+    }
+    pos_cov_ = {};
+    for (int i = 0; i < n; ++i) {
+      const T dx = filter_[i].x_[0] - x_[0], dy = filter_[i].x_[1] - x_[1];
+      pos_cov_.xx += weight_[i] * (filter_[i].p_[0][0] + dx * dx);
+      pos_cov_.xy += weight_[i] * (filter_[i].p_[0][1] + dx * dy);
+      pos_cov_.yy += weight_[i] * (filter_[i].p_[1][1] + dy * dy);
+    }
+  }
+
+  MotionFilter<T> filter_[2];
+  T weight_[2] = {T(1), T(0)};
+  T log_likelihood_[2] = {};
+  T x_[2] = {};
+  Sym2<T> pos_cov_;
+  T to_agile_hz_ = T(0.5);
+  T to_smooth_hz_ = T(2);
+  bool two_ = false;
 };
 
 }  // namespace sappo::core

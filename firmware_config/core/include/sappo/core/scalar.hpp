@@ -27,6 +27,8 @@ inline float floor(float x) { return ::floorf(x); }
 inline double floor(double x) { return ::floor(x); }
 inline float exp(float x) { return ::expf(x); }
 inline double exp(double x) { return ::exp(x); }
+inline float log(float x) { return ::logf(x); }
+inline double log(double x) { return ::log(x); }
 
 template <class T>
 struct limits;
