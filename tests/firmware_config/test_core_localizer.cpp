@@ -439,10 +439,12 @@ TEST(Localizer, MotionFilterHoldsTwoBeaconFixesBetterThanARangeFilter) {
   // one velocity between the two ranges and averages in the frame where the robot drives
   // straight; the range tracker cannot average as long without lagging the curving ranges.
   const auto s = seed_room<double>();
-  LocalizerOptions<double> track_options = at_once<double>(), motion_options = at_once<double>();
+  LocalizerOptions<double> raw_options = at_once<double>();
+  raw_options.silent_beacon_cycles = 0;  // the other two are silent on purpose
+  LocalizerOptions<double> track_options = raw_options, motion_options = raw_options;
   track_options.filter = RangeFilter::kTrack;
   motion_options.filter = RangeFilter::kMotion;
-  Localizer<double> raw(s.deployment, at_once<double>()), track(s.deployment, track_options),
+  Localizer<double> raw(s.deployment, raw_options), track(s.deployment, track_options),
       motion(s.deployment, motion_options);
   std::mt19937 rng(11);
   std::normal_distribution<double> jitter(0.0, 25.0);
@@ -616,6 +618,7 @@ TEST(Localizer, MotionFilterCallsAFixUncertainWhenItsOwnSigmaIsTooLarge) {
     LocalizerOptions<double> o = at_once<double>();
     o.filter = RangeFilter::kMotion;
     o.motion_max_sigma_m = most;
+    o.silent_beacon_cycles = 0;  // beacons 1 and 3 fall silent on purpose
     Localizer<double> loc(s.deployment, o);
     double t = 0;
     for (int k = 0; k < 100; ++k, t += 0.03) {
@@ -709,6 +712,7 @@ TEST(Localizer, LateReadingsTheRangeGateCatchesDoNotForgetTheFixOrTheFilters) {
   const auto s = seed_room<double>();
   LocalizerOptions<double> options;
   options.filter = RangeFilter::kTrack;
+  options.silent_beacon_cycles = 0;  // beacons 2 and 3 are silent on purpose
   Localizer<double> loc(s.deployment, options);
   const auto both = s.readings({0, 1}, 5.0, 2.0);
   double t = 0.0;
@@ -775,8 +779,10 @@ TEST(Localizer, ARunOfLateReadingsTakesLongerToRestartTheTrackerThanAnEarlyOne) 
   const double c = speed_of_sound(20.0);
   const Vec2<double> p{4.0, 2.0};
   const auto exact = s.readings({0, 1}, p.x, p.y);
+  LocalizerOptions<double> options;
+  options.silent_beacon_cycles = 0;  // beacons 2 and 3 are silent on purpose
   for (const double shift_m : {0.043, -0.043}) {
-    Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+    Localizer<double> loc(s.deployment, options);
     double t = 0.0;
     Fix<double> settled;
     for (int k = 0; k < 10; ++k, t += 0.03) settled = run(loc, exact, t);
@@ -846,6 +852,36 @@ TEST(Localizer, OneGatedEchoDoesNotOutvoteTheLastFix) {
     EXPECT_TRUE(fix.usable());
     EXPECT_NEAR(fix.position.x, p.x, 1e-6);
   }
+}
+
+TEST(Localizer, ABeaconThatShouldHearTheFixButIsSilentContradictsIt) {
+  // Beacons 0 and 1 answer, 2 and 3 (which hear the whole room) do not: a lost reply is
+  // chance, five fixes in a row are not, and the fix is contradicted (a direct beacon and an
+  // echo, or a mirror image followed, would look like this). A reply from each ends it; a
+  // beacon silent for silent_beacon_give_up fixes is taken for off and counts no more.
+  const auto s = seed_room<double>();
+  LocalizerOptions<double> o = at_once<double>();
+  o.silent_beacon_give_up = 40;
+  Localizer<double> loc(s.deployment, o);
+  const auto two = s.readings({0, 1}, 5.0, 2.0), four = s.readings({0, 1, 2, 3}, 5.0, 2.0);
+  double t = 0;
+  for (int k = 0; k < 4; ++k, t += 0.03) EXPECT_EQ(run(loc, two, t).status, FixStatus::kOk) << k;
+  for (int k = 4; k < 39; ++k, t += 0.03) EXPECT_EQ(run(loc, two, t).status, FixStatus::kContradicted) << k;
+  // Given up; a contradicted two-beacon solution stays so for fix_expiry_s all the same.
+  int until_ok = 0;
+  for (; until_ok < 100 && run(loc, two, t).status != FixStatus::kOk; ++until_ok) t += 0.03;
+  t += 0.03;
+  EXPECT_LE(until_ok, o.fix_expiry_s / 0.03 + 1);
+  EXPECT_EQ(run(loc, two, t).status, FixStatus::kOk);
+  t += 0.03;
+  EXPECT_EQ(run(loc, four, t).status, FixStatus::kOk);
+  t += 0.03;
+  for (int k = 0; k < 4; ++k, t += 0.03) EXPECT_EQ(run(loc, two, t).status, FixStatus::kOk) << "answered, " << k;
+  EXPECT_EQ(run(loc, two, t).status, FixStatus::kContradicted);
+  // Off (0): silence says nothing.
+  o.silent_beacon_cycles = 0;
+  Localizer<double> off(s.deployment, o);
+  for (int k = 0; k < 50; ++k) EXPECT_EQ(run(off, two, 0.03 * k).status, FixStatus::kOk) << k;
 }
 
 TEST(Localizer, AReadingShorterThanTheFixAllowsContradictsIt) {

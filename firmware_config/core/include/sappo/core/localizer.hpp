@@ -83,6 +83,15 @@ struct LocalizerOptions {
   // ever longer), repeated this many times, means the last fix is the one that is wrong: it
   // is forgotten. (A reading gated for being too long is more likely an echo.)
   int reset_after_outvoted_cycles = 3;
+  // A beacon that surely hears a fix's position (the hearing model with hearing_slack
+  // inside its limits and a clear path) but has given no reading at all at the last
+  // silent_beacon_cycles fixes it should have heard says the fix is wrong (kContradicted):
+  // a direct beacon and an echo that put the robot where a third beacon would hear it, or
+  // a two-beacon solution followed into its mirror image. A lost reply is one in fifty; five
+  // in a row are not chance. After silent_beacon_give_up such fixes the beacon is taken for
+  // off or covered and its silence no longer counts, until it answers again. 0: no check.
+  int silent_beacon_cycles = 5;
+  int silent_beacon_give_up = 300;
   // Range gate (any filter, or none): each beacon's range is tracked (alpha-beta on range and
   // rate); once the tracker has gate_after readings, a reading later than its prediction by
   // more than gate_late_sigmas·σ, or earlier by more than gate_early_sigmas·σ, is rejected
@@ -194,6 +203,7 @@ struct LocalizerOptions {
     else if (!(filter_reset_s >= T(0))) why = "filter_reset_s: must be >= 0";
     else if (settle_readings < 0) why = "settle_readings: must be >= 0";
     else if (!(consistency_sigmas >= T(0))) why = "consistency_sigmas: must be >= 0";
+    else if (silent_beacon_cycles < 0 || silent_beacon_give_up < silent_beacon_cycles) why = "silent_beacon_cycles: must be >= 0 and <= silent_beacon_give_up";
     else if (!(consistency_floor_m >= T(0))) why = "consistency_floor_m: must be >= 0";
     else if (!(late_detection_m >= T(0))) why = "late_detection_m: must be >= 0";
     else if (!(hearing_slack >= T(0))) why = "hearing_slack: must be >= 0";
@@ -344,6 +354,7 @@ class Localizer {
     forget();
     has_cycle_ = false;
     has_contradicted_ = false;
+    for (int i = 0; i < L::kMaxBeacons; ++i) beacons_[i].silent = 0;
   }
 
   bool has_fix() const { return has_last_; }
@@ -421,6 +432,7 @@ class Localizer {
         fix->status = FixStatus::kContradicted;
       }
     }
+    if (fix->usable() && silenced(fix->position, fix->room)) fix->status = FixStatus::kContradicted;
     // A contradicted two-reading solution stays so for fix_expiry_s: the same two beacons
     // putting the robot where a shorter reading said it is not are not believed because that
     // reading was lost this time.
@@ -496,6 +508,7 @@ class Localizer {
     RangeTracker<T> tracker;
     int gated_in_row = 0;  // readings the gate rejected in a row: > 0 late, < 0 early
     int filtered = 0;      // readings through the filter since it (re)started
+    int silent = 0;        // fixes it surely heard without a reading, since its last one
   };
 
   // What reset() forgets, short of the cycle history: the Localizer's own second thoughts
@@ -733,6 +746,24 @@ class Localizer {
   // that no reading is shorter than the fix allows.
   void unused(Vec2<T> beacon, T range_m) {
     if (unused_count_ < L::kMaxReadings) unused_[unused_count_++] = {beacon, range_m, T(0)};
+  }
+
+  // Counts, for each beacon without a reading this cycle that surely hears p, one more silent
+  // fix; whether one has been silent silent_beacon_cycles fixes (and not yet given up on).
+  bool silenced(Vec2<T> p, int room) {
+    if (options_.silent_beacon_cycles <= 0) return false;
+    bool silent = false;
+    for (int b = 0; b < deployment_->beacon_count(); ++b) {
+      BeaconState& s = beacons_[b];
+      if (s.seen_cycle == cycle_number_) {
+        s.silent = 0;
+        continue;
+      }
+      if (s.silent >= options_.silent_beacon_give_up || !hears(b, p, room, false)) continue;
+      ++s.silent;
+      silent = silent || (s.silent >= options_.silent_beacon_cycles && s.silent < options_.silent_beacon_give_up);
+    }
+    return silent;
   }
 
   // Whether a root is where the robot can be: in a room (when the deployment has rooms) and
