@@ -118,14 +118,15 @@ TEST_F(Verify, SeedDefaultsAlongAWalkCostLittleOverJitterAlone) {
   EXPECT_LE(t["error_m"]["max"].get<double>(), 0.06) << t.dump();
   // And through the motion filter (one constant-velocity Kalman filter of the position fed
   // every range): less error again, most where two beacons alone fix the robot, and the 5 cm
-  // of the issue on this walk (44 mm).
+  // of the issue on this walk with room to spare (29 mm; 44 mm before the two filters were
+  // mixed, early readings rescued and uncertain fixes withheld).
   const json moved = verify("walk", {"--filter", "motion"});
   const json& m = moved["localizable"];
   // The tentative first fixes, and the few the filter itself calls uncertain (1σ > 1.2 cm).
   EXPECT_GE(m["fixes"].get<int>(), 0.99 * t["fixes"].get<int>());
   EXPECT_LE(m["error_m"]["p50"].get<double>(), t["error_m"]["p50"].get<double>()) << m.dump();
   EXPECT_LE(m["error_m"]["p99"].get<double>(), 0.9 * t["error_m"]["p99"].get<double>()) << m.dump();
-  EXPECT_LE(m["error_m"]["max"].get<double>(), 0.05) << m.dump();
+  EXPECT_LE(m["error_m"]["max"].get<double>(), 0.04) << m.dump();
 }
 
 TEST_F(Verify, ALongWalkNeverLocksOntoAnEchosSolution) {
@@ -139,10 +140,10 @@ TEST_F(Verify, ALongWalkNeverLocksOntoAnEchosSolution) {
   ASSERT_GT(l["fixes"].get<int>(), 8000);
   EXPECT_LE(l["error_m"]["p99"].get<double>(), 0.03) << l.dump();
   EXPECT_LE(l["error_m"]["max"].get<double>(), 0.075) << l.dump();
-  // The motion filter on the same log: 48 mm at most.
+  // The motion filter on the same log: 38 mm at most (48 mm before the mixture).
   const json m = verify("long-walk", {"--filter", "motion"});
   EXPECT_LE(m["localizable"]["error_m"]["p99"].get<double>(), 0.025) << m.dump();
-  EXPECT_LE(m["localizable"]["error_m"]["max"].get<double>(), 0.05) << m.dump();
+  EXPECT_LE(m["localizable"]["error_m"]["max"].get<double>(), 0.045) << m.dump();
 }
 
 TEST(RandomWalk, DrivesLikeARobotBrakingAndTurningOnTheSpotAtWalls) {
