@@ -651,6 +651,28 @@ TEST(Localizer, MotionFilterCallsAFixUncertainWhenItsOwnSigmaIsTooLarge) {
   }
 }
 
+TEST(Localizer, MotionFilterDoesNotVouchForItsFirstFixesAlone) {
+  // A start takes one fix's covariance times motion_start_variance_scale (4: 2σ for σ): that
+  // fix may hold a bounce its covariance does not know. Three beacons, exact flights, the
+  // fix's own 1σ 1.4 cm: with the scale the second fix is uncertain too, the filter having
+  // only two fixes to go on; taking the first at face value it would vouch for the second.
+  const auto s = seed_room<double>();
+  for (double scale : {4.0, 1.0}) {
+    LocalizerOptions<double> o = at_once<double>();
+    o.filter = RangeFilter::kMotion;
+    o.silent_beacon_cycles = 0;  // beacon 3 is silent on purpose
+    o.motion_start_variance_scale = scale;
+    Localizer<double> loc(s.deployment, o);
+    const auto r = s.readings({0, 1, 2}, 4.5, 2.0);
+    const auto first = run(loc, r, 0.0);
+    ASSERT_EQ(first.status, FixStatus::kTentative);
+    ASSERT_GT(std::sqrt(first.covariance.trace()), o.motion_max_sigma_m);
+    const auto second = run(loc, r, 0.03);
+    EXPECT_EQ(second.status, scale > 1 ? FixStatus::kUncertain : FixStatus::kOk) << scale;
+    for (int k = 2; k < 20; ++k) EXPECT_EQ(run(loc, r, 0.03 * k).status, FixStatus::kOk) << scale << " " << k;
+  }
+}
+
 TEST(Localizer, MotionFilterStartsAgainWhenTheFixesLeaveIt) {
   // Without gating (max_speed_mps < 0), the robot is carried 0.5 m between two bursts. The
   // first fix there is taken for a wrong one (the filter stays); the second in a row starts

@@ -147,6 +147,10 @@ struct LocalizerOptions {
   T motion_early_sigmas = T(4);
   T motion_max_sigma_m = T(0.012);
   T motion_start_speed_mps = T(0.2);
+  // The filter starts from a fix's covariance times this (2σ for σ): a single fix may hold a
+  // bounce or a late detection that its covariance knows nothing of; with 1.2 cm as
+  // motion_max_sigma_m the fixes after a start are kUncertain until a few more agree.
+  T motion_start_variance_scale = T(4);
   T motion_restart_sigmas = T(5);
   int motion_restart_after = 2;
   int motion_confirm_fixes = 2;
@@ -218,6 +222,7 @@ struct LocalizerOptions {
     else if (!(motion_early_sigmas >= T(0))) why = "motion_early_sigmas: must be >= 0";
     else if (!(motion_max_sigma_m >= T(0))) why = "motion_max_sigma_m: must be >= 0";
     else if (!(motion_start_speed_mps > T(0))) why = "motion_start_speed_mps: must be > 0";
+    else if (!(motion_start_variance_scale >= T(1))) why = "motion_start_variance_scale: must be >= 1";
     else if (!(motion_restart_sigmas > T(0))) why = "motion_restart_sigmas: must be > 0";
     else if (motion_restart_after < 1 || motion_confirm_fixes < 1) why = "motion_restart_after, motion_confirm_fixes: must be >= 1";
     else if (!(motion_gate_sigmas >= T(0))) why = "motion_gate_sigmas: must be >= 0";
@@ -535,7 +540,9 @@ class Localizer {
       restart = motion_far_ >= options_.motion_restart_after;
     }
     if (restart) {
-      motion_.start(fix->position, fix->covariance, t_s);
+      // One fix may hold a bounce or a late detection its covariance knows nothing of.
+      const T k = options_.motion_start_variance_scale;
+      motion_.start(fix->position, {k * fix->covariance.xx, k * fix->covariance.xy, k * fix->covariance.yy}, t_s);
       motion_far_ = 0;
       motion_fixes_ = 0;
     } else {
