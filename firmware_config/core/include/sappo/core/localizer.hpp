@@ -481,7 +481,7 @@ class Localizer {
                (fix->status == FixStatus::kTooFewReadings || fix->status == FixStatus::kPoorGeometry)) {
       // One reading, or two nearly in line with the robot: no fix, but ranges the range gate
       // passed, which the motion filter can use along their own directions.
-      motion_predict(cycle.t_s);
+      motion_.predict(cycle.t_s);
       motion_update(m);
     }
   }
@@ -533,7 +533,7 @@ class Localizer {
     bool restart = !motion_.started() || t_s - motion_fix_t_ > options_.filter_reset_s;
     motion_fix_t_ = t_s;
     if (!restart) {
-      motion_predict(t_s);
+      motion_.predict(t_s);
       const T k = options_.motion_restart_sigmas;
       const T d2 = motion_.distance2(fix->position, fix->covariance);
       motion_far_ = d2 <= k * k ? 0 : motion_far_ + 1;
@@ -557,10 +557,6 @@ class Localizer {
     if (fix->usable() && most > T(0) && !(motion_.position_covariance().trace() <= most * most)) {
       fix->status = FixStatus::kUncertain;
     }
-  }
-
-  void motion_predict(T t_s) {
-    motion_.predict(t_s);
   }
 
   // The m readings in obs_ into the motion filters.
@@ -743,7 +739,7 @@ class Localizer {
     if (options_.filter != RangeFilter::kMotion || !(options_.motion_early_sigmas > T(0))) return false;
     if (!motion_.started() || t_s - motion_fix_t_ > options_.filter_reset_s) return false;
     if (!(horizontal < s.tracker.predict(t_s))) return false;
-    motion_predict(t_s);
+    motion_.predict(t_s);
     const T range_m = horizontal + ring_mean_apothem_ + receiver_apothem_;
     const T z = motion_.agile().normalized_innovation(beacon, range_m, T(1) / range_weight(horizontal / slant));
     return !(z < -options_.motion_early_sigmas);

@@ -76,22 +76,9 @@ class MotionFilter {
 
   // A range's innovation in units of its σ: (range − predicted) / √(HPHᵀ + variance).
   T normalized_innovation(Vec2<T> beacon, T range, T variance) const {
-    const T dx = x_[0] - beacon.x, dy = x_[1] - beacon.y;
-    const T predicted = math::sqrt(dx * dx + dy * dy);
-    if (!(predicted > T(1e-6))) return T(0);
-    const T h0 = dx / predicted, h1 = dy / predicted;
-    const T s = h0 * (p_[0][0] * h0 + p_[0][1] * h1) + h1 * (p_[1][0] * h0 + p_[1][1] * h1) + variance;
-    return (range - predicted) / math::sqrt(s);
-  }
-
-  // (p − position)ᵀ (cov + P)⁻¹ (p − position): how many σ² a fix p with covariance cov lies
-  // from the (predicted) state; infinity when the sum is singular.
-  T distance2(Vec2<T> p, const Sym2<T>& cov) const {
-    const Sym2<T> s{cov.xx + p_[0][0], cov.xy + p_[0][1], cov.yy + p_[1][1]};
-    Sym2<T> inv;
-    if (!s.invert(&inv)) return math::limits<T>::infinity();
-    const T dx = p.x - x_[0], dy = p.y - x_[1];
-    return dx * dx * inv.xx + T(2) * dx * dy * inv.xy + dy * dy * inv.yy;
+    T predicted, h[2], ph[4];
+    if (!linearize(beacon, &predicted, h, ph)) return T(0);
+    return (range - predicted) / math::sqrt(h[0] * ph[0] + h[1] * ph[1] + variance);
   }
 
   // One range from a beacon (centre to centre, horizontal), of the given variance. A range
@@ -103,13 +90,9 @@ class MotionFilter {
   // this filter's prediction: a range the gate leaves out counts as one at the gate.
   bool update_range(Vec2<T> beacon, T range, T variance, T gate_sigmas, T late_clip_sigmas,
                     T* log_likelihood = nullptr) {
-    const T dx = x_[0] - beacon.x, dy = x_[1] - beacon.y;
-    const T predicted = math::sqrt(dx * dx + dy * dy);
-    if (!(predicted > T(1e-6))) return false;
-    const T h0 = dx / predicted, h1 = dy / predicted;
-    T ph[4];
-    for (int i = 0; i < 4; ++i) ph[i] = p_[i][0] * h0 + p_[i][1] * h1;
-    const T s = h0 * ph[0] + h1 * ph[1] + variance;
+    T predicted, h[2], ph[4];
+    if (!linearize(beacon, &predicted, h, ph)) return false;
+    const T s = h[0] * ph[0] + h[1] * ph[1] + variance;
     if (!(s > T(0))) return false;
     T innovation = range - predicted;
     if (gate_sigmas > T(0) && innovation * innovation > gate_sigmas * gate_sigmas * s) {
@@ -138,6 +121,19 @@ class MotionFilter {
  private:
   template <class>
   friend class MotionModels;
+
+  // The predicted range to a beacon, its gradient h (the unit vector from the beacon) and
+  // P·hᵀ; false at the beacon itself.
+  bool linearize(Vec2<T> beacon, T* predicted, T h[2], T ph[4]) const {
+    const T dx = x_[0] - beacon.x, dy = x_[1] - beacon.y;
+    *predicted = math::sqrt(dx * dx + dy * dy);
+    if (!(*predicted > T(1e-6))) return false;
+    h[0] = dx / *predicted;
+    h[1] = dy / *predicted;
+    for (int i = 0; i < 4; ++i) ph[i] = p_[i][0] * h[0] + p_[i][1] * h[1];
+    return true;
+  }
+
   T x_[4] = {};      // x, y, vx, vy
   T p_[4][4] = {};   // covariance
   T t_ = T(0);
@@ -216,7 +212,6 @@ class MotionModels {
   }
 
   Vec2<T> position() const { return {x_[0], x_[1]}; }
-  T agile_weight() const { return weight_[1]; }  // the chance that the robot is manoeuvring
   const Sym2<T>& position_covariance() const { return pos_cov_; }
   const MotionFilter<T>& agile() const { return filter_[two_ ? 1 : 0]; }
 
