@@ -530,8 +530,8 @@ TEST(Localizer, MotionFilterInFloatMatchesDoubleOverAnHourOfDriving) {
 
 TEST(Localizer, MotionFilterFollowsARobotThatBacksOffThroughItsAgileTwin) {
   // Exact ranges; the robot bumps into something and backs off at once. The smooth filter
-  // alone expects it to go on and overshoots; with its agile twin it hands over while the
-  // fixes disagree with it.
+  // alone expects it to go on and overshoots; mixed with its agile twin, the twin's weight
+  // rises while the ranges disagree with the smooth one.
   const auto s = seed_room<double>();
   LocalizerOptions<double> with = at_once<double>(), without = at_once<double>();
   with.filter = without.filter = RangeFilter::kMotion;
