@@ -543,7 +543,9 @@ TEST(Localizer, MotionFilterFollowsARobotThatBacksOffThroughItsAgileTwin) {
     const Vec2<double> p = drive(t, 4.0);
     const auto r = s.readings({0, 1, 2, 3}, p.x, p.y);
     const auto a = run(agile, r, t), b = run(stiff, r, t);
-    ASSERT_TRUE(k == 0 || (a.usable() && b.usable())) << k;
+    // The first fix starts the filters (kTentative), the second has a prediction from one fix
+    // behind it, 1σ above motion_max_prior_sigma_m (kUncertain).
+    ASSERT_TRUE(k <= 1 || (a.usable() && b.usable())) << k;
     if (k == 0) continue;
     worst_agile = std::max(worst_agile, norm(a.position - p));
     worst_stiff = std::max(worst_stiff, norm(b.position - p));
@@ -559,12 +561,14 @@ TEST(Localizer, MotionFilterUsesEarlyReadingsTheRangeTrackerRejectsInATurn) {
   // in ten one to six cycles late, by two and by four beacons, ten seeds each. A late reading
   // drags its range tracker's rate, a turn changes it, and the tracker then rejects good
   // readings as early; the agile filter, which sees every beacon, expects them, and the
-  // motion filter uses them: fewer readings left out on every walk, the worst fix never
-  // worse, and on average 20 % better (measured: 45 against 56 mm).
+  // motion filter uses them (and, for one farther short of its prediction, widens the
+  // filters): fewer readings left out on every walk, the worst fix never worse, and on
+  // average 20 % better (measured: 40 against 51 mm).
   const auto s = seed_room<double>();
   LocalizerOptions<double> rescue = at_once<double>(), strict = at_once<double>();
   rescue.filter = strict.filter = RangeFilter::kMotion;
   strict.motion_early_sigmas = 0.0;
+  strict.motion_doubt_sigmas = 0.0;
   double sum_a = 0, sum_b = 0;
   for (const std::vector<int>& set : {std::vector<int>{0, 2}, std::vector<int>{0, 1, 2, 3}}) {
     for (unsigned seed = 1; seed <= 10; ++seed) {
@@ -612,19 +616,20 @@ TEST(Localizer, MotionFilterCallsAFixUncertainWhenItsOwnSigmaIsTooLarge) {
   // Exact ranges from all four beacons, then half a second without any (inside
   // filter_reset_s: the filter goes on, its covariance growing), then two beacons: the first
   // fixes after the gap carry the filter's doubt and are kUncertain until it has averaged
-  // enough again. With motion_max_sigma_m 0 they are kOk.
+  // enough again. With motion_max_sigma_m and motion_max_prior_sigma_m 0 they are kOk.
   const auto s = seed_room<double>();
   for (double most : {0.012, 0.0}) {
     LocalizerOptions<double> o = at_once<double>();
     o.filter = RangeFilter::kMotion;
     o.motion_max_sigma_m = most;
+    o.motion_max_prior_sigma_m = 1.5 * most;
     o.silent_beacon_cycles = 0;  // beacons 1 and 3 fall silent on purpose
     Localizer<double> loc(s.deployment, o);
     double t = 0;
     for (int k = 0; k < 100; ++k, t += 0.03) {
       const Vec2<double> p = drive(t);
       const auto f = run(loc, s.readings({0, 1, 2, 3}, p.x, p.y), t);
-      if (k > 0) {
+      if (k > 1 || (k == 1 && most == 0.0)) {  // the second fix's prediction: one fix
         ASSERT_EQ(f.status, FixStatus::kOk) << k;
       }
     }
@@ -676,7 +681,8 @@ TEST(Localizer, MotionFilterDoesNotVouchForItsFirstFixesAlone) {
 TEST(Localizer, MotionFilterStartsAgainWhenTheFixesLeaveIt) {
   // Without gating (max_speed_mps < 0), the robot is carried 0.5 m between two bursts. The
   // first fix there is taken for a wrong one (the filter stays); the second in a row starts
-  // the filter again at the new place, tentatively; the third is usable.
+  // the filter again at the new place, tentatively; the third, predicted from one fix, is
+  // uncertain; the fourth is usable.
   const auto s = seed_room<double>();
   LocalizerOptions<double> o = at_once<double>();
   o.filter = RangeFilter::kMotion;
@@ -686,7 +692,7 @@ TEST(Localizer, MotionFilterStartsAgainWhenTheFixesLeaveIt) {
   const std::vector<int> all = {0, 1, 2, 3};
   for (int k = 0; k < 10; ++k) {
     const auto f = run(loc, s.readings(all, 3.0, 2.0), 0.03 * k);
-    EXPECT_EQ(f.status, k == 0 ? FixStatus::kTentative : FixStatus::kOk) << k;
+    EXPECT_EQ(f.status, k == 0 ? FixStatus::kTentative : k == 1 ? FixStatus::kUncertain : FixStatus::kOk) << k;
     EXPECT_NEAR(f.position.x, 3.0, 1e-6);
   }
   auto f = run(loc, s.readings(all, 3.5, 2.0), 0.30);
@@ -695,7 +701,11 @@ TEST(Localizer, MotionFilterStartsAgainWhenTheFixesLeaveIt) {
   f = run(loc, s.readings(all, 3.5, 2.0), 0.33);
   EXPECT_EQ(f.status, FixStatus::kTentative);
   EXPECT_NEAR(f.position.x, 3.5, 1e-6);
+  // The next predicted from that one fix (and an unknown speed): 1σ above 1.8 cm.
   f = run(loc, s.readings(all, 3.5, 2.0), 0.36);
+  EXPECT_EQ(f.status, FixStatus::kUncertain);
+  EXPECT_NEAR(f.position.x, 3.5, 1e-6);
+  f = run(loc, s.readings(all, 3.5, 2.0), 0.39);
   EXPECT_EQ(f.status, FixStatus::kOk);
   EXPECT_NEAR(f.position.x, 3.5, 1e-6);
   // A silence longer than filter_reset_s starts it again too.

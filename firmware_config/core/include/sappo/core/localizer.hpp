@@ -78,6 +78,12 @@ struct LocalizerOptions {
   // A root must be where the robot's centre can be (the deployment's navigable region), give
   // or take this much: the mirror image of a position near a wall is often not.
   T navigable_tolerance_m = T(0.05);
+  // Of two roots, one is dismissed in favour of the other for lying off the navigable region
+  // only when it lies off by more than this: noise (a late detection) puts a true root near a
+  // wall past navigable_tolerance_m now and then, and the mirror image a cycle of noise
+  // chose is what every later two-beacon fix stays nearest to. Closer, the pair is ambiguous
+  // (or the last fix picks). At least navigable_tolerance_m.
+  T mirror_navigable_tolerance_m = T(0.10);
   // A cycle in which at least two readings are gated and fewer are used, or one reading is
   // gated for being shorter than the last fix allows (an echo or a late detection is only
   // ever longer), repeated this many times, means the last fix is the one that is wrong: it
@@ -136,7 +142,15 @@ struct LocalizerOptions {
   // (rates per second), and how well each filter predicted a cycle's ranges weighs them.
   // 0 psd: the smooth filter alone. In a turn the range tracker lags behind a range's rate
   // and rejects good readings as early: one it rejects as early is used all the same when
-  // it lies within motion_early_sigmas of the agile filter's prediction (0: never). A fix
+  // it lies within motion_early_sigmas of the agile filter's prediction (0: never). One that
+  // lies farther short of that prediction, but within motion_doubt_sigmas, says the filters
+  // are off (nothing arrives before the direct path; echoes of an earlier burst lie anywhere,
+  // mostly farther): their position covariance is widened along its direction until it lies
+  // within motion_widen_sigmas, so that the fixes that follow are kUncertain until the ranges
+  // have pulled the filters back (0 motion_doubt_sigmas: never). A beacon whose readings lie
+  // more than motion_bounce_sigmas longer than both filters predict motion_bounce_after times
+  // in a row is left out of them until one does not: a wall bounce its tracker has settled on
+  // (a late detection is one reading in ten; 0: never). A fix
   // whose 1σ (the root of the filter's position covariance's trace) exceeds
   // motion_max_sigma_m is kUncertain, not usable: after a gap, a turn without ranges or a
   // start, the filter's own covariance says it may be 4σ, 5 cm, off (0: no limit).
@@ -144,8 +158,16 @@ struct LocalizerOptions {
   T motion_agile_accel_psd = T(0.5);
   T motion_to_agile_hz = T(0.5);
   T motion_to_smooth_hz = T(2);
-  T motion_early_sigmas = T(4);
+  T motion_early_sigmas = T(3.5);
+  T motion_doubt_sigmas = T(12);
+  T motion_widen_sigmas = T(2);
+  T motion_bounce_sigmas = T(3);
+  int motion_bounce_after = 3;
   T motion_max_sigma_m = T(0.012);
+  // A fix is kUncertain, too, when the filter's own 1σ before it (predicted, before the
+  // cycle's ranges) exceeded this: ranges after a gap can agree with a filter that drifted
+  // in it, through a late detection, and shrink its covariance at once (0: no limit).
+  T motion_max_prior_sigma_m = T(0.018);
   T motion_start_speed_mps = T(0.2);
   // The filter starts from a fix's covariance times this (2σ for σ): a single fix may hold a
   // bounce or a late detection that its covariance knows nothing of; with 1.2 cm as
@@ -220,6 +242,11 @@ struct LocalizerOptions {
     else if (!(motion_agile_accel_psd >= T(0))) why = "motion_agile_accel_psd: must be >= 0";
     else if (!(motion_to_agile_hz > T(0)) || !(motion_to_smooth_hz > T(0))) why = "motion_to_agile_hz, motion_to_smooth_hz: must be > 0";
     else if (!(motion_early_sigmas >= T(0))) why = "motion_early_sigmas: must be >= 0";
+    else if (!(motion_doubt_sigmas == T(0) || motion_doubt_sigmas >= motion_early_sigmas)) why = "motion_doubt_sigmas: must be 0 or >= motion_early_sigmas";
+    else if (!(motion_widen_sigmas > T(0))) why = "motion_widen_sigmas: must be > 0";
+    else if (!(motion_bounce_sigmas > T(0)) || motion_bounce_after < 0) why = "motion_bounce_sigmas: must be > 0, motion_bounce_after >= 0";
+    else if (!(motion_max_prior_sigma_m >= T(0))) why = "motion_max_prior_sigma_m: must be >= 0";
+    else if (!(mirror_navigable_tolerance_m >= navigable_tolerance_m)) why = "mirror_navigable_tolerance_m: must be >= navigable_tolerance_m";
     else if (!(motion_max_sigma_m >= T(0))) why = "motion_max_sigma_m: must be >= 0";
     else if (!(motion_start_speed_mps > T(0))) why = "motion_start_speed_mps: must be > 0";
     else if (!(motion_start_variance_scale >= T(1))) why = "motion_start_variance_scale: must be >= 1";
@@ -514,6 +541,7 @@ class Localizer {
     int gated_in_row = 0;  // readings the gate rejected in a row: > 0 late, < 0 early
     int filtered = 0;      // readings through the filter since it (re)started
     int silent = 0;        // fixes it surely heard without a reading, since its last one
+    int long_in_row = 0;   // kMotion: readings in a row far longer than both filters predict
   };
 
   // What reset() forgets, short of the cycle history: the Localizer's own second thoughts
@@ -532,8 +560,10 @@ class Localizer {
   void follow_motion(T t_s, int m, Fix<T, L>* fix) {
     bool restart = !motion_.started() || t_s - motion_fix_t_ > options_.filter_reset_s;
     motion_fix_t_ = t_s;
+    T prior_trace = T(0);  // the filter's, predicted to this cycle
     if (!restart) {
       motion_.predict(t_s);
+      prior_trace = motion_.position_covariance().trace();
       const T k = options_.motion_restart_sigmas;
       const T d2 = motion_.distance2(fix->position, fix->covariance);
       motion_far_ = d2 <= k * k ? 0 : motion_far_ + 1;
@@ -554,7 +584,9 @@ class Localizer {
     fix->settled = motion_fixes_ >= settle_;
     if (motion_fixes_ < options_.motion_confirm_fixes) fix->status = FixStatus::kTentative;
     const T most = options_.motion_max_sigma_m;
-    if (fix->usable() && most > T(0) && !(motion_.position_covariance().trace() <= most * most)) {
+    const T prior_most = options_.motion_max_prior_sigma_m;
+    if (fix->usable() && ((most > T(0) && !(motion_.position_covariance().trace() <= most * most)) ||
+                          (prior_most > T(0) && !(prior_trace <= prior_most * prior_most)))) {
       fix->status = FixStatus::kUncertain;
     }
   }
@@ -562,7 +594,17 @@ class Localizer {
   // The m readings in obs_ into the motion filters.
   void motion_update(int m) {
     for (int j = 0; j < m; ++j) {
-      motion_.update_range(obs_[j].beacon, obs_[j].range_m, T(1) / obs_[j].weight, options_.motion_gate_sigmas,
+      const T variance = T(1) / obs_[j].weight;
+      if (options_.motion_bounce_after > 0) {
+        // A steady bounce: longer than both filters expect, reading after reading.
+        int& run = beacons_[index_[j]].long_in_row;
+        const T k = options_.motion_bounce_sigmas;
+        const bool longer = motion_.smooth().normalized_innovation(obs_[j].beacon, obs_[j].range_m, variance) > k &&
+                            motion_.agile().normalized_innovation(obs_[j].beacon, obs_[j].range_m, variance) > k;
+        run = longer ? run + 1 : 0;
+        if (run >= options_.motion_bounce_after) continue;
+      }
+      motion_.update_range(obs_[j].beacon, obs_[j].range_m, variance, options_.motion_gate_sigmas,
                            options_.motion_late_clip_sigmas);
     }
     motion_.finish();
@@ -570,6 +612,7 @@ class Localizer {
 
   void reset_filter(BeaconState& s) {
     s.has_reading = false;
+    s.long_in_row = 0;
     restart_smoothing(s);
     s.raw_count = 0;
     s.raw_next = 0;
@@ -734,15 +777,20 @@ class Localizer {
 
   // kMotion: whether a reading the range tracker rejected as early is near enough the agile
   // filter's prediction to use all the same (the tracker lags behind a turn; echoes of an
-  // earlier burst, the early readings it is there for, lie anywhere).
+  // earlier burst, the early readings it is there for, lie anywhere). One a little farther
+  // short of it contradicts the filters, and widens them (see LocalizerOptions).
   bool rescued_early(const BeaconState& s, Vec2<T> beacon, T horizontal, T slant, T t_s) {
-    if (options_.filter != RangeFilter::kMotion || !(options_.motion_early_sigmas > T(0))) return false;
+    const T rescue = options_.motion_early_sigmas, doubt = options_.motion_doubt_sigmas;
+    if (options_.filter != RangeFilter::kMotion || !(rescue > T(0) || doubt > T(0))) return false;
     if (!motion_.started() || t_s - motion_fix_t_ > options_.filter_reset_s) return false;
     if (!(horizontal < s.tracker.predict(t_s))) return false;
     motion_.predict(t_s);
     const T range_m = horizontal + ring_mean_apothem_ + receiver_apothem_;
-    const T z = motion_.agile().normalized_innovation(beacon, range_m, T(1) / range_weight(horizontal / slant));
-    return !(z < -options_.motion_early_sigmas);
+    const T variance = T(1) / range_weight(horizontal / slant);
+    const T z = motion_.agile().normalized_innovation(beacon, range_m, variance);
+    if (rescue > T(0) && !(z < -rescue)) return true;
+    if (doubt > T(0) && !(z < -doubt)) motion_.widen_to(beacon, range_m, variance, options_.motion_widen_sigmas);
+    return false;
   }
 
   // Keeps a reading that goes into no fix (gated, off the track, untracked) for the check
@@ -769,11 +817,13 @@ class Localizer {
     return silent;
   }
 
-  // Whether a root is where the robot can be: in a room (when the deployment has rooms) and
+  // Whether a root is where the robot can be: in a room (when the deployment has rooms), on
+  // its navigable region give or take `tolerance` (navigable_tolerance_m when negative) and
   // within the arcs of the beacons that heard it.
-  bool feasible(Vec2<T> p, int m) const {
+  bool feasible(Vec2<T> p, int m, T tolerance = T(-1)) const {
     if (deployment_->room_count() > 0 && deployment_->room_at(p, last_room_) < 0) return false;
-    if (deployment_->robot_radius_m > T(0) && !deployment_->navigable(p, options_.navigable_tolerance_m)) return false;
+    if (!(tolerance >= T(0))) tolerance = options_.navigable_tolerance_m;
+    if (deployment_->robot_radius_m > T(0) && !deployment_->navigable(p, tolerance)) return false;
     for (int j = 0; j < m; ++j) {
       if (!beacons_[index_[j]].arc.contains(p - obs_[j].beacon)) return false;
     }
@@ -846,8 +896,9 @@ class Localizer {
     return distance_to_last(p) <= allowed * allowed;
   }
 
-  // Picks one of two candidate roots (seed §11.2): the one in a room, in the hearing beacons'
-  // arcs and within the robot's reach of a recent last fix; if both are, the one both beacons
+  // Picks one of two candidate roots (seed §11.2): the one in a room, on its navigable region
+  // (but not for lying off it by less than mirror_navigable_tolerance_m), in the hearing
+  // beacons' arcs and within the robot's reach of a recent last fix; if both are, the one both beacons
   // can hear (line of sight); if still both, the one near the last fix when the other is out
   // of the robot's reach since. Returns 0 or 1, and the status the choice leaves.
   int choose(const Vec2<T> roots[2], int m, FixStatus* status) const {
@@ -864,6 +915,14 @@ class Localizer {
       if (h0 != h1) {
         f0 = h0;
         f1 = h1;
+      }
+    }
+    if (f0 != f1) {
+      // Dismissing a root for its mirror takes a clear margin off the navigable region.
+      const int loser = f0 ? 1 : 0;
+      if (!feasible(roots[loser], m) && feasible(roots[loser], m, options_.mirror_navigable_tolerance_m) &&
+          within_reach(roots[loser]) && hearable(roots[loser], m)) {
+        f0 = f1 = true;
       }
     }
     if (f0 != f1) {

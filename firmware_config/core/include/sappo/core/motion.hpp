@@ -81,6 +81,22 @@ class MotionFilter {
     return (range - predicted) / math::sqrt(h[0] * ph[0] + h[1] * ph[1] + variance);
   }
 
+  // Widens the position covariance along the beacon's direction just enough that the range
+  // lies within `sigmas` of its innovation's σ: the state is contradicted by a range that
+  // cannot be as short as it is unless the filter is off. False, changing nothing, when the
+  // range already lay within them.
+  bool widen_to(Vec2<T> beacon, T range, T variance, T sigmas) {
+    T predicted, h[2], ph[4];
+    if (!linearize(beacon, &predicted, h, ph) || !(sigmas > T(0))) return false;
+    const T innovation = range - predicted;
+    const T need = innovation * innovation / (sigmas * sigmas) - (h[0] * ph[0] + h[1] * ph[1] + variance);
+    if (!(need > T(0))) return false;
+    for (int a = 0; a < 2; ++a) {
+      for (int b = 0; b < 2; ++b) p_[a][b] += need * h[a] * h[b];
+    }
+    return true;
+  }
+
   // One range from a beacon (centre to centre, horizontal), of the given variance. A range
   // farther from the prediction than gate_sigmas of its innovation's σ is not taken (0: no
   // gate); one longer than predicted by more than late_clip_sigmas σ counts as only that much
@@ -191,6 +207,13 @@ class MotionModels {
     if (two_) filter_[1].update_range(beacon, range, variance, gate_sigmas, late_clip_sigmas, &log_likelihood_[1]);
   }
 
+  // Both filters widened for one range (see MotionFilter::widen_to).
+  void widen_to(Vec2<T> beacon, T range, T variance, T sigmas) {
+    filter_[0].widen_to(beacon, range, variance, sigmas);
+    if (two_) filter_[1].widen_to(beacon, range, variance, sigmas);
+    combine();
+  }
+
   // After a cycle's ranges: reweighs the filters by how well each predicted them.
   void finish() {
     if (two_) {
@@ -213,6 +236,7 @@ class MotionModels {
 
   Vec2<T> position() const { return {x_[0], x_[1]}; }
   const Sym2<T>& position_covariance() const { return pos_cov_; }
+  const MotionFilter<T>& smooth() const { return filter_[0]; }
   const MotionFilter<T>& agile() const { return filter_[two_ ? 1 : 0]; }
 
   // (p − position)ᵀ (cov + P)⁻¹ (p − position) with the mixture's position covariance P:
