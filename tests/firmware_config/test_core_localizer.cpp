@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "sappo/core/core.hpp"
@@ -654,6 +655,123 @@ TEST(Localizer, MotionFilterCallsAFixUncertainWhenItsOwnSigmaIsTooLarge) {
       EXPECT_EQ(uncertain, 0);
     }
   }
+}
+
+TEST(Localizer, AMirrorWinsOnlyWhenTheOtherRootIsClearlyOffTheNavigableRegion) {
+  // Posts at (2, 1) and (6, 1), a robot of radius 0.2 m: its centre keeps y >= 0.2. Noise puts
+  // the true root of a robot near the wall at y = 0.13 (7 cm past the line, beyond the 5 cm
+  // navigable_tolerance_m); its mirror (4, 1.87) is open floor. Taking the mirror for that would
+  // lock every later fix onto it: the pair stays ambiguous. At y = 0.08 (12 cm past) the mirror
+  // is the robot. With mirror_navigable_tolerance_m at 5 cm, the first mirror is taken too.
+  Bench<double> s = posts();
+  s.deployment.robot_radius_m = 0.2;
+  for (double tolerance : {0.10, 0.05}) {
+    LocalizerOptions<double> o = at_once<double>();
+    o.mirror_navigable_tolerance_m = tolerance;
+    Localizer<double> near_wall(s.deployment, o), past_wall(s.deployment, o);
+    const auto a = run(near_wall, s.readings({0, 1}, 4.0, 0.13));
+    if (tolerance > 0.07) {
+      EXPECT_EQ(a.status, FixStatus::kAmbiguous);
+    } else {
+      EXPECT_EQ(a.status, FixStatus::kOk);
+      EXPECT_NEAR(a.position.y, 1.87, 1e-6);
+    }
+    const auto b = run(past_wall, s.readings({0, 1}, 4.0, 0.08));
+    EXPECT_EQ(b.status, FixStatus::kOk) << tolerance;
+    EXPECT_NEAR(b.position.y, 1.92, 1e-6) << tolerance;
+  }
+  LocalizerOptions<double> bad = at_once<double>();
+  bad.mirror_navigable_tolerance_m = 0.01;  // below navigable_tolerance_m
+  const char* why = nullptr;
+  EXPECT_FALSE(bad.IsValid(&why));
+  ASSERT_NE(why, nullptr);
+  EXPECT_NE(std::string(why).find("mirror_navigable_tolerance_m"), std::string::npos);
+}
+
+TEST(Localizer, MotionFilterLeavesOutASteadyBounce) {
+  // Three beacons, a robot standing still, exact flights; from the 20th cycle on, beacon 2 is
+  // heard only by way of a wall: 5σ long, every time. Its range tracker rejects it, then
+  // starts again on it; the motion filter, where each such reading would pull 1σ, leaves the
+  // beacon out after three in a row (motion_bounce_after) and returns to the robot; without
+  // that it settles 9 mm off (measured: 0.0 against 8.8 mm after six seconds).
+  const auto s = seed_room<double>();
+  const double c = speed_of_sound(20.0);
+  for (int after : {3, 0}) {
+    LocalizerOptions<double> o = at_once<double>();
+    o.filter = RangeFilter::kMotion;
+    o.motion_bounce_after = after;
+    o.silent_beacon_cycles = 0;  // beacon 3 is silent on purpose
+    Localizer<double> loc(s.deployment, o);
+    double worst = 0, last = 0;
+    for (int k = 0; k < 200; ++k) {
+      auto r = s.readings({0, 1, 2}, 5.0, 2.0);
+      if (k >= 20) r[2].tof_us += 5.0 * o.sigma_range_m / c * 1e6;
+      const auto f = run(loc, r, 0.03 * k);
+      if (k < 20 || !f.usable()) continue;
+      last = norm(f.position - Vec2<double>{5.0, 2.0});
+      worst = std::max(worst, last);
+    }
+    if (after > 0) {
+      EXPECT_LT(last, 1e-4);
+      EXPECT_LT(worst, 0.006);  // the first few, before the run of three
+    } else {
+      EXPECT_GT(last, 0.005);
+    }
+  }
+}
+
+TEST(Localizer, AnEarlyReadingFarShortOfTheMotionFilterWidensIt) {
+  // Two beacons, a robot standing still, exact flights; then it is nudged 5 cm towards
+  // beacon 0 (a bump). Beacon 0's range is suddenly 6σ short: its tracker rejects it as early
+  // three times before starting again, and it lies beyond motion_early_sigmas of the agile
+  // filter's prediction. Nothing arrives early: the filters are widened along it, and the
+  // first fix after the tracker's restart puts the robot at its new place (measured: 1.9 mm
+  // off, and usable from the next); without, the filters crawl there over six uncertain
+  // fixes (11.5 mm off at first).
+  const auto s = seed_room<double>();
+  const Vec2<double> b0{0.0, 0.0}, start{5.0, 2.0};
+  const Vec2<double> moved = start - (0.05 / norm(start - b0)) * (start - b0);
+  for (double doubt : {12.0, 0.0}) {
+    LocalizerOptions<double> o = at_once<double>();
+    o.filter = RangeFilter::kMotion;
+    o.motion_doubt_sigmas = doubt;
+    o.silent_beacon_cycles = 0;  // beacons 1 and 3 are silent on purpose
+    Localizer<double> loc(s.deployment, o);
+    int uncertain = 0;
+    double first = -1;
+    for (int k = 0; k < 200; ++k) {
+      const Vec2<double> p = k < 100 ? start : moved;
+      const auto f = run(loc, s.readings({0, 2}, p.x, p.y), 0.03 * k);
+      if (k < 100) continue;
+      if (k < 103) EXPECT_EQ(f.status, FixStatus::kTooFewReadings) << k;  // beacon 0 rejected
+      uncertain += f.status == FixStatus::kUncertain;
+      if (first < 0 && f.used == 2) first = norm(f.position - p);
+      if (f.usable()) EXPECT_LT(norm(f.position - p), 0.002) << doubt << " " << k;
+    }
+    if (doubt > 0) {
+      EXPECT_LT(first, 0.0025);
+      EXPECT_LE(uncertain, 1);
+    } else {
+      EXPECT_GT(first, 0.005);
+      EXPECT_GE(uncertain, 4);
+    }
+  }
+}
+
+TEST(MotionFilter, WidensAlongABeaconJustEnoughForAShortRange) {
+  MotionFilter<double> f;
+  f.start({5.0, 2.0}, {1e-4, 0.0, 1e-4}, 0.0);
+  const Vec2<double> beacon{0.0, 2.0};  // along x
+  const double variance = 1e-4;
+  // 0.1 m short: −7.1σ of the innovation's √(1e-4 + 1e-4).
+  ASSERT_LT(f.normalized_innovation(beacon, 4.9, variance), -7.0);
+  EXPECT_TRUE(f.widen_to(beacon, 4.9, variance, 2.0));
+  EXPECT_NEAR(f.normalized_innovation(beacon, 4.9, variance), -2.0, 1e-9);
+  // Across the beacon's direction nothing changed: a beacon along y sees the old σ.
+  EXPECT_NEAR(f.normalized_innovation({5.0, 0.0}, 2.0 - 0.02, variance), -0.02 / std::sqrt(2e-4), 1e-9);
+  // Within 2σ already: nothing to widen.
+  EXPECT_FALSE(f.widen_to(beacon, 4.99, variance, 2.0));
+  EXPECT_NEAR(f.normalized_innovation(beacon, 4.9, variance), -2.0, 1e-9);
 }
 
 TEST(Localizer, MotionFilterDoesNotVouchForItsFirstFixesAlone) {
