@@ -127,6 +127,9 @@ TEST_F(Verify, SeedDefaultsAlongAWalkCostLittleOverJitterAlone) {
   EXPECT_LE(m["error_m"]["p50"].get<double>(), t["error_m"]["p50"].get<double>()) << m.dump();
   EXPECT_LE(m["error_m"]["p99"].get<double>(), 0.9 * t["error_m"]["p99"].get<double>()) << m.dump();
   EXPECT_LE(m["error_m"]["max"].get<double>(), 0.04) << m.dump();
+  // --motion-max-sigma 0 withholds nothing, neither for the fix's own 1σ nor its prediction's.
+  const json all_fixes = verify("walk", {"--filter", "motion", "--motion-max-sigma", "0"});
+  EXPECT_GT(all_fixes["localizable"]["fixes"].get<int>(), m["fixes"].get<int>());
 }
 
 TEST_F(Verify, ALongWalkNeverLocksOntoAnEchosSolution) {
