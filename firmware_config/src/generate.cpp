@@ -28,6 +28,9 @@ bool FirmwareOptions::IsValid(std::string* error) const {
   if (!(timeout_margin >= 0.0 && timeout_margin <= 1.0)) {
     return fail("timeout_margin: must be in [0, 1], got " + std::to_string(timeout_margin));
   }
+  if (motion_max_sigma_m && !(*motion_max_sigma_m >= 0.0 && *motion_max_sigma_m <= 1.0)) {
+    return fail("motion_max_sigma_m: must be in [0, 1] m, got " + std::to_string(*motion_max_sigma_m));
+  }
   if (!filter_from_name(filter)) {
     return fail(std::string("filter: must be ") + kFilterNames + ", got '" + filter + "'");
   }
@@ -328,6 +331,7 @@ inline sappo::core::LocalizerOptions<T> options() {
   o.humidity_pct = SAPPO_HUMIDITY_PERMILLE < 0 ? T(-1) : T(SAPPO_HUMIDITY_PERMILLE) / T(10);
   o.max_hdop = T(SAPPO_HDOP_MAX_MILLI) / T(1000);
   o.filter = static_cast<sappo::core::RangeFilter>(SAPPO_FILTER);
+  o.set_motion_max_sigma(T(SAPPO_MOTION_MAX_SIGMA_UM) * T(1e-6));
   return o;
 }
 
@@ -392,6 +396,9 @@ std::string robot_header(const Context& ctx) {
   const core::RangeFilter filter = filter_from_name(ctx.options.filter).value_or(core::RangeFilter::kNone);
   robot.add("SAPPO_FILTER", c_uint16(static_cast<unsigned>(filter)),
             std::string("the Localizer's filter, sappo::core::RangeFilter: ") + filter_name(filter));
+  const double max_sigma_m = ctx.options.motion_max_sigma_m.value_or(core::LocalizerOptions<double>{}.motion_max_sigma_m);
+  robot.add("SAPPO_MOTION_MAX_SIGMA_UM", c_uint32(static_cast<std::uint32_t>(std::lround(max_sigma_m * 1e6))),
+            "motion filter: a fix whose 1 sigma exceeds this is uncertain (its prediction's: 1.5 times); 0: never");
   robot.add("SAPPO_MIN_CYCLE_MS", c_uint16(m.min_cycle_ms), "bursts at least this far apart");
   robot.add("SAPPO_WAKE_BURST_MS", c_uint16(kWakeBurstMs), "repeat wake requests this long");
   out += "\n/* Robot, air and timing */\n" + robot.str();

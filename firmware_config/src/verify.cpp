@@ -134,13 +134,7 @@ std::vector<FixRecord> replay(const geometry::PlanFile& plan, const std::vector<
   if (options.track_alpha) localizer_opts.track_alpha = *options.track_alpha;
   if (options.track_beta) localizer_opts.track_beta = *options.track_beta;
   if (options.motion_accel_psd) localizer_opts.motion_accel_psd = *options.motion_accel_psd;
-  if (options.motion_max_sigma_m) {
-    // The limit on the prediction's 1σ keeps the core's ratio to it (0: neither).
-    const double ratio = localizer_opts.motion_max_sigma_m > 0.0
-                             ? localizer_opts.motion_max_prior_sigma_m / localizer_opts.motion_max_sigma_m : 1.5;
-    localizer_opts.motion_max_sigma_m = *options.motion_max_sigma_m;
-    localizer_opts.motion_max_prior_sigma_m = ratio * *options.motion_max_sigma_m;
-  }
+  if (options.motion_max_sigma_m) localizer_opts.set_motion_max_sigma(*options.motion_max_sigma_m);
   struct RobotState {
     std::unique_ptr<HostLocalizer> localizer;
     std::unique_ptr<HostFix> fix;

@@ -23,6 +23,7 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
     std::string radio_key;
     double coldest_c = -10.0;
     std::string filter = "none";
+    std::optional<double> motion_max_sigma;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -43,6 +44,10 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
                   std::string("the filter the robot's localizer runs: ") + firmware_config::kFilterNames +
                       " (as sappo verify --filter)")
       ->capture_default_str();
+  cmd->add_option("--motion-max-sigma", args->motion_max_sigma,
+                  "with --filter motion: a fix whose own 1σ exceeds this many metres, or whose prediction's "
+                  "exceeded 1.5 times it, is uncertain, not usable; 0: never (default 0.012; as sappo verify "
+                  "--motion-max-sigma)");
   return [cmd, args, &global]() -> int {
     if (!cmd->parsed()) return -1;
     firmware_config::FirmwareOptions options;
@@ -50,6 +55,7 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
     options.radio_key = args->radio_key;
     options.coldest_c = args->coldest_c;
     options.filter = args->filter;
+    options.motion_max_sigma_m = args->motion_max_sigma;
     std::string error;
     if (!options.IsValid(&error)) throw UsageError("firmware: " + error);
 

@@ -743,10 +743,14 @@ TEST(Localizer, AnEarlyReadingFarShortOfTheMotionFilterWidensIt) {
       const Vec2<double> p = k < 100 ? start : moved;
       const auto f = run(loc, s.readings({0, 2}, p.x, p.y), 0.03 * k);
       if (k < 100) continue;
-      if (k < 103) EXPECT_EQ(f.status, FixStatus::kTooFewReadings) << k;  // beacon 0 rejected
+      if (k < 103) {
+        EXPECT_EQ(f.status, FixStatus::kTooFewReadings) << k;  // beacon 0 rejected
+      }
       uncertain += f.status == FixStatus::kUncertain;
       if (first < 0 && f.used == 2) first = norm(f.position - p);
-      if (f.usable()) EXPECT_LT(norm(f.position - p), 0.002) << doubt << " " << k;
+      if (f.usable()) {
+        EXPECT_LT(norm(f.position - p), 0.002) << doubt << " " << k;
+      }
     }
     if (doubt > 0) {
       EXPECT_LT(first, 0.0025);

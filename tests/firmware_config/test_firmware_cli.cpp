@@ -118,6 +118,8 @@ TEST(FirmwareCli, UnreadableOrInvalidPlansAreRefused) {
                  "firmware: nrf_channel: must be 0..125");
   expect_refused({"firmware", plan, "-o", dir + "/out", "--filter", "lowpass"}, dir + "/out",
                  "firmware: filter: must be none, ma, median, ema, kalman, track or motion, got 'lowpass'");
+  expect_refused({"firmware", plan, "-o", dir + "/out", "--filter", "motion", "--motion-max-sigma", "-0.01"},
+                 dir + "/out", "firmware: motion_max_sigma_m: must be in [0, 1] m");
   fs::remove_all(dir);
 }
 

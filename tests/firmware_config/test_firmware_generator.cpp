@@ -144,6 +144,15 @@ TEST(FirmwareGenerator, ChannelIsClearOfWifiAndDerivedFromTheHouse) {
   ASSERT_TRUE(out.ok());
   EXPECT_EQ(defines(files_of(out).at("sappo_deployment.h")).at("SAPPO_FILTER"),
             std::to_string(static_cast<int>(core::RangeFilter::kMotion)));
+  options.motion_max_sigma_m = 0.02;
+  out = generate_firmware(example_plan(), options);
+  ASSERT_TRUE(out.ok());
+  EXPECT_EQ(defines(files_of(out).at("sappo_deployment.h")).at("SAPPO_MOTION_MAX_SIGMA_UM"), "20000");
+  options.motion_max_sigma_m = 2.0;
+  out = generate_firmware(example_plan(), options);
+  ASSERT_FALSE(out.ok());
+  EXPECT_EQ(out.error->message.rfind("motion_max_sigma_m: must be in [0, 1] m", 0), 0u) << out.error->message;
+  options.motion_max_sigma_m.reset();
   options.filter = "lowpass";
   out = generate_firmware(example_plan(), options);
   ASSERT_FALSE(out.ok());
@@ -166,6 +175,8 @@ TEST(FirmwareGenerator, RobotHeaderListsBeaconsRoomsWakeListsAndTheRing) {
   EXPECT_EQ(d.at("SAPPO_HUMIDITY_PERMILLE"), "-1");
   EXPECT_EQ(d.at("SAPPO_FILTER"), "0");  // none, unless sappo firmware --filter says otherwise
   EXPECT_NE(robot.find("o.filter = static_cast<sappo::core::RangeFilter>(SAPPO_FILTER);"), std::string::npos);
+  EXPECT_EQ(d.at("SAPPO_MOTION_MAX_SIGMA_UM"), "12000");  // the core's default, 1.2 cm
+  EXPECT_NE(robot.find("o.set_motion_max_sigma(T(SAPPO_MOTION_MAX_SIGMA_UM) * T(1e-6));"), std::string::npos);
   EXPECT_EQ(robot.rfind("/* sappo_deployment.h: ", 0), 0u);
   // Every beacon's row, and per room the battery beacons to wake and the open doors.
   const auto g = golden();

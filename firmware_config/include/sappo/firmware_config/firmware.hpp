@@ -44,6 +44,10 @@ struct FirmwareOptions {
   // The filter the robot's Localizer runs (sappo_deployment::options(), SAPPO_FILTER), by
   // its command-line name: none, ma, median, ema, kalman, track or motion.
   std::string filter = "none";
+  // With the motion filter: a fix whose own 1σ exceeds this many metres (or whose
+  // prediction's exceeded 1.5 times it) is kUncertain; 0: never. Unset: the core's default
+  // (as sappo verify --motion-max-sigma). SAPPO_MOTION_MAX_SIGMA_UM.
+  std::optional<double> motion_max_sigma_m;
 
   bool IsValid(std::string* error) const;
 };

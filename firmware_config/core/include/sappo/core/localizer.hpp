@@ -168,6 +168,12 @@ struct LocalizerOptions {
   // cycle's ranges) exceeded this: ranges after a gap can agree with a filter that drifted
   // in it, through a late detection, and shrink its covariance at once (0: no limit).
   T motion_max_prior_sigma_m = T(0.018);
+  // One knob for both limits, as `sappo verify --motion-max-sigma` and `sappo firmware
+  // --motion-max-sigma` set them: the fix's 1σ limit, and 1.5 times it for the prediction's.
+  void set_motion_max_sigma(T m) {
+    motion_max_sigma_m = m;
+    motion_max_prior_sigma_m = T(1.5) * m;
+  }
   T motion_start_speed_mps = T(0.2);
   // The filter starts from a fix's covariance times this (2σ for σ): a single fix may hold a
   // bounce or a late detection that its covariance knows nothing of; with 1.2 cm as
