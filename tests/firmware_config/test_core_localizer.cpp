@@ -690,7 +690,7 @@ TEST(Localizer, AMirrorWinsOnlyWhenTheOtherRootIsClearlyOffTheNavigableRegion) {
 
 TEST(Localizer, MotionFilterLeavesOutASteadyBounce) {
   // Three beacons, a robot standing still, exact flights; from the 20th cycle on, beacon 2 is
-  // heard only by way of a wall: 5σ long, every time. Its range tracker rejects it, then
+  // heard only by way of a wall: 6σ long, every time. Its range tracker rejects it, then
   // starts again on it; the motion filter, where each such reading would pull 1σ, leaves the
   // beacon out after three in a row (motion_bounce_after) and returns to the robot; without
   // that it settles 9 mm off (measured: 0.0 against 8.8 mm after six seconds).
@@ -705,7 +705,7 @@ TEST(Localizer, MotionFilterLeavesOutASteadyBounce) {
     double worst = 0, last = 0;
     for (int k = 0; k < 200; ++k) {
       auto r = s.readings({0, 1, 2}, 5.0, 2.0);
-      if (k >= 20) r[2].tof_us += 5.0 * o.sigma_range_m / c * 1e6;
+      if (k >= 20) r[2].tof_us += 6.0 * o.sigma_range_m / c * 1e6;
       const auto f = run(loc, r, 0.03 * k);
       if (k < 20 || !f.usable()) continue;
       last = norm(f.position - Vec2<double>{5.0, 2.0});

@@ -161,7 +161,7 @@ struct LocalizerOptions {
   T motion_early_sigmas = T(3.5);
   T motion_doubt_sigmas = T(12);
   T motion_widen_sigmas = T(2);
-  T motion_bounce_sigmas = T(3);
+  T motion_bounce_sigmas = T(4);
   int motion_bounce_after = 3;
   T motion_max_sigma_m = T(0.012);
   // A fix is kUncertain, too, when the filter's own 1σ before it (predicted, before the
