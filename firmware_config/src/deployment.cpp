@@ -98,6 +98,8 @@ constexpr std::pair<const char*, core::RangeFilter> kFilters[] = {
 
 const char* const kFilterNames = "none, ma, median, ema, kalman, track or motion";
 
+bool motion_max_sigma_in_range(double m) { return m >= 0.0 && m <= 1.0; }
+
 std::optional<core::RangeFilter> filter_from_name(const std::string& name) {
   for (const auto& [n, f] : kFilters) {
     if (name == n) return f;

@@ -28,7 +28,7 @@ bool FirmwareOptions::IsValid(std::string* error) const {
   if (!(timeout_margin >= 0.0 && timeout_margin <= 1.0)) {
     return fail("timeout_margin: must be in [0, 1], got " + std::to_string(timeout_margin));
   }
-  if (motion_max_sigma_m && !(*motion_max_sigma_m >= 0.0 && *motion_max_sigma_m <= 1.0)) {
+  if (motion_max_sigma_m && !motion_max_sigma_in_range(*motion_max_sigma_m)) {
     return fail("motion_max_sigma_m: must be in [0, 1] m, got " + std::to_string(*motion_max_sigma_m));
   }
   if (!filter_from_name(filter)) {

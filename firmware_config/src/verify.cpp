@@ -117,7 +117,7 @@ bool VerifyOptions::IsValid(std::string* error) const {
   if (track_alpha && !(*track_alpha > 0.0 && *track_alpha <= 1.0)) return fail("track_alpha: must be in (0, 1]");
   if (track_beta && !(*track_beta >= 0.0 && *track_beta <= 1.0)) return fail("track_beta: must be in [0, 1]");
   if (motion_accel_psd && !(*motion_accel_psd > 0.0 && *motion_accel_psd <= 100.0)) return fail("motion_accel_psd: must be in (0, 100] m²/s³");
-  if (motion_max_sigma_m && !(*motion_max_sigma_m >= 0.0 && *motion_max_sigma_m <= 1.0)) return fail("motion_max_sigma_m: must be in [0, 1] m");
+  if (motion_max_sigma_m && !motion_max_sigma_in_range(*motion_max_sigma_m)) return fail("motion_max_sigma_m: must be in [0, 1] m");
   return true;
 }
 

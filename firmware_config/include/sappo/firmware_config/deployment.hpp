@@ -35,4 +35,8 @@ std::optional<core::RangeFilter> filter_from_name(const std::string& name);
 const char* filter_name(core::RangeFilter filter);
 extern const char* const kFilterNames;
 
+// Whether m is a limit `--motion-max-sigma` (sappo verify and sappo firmware alike) takes:
+// [0, 1] metres (0: no fix withheld).
+bool motion_max_sigma_in_range(double m);
+
 }  // namespace sappo::firmware_config

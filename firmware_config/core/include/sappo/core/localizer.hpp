@@ -167,12 +167,14 @@ struct LocalizerOptions {
   // A fix is kUncertain, too, when the filter's own 1σ before it (predicted, before the
   // cycle's ranges) exceeded this: ranges after a gap can agree with a filter that drifted
   // in it, through a late detection, and shrink its covariance at once (0: no limit).
-  T motion_max_prior_sigma_m = T(0.018);
+  // By default kMotionPriorSigmaRatio times motion_max_sigma_m: 1.8 cm.
+  static constexpr double kMotionPriorSigmaRatio = 1.5;
+  T motion_max_prior_sigma_m = T(kMotionPriorSigmaRatio) * motion_max_sigma_m;
   // One knob for both limits, as `sappo verify --motion-max-sigma` and `sappo firmware
-  // --motion-max-sigma` set them: the fix's 1σ limit, and 1.5 times it for the prediction's.
+  // --motion-max-sigma` set them: the fix's 1σ limit, and the ratio times it for the prediction's.
   void set_motion_max_sigma(T m) {
     motion_max_sigma_m = m;
-    motion_max_prior_sigma_m = T(1.5) * m;
+    motion_max_prior_sigma_m = T(kMotionPriorSigmaRatio) * m;
   }
   T motion_start_speed_mps = T(0.2);
   // The filter starts from a fix's covariance times this (2σ for σ): a single fix may hold a
