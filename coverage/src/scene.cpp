@@ -142,33 +142,36 @@ bool Scene::hears(const Beacon& beacon, Vec2 p) const {
   const Vec2 b = beacon.position();
   // A beacon hangs on its wall: the wall it touches does not block its own rays.
   if (wall_between(b, p, kOnWall_m)) return false;
-  const double zb = beacon.z, ze = system().emitter_height_m;
+  return !obstacle_between(b, beacon.z, p, system().emitter_height_m);
+}
+
+bool Scene::obstacle_between(Vec2 from, double z_from, Vec2 to, double z_to) const {
   for (const auto& ref : impl_->obstacles) {
     const Obstacle& o = *ref.obstacle;
-    if (!shadow_span(zb, ze, o.height_m).any) continue;
+    if (!shadow_span(z_from, z_to, o.height_m).any) continue;
     Box seg_box = Box::none();
-    seg_box.extend(b);
-    seg_box.extend(p);
+    seg_box.extend(from);
+    seg_box.extend(to);
     if (!geometry::overlaps(ref.box, seg_box)) continue;
-    // Where the segment b→p passes over the footprint's interior: cut it where it crosses
+    // Where the segment from→to passes over the footprint's interior: cut it where it crosses
     // the footprint's edges and keep the pieces whose middle is inside. (Touching a corner
     // or running along an edge is not passing over it.)
     std::vector<double> cuts{0.0, 1.0};
-    const Vec2 r = p - b;
+    const Vec2 r = to - from;
     for (std::size_t i = 0, n = o.polygon.size(); i < n; ++i) {
       const Vec2 a0 = o.polygon[i], a1 = o.polygon[(i + 1) % n];
       const Vec2 s = a1 - a0;
       const double den = geometry::cross(r, s);
       if (den == 0.0) continue;
-      const double t = geometry::cross(a0 - b, s) / den;
-      const double u = geometry::cross(a0 - b, r) / den;
+      const double t = geometry::cross(a0 - from, s) / den;
+      const double u = geometry::cross(a0 - from, r) / den;
       if (t > 0.0 && t < 1.0 && u >= 0.0 && u <= 1.0) cuts.push_back(t);
     }
     std::sort(cuts.begin(), cuts.end());
     double t_min = 2.0, t_max = -1.0;
     for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
       if (cuts[k + 1] - cuts[k] <= 1e-12) continue;
-      const Vec2 mid = b + (0.5 * (cuts[k] + cuts[k + 1])) * r;
+      const Vec2 mid = from + (0.5 * (cuts[k] + cuts[k + 1])) * r;
       if (geometry::point_in_ring(o.polygon, mid) &&
           geometry::distance_to_ring_boundary(o.polygon, mid) > 1e-12) {
         t_min = std::min(t_min, cuts[k]);
@@ -177,10 +180,10 @@ bool Scene::hears(const Beacon& beacon, Vec2 p) const {
     }
     if (t_max < 0.0) continue;
     // The ray's height is linear in t, so its lowest point over the footprint is at an end.
-    const double low = std::min(zb + (ze - zb) * t_min, zb + (ze - zb) * t_max);
-    if (o.height_m > low) return false;
+    const double low = std::min(z_from + (z_to - z_from) * t_min, z_from + (z_to - z_from) * t_max);
+    if (o.height_m > low) return true;
   }
-  return true;
+  return false;
 }
 
 }  // namespace sappo::coverage

@@ -92,10 +92,17 @@ std::vector<double> reflections(const coverage::Scene& scene, const BeaconModel&
     const double horizontal = geometry::distance(b, image);
     const double slant = std::hypot(horizontal, dz);
     if (path_loss_db(slant, o.absorption_db_per_m) + o.reflection_loss_db > budget) continue;
-    // Both legs clear of other walls (stopping a millimetre short of the bounce).
+    // Both legs clear of other walls (stopping a millimetre short of the bounce) and of tall
+    // furniture: the unfolded ray falls from the beacon's height to the emitter's, so it meets
+    // the wall at the height a fraction t of the way down.
     const Vec2 qb = q + (1e-3 / std::max(geometry::distance(q, b), 1e-9)) * (b - q);
     const Vec2 qp = q + (1e-3 / std::max(geometry::distance(q, p), 1e-9)) * (p - q);
     if (scene.wall_between(b, qb, 0.0101) || scene.wall_between(p, qp, 0.0)) continue;
+    const double zq = m.beacon->z - dz * t;
+    if (scene.obstacle_between(b, m.beacon->z, q, zq) ||
+        scene.obstacle_between(q, zq, p, scene.system().emitter_height_m)) {
+      continue;
+    }
     out.push_back(horizontal);
   }
   return out;

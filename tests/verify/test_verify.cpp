@@ -180,6 +180,43 @@ TEST(RandomWalk, DrivesLikeARobotBrakingAndTurningOnTheSpotAtWalls) {
   EXPECT_GT(stops, 10);
 }
 
+// A 6 × 3 m room, one beacon on its west wall at (0, 1) looking east, the robot at (5, 1)
+// behind a tall pillar: only wall bounces reach it, the south wall's (image (5, −1), 5.39 m)
+// and the north wall's (image (5, 5), 6.40 m). Furniture on a bounce's leg blocks it as it blocks
+// a direct path, by the same height rule: a tall box on the south bounce's first leg leaves the
+// north one; the same box lower than the emitter does not.
+std::vector<double> bounce_flights_m(double box_height_m) {
+  nlohmann::json room = {{"id", "r"}, {"polygon", {{0, 0}, {6, 0}, {6, 3}, {0, 3}}},
+                         {"obstacles", {{{"name", "pillar"}, {"polygon", {{2.3, 0.8}, {2.7, 0.8}, {2.7, 1.2}, {2.3, 1.2}}}, {"height_m", 3.0}},
+                                        {{"name", "box"}, {"polygon", {{1.15, 0.3}, {1.35, 0.3}, {1.35, 0.7}, {1.15, 0.7}}}, {"height_m", box_height_m}}}}};
+  geometry::PlanFile plan;
+  plan.floorplan = plan_from_json({{"format", "sappo-floorplan"}, {"version", 1}, {"name", "bounce"}, {"rooms", {room}}},
+                                  "bounce.json");
+  plan.beacons = beacons_from_json({{{"id", "A"}, {"room", "r"}, {"x", 0}, {"y", 1}, {"yaw_deg", 0}}}, plan.floorplan);
+  const coverage::Scene scene(plan.floorplan);
+  firmware_config::SimulationOptions o = firmware_config::SimulationOptions::noiseless();
+  o.reflections = true;
+  firmware_config::Trajectory path;
+  path.path = {{0.0, 5.0, 1.0, 180.0}};
+  path.stations = true;
+  path.bursts_per_station = 1;
+  EXPECT_FALSE(scene.hears(plan.beacons[0], {5.0, 1.0}));
+  std::vector<double> out;
+  for (const auto& row : firmware_config::simulate(scene, plan, path, o).log) {
+    out.push_back(row.tof_us * 1e-6 * 343.4);
+  }
+  return out;
+}
+
+TEST(Simulate, FurnitureOnAReflectionsLegBlocksItLikeADirectPath) {
+  const auto low = bounce_flights_m(0.5), tall = bounce_flights_m(1.8);
+  ASSERT_EQ(low.size(), 1u);
+  ASSERT_EQ(tall.size(), 1u);
+  // Each flight is its unfolded path less the robot's and the beacon's apothems (0.19 m).
+  EXPECT_NEAR(low[0], std::hypot(5.0, 2.0) - 0.19, 0.01);   // the south bounce
+  EXPECT_NEAR(tall[0], std::hypot(5.0, 4.0) - 0.19, 0.01);  // the north one
+}
+
 TEST_F(Verify, SimulateIsReproducibleBySeed) {
   for (const char* seed : {"7", "7", "8"}) {
     const auto r = run_sappo({"simulate", plan(), "--path", "grid:1.0", "--bursts", "2", "--seed", seed, "-o",

@@ -50,6 +50,11 @@ class Scene {
   // `skip_m` metres from `from`, where a beacon touches its own wall).
   bool wall_between(Vec2 from, Vec2 to, double skip_m = 1e-7) const;
 
+  // Whether the straight 3D ray from `from` at height z_from to `to` at height z_to passes
+  // below the top of a piece of furniture while over its footprint (SPEC §3's height rule for
+  // any ray: the direct one, or one leg of a wall reflection).
+  bool obstacle_between(Vec2 from, double z_from, Vec2 to, double z_to) const;
+
   // Largest angle between chord vertices on an arc of a covered region: 0.5° keeps the
   // relative area error of regions cut by walls far below 1e-4 (whole arcs are exact).
   static constexpr double kArcStep_rad = 0.5 * geometry::kPi / 180.0;
