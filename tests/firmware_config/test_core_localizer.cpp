@@ -725,9 +725,10 @@ TEST(Localizer, AnEarlyReadingFarShortOfTheMotionFilterWidensIt) {
   // beacon 0 (a bump). Beacon 0's range is suddenly 6σ short: its tracker rejects it as early
   // three times before starting again, and it lies beyond motion_early_sigmas of the agile
   // filter's prediction. Nothing arrives early: the filters are widened along it, and the
-  // first fix after the tracker's restart puts the robot at its new place (measured: 1.9 mm
-  // off, and usable from the next); without, the filters crawl there over six uncertain
-  // fixes (11.5 mm off at first).
+  // first fix after the tracker's restart puts the robot at its new place (measured: 2.9 mm
+  // off, usable after four uncertain fixes while beacon 2's track, restarted on the longer
+  // range, is new); without, the filters crawl there over six uncertain fixes (14.2 mm off
+  // at first).
   const auto s = seed_room<double>();
   const Vec2<double> b0{0.0, 0.0}, start{5.0, 2.0};
   const Vec2<double> moved = start - (0.05 / norm(start - b0)) * (start - b0);
@@ -753,13 +754,51 @@ TEST(Localizer, AnEarlyReadingFarShortOfTheMotionFilterWidensIt) {
       }
     }
     if (doubt > 0) {
-      EXPECT_LT(first, 0.0025);
-      EXPECT_LE(uncertain, 1);
+      EXPECT_LT(first, 0.003);
+      EXPECT_LE(uncertain, 4);
     } else {
-      EXPECT_GT(first, 0.005);
-      EXPECT_GE(uncertain, 4);
+      EXPECT_GT(first, 0.01);
+      EXPECT_GE(uncertain, 6);
     }
   }
+}
+
+TEST(Localizer, AFreshTrackCountsForLessBesideSettledOnesInTheMotionFilter) {
+  // Three beacons (corners 0, 2, 3), a robot standing near the line from beacon 0 to beacon 3,
+  // exact flights. Beacon 2 falls silent for two seconds and comes back with a run of late
+  // detections (2, 4, 6, 7σ) before its flights are exact again. Beacon 2 alone fixes the
+  // robot across the line of the other two, whose residuals cannot tell; its tracker takes
+  // the first two. With its first motion_new_track_readings readings counting for a quarter
+  // of their weight beside the settled beacons, the motion filter follows the run less and
+  // comes back sooner (measured: 37.8 against 45.1 mm at the second fix, both kUncertain;
+  // the usable fixes after, 4.3 against 6.9 mm).
+  const auto s = seed_room<double>();
+  const double c = speed_of_sound(20.0);
+  const Vec2<double> p{4.2, 2.0};
+  double second[2] = {0, 0}, worst[2] = {0, 0};
+  for (int fresh : {3, 0}) {
+    LocalizerOptions<double> o = at_once<double>();
+    o.filter = RangeFilter::kMotion;
+    o.motion_new_track_readings = fresh;
+    o.silent_beacon_cycles = 0;  // beacon 2 is silent on purpose
+    Localizer<double> loc(s.deployment, o);
+    const int i = fresh > 0 ? 0 : 1;
+    for (int k = 0; k < 220; ++k) {
+      const bool silent = k >= 100 && k < 167;
+      auto r = s.readings(silent ? std::vector<int>{0, 3} : std::vector<int>{0, 2, 3}, p.x, p.y);
+      const double late[] = {2, 4, 6, 7};
+      if (k >= 167 && k < 171) r[1].tof_us += late[k - 167] * o.sigma_range_m / c * 1e6;
+      const auto f = run(loc, r, 0.03 * k);
+      if (k == 168) {
+        EXPECT_EQ(f.status, FixStatus::kUncertain) << fresh;
+        second[i] = norm(f.position - p);
+      }
+      if (k > 168 && f.usable()) worst[i] = std::max(worst[i], norm(f.position - p));
+    }
+  }
+  EXPECT_LT(second[0], 0.9 * second[1]);
+  EXPECT_LT(worst[0], 0.75 * worst[1]);
+  EXPECT_LT(worst[0], 0.005);
 }
 
 TEST(MotionFilter, WidensAlongABeaconJustEnoughForAShortRange) {

@@ -181,6 +181,14 @@ struct LocalizerOptions {
   // bounce or a late detection that its covariance knows nothing of; with 1.2 cm as
   // motion_max_sigma_m the fixes after a start are kUncertain until a few more agree.
   T motion_start_variance_scale = T(4);
+  // A beacon's range tracker has not yet seen its track through when it (re)started from
+  // a few readings of which one in ten is late: a run of late detections looks like a range
+  // that grows, and where that beacon alone fixes one direction no other beacon's residual
+  // shows it. Its first motion_new_track_readings readings after a (re)start count in the fix
+  // and the motion filter with motion_new_track_variance_scale times their variance, so the
+  // fixes that lean on them are kUncertain rather than wrong (0 readings: never).
+  int motion_new_track_readings = 3;
+  T motion_new_track_variance_scale = T(4);
   T motion_restart_sigmas = T(5);
   int motion_restart_after = 2;
   int motion_confirm_fixes = 2;
@@ -258,6 +266,7 @@ struct LocalizerOptions {
     else if (!(motion_max_sigma_m >= T(0))) why = "motion_max_sigma_m: must be >= 0";
     else if (!(motion_start_speed_mps > T(0))) why = "motion_start_speed_mps: must be > 0";
     else if (!(motion_start_variance_scale >= T(1))) why = "motion_start_variance_scale: must be >= 1";
+    else if (motion_new_track_readings < 0 || !(motion_new_track_variance_scale >= T(1))) why = "motion_new_track_readings: must be >= 0, motion_new_track_variance_scale >= 1";
     else if (!(motion_restart_sigmas > T(0))) why = "motion_restart_sigmas: must be > 0";
     else if (motion_restart_after < 1 || motion_confirm_fixes < 1) why = "motion_restart_after, motion_confirm_fixes: must be >= 1";
     else if (!(motion_gate_sigmas >= T(0))) why = "motion_gate_sigmas: must be >= 0";
@@ -550,6 +559,7 @@ class Localizer {
     int filtered = 0;      // readings through the filter since it (re)started
     int silent = 0;        // fixes it surely heard without a reading, since its last one
     int long_in_row = 0;   // kMotion: readings in a row far longer than both filters predict
+    int new_readings = 0;  // kMotion: readings before its tracker's new track counts in full
   };
 
   // What reset() forgets, short of the cycle history: the Localizer's own second thoughts
@@ -601,8 +611,13 @@ class Localizer {
 
   // The m readings in obs_ into the motion filters.
   void motion_update(int m) {
+    // New tracks count for less only beside settled ones: when every track is new (a start)
+    // there is nothing to trust more, and the start's own rules apply.
+    bool settled_track = false;
+    for (int j = 0; j < m; ++j) settled_track = settled_track || !new_track_[j];
     for (int j = 0; j < m; ++j) {
       const T variance = T(1) / obs_[j].weight;
+      const T trust = settled_track && new_track_[j] ? options_.motion_new_track_variance_scale : T(1);
       if (options_.motion_bounce_after > 0) {
         // A steady bounce: longer than both filters expect, reading after reading.
         int& run = beacons_[index_[j]].long_in_row;
@@ -612,7 +627,7 @@ class Localizer {
         run = longer ? run + 1 : 0;
         if (run >= options_.motion_bounce_after) continue;
       }
-      motion_.update_range(obs_[j].beacon, obs_[j].range_m, variance, options_.motion_gate_sigmas,
+      motion_.update_range(obs_[j].beacon, obs_[j].range_m, trust * variance, options_.motion_gate_sigmas,
                            options_.motion_late_clip_sigmas);
     }
     motion_.finish();
@@ -656,6 +671,7 @@ class Localizer {
     if (s.tracker.count() == 0) {
       if (!gating || !options_.hold_until_tracked || !cycles_frequent_) {
         s.tracker.start(horizontal, t_s);
+        s.new_readings = options_.motion_new_track_readings;
         return ReadingStatus::kUsed;
       }
       // One reading alone cannot be judged (one in ten is late): while cycles come often,
@@ -663,6 +679,7 @@ class Localizer {
       if (s.raw_count < 3) return ReadingStatus::kUntracked;
       *reading = median3(s.raw);
       s.tracker.start(*reading, t_s, 3);
+      s.new_readings = options_.motion_new_track_readings;
       return ReadingStatus::kUsed;
     }
     const bool gate = gating && s.tracker.count() >= options_.gate_after;
@@ -683,6 +700,8 @@ class Localizer {
         restart_smoothing(s);
         s.tracker.start(median, t_s, options_.hold_until_tracked && cycles_frequent_ ? 3 : 1);
         s.gated_in_row = 0;
+        // Nothing arrives early: a track restarted on early readings is as good as ever.
+        s.new_readings = late ? options_.motion_new_track_readings : 0;
         *reading = median;
         return ReadingStatus::kUsed;
       }
@@ -771,6 +790,8 @@ class Localizer {
       if (s.filtered < settle_) ++s.filtered;
     }
     obs_[slot] = {site.position_m, horizontal + apothems, range_weight(horizontal / slant)};
+    new_track_[slot] = s.new_readings > 0;
+    if (s.new_readings > 0) --s.new_readings;
     horizontal_[slot] = horizontal;
     index_[slot] = b;
     return ReadingStatus::kUsed;
@@ -1244,6 +1265,7 @@ class Localizer {
   RangeObservation<T> obs_[L::kMaxReadings];
   T horizontal_[L::kMaxReadings] = {};
   int index_[L::kMaxReadings] = {};
+  bool new_track_[L::kMaxReadings] = {};  // kMotion: the slot's beacon's track is new
   int settle_ = 1;  // options_.settle_length()
   int reading_of_[L::kMaxReadings] = {};  // which of the cycle's readings fills each slot
   uint32_t cycle_number_ = 0;
