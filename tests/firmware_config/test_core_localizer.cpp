@@ -1219,6 +1219,13 @@ TEST(Localizer, InvalidSetupIsAStatusAndOptionsNameTheRule) {
   o.solver.max_iterations = 0;
   EXPECT_FALSE(o.IsValid(&why));
   EXPECT_STREQ(why, "max_iterations: must be >= 1");
+  for (int bad : {0, 1}) {
+    o = LocalizerOptions<double>();
+    if (bad == 0) o.motion_new_track_readings = -1;
+    if (bad == 1) o.motion_new_track_variance_scale = 0.5;
+    EXPECT_FALSE(o.IsValid(&why));
+    EXPECT_STREQ(why, "motion_new_track_readings: must be >= 0, motion_new_track_variance_scale >= 1");
+  }
 }
 
 TEST(Deployment, CapacitiesAndIdsAreChecked) {
