@@ -184,9 +184,10 @@ struct LocalizerOptions {
   // A beacon's range tracker has not yet seen its track through when it (re)started from
   // a few readings of which one in ten is late: a run of late detections looks like a range
   // that grows, and where that beacon alone fixes one direction no other beacon's residual
-  // shows it. Its first motion_new_track_readings readings after a (re)start count in the fix
-  // and the motion filter with motion_new_track_variance_scale times their variance, so the
-  // fixes that lean on them are kUncertain rather than wrong (0 readings: never).
+  // shows it. Its first motion_new_track_readings readings after a (re)start (a restart on
+  // early readings excepted: nothing arrives early) count in the motion filter with
+  // motion_new_track_variance_scale times their variance beside beacons whose tracks are
+  // settled, so the fixes that lean on them are kUncertain rather than wrong (0: never).
   int motion_new_track_readings = 3;
   T motion_new_track_variance_scale = T(4);
   T motion_restart_sigmas = T(5);
@@ -1081,6 +1082,7 @@ class Localizer {
         obs_[k] = obs_[j];
         horizontal_[k] = horizontal_[j];
         index_[k] = index_[j];
+        new_track_[k] = new_track_[j];
         reading_of_[k] = reading_of_[j];
         ++k;
       } else if (reading_of_[j] < n) {
