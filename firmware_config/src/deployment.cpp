@@ -1,6 +1,7 @@
 #include "sappo/firmware_config/deployment.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <utility>
 #include <variant>
 
@@ -99,6 +100,15 @@ constexpr std::pair<const char*, core::RangeFilter> kFilters[] = {
 const char* const kFilterNames = "none, ma, median, ema, kalman, track or motion";
 
 bool motion_max_sigma_in_range(double m) { return m >= 0.0 && m <= 1.0; }
+
+std::string motion_max_sigma_rule() {
+  std::ostringstream rule;
+  rule << "a fix whose own 1σ exceeds this many metres, or whose prediction's exceeded "
+       << core::LocalizerOptions<double>::kMotionPriorSigmaRatio
+       << " times it, is 'uncertain', not usable; 0: never (default "
+       << core::LocalizerOptions<double>{}.motion_max_sigma_m << ")";
+  return rule.str();
+}
 
 std::optional<core::RangeFilter> filter_from_name(const std::string& name) {
   for (const auto& [n, f] : kFilters) {

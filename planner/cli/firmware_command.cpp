@@ -45,9 +45,8 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
                       " (as sappo verify --filter)")
       ->capture_default_str();
   cmd->add_option("--motion-max-sigma", args->motion_max_sigma,
-                  "with --filter motion: a fix whose own 1σ exceeds this many metres, or whose prediction's "
-                  "exceeded 1.5 times it, is uncertain, not usable; 0: never (default 0.012; as sappo verify "
-                  "--motion-max-sigma)");
+                  "with --filter motion: " + firmware_config::motion_max_sigma_rule() +
+                      ", as sappo verify --motion-max-sigma");
   return [cmd, args, &global]() -> int {
     if (!cmd->parsed()) return -1;
     firmware_config::FirmwareOptions options;

@@ -61,7 +61,7 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--track-beta", args->track_beta, "range tracker's gain on the rate, [0, 1] (default 0.1)");
   cmd->add_option("--motion-q", args->motion_q, "motion filter: the robot's acceleration noise density, m²/s³ (default 0.03)");
   cmd->add_option("--motion-max-sigma", args->motion_max_sigma,
-                  "motion filter: a fix whose own 1σ exceeds this many metres, or whose prediction's exceeded 1.5 times it, is 'uncertain', not usable; 0: never (default 0.012)");
+                  "motion filter: " + firmware_config::motion_max_sigma_rule());
 #if SAPPO_WITH_RENDER
   args->font_dir = render::kDefaultFontDir;
   cmd->add_option("--font-dir", args->font_dir, "directory with DejaVuSans.ttf and DejaVuSans-Bold.ttf, for the pictures")

@@ -38,5 +38,9 @@ extern const char* const kFilterNames;
 // Whether m is a limit `--motion-max-sigma` (sappo verify and sappo firmware alike) takes:
 // [0, 1] metres (0: no fix withheld).
 bool motion_max_sigma_in_range(double m);
+// What `--motion-max-sigma` does, for both commands' help, from the core's own default and
+// ratio: "a fix whose own 1σ exceeds this many metres, or whose prediction's exceeded 1.5
+// times it, is 'uncertain', not usable; 0: never (default 0.012)".
+std::string motion_max_sigma_rule();
 
 }  // namespace sappo::firmware_config
