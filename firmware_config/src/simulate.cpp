@@ -250,18 +250,31 @@ struct Walkable {
 constexpr double kWalkAccel = 0.5;           // m/s²
 constexpr double kWalkTurnRate = kPi / 2.0;  // rad/s, 90°/s
 
-Walkable walkable(const coverage::Scene& scene, double cell) {
-  std::vector<geometry::Region> parts;
-  for (std::size_t r = 0; r < scene.room_count(); ++r) parts.push_back(scene.navigable(r));
-  const auto& plan = scene.plan();
-  const double radius = plan.system.robot_radius_m;
+// The floor of an open opening through a thick wall, between the two rooms' polygons, and
+// its two jambs.
+struct Passage {
+  geometry::Region floor;
+  geometry::Segment jambs[2];
+};
+
+std::vector<Passage> passages(const geometry::FloorPlan& plan) {
+  std::vector<Passage> out;
   for (const auto& o : plan.openings) {
     if (o.closed || o.wall_thickness_m <= 0.0) continue;
     const auto& first = plan.rooms[static_cast<std::size_t>(plan.room_index(o.rooms[0]))];
     const auto far = geometry::opening_far_side(o, first);
-    geometry::Region passage = geometry::Region::from_ring({o.segment.a, o.segment.b, far.b, far.a});
-    const geometry::Segment jambs[] = {{o.segment.a, far.a}, {o.segment.b, far.b}};
-    parts.push_back(difference(passage, geometry::Region::around_segments(jambs, radius)));
+    out.push_back({geometry::Region::from_ring({o.segment.a, o.segment.b, far.b, far.a}),
+                   {{o.segment.a, far.a}, {o.segment.b, far.b}}});
+  }
+  return out;
+}
+
+Walkable walkable(const coverage::Scene& scene, double cell) {
+  std::vector<geometry::Region> parts;
+  for (std::size_t r = 0; r < scene.room_count(); ++r) parts.push_back(scene.navigable(r));
+  const double radius = scene.plan().system.robot_radius_m;
+  for (const auto& p : passages(scene.plan())) {
+    parts.push_back(difference(p.floor, geometry::Region::around_segments(p.jambs, radius)));
   }
   Walkable w;
   w.grid = coverage::grid_covering(scene.bounds(), cell);
@@ -270,6 +283,16 @@ Walkable walkable(const coverage::Scene& scene, double cell) {
 }
 
 }  // namespace
+
+bool on_floor(const coverage::Scene& scene, geometry::Vec2 p) {
+  for (std::size_t r = 0; r < scene.room_count(); ++r) {
+    if (scene.room_region(r).contains(p)) return true;
+  }
+  for (const auto& passage : passages(scene.plan())) {
+    if (passage.floor.contains(p)) return true;
+  }
+  return false;
+}
 
 Trajectory grid_stations(const coverage::Scene& scene, double spacing, int bursts, std::uint64_t seed) {
   Trajectory tr;

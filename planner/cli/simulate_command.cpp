@@ -122,14 +122,12 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
     } else {
       auto loaded = firmware_config::load_path(args->path);
       if (!loaded.ok()) throw UsageError(loaded.error->str());
-      // A robot is somewhere in the house: a point outside every room is a mistake.
+      // A robot is somewhere in the house: a point outside every room and doorway is a mistake.
       for (std::size_t i = 0; i < loaded.value->size(); ++i) {
         const auto& p = (*loaded.value)[i];
-        bool inside = false;
-        for (std::size_t r = 0; r < scene.room_count() && !inside; ++r) inside = scene.room_region(r).contains({p.x, p.y});
-        if (!inside) {
-          char buf[96];
-          std::snprintf(buf, sizeof buf, "(%.3f, %.3f) is outside every room", p.x, p.y);
+        if (!firmware_config::on_floor(scene, {p.x, p.y})) {
+          char buf[128];
+          std::snprintf(buf, sizeof buf, "(%.3f, %.3f) is outside every room and open doorway", p.x, p.y);
           throw UsageError(args->path + ": line " + std::to_string(i + 2) + ": " + buf);
         }
       }

@@ -232,6 +232,35 @@ TEST_F(Verify, SimulateIsReproducibleBySeed) {
   EXPECT_EQ(a.rfind("cycle,t_s,robot,beacon,tof_us,temperature_c\n", 0), 0u);
 }
 
+TEST_F(Verify, AWalksTruthThroughADoorwayIsAPathSimulateAccepts) {
+  // Seed 195's walk crosses the wall between the living room and the kitchen in its first minute.
+  auto r = run_sappo({"simulate", plan(), "--path", "walk:0.3", "--duration", "60", "--seed", "195", "-o",
+                      path("door.csv"), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const coverage::Scene scene(example_plan().floorplan);
+  int in_doorway = 0;
+  std::istringstream truth(read_file(path("door.truth.csv")));
+  std::string line;
+  std::getline(truth, line);
+  while (std::getline(truth, line)) {
+    double t, x, y;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf", &t, &x, &y), 3) << line;
+    bool in_room = false;
+    for (std::size_t k = 0; k < scene.room_count(); ++k) in_room = in_room || scene.room_region(k).contains({x, y});
+    EXPECT_TRUE(firmware_config::on_floor(scene, {x, y})) << line;
+    in_doorway += in_room ? 0 : 1;
+  }
+  EXPECT_GT(in_doorway, 0);
+  r = run_sappo({"simulate", plan(), "--path", path("door.truth.csv"), "-o", path("door-again.csv"), "--quiet"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  // A point in the wall beside the door is still refused.
+  write_file(path("in-wall.csv"), "t_s,x,y,heading_deg\n0,7.55,1.0,0\n");
+  r = run_sappo({"simulate", plan(), "--path", path("in-wall.csv"), "-o", path("in-wall-log.csv")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("line 2: (7.550, 1.000) is outside every room and open doorway"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("in-wall-log.csv")));
+}
+
 TEST_F(Verify, AFloorPlanWithBeaconsPlacedByHandWorksLikeTheirPlan) {
   // The example house with its example beacons is what the fixture's plan holds: the same
   // log from either, and verify takes either too.
