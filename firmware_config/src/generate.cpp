@@ -397,8 +397,11 @@ std::string robot_header(const Context& ctx) {
   robot.add("SAPPO_FILTER", c_uint16(static_cast<unsigned>(filter)),
             std::string("the Localizer's filter, sappo::core::RangeFilter: ") + filter_name(filter));
   const double max_sigma_m = ctx.options.motion_max_sigma_m.value_or(core::LocalizerOptions<double>{}.motion_max_sigma_m);
+  char ratio[16];
+  std::snprintf(ratio, sizeof ratio, "%g", core::LocalizerOptions<double>::kMotionPriorSigmaRatio);
   robot.add("SAPPO_MOTION_MAX_SIGMA_UM", c_uint32(static_cast<std::uint32_t>(std::lround(max_sigma_m * 1e6))),
-            "motion filter: a fix whose 1 sigma exceeds this is uncertain (its prediction's: 1.5 times); 0: never");
+            std::string("motion filter: a fix whose 1 sigma exceeds this is uncertain (its prediction's: ") + ratio +
+                " times); 0: never");
   robot.add("SAPPO_MIN_CYCLE_MS", c_uint16(m.min_cycle_ms), "bursts at least this far apart");
   robot.add("SAPPO_WAKE_BURST_MS", c_uint16(kWakeBurstMs), "repeat wake requests this long");
   out += "\n/* Robot, air and timing */\n" + robot.str();

@@ -342,7 +342,10 @@ std::string verification_text(const Verification& v, const std::string& filter) 
   for (const auto& r : v.rooms) row(("room " + r.id).c_str(), r.stats);
   os << "\nCRLB: the Cramér–Rao bound at the true positions for the beacons each fix used, as an RMSE.\n";
   if (filter == "motion") {
-    os << "Settled: the motion filter had taken four fixes since it (re)started.\n";
+    core::LocalizerOptions<double> motion;
+    motion.filter = core::RangeFilter::kMotion;
+    os << "Settled: the motion filter had taken " << motion.settle_length(HostLimits::kMaxWindow)
+       << " fixes since it (re)started.\n";
   } else {
     os << "Settled: every reading's range filter had warmed up (its length in readings since it started).\n";
   }
