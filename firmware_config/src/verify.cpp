@@ -214,9 +214,20 @@ Verification evaluate_fixes(const geometry::PlanFile& plan, const coverage::Scen
   v.truth_x.assign(fixes.size(), kNaN);
   v.truth_y.assign(fixes.size(), kNaN);
   v.truth_localizable.assign(fixes.size(), 0);
+  std::map<std::string, double> last_t;
+  std::vector<double> spacing_ms;
   for (const auto& f : fixes) {
     ++v.statuses[status_name(f.status)];
     v.fixes += f.usable();
+    const auto last = last_t.find(f.robot);
+    if (last != last_t.end()) spacing_ms.push_back((f.t_s - last->second) * 1e3);
+    last_t[f.robot] = f.t_s;
+  }
+  v.min_cycle_ms = plan.floorplan.system.min_cycle_ms;
+  if (!spacing_ms.empty()) {
+    auto mid = spacing_ms.begin() + static_cast<std::ptrdiff_t>(spacing_ms.size() / 2);
+    std::nth_element(spacing_ms.begin(), mid, spacing_ms.end());
+    v.median_cycle_ms = *mid;
   }
   if (!truth || truth->empty()) return v;
   const double sigma = localizer_options(plan).sigma_range_m;
@@ -284,6 +295,17 @@ std::string positions_csv(const std::vector<FixRecord>& fixes, const Verificatio
   return out;
 }
 
+std::string echo_overlap_warning(const Verification& v) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "Warning: bursts came %.1f ms apart (median), sooner than the %g ms (min_cycle_ms) a burst's "
+                "echoes need to die out. An echo of the previous burst can then arrive before the direct "
+                "path (seed §11.1.2), and the core, made for the echo-wait cycle, takes it for a range: "
+                "fixes may be metres off.",
+                v.median_cycle_ms.value_or(0.0), v.min_cycle_ms);
+  return buf;
+}
+
 std::string verification_json(const Verification& v) {
   nlohmann::ordered_json j;
   j["fixes"] = v.fixes;
@@ -309,6 +331,10 @@ std::string verification_json(const Verification& v) {
   nlohmann::ordered_json statuses;
   for (const auto& [name, n] : v.statuses) statuses[name] = n;
   j["statuses"] = statuses;
+  j["median_cycle_ms"] = v.median_cycle_ms ? nlohmann::ordered_json(std::round(*v.median_cycle_ms * 1e3) / 1e3)
+                                           : nlohmann::ordered_json();
+  j["min_cycle_ms"] = v.min_cycle_ms;
+  j["echo_overlap"] = v.echo_overlap();
   return j.dump(2) + "\n";
 }
 
@@ -318,6 +344,7 @@ std::string verification_text(const Verification& v, const std::string& filter) 
      << "): " << v.fixes << " usable fixes.\n";
   os << "Cycle outcomes:";
   for (const auto& [name, n] : v.statuses) os << " " << name << " " << n << ";";
+  if (v.echo_overlap()) os << "\n" << echo_overlap_warning(v);
   os << "\n";
   if (!v.all) {
     os << "No truth given (--truth PATH.csv): no errors to report.\n";

@@ -142,6 +142,7 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
     write_outputs(args->out, files);
     std::cout << (args->json ? firmware_config::verification_json(v)
                              : firmware_config::verification_text(v, args->filter));
+    if (args->json && v.echo_overlap() && !global.quiet) std::cerr << "sappo verify: " << firmware_config::echo_overlap_warning(v) << "\n";
     if (!global.quiet && !args->json) {
       // The pictures, not their sidecars, are what a person opens.
       std::string names;

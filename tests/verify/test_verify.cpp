@@ -261,6 +261,33 @@ TEST_F(Verify, AWalksTruthThroughADoorwayIsAPathSimulateAccepts) {
   EXPECT_FALSE(fs::exists(path("in-wall-log.csv")));
 }
 
+TEST_F(Verify, BurstsSoonerThanTheEchoesDieOutAreWarnedOf) {
+  // Under the confirmation cycle the next burst goes as soon as the last beacon has answered,
+  // so an echo of the previous one can come first: verify says so, the echo-wait cycle not.
+  for (const char* cycle : {"confirm", "echo"}) {
+    const std::string name = std::string("cycle-") + cycle;
+    auto r = run_sappo({"simulate", plan(), "--path", "walk:0.3", "--duration", "20", "--cycle", cycle, "-o",
+                        path(name + ".csv"), "--quiet"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const bool confirm = std::string(cycle) == "confirm";
+    r = run_sappo({"verify", plan(), "--log", path(name + ".csv"), "-o", path(name + "-text")});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(r.out.find("Warning: bursts came") != std::string::npos, confirm) << r.out;
+    r = run_sappo({"verify", plan(), "--log", path(name + ".csv"), "--json", "-o", path(name + "-json")});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json j = json::parse(r.out);
+    EXPECT_EQ(j["echo_overlap"].get<bool>(), confirm);
+    EXPECT_EQ(j["min_cycle_ms"].get<double>(), 30.0);
+    if (confirm) {
+      EXPECT_LT(j["median_cycle_ms"].get<double>(), 30.0);
+      EXPECT_NE(r.err.find("sappo verify: Warning: bursts came"), std::string::npos) << r.err;
+    } else {
+      EXPECT_NEAR(j["median_cycle_ms"].get<double>(), 30.0, 1e-3);
+      EXPECT_EQ(r.err.find("Warning"), std::string::npos) << r.err;
+    }
+  }
+}
+
 TEST_F(Verify, AFloorPlanWithBeaconsPlacedByHandWorksLikeTheirPlan) {
   // The example house with its example beacons is what the fixture's plan holds: the same
   // log from either, and verify takes either too.

@@ -63,6 +63,14 @@ struct Verification {
   std::size_t cycles = 0;
   std::size_t fixes = 0;  // usable fixes
   std::map<std::string, std::size_t> statuses;  // cycles by outcome
+  // The median time between a robot's bursts, and the spacing the plan keeps for a burst's
+  // echoes to die out (min_cycle_ms). Bursts closer than that let an echo of the previous one
+  // arrive first (seed §11.1.2), which the core, made for the echo-wait cycle, cannot tell
+  // from a direct range: echo_overlap() says so.
+  std::optional<double> median_cycle_ms;
+  double min_cycle_ms = 0.0;
+  // (10 µs of slack: a log's times are written to the microsecond.)
+  bool echo_overlap() const { return median_cycle_ms && *median_cycle_ms < min_cycle_ms - 0.01; }
   // With truth: every usable fix, and those whose true position the plan calls localizable.
   std::optional<ErrorStats> all;
   std::optional<ErrorStats> localizable;
@@ -91,5 +99,7 @@ std::string positions_csv(const std::vector<FixRecord>& fixes, const Verificatio
 // docs/spec.md §11 JSON (stable key order) and a readable summary.
 std::string verification_json(const Verification& v);
 std::string verification_text(const Verification& v, const std::string& filter);
+// The line verification_text() adds when v.echo_overlap(), for a caller that prints JSON.
+std::string echo_overlap_warning(const Verification& v);
 
 }  // namespace sappo::firmware_config
