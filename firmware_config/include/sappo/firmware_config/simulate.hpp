@@ -65,15 +65,15 @@ struct Simulation {
 Simulation simulate(const coverage::Scene& scene, const geometry::PlanFile& plan,
                     const Trajectory& trajectory, const SimulationOptions& options);
 
+// Where a robot can be: inside a room, or in an open doorway's passage through a thick wall
+// (a path through a door crosses it).
+bool on_floor(const coverage::Scene& scene, geometry::Vec2 p);
+
 // Generated trajectories over a house. `grid_stations`: one station at the centre of every
 // navigable cell of a `spacing` grid, heading random. `random_walk`: from a random navigable
 // point at up to `speed_mps` for `duration_s`, driven like a robot (it wanders, brakes at
 // walls at 0.5 m/s², turns on the spot at 90°/s, drives off), through open doors, never closer
 // to a wall or furniture than the robot's radius.
-// Where a robot can be: inside a room, or in an open doorway's passage through a thick wall
-// (a path through a door crosses it).
-bool on_floor(const coverage::Scene& scene, geometry::Vec2 p);
-
 Trajectory grid_stations(const coverage::Scene& scene, double spacing_m, int bursts, std::uint64_t seed);
 Trajectory random_walk(const coverage::Scene& scene, double speed_mps, double duration_s, std::uint64_t seed);
 
