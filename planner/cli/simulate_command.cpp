@@ -62,7 +62,8 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--duration", args->duration_s, "seconds of random walk")->capture_default_str();
   cmd->add_option("--cycle", args->cycle,
                   "echo: wait for the echo to die out (30 ms); confirm: next burst when every "
-                  "beacon has answered (seed §11.1)")
+                  "beacon has answered (seed §11.1), so the previous burst's echoes may arrive first, "
+                  "which the core is not made for (sappo verify warns)")
       ->capture_default_str();
   cmd->add_option("--jitter-us", args->jitter_us, "1σ timing jitter (0: off)")->capture_default_str();
   cmd->add_option("--outliers", args->outliers, "share of late detections (0: off)")->capture_default_str();
