@@ -284,14 +284,16 @@ Walkable walkable(const coverage::Scene& scene, double cell) {
 
 }  // namespace
 
-bool on_floor(const coverage::Scene& scene, geometry::Vec2 p) {
-  for (std::size_t r = 0; r < scene.room_count(); ++r) {
-    if (scene.room_region(r).contains(p)) return true;
+std::optional<std::size_t> first_off_floor(const coverage::Scene& scene, const std::vector<PathPoint>& path) {
+  const auto doorways = passages(scene.plan());  // once, not per point
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const Vec2 p{path[i].x, path[i].y};
+    bool on = false;
+    for (std::size_t r = 0; r < scene.room_count() && !on; ++r) on = scene.room_region(r).contains(p);
+    for (std::size_t k = 0; k < doorways.size() && !on; ++k) on = doorways[k].floor.contains(p);
+    if (!on) return i;
   }
-  for (const auto& passage : passages(scene.plan())) {
-    if (passage.floor.contains(p)) return true;
-  }
-  return false;
+  return std::nullopt;
 }
 
 Trajectory grid_stations(const coverage::Scene& scene, double spacing, int bursts, std::uint64_t seed) {

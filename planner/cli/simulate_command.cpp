@@ -124,13 +124,11 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
       auto loaded = firmware_config::load_path(args->path);
       if (!loaded.ok()) throw UsageError(loaded.error->str());
       // A robot is somewhere in the house: a point outside every room and doorway is a mistake.
-      for (std::size_t i = 0; i < loaded.value->size(); ++i) {
-        const auto& p = (*loaded.value)[i];
-        if (!firmware_config::on_floor(scene, {p.x, p.y})) {
-          char buf[128];
-          std::snprintf(buf, sizeof buf, "(%.3f, %.3f) is outside every room and open doorway", p.x, p.y);
-          throw UsageError(args->path + ": line " + std::to_string(i + 2) + ": " + buf);
-        }
+      if (const auto i = firmware_config::first_off_floor(scene, *loaded.value)) {
+        const auto& p = (*loaded.value)[*i];
+        char buf[128];
+        std::snprintf(buf, sizeof buf, "(%.3f, %.3f) is outside every room and open doorway", p.x, p.y);
+        throw UsageError(args->path + ": line " + std::to_string(*i + 2) + ": " + buf);
       }
       trajectory.path = std::move(*loaded.value);
     }

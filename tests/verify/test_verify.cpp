@@ -238,19 +238,17 @@ TEST_F(Verify, AWalksTruthThroughADoorwayIsAPathSimulateAccepts) {
                       path("door.csv"), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const coverage::Scene scene(example_plan().floorplan);
+  const auto truth = firmware_config::load_path(path("door.truth.csv"));
+  ASSERT_TRUE(truth.ok()) << truth.error->str();
   int in_doorway = 0;
-  std::istringstream truth(read_file(path("door.truth.csv")));
-  std::string line;
-  std::getline(truth, line);
-  while (std::getline(truth, line)) {
-    double t, x, y;
-    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf", &t, &x, &y), 3) << line;
+  for (const auto& at : *truth.value) {
     bool in_room = false;
-    for (std::size_t k = 0; k < scene.room_count(); ++k) in_room = in_room || scene.room_region(k).contains({x, y});
-    EXPECT_TRUE(firmware_config::on_floor(scene, {x, y})) << line;
+    for (std::size_t k = 0; k < scene.room_count(); ++k) in_room = in_room || scene.room_region(k).contains({at.x, at.y});
     in_doorway += in_room ? 0 : 1;
   }
   EXPECT_GT(in_doorway, 0);
+  const auto off = firmware_config::first_off_floor(scene, *truth.value);
+  EXPECT_FALSE(off.has_value()) << "row " << (off ? *off + 2 : 0);
   r = run_sappo({"simulate", plan(), "--path", path("door.truth.csv"), "-o", path("door-again.csv"), "--quiet"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   // A point in the wall beside the door is still refused.

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -65,9 +66,9 @@ struct Simulation {
 Simulation simulate(const coverage::Scene& scene, const geometry::PlanFile& plan,
                     const Trajectory& trajectory, const SimulationOptions& options);
 
-// Where a robot can be: inside a room, or in an open doorway's passage through a thick wall
-// (a path through a door crosses it).
-bool on_floor(const coverage::Scene& scene, geometry::Vec2 p);
+// The first of the path's points where no robot can be, if any: a robot is inside a room, or
+// in an open doorway's passage through a thick wall (a path through a door crosses it).
+std::optional<std::size_t> first_off_floor(const coverage::Scene& scene, const std::vector<PathPoint>& path);
 
 // Generated trajectories over a house. `grid_stations`: one station at the centre of every
 // navigable cell of a `spacing` grid, heading random. `random_walk`: from a random navigable
