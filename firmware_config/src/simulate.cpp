@@ -125,6 +125,7 @@ bool SimulationOptions::IsValid(std::string* error) const {
     return fail("drift_c_per_min: must be within ±10 °C per minute");
   }
   if (!(reply_slot_ms >= 0.0 && reply_slot_ms <= 100.0)) return fail("reply_slot_ms: must be in [0, 100]");
+  if (!(dither_ms >= 0.0 && dither_ms <= 100.0)) return fail("dither_ms: must be in [0, 100]");
   if (robot.empty() || robot.find(',') != std::string::npos) return fail("robot: a name without commas");
   return true;
 }
@@ -156,6 +157,14 @@ Simulation simulate(const coverage::Scene& scene, const geometry::PlanFile& plan
     const double timeout = b.range_m / core::speed_of_sound(-10.0) * 1e6 * 1.10;
     beacons.push_back({&b, coverage::hearing_geometry(b, sys), deployment->beacon(static_cast<int>(i)), timeout});
   }
+  // Under the quiet cycle the robot runs its core as it goes, to know where it is.
+  std::unique_ptr<HostLocalizer> robot;
+  std::unique_ptr<HostFix> robot_fix;
+  if (o.cycle == CycleAlgorithm::quiet) {
+    robot = std::make_unique<HostLocalizer>(*deployment, localizer_options(plan));
+    robot_fix = std::make_unique<HostFix>();
+  }
+  std::vector<core::Reading<double>> heard;
   Random rng(o.seed);
   const double humidity = sys.humidity_pct.value_or(-1.0);
   std::vector<std::vector<double>> echoes(beacons.size());  // previous burst's reflections
@@ -185,7 +194,7 @@ Simulation simulate(const coverage::Scene& scene, const geometry::PlanFile& plan
         }
       }
       std::vector<double> bounces;
-      if (o.reflections && (o.cycle == CycleAlgorithm::confirmation || !slant)) {
+      if (o.reflections && (o.cycle != CycleAlgorithm::echo_wait || !slant)) {
         bounces = reflections(scene, m, p, o);
       }
       // Unfolded centre-to-centre paths; the transducers sit an apothem closer at each end.
@@ -216,9 +225,16 @@ Simulation simulate(const coverage::Scene& scene, const geometry::PlanFile& plan
     ++sim.bursts;
     ++cycle;
     if (o.cycle == CycleAlgorithm::echo_wait) return sys.min_cycle_ms * 1e-3;
+    if (robot) {
+      heard.clear();
+      for (const auto& r : rows) heard.push_back({r.beacon, r.tof_us, r.temperature_c});
+      robot->update(core::Cycle<double>{t, heard.data(), static_cast<int>(heard.size())}, robot_fix.get());
+    }
     // Confirmation: the last reply ends the cycle; with no reply the robot waits the timeout.
     if (rows.empty()) return beacons.empty() ? sys.min_cycle_ms * 1e-3 : beacons[0].timeout_us * 1e-6;
-    return longest_us * 1e-6 + static_cast<double>(rows.size()) * o.reply_slot_ms * 1e-3;
+    const double dither_s = o.dither_ms > 0.0 ? o.dither_ms * 1e-3 * rng.uniform() : 0.0;
+    const double ready_s = longest_us * 1e-6 + static_cast<double>(rows.size()) * o.reply_slot_ms * 1e-3 + dither_s;
+    return robot ? robot->quiet_delay_s(ready_s, sys.min_cycle_ms * 1e-3, temperature) : ready_s;
   };
 
   double t = trajectory.path.front().t_s;

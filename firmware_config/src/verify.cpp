@@ -138,7 +138,10 @@ std::vector<FixRecord> replay(const geometry::PlanFile& plan, const std::vector<
   struct RobotState {
     std::unique_ptr<HostLocalizer> localizer;
     std::unique_ptr<HostFix> fix;
+    std::optional<double> last_t_s;  // its previous cycle's burst
   };
+  const double min_cycle_s = plan.floorplan.system.min_cycle_ms * 1e-3;
+  const double room_temperature_c = plan.floorplan.system.temperature_c;
   std::map<std::string, RobotState> robots;
   std::vector<FixRecord> out;
   std::vector<core::Reading<double>> readings;
@@ -159,8 +162,18 @@ std::vector<FixRecord> replay(const geometry::PlanFile& plan, const std::vector<
       state.fix = std::make_unique<HostFix>();
     }
     HostFix& fix = *state.fix;
+    // Before this cycle, as the robot would have decided when to burst: whether a wall bounce
+    // of the previous burst could still beat a beacon's direct path (the quiet cycle's rule).
+    bool into_echoes = false;
+    if (state.last_t_s) {
+      const double spacing = log[i].t_s - *state.last_t_s;
+      const double temperature = readings.empty() ? room_temperature_c : readings.front().temperature_c;
+      into_echoes = state.localizer->quiet_delay_s(spacing, min_cycle_s, temperature) > spacing + 1e-6;
+    }
+    state.last_t_s = log[i].t_s;
     state.localizer->update(core::Cycle<double>{log[i].t_s, readings.data(), static_cast<int>(readings.size())}, &fix);
     FixRecord r;
+    r.into_echoes = into_echoes;
     r.robot = log[i].robot;
     r.cycle = log[i].cycle;
     r.t_s = log[i].t_s;
@@ -219,6 +232,7 @@ Verification evaluate_fixes(const geometry::PlanFile& plan, const coverage::Scen
   for (const auto& f : fixes) {
     ++v.statuses[status_name(f.status)];
     v.fixes += f.usable();
+    v.bursts_into_echoes += f.into_echoes;
     const auto last = last_t.find(f.robot);
     if (last != last_t.end()) spacing_ms.push_back((f.t_s - last->second) * 1e3);
     last_t[f.robot] = f.t_s;
@@ -296,13 +310,16 @@ std::string positions_csv(const std::vector<FixRecord>& fixes, const Verificatio
 }
 
 std::string echo_overlap_warning(const Verification& v) {
-  char buf[512];
+  char buf[768];
   std::snprintf(buf, sizeof buf,
-                "Warning: bursts came %.1f ms apart (median), sooner than the %g ms (min_cycle_ms) a burst's "
-                "echoes need to die out. An echo of the previous burst can then arrive before the direct "
-                "path (seed §11.1.2), and the core, made for the echo-wait cycle, takes it for a range: "
-                "fixes may be metres off.",
-                v.median_cycle_ms.value_or(0.0), v.min_cycle_ms);
+                "Warning: %.1f %% of the bursts (%zu of %zu, %.1f ms apart at the median, against %g ms "
+                "min_cycle_ms) came while a wall bounce of the burst before could still reach a beacon "
+                "ahead of the direct path (the plan's walls, seen from the core's fixes). A beacon then may "
+                "time that echo (seed §11.1.2): the core leaves out those it can tell, but fixes may be "
+                "metres off. The quiet cycle (sappo simulate --cycle quiet; Localizer::quiet_delay_s on the "
+                "robot) holds each burst until the echoes have passed.",
+                100.0 * v.into_echoes_share(), v.bursts_into_echoes, v.cycles, v.median_cycle_ms.value_or(0.0),
+                v.min_cycle_ms);
   return buf;
 }
 
@@ -334,6 +351,7 @@ std::string verification_json(const Verification& v) {
   j["median_cycle_ms"] = v.median_cycle_ms ? nlohmann::ordered_json(std::round(*v.median_cycle_ms * 1e3) / 1e3)
                                            : nlohmann::ordered_json();
   j["min_cycle_ms"] = v.min_cycle_ms;
+  j["bursts_into_echoes"] = std::round(v.into_echoes_share() * 1e6) / 1e6;
   j["echo_overlap"] = v.echo_overlap();
   return j.dump(2) + "\n";
 }

@@ -39,6 +39,7 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
     double outliers = 0.10;
     double losses = 0.02;
     double drift = 0.0;
+    double dither_ms = 0.0;
     bool no_reflections = false;
     bool no_geometry = false;
     bool noiseless = false;
@@ -61,9 +62,14 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--bursts", args->bursts, "bursts per grid station")->capture_default_str();
   cmd->add_option("--duration", args->duration_s, "seconds of random walk")->capture_default_str();
   cmd->add_option("--cycle", args->cycle,
-                  "echo: wait for the echo to die out (30 ms); confirm: next burst when every "
-                  "beacon has answered (seed §11.1), so the previous burst's echoes may arrive first, "
-                  "which the core is not made for (sappo verify warns)")
+                  "echo: wait for the echoes to die out (min_cycle_ms, 30 ms); confirm: next burst when "
+                  "every beacon has answered (seed §11.1), so an echo of the previous burst may arrive "
+                  "first (sappo verify warns); quiet: confirm, but the robot's core holds the burst "
+                  "until no wall bounce of the last ones can beat a direct path")
+      ->capture_default_str();
+  cmd->add_option("--dither-ms", args->dither_ms,
+                  "confirm, quiet: after the last reply wait a random 0..MS ms more, so that an echo "
+                  "of the previous burst does not land at the same range burst after burst (0: off)")
       ->capture_default_str();
   cmd->add_option("--jitter-us", args->jitter_us, "1σ timing jitter (0: off)")->capture_default_str();
   cmd->add_option("--outliers", args->outliers, "share of late detections (0: off)")->capture_default_str();
@@ -89,18 +95,25 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
     }
     o.seed = args->seed;
     o.robot = args->robot;
+    o.dither_ms = args->dither_ms;
     if (args->cycle == "echo") {
       o.cycle = firmware_config::CycleAlgorithm::echo_wait;
     } else if (args->cycle == "confirm") {
       o.cycle = firmware_config::CycleAlgorithm::confirmation;
+    } else if (args->cycle == "quiet") {
+      o.cycle = firmware_config::CycleAlgorithm::quiet;
     } else {
-      throw UsageError("--cycle: must be echo or confirm, got '" + args->cycle + "'");
+      throw UsageError("--cycle: must be echo, confirm or quiet, got '" + args->cycle + "'");
+    }
+    if (o.cycle == firmware_config::CycleAlgorithm::echo_wait && args->dither_ms != 0.0) {
+      throw UsageError("--dither-ms: applies to --cycle confirm or quiet, not to the echo wait");
     }
     std::string error;
     if (!o.IsValid(&error)) {
       const std::string field = error.substr(0, error.find(':'));
       const std::string flag = field == "jitter_us" ? "--jitter-us" : field == "outlier_share" ? "--outliers"
-                               : field == "loss_share" ? "--losses" : field == "drift_c_per_min" ? "--drift"
+                               : field == "loss_share" ? "--losses" : field == "dither_ms" ? "--dither-ms"
+                               : field == "drift_c_per_min" ? "--drift"
                                                                                                  : "--" + field;
       throw UsageError(flag + error.substr(error.find(':')));
     }

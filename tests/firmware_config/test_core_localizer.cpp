@@ -1255,6 +1255,180 @@ TEST(Deployment, CapacitiesAndIdsAreChecked) {
 }
 
 
+// --- Echoes of the previous burst (the seed's confirmation cycle, §11.1.2) ---
+
+// The flight of a wall bounce of unfolded horizontal length `unfolded` that left `since_s`
+// before the burst it is timed in, as the core's model has it (apothems off each end).
+template <class T, class L>
+double echo_tof_us(const Bench<T, L>& bench, int beacon, double unfolded, double since_s) {
+  const auto& d = bench.deployment;
+  const double a = double(d.ring.mean_apothem()) + double(d.receivers.apothem());
+  const double dh = double(d.beacon(beacon).z_m) - double(d.emitter_z_m);
+  const double c = speed_of_sound(bench.temperature_c);
+  return (std::hypot(unfolded - a, dh) - c * since_s) / c * 1e6 + double(d.beacon(beacon).latency_us);
+}
+
+template <class T, class L>
+std::vector<double> bounces(const Deployment<T, L>& d, int beacon, Vec2<T> p) {
+  std::vector<double> out;
+  d.for_each_bounce(beacon, p, [&](T u) { out.push_back(double(u)); });
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(Deployment, ForEachBounceGivesTheImageSourcesOfTheWallsABeaconHears) {
+  // 6 × 4 m, the beacon in the corner at the origin facing the room, the robot at (4, 2):
+  // the far wall mirrors it to (8, 2), the top wall to (4, 6); the beacon's own two walls
+  // mirror nothing it can hear.
+  Bench<double> bench;
+  bench.add_room(0, 0, 6, 4);
+  bench.add({0, 0, 45});
+  EXPECT_EQ(bounces(bench.deployment, 0, {4, 2}), (std::vector<double>{std::hypot(4, 6), std::hypot(8, 2)}));
+  // Out of range (9 m slant): the far wall's image of a robot at (2, 2) is 10.2 m away.
+  EXPECT_EQ(bounces(bench.deployment, 0, {2, 2}), (std::vector<double>{std::hypot(2, 6)}));
+  // A doorway where the far wall's bounce would be: no bounce there.
+  ASSERT_TRUE(bench.deployment.add_opening({6, 1}, {6, 2}));
+  EXPECT_EQ(bounces(bench.deployment, 0, {4, 2}), (std::vector<double>{std::hypot(4, 6)}));
+}
+
+TEST(Localizer, TheQuietDelayLetsNoBounceBeatADirectPath) {
+  Bench<double> bench;
+  bench.add_room(0, 0, 6, 4);
+  bench.add({0, 0, 45});
+  bench.add({6, 0, 135});
+  const Vec2<double> p{3, 2.5};
+  const double latest = 0.030, ready = 0.008;
+  Localizer<double> loc(bench.deployment, at_once<double>());
+  Fix<double> fix;
+  EXPECT_DOUBLE_EQ(loc.quiet_delay_s(ready, latest, 20.0), latest);  // no fix yet: the echo wait
+  for (double t : {0.0, 0.030}) {
+    const auto r = bench.readings({0, 1}, p.x, p.y);
+    loc.update({t, r.data(), 2}, &fix);
+    ASSERT_TRUE(fix.usable());
+  }
+  const double c = speed_of_sound(20.0);
+  const double a = bench.deployment.ring.mean_apothem() + bench.deployment.receivers.apothem();
+  // Whether, bursting `delay` after the last burst, a bounce of it or of the one before
+  // reaches a beacon between the sync and its direct path.
+  auto beaten = [&](double delay) {
+    for (int b = 0; b < 2; ++b) {
+      const double direct = std::hypot(norm(p - bench.deployment.beacon(b).position_m) - a, 0.25) / c;
+      for (double u : bounces(bench.deployment, b, p)) {
+        for (double since : {0.0, 0.030}) {
+          const double arrival = std::hypot(u - a, 0.25) / c - since - delay;
+          if (arrival > 0 && arrival < direct) return true;
+        }
+      }
+    }
+    return false;
+  };
+  ASSERT_TRUE(beaten(ready));  // bursting as soon as the replies are in would be beaten
+  const double quiet = loc.quiet_delay_s(ready, latest, 20.0);
+  EXPECT_GT(quiet, ready);
+  EXPECT_LT(quiet, latest);  // and yet sooner than the echo wait, here
+  EXPECT_FALSE(beaten(quiet));
+  EXPECT_DOUBLE_EQ(loc.quiet_delay_s(0.040, latest, 20.0), 0.040);  // replies later than the wait
+}
+
+TEST(Localizer, AnEchoOfThePreviousBurstIsToldByItsFlightSinceThatBurst) {
+  // Beacon 3 times, cycle after cycle, the same 11 m bounce of the burst before; the cycles
+  // are of different lengths (a random wait after the replies), so the reading jumps as a
+  // range and holds still as that bounce's flight.
+  const auto bench = seed_room<double>();
+  const Vec2<double> p{4, 2};
+  const double gaps[] = {0.015, 0.019, 0.012, 0.017, 0.021, 0.014, 0.018, 0.013, 0.016, 0.020};
+  for (bool check : {true, false}) {
+    LocalizerOptions<double> o;
+    o.previous_burst_echoes = check;
+    Localizer<double> loc(bench.deployment, o);
+    Fix<double> fix;
+    double t = 0.0;
+    int echoes = 0, usable = 0;
+    for (int k = 0; k < 10; ++k) {
+      auto r = bench.readings({0, 1, 2}, p.x, p.y);
+      r.push_back({3, echo_tof_us(bench, 3, 11.0, k == 0 ? 0.5 : gaps[k - 1]), 20.0});
+      loc.update({t, r.data(), 4}, &fix);
+      for (int i = 0; i < 3; ++i) EXPECT_NE(fix.reading_status[i], ReadingStatus::kEcho) << k;
+      echoes += fix.reading_status[3] == ReadingStatus::kEcho;
+      if (fix.usable()) {
+        ++usable;
+        EXPECT_LT(norm(fix.position - p), 1e-3) << k;
+      }
+      t += gaps[k];
+    }
+    if (check) {
+      EXPECT_EQ(echoes, 8);  // all but the first two: one reading alone cannot be judged
+      EXPECT_GE(usable, 7);
+    } else {
+      EXPECT_EQ(echoes, 0);
+    }
+  }
+}
+
+TEST(Localizer, AShortReadingWhereABounceOfThePreviousBurstArrivesIsAnEcho) {
+  // Cycles of one length (the echo-frame test cannot tell), beacon 3's reading 0.5 m short of
+  // its direct path: where the one wall bounce it hears from p, of the burst before, arrives.
+  auto bench = seed_room<double>();
+  const Vec2<double> p{4, 2};
+  const auto u = bounces(bench.deployment, 3, p);
+  ASSERT_EQ(u.size(), 1u);
+  const double c = speed_of_sound(20.0);
+  const double a = bench.deployment.ring.mean_apothem() + bench.deployment.receivers.apothem();
+  const double direct = std::hypot(norm(p - bench.deployment.beacon(3).position_m) - a, 0.25);
+  const double gap = (std::hypot(u[0] - a, 0.25) - (direct - 0.5)) / c;
+  Localizer<double> loc(bench.deployment, LocalizerOptions<double>{});
+  Fix<double> fix;
+  double t = 0.0;
+  for (int k = 0; k < 8; ++k, t += gap) {
+    const auto r = bench.readings({0, 1, 2, 3}, p.x, p.y);
+    loc.update({t, r.data(), 4}, &fix);
+  }
+  ASSERT_TRUE(fix.usable());
+  // The bounce's arrival: an echo, which says nothing against the fix.
+  auto r = bench.readings({0, 1, 2}, p.x, p.y);
+  r.push_back({3, echo_tof_us(bench, 3, u[0], gap), 20.0});
+  loc.update({t, r.data(), 4}, &fix);
+  t += gap;
+  EXPECT_EQ(fix.reading_status[3], ReadingStatus::kEcho);
+  EXPECT_TRUE(fix.usable());
+  // 0.3 m shorter still, where no bounce arrives: nothing arrives before the direct path, so
+  // the fix is wrong.
+  r.back().tof_us = echo_tof_us(bench, 3, u[0] - 0.3, gap);
+  loc.update({t, r.data(), 4}, &fix);
+  EXPECT_EQ(fix.reading_status[3], ReadingStatus::kGated);
+  EXPECT_EQ(fix.status, FixStatus::kContradicted);
+}
+
+TEST(Localizer, ATrackStartsOnlyFromThreeReadingsThatAgree) {
+  // Beacon 0 comes into reach at the third cycle, and its second reading is a metre short
+  // (an echo of an earlier burst); the median of three would start its track right, but three
+  // readings that disagree say nothing about the next.
+  const auto bench = seed_room<double>();
+  for (double agree : {7.0, 0.0}) {
+    LocalizerOptions<double> o;
+    o.track_agree_sigmas = agree;
+    Localizer<double> loc(bench.deployment, o);
+    Fix<double> fix;
+    std::vector<ReadingStatus> status;
+    for (int k = 0; k < 7; ++k) {
+      auto r = bench.readings(k < 2 ? std::vector<int>{1} : std::vector<int>{1, 0}, 4, 2);
+      if (k == 3) r[1].tof_us -= 1.0 / speed_of_sound(20.0) * 1e6;
+      loc.update({0.03 * k, r.data(), static_cast<int>(r.size())}, &fix);
+      status.push_back(k < 2 ? ReadingStatus::kUsed : fix.reading_status[1]);
+    }
+    EXPECT_EQ(status[2], ReadingStatus::kUntracked);
+    EXPECT_EQ(status[3], ReadingStatus::kUntracked);
+    if (agree > 0) {
+      EXPECT_EQ(status[4], ReadingStatus::kUntracked);
+      EXPECT_EQ(status[5], ReadingStatus::kUntracked);
+      EXPECT_EQ(status[6], ReadingStatus::kUsed);
+    } else {
+      EXPECT_EQ(status[4], ReadingStatus::kUsed);
+    }
+  }
+}
+
+
 }  // namespace
 }  // namespace sappo::core
 

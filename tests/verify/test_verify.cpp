@@ -259,10 +259,11 @@ TEST_F(Verify, AWalksTruthThroughADoorwayIsAPathSimulateAccepts) {
   EXPECT_FALSE(fs::exists(path("in-wall-log.csv")));
 }
 
-TEST_F(Verify, BurstsSoonerThanTheEchoesDieOutAreWarnedOf) {
+TEST_F(Verify, BurstsIntoThePreviousBurstsEchoesAreWarnedOf) {
   // Under the confirmation cycle the next burst goes as soon as the last beacon has answered,
-  // so an echo of the previous one can come first: verify says so, the echo-wait cycle not.
-  for (const char* cycle : {"confirm", "echo"}) {
+  // so an echo of the previous one can come first: verify says so. Not for the echo wait, nor
+  // for the quiet cycle, which holds each burst until the echoes the walls make have passed.
+  for (const char* cycle : {"confirm", "echo", "quiet"}) {
     const std::string name = std::string("cycle-") + cycle;
     auto r = run_sappo({"simulate", plan(), "--path", "walk:0.3", "--duration", "20", "--cycle", cycle, "-o",
                         path(name + ".csv"), "--quiet"});
@@ -270,20 +271,45 @@ TEST_F(Verify, BurstsSoonerThanTheEchoesDieOutAreWarnedOf) {
     const bool confirm = std::string(cycle) == "confirm";
     r = run_sappo({"verify", plan(), "--log", path(name + ".csv"), "-o", path(name + "-text")});
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_EQ(r.out.find("Warning: bursts came") != std::string::npos, confirm) << r.out;
+    EXPECT_EQ(r.out.find("Warning: ") != std::string::npos, confirm) << cycle << r.out;
     r = run_sappo({"verify", plan(), "--log", path(name + ".csv"), "--json", "-o", path(name + "-json")});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const json j = json::parse(r.out);
-    EXPECT_EQ(j["echo_overlap"].get<bool>(), confirm);
+    EXPECT_EQ(j["echo_overlap"].get<bool>(), confirm) << cycle;
     EXPECT_EQ(j["min_cycle_ms"].get<double>(), 30.0);
+    const double into = j["bursts_into_echoes"].get<double>();
     if (confirm) {
-      EXPECT_LT(j["median_cycle_ms"].get<double>(), 30.0);
-      EXPECT_NE(r.err.find("sappo verify: Warning: bursts came"), std::string::npos) << r.err;
+      EXPECT_LT(j["median_cycle_ms"].get<double>(), 20.0);
+      EXPECT_GT(into, 0.5);
+      EXPECT_NE(r.err.find("sappo verify: Warning: "), std::string::npos) << r.err;
     } else {
-      EXPECT_NEAR(j["median_cycle_ms"].get<double>(), 30.0, 1e-3);
+      EXPECT_LT(into, 0.01) << cycle;
       EXPECT_EQ(r.err.find("Warning"), std::string::npos) << r.err;
+      if (std::string(cycle) == "echo") EXPECT_NEAR(j["median_cycle_ms"].get<double>(), 30.0, 1e-3);
+      else EXPECT_LT(j["median_cycle_ms"].get<double>(), 28.0);
     }
   }
+}
+
+TEST_F(Verify, TheQuietCycleBurstsSoonerThanTheEchoWaitAndKeepsEveryFixWithinFiveCentimetres) {
+  // The seed's confirmation cycle with the robot's core holding each burst until no wall
+  // bounce of the last ones can beat a beacon's direct path: more fixes a second than the
+  // 30 ms echo wait, on the same walk, and none of them further off (docs/verify.md).
+  const json quiet = simulate_and_verify("quiet-walk", {"--path", "walk:0.3", "--duration", "300", "--cycle", "quiet"},
+                                         {"--filter", "motion"});
+  const json echo = simulate_and_verify("echo-walk", {"--path", "walk:0.3", "--duration", "300"}, {"--filter", "motion"});
+  const auto& q = quiet["localizable"];
+  ASSERT_GT(q["fixes"].get<int>(), 0) << quiet.dump();
+  EXPECT_LE(q["error_m"]["max"].get<double>(), 0.05) << quiet.dump();
+  EXPECT_LE(q["error_m"]["p50"].get<double>(), 1.3 * echo["localizable"]["error_m"]["p50"].get<double>());
+  EXPECT_GT(quiet["fixes"].get<double>(), 1.2 * echo["fixes"].get<double>()) << quiet.dump() << echo.dump();
+  EXPECT_LT(quiet["median_cycle_ms"].get<double>(), 28.0);
+  EXPECT_FALSE(quiet["echo_overlap"].get<bool>());
+  // A random wait after the replies belongs to the confirmation cycles; the echo wait refuses it.
+  const auto r = run_sappo({"simulate", plan(), "--path", "walk:0.3", "--duration", "5", "--dither-ms", "5", "-o",
+                            path("dither-echo.csv")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--dither-ms: applies to --cycle confirm or quiet"), std::string::npos) << r.err;
 }
 
 TEST_F(Verify, AFloorPlanWithBeaconsPlacedByHandWorksLikeTheirPlan) {

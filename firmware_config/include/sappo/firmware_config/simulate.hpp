@@ -24,6 +24,10 @@ namespace sappo::firmware_config {
 enum class CycleAlgorithm {
   echo_wait,     // a fixed cycle (min_cycle_ms) long enough for the echoes to die out
   confirmation,  // the next burst as soon as every hearing beacon has answered
+  // confirmation, but the robot's core (Localizer::quiet_delay_s) holds the next burst until
+  // no wall bounce of the last ones can reach a beacon before its direct path, as far as the
+  // robot's last fix and the plan's walls tell
+  quiet,
 };
 
 struct SimulationOptions {
@@ -41,6 +45,9 @@ struct SimulationOptions {
   double loss_share = 0.02;         // reply packets lost on the radio; 0: off
   double drift_c_per_min = 0.0;     // temperature drift; 0: off
   double reply_slot_ms = 0.5;       // one nRF24L01 reply with its ACK (confirmation cycles)
+  // Confirmation cycles: after the last reply the robot waits a random 0..dither_ms more, so
+  // that an echo of the previous burst does not land at the same range burst after burst.
+  double dither_ms = 0.0;
   std::string robot = "R1";
 
   bool IsValid(std::string* error) const;

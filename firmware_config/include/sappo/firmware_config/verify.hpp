@@ -41,6 +41,9 @@ struct FixRecord {
   int used = 0;
   bool settled = false;         // every used reading's filter had warmed up (core Fix::settled)
   int room = -1;                // the core's room of the fix, -1 when none
+  // The burst came sooner after the robot's previous one than the quiet cycle allows: a wall
+  // bounce of that one could still beat a beacon's direct path (core Localizer::quiet_delay_s).
+  bool into_echoes = false;
   std::vector<int> beacons;     // plan indices of the readings the fix used
   bool usable() const {
     return status == core::FixStatus::kOk || status == core::FixStatus::kNotConverged;
@@ -64,13 +67,15 @@ struct Verification {
   std::size_t fixes = 0;  // usable fixes
   std::map<std::string, std::size_t> statuses;  // cycles by outcome
   // The median time between a robot's bursts, and the spacing the plan keeps for a burst's
-  // echoes to die out (min_cycle_ms). Bursts closer than that let an echo of the previous one
-  // arrive first (seed §11.1.2), which the core, made for the echo-wait cycle, cannot tell
-  // from a direct range: echo_overlap() says so.
+  // echoes to die out (min_cycle_ms).
   std::optional<double> median_cycle_ms;
   double min_cycle_ms = 0.0;
-  // (10 µs of slack: a log's times are written to the microsecond.)
-  bool echo_overlap() const { return median_cycle_ms && *median_cycle_ms < min_cycle_ms - 0.01; }
+  // Bursts that came while a wall bounce of the one before could still reach a beacon ahead
+  // of its direct path (FixRecord::into_echoes): under the seed's confirmation cycle an echo
+  // then may be timed for a range (seed §11.1.2). More than 1 % of the cycles: echo_overlap().
+  std::size_t bursts_into_echoes = 0;
+  double into_echoes_share() const { return cycles ? static_cast<double>(bursts_into_echoes) / static_cast<double>(cycles) : 0.0; }
+  bool echo_overlap() const { return into_echoes_share() > 0.01; }
   // With truth: every usable fix, and those whose true position the plan calls localizable.
   std::optional<ErrorStats> all;
   std::optional<ErrorStats> localizable;

@@ -154,6 +154,45 @@ class Deployment {
     return true;
   }
 
+  // The first-order wall bounces of a burst from p to beacon `beacon` (image sources): for
+  // every room boundary that is not an open opening, with p and the beacon on its inner side,
+  // the image of p across it seen inside the beacon's arc, within its slant range, the bounce
+  // on the wall and both legs clear of the other walls, fn(unfolded horizontal length, centre
+  // to centre). Furniture is not looked at: a bounce it blocks counts as possible. A wall two
+  // rooms share is visited once per room. Returns how many bounces fn was given.
+  template <class Fn>
+  int for_each_bounce(int beacon, Vec2<T> p, Fn fn) const {
+    const BeaconSite<T>& b = beacons_[beacon];
+    const T dz = b.z_m - emitter_z_m;
+    const T range2 = b.range_m * b.range_m - dz * dz;
+    const ArcTest<T> arc(b.yaw_rad, b.arc_rad);
+    int count = 0;
+    for (int r = 0; r < room_count_; ++r) {
+      const Vec2<T>* v = vertices_ + rooms_[r].first;
+      for (int i = 0, n = rooms_[r].count; i < n; ++i) {
+        const Vec2<T> a = v[i], s = v[i + 1 < n ? i + 1 : 0] - a;
+        const T len2 = squared_norm(s);
+        if (len2 < T(4e-4)) continue;
+        const T sp = cross(s, p - a), sb = cross(s, b.position_m - a);
+        if (!(sp * sb > T(0))) continue;  // a mirror needs both on the same side
+        const Vec2<T> image = p - (T(2) * sp / len2) * Vec2<T>{-s.y, s.x};
+        const Vec2<T> d = image - b.position_m;
+        const T h2 = squared_norm(d);
+        if (h2 > range2 || !arc.contains(d)) continue;
+        // The bounce: where beacon → image meets the wall, inside it (1 cm from its ends).
+        const T t = sb / (sb - cross(s, image - a));
+        const Vec2<T> q = b.position_m + t * d;
+        const T len = math::sqrt(len2);
+        const T along = dot(q - a, s) / len;
+        if (along < T(0.01) || along > len - T(0.01) || through_opening(q)) continue;
+        if (!walls_clear(b.position_m, q, T(0.0101)) || !walls_clear(p, q, T(0))) continue;
+        fn(math::sqrt(h2));
+        ++count;
+      }
+    }
+    return count;
+  }
+
   // SPEC §3's navigable region: p at least robot_radius_m − tolerance from every wall (a room
   // boundary not covered by an open opening) and outside every obstacle footprint by as much.
   // Rooms are the caller's business (room_at).
@@ -323,6 +362,25 @@ class Deployment {
     const T u = cross(a - o, d) / den;
     *t = cross(a - o, s) / den;
     return *t >= T(0) && *t <= T(1) && u >= T(0) && u <= T(1);
+  }
+
+  // Whether the leg from `from` to q, a point on a wall, crosses no other wall but through an
+  // open opening: the first `skip_m` of it (a beacon's own wall) and the last millimetre (the
+  // wall at q) do not count.
+  bool walls_clear(Vec2<T> from, Vec2<T> q, T skip_m) const {
+    const Vec2<T> d = q - from;
+    const T length = norm(d);
+    if (length <= T(1e-3)) return true;
+    const T lo = skip_m / length, hi = T(1) - T(1e-3) / length;
+    for (int r = 0; r < room_count_; ++r) {
+      const Vec2<T>* v = vertices_ + rooms_[r].first;
+      for (int i = 0, n = rooms_[r].count; i < n; ++i) {
+        T t;
+        if (!crosses(from, d, v[i], v[i + 1 < n ? i + 1 : 0], &t) || t <= lo || t >= hi) continue;
+        if (!through_opening(from + t * d)) return false;
+      }
+    }
+    return true;
   }
 
   // A point on a wall lets sound through when it lies on an open opening (within 1 cm).

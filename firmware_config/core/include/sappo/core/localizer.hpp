@@ -98,6 +98,17 @@ struct LocalizerOptions {
   // off or covered and its silence no longer counts, until it answers again. 0: no check.
   int silent_beacon_cycles = 5;
   int silent_beacon_give_up = 300;
+  // When bursts come sooner than their echoes die out (the seed's confirmation algorithm,
+  // §11.1.2: the next burst as soon as every beacon has answered), a beacon may time a wall
+  // bounce of the previous burst before the new burst's direct path arrives. Such a reading
+  // is kEcho, not used and no evidence against any fix, when (1) with its beacon's reading of
+  // the cycle before it agrees as the flight of one bounce of each previous burst and not as
+  // a direct range (cycles of different lengths tell them apart), or (2) it is shorter than
+  // the last fix allows (the gate, above) and lies where a wall bounce of the previous burst
+  // from there (Deployment::for_each_bounce) arrives, within the gate's allowance. A reading
+  // shorter than a fix allows contradicts it (kContradicted) unless it lies where such a
+  // bounce from the fix arrives. false: no such checks.
+  bool previous_burst_echoes = true;
   // Range gate (any filter, or none): each beacon's range is tracked (alpha-beta on range and
   // rate); once the tracker has gate_after readings, a reading later than its prediction by
   // more than gate_late_sigmas·σ, or earlier by more than gate_early_sigmas·σ, is rejected
@@ -122,6 +133,11 @@ struct LocalizerOptions {
   T track_alpha = T(0.4);
   T track_beta = T(0.1);
   T track_late_clip_sigmas = T(1.5);
+  // A tracker starts, or restarts, only from three readings in a row that agree: within
+  // track_agree_sigmas·σ of each other, plus max_speed_mps times the time between the first
+  // and the last (echoes of an earlier burst, under a cycle shorter than their die-out, lie
+  // anywhere). 0: no such check.
+  T track_agree_sigmas = T(7);
   // kMotion (motion.hpp): the ranges go unfiltered (but gated) into the cycle's fix, and the
   // fix's ranges into a constant-velocity Kalman filter of the robot's position and velocity,
   // whose position the Fix reports (covariance and HDOP stay the cycle's own). Cycles with
@@ -255,6 +271,7 @@ struct LocalizerOptions {
     else if (gate_after < 1 || gate_restart_after < 1 || gate_restart_after_late < 1) why = "gate_after, gate_restart_after, gate_restart_after_late: must be >= 1";
     else if (!(track_alpha > T(0) && track_alpha <= T(1)) || !(track_beta >= T(0) && track_beta <= T(1))) why = "track_alpha in (0, 1], track_beta in [0, 1]";
     else if (!(track_late_clip_sigmas >= T(0))) why = "track_late_clip_sigmas: must be >= 0";
+    else if (!(track_agree_sigmas >= T(0))) why = "track_agree_sigmas: must be >= 0";
     else if (!(motion_accel_psd > T(0))) why = "motion_accel_psd: must be > 0";
     else if (!(motion_agile_accel_psd >= T(0))) why = "motion_agile_accel_psd: must be >= 0";
     else if (!(motion_to_agile_hz > T(0)) || !(motion_to_smooth_hz > T(0))) why = "motion_to_agile_hz, motion_to_smooth_hz: must be > 0";
@@ -326,6 +343,8 @@ enum class ReadingStatus : uint8_t {
   kInconsistent,   // longer than the other readings allow: an echo or a late detection
   kOffTrack,       // too far from its beacon's range track: a late detection or an echo
   kUntracked,      // its beacon's range track is starting (its first two readings): held
+  kEcho,           // a wall bounce of the previous burst, timed before this burst's
+                   // direct path (previous_burst_echoes): not used
 };
 
 template <class T, class L = DefaultLimits>
@@ -403,8 +422,59 @@ class Localizer {
   void reset() {
     forget();
     has_cycle_ = false;
+    has_previous_cycle_ = false;
     has_contradicted_ = false;
     for (int i = 0; i < L::kMaxBeacons; ++i) beacons_[i].silent = 0;
+  }
+
+  // The seed's confirmation cycle (§11.1.2) without its echoes. Called after update(): how
+  // long after that cycle's burst the next may go, when every reply was in `ready_s` after
+  // it. The first moment from `ready_s` on at which no wall bounce (Deployment::
+  // for_each_bounce) of that burst or of the one before, from the last fix, reaches a beacon
+  // that hears the last fix between the next burst's sync and its direct path (give or take
+  // the gate's margin, the fix's uncertainty and the robot's motion meanwhile); `latest_s`
+  // (the echoes' die-out, SAPPO_MIN_CYCLE_MS) if that is sooner, or with no recent fix.
+  T quiet_delay_s(T ready_s, T latest_s, T temperature_c) {
+    if (!(ready_s < latest_s)) return ready_s;
+    if (!has_last_ || !has_cycle_ || !(cycle_t_ - last_t_ <= options_.fix_expiry_s)) return latest_s;
+    const T c = speed_of_sound_at(temperature_c);
+    const T speed = options_.max_speed_mps > T(0) ? options_.max_speed_mps : T(0);
+    const T margin = options_.gate_margin_m + last_uncertainty_m_ + speed * (cycle_t_ - last_t_ + latest_s);
+    const T apothems = ring_mean_apothem_ + receiver_apothem_;
+    const T before = has_previous_cycle_ ? cycle_t_ - previous_cycle_t_ : T(-1);
+    bool hears[L::kMaxBeacons] = {};
+    T direct[L::kMaxBeacons] = {};  // slant flight, s
+    for (int b = 0; b < deployment_->beacon_count(); ++b) {
+      hears[b] = deployment_->hears(b, last_position_, options_.hearing_slack);
+      const T d = norm(last_position_ - deployment_->beacon(b).position_m) - apothems;
+      direct[b] = math::sqrt((d > T(0) ? d * d : T(0)) + beacons_[b].dh_m * beacons_[b].dh_m) / c;
+    }
+    // A bounce of flight f of a burst `since` before the last one reaches beacon b between
+    // the next sync and its direct path when the next burst goes in [f − since − direct − m,
+    // f − since + m]: move past every such span until none holds the delay.
+    T t = ready_s;
+    for (int pass = 0; pass < 32; ++pass) {
+      bool moved = false;
+      for (int b = 0; b < deployment_->beacon_count(); ++b) {
+        if (!hears[b]) continue;
+        const T dh = beacons_[b].dh_m;
+        deployment_->for_each_bounce(b, last_position_, [&](T unfolded) {
+          const T h = unfolded > apothems ? unfolded - apothems : T(0);
+          const T flight = math::sqrt(h * h + dh * dh) / c;
+          for (int k = 0; k < 2; ++k) {
+            const T since = k == 0 ? T(0) : before;
+            if (since < T(0)) continue;
+            const T lo = flight - since - direct[b] - margin / c, hi = flight - since + margin / c;
+            if (lo <= t && t < hi) {
+              t = hi;
+              moved = true;
+            }
+          }
+        });
+      }
+      if (!moved || !(t < latest_s)) return t < latest_s ? t : latest_s;
+    }
+    return latest_s;
   }
 
   bool has_fix() const { return has_last_; }
@@ -435,6 +505,8 @@ class Localizer {
     ++cycle_number_;
     // Three cycles within filter_reset_s: a tracker can start from readings that are held.
     cycles_frequent_ = has_cycle_ && T(2) * (cycle.t_s - cycle_t_) <= options_.filter_reset_s;
+    has_previous_cycle_ = has_cycle_;
+    previous_cycle_t_ = cycle_t_;
     has_cycle_ = true;
     cycle_t_ = cycle.t_s;
     int gated_count = 0;
@@ -477,9 +549,16 @@ class Localizer {
     // Nothing arrives before the direct path: a reading left out of the fix (gated, off its
     // track, held) that is shorter than the fix allows says the fix is wrong, however well
     // the used readings agree with it.
+    // (Unless bursts come sooner than their echoes die out and it is where a wall bounce of
+    // the previous burst, from the fix, arrives: previous_burst_echoes.)
     for (int k = 0; k < unused_count_ && fix->usable(); ++k) {
       if (unused_[k].range_m + options_.gate_margin_m < norm(fix->position - unused_[k].beacon)) {
-        fix->status = FixStatus::kContradicted;
+        const T speed = options_.max_speed_mps > T(0) ? options_.max_speed_mps : T(0);
+        const T within = speed * (cycle_t_ - previous_cycle_t_) + options_.gate_margin_m +
+                         T(3) * math::sqrt(fix->covariance.trace() > T(0) ? fix->covariance.trace() : T(0));
+        if (!previous_echo(unused_beacon_[k], unused_slant_[k], unused_speed_[k], fix->position, within)) {
+          fix->status = FixStatus::kContradicted;
+        }
       }
     }
     if (fix->usable() && silenced(fix->position, fix->room)) fix->status = FixStatus::kContradicted;
@@ -553,6 +632,10 @@ class Localizer {
     Ema<T> ema;
     ScalarKalman<T> kalman;
     T raw[3] = {};         // the last three readings before filtering, for restarts
+    T raw_t[3] = {};       // and their cycles' times
+    uint32_t echo_cycle = 0;  // previous_burst_echoes: the cycle of its last reading,
+    T echo_slant = T(0);      // its slant,
+    T echo_since = T(0);      // and the slant plus c times the time since the cycle before
     int raw_count = 0;
     int raw_next = 0;
     RangeTracker<T> tracker;
@@ -677,7 +760,7 @@ class Localizer {
       }
       // One reading alone cannot be judged (one in ten is late): while cycles come often,
       // start from the median of the first three, and hold them until then.
-      if (s.raw_count < 3) return ReadingStatus::kUntracked;
+      if (s.raw_count < 3 || !raw_agree(s)) return ReadingStatus::kUntracked;
       *reading = median3(s.raw);
       s.tracker.start(*reading, t_s, 3);
       s.new_readings = options_.motion_new_track_readings;
@@ -691,7 +774,8 @@ class Localizer {
       if (late || early) {
         // A run of rejections on one side (positive: late, negative: early).
         s.gated_in_row = late ? (s.gated_in_row > 0 ? s.gated_in_row + 1 : 1) : (s.gated_in_row < 0 ? s.gated_in_row - 1 : -1);
-        if (late ? s.gated_in_row < options_.gate_restart_after_late : -s.gated_in_row < options_.gate_restart_after) {
+        if ((late ? s.gated_in_row < options_.gate_restart_after_late : -s.gated_in_row < options_.gate_restart_after) ||
+            (s.raw_count >= 3 && !raw_agree(s))) {
           return ReadingStatus::kOffTrack;
         }
         // The readings agree with each other and not with the tracker: it is the tracker
@@ -717,6 +801,22 @@ class Localizer {
     }
     s.tracker.update(z, t_s);
     return ReadingStatus::kUsed;
+  }
+
+  // Whether the last three readings of a beacon agree: within the gate's width of each other
+  // and what the robot can have moved between the first and the last. Echoes of an earlier
+  // burst lie anywhere, and a track started or restarted on them would follow them.
+  bool raw_agree(const BeaconState& s) const {
+    if (!(options_.track_agree_sigmas > T(0))) return true;
+    T lo = s.raw[0], hi = s.raw[0], t0 = s.raw_t[0], t1 = s.raw_t[0];
+    for (int k = 1; k < 3; ++k) {
+      lo = s.raw[k] < lo ? s.raw[k] : lo;
+      hi = s.raw[k] > hi ? s.raw[k] : hi;
+      t0 = s.raw_t[k] < t0 ? s.raw_t[k] : t0;
+      t1 = s.raw_t[k] > t1 ? s.raw_t[k] : t1;
+    }
+    const T speed = options_.max_speed_mps > T(0) ? options_.max_speed_mps : T(0);
+    return hi - lo <= options_.track_agree_sigmas * options_.sigma_range_m + speed * (t1 - t0);
   }
 
   static T median3(const T v[3]) {
@@ -745,11 +845,12 @@ class Localizer {
     if (s.seen_cycle == cycle_number_) return ReadingStatus::kDuplicate;
     s.seen_cycle = cycle_number_;
     const BeaconSite<T>& site = deployment_->beacon(b);
-    const T slant = slant_from_flight_m(reading.tof_us, site.latency_us,
-                                        speed_of_sound_at(reading.temperature_c));
+    const T c = speed_of_sound_at(reading.temperature_c);
+    const T slant = slant_from_flight_m(reading.tof_us, site.latency_us, c);
     if (!(slant > T(0)) || !(slant < math::limits<T>::max())) {
       return ReadingStatus::kInvalidTime;
     }
+    if (echo_of_previous_burst(s, slant, c)) return ReadingStatus::kEcho;
     T horizontal;
     if (!project_to_floor(slant, s.dh_m, &horizontal)) return ReadingStatus::kBelowHeight;
     const T apothems = ring_mean_apothem_ + receiver_apothem_;
@@ -762,8 +863,13 @@ class Localizer {
       const T hi = horizontal + apothems + allowed;
       const T lo = horizontal + apothems - allowed;
       if (predicted2 > hi * hi || (lo > T(0) && predicted2 < lo * lo)) {
-        short_gated_ += predicted2 > hi * hi;
-        unused(site.position_m, horizontal + apothems);
+        const bool short_reading = predicted2 > hi * hi;
+        // The last fix stands for where the robot was at the previous burst too.
+        const T then = previous_cycle_t_ > last_t_ ? previous_cycle_t_ - last_t_ : last_t_ - previous_cycle_t_;
+        const T within = options_.max_speed_mps * then + options_.gate_margin_m + last_uncertainty_m_;
+        if (short_reading && previous_echo(b, slant, c, last_position_, within)) return ReadingStatus::kEcho;
+        short_gated_ += short_reading;
+        unused(b, slant, c, horizontal + apothems);
         return ReadingStatus::kGated;
       }
     }
@@ -771,6 +877,7 @@ class Localizer {
     s.has_reading = true;
     s.last_reading_s = t_s;
     s.raw[s.raw_next] = horizontal;
+    s.raw_t[s.raw_next] = t_s;
     s.raw_next = (s.raw_next + 1) % 3;
     if (s.raw_count < 3) ++s.raw_count;
     const T raw = horizontal;
@@ -780,7 +887,7 @@ class Localizer {
       horizontal = raw;
     }
     if (judged != ReadingStatus::kUsed) {
-      unused(site.position_m, raw + apothems);
+      unused(b, slant, c, raw + apothems);
       return judged;
     }
     if (options_.filter == RangeFilter::kTrack) {
@@ -796,6 +903,43 @@ class Localizer {
     horizontal_[slot] = horizontal;
     index_[slot] = b;
     return ReadingStatus::kUsed;
+  }
+
+  // previous_burst_echoes, without a position: a beacon's reading and its reading of the cycle
+  // before agree as the flights of one bounce of the burst before each (the slant plus the
+  // path the previous burst had gone before this one's sync), and not as direct ranges. Needs
+  // cycles whose lengths differ: a random wait after the last reply.
+  bool echo_of_previous_burst(BeaconState& s, T slant, T c) {
+    if (!options_.previous_burst_echoes || !has_previous_cycle_) return false;
+    const T dt = cycle_t_ - previous_cycle_t_;
+    const T since_echo = slant + c * dt;
+    bool echo = false;
+    if (s.echo_cycle + 1 == cycle_number_ && s.echo_cycle != 0) {
+      const T within = T(2) * options_.gate_late_sigmas * options_.sigma_range_m +
+                       (options_.max_speed_mps > T(0) ? options_.max_speed_mps : T(0)) * dt;
+      const T as_echo = since_echo - s.echo_since, as_direct = slant - s.echo_slant;
+      echo = as_echo <= within && -as_echo <= within && !(as_direct <= within && -as_direct <= within);
+    }
+    s.echo_cycle = cycle_number_;
+    s.echo_slant = slant;
+    s.echo_since = since_echo;
+    return echo;
+  }
+
+  // previous_burst_echoes: whether beacon b's slant is where a wall bounce of the previous
+  // burst arrives after this burst's sync, for a robot at `from` then (within `allowed`).
+  bool previous_echo(int b, T slant, T c, Vec2<T> from, T allowed) const {
+    if (!options_.previous_burst_echoes || !has_previous_cycle_ || !(cycle_t_ > previous_cycle_t_)) return false;
+    const T head_start = c * (cycle_t_ - previous_cycle_t_);  // the previous burst's path so far
+    const T apothems = ring_mean_apothem_ + receiver_apothem_;
+    const T dh = beacons_[b].dh_m;
+    bool match = false;
+    deployment_->for_each_bounce(b, from, [&](T unfolded) {
+      const T h = unfolded > apothems ? unfolded - apothems : T(0);
+      const T arrival = math::sqrt(h * h + dh * dh) - head_start;
+      match = match || (arrival - slant <= allowed && slant - arrival <= allowed);
+    });
+    return match;
   }
 
   // The weight (inverse variance) of a horizontal range b from a slant s, ratio = b / s: the
@@ -825,8 +969,12 @@ class Localizer {
 
   // Keeps a reading that goes into no fix (gated, off the track, untracked) for the check
   // that no reading is shorter than the fix allows.
-  void unused(Vec2<T> beacon, T range_m) {
-    if (unused_count_ < L::kMaxReadings) unused_[unused_count_++] = {beacon, range_m, T(0)};
+  void unused(int b, T slant, T c, T range_m) {
+    if (unused_count_ >= L::kMaxReadings) return;
+    unused_[unused_count_] = {deployment_->beacon(b).position_m, range_m, T(0)};
+    unused_beacon_[unused_count_] = b;
+    unused_slant_[unused_count_] = slant;
+    unused_speed_[unused_count_++] = c;
   }
 
   // Counts, for each beacon without a reading this cycle that surely hears p, one more silent
@@ -1280,6 +1428,8 @@ class Localizer {
   T last_t_ = T(0);
   T cycle_t_ = T(0);  // time of the cycle being solved
   bool has_cycle_ = false;        // a cycle since the start or reset()
+  T previous_cycle_t_ = T(0);     // the cycle before it, for previous_burst_echoes
+  bool has_previous_cycle_ = false;
   bool cycles_frequent_ = false;  // the cycle before came within filter_reset_s / 2
   T last_uncertainty_m_ = T(0);  // 3σ of the last fix
   int last_room_ = -1;
@@ -1291,6 +1441,9 @@ class Localizer {
   int contradicted_pair_[2] = {-1, -1};  // the two beacons that made it, lower index first
   int unused_count_ = 0;  // readings this cycle that went into no fix, and their ranges
   RangeObservation<T> unused_[L::kMaxReadings];
+  int unused_beacon_[L::kMaxReadings] = {};  // and their beacons, slants, speeds of sound
+  T unused_slant_[L::kMaxReadings] = {};
+  T unused_speed_[L::kMaxReadings] = {};
   int outvoted_cycles_ = 0;
   T cached_temperature_c_ = math::limits<T>::quiet_nan();
   T cached_speed_ = T(0);
