@@ -165,7 +165,8 @@ std::vector<FixRecord> replay(const geometry::PlanFile& plan, const std::vector<
     // Before this cycle, as the robot would have decided when to burst: whether a wall bounce
     // of the previous burst could still beat a beacon's direct path (the quiet cycle's rule).
     bool into_echoes = false;
-    if (state.last_t_s) {
+    // (10 µs of slack: a log's times are written to the microsecond.)
+    if (state.last_t_s && log[i].t_s - *state.last_t_s < min_cycle_s - 1e-5) {
       const double spacing = log[i].t_s - *state.last_t_s;
       const double temperature = readings.empty() ? room_temperature_c : readings.front().temperature_c;
       into_echoes = state.localizer->quiet_delay_s(spacing, min_cycle_s, temperature) > spacing + 1e-6;
