@@ -1289,6 +1289,13 @@ TEST(Deployment, ForEachBounceGivesTheImageSourcesOfTheWallsABeaconHears) {
   // A doorway where the far wall's bounce would be: no bounce there.
   ASSERT_TRUE(bench.deployment.add_opening({6, 1}, {6, 2}));
   EXPECT_EQ(bounces(bench.deployment, 0, {4, 2}), (std::vector<double>{std::hypot(4, 6)}));
+  // A closet against the top wall (another room's walls, y 3.2-4) across that bounce's legs:
+  // it is gone, and the closet's own wall mirrors the robot to (4, 4.4) instead.
+  const Vec2<double> closet[4] = {{1.5, 3.2}, {3.5, 3.2}, {3.5, 4}, {1.5, 4}};
+  ASSERT_TRUE(bench.deployment.add_room(closet, 4));
+  const auto behind = bounces(bench.deployment, 0, {4, 2});
+  ASSERT_EQ(behind.size(), 1u);
+  EXPECT_NEAR(behind[0], std::hypot(4, 4.4), 1e-12);
 }
 
 TEST(Localizer, TheQuietDelayLetsNoBounceBeatADirectPath) {
