@@ -121,6 +121,12 @@ bool VerifyOptions::IsValid(std::string* error) const {
   return true;
 }
 
+namespace {
+// How much later than a quiet robot's own verdict a burst must still be inside a bounce's
+// span to count as sent into it (verify's fixes may differ from the robot's by centimetres).
+constexpr double kQuietSlack_s = 3e-4;
+}  // namespace
+
 std::vector<FixRecord> replay(const geometry::PlanFile& plan, const std::vector<LogRow>& log,
                               const VerifyOptions& options) {
   auto deployment = std::make_unique<HostDeployment>();
@@ -164,12 +170,16 @@ std::vector<FixRecord> replay(const geometry::PlanFile& plan, const std::vector<
     HostFix& fix = *state.fix;
     // Before this cycle, as the robot would have decided when to burst: whether a wall bounce
     // of the previous burst could still beat a beacon's direct path (the quiet cycle's rule).
+    // (10 µs of slack: a log's times are written to the microsecond.) A quiet robot bursts
+    // right at the end of such a span; a replay whose fixes differ from the robot's (another
+    // filter, lagging a moving robot by centimetres) puts the end a little later, so a burst
+    // counts only if 300 µs (10 cm of flight) later it would still have been inside one.
     bool into_echoes = false;
-    // (10 µs of slack: a log's times are written to the microsecond.)
     if (state.last_t_s && log[i].t_s - *state.last_t_s < min_cycle_s - 1e-5) {
       const double spacing = log[i].t_s - *state.last_t_s;
       const double temperature = readings.empty() ? room_temperature_c : readings.front().temperature_c;
-      into_echoes = state.localizer->quiet_delay_s(spacing, min_cycle_s, temperature) > spacing + 1e-6;
+      auto inside = [&](double at) { return state.localizer->quiet_delay_s(at, min_cycle_s, temperature) > at + 1e-6; };
+      into_echoes = inside(spacing) && inside(spacing + kQuietSlack_s);
     }
     state.last_t_s = log[i].t_s;
     state.localizer->update(core::Cycle<double>{log[i].t_s, readings.data(), static_cast<int>(readings.size())}, &fix);

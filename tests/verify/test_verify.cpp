@@ -285,6 +285,12 @@ TEST_F(Verify, BurstsIntoThePreviousBurstsEchoesAreWarnedOf) {
     } else {
       EXPECT_LT(into, 0.01) << cycle;
       EXPECT_EQ(r.err.find("Warning"), std::string::npos) << r.err;
+      // Replayed through a range filter the robot did not run, its fixes lag a little: still
+      // no warning.
+      r = run_sappo({"verify", plan(), "--log", path(name + ".csv"), "--json", "--filter", "ma", "-o",
+                     path(name + "-ma")});
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      EXPECT_FALSE(json::parse(r.out)["echo_overlap"].get<bool>()) << cycle;
       if (std::string(cycle) == "echo") EXPECT_NEAR(j["median_cycle_ms"].get<double>(), 30.0, 1e-3);
       else EXPECT_LT(j["median_cycle_ms"].get<double>(), 28.0);
     }
