@@ -73,7 +73,7 @@ struct Verification {
   // Bursts that came while a wall bounce of the one before could still reach a beacon ahead
   // of its direct path (FixRecord::into_echoes): under the seed's confirmation cycle an echo
   // then may be timed for a range (seed §11.1.2). More than 5 % of the cycles: echo_overlap()
-  // (the plain confirmation cycle sends 46-99 % so; a quiet robot's log, replayed with another
+  // (the plain confirmation cycle sends 45-99 % so; a quiet robot's log, replayed with another
   // filter than the robot's, up to 1.3 %).
   std::size_t bursts_into_echoes = 0;
   double into_echoes_share() const { return cycles ? static_cast<double>(bursts_into_echoes) / static_cast<double>(cycles) : 0.0; }
