@@ -438,16 +438,13 @@ class Localizer {
     if (!(ready_s < latest_s)) return ready_s;
     if (!has_last_ || !has_cycle_ || !(cycle_t_ - last_t_ <= options_.fix_expiry_s)) return latest_s;
     const T c = speed_of_sound_at(temperature_c);
-    const T speed = options_.max_speed_mps > T(0) ? options_.max_speed_mps : T(0);
-    const T margin = options_.gate_margin_m + last_uncertainty_m_ + speed * (cycle_t_ - last_t_ + latest_s);
-    const T apothems = ring_mean_apothem_ + receiver_apothem_;
+    const T margin = options_.gate_margin_m + last_uncertainty_m_ + top_speed() * (cycle_t_ - last_t_ + latest_s);
     const T before = has_previous_cycle_ ? cycle_t_ - previous_cycle_t_ : T(-1);
     bool hears[L::kMaxBeacons] = {};
     T direct[L::kMaxBeacons] = {};  // slant flight, s
     for (int b = 0; b < deployment_->beacon_count(); ++b) {
       hears[b] = deployment_->hears(b, last_position_, options_.hearing_slack);
-      const T d = norm(last_position_ - deployment_->beacon(b).position_m) - apothems;
-      direct[b] = math::sqrt((d > T(0) ? d * d : T(0)) + beacons_[b].dh_m * beacons_[b].dh_m) / c;
+      direct[b] = slant_from_centres(b, norm(last_position_ - deployment_->beacon(b).position_m)) / c;
     }
     // A bounce of flight f of a burst `since` before the last one reaches beacon b between
     // the next sync and its direct path when the next burst goes in [f − since − direct − m,
@@ -457,10 +454,8 @@ class Localizer {
       bool moved = false;
       for (int b = 0; b < deployment_->beacon_count(); ++b) {
         if (!hears[b]) continue;
-        const T dh = beacons_[b].dh_m;
         deployment_->for_each_bounce(b, last_position_, [&](T unfolded) {
-          const T h = unfolded > apothems ? unfolded - apothems : T(0);
-          const T flight = math::sqrt(h * h + dh * dh) / c;
+          const T flight = slant_from_centres(b, unfolded) / c;
           for (int k = 0; k < 2; ++k) {
             const T since = k == 0 ? T(0) : before;
             if (since < T(0)) continue;
@@ -552,11 +547,11 @@ class Localizer {
     // (Unless bursts come sooner than their echoes die out and it is where a wall bounce of
     // the previous burst, from the fix, arrives: previous_burst_echoes.)
     for (int k = 0; k < unused_count_ && fix->usable(); ++k) {
-      if (unused_[k].range_m + options_.gate_margin_m < norm(fix->position - unused_[k].beacon)) {
-        const T speed = options_.max_speed_mps > T(0) ? options_.max_speed_mps : T(0);
-        const T within = speed * (cycle_t_ - previous_cycle_t_) + options_.gate_margin_m +
+      const Unused& u = unused_[k];
+      if (u.range_m + options_.gate_margin_m < norm(fix->position - deployment_->beacon(u.beacon).position_m)) {
+        const T within = top_speed() * (cycle_t_ - previous_cycle_t_) + options_.gate_margin_m +
                          T(3) * math::sqrt(fix->covariance.trace() > T(0) ? fix->covariance.trace() : T(0));
-        if (!previous_echo(unused_beacon_[k], unused_slant_[k], unused_speed_[k], fix->position, within)) {
+        if (!previous_echo(u.beacon, u.slant_m, u.speed_mps, fix->position, within)) {
           fix->status = FixStatus::kContradicted;
         }
       }
@@ -815,8 +810,7 @@ class Localizer {
       t0 = s.raw_t[k] < t0 ? s.raw_t[k] : t0;
       t1 = s.raw_t[k] > t1 ? s.raw_t[k] : t1;
     }
-    const T speed = options_.max_speed_mps > T(0) ? options_.max_speed_mps : T(0);
-    return hi - lo <= options_.track_agree_sigmas * options_.sigma_range_m + speed * (t1 - t0);
+    return hi - lo <= options_.track_agree_sigmas * options_.sigma_range_m + top_speed() * (t1 - t0);
   }
 
   static T median3(const T v[3]) {
@@ -864,10 +858,12 @@ class Localizer {
       const T lo = horizontal + apothems - allowed;
       if (predicted2 > hi * hi || (lo > T(0) && predicted2 < lo * lo)) {
         const bool short_reading = predicted2 > hi * hi;
-        // The last fix stands for where the robot was at the previous burst too.
-        const T then = previous_cycle_t_ > last_t_ ? previous_cycle_t_ - last_t_ : last_t_ - previous_cycle_t_;
-        const T within = options_.max_speed_mps * then + options_.gate_margin_m + last_uncertainty_m_;
-        if (short_reading && previous_echo(b, slant, c, last_position_, within)) return ReadingStatus::kEcho;
+        if (short_reading) {
+          // The last fix stands for where the robot was at the previous burst too.
+          const T then = previous_cycle_t_ > last_t_ ? previous_cycle_t_ - last_t_ : last_t_ - previous_cycle_t_;
+          const T within = options_.max_speed_mps * then + options_.gate_margin_m + last_uncertainty_m_;
+          if (previous_echo(b, slant, c, last_position_, within)) return ReadingStatus::kEcho;
+        }
         short_gated_ += short_reading;
         unused(b, slant, c, horizontal + apothems);
         return ReadingStatus::kGated;
@@ -916,7 +912,7 @@ class Localizer {
     bool echo = false;
     if (s.echo_cycle + 1 == cycle_number_ && s.echo_cycle != 0) {
       const T within = T(2) * options_.gate_late_sigmas * options_.sigma_range_m +
-                       (options_.max_speed_mps > T(0) ? options_.max_speed_mps : T(0)) * dt;
+                       top_speed() * dt;
       const T as_echo = since_echo - s.echo_since, as_direct = slant - s.echo_slant;
       echo = as_echo <= within && -as_echo <= within && !(as_direct <= within && -as_direct <= within);
     }
@@ -926,17 +922,26 @@ class Localizer {
     return echo;
   }
 
+  // The robot's top speed for the echo checks and the quiet cycle (a negative max_speed_mps,
+  // no gating, counts as standing still).
+  T top_speed() const { return options_.max_speed_mps > T(0) ? options_.max_speed_mps : T(0); }
+
+  // The slant between the transducers of beacon b and a robot `centre_m` away, centre to
+  // centre on the floor (a direct path, or a bounce unfolded): the core's model of a flight.
+  T slant_from_centres(int b, T centre_m) const {
+    const T h = centre_m - ring_mean_apothem_ - receiver_apothem_;
+    const T dh = beacons_[b].dh_m;
+    return math::sqrt((h > T(0) ? h * h : T(0)) + dh * dh);
+  }
+
   // previous_burst_echoes: whether beacon b's slant is where a wall bounce of the previous
   // burst arrives after this burst's sync, for a robot at `from` then (within `allowed`).
   bool previous_echo(int b, T slant, T c, Vec2<T> from, T allowed) const {
     if (!options_.previous_burst_echoes || !has_previous_cycle_ || !(cycle_t_ > previous_cycle_t_)) return false;
     const T head_start = c * (cycle_t_ - previous_cycle_t_);  // the previous burst's path so far
-    const T apothems = ring_mean_apothem_ + receiver_apothem_;
-    const T dh = beacons_[b].dh_m;
     bool match = false;
     deployment_->for_each_bounce(b, from, [&](T unfolded) {
-      const T h = unfolded > apothems ? unfolded - apothems : T(0);
-      const T arrival = math::sqrt(h * h + dh * dh) - head_start;
+      const T arrival = slant_from_centres(b, unfolded) - head_start;
       match = match || (arrival - slant <= allowed && slant - arrival <= allowed);
     });
     return match;
@@ -970,11 +975,7 @@ class Localizer {
   // Keeps a reading that goes into no fix (gated, off the track, untracked) for the check
   // that no reading is shorter than the fix allows.
   void unused(int b, T slant, T c, T range_m) {
-    if (unused_count_ >= L::kMaxReadings) return;
-    unused_[unused_count_] = {deployment_->beacon(b).position_m, range_m, T(0)};
-    unused_beacon_[unused_count_] = b;
-    unused_slant_[unused_count_] = slant;
-    unused_speed_[unused_count_++] = c;
+    if (unused_count_ < L::kMaxReadings) unused_[unused_count_++] = {b, range_m, slant, c};
   }
 
   // Counts, for each beacon without a reading this cycle that surely hears p, one more silent
@@ -1440,10 +1441,13 @@ class Localizer {
   T contradicted_t_ = T(0);
   int contradicted_pair_[2] = {-1, -1};  // the two beacons that made it, lower index first
   int unused_count_ = 0;  // readings this cycle that went into no fix, and their ranges
-  RangeObservation<T> unused_[L::kMaxReadings];
-  int unused_beacon_[L::kMaxReadings] = {};  // and their beacons, slants, speeds of sound
-  T unused_slant_[L::kMaxReadings] = {};
-  T unused_speed_[L::kMaxReadings] = {};
+  struct Unused {
+    int beacon = 0;
+    T range_m = T(0);    // centre to centre
+    T slant_m = T(0);    // as measured, for previous_burst_echoes
+    T speed_mps = T(0);  // the speed of sound it was measured at
+  };
+  Unused unused_[L::kMaxReadings];
   int outvoted_cycles_ = 0;
   T cached_temperature_c_ = math::limits<T>::quiet_nan();
   T cached_speed_ = T(0);
