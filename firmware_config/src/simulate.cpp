@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <optional>
 #include <random>
@@ -300,14 +301,35 @@ Walkable walkable(const coverage::Scene& scene, double cell) {
 
 }  // namespace
 
-std::optional<std::size_t> first_off_floor(const coverage::Scene& scene, const std::vector<PathPoint>& path) {
+std::optional<OffFloor> first_off_floor(const coverage::Scene& scene, const std::vector<PathPoint>& path) {
   const auto doorways = passages(scene.plan());  // once, not per point
+  struct Footprint {
+    geometry::Region region;
+    std::string name;
+  };
+  std::vector<Footprint> furniture;
+  for (const auto& room : scene.plan().rooms) {
+    for (std::size_t k = 0; k < room.obstacles.size(); ++k) {
+      const auto& o = room.obstacles[k];
+      furniture.push_back({geometry::Region::from_ring(o.polygon),
+                           "obstacle " + (o.name.empty() ? "#" + std::to_string(k + 1) : "'" + o.name + "'") +
+                               " of room '" + room.id + "'"});
+    }
+  }
+  auto at = [](const Vec2& p) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "(%.3f, %.3f)", p.x, p.y);
+    return std::string(buf);
+  };
   for (std::size_t i = 0; i < path.size(); ++i) {
     const Vec2 p{path[i].x, path[i].y};
     bool on = false;
     for (std::size_t r = 0; r < scene.room_count() && !on; ++r) on = scene.room_region(r).contains(p);
     for (std::size_t k = 0; k < doorways.size() && !on; ++k) on = doorways[k].floor.contains(p);
-    if (!on) return i;
+    if (!on) return OffFloor{i, at(p) + " is outside every room and open doorway"};
+    for (const auto& f : furniture) {
+      if (f.region.contains(p)) return OffFloor{i, at(p) + " is inside " + f.name + ": no robot can be there"};
+    }
   }
   return std::nullopt;
 }

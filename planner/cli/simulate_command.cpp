@@ -136,12 +136,10 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
     } else {
       auto loaded = firmware_config::load_path(args->path);
       if (!loaded.ok()) throw UsageError(loaded.error->str());
-      // A robot is somewhere in the house: a point outside every room and doorway is a mistake.
-      if (const auto i = firmware_config::first_off_floor(scene, *loaded.value)) {
-        const auto& p = (*loaded.value)[*i];
-        char buf[128];
-        std::snprintf(buf, sizeof buf, "(%.3f, %.3f) is outside every room and open doorway", p.x, p.y);
-        throw UsageError(args->path + ": line " + std::to_string(*i + 2) + ": " + buf);
+      // A robot is on the floor of the house: a point outside every room and doorway, or in
+      // a piece of furniture, is a mistake.
+      if (const auto off = firmware_config::first_off_floor(scene, *loaded.value)) {
+        throw UsageError(args->path + ": line " + std::to_string(off->index + 2) + ": " + off->why);
       }
       trajectory.path = std::move(*loaded.value);
     }

@@ -248,7 +248,7 @@ TEST_F(Verify, AWalksTruthThroughADoorwayIsAPathSimulateAccepts) {
   }
   EXPECT_GT(in_doorway, 0);
   const auto off = firmware_config::first_off_floor(scene, *truth.value);
-  EXPECT_FALSE(off.has_value()) << "row " << (off ? *off + 2 : 0);
+  EXPECT_FALSE(off.has_value()) << (off ? off->why : "");
   r = run_sappo({"simulate", plan(), "--path", path("door.truth.csv"), "-o", path("door-again.csv"), "--quiet"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   // A point in the wall beside the door is still refused.
@@ -257,6 +257,14 @@ TEST_F(Verify, AWalksTruthThroughADoorwayIsAPathSimulateAccepts) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("line 2: (7.550, 1.000) is outside every room and open doorway"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(path("in-wall-log.csv")));
+  // So is one on the sofa (furniture lower than the emitter blocks no signal, but no robot
+  // stands inside it), on the line where it comes.
+  write_file(path("on-sofa.csv"), "t_s,x,y,heading_deg\n0,2.0,2.0,0\n1,2.0,1.0,0\n");
+  r = run_sappo({"simulate", plan(), "--path", path("on-sofa.csv"), "-o", path("on-sofa-log.csv")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("on-sofa.csv: line 3: (2.000, 1.000) is inside obstacle 'sofa' of room 'living': no robot can be there"),
+            std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(path("on-sofa-log.csv")));
 }
 
 TEST_F(Verify, BurstsIntoThePreviousBurstsEchoesAreWarnedOf) {

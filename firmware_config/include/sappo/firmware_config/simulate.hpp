@@ -73,9 +73,14 @@ struct Simulation {
 Simulation simulate(const coverage::Scene& scene, const geometry::PlanFile& plan,
                     const Trajectory& trajectory, const SimulationOptions& options);
 
-// The first of the path's points where no robot can be, if any: a robot is inside a room, or
-// in an open doorway's passage through a thick wall (a path through a door crosses it).
-std::optional<std::size_t> first_off_floor(const coverage::Scene& scene, const std::vector<PathPoint>& path);
+// The first of the path's points where no robot can be, if any, and why: a robot is inside a
+// room, or in an open doorway's passage through a thick wall (a path through a door crosses
+// it), and never inside a piece of furniture or a pillar (an obstacle's footprint).
+struct OffFloor {
+  std::size_t index = 0;  // into the path
+  std::string why;        // "(x, y) is ...", for a message that names the file and line
+};
+std::optional<OffFloor> first_off_floor(const coverage::Scene& scene, const std::vector<PathPoint>& path);
 
 // Generated trajectories over a house. `grid_stations`: one station at the centre of every
 // navigable cell of a `spacing` grid, heading random. `random_walk`: from a random navigable
