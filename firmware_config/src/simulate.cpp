@@ -150,7 +150,11 @@ Simulation simulate(const coverage::Scene& scene, const geometry::PlanFile& plan
   // The core's own view of the hardware, so that a noiseless log matches its model exactly.
   auto deployment = std::make_unique<HostDeployment>();
   if (auto error = build_deployment(plan, deployment.get())) throw std::runtime_error(error->str());
-  const double apothems = deployment->ring.mean_apothem() + deployment->receivers.apothem();
+  // A bounce's unfolded path less the apothems as the core takes them for one (its direction
+  // at the beacon unknown: the receiver's whole apothem).
+  const double ring_apothem = deployment->ring.mean_projected_apothem();
+  const double apothems = ring_apothem + deployment->receivers.apothem();
+  const double arc_margin = localizer_options(plan).arc_margin_rad;
   std::vector<BeaconModel> beacons;
   for (std::size_t i = 0; i < plan.beacons.size(); ++i) {
     const auto& b = plan.beacons[i];
@@ -191,7 +195,10 @@ Simulation simulate(const coverage::Scene& scene, const geometry::PlanFile& plan
                                           m.site.position_m, m.site.z_m, m.site.yaw_rad,
                                           m.site.arc_rad, m.site.transducers);
         } else {
-          slant = std::hypot(std::max(geometry::distance(p, b.position()) - apothems, 0.0), dz);
+          // The core's own model: both apothems projected on the line between the centres.
+          const double floor_m = deployment->model_floor_distance_m(static_cast<int>(i), core::Vec2<double>{p.x, p.y},
+                                                                    ring_apothem, arc_margin);
+          slant = std::hypot(std::max(floor_m, 0.0), dz);
         }
       }
       std::vector<double> bounces;

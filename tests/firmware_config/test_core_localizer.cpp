@@ -41,13 +41,13 @@ struct Bench {
     b.room = room;
     ASSERT_TRUE(deployment.add_beacon(b));
   }
-  // The flight the model assumes (aligned path): centre distance less both apothems, lifted
-  // to the slant, at the speed of sound, plus the latency. `emitter_apothem` < 0: the mean.
+  // The flight the model assumes: centre distance less both apothems projected on the line
+  // between the centres, lifted to the slant, at the speed of sound, plus the latency.
+  // `emitter_apothem` < 0: the ring's mean projection (the heading unknown).
   double tof_us(int beacon, double x, double y, double emitter_apothem = -1.0) const {
     const BeaconSite<T>& b = deployment.beacon(beacon);
-    const double d = std::hypot(x - double(b.position_m.x), y - double(b.position_m.y));
-    const double a_r = emitter_apothem >= 0 ? emitter_apothem : double(deployment.ring.mean_apothem());
-    const double h = d - a_r - double(deployment.receivers.apothem());
+    const double a_r = emitter_apothem >= 0 ? emitter_apothem : double(deployment.ring.mean_projected_apothem());
+    const double h = double(deployment.model_floor_distance_m(beacon, {T(x), T(y)}, T(a_r), LocalizerOptions<T>().arc_margin_rad));
     const double dh = double(b.z_m) - double(deployment.emitter_z_m);
     return flight_from_horizontal_us(h, dh, double(b.latency_us), speed_of_sound(temperature_c));
   }
@@ -133,7 +133,7 @@ Bounds bounds(const Bench<double>& s, const std::vector<int>& set, Vec2<double> 
     spec.xx += d.x * d.x / (slant * slant);
     spec.xy += d.x * d.y / (slant * slant);
     spec.yy += d.y * d.y / (slant * slant);
-    const double h = dist - s.deployment.ring.mean_apothem() - s.deployment.receivers.apothem();
+    const double h = dist - s.deployment.ring.mean_projected_apothem() - s.deployment.receivers.apothem();
     const double k = h / std::hypot(h, dh) / dist;
     exact.xx += k * k * d.x * d.x;
     exact.xy += k * k * d.x * d.y;
@@ -285,7 +285,11 @@ TEST(Localizer, CollinearBeaconsTakeTheirMirrorChoiceFromTheArcs) {
   EXPECT_NEAR(fix.position.x, 3.0, 1e-6);
   EXPECT_NEAR(fix.position.y, 2.0, 1e-6);
   ASSERT_TRUE(fix.has_alternative);
-  EXPECT_NEAR(fix.alternative.y, -2.0, 1e-6);
+  // The alternative is where a robot would time the same flights: behind the beacons' line,
+  // where they face away and their apothems project as at the edge of their reach (the arc
+  // margin), about a centimetre short of the plain mirror at y = -2.
+  EXPECT_NEAR(fix.alternative.y, -2.0, 0.02);
+  EXPECT_GT(fix.alternative.y, -2.0);
 }
 
 TEST(Localizer, AGatedOutlierDoesNotMoveTheFix) {
@@ -801,6 +805,35 @@ TEST(Localizer, AFreshTrackCountsForLessBesideSettledOnesInTheMotionFilter) {
   EXPECT_LT(worst[0], 0.005);
 }
 
+TEST(MotionFilter, AClippedLateRangeBeyondTwoSigmaTellsTheCovarianceLess) {
+  // σ 1 cm along the beacon's direction, a range of σ 1 cm: the innovation's σ is √2 cm.
+  const Vec2<double> beacon{0.0, 2.0};
+  const double variance = 1e-4, s = 2e-4;
+  auto along = [&](const MotionFilter<double>& f) {  // HPHᵀ after the update, from a probe
+    const double probe = 0.01;
+    const double x = f.position().x - beacon.x;
+    const double z = f.normalized_innovation(beacon, x + probe, variance);
+    return probe * probe / (z * z) - variance;
+  };
+  double moved[3], after[3];
+  const double sigmas[3] = {0.5, 1.5, 4.0};  // as it is; clipped to 1σ; clipped from 4σ
+  for (int i = 0; i < 3; ++i) {
+    MotionFilter<double> f;
+    f.start({5.0, 2.0}, {1e-4, 0.0, 1e-4}, 0.0);
+    ASSERT_TRUE(f.update_range(beacon, 5.0 + sigmas[i] * std::sqrt(s), variance, 6.0, 1.0));
+    moved[i] = f.position().x - 5.0;
+    after[i] = along(f);
+  }
+  // Kalman: the state moves half the (clipped) innovation, the variance halves.
+  EXPECT_NEAR(moved[0], 0.5 * 0.5 * std::sqrt(s), 1e-12);
+  EXPECT_NEAR(moved[1], 0.5 * std::sqrt(s), 1e-12);
+  EXPECT_NEAR(moved[2], moved[1], 1e-12);
+  EXPECT_NEAR(after[0], 0.5e-4, 1e-10);
+  EXPECT_NEAR(after[1], 0.5e-4, 1e-10);  // within 2σ: noise, as Gaussian
+  // From 4σ the range counts as one of twice the innovation's variance: 1e-4 − 1e-8/4e-4.
+  EXPECT_NEAR(after[2], 0.75e-4, 1e-10);
+}
+
 TEST(MotionFilter, WidensAlongABeaconJustEnoughForAShortRange) {
   MotionFilter<double> f;
   f.start({5.0, 2.0}, {1e-4, 0.0, 1e-4}, 0.0);
@@ -1127,7 +1160,9 @@ TEST(Localizer, TwoSetsOfEchoesThatExplainTheReadingsEquallyAreAmbiguous) {
   // Both places on offer.
   const bool p_first = std::abs(fix.position.x - 7.0) < 1e-6;
   EXPECT_NEAR(fix.position.x, p_first ? 7.0 : 3.0, 1e-6);
-  EXPECT_NEAR(fix.alternative.x, p_first ? 3.0 : 7.0, 1e-6);
+  // The rival layout comes from the other pair, whose apothems nothing projected (no fix to
+  // project them from, and it is not refined as the fix is): exact to a few millimetres.
+  EXPECT_NEAR(fix.alternative.x, p_first ? 3.0 : 7.0, 5e-3);
   // A recent last fix at P settles it.
   Localizer<double> tracked(s.deployment, at_once<double>());
   ASSERT_TRUE(run(tracked, s.readings({0, 1}, 7.0, 2.25), 0.0).usable());
@@ -1136,20 +1171,20 @@ TEST(Localizer, TwoSetsOfEchoesThatExplainTheReadingsEquallyAreAmbiguous) {
   EXPECT_NEAR(decided.position.x, 7.0, 1e-6);
 }
 
-TEST(Localizer, KnownHeadingUsesEachEmittersModifiedApothem) {
+TEST(Localizer, KnownHeadingProjectsTheNearestEmitter) {
   auto s = seed_room<double>();
   s.deployment.ring = RingGeometry<double>{12, 0.045, 0.04};  // halves 4 cm apart
   const Vec2<double> p{3.0, 2.0};
-  const double heading = 30 * kDeg;
+  const double heading = 40 * kDeg;  // no emitter faces a beacon squarely
   std::vector<Reading<double>> r;
   for (int b : {0, 1, 2, 3}) {
     const Vec2<double> d = s.deployment.beacon(b).position_m - p;
-    const int k = s.deployment.ring.facing_emitter(std::atan2(d.y, d.x) - heading);
-    r.push_back({b, s.tof_us(b, p.x, p.y, s.deployment.ring.modified_apothem(k)), 20.0});
+    // The emitter whose offset reaches farthest towards the beacon, as far as it does.
+    r.push_back({b, s.tof_us(b, p.x, p.y, s.deployment.ring.projected_apothem(std::atan2(d.y, d.x) - heading)), 20.0});
   }
   Localizer<double> loc(s.deployment, at_once<double>());
   Fix<double> blind, told;
-  loc.update(Cycle<double>{0.0, r.data(), 4}, &blind);  // heading unknown: the mean apothem
+  loc.update(Cycle<double>{0.0, r.data(), 4}, &blind);  // heading unknown: the mean projection
   EXPECT_GT(norm(blind.position - p), 1e-4);
   loc.reset();
   loc.update(Cycle<double>{0.0, r.data(), 4, true, heading}, &told);

@@ -166,6 +166,65 @@ TEST(Apothem, ShortestFlightPicksTheNearestPairAndMatchesTheErrorModel) {
   EXPECT_NEAR(b, flight, 1e-12);
 }
 
+TEST(Apothem, ProjectedApothemsFollowTheFlightAtAnyHeadingAndBearing) {
+  // The seed's ring (12 sides of 45 mm) and a 90° beacon of four receivers, 1.5 to 8 m apart
+  // at bearings over the arc and 10° past it, the robot's heading unknown: the core's model
+  // (centre distance less both apothems as projected, Deployment::model_floor_distance_m)
+  // against the real flight (shortest_flight_m), averaged over the headings. The plain sum of
+  // the apothems misses it by up to 3.4 mm between two receivers, and by 1 mm even where a
+  // receiver faces the robot squarely; the projections leave a few tenths of a millimetre.
+  Deployment<double> d;
+  BeaconSite<double> b;
+  b.id = 1;
+  b.position_m = {0.0, 0.0};
+  b.yaw_rad = 0.0;
+  const char* why = nullptr;
+  ASSERT_TRUE(d.add_beacon(b, &why)) << why;
+  const double dh = b.z_m - d.emitter_z_m;
+  const double ring = d.ring.mean_projected_apothem();
+  EXPECT_NEAR(ring, d.ring.apothem() * std::sin(kPi<double> / 12) / (kPi<double> / 12), 1e-15);
+  EXPECT_NEAR(d.ring.apothem() - ring, 0.00096, 0.00001);  // 0.96 mm
+  double worst_plain = 0, worst_projected = 0, worst_beyond = 0;
+  for (double r : {1.5, 4.0, 8.0}) {
+    for (double bearing = -55.0; bearing <= 55.0; bearing += 2.5) {
+      const Vec2<double> p = r * unit_vector(bearing * kDeg);
+      double flight = 0;
+      const int headings = 720;
+      for (int k = 0; k < headings; ++k) {
+        double floor = 0;  // the flight's part on the floor (eq. 14)
+        ASSERT_TRUE(project_to_floor(shortest_flight_m(d.ring, p, 2 * kPi<double> * k / headings, d.emitter_z_m,
+                                                       d.receivers, b.position_m, b.z_m, b.yaw_rad, b.arc_rad,
+                                                       b.transducers),
+                                     dh, &floor));
+        flight += floor / headings;
+      }
+      const double plain = std::abs(r - d.ring.apothem() - d.receivers.apothem() - flight);
+      const double projected = std::abs(d.model_floor_distance_m(0, p, ring, 10 * kDeg) - flight);
+      if (std::abs(bearing) <= 45.0) {
+        worst_plain = std::max(worst_plain, plain);
+        worst_projected = std::max(worst_projected, projected);
+      } else {
+        worst_beyond = std::max(worst_beyond, projected);
+      }
+    }
+  }
+  // Measured: plain 3.4 mm; projected 0.24 mm at 1.5 m, 0.08 mm at 4 m; 0.66 mm past the arc.
+  EXPECT_GT(worst_plain, 0.003);
+  EXPECT_LT(worst_projected, 0.0003);
+  EXPECT_LT(worst_beyond, 0.001);
+  // A receiver that faces the robot squarely projects its whole apothem; one 11.25° off (between
+  // two receivers) a·cos 11.25°; beyond the arc the deviation stops at half a receiver plus
+  // the margin.
+  const ReceiverArray<double>& a = d.receivers;
+  EXPECT_NEAR(a.projected_apothem(0.0, kPi<double> / 2, 4, 11.25 * kDeg, 0.1745), a.apothem(), 1e-15);
+  EXPECT_NEAR(a.projected_apothem(0.0, kPi<double> / 2, 4, 0.0, 0.1745), a.apothem() * std::cos(11.25 * kDeg), 1e-15);
+  EXPECT_NEAR(a.projected_apothem(0.0, kPi<double> / 2, 4, 170 * kDeg, 10 * kDeg), a.apothem() * std::cos(21.25 * kDeg),
+              1e-15);
+  // With the heading known: the emitter that reaches farthest towards the beacon.
+  EXPECT_NEAR(d.ring.projected_apothem(15 * kDeg), d.ring.apothem(), 1e-15);  // emitter 0 faces 15°
+  EXPECT_NEAR(d.ring.projected_apothem(0.0), d.ring.apothem() * std::cos(15 * kDeg), 1e-15);
+}
+
 // ---- circles ------------------------------------------------------------------------------------
 
 TEST(Circles, TwoRootsLeftThenRight) {
@@ -200,6 +259,18 @@ TEST(Circles, TangentApartNestedConcentric) {
   EXPECT_NEAR(ci.roots[0].x, -3.5, 1e-12);
   ci = intersect_circles(Vec2<double>{2, 2}, 3.0, Vec2<double>{2, 2}, 3.0);
   EXPECT_EQ(ci.kind, CircleCase::kConcentric);
+}
+
+TEST(Circles, FloatTangentCirclesTouchBetweenTheCentres) {
+  // Two beacons 4.743 m apart and a robot midway on their line: in float the distance's root
+  // rounds to the sum of the ranges while its square exceeds the sum's. That is a touch (or a
+  // gap of nothing), midway, and never "nested" with the first centre for its root.
+  const Vec2<float> c1{4.0f, 6.5f}, c2{8.5f, 5.0f};
+  const float r = 2.371708f;
+  const auto ci = intersect_circles(c1, r, c2, r);
+  ASSERT_NE(ci.kind, CircleCase::kNested);
+  EXPECT_NEAR(ci.roots[0].x, 6.25f, 1e-4f);
+  EXPECT_NEAR(ci.roots[0].y, 5.75f, 1e-4f);
 }
 
 TEST(Circles, FloatKeepsMillimetresFarFromTheOrigin) {

@@ -14,10 +14,12 @@ using sappo::core::Vec2;
 sappo_deployment::Deployment<Real> the_deployment;
 volatile Real sink;  // keeps the results alive without I/O
 
-// The flight the core's model assumes for a robot at p (centre distance less both apothems).
-Real flight_us(const sappo::core::BeaconSite<Real>& b, Vec2<Real> p) {
-  const Real d = sappo::core::norm(p - b.position_m) - the_deployment.ring.mean_apothem() -
-                 the_deployment.receivers.apothem();
+// The flight the core's model assumes for a robot at p (centre distance less both apothems,
+// projected on the line between the centres).
+Real flight_us(int beacon, Vec2<Real> p, Real ring_apothem) {
+  const sappo::core::BeaconSite<Real>& b = the_deployment.beacon(beacon);
+  const Real d = the_deployment.model_floor_distance_m(beacon, p, ring_apothem,
+                                                       sappo_deployment::options<Real>().arc_margin_rad);
   return sappo::core::flight_from_horizontal_us(d, b.z_m - the_deployment.emitter_z_m, b.latency_us,
                                                 sappo::core::speed_of_sound(Real(20)));
 }
@@ -28,6 +30,7 @@ int main() {
   const char* error = nullptr;
   if (!sappo_deployment::load(&the_deployment, &error)) return 1;
   sappo_deployment::Localizer<Real> localizer(the_deployment, sappo_deployment::options<Real>());
+  const Real ring_apothem = the_deployment.ring.mean_projected_apothem();
   int good = 0;
   for (int r = 0; r < the_deployment.room_count(); ++r) {
     // Points of a 0.5 m grid over the room where the robot fits and two or more beacons hear
@@ -48,7 +51,7 @@ int main() {
         sappo::core::Reading<Real> readings[SAPPO_DEPLOYMENT_BEACONS];
         int count = 0;
         for (int b = 0; b < the_deployment.beacon_count(); ++b) {
-          if (the_deployment.hears(b, p)) readings[count++] = {b, flight_us(the_deployment.beacon(b), p), Real(20)};
+          if (the_deployment.hears(b, p)) readings[count++] = {b, flight_us(b, p, ring_apothem), Real(20)};
         }
         if (count < 2) continue;
         localizer.reset();

@@ -87,6 +87,35 @@ struct RingGeometry {
     return sum / T(sides);
   }
 
+  // The ring's part of the centre distance along a flight that leaves towards `bearing_rad`
+  // (robot frame): the largest projection of an emitter's offset on that direction, the
+  // nearest emitter's. The apothem itself only when that emitter faces the beacon squarely;
+  // up to a(1 − cos(180°/n)) less when the beacon lies between two normals (seed figs. 40-44).
+  T projected_apothem(T bearing_rad) const {
+    if (sides < 3) return T(0);
+    const Vec2<T> u{math::cos(bearing_rad), math::sin(bearing_rad)};
+    T best = dot(emitter_offset(0), u);
+    for (int k = 1; k < sides; ++k) {
+      const T p = dot(emitter_offset(k), u);
+      if (p > best) best = p;
+    }
+    return best;
+  }
+
+  // projected_apothem() averaged over every direction: what the ring adds on average when the
+  // robot's heading is unknown. a·sin(π/n)/(π/n) without a gap (0.97 mm short of the apothem
+  // for 12 sides of 45 mm); with a gap, the mean over `samples` directions.
+  T mean_projected_apothem(int samples = 720) const {
+    if (sides < 3) return T(0);
+    if (gap_m == T(0)) {
+      const T half = kPi<T> / T(sides);
+      return apothem() * math::sin(half) / half;
+    }
+    T sum = T(0);
+    for (int i = 0; i < samples; ++i) sum += projected_apothem((T(i) + T(0.5)) * T(2) * kPi<T> / T(samples));
+    return sum / T(samples);
+  }
+
   // The emitter whose normal is closest to a direction given in the robot frame (radians).
   int facing_emitter(T bearing_rad) const {
     const int n = emitter_count();
@@ -113,6 +142,25 @@ struct ReceiverArray {
     return why == nullptr;
   }
   T apothem() const { return polygon_apothem(faces_per_turn, side_m); }
+
+  // The array's part of the centre distance along a flight from a robot at `bearing_rad`
+  // (floor plan frame) from a beacon whose `transducers` receivers spread evenly over
+  // yaw_rad ± arc_rad/2: the apothem projected on the line to the robot, a·cos δ with δ the
+  // deviation of the nearest receiver's normal from it (at most half a receiver's angle inside
+  // the arc). Beyond the arc δ grows; it is taken as at most `most_rad` more than that half,
+  // where the beacon stops hearing (the localizer's arc margin).
+  T projected_apothem(T yaw_rad, T arc_rad, int transducers, T bearing_rad, T most_rad) const {
+    const int n = transducers > 0 ? transducers : 1;
+    const T step = arc_rad / T(n);
+    T rel = bearing_rad - yaw_rad;
+    rel -= T(2) * kPi<T> * math::floor(rel / (T(2) * kPi<T>) + T(0.5));  // (−π, π]
+    int j = static_cast<int>(math::floor((rel + arc_rad / T(2)) / step));
+    j = j < 0 ? 0 : (j >= n ? n - 1 : j);
+    T deviation = rel - (T(j) + T(0.5)) * step + arc_rad / T(2);
+    const T most = step / T(2) + most_rad;
+    deviation = deviation > most ? most : (deviation < -most ? -most : deviation);
+    return apothem() * math::cos(deviation);
+  }
 };
 
 // The error of the apothem correction (seed figs. 43-44), metres, ≥ 0: centres `distance_m`

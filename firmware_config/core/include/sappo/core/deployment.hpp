@@ -114,6 +114,19 @@ class Deployment {
   //
   // `slack` widens (> 0) or narrows (< 0) the range, arc and cone limits, in metres and, for
   // the angles, radians: near a limit a noisy position may fall on either side of it.
+  // The core's model of a flight, on the floor: the distance between beacon b's receiver
+  // and the robot's emitter for a robot at p, the centre distance less both apothems as
+  // projected on the line between the centres (apothem.hpp): the ring's `ring_apothem_m`
+  // (ring.mean_projected_apothem() with the heading unknown, worked out once), the
+  // receiver's with its deviation clamped `arc_margin_rad` beyond the arc, as the
+  // Localizer's option. What a noiseless flight lifts to the slant; the Localizer inverts it.
+  T model_floor_distance_m(int b, Vec2<T> p, T ring_apothem_m, T arc_margin_rad) const {
+    const BeaconSite<T>& site = beacons_[b];
+    const Vec2<T> d = p - site.position_m;
+    return norm(d) - ring_apothem_m -
+           receivers.projected_apothem(site.yaw_rad, site.arc_rad, site.transducers, math::atan2(d.y, d.x), arc_margin_rad);
+  }
+
   bool hears(int beacon, Vec2<T> p, T slack = T(0)) const {
     const BeaconSite<T>& b = beacons_[beacon];
     const Vec2<T> d = p - b.position_m;

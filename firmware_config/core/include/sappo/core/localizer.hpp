@@ -9,7 +9,9 @@
 //
 // Each reading goes through: latency and speed of sound (ranging.hpp), height projection
 // (eq. 14), gating by the robot's top speed against the last fix, the beacon's range filter
-// (filters.hpp), the apothem correction (apothem.hpp). Then two ranges are intersected
+// (filters.hpp), the apothem correction (apothem.hpp: each apothem projected on the line
+// between the beacon and where the robot was last, or from the cycle's first solution, which
+// is then solved again). Then two ranges are intersected
 // (trilateration.hpp) and the root is chosen by the room polygons, the beacons' arcs and the
 // last fix; three or more go to least squares from the closed-form start. The Localizer keeps
 // the last fix, the filters and the gating state between cycles; it allocates nothing and
@@ -381,14 +383,9 @@ class Localizer {
     motion_.set_noise(options.motion_accel_psd, options.motion_agile_accel_psd, options.motion_start_speed_mps,
                       options.motion_to_agile_hz, options.motion_to_smooth_hz);
     receiver_apothem_ = deployment.receivers.apothem();
+    ring_projected_apothem_ = deployment.ring.mean_projected_apothem();
     inverse_sigma_ = T(1) / options.sigma_range_m;
     inverse_variance_ = inverse_sigma_ * inverse_sigma_;
-    ring_mean_apothem_ = deployment.ring.mean_apothem();
-    const int emitters = deployment.ring.emitter_count();
-    per_emitter_ = deployment.ring.gap_m > T(0) && emitters > 1 && emitters <= kMaxEmitters;
-    for (int k = 0; k < emitters && k < kMaxEmitters; ++k) {
-      emitter_apothem_[k] = deployment.ring.modified_apothem(k);
-    }
     for (int r = 0; r < deployment.room_count() && r < L::kMaxRooms; ++r) room_open_[r] = deployment.room_is_open(r);
     for (int i = 0; i < deployment.beacon_count() && i < L::kMaxBeacons; ++i) {
       const BeaconSite<T>& b = deployment.beacon(i);
@@ -508,6 +505,16 @@ class Localizer {
     short_gated_ = 0;
     unused_count_ = 0;
     int m = 0;  // usable readings, in obs_/horizontal_/index_
+    // Where the apothems are projected towards: the motion filter's position (it averages),
+    // else the last fix.
+    has_reference_ = false;
+    if (motion_.started() && cycle.t_s - motion_fix_t_ <= options_.filter_reset_s) {
+      reference_ = motion_.position();
+      has_reference_ = true;
+    } else if (has_last_ && cycle.t_s - last_t_ <= options_.fix_expiry_s) {
+      reference_ = last_position_;
+      has_reference_ = true;
+    }
     for (int i = 0; i < n; ++i) {
       fix->range_m[i] = T(0);
       const ReadingStatus status = prepare(cycle.readings[i], cycle.t_s, m);
@@ -523,7 +530,20 @@ class Localizer {
       solve(m, fix);
       if (m >= 3 && options_.consistency_sigmas > T(0)) m = keep_consistent(m, n, fix);
       fix->used = m;
-      if (fix->usable() && cycle.has_heading && per_emitter_) refine_for_heading(cycle, m, fix);
+      // Projected from afar (no recent fix, or the robot has been moved) the apothems may be
+      // off by millimetres: from the cycle's own solution they are not, after a pass or two.
+      const bool heading = cycle.has_heading && deployment_->ring.sides >= 3;
+      if (fix->usable() || fix->status == FixStatus::kAmbiguous) {
+        const T off2 = has_reference_ ? squared_norm(fix->position - reference_) : math::limits<T>::max();
+        if (heading || off2 > T(kFarReference_m * kFarReference_m)) {
+          // Each pass takes the projections' error down a hundredfold; a micrometre is enough.
+          for (int pass = 0; pass < kMaxRefinePasses; ++pass) {
+            const Vec2<T> before = fix->position;
+            refine_apothems(cycle, heading, m, fix);
+            if (!(squared_norm(fix->position - before) > T(1e-12))) break;
+          }
+        }
+      }
       // Report the ranges actually used (the refinement may have changed them).
       for (int i = 0, j = 0; i < n && j < m; ++i) {
         if (fix->reading_status[i] == ReadingStatus::kUsed) fix->range_m[i] = obs_[j++].range_m;
@@ -606,7 +626,11 @@ class Localizer {
   }
 
  private:
-  static constexpr int kMaxEmitters = 64;
+  // How far the cycle's first solution may lie from where the apothems were projected
+  // towards before they are projected again from it: a robot moves about 1 cm a cycle, and
+  // 10 cm move a projection by micrometres.
+  static constexpr double kFarReference_m = 0.1;
+  static constexpr int kMaxRefinePasses = 6;
 
   struct HearingLimits {
     ArcTest<T> arc;
@@ -847,7 +871,7 @@ class Localizer {
     if (echo_of_previous_burst(s, slant, c)) return ReadingStatus::kEcho;
     T horizontal;
     if (!project_to_floor(slant, s.dh_m, &horizontal)) return ReadingStatus::kBelowHeight;
-    const T apothems = ring_mean_apothem_ + receiver_apothem_;
+    const T apothems = has_reference_ ? apothems_toward(site, reference_) : ring_projected_apothem_ + receiver_apothem_;
     if (has_last_ && options_.max_speed_mps >= T(0) && t_s - last_t_ <= options_.fix_expiry_s) {
       // |range − |last − beacon|| > allowed, on squares (no square root per reading).
       const T predicted2 = squared_norm(last_position_ - site.position_m);
@@ -878,7 +902,7 @@ class Localizer {
     if (s.raw_count < 3) ++s.raw_count;
     const T raw = horizontal;
     ReadingStatus judged = pass_gate(s, &horizontal, t_s);
-    if (judged == ReadingStatus::kOffTrack && rescued_early(s, site.position_m, raw, slant, t_s)) {
+    if (judged == ReadingStatus::kOffTrack && rescued_early(s, site.position_m, raw, apothems, slant, t_s)) {
       judged = ReadingStatus::kUsed;
       horizontal = raw;
     }
@@ -929,7 +953,7 @@ class Localizer {
   // The slant between the transducers of beacon b and a robot `centre_m` away, centre to
   // centre on the floor (a direct path, or a bounce unfolded): the core's model of a flight.
   T slant_from_centres(int b, T centre_m) const {
-    const T h = centre_m - ring_mean_apothem_ - receiver_apothem_;
+    const T h = centre_m - ring_projected_apothem_ - receiver_apothem_;
     const T dh = beacons_[b].dh_m;
     return math::sqrt((h > T(0) ? h * h : T(0)) + dh * dh);
   }
@@ -958,13 +982,13 @@ class Localizer {
   // filter's prediction to use all the same (the tracker lags behind a turn; echoes of an
   // earlier burst, the early readings it is there for, lie anywhere). One a little farther
   // short of it contradicts the filters, and widens them (see LocalizerOptions).
-  bool rescued_early(const BeaconState& s, Vec2<T> beacon, T horizontal, T slant, T t_s) {
+  bool rescued_early(const BeaconState& s, Vec2<T> beacon, T horizontal, T apothems, T slant, T t_s) {
     const T rescue = options_.motion_early_sigmas, doubt = options_.motion_doubt_sigmas;
     if (options_.filter != RangeFilter::kMotion || !(rescue > T(0) || doubt > T(0))) return false;
     if (!motion_.started() || t_s - motion_fix_t_ > options_.filter_reset_s) return false;
     if (!(horizontal < s.tracker.predict(t_s))) return false;
     motion_.predict(t_s);
-    const T range_m = horizontal + ring_mean_apothem_ + receiver_apothem_;
+    const T range_m = horizontal + apothems;
     const T variance = T(1) / range_weight(horizontal / slant);
     const T z = motion_.agile().normalized_innovation(beacon, range_m, variance);
     if (rescue > T(0) && !(z < -rescue)) return true;
@@ -1379,26 +1403,80 @@ class Localizer {
     }
   }
 
-  // With a gap between the ring's halves and a known heading: each range gets the modified
-  // apothem of the emitter that faces its beacon from the first solution, and the fix is
-  // solved again from there.
-  void refine_for_heading(const Cycle<T>& cycle, int m, Fix<T, L>* fix) {
-    const Vec2<T> first = fix->position;
-    for (int j = 0; j < m; ++j) {
-      const Vec2<T> d = obs_[j].beacon - first;
-      const T bearing = math::atan2(d.y, d.x) - cycle.heading_rad;
-      const int k = deployment_->ring.facing_emitter(bearing);
-      obs_[j].range_m = horizontal_[j] + emitter_apothem_[k] + receiver_apothem_;
+  // Both apothems projected on the line between each beacon and `robot`: the receiver's by
+  // the deviation of its nearest receiver's normal, the ring's as its mean over the emitters'
+  // sector (the heading unknown; apothem.hpp).
+  T apothems_toward(const BeaconSite<T>& site, Vec2<T> robot) const {
+    const Vec2<T> d = robot - site.position_m;
+    if (!(squared_norm(d) > T(1e-6))) return ring_projected_apothem_ + receiver_apothem_;
+    return ring_projected_apothem_ + deployment_->receivers.projected_apothem(site.yaw_rad, site.arc_rad, site.transducers,
+                                                                              math::atan2(d.y, d.x), options_.arc_margin_rad);
+  }
+
+  // The apothems projected from the cycle's first solution: when the cycle had nowhere to
+  // project them from (no recent fix, or one far from it), and with a known heading, the
+  // ring's own emitter nearest each beacon (apothem.hpp). The ranges are corrected so and the
+  // fix solved again from there. An alternative that was the mirror root of the same ranges
+  // is solved again from its own projections (a robot there would time the same flights);
+  // one from other beacons (a rival layout) stays as it was.
+  void refine_apothems(const Cycle<T>& cycle, bool heading, int m, Fix<T, L>* fix) {
+    bool mirror = fix->has_alternative;
+    for (int j = 0; j < m && mirror; ++j) {
+      const T miss = norm(fix->alternative - obs_[j].beacon) - obs_[j].range_m;
+      mirror = miss < T(0.01) && miss > T(-0.01);
     }
     if (m == 2) {
-      const CircleIntersection<T> ci = intersect_circles(obs_[0].beacon, obs_[0].range_m,
-                                                         obs_[1].beacon, obs_[1].range_m);
-      // The root on the side of the first solution.
-      const bool second = squared_norm(ci.roots[1] - first) < squared_norm(ci.roots[0] - first);
-      fix->position = ci.roots[second ? 1 : 0];
+      // Two circles that nearly touch put both roots close to the line of the beacons, one on
+      // either side of a robot there: project towards their midpoint, not one of them.
+      const CircleIntersection<T> ci = intersect_circles(obs_[0].beacon, obs_[0].range_m, obs_[1].beacon, obs_[1].range_m);
+      if (squared_norm(ci.roots[1] - ci.roots[0]) < T(kFarReference_m * kFarReference_m)) {
+        project_apothems(cycle, heading, m, (ci.roots[0] + ci.roots[1]) * T(0.5));
+        const CircleIntersection<T> again = intersect_circles(obs_[0].beacon, obs_[0].range_m, obs_[1].beacon, obs_[1].range_m);
+        const int nearer = squared_norm(again.roots[1] - fix->position) < squared_norm(again.roots[0] - fix->position) ? 1 : 0;
+        fix->position = again.roots[nearer];
+        if (mirror) fix->alternative = again.roots[1 - nearer];
+        covariance_and_cost(2, fix);
+        return;
+      }
+    }
+    if (mirror) {
+      project_apothems(cycle, heading, m, fix->alternative);
+      if (m == 2) {
+        fix->alternative = nearer_root(fix->alternative);
+      } else {
+        solve_ranges(obs_, m, &fix->alternative, options_.solver);
+      }
+    }
+    project_apothems(cycle, heading, m, fix->position);
+    if (m == 2) {
+      fix->position = nearer_root(fix->position);
       covariance_and_cost(2, fix);
     } else {
+      // From the closed-form start again: in float the solver stops on steps under a
+      // millimetre or two, and the correction is of that size.
+      Vec2<T> start;
+      if (linearized_position(obs_, m, &start)) fix->position = start;
+      const FixStatus before = fix->status;
       least_squares(m, fix);
+      if (fix->usable() && before == FixStatus::kAmbiguous) fix->status = before;
+    }
+  }
+
+  // The root of obs_'s two circles nearer p.
+  Vec2<T> nearer_root(Vec2<T> p) const {
+    const CircleIntersection<T> ci = intersect_circles(obs_[0].beacon, obs_[0].range_m, obs_[1].beacon, obs_[1].range_m);
+    return squared_norm(ci.roots[1] - p) < squared_norm(ci.roots[0] - p) ? ci.roots[1] : ci.roots[0];
+  }
+
+  // obs_'s ranges with both apothems projected towards a robot at p.
+  void project_apothems(const Cycle<T>& cycle, bool heading, int m, Vec2<T> p) {
+    for (int j = 0; j < m; ++j) {
+      T apothems = apothems_toward(deployment_->beacon(index_[j]), p);
+      if (heading) {
+        const Vec2<T> d = obs_[j].beacon - p;
+        apothems += deployment_->ring.projected_apothem(math::atan2(d.y, d.x) - cycle.heading_rad) - ring_projected_apothem_;
+      }
+      obs_[j].range_m = horizontal_[j] + apothems;
     }
   }
 
@@ -1406,11 +1484,11 @@ class Localizer {
   LocalizerOptions<T> options_;
   bool valid_ = false;
   T receiver_apothem_ = T(0);
-  T ring_mean_apothem_ = T(0);
   T inverse_sigma_ = T(1);     // 1/sigma_range_m
   T inverse_variance_ = T(1);  // of a range, 1/sigma_range_m²
-  bool per_emitter_ = false;
-  T emitter_apothem_[kMaxEmitters] = {};
+  T ring_projected_apothem_ = T(0);  // the ring's, its mean over the emitters' sector
+  bool has_reference_ = false;       // this cycle's: where the apothems are projected towards
+  Vec2<T> reference_;
   BeaconState beacons_[L::kMaxBeacons];
   bool room_open_[L::kMaxRooms] = {};
   RangeObservation<T> obs_[L::kMaxReadings];

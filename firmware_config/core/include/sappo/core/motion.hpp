@@ -117,19 +117,27 @@ class MotionFilter {
     }
     // The likelihood: Gaussian, with a linear tail (Huber's) past the clip for late ranges.
     T penalty = innovation * innovation / s;
+    // A range clipped from beyond 2σ (not noise, most likely: a late detection, or a filter
+    // that is off along the range, too near the beacon, so that every range looks late)
+    // shrinks the covariance as a range of the variance would that moved the state by as
+    // much unclipped (the innovation's variance times innovation/2σ): else such a filter
+    // would clip its way back while its covariance shrank as if it were on track. Within 2σ
+    // it shrinks it as the Kalman update does.
+    T shrink = s;
     if (late_clip_sigmas > T(0)) {
       const T root = math::sqrt(s);
       const T most = late_clip_sigmas * root;
       if (innovation > most) {
         penalty = late_clip_sigmas * (T(2) * innovation / root - late_clip_sigmas);
+        if (innovation > T(2) * root) shrink = s * innovation / (T(2) * root);
         innovation = most;
       }
     }
     if (log_likelihood) *log_likelihood -= T(0.5) * (penalty + math::log(s));
     for (int i = 0; i < 4; ++i) x_[i] += ph[i] / s * innovation;
-    // P − (PH)(PH)ᵀ/s, written to both halves from one: P stays exactly symmetric in float.
+    // P − (PH)(PH)ᵀ/shrink, written to both halves from one: P stays exactly symmetric in float.
     for (int i = 0; i < 4; ++i) {
-      for (int j = i; j < 4; ++j) p_[i][j] = p_[j][i] = p_[i][j] - ph[i] * ph[j] / s;
+      for (int j = i; j < 4; ++j) p_[i][j] = p_[j][i] = p_[i][j] - ph[i] * ph[j] / shrink;
     }
     return true;
   }

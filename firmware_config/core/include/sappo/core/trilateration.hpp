@@ -54,9 +54,10 @@ CircleIntersection<T> intersect_circles(Vec2<T> c1, T r1, Vec2<T> c2, T r2,
     // No crossing: the point on the line of centres in the middle of the gap.
     const T dist = math::sqrt(d2);
     T along;
-    if (dist > sum) {
+    // Decided on the squares, as above: in float the root of d2 can round to sum itself.
+    if (d2 > sum * sum) {
       out.kind = CircleCase::kApart;
-      out.gap_m = dist - sum;
+      out.gap_m = dist > sum ? dist - sum : T(0);
       along = r1 + out.gap_m / T(2);
     } else {
       out.kind = CircleCase::kNested;
