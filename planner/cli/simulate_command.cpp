@@ -77,7 +77,7 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--drift", args->drift, "temperature drift, °C per minute (0: off)")->capture_default_str();
   cmd->add_flag("--no-reflections", args->no_reflections, "no wall reflections");
   cmd->add_flag("--no-transducer-geometry", args->no_geometry,
-                "flights between the centres less the apothems (the core's own model)");
+                "flights between the centres less the apothems as the core projects them on the line between the centres (the core's own model)");
   cmd->add_flag("--noiseless", args->noiseless, "every effect off");
   cmd->add_option("--robot", args->robot, "robot name in the log")->capture_default_str();
   return [cmd, args, &global]() -> int {

@@ -34,7 +34,8 @@ struct SimulationOptions {
   std::uint64_t seed = 1;
   CycleAlgorithm cycle = CycleAlgorithm::echo_wait;
   // Flights between the nearest emitter and the nearest receiver (seed §12). Off: between the
-  // centres less both apothems, exactly the core's model (a noiseless log then gives exact fixes).
+  // centres less both apothems as the core projects them, exactly the core's model
+  // (Deployment::model_floor_distance_m: a noiseless log then gives exact fixes).
   bool transducer_geometry = true;
   double jitter_us = 25.0;          // 1σ Gaussian timing noise (seed §13); 0: off
   double outlier_share = 0.10;      // readings detected late (seed §13: about 10 %); 0: off
