@@ -391,6 +391,12 @@ class Localizer {
       const BeaconSite<T>& b = deployment.beacon(i);
       BeaconState& s = beacons_[i];
       s.dh_m = b.z_m - deployment.emitter_z_m;
+      s.normals = b.transducers > 0 ? b.transducers : 1;
+      const T step = b.arc_rad / T(s.normals);
+      s.first_normal = unit_vector(b.yaw_rad - b.arc_rad / T(2) + step / T(2));
+      s.turn_cos = math::cos(step);
+      s.turn_sin = math::sin(step);
+      s.least_cos = math::cos(step / T(2) + options.arc_margin_rad);
       s.arc = ArcTest<T>(b.yaw_rad, b.arc_rad + T(2) * options.arc_margin_rad);
       // The hearing model's limits, widened (kept readings) and narrowed (echoes) by the slack.
       for (int v = 0; v < 2; ++v) {
@@ -641,6 +647,13 @@ class Localizer {
 
   struct BeaconState {
     T dh_m = T(0);
+    // The receivers' normals for the projected apothem, without trigonometry per reading:
+    // the first one, the turn from one to the next, their count, and the cosine of the
+    // largest deviation counted (half a receiver plus the arc margin).
+    Vec2<T> first_normal;
+    T turn_cos = T(1), turn_sin = T(0);
+    int normals = 1;
+    T least_cos = T(1);
     ArcTest<T> arc;
     HearingLimits hearing[2];  // [0] widened, [1] narrowed by hearing_slack
     uint32_t seen_cycle = 0;
@@ -871,7 +884,7 @@ class Localizer {
     if (echo_of_previous_burst(s, slant, c)) return ReadingStatus::kEcho;
     T horizontal;
     if (!project_to_floor(slant, s.dh_m, &horizontal)) return ReadingStatus::kBelowHeight;
-    const T apothems = has_reference_ ? apothems_toward(site, reference_) : ring_projected_apothem_ + receiver_apothem_;
+    const T apothems = has_reference_ ? apothems_toward(b, reference_) : ring_projected_apothem_ + receiver_apothem_;
     if (has_last_ && options_.max_speed_mps >= T(0) && t_s - last_t_ <= options_.fix_expiry_s) {
       // |range − |last − beacon|| > allowed, on squares (no square root per reading).
       const T predicted2 = squared_norm(last_position_ - site.position_m);
@@ -1406,11 +1419,22 @@ class Localizer {
   // Both apothems projected on the line between each beacon and `robot`: the receiver's by
   // the deviation of its nearest receiver's normal, the ring's as its mean over the emitters'
   // sector (the heading unknown; apothem.hpp).
-  T apothems_toward(const BeaconSite<T>& site, Vec2<T> robot) const {
-    const Vec2<T> d = robot - site.position_m;
-    if (!(squared_norm(d) > T(1e-6))) return ring_projected_apothem_ + receiver_apothem_;
-    return ring_projected_apothem_ + deployment_->receivers.projected_apothem(site.yaw_rad, site.arc_rad, site.transducers,
-                                                                              math::atan2(d.y, d.x), options_.arc_margin_rad);
+  T apothems_toward(int b, Vec2<T> robot) const {
+    // ReceiverArray::projected_apothem's a·cos δ, as the largest cosine between the line to
+    // the robot and a receiver's normal (the nearest normal's), no less than the cap's.
+    const BeaconState& s = beacons_[b];
+    const Vec2<T> d = robot - deployment_->beacon(b).position_m;
+    const T d2 = squared_norm(d);
+    if (!(d2 > T(1e-6))) return ring_projected_apothem_ + receiver_apothem_;
+    const Vec2<T> u = d * (T(1) / math::sqrt(d2));
+    Vec2<T> n = s.first_normal;
+    T best = s.least_cos;
+    for (int j = 0; j < s.normals; ++j) {
+      const T c = dot(n, u);
+      if (c > best) best = c;
+      n = {n.x * s.turn_cos - n.y * s.turn_sin, n.x * s.turn_sin + n.y * s.turn_cos};
+    }
+    return ring_projected_apothem_ + receiver_apothem_ * best;
   }
 
   // The apothems projected from the cycle's first solution: when the cycle had nowhere to
@@ -1471,7 +1495,7 @@ class Localizer {
   // obs_'s ranges with both apothems projected towards a robot at p.
   void project_apothems(const Cycle<T>& cycle, bool heading, int m, Vec2<T> p) {
     for (int j = 0; j < m; ++j) {
-      T apothems = apothems_toward(deployment_->beacon(index_[j]), p);
+      T apothems = apothems_toward(index_[j], p);
       if (heading) {
         const Vec2<T> d = obs_[j].beacon - p;
         apothems += deployment_->ring.projected_apothem(math::atan2(d.y, d.x) - cycle.heading_rad) - ring_projected_apothem_;
