@@ -129,6 +129,43 @@ struct RingGeometry {
   }
 };
 
+// A beacon's receivers' normals (`transducers` of them spread evenly over yaw_rad ± arc_rad/2),
+// for the cosine of the deviation δ between the line to a robot and the nearest normal: at
+// most half a receiver's angle inside the arc; beyond it δ grows, and it is taken as at most
+// `most_rad` more than that half, where the beacon stops hearing (the localizer's arc margin).
+// Built once per beacon, it answers without trigonometry: the first normal, the turn from one
+// to the next, their count, and the least cosine counted.
+template <class T>
+struct ReceiverNormals {
+  Vec2<T> first{T(1), T(0)};
+  T turn_cos = T(1), turn_sin = T(0);
+  int count = 1;
+  T least_cos = T(1);
+
+  ReceiverNormals() = default;
+  ReceiverNormals(T yaw_rad, T arc_rad, int transducers, T most_rad) {
+    count = transducers > 0 ? transducers : 1;
+    const T step = arc_rad / T(count);
+    first = unit_vector(yaw_rad - arc_rad / T(2) + step / T(2));
+    turn_cos = math::cos(step);
+    turn_sin = math::sin(step);
+    least_cos = math::cos(step / T(2) + most_rad);
+  }
+
+  // cos δ for a unit vector u from the beacon towards the robot: the largest cosine between
+  // u and a normal (the nearest normal's), no less than the cap's.
+  T nearest_cos(Vec2<T> u) const {
+    Vec2<T> n = first;
+    T best = least_cos;
+    for (int j = 0; j < count; ++j) {
+      const T c = dot(n, u);
+      if (c > best) best = c;
+      n = {n.x * turn_cos - n.y * turn_sin, n.x * turn_sin + n.y * turn_cos};
+    }
+    return best;
+  }
+};
+
 template <class T>
 struct ReceiverArray {
   int faces_per_turn = 16;  // one face per 22.5° transducer
@@ -146,20 +183,9 @@ struct ReceiverArray {
   // The array's part of the centre distance along a flight from a robot at `bearing_rad`
   // (floor plan frame) from a beacon whose `transducers` receivers spread evenly over
   // yaw_rad ± arc_rad/2: the apothem projected on the line to the robot, a·cos δ with δ the
-  // deviation of the nearest receiver's normal from it (at most half a receiver's angle inside
-  // the arc). Beyond the arc δ grows; it is taken as at most `most_rad` more than that half,
-  // where the beacon stops hearing (the localizer's arc margin).
+  // deviation of the nearest receiver's normal from it (ReceiverNormals).
   T projected_apothem(T yaw_rad, T arc_rad, int transducers, T bearing_rad, T most_rad) const {
-    const int n = transducers > 0 ? transducers : 1;
-    const T step = arc_rad / T(n);
-    T rel = bearing_rad - yaw_rad;
-    rel -= T(2) * kPi<T> * math::floor(rel / (T(2) * kPi<T>) + T(0.5));  // (−π, π]
-    int j = static_cast<int>(math::floor((rel + arc_rad / T(2)) / step));
-    j = j < 0 ? 0 : (j >= n ? n - 1 : j);
-    T deviation = rel - (T(j) + T(0.5)) * step + arc_rad / T(2);
-    const T most = step / T(2) + most_rad;
-    deviation = deviation > most ? most : (deviation < -most ? -most : deviation);
-    return apothem() * math::cos(deviation);
+    return apothem() * ReceiverNormals<T>(yaw_rad, arc_rad, transducers, most_rad).nearest_cos(unit_vector(bearing_rad));
   }
 };
 

@@ -391,12 +391,7 @@ class Localizer {
       const BeaconSite<T>& b = deployment.beacon(i);
       BeaconState& s = beacons_[i];
       s.dh_m = b.z_m - deployment.emitter_z_m;
-      s.normals = b.transducers > 0 ? b.transducers : 1;
-      const T step = b.arc_rad / T(s.normals);
-      s.first_normal = unit_vector(b.yaw_rad - b.arc_rad / T(2) + step / T(2));
-      s.turn_cos = math::cos(step);
-      s.turn_sin = math::sin(step);
-      s.least_cos = math::cos(step / T(2) + options.arc_margin_rad);
+      s.normals = ReceiverNormals<T>(b.yaw_rad, b.arc_rad, b.transducers, options.arc_margin_rad);
       s.arc = ArcTest<T>(b.yaw_rad, b.arc_rad + T(2) * options.arc_margin_rad);
       // The hearing model's limits, widened (kept readings) and narrowed (echoes) by the slack.
       for (int v = 0; v < 2; ++v) {
@@ -647,13 +642,7 @@ class Localizer {
 
   struct BeaconState {
     T dh_m = T(0);
-    // The receivers' normals for the projected apothem, without trigonometry per reading:
-    // the first one, the turn from one to the next, their count, and the cosine of the
-    // largest deviation counted (half a receiver plus the arc margin).
-    Vec2<T> first_normal;
-    T turn_cos = T(1), turn_sin = T(0);
-    int normals = 1;
-    T least_cos = T(1);
+    ReceiverNormals<T> normals;  // for the projected receiver apothem
     ArcTest<T> arc;
     HearingLimits hearing[2];  // [0] widened, [1] narrowed by hearing_slack
     uint32_t seen_cycle = 0;
@@ -1420,21 +1409,10 @@ class Localizer {
   // the deviation of its nearest receiver's normal, the ring's as its mean over the emitters'
   // sector (the heading unknown; apothem.hpp).
   T apothems_toward(int b, Vec2<T> robot) const {
-    // ReceiverArray::projected_apothem's a·cos δ, as the largest cosine between the line to
-    // the robot and a receiver's normal (the nearest normal's), no less than the cap's.
-    const BeaconState& s = beacons_[b];
     const Vec2<T> d = robot - deployment_->beacon(b).position_m;
     const T d2 = squared_norm(d);
     if (!(d2 > T(1e-6))) return ring_projected_apothem_ + receiver_apothem_;
-    const Vec2<T> u = d * (T(1) / math::sqrt(d2));
-    Vec2<T> n = s.first_normal;
-    T best = s.least_cos;
-    for (int j = 0; j < s.normals; ++j) {
-      const T c = dot(n, u);
-      if (c > best) best = c;
-      n = {n.x * s.turn_cos - n.y * s.turn_sin, n.x * s.turn_sin + n.y * s.turn_cos};
-    }
-    return ring_projected_apothem_ + receiver_apothem_ * best;
+    return ring_projected_apothem_ + receiver_apothem_ * beacons_[b].normals.nearest_cos(d * (T(1) / math::sqrt(d2)));
   }
 
   // The apothems projected from the cycle's first solution: when the cycle had nowhere to
@@ -1456,7 +1434,7 @@ class Localizer {
       if (squared_norm(ci.roots[1] - ci.roots[0]) < T(kFarReference_m * kFarReference_m)) {
         project_apothems(cycle, heading, m, (ci.roots[0] + ci.roots[1]) * T(0.5));
         const CircleIntersection<T> again = intersect_circles(obs_[0].beacon, obs_[0].range_m, obs_[1].beacon, obs_[1].range_m);
-        const int nearer = squared_norm(again.roots[1] - fix->position) < squared_norm(again.roots[0] - fix->position) ? 1 : 0;
+        const int nearer = nearer_root_index(again, fix->position);
         fix->position = again.roots[nearer];
         if (mirror) fix->alternative = again.roots[1 - nearer];
         covariance_and_cost(2, fix);
@@ -1486,10 +1464,13 @@ class Localizer {
     }
   }
 
-  // The root of obs_'s two circles nearer p.
+  // Which of two roots lies nearer p, and the root of obs_'s two circles nearer p.
+  static int nearer_root_index(const CircleIntersection<T>& ci, Vec2<T> p) {
+    return squared_norm(ci.roots[1] - p) < squared_norm(ci.roots[0] - p) ? 1 : 0;
+  }
   Vec2<T> nearer_root(Vec2<T> p) const {
     const CircleIntersection<T> ci = intersect_circles(obs_[0].beacon, obs_[0].range_m, obs_[1].beacon, obs_[1].range_m);
-    return squared_norm(ci.roots[1] - p) < squared_norm(ci.roots[0] - p) ? ci.roots[1] : ci.roots[0];
+    return ci.roots[nearer_root_index(ci, p)];
   }
 
   // obs_'s ranges with both apothems projected towards a robot at p.
