@@ -471,8 +471,11 @@ TEST(Localizer, MotionFilterHoldsTwoBeaconFixesBetterThanARangeFilter) {
     along += m.position.x - p.x;
     ++n;
   }
-  ASSERT_GT(n, 500);
-  // RMSE 20.6 mm raw, 12.3 mm through the range tracker, 10.1 mm through the motion filter.
+  // 433 of the 570 fixes after the first 30 are usable: the filter allows for late
+  // detections (one reading in ten, by default), which this log has none of, so its 1σ is a
+  // little wider and more of these HDOP-2 fixes pass the 1.2 cm limit (521 without).
+  ASSERT_GT(n, 400);
+  // RMSE 19.1 mm raw, 11.6 mm through the range tracker, 10.1 mm through the motion filter.
   EXPECT_LT(std::sqrt(sq_motion / n), 0.55 * std::sqrt(sq_raw / n));
   EXPECT_LT(std::sqrt(sq_motion / n), 0.9 * std::sqrt(sq_track / n));
   EXPECT_LT(std::abs(along / n), 1e-3);  // and no lag at constant speed
@@ -520,10 +523,10 @@ TEST(Localizer, MotionFilterInFloatMatchesDoubleOverAnHourOfDriving) {
     ++n;
   }
   // Of 120 000 cycles, the first fix of each start is tentative, and in the two-beacon half
-  // (beacons 0 and 2 on one wall, HDOP up to 2.6) one fix in six is uncertain: the filter's
-  // 1σ above 1.2 cm.
+  // (beacons 0 and 2 on one wall, HDOP up to 2.6) one fix in five is uncertain: the filter's
+  // 1σ above 1.2 cm (12 209; 10 685 for a filter that did not allow for late detections).
   ASSERT_GT(n + withheld, 110000);
-  EXPECT_LT(withheld, 12000);
+  EXPECT_LT(withheld, 13000);
   // Both 7.1 mm. The two take the same decisions but for a handful of fixes at a threshold
   // (a restart, the 1.2 cm limit), and part by up to 14 mm for a few cycles where the two
   // models' weights differ in float: 505 of 108 000 fixes are more than 0.1 mm apart.
@@ -696,14 +699,17 @@ TEST(Localizer, MotionFilterLeavesOutASteadyBounce) {
   // Three beacons, a robot standing still, exact flights; from the 20th cycle on, beacon 2 is
   // heard only by way of a wall: 6σ long, every time. Its range tracker rejects it, then
   // starts again on it; the motion filter, where each such reading would pull 1σ, leaves the
-  // beacon out after three in a row (motion_bounce_after) and returns to the robot; without
-  // that it settles 9 mm off (measured: 0.0 against 8.8 mm after six seconds).
+  // beacon out after three in a row (motion_bounce_after) and returns to the robot. A reading
+  // 6σ long is a late detection rather than noise, so that each counts for almost nothing
+  // even without that rule; with neither, the filter settles 9 mm off (measured: 0.0, 0.0
+  // and 8.8 mm after six seconds).
   const auto s = seed_room<double>();
   const double c = speed_of_sound(20.0);
-  for (int after : {3, 0}) {
+  for (int after : {3, 0, -1}) {
     LocalizerOptions<double> o = at_once<double>();
     o.filter = RangeFilter::kMotion;
-    o.motion_bounce_after = after;
+    o.motion_bounce_after = after > 0 ? after : 0;
+    if (after < 0) o.motion_late_share = 0.0;
     o.silent_beacon_cycles = 0;  // beacon 3 is silent on purpose
     Localizer<double> loc(s.deployment, o);
     double worst = 0, last = 0;
@@ -715,9 +721,9 @@ TEST(Localizer, MotionFilterLeavesOutASteadyBounce) {
       last = norm(f.position - Vec2<double>{5.0, 2.0});
       worst = std::max(worst, last);
     }
-    if (after > 0) {
-      EXPECT_LT(last, 1e-4);
-      EXPECT_LT(worst, 0.006);  // the first few, before the run of three
+    if (after >= 0) {
+      EXPECT_LT(last, 1e-4) << after;
+      EXPECT_LT(worst, 0.006) << after;  // the first few, before the run of three
     } else {
       EXPECT_GT(last, 0.005);
     }
@@ -832,6 +838,53 @@ TEST(MotionFilter, AClippedLateRangeBeyondTwoSigmaTellsTheCovarianceLess) {
   EXPECT_NEAR(after[1], 0.5e-4, 1e-10);  // within 2σ: noise, as Gaussian
   // From 4σ the range counts as one of twice the innovation's variance: 1e-4 − 1e-8/4e-4.
   EXPECT_NEAR(after[2], 0.75e-4, 1e-10);
+}
+
+TEST(MotionFilter, ARangeCountsByTheChanceThatItIsNotLate) {
+  // One reading in ten late by 1-6 cycles of 8.6 mm: the chance that a range off the
+  // prediction by ν is noise is (1 − ε)·φ(ν) over that plus ε/6·Σ φ(ν − kλ), all of the
+  // innovation's variance s, written here from the densities themselves.
+  const double share = 0.1, cycle = 0.0086, s = 2e-4;
+  auto density = [&](double x) { return std::exp(-0.5 * x * x / s) / std::sqrt(2 * kPi<double> * s); };
+  auto expected = [&](double nu) {
+    double late = 0;
+    for (int k = 1; k <= 6; ++k) late += share / 6 * density(nu - k * cycle);
+    return (1 - share) * density(nu) / ((1 - share) * density(nu) + late);
+  };
+  MotionFilter<double> f;
+  f.set_late(share, cycle, 6);
+  double previous = 2;
+  for (double sigmas = -4; sigmas <= 6; sigmas += 0.25) {
+    const double nu = sigmas * std::sqrt(s), w = f.chance_not_late(nu, s);
+    EXPECT_NEAR(w, expected(nu), 1e-12) << sigmas;
+    EXPECT_LT(w, previous) << sigmas;  // the longer, the likelier late
+    previous = w;
+  }
+  EXPECT_GT(f.chance_not_late(0.0, s), 0.97);                // on the prediction: noise
+  EXPECT_LT(f.chance_not_late(3 * std::sqrt(s), s), 0.25);   // 3σ long: likelier late
+  EXPECT_LT(f.chance_not_late(5 * std::sqrt(s), s), 0.002);  // 5σ long: late
+  // Float: no overflow far out, where the chance is nil.
+  MotionFilter<float> g;
+  g.set_late(0.1f, 0.0086f, 6);
+  const float far = g.chance_not_late(1.0f, 1e-5f);
+  EXPECT_TRUE(far >= 0.0f && far < 1e-30f) << far;
+  EXPECT_GT(g.chance_not_late(-1.0f, 1e-5f), 0.999f);
+
+  // In the update, the state moves and the covariance shrinks by that chance: the clipped
+  // 1.5σ range of the test below moves it w·½ of its 1σ clip, and P loses w of its Kalman share.
+  const Vec2<double> beacon{0.0, 2.0};
+  const double variance = 1e-4;
+  const double w = f.chance_not_late(1.5 * std::sqrt(s), s);
+  f.start({5.0, 2.0}, {1e-4, 0.0, 1e-4}, 0.0);
+  ASSERT_TRUE(f.update_range(beacon, 5.0 + 1.5 * std::sqrt(s), variance, 6.0, 1.0));
+  EXPECT_NEAR(f.position().x - 5.0, w * 0.5 * std::sqrt(s), 1e-12);
+  const double x = f.position().x - beacon.x, probe = 0.01;
+  const double z = f.normalized_innovation(beacon, x + probe, variance);
+  EXPECT_NEAR(probe * probe / (z * z) - variance, 1e-4 - w * 0.5e-4, 1e-10);
+  // Off: the plain update (MotionFilter's default).
+  MotionFilter<double> plain;
+  plain.set_late(0.0, cycle, 6);
+  EXPECT_EQ(plain.chance_not_late(0.05, s), 1.0);
 }
 
 TEST(MotionFilter, WidensAlongABeaconJustEnoughForAShortRange) {

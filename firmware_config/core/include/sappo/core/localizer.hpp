@@ -73,6 +73,10 @@ struct LocalizerOptions {
   // does hear the robot directly (seed §13: whole 40 kHz cycles of 8.6 mm; six of them). A
   // reading longer than that comes from a beacon that cannot hear the position directly: an echo.
   T late_detection_m = T(0.06);
+  // The late detections themselves: whole cycles of the 40 kHz carrier (8.6 mm), 1 to
+  // late_cycles of them (the motion filter's model of them).
+  T late_cycle_m = T(0.0086);
+  int late_cycles = 6;
   // Margin on the range, arc and cone limits when the hearing model judges a reading: a
   // kept beacon may hear a position this far outside them, a dropped one must not hear it
   // even this far inside to be taken for an echo (metres; radians for the angles).
@@ -152,7 +156,10 @@ struct LocalizerOptions {
   // the first motion_confirm_fixes − 1 fixes are kTentative: one fix alone is the cycle's
   // noise, the filter has nothing to average yet. A range farther than motion_gate_sigmas
   // from the filter's prediction is left out of it; one longer than predicted counts as at
-  // most motion_late_clip_sigmas longer (late detections pass any gate; 0: no limit).
+  // most motion_late_clip_sigmas longer (late detections pass any gate; 0: no limit), and
+  // a range counts as much as the chance that it is not late: motion_late_share of the
+  // readings come late (seed §13: about one in ten), by 1 to late_cycles whole carrier
+  // cycles of late_cycle_m, as likely, the rest with the noise alone (0 share: off).
   // A turn or a stop is more than the filter's motion_accel_psd allows, and it would lag:
   // a second, agile filter (motion_agile_accel_psd) takes the same ranges, and the two are
   // one interacting multiple model (motion.hpp's MotionModels): the robot switches from
@@ -213,6 +220,7 @@ struct LocalizerOptions {
   int motion_confirm_fixes = 2;
   T motion_gate_sigmas = T(6);
   T motion_late_clip_sigmas = T(1);
+  T motion_late_share = T(0.1);
   RangeFilter filter = RangeFilter::kNone;
   int window = 4;             // moving average and median, 1..Limits::kMaxWindow
   T ema_alpha = T(0.5);       // EMA, (0, 1]
@@ -291,6 +299,8 @@ struct LocalizerOptions {
     else if (motion_restart_after < 1 || motion_confirm_fixes < 1) why = "motion_restart_after, motion_confirm_fixes: must be >= 1";
     else if (!(motion_gate_sigmas >= T(0))) why = "motion_gate_sigmas: must be >= 0";
     else if (!(motion_late_clip_sigmas >= T(0))) why = "motion_late_clip_sigmas: must be >= 0";
+    else if (!(motion_late_share >= T(0) && motion_late_share < T(1))) why = "motion_late_share: must be in [0, 1)";
+    else if (!(late_cycle_m > T(0)) || late_cycles < 1) why = "late_cycle_m: must be > 0, late_cycles >= 1";
     else solver.IsValid(&why);
     if (error) *error = why;
     return why == nullptr;
@@ -382,6 +392,7 @@ class Localizer {
     settle_ = options.settle_length(L::kMaxWindow);
     motion_.set_noise(options.motion_accel_psd, options.motion_agile_accel_psd, options.motion_start_speed_mps,
                       options.motion_to_agile_hz, options.motion_to_smooth_hz);
+    motion_.set_late(options.motion_late_share, options.late_cycle_m, options.late_cycles);
     receiver_apothem_ = deployment.receivers.apothem();
     ring_projected_apothem_ = deployment.ring.mean_projected_apothem();
     inverse_sigma_ = T(1) / options.sigma_range_m;

@@ -26,6 +26,29 @@ class MotionFilter {
     q_ = accel_psd;
     speed_sigma_ = speed_sigma_mps;
   }
+  // Late detections: `share` of the ranges come late by whole carrier cycles of cycle_m,
+  // 1 to `cycles` of them as likely, on top of the noise (0 share: every range is noise).
+  void set_late(T share, T cycle_m, int cycles) {
+    const bool on = share > T(0) && share < T(1) && cycle_m > T(0) && cycles > 0;
+    late_odds_ = on ? share / (T(1) - share) / T(cycles) : T(0);
+    late_cycle_m_ = cycle_m;
+    late_cycles_ = on ? cycles : 0;
+  }
+
+  // The chance that a range off the prediction by `innovation` (of variance s) is noise,
+  // not a late detection: the noise's density there against the late detections'.
+  T chance_not_late(T innovation, T s) const {
+    T late = T(0);
+    for (int k = 1; k <= late_cycles_; ++k) {
+      // φ((ν − kλ)/√s) / φ(ν/√s), its exponent held where float has room (w is 0 by then).
+      const T slip = T(k) * late_cycle_m_;
+      T e = slip * (innovation - T(0.5) * slip) / s;
+      if (e > T(80)) e = T(80);
+      late += math::exp(e);
+    }
+    return T(1) / (T(1) + late_odds_ * late);
+  }
+
   void reset() { started_ = false; }
   bool started() const { return started_; }
 
@@ -101,6 +124,8 @@ class MotionFilter {
   // farther from the prediction than gate_sigmas of its innovation's σ is not taken (0: no
   // gate); one longer than predicted by more than late_clip_sigmas σ counts as only that much
   // longer (a late detection of a cycle or two passes any gate the noise needs; 0: no clip).
+  // With set_late, a range then counts, in the state and in the covariance, by the chance
+  // that it is not late: a reading 3σ long is more likely a late detection than noise.
   // Returns false, changing nothing, for a range not taken or one at the beacon itself.
   // log_likelihood, when given, gains the range's log-likelihood (less its constant) under
   // this filter's prediction: a range the gate leaves out counts as one at the gate.
@@ -124,6 +149,8 @@ class MotionFilter {
     // would clip its way back while its covariance shrank as if it were on track. Within 2σ
     // it shrinks it as the Kalman update does.
     T shrink = s;
+    // The chance that the range is noise, not late: it counts by as much.
+    const T weight = late_cycles_ > 0 ? chance_not_late(innovation, s) : T(1);
     if (late_clip_sigmas > T(0)) {
       const T root = math::sqrt(s);
       const T most = late_clip_sigmas * root;
@@ -134,6 +161,9 @@ class MotionFilter {
       }
     }
     if (log_likelihood) *log_likelihood -= T(0.5) * (penalty + math::log(s));
+    if (!(weight > T(0))) return true;  // late beyond doubt: it tells the state nothing
+    innovation *= weight;
+    shrink /= weight;
     for (int i = 0; i < 4; ++i) x_[i] += ph[i] / s * innovation;
     // P − (PH)(PH)ᵀ/shrink, written to both halves from one: P stays exactly symmetric in float.
     for (int i = 0; i < 4; ++i) {
@@ -162,6 +192,9 @@ class MotionFilter {
   T p_[4][4] = {};   // covariance
   T t_ = T(0);
   T q_ = T(0.03);
+  T late_odds_ = T(0);       // share / (1 − share) / cycles
+  T late_cycle_m_ = T(0);
+  int late_cycles_ = 0;
   T speed_sigma_ = T(0.2);
   bool started_ = false;
 };
@@ -187,6 +220,11 @@ class MotionModels {
     filter_[1].reset();
   }
   bool started() const { return filter_[0].started(); }
+  // Late detections for both filters (see MotionFilter::set_late).
+  void set_late(T share, T cycle_m, int cycles) {
+    filter_[0].set_late(share, cycle_m, cycles);
+    filter_[1].set_late(share, cycle_m, cycles);
+  }
 
   // At a fix, standing still as far as they know, driving smoothly as likely as not.
   void start(Vec2<T> p, const Sym2<T>& cov, T t_s) {
