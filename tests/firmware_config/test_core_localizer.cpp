@@ -868,6 +868,13 @@ TEST(MotionFilter, ARangeCountsByTheChanceThatItIsNotLate) {
   g.set_late(0.1f, 0.0086f, 6);
   const float far = g.chance_not_late(1.0f, 1e-5f);
   EXPECT_TRUE(far >= 0.0f && far < 1e-30f) << far;
+  // and float follows double wherever the chance is not nil, for any innovation variance.
+  for (double v : {2e-5, 2e-4, 2e-3}) {
+    for (double sigmas = -6; sigmas <= 10; sigmas += 0.5) {
+      const double nu = sigmas * std::sqrt(v);
+      EXPECT_NEAR(g.chance_not_late(float(nu), float(v)), f.chance_not_late(nu, v), 1e-5) << v << " " << sigmas;
+    }
+  }
   EXPECT_GT(g.chance_not_late(-1.0f, 1e-5f), 0.999f);
 
   // In the update, the state moves and the covariance shrinks by that chance: the clipped

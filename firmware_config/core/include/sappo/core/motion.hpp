@@ -38,14 +38,20 @@ class MotionFilter {
   // The chance that a range off the prediction by `innovation` (of variance s) is noise,
   // not a late detection: the noise's density there against the late detections'.
   T chance_not_late(T innovation, T s) const {
-    T late = T(0);
-    for (int k = 1; k <= late_cycles_; ++k) {
-      // φ((ν − kλ)/√s) / φ(ν/√s), its exponent held where float has room (w is 0 by then).
-      const T slip = T(k) * late_cycle_m_;
-      T e = slip * (innovation - T(0.5) * slip) / s;
-      if (e > T(80)) e = T(80);
-      late += math::exp(e);
+    if (late_cycles_ == 0) return T(1);
+    // φ((ν − kλ)/√s) / φ(ν/√s) = a^k·b^(k(k−1)/2), a = exp(λ(ν − λ/2)/s), b = exp(−λ²/s):
+    // two exponentials for all k. Past 1e30 the chance is nil, in float too.
+    const T lambda = late_cycle_m_;
+    T e = lambda * (innovation - T(0.5) * lambda) / s;
+    if (e > T(80)) e = T(80);
+    const T a = math::exp(e), b = math::exp(-lambda * lambda / s);
+    T term = a, step = a, late = a;
+    for (int k = 2; k <= late_cycles_ && late < T(1e30); ++k) {
+      step *= b;
+      term *= step;
+      late += term;
     }
+    if (!(late < T(1e30))) return T(0);
     return T(1) / (T(1) + late_odds_ * late);
   }
 
@@ -150,7 +156,7 @@ class MotionFilter {
     // it shrinks it as the Kalman update does.
     T shrink = s;
     // The chance that the range is noise, not late: it counts by as much.
-    const T weight = late_cycles_ > 0 ? chance_not_late(innovation, s) : T(1);
+    const T weight = chance_not_late(innovation, s);
     if (late_clip_sigmas > T(0)) {
       const T root = math::sqrt(s);
       const T most = late_clip_sigmas * root;
