@@ -150,6 +150,22 @@ TEST_F(Verify, ALongWalkNeverLocksOntoAnEchosSolution) {
   EXPECT_LE(m["localizable"]["error_m"]["max"].get<double>(), 0.045) << m.dump();
 }
 
+TEST_F(Verify, TheWalksThatCrossedFiveCentimetresLastStayWithinThem) {
+  // The 5 cm along a walk, on the two ten-minute walks of 291 that crossed it last
+  // (docs/verify.md): a turn by the kitchen's west wall at HDOP 2.1 where eight of K2's ten
+  // readings come long (seed 195: 53.3 mm), and R1 and R2 alone in a turn with two readings
+  // 3σ short at once (seed 190: 50.9 mm). Counting each range by the chance that it is not
+  // a late detection took them to 46.6 and 49.9 mm; without it (share 0) they cross again.
+  for (const char* seed : {"195", "190"}) {
+    const std::string name = std::string("walk-") + seed;
+    const json r = simulate_and_verify(name, {"--path", "walk:0.3", "--duration", "600", "--seed", seed},
+                                       {"--filter", "motion"});
+    const json& l = r["localizable"];
+    ASSERT_GT(l["fixes"].get<int>(), 3000) << seed;
+    EXPECT_LE(l["error_m"]["max"].get<double>(), 0.05) << seed << " " << l.dump();
+  }
+}
+
 TEST(RandomWalk, DrivesLikeARobotBrakingAndTurningOnTheSpotAtWalls) {
   // walk:V: never faster than V, speeding up and braking at no more than 0.5 m/s², turning
   // only on the spot at 90°/s or while driving (the wander), never through a wall, and it
