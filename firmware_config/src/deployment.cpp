@@ -110,6 +110,18 @@ std::string motion_max_sigma_rule() {
   return rule.str();
 }
 
+bool motion_late_share_in_range(double s) { return s >= 0.0 && s <= 0.5; }
+
+std::string motion_late_share_rule() {
+  const core::LocalizerOptions<double> o;
+  std::ostringstream rule;
+  rule << "the share of readings that come late by 1-" << o.late_cycles
+       << " carrier cycles (seed: about one in ten); the filter counts each range by the chance that it is not "
+          "one; in [0, 0.5], 0: off (default "
+       << o.motion_late_share << ")";
+  return rule.str();
+}
+
 std::optional<core::RangeFilter> filter_from_name(const std::string& name) {
   for (const auto& [n, f] : kFilters) {
     if (name == n) return f;

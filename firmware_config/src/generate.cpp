@@ -31,6 +31,9 @@ bool FirmwareOptions::IsValid(std::string* error) const {
   if (motion_max_sigma_m && !motion_max_sigma_in_range(*motion_max_sigma_m)) {
     return fail("motion_max_sigma_m: must be in [0, 1] m, got " + std::to_string(*motion_max_sigma_m));
   }
+  if (motion_late_share && !motion_late_share_in_range(*motion_late_share)) {
+    return fail("motion_late_share: must be in [0, 0.5], got " + std::to_string(*motion_late_share));
+  }
   if (!filter_from_name(filter)) {
     return fail(std::string("filter: must be ") + kFilterNames + ", got '" + filter + "'");
   }
@@ -332,6 +335,7 @@ inline sappo::core::LocalizerOptions<T> options() {
   o.max_hdop = T(SAPPO_HDOP_MAX_MILLI) / T(1000);
   o.filter = static_cast<sappo::core::RangeFilter>(SAPPO_FILTER);
   o.set_motion_max_sigma(T(SAPPO_MOTION_MAX_SIGMA_UM) * T(1e-6));
+  o.motion_late_share = T(SAPPO_MOTION_LATE_SHARE_PPM) * T(1e-6);
   return o;
 }
 
@@ -402,6 +406,9 @@ std::string robot_header(const Context& ctx) {
   robot.add("SAPPO_MOTION_MAX_SIGMA_UM", c_uint32(static_cast<std::uint32_t>(std::lround(max_sigma_m * 1e6))),
             std::string("motion filter: a fix whose 1 sigma exceeds this is uncertain (its prediction's: ") + ratio +
                 " times); 0: never");
+  const double late_share = ctx.options.motion_late_share.value_or(core::LocalizerOptions<double>{}.motion_late_share);
+  robot.add("SAPPO_MOTION_LATE_SHARE_PPM", c_uint32(static_cast<std::uint32_t>(std::lround(late_share * 1e6))),
+            "motion filter: readings taken to be late detections, per million; 0: none");
   robot.add("SAPPO_MIN_CYCLE_MS", c_uint16(m.min_cycle_ms), "bursts at least this far apart");
   robot.add("SAPPO_WAKE_BURST_MS", c_uint16(kWakeBurstMs), "repeat wake requests this long");
   out += "\n/* Robot, air and timing */\n" + robot.str();

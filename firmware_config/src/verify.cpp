@@ -118,6 +118,7 @@ bool VerifyOptions::IsValid(std::string* error) const {
   if (track_beta && !(*track_beta >= 0.0 && *track_beta <= 1.0)) return fail("track_beta: must be in [0, 1]");
   if (motion_accel_psd && !(*motion_accel_psd > 0.0 && *motion_accel_psd <= 100.0)) return fail("motion_accel_psd: must be in (0, 100] m²/s³");
   if (motion_max_sigma_m && !motion_max_sigma_in_range(*motion_max_sigma_m)) return fail("motion_max_sigma_m: must be in [0, 1] m");
+  if (motion_late_share && !motion_late_share_in_range(*motion_late_share)) return fail("motion_late_share: must be in [0, 0.5]");
   return true;
 }
 
@@ -141,6 +142,7 @@ std::vector<FixRecord> replay(const geometry::PlanFile& plan, const std::vector<
   if (options.track_beta) localizer_opts.track_beta = *options.track_beta;
   if (options.motion_accel_psd) localizer_opts.motion_accel_psd = *options.motion_accel_psd;
   if (options.motion_max_sigma_m) localizer_opts.set_motion_max_sigma(*options.motion_max_sigma_m);
+  if (options.motion_late_share) localizer_opts.motion_late_share = *options.motion_late_share;
   struct RobotState {
     std::unique_ptr<HostLocalizer> localizer;
     std::unique_ptr<HostFix> fix;

@@ -24,6 +24,7 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
     double coldest_c = -10.0;
     std::string filter = "none";
     std::optional<double> motion_max_sigma;
+    std::optional<double> motion_late_share;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -47,6 +48,9 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--motion-max-sigma", args->motion_max_sigma,
                   "with --filter motion: " + firmware_config::motion_max_sigma_rule() +
                       ", as sappo verify --motion-max-sigma");
+  cmd->add_option("--motion-late-share", args->motion_late_share,
+                  "with --filter motion: " + firmware_config::motion_late_share_rule() +
+                      ", as sappo verify --motion-late-share");
   return [cmd, args, &global]() -> int {
     if (!cmd->parsed()) return -1;
     firmware_config::FirmwareOptions options;
@@ -55,6 +59,7 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
     options.coldest_c = args->coldest_c;
     options.filter = args->filter;
     options.motion_max_sigma_m = args->motion_max_sigma;
+    options.motion_late_share = args->motion_late_share;
     std::string error;
     if (!options.IsValid(&error)) throw UsageError("firmware: " + error);
 

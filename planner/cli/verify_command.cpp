@@ -33,6 +33,7 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
     std::optional<double> track_beta;
     std::optional<double> motion_q;
     std::optional<double> motion_max_sigma;
+    std::optional<double> motion_late_share;
     std::string font_dir;
   };
   auto args = std::make_shared<Args>();
@@ -62,6 +63,8 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--motion-q", args->motion_q, "motion filter: the robot's acceleration noise density, m²/s³ (default 0.03)");
   cmd->add_option("--motion-max-sigma", args->motion_max_sigma,
                   "motion filter: " + firmware_config::motion_max_sigma_rule());
+  cmd->add_option("--motion-late-share", args->motion_late_share,
+                  "motion filter: " + firmware_config::motion_late_share_rule());
 #if SAPPO_WITH_RENDER
   args->font_dir = render::kDefaultFontDir;
   cmd->add_option("--font-dir", args->font_dir, "directory with DejaVuSans.ttf and DejaVuSans-Bold.ttf, for the pictures")
@@ -81,13 +84,15 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
     options.track_beta = args->track_beta;
     options.motion_accel_psd = args->motion_q;
     options.motion_max_sigma_m = args->motion_max_sigma;
+    options.motion_late_share = args->motion_late_share;
     std::string error;
     if (!options.IsValid(&error)) {
       // VerifyOptions names its field; the user typed the flag.
       static const std::pair<const char*, const char*> kFlagOf[] = {
           {"max_speed_mps", "--max-speed"}, {"window", "--window"},           {"ema_alpha", "--ema-alpha"},
           {"kalman_q_m2", "--kalman-q"},    {"track_alpha", "--track-alpha"}, {"track_beta", "--track-beta"},
-          {"motion_accel_psd", "--motion-q"}, {"motion_max_sigma_m", "--motion-max-sigma"}};
+          {"motion_accel_psd", "--motion-q"}, {"motion_max_sigma_m", "--motion-max-sigma"},
+          {"motion_late_share", "--motion-late-share"}};
       const std::string field = error.substr(0, error.find(':'));
       std::string flag = field;
       for (const auto& [name, option] : kFlagOf) {

@@ -120,6 +120,8 @@ TEST(FirmwareCli, UnreadableOrInvalidPlansAreRefused) {
                  "firmware: filter: must be none, ma, median, ema, kalman, track or motion, got 'lowpass'");
   expect_refused({"firmware", plan, "-o", dir + "/out", "--filter", "motion", "--motion-max-sigma", "-0.01"},
                  dir + "/out", "firmware: motion_max_sigma_m: must be in [0, 1] m");
+  expect_refused({"firmware", plan, "-o", dir + "/out", "--filter", "motion", "--motion-late-share", "0.7"},
+                 dir + "/out", "firmware: motion_late_share: must be in [0, 0.5], got 0.7");
   fs::remove_all(dir);
 }
 

@@ -153,6 +153,15 @@ TEST(FirmwareGenerator, ChannelIsClearOfWifiAndDerivedFromTheHouse) {
   ASSERT_FALSE(out.ok());
   EXPECT_EQ(out.error->message.rfind("motion_max_sigma_m: must be in [0, 1] m", 0), 0u) << out.error->message;
   options.motion_max_sigma_m.reset();
+  options.motion_late_share = 0.05;
+  out = generate_firmware(example_plan(), options);
+  ASSERT_TRUE(out.ok());
+  EXPECT_EQ(defines(files_of(out).at("sappo_deployment.h")).at("SAPPO_MOTION_LATE_SHARE_PPM"), "50000");
+  options.motion_late_share = 0.6;
+  out = generate_firmware(example_plan(), options);
+  ASSERT_FALSE(out.ok());
+  EXPECT_EQ(out.error->message.rfind("motion_late_share: must be in [0, 0.5]", 0), 0u) << out.error->message;
+  options.motion_late_share.reset();
   options.filter = "lowpass";
   out = generate_firmware(example_plan(), options);
   ASSERT_FALSE(out.ok());
@@ -177,6 +186,8 @@ TEST(FirmwareGenerator, RobotHeaderListsBeaconsRoomsWakeListsAndTheRing) {
   EXPECT_NE(robot.find("o.filter = static_cast<sappo::core::RangeFilter>(SAPPO_FILTER);"), std::string::npos);
   EXPECT_EQ(d.at("SAPPO_MOTION_MAX_SIGMA_UM"), "12000");  // the core's default, 1.2 cm
   EXPECT_NE(robot.find("o.set_motion_max_sigma(T(SAPPO_MOTION_MAX_SIGMA_UM) * T(1e-6));"), std::string::npos);
+  EXPECT_EQ(d.at("SAPPO_MOTION_LATE_SHARE_PPM"), "100000");  // the core's default, one in ten
+  EXPECT_NE(robot.find("o.motion_late_share = T(SAPPO_MOTION_LATE_SHARE_PPM) * T(1e-6);"), std::string::npos);
   EXPECT_EQ(robot.rfind("/* sappo_deployment.h: ", 0), 0u);
   // Every beacon's row, and per room the battery beacons to wake and the open doors.
   const auto g = golden();

@@ -164,6 +164,9 @@ TEST_F(Verify, TheWalksThatCrossedFiveCentimetresLastStayWithinThem) {
     ASSERT_GT(l["fixes"].get<int>(), 3000) << seed;
     EXPECT_LE(l["error_m"]["max"].get<double>(), 0.05) << seed << " " << l.dump();
   }
+  // --motion-late-share 0 is the filter before it: seed 195 at 53.3 mm again.
+  const json before = verify("walk-195", {"--filter", "motion", "--motion-late-share", "0"});
+  EXPECT_GT(before["localizable"]["error_m"]["max"].get<double>(), 0.05) << before.dump();
 }
 
 TEST(RandomWalk, DrivesLikeARobotBrakingAndTurningOnTheSpotAtWalls) {
@@ -522,6 +525,9 @@ TEST_F(Verify, BadHeaderAndBadTruthAreRefusedWithTheirLine) {
   r = run_sappo({"verify", plan(), "--log", dir + "/log.csv", "--filter", "motion", "--motion-max-sigma", "2", "-o", dir});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--motion-max-sigma: must be in [0, 1] m"), std::string::npos) << r.err;
+  r = run_sappo({"verify", plan(), "--log", dir + "/log.csv", "--filter", "motion", "--motion-late-share", "-0.1", "-o", dir});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--motion-late-share: must be in [0, 0.5]"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir + "/positions.csv"));
 }
 

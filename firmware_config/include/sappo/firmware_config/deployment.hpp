@@ -43,4 +43,10 @@ bool motion_max_sigma_in_range(double m);
 // times it, is 'uncertain', not usable; 0: never (default 0.012)".
 std::string motion_max_sigma_rule();
 
+// Whether s is a share `--motion-late-share` (sappo verify and sappo firmware alike) takes:
+// [0, 0.5] (0: the motion filter takes every range for noise).
+bool motion_late_share_in_range(double s);
+// What `--motion-late-share` does, for both commands' help, with the core's default.
+std::string motion_late_share_rule();
+
 }  // namespace sappo::firmware_config

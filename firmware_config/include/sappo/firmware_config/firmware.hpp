@@ -48,6 +48,9 @@ struct FirmwareOptions {
   // prediction's exceeded 1.5 times it) is kUncertain; 0: never. Unset: the core's default
   // (as sappo verify --motion-max-sigma). SAPPO_MOTION_MAX_SIGMA_UM.
   std::optional<double> motion_max_sigma_m;
+  // With the motion filter: the share of readings taken to be late detections (as sappo
+  // verify --motion-late-share). Unset: the core's default. SAPPO_MOTION_LATE_SHARE_PPM.
+  std::optional<double> motion_late_share;
 
   bool IsValid(std::string* error) const;
 };

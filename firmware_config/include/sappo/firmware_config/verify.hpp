@@ -26,6 +26,7 @@ struct VerifyOptions {
   std::optional<double> track_beta;
   std::optional<double> motion_accel_psd;
   std::optional<double> motion_max_sigma_m;  // 0: no fix withheld as uncertain
+  std::optional<double> motion_late_share;   // 0: every range taken for noise
   bool IsValid(std::string* error) const;
 };
 
