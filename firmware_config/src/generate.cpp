@@ -37,6 +37,7 @@ bool FirmwareOptions::IsValid(std::string* error) const {
   if (!filter_from_name(filter)) {
     return fail(std::string("filter: must be ") + kFilterNames + ", got '" + filter + "'");
   }
+  if (cycle != "echo" && cycle != "quiet") return fail("cycle: must be echo or quiet, got '" + cycle + "'");
   return true;
 }
 
@@ -339,6 +340,23 @@ inline sappo::core::LocalizerOptions<T> options() {
   return o;
 }
 
+// How long after a burst the next may go, called after update() for that burst's cycle, whose
+// replies were all in `ready_s` after it: SAPPO_MIN_CYCLE_MS (the echo wait), or with
+// SAPPO_QUIET_CYCLE as soon as no wall bounce of the last bursts can beat a direct path, and
+// SAPPO_MIN_CYCLE_MS at the latest (Localizer::quiet_delay_s).
+template <class T>
+inline T next_burst_delay_s(Localizer<T>& localizer, T ready_s, T temperature_c) {
+  const T latest = T(SAPPO_MIN_CYCLE_MS) / T(1000);
+#if SAPPO_QUIET_CYCLE
+  return localizer.quiet_delay_s(ready_s, latest, temperature_c);
+#else
+  (void)localizer;
+  (void)ready_s;
+  (void)temperature_c;
+  return latest;
+#endif
+}
+
 }  // namespace sappo_deployment
 #endif
 )";
@@ -410,6 +428,8 @@ std::string robot_header(const Context& ctx) {
   robot.add("SAPPO_MOTION_LATE_SHARE_PPM", c_uint32(static_cast<std::uint32_t>(std::lround(late_share * 1e6))),
             "motion filter: readings taken to be late detections, per million; 0: none");
   robot.add("SAPPO_MIN_CYCLE_MS", c_uint16(m.min_cycle_ms), "bursts at least this far apart");
+  robot.add("SAPPO_QUIET_CYCLE", c_uint16(ctx.options.cycle == "quiet" ? 1u : 0u),
+            "1: the next burst as soon as no wall bounce can beat a direct path; 0: the echo wait");
   robot.add("SAPPO_WAKE_BURST_MS", c_uint16(kWakeBurstMs), "repeat wake requests this long");
   out += "\n/* Robot, air and timing */\n" + robot.str();
 

@@ -25,6 +25,7 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
     std::string filter = "none";
     std::optional<double> motion_max_sigma;
     std::optional<double> motion_late_share;
+    std::string cycle = "echo";
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -51,6 +52,11 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--motion-late-share", args->motion_late_share,
                   "with --filter motion: " + firmware_config::motion_late_share_rule() +
                       ", as sappo verify --motion-late-share");
+  cmd->add_option("--cycle", args->cycle,
+                  "when the robot bursts next (sappo_deployment::next_burst_delay_s): echo, "
+                  "SAPPO_MIN_CYCLE_MS after each burst (the seed's echo wait); quiet, as soon as no "
+                  "wall bounce can beat a direct path (as sappo simulate --cycle quiet)")
+      ->capture_default_str();
   return [cmd, args, &global]() -> int {
     if (!cmd->parsed()) return -1;
     firmware_config::FirmwareOptions options;
@@ -60,6 +66,7 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
     options.filter = args->filter;
     options.motion_max_sigma_m = args->motion_max_sigma;
     options.motion_late_share = args->motion_late_share;
+    options.cycle = args->cycle;
     std::string error;
     if (!options.IsValid(&error)) throw UsageError("firmware: " + error);
 

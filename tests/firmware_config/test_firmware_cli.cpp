@@ -122,6 +122,8 @@ TEST(FirmwareCli, UnreadableOrInvalidPlansAreRefused) {
                  dir + "/out", "firmware: motion_max_sigma_m: must be in [0, 1] m");
   expect_refused({"firmware", plan, "-o", dir + "/out", "--filter", "motion", "--motion-late-share", "0.7"},
                  dir + "/out", "firmware: motion_late_share: must be in [0, 0.5], got 0.7");
+  expect_refused({"firmware", plan, "-o", dir + "/out", "--cycle", "confirm"}, dir + "/out",
+                 "firmware: cycle: must be echo or quiet, got 'confirm'");
   fs::remove_all(dir);
 }
 

@@ -162,6 +162,18 @@ TEST(FirmwareGenerator, ChannelIsClearOfWifiAndDerivedFromTheHouse) {
   ASSERT_FALSE(out.ok());
   EXPECT_EQ(out.error->message.rfind("motion_late_share: must be in [0, 0.5]", 0), 0u) << out.error->message;
   options.motion_late_share.reset();
+  out = generate_firmware(example_plan(), options);
+  ASSERT_TRUE(out.ok());
+  EXPECT_EQ(defines(files_of(out).at("sappo_deployment.h")).at("SAPPO_QUIET_CYCLE"), "0");  // the echo wait
+  options.cycle = "quiet";
+  out = generate_firmware(example_plan(), options);
+  ASSERT_TRUE(out.ok());
+  EXPECT_EQ(defines(files_of(out).at("sappo_deployment.h")).at("SAPPO_QUIET_CYCLE"), "1");
+  options.cycle = "confirm";  // the seed's plain confirmation cycle: metres off (docs/verify.md)
+  out = generate_firmware(example_plan(), options);
+  ASSERT_FALSE(out.ok());
+  EXPECT_EQ(out.error->message, "cycle: must be echo or quiet, got 'confirm'");
+  options.cycle = "echo";
   options.filter = "lowpass";
   out = generate_firmware(example_plan(), options);
   ASSERT_FALSE(out.ok());

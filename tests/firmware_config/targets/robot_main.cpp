@@ -66,9 +66,11 @@ int main() {
         }
         if (!fix.usable() || sappo::core::norm(fix.position - p) > Real(1e-3)) return 2;  // wrong fix
         if (fix.room != r) return 3;
-        // The quiet cycle: the next burst once no wall bounce can beat a direct path, between
-        // the replies being in (here 5 ms) and the echo wait.
-        const Real latest = Real(SAPPO_MIN_CYCLE_MS) * Real(1e-3);
+        // The next burst: the echo wait, or (SAPPO_QUIET_CYCLE) once no wall bounce can beat
+        // a direct path, between the replies being in (here 5 ms) and the echo wait.
+        const Real latest = Real(SAPPO_MIN_CYCLE_MS) / Real(1000);
+        const Real next = sappo_deployment::next_burst_delay_s(localizer, Real(0.005), Real(20));
+        if (SAPPO_QUIET_CYCLE ? !(next >= Real(0.005) && next <= latest) : !(next == latest)) return 6;
         const Real quiet = localizer.quiet_delay_s(Real(0.005), latest, Real(20));
         if (!(quiet >= Real(0.005) && quiet <= latest)) return 6;
         ++good_here;

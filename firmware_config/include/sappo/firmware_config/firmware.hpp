@@ -51,6 +51,10 @@ struct FirmwareOptions {
   // With the motion filter: the share of readings taken to be late detections (as sappo
   // verify --motion-late-share). Unset: the core's default. SAPPO_MOTION_LATE_SHARE_PPM.
   std::optional<double> motion_late_share;
+  // When the robot bursts next (sappo_deployment::next_burst_delay_s, SAPPO_QUIET_CYCLE):
+  // "echo", SAPPO_MIN_CYCLE_MS after each burst (the seed's echo wait), or "quiet", as soon
+  // as no wall bounce of the last bursts can beat a direct path (Localizer::quiet_delay_s).
+  std::string cycle = "echo";
 
   bool IsValid(std::string* error) const;
 };
