@@ -471,10 +471,11 @@ TEST(Localizer, MotionFilterHoldsTwoBeaconFixesBetterThanARangeFilter) {
     along += m.position.x - p.x;
     ++n;
   }
-  // 433 of the 570 fixes after the first 30 are usable: the filter allows for late
-  // detections (one reading in ten, by default), which this log has none of, so its 1σ is a
-  // little wider and more of these HDOP-2 fixes pass the 1.2 cm limit (521 without).
-  ASSERT_GT(n, 400);
+  // 224 of the 570 fixes after the first 30 are usable: the filter's 1σ on these HDOP-2 fixes
+  // lies about the 1.15 cm limit, a little wider for allowing for late detections (one
+  // reading in ten, by default), which this log has none of (433 at a 1.2 cm limit; 521 there
+  // without late detections).
+  ASSERT_GT(n, 200);
   // RMSE 19.1 mm raw, 11.6 mm through the range tracker, 10.1 mm through the motion filter.
   EXPECT_LT(std::sqrt(sq_motion / n), 0.55 * std::sqrt(sq_raw / n));
   EXPECT_LT(std::sqrt(sq_motion / n), 0.9 * std::sqrt(sq_track / n));
@@ -523,12 +524,13 @@ TEST(Localizer, MotionFilterInFloatMatchesDoubleOverAnHourOfDriving) {
     ++n;
   }
   // Of 120 000 cycles, the first fix of each start is tentative, and in the two-beacon half
-  // (beacons 0 and 2 on one wall, HDOP up to 2.6) one fix in five is uncertain: the filter's
-  // 1σ above 1.2 cm (12 209; 10 685 for a filter that did not allow for late detections).
-  ASSERT_GT(n + withheld, 110000);
-  EXPECT_LT(withheld, 13000);
+  // (beacons 0 and 2 on one wall, HDOP up to 2.6) about one fix in four is uncertain: the
+  // filter's 1σ above 1.15 cm (14 438; 12 209 at 1.2 cm, 10 685 there for a filter that did
+  // not allow for late detections).
+  ASSERT_GT(n + withheld, 100000);
+  EXPECT_LT(withheld, 15500);
   // Both 7.1 mm. The two take the same decisions but for a handful of fixes at a threshold
-  // (a restart, the 1.2 cm limit), and part by up to 14 mm for a few cycles where the two
+  // (a restart, the 1.15 cm limit), and part by up to 14 mm for a few cycles where the two
   // models' weights differ in float: 505 of 108 000 fixes are more than 0.1 mm apart.
   EXPECT_LT(std::abs(std::sqrt(sq_f / n) - std::sqrt(sq_d / n)), 0.01 * std::sqrt(sq_d / n));
   EXPECT_LT(differ, 10);
@@ -955,7 +957,7 @@ TEST(Localizer, MotionFilterStartsAgainWhenTheFixesLeaveIt) {
   f = run(loc, s.readings(all, 3.5, 2.0), 0.33);
   EXPECT_EQ(f.status, FixStatus::kTentative);
   EXPECT_NEAR(f.position.x, 3.5, 1e-6);
-  // The next predicted from that one fix (and an unknown speed): 1σ above 1.8 cm.
+  // The next predicted from that one fix (and an unknown speed): 1σ above 1.725 cm.
   f = run(loc, s.readings(all, 3.5, 2.0), 0.36);
   EXPECT_EQ(f.status, FixStatus::kUncertain);
   EXPECT_NEAR(f.position.x, 3.5, 1e-6);

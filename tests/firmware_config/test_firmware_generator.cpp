@@ -196,7 +196,7 @@ TEST(FirmwareGenerator, RobotHeaderListsBeaconsRoomsWakeListsAndTheRing) {
   EXPECT_EQ(d.at("SAPPO_HUMIDITY_PERMILLE"), "-1");
   EXPECT_EQ(d.at("SAPPO_FILTER"), "0");  // none, unless sappo firmware --filter says otherwise
   EXPECT_NE(robot.find("o.filter = static_cast<sappo::core::RangeFilter>(SAPPO_FILTER);"), std::string::npos);
-  EXPECT_EQ(d.at("SAPPO_MOTION_MAX_SIGMA_UM"), "12000");  // the core's default, 1.2 cm
+  EXPECT_EQ(d.at("SAPPO_MOTION_MAX_SIGMA_UM"), "11500");  // the core's default, 1.15 cm
   EXPECT_NE(robot.find("o.set_motion_max_sigma(T(SAPPO_MOTION_MAX_SIGMA_UM) * T(1e-6));"), std::string::npos);
   EXPECT_EQ(d.at("SAPPO_MOTION_LATE_SHARE_PPM"), "100000");  // the core's default, one in ten
   EXPECT_NE(robot.find("o.motion_late_share = T(SAPPO_MOTION_LATE_SHARE_PPM) * T(1e-6);"), std::string::npos);

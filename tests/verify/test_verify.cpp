@@ -122,9 +122,9 @@ TEST_F(Verify, SeedDefaultsAlongAWalkCostLittleOverJitterAlone) {
   // mixed, early readings rescued and uncertain fixes withheld).
   const json moved = verify("walk", {"--filter", "motion"});
   const json& m = moved["localizable"];
-  // The tentative first fixes, and the few the filter itself calls uncertain (1σ > 1.2 cm,
-  // most of them while a beacon's new track counts for less): 98.9 % of the track filter's.
-  EXPECT_GE(m["fixes"].get<int>(), 0.98 * t["fixes"].get<int>());
+  // The tentative first fixes, and the few the filter itself calls uncertain (1σ > 1.15 cm,
+  // most of them while a beacon's new track counts for less): 97.4 % of the track filter's.
+  EXPECT_GE(m["fixes"].get<int>(), 0.965 * t["fixes"].get<int>());
   EXPECT_LE(m["error_m"]["p50"].get<double>(), t["error_m"]["p50"].get<double>()) << m.dump();
   EXPECT_LE(m["error_m"]["p99"].get<double>(), 0.9 * t["error_m"]["p99"].get<double>()) << m.dump();
   EXPECT_LE(m["error_m"]["max"].get<double>(), 0.04) << m.dump();

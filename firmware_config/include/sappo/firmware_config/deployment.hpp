@@ -40,7 +40,7 @@ extern const char* const kFilterNames;
 bool motion_max_sigma_in_range(double m);
 // What `--motion-max-sigma` does, for both commands' help, from the core's own default and
 // ratio: "a fix whose own 1σ exceeds this many metres, or whose prediction's exceeded 1.5
-// times it, is 'uncertain', not usable; 0: never (default 0.012)".
+// times it, is 'uncertain', not usable; 0: never (default 0.0115)".
 std::string motion_max_sigma_rule();
 
 // Whether s is a share `--motion-late-share` (sappo verify and sappo firmware alike) takes:

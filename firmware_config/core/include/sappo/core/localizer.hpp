@@ -178,7 +178,9 @@ struct LocalizerOptions {
   // (a late detection is one reading in ten; 0: never). A fix
   // whose 1σ (the root of the filter's position covariance's trace) exceeds
   // motion_max_sigma_m is kUncertain, not usable: after a gap, a turn without ranges or a
-  // start, the filter's own covariance says it may be 4σ, 5 cm, off (0: no limit).
+  // start, the filter's own covariance says it may be 4.3σ, 5 cm, off (0: no limit). Over
+  // 532 simulated walks in two houses 1.15 cm keeps every fix within 5 cm; 1.2 cm left two
+  // of them 5.3 and 5.7 cm off, at 1.4 points more of the cycles usable (docs/verify.md).
   T motion_accel_psd = T(0.03);
   T motion_agile_accel_psd = T(0.5);
   T motion_to_agile_hz = T(0.5);
@@ -188,11 +190,11 @@ struct LocalizerOptions {
   T motion_widen_sigmas = T(2);
   T motion_bounce_sigmas = T(4);
   int motion_bounce_after = 3;
-  T motion_max_sigma_m = T(0.012);
+  T motion_max_sigma_m = T(0.0115);
   // A fix is kUncertain, too, when the filter's own 1σ before it (predicted, before the
   // cycle's ranges) exceeded this: ranges after a gap can agree with a filter that drifted
   // in it, through a late detection, and shrink its covariance at once (0: no limit).
-  // By default kMotionPriorSigmaRatio times motion_max_sigma_m: 1.8 cm.
+  // By default kMotionPriorSigmaRatio times motion_max_sigma_m: 1.725 cm.
   static constexpr double kMotionPriorSigmaRatio = 1.5;
   T motion_max_prior_sigma_m = T(kMotionPriorSigmaRatio) * motion_max_sigma_m;
   // One knob for both limits, as `sappo verify --motion-max-sigma` and `sappo firmware
@@ -203,7 +205,7 @@ struct LocalizerOptions {
   }
   T motion_start_speed_mps = T(0.2);
   // The filter starts from a fix's covariance times this (2σ for σ): a single fix may hold a
-  // bounce or a late detection that its covariance knows nothing of; with 1.2 cm as
+  // bounce or a late detection that its covariance knows nothing of; with 1.15 cm as
   // motion_max_sigma_m the fixes after a start are kUncertain until a few more agree.
   T motion_start_variance_scale = T(4);
   // A beacon's range tracker has not yet seen its track through when it (re)started from
