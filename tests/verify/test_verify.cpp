@@ -151,12 +151,16 @@ TEST_F(Verify, ALongWalkNeverLocksOntoAnEchosSolution) {
 }
 
 TEST_F(Verify, TheWalksThatCrossedFiveCentimetresLastStayWithinThem) {
-  // The 5 cm along a walk, on the two ten-minute walks of 291 that crossed it last
+  // The 5 cm along a walk, on the ten-minute walks that crossed it last
   // (docs/verify.md): a turn by the kitchen's west wall at HDOP 2.1 where eight of K2's ten
   // readings come long (seed 195: 53.3 mm), and R1 and R2 alone in a turn with two readings
   // 3σ short at once (seed 190: 50.9 mm). Counting each range by the chance that it is not
   // a late detection took them to 46.6 and 49.9 mm; without it (share 0) they cross again.
-  for (const char* seed : {"195", "190"}) {
+  // Then H1 and H2 alone as the robot sets off from a turn on the spot, the smooth model's
+  // velocity lagging, and four late H1 readings (seed 282: 52.7 mm), and K1 and K2 alone
+  // after two bursts with one reading (seed 321: 56.6 mm): a fix's 1σ limit of 1.15 cm
+  // instead of 1.2 cm withholds them (36.9 and 37.4 mm).
+  for (const char* seed : {"195", "190", "282", "321"}) {
     const std::string name = std::string("walk-") + seed;
     const json r = simulate_and_verify(name, {"--path", "walk:0.3", "--duration", "600", "--seed", seed},
                                        {"--filter", "motion"});
@@ -167,6 +171,9 @@ TEST_F(Verify, TheWalksThatCrossedFiveCentimetresLastStayWithinThem) {
   // --motion-late-share 0 is the filter before it: seed 195 at 53.3 mm again.
   const json before = verify("walk-195", {"--filter", "motion", "--motion-late-share", "0"});
   EXPECT_GT(before["localizable"]["error_m"]["max"].get<double>(), 0.05) << before.dump();
+  // --motion-max-sigma 0.012, the limit before: seed 321 at 56.6 mm again.
+  const json wider = verify("walk-321", {"--filter", "motion", "--motion-max-sigma", "0.012"});
+  EXPECT_GT(wider["localizable"]["error_m"]["max"].get<double>(), 0.05) << wider.dump();
 }
 
 TEST(RandomWalk, DrivesLikeARobotBrakingAndTurningOnTheSpotAtWalls) {
