@@ -527,7 +527,7 @@ TEST(Localizer, MotionFilterInFloatMatchesDoubleOverAnHourOfDriving) {
   // (beacons 0 and 2 on one wall, HDOP up to 2.6) about one fix in four is uncertain: the
   // filter's 1σ above 1.15 cm (14 438; 12 209 at 1.2 cm, 10 685 there for a filter that did
   // not allow for late detections).
-  ASSERT_GT(n + withheld, 100000);
+  ASSERT_GT(n + withheld, 110000);
   EXPECT_LT(withheld, 15500);
   // Both 7.1 mm. The two take the same decisions but for a handful of fixes at a threshold
   // (a restart, the 1.15 cm limit), and part by up to 14 mm for a few cycles where the two
