@@ -140,18 +140,20 @@ TEST_F(FirmwareTargets, RobotHeaderAndCoreBuildForCortexM4WithoutHeapOrDoubles) 
   EXPECT_FALSE(std::regex_search(r.output, m, forbidden)) << "found " << m.str();
 }
 
-TEST_F(FirmwareTargets, RobotProgramLocalizesInEveryRoomOnTheHost) {
-  const std::string work = scratch("host");
-  auto r = shell(std::string(SAPPO_HOST_CXX) +
-                     " -std=c++17 -O1 -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror -I" +
-                     q(fw()) + " " + q(std::string(SAPPO_FIRMWARE_TARGETS) + "/robot_main.cpp") +
-                     " -o " + q(work + "/robot"),
-                 work);
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  r = shell(q(work + "/robot"), work);
-  EXPECT_EQ(r.exit_code, 0) << "robot_main exit codes: 1 load failed, 2 wrong fix, 3 wrong room, "
-                               "4 wake list not battery, 5 no fix at all, 6 next burst too soon or late";
+// robot_main.cpp built on the host against the headers in `headers` and run: its exit code.
+void build_and_run_robot(const std::string& headers, const std::string& work) {
+  const auto built = shell(std::string(SAPPO_HOST_CXX) +
+                               " -std=c++17 -O1 -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror -I" +
+                               q(headers) + " " + q(std::string(SAPPO_FIRMWARE_TARGETS) + "/robot_main.cpp") +
+                               " -o " + q(work + "/robot"),
+                           work);
+  ASSERT_EQ(built.exit_code, 0) << built.output;
+  const auto ran = shell(q(work + "/robot"), work);
+  EXPECT_EQ(ran.exit_code, 0) << "robot_main exit codes: 1 load failed, 2 wrong fix, 3 wrong room, "
+                                 "4 wake list not battery, 5 no fix at all, 6 next burst too soon or late";
 }
+
+TEST_F(FirmwareTargets, RobotProgramLocalizesInEveryRoomOnTheHost) { build_and_run_robot(fw(), scratch("host")); }
 
 // The same program with the headers of `sappo firmware --cycle quiet`: next_burst_delay_s is
 // then the quiet cycle's delay, between the replies and the echo wait.
@@ -161,14 +163,7 @@ TEST_F(FirmwareTargets, RobotProgramRunsTheQuietCycleWhenTheHeadersSaySo) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   ASSERT_NE(read_file(work + "/fw/sappo_deployment.h").find("#define SAPPO_QUIET_CYCLE             1U"),
             std::string::npos);
-  const auto built = shell(std::string(SAPPO_HOST_CXX) +
-                               " -std=c++17 -O1 -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror -I" +
-                               q(work + "/fw") + " " + q(std::string(SAPPO_FIRMWARE_TARGETS) + "/robot_main.cpp") +
-                               " -o " + q(work + "/robot"),
-                           work);
-  ASSERT_EQ(built.exit_code, 0) << built.output;
-  const auto ran = shell(q(work + "/robot"), work);
-  EXPECT_EQ(ran.exit_code, 0) << "robot_main exit code 6: the quiet cycle's next burst too soon or late";
+  build_and_run_robot(work + "/fw", work);
 }
 
 }  // namespace
