@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "sappo/geometry/region.hpp"
+
 namespace sappo::coverage::detail {
 namespace {
 
@@ -62,6 +64,21 @@ bool WallIndex::blocked(Vec2 from, Vec2 to, double skip_m) const {
     if (t > t_skip) return true;
   }
   return false;
+}
+
+std::optional<Segment> WallIndex::nearest(Vec2 p, double within) const {
+  const BgBox box(BgPoint(p.x - within, p.y - within), BgPoint(p.x + within, p.y + within));
+  std::optional<Segment> best;
+  double best_d = within;
+  for (auto it = impl_->tree.qbegin(bgi::intersects(box)); it != impl_->tree.qend(); ++it) {
+    const Segment& w = impl_->walls[it->second];
+    const double d = geometry::distance_to_segment(p, w);
+    if (d <= best_d) {
+      best_d = d;
+      best = w;
+    }
+  }
+  return best;
 }
 
 }  // namespace sappo::coverage::detail

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "sappo/geometry/types.hpp"
@@ -22,6 +23,9 @@ class WallIndex {
   // True when the segment from → to meets a wall farther than skip_m from `from`. A wall
   // running along the segment (a grazing ray) does not block.
   bool blocked(Vec2 from, Vec2 to, double skip_m) const;
+
+  // The wall nearest p within `within`, if any.
+  std::optional<Segment> nearest(Vec2 p, double within) const;
 
  private:
   struct Impl;

@@ -99,8 +99,8 @@ Region Scene::obstacle_shadows(const Beacon& beacon, const Box& within) const {
   const HearingGeometry g = hearing_geometry(beacon, system());
   const double reach = std::max(g.d_max, 0.0) + 1.0;
   std::vector<Region> parts;
+  std::vector<Ring> rings;
   for (const auto& ref : impl_->obstacles) {
-    if (!geometry::overlaps(ref.box, within)) continue;
     const ShadowSpan span = shadow_span(beacon.z, system().emitter_height_m, ref.obstacle->height_m);
     if (!span.any) continue;
     // Blocked set {b + s(q − b) : q ∈ F, s ∈ [s_lo, s_hi]} = s_lo-scaled copy of the sweep
@@ -109,15 +109,24 @@ Region Scene::obstacle_shadows(const Beacon& beacon, const Box& within) const {
     Ring footprint = ref.obstacle->polygon;
     for (auto& v : footprint) v = b + span.s_lo * (v - b);
     const double s_max = span.s_hi / span.s_lo;
-    parts.push_back(Region::from_ring(footprint));
+    rings.clear();
+    rings.push_back(footprint);
     for (std::size_t i = 0, n = footprint.size(); i < n; ++i) {
       const Vec2 v0 = footprint[i], v1 = footprint[(i + 1) % n];
       if (geometry::cross(v1 - v0, b - v0) <= 0.0) continue;  // rays enter here, or graze
       const double near = geometry::distance_to_segment(b, {v0, v1});
       if (near < 1e-9) continue;
       const double s = std::isfinite(s_max) ? s_max : std::max(1.0, reach / near);
-      parts.push_back(Region::from_ring({v0, v1, b + s * (v1 - b), b + s * (v0 - b)}));
+      rings.push_back({v0, v1, b + s * (v1 - b), b + s * (v0 - b)});
     }
+    // Cull by the shadow's own extent, not the footprint's: an obstacle nearer the beacon
+    // than the region (inside its blind zone) still shades the region beyond it.
+    Box shadow_box = Box::none();
+    for (const auto& ring : rings) {
+      for (const Vec2 v : ring) shadow_box.extend(v);
+    }
+    if (!geometry::overlaps(shadow_box, within)) continue;
+    for (const auto& ring : rings) parts.push_back(Region::from_ring(ring));
   }
   return Region::union_all(parts);
 }
@@ -136,13 +145,27 @@ bool Scene::wall_between(Vec2 from, Vec2 to, double skip_m) const {
   return impl_->wall_index.blocked(from, to, skip_m);
 }
 
+Vec2 Scene::sight_origin(const Beacon& beacon) const {
+  const Vec2 b = beacon.position();
+  const auto wall = impl_->wall_index.nearest(b, kOnWall_m);
+  if (!wall) return b;
+  // On the wall (at its end: in the corner), then a hair towards where the beacon faces, so
+  // that its own wall blocks exactly the rays that leave the side it faces, as the visibility
+  // polygon of a beacon on a wall has it.
+  const Vec2 d = wall->b - wall->a;
+  const double t = std::clamp(geometry::dot(b - wall->a, d) / geometry::dot(d, d), 0.0, 1.0);
+  Vec2 on = wall->a + t * d;
+  if (geometry::distance(b, wall->a) <= kOnWall_m) on = wall->a;
+  else if (geometry::distance(b, wall->b) <= kOnWall_m) on = wall->b;
+  const double yaw = geometry::deg_to_rad(beacon.yaw_deg);
+  return on + kSightNudge_m * Vec2{std::cos(yaw), std::sin(yaw)};
+}
+
 bool Scene::hears(const Beacon& beacon, Vec2 p) const {
   const HearingGeometry g = hearing_geometry(beacon, system());
   if (!in_range_and_arc(g, p)) return false;
-  const Vec2 b = beacon.position();
-  // A beacon hangs on its wall: the wall it touches does not block its own rays.
-  if (wall_between(b, p, kOnWall_m)) return false;
-  return !obstacle_between(b, beacon.z, p, system().emitter_height_m);
+  if (wall_between(sight_origin(beacon), p, 0.0)) return false;
+  return !obstacle_between(beacon.position(), beacon.z, p, system().emitter_height_m);
 }
 
 bool Scene::obstacle_between(Vec2 from, double z_from, Vec2 to, double z_to) const {

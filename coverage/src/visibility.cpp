@@ -139,12 +139,13 @@ struct VisibilityIndex::Impl {
       const Point& t = e->target()->point();
       const K::Vector_2 v = t - s;
       const K::FT lambda = ((q - s) * v) / v.squared_length();
-      // A beacon within a micrometre of a corner hangs in the corner.
-      constexpr double kSnap_m = 1e-6;
-      if (lambda <= 0 || geometry::distance(from, edges[best].second.a) < kSnap_m) {
+      // A beacon as near a wall's end as it may be to a wall hangs in the corner (SPEC §5; the
+      // loaders judge its arc by the corner too). Projected on one of the walls instead, a
+      // millimetre from a reflex corner, it would not see round the corner at all.
+      if (lambda <= 0 || geometry::distance(from, edges[best].second.a) <= on_wall_m) {
         return at_vertex(e->source(), facing);
       }
-      if (lambda >= 1 || geometry::distance(from, edges[best].second.b) < kSnap_m) {
+      if (lambda >= 1 || geometry::distance(from, edges[best].second.b) <= on_wall_m) {
         return at_vertex(e->target(), facing);
       }
       return on_wall(s + lambda * v, e, facing);

@@ -20,9 +20,11 @@ std::pair<double, double> cut_interval(const Segment& edge, const Segment& cut) 
   const Vec2 d = edge.b - edge.a;
   const double len = norm(d);
   const Vec2 u = (1.0 / len) * d;
-  const Vec2 c = cut.b - cut.a;
-  if (std::abs(cross(u, c)) > 1e-6 * norm(c)) return {1.0, 0.0};
-  if (std::abs(cross(u, cut.a - edge.a)) > kAlong_m) return {1.0, 0.0};
+  // Both ends within kAlong_m of the edge's line: an opening drawn to the millimetre on a
+  // slanted wall is not parallel to it to 1e-6, and must still cut it.
+  if (std::abs(cross(u, cut.a - edge.a)) > kAlong_m || std::abs(cross(u, cut.b - edge.a)) > kAlong_m) {
+    return {1.0, 0.0};
+  }
   double t0 = dot(cut.a - edge.a, u), t1 = dot(cut.b - edge.a, u);
   if (t0 > t1) std::swap(t0, t1);
   return {std::max(t0, 0.0), std::min(t1, len)};

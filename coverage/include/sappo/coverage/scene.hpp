@@ -46,6 +46,12 @@ class Scene {
   // definition: the reference the exact regions are tested against, and the simulator's model.
   bool hears(const Beacon& beacon, Vec2 p) const;
 
+  // Where the beacon's rays start for line of sight to walls: a beacon within 1 cm of a wall
+  // hangs on it (SPEC §5), so its rays start on the wall (in the corner when as near a
+  // wall's end), kSightNudge_m towards its facing; elsewhere its position.
+  Vec2 sight_origin(const Beacon& beacon) const;
+  static constexpr double kSightNudge_m = 1e-4;
+
   // Whether the straight path between two points crosses a wall (ignoring the first
   // `skip_m` metres from `from`, where a beacon touches its own wall).
   bool wall_between(Vec2 from, Vec2 to, double skip_m = 1e-7) const;

@@ -18,12 +18,14 @@ Segment opening_far_side(const Opening& opening, const Room& first_room);
 std::vector<Segment> room_walls(const FloorPlan& plan, std::size_t room);
 
 // Every wall of the house that sound cannot cross, as a clean planar graph: endpoints closer
-// than kWeld_m are one vertex, a wall is split wherever another wall's vertex lies on it, and
-// the pieces of a wall shared by two rooms appear once. (After rotating a house, two rooms'
-// copies of a shared wall are no longer exactly collinear; without welding they would bound
-// slivers a micrometre wide.)
+// than kWeld_m are one vertex, a wall is split wherever another wall's vertex lies within
+// kWeld_m of it, and the pieces of a wall shared by two rooms appear once. Two rooms' copies
+// of a shared wall need not coincide: after rotating a house they are a micrometre apart, and
+// rooms drawn to the centimetre or rounded to the millimetre (a robot header, an imported home)
+// leave them a fraction of a millimetre apart; unwelded, they would bound slivers that no
+// beacon on either copy could see out of.
 std::vector<Segment> house_walls(const FloorPlan& plan);
-inline constexpr double kWeld_m = 1e-6;
+inline constexpr double kWeld_m = 1e-3;
 
 // Where the robot's centre can be: the room at distance ≥ robot_radius_m from its walls and
 // from every obstacle footprint (open openings stay passable).

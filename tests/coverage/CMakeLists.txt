@@ -1,0 +1,13 @@
+# The generator of random scenes and the point-by-point reference, shared by the differential
+# tests here and in the other folders (the robot's hearing rule, the planner).
+add_library(sappo_test_scenes STATIC scene_generator.cpp differential.cpp)
+target_link_libraries(sappo_test_scenes PUBLIC sappo::coverage nlohmann_json::nlohmann_json)
+target_include_directories(sappo_test_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+sappo_target_defaults(sappo_test_scenes)
+
+sappo_add_test(test_differential SOURCES test_differential.cpp LIBS sappo_test_support sappo_test_scenes)
+
+# The long run, by hand: differential_run --scenes 5000 --first 100000
+add_executable(differential_run differential_run.cpp)
+target_link_libraries(differential_run PRIVATE sappo_test_scenes)
+sappo_target_defaults(differential_run)
