@@ -10,9 +10,11 @@
 
 namespace sappo::firmware_config {
 
-// The same conversions as sappo_deployment::load() in the robot header, in double.
+// The same conversions as sappo_deployment::load() in the robot header, in double for the tool
+// or float as the robot computes.
+template <class T>
 std::optional<geometry::Diagnostic> build_deployment(const geometry::PlanFile& plan,
-                                                     HostDeployment* out) {
+                                                     core::Deployment<T, HostLimits>* out) {
   std::vector<geometry::Diagnostic> warnings;
   auto built = detail::build_model(plan, FirmwareOptions(), &warnings);
   if (auto* error = std::get_if<geometry::Diagnostic>(&built)) return *error;
@@ -22,29 +24,29 @@ std::optional<geometry::Diagnostic> build_deployment(const geometry::PlanFile& p
     return geometry::Diagnostic{file, path, why ? why : "rejected by the core"};
   };
   out->clear();
-  out->emitter_z_m = m.emitter_z_mm / 1000.0;
+  out->emitter_z_m = static_cast<T>(m.emitter_z_mm) / T(1000);
   out->ring.sides = m.ring_sides;
-  out->ring.side_m = m.ring_side_um / 1e6;
-  out->ring.gap_m = m.ring_gap_um / 1e6;
+  out->ring.side_m = static_cast<T>(m.ring_side_um) / T(1e6);
+  out->ring.gap_m = static_cast<T>(m.ring_gap_um) / T(1e6);
   out->receivers.faces_per_turn = m.receiver_faces;
-  out->receivers.side_m = m.receiver_side_um / 1e6;
+  out->receivers.side_m = static_cast<T>(m.receiver_side_um) / T(1e6);
   const char* why = nullptr;
   for (std::size_t r = 0; r < m.rooms.size(); ++r) {
     const auto& mm = m.rooms[r].vertices_mm;
     const auto vertex = [&mm](int i) {
       const auto k = 2 * static_cast<std::size_t>(i);
-      return core::Vec2<double>{mm[k] / 1000.0, mm[k + 1] / 1000.0};
+      return core::Vec2<T>{static_cast<T>(mm[k]) / T(1000), static_cast<T>(mm[k + 1]) / T(1000)};
     };
     if (!out->add_room_with(static_cast<int>(mm.size() / 2), vertex, &why)) {
       return fail("floorplan.rooms[" + std::to_string(r) + "]", why);
     }
   }
-  out->robot_radius_m = m.robot_radius_mm / 1000.0;
-  out->emitter_cone_rad = m.emitter_cone_cdeg * core::kPi<double> / 18000.0;
-  out->emitter_tilt_rad = m.emitter_tilt_cdeg * core::kPi<double> / 18000.0;
+  out->robot_radius_m = static_cast<T>(m.robot_radius_mm) / T(1000);
+  out->emitter_cone_rad = static_cast<T>(m.emitter_cone_cdeg) * core::kPi<T> / T(18000);
+  out->emitter_tilt_rad = static_cast<T>(m.emitter_tilt_cdeg) * core::kPi<T> / T(18000);
   for (std::size_t i = 0; i < m.openings.size(); ++i) {
     const auto& o = m.openings[i].mm;
-    if (!out->add_opening({o[0] / 1000.0, o[1] / 1000.0}, {o[2] / 1000.0, o[3] / 1000.0}, &why)) {
+    if (!out->add_opening(core::Vec2<T>{static_cast<T>(o[0]) / T(1000), static_cast<T>(o[1]) / T(1000)}, core::Vec2<T>{static_cast<T>(o[2]) / T(1000), static_cast<T>(o[3]) / T(1000)}, &why)) {
       return fail("floorplan.openings", why);
     }
   }
@@ -52,31 +54,34 @@ std::optional<geometry::Diagnostic> build_deployment(const geometry::PlanFile& p
     const auto& mm = ob.vertices_mm;
     const auto vertex = [&mm](int i) {
       const auto k = 2 * static_cast<std::size_t>(i);
-      return core::Vec2<double>{mm[k] / 1000.0, mm[k + 1] / 1000.0};
+      return core::Vec2<T>{static_cast<T>(mm[k]) / T(1000), static_cast<T>(mm[k + 1]) / T(1000)};
     };
-    if (!out->add_obstacle_with(static_cast<int>(mm.size() / 2), vertex, ob.height_mm / 1000.0, &why)) {
+    if (!out->add_obstacle_with(static_cast<int>(mm.size() / 2), vertex, static_cast<T>(ob.height_mm) / T(1000), &why)) {
       return fail("floorplan.rooms[" + std::to_string(ob.room) + "].obstacles", why);
     }
   }
   for (std::size_t i = 0; i < m.beacons.size(); ++i) {
     const auto& b = m.beacons[i];
-    core::BeaconSite<double> site;
+    core::BeaconSite<T> site;
     site.id = b.id;
-    site.position_m = {b.x_mm / 1000.0, b.y_mm / 1000.0};
-    site.z_m = b.z_mm / 1000.0;
-    site.yaw_rad = b.yaw_cdeg * core::kPi<double> / 18000.0;
-    site.arc_rad = b.arc_cdeg * core::kPi<double> / 18000.0;
+    site.position_m = {static_cast<T>(b.x_mm) / T(1000), static_cast<T>(b.y_mm) / T(1000)};
+    site.z_m = static_cast<T>(b.z_mm) / T(1000);
+    site.yaw_rad = static_cast<T>(b.yaw_cdeg) * core::kPi<T> / T(18000);
+    site.arc_rad = static_cast<T>(b.arc_cdeg) * core::kPi<T> / T(18000);
     site.transducers = b.transducers;
-    site.range_m = b.range_mm / 1000.0;
-    site.latency_us = b.latency_us;
+    site.range_m = static_cast<T>(b.range_mm) / T(1000);
+    site.latency_us = static_cast<T>(b.latency_us);
     site.room = b.room;
-    site.cone_rad = b.cone_cdeg * core::kPi<double> / 18000.0;
-    site.tilt_rad = b.tilt_cdeg * core::kPi<double> / 18000.0;
+    site.cone_rad = static_cast<T>(b.cone_cdeg) * core::kPi<T> / T(18000);
+    site.tilt_rad = static_cast<T>(b.tilt_cdeg) * core::kPi<T> / T(18000);
     if (!out->add_beacon(site, &why)) return fail("beacons[" + std::to_string(i) + "]", why);
   }
   if (!out->IsValid(&why)) return fail("(plan)", why);
   return std::nullopt;
 }
+
+template std::optional<geometry::Diagnostic> build_deployment(const geometry::PlanFile&, HostDeployment*);
+template std::optional<geometry::Diagnostic> build_deployment(const geometry::PlanFile&, RobotDeployment*);
 
 core::LocalizerOptions<double> localizer_options(const geometry::PlanFile& plan) {
   // Rounded as the robot header rounds them (SAPPO_SIGMA_TOF_NS, _TEMPERATURE_CDEGC, ...).

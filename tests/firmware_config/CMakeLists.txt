@@ -30,3 +30,6 @@ target_compile_definitions(test_firmware_targets PRIVATE
   SAPPO_AVR_SIZE="${SAPPO_AVR_SIZE}" SAPPO_ARM_GCC="${SAPPO_ARM_GCC}" SAPPO_ARM_GXX="${SAPPO_ARM_GXX}"
   SAPPO_ARM_NM="${SAPPO_ARM_NM}" SAPPO_HOST_CXX="${CMAKE_CXX_COMPILER}"
   SAPPO_FIRMWARE_TARGETS="${CMAKE_CURRENT_SOURCE_DIR}/targets")
+
+# The core's hearing rule against the host's on the random scenes of tests/coverage.
+sappo_add_test(test_core_hearing SOURCES test_core_hearing.cpp LIBS sappo::firmware_config sappo_test_scenes GTest::gtest)

@@ -18,13 +18,17 @@ using HostLimits = core::Limits<254, 255, 16384, 254, 16, 1024, 1024, 16384>;
 using HostDeployment = core::Deployment<double, HostLimits>;
 using HostLocalizer = core::Localizer<double, HostLimits>;
 using HostFix = core::Fix<double, HostLimits>;
+// The same in float, as the robot computes: for comparing the robot's arithmetic with the host's.
+using RobotDeployment = core::Deployment<float, HostLimits>;
 
 // Fills *out (large: allocate it, e.g. std::make_unique<HostDeployment>()) with the plan's
 // beacons in plan order (index i is plan.beacons[i], radio id i + 1), its rooms in floor plan
 // order, the ring and receiver geometry and the emitter height. Returns the first rule the
 // plan breaks, as generate_firmware() would.
+// Defined for HostDeployment and RobotDeployment.
+template <class T>
 std::optional<geometry::Diagnostic> build_deployment(const geometry::PlanFile& plan,
-                                                     HostDeployment* out);
+                                                     core::Deployment<T, HostLimits>* out);
 
 // Options matching the plan: sigma_range_m = c(temperature_c)·sigma_tof_us, its humidity.
 core::LocalizerOptions<double> localizer_options(const geometry::PlanFile& plan);

@@ -109,8 +109,8 @@ class Deployment {
   // SPEC §3, "beacon b hears p": within its slant range, its arc, both vertical cones, and in
   // line of sight: the path crosses no room boundary except through an opening, and passes
   // over no obstacle whose top is above the ray there (the ray falls linearly from the
-  // beacon's height to the emitter's). The beacon's own wall (its first centimetre) is not in
-  // the way. Without rooms every path is clear of walls.
+  // beacon's height to the emitter's). A beacon within a centimetre of a wall hangs on it
+  // and sees from it (sight_origin). Without rooms every path is clear of walls.
   //
   // `slack` widens (> 0) or narrows (< 0) the range, arc and cone limits, in metres and, for
   // the angles, radians: near a limit a noisy position may fall on either side of it.
@@ -148,17 +148,28 @@ class Deployment {
   // obstacles' height rule between the beacon and p.
   bool clear_path(int beacon, Vec2<T> p) const {
     const BeaconSite<T>& b = beacons_[beacon];
-    const Vec2<T> d = p - b.position_m;
-    const T horizontal = norm(d);
-    if (horizontal <= T(0)) return true;
-    const T skip = T(0.0101) / horizontal;  // the beacon hangs on its own wall
+    if (squared_norm(p - b.position_m) <= T(0)) return true;
+    const Vec2<T> facing = unit_vector(b.yaw_rad);
+    const Vec2<T> from = sight_origin(b.position_m, facing);
+    const Vec2<T> d = p - from;
     for (int r = 0; r < room_count_; ++r) {
       const Vec2<T>* v = vertices_ + rooms_[r].first;
+      // Which way a ray crosses this room's edges into the beacon's room: to their inner side
+      // for its own room, to their outer side for the others'.
+      const T into = r == b.room ? rooms_[r].turn : -rooms_[r].turn;
       for (int i = 0, n = rooms_[r].count; i < n; ++i) {
         const Vec2<T> a = v[i], e = v[i + 1 < n ? i + 1 : 0];
         T t;
-        if (!crosses(b.position_m, d, a, e, &t) || t <= skip) continue;
-        if (!through_opening(b.position_m + t * d)) return false;
+        if (!crosses(from, d, a, e, &t) || t <= T(0)) continue;
+        // The rays start on the wall the beacon hangs on (sight_origin); a ray that still
+        // crosses a wall within kHang_m of the beacon into its room crosses the neighbour's
+        // copy of that wall, which the header's millimetres put a fraction of a millimetre
+        // in front of its own: it does not block.
+        const T side = b.room >= 0 ? into : (cross(e - a, facing) > T(0) ? T(1) : T(-1));
+        if (side * cross(e - a, d) > T(0) && norm(closest_on_segment(b.position_m, a, e) - b.position_m) <= kHang_m) {
+          continue;
+        }
+        if (!through_opening(from + t * d)) return false;
       }
     }
     for (int o = 0; o < obstacle_count_; ++o) {
@@ -290,11 +301,16 @@ class Deployment {
     room.first = vertex_count_;
     room.count = count;
     room.box = Box2<T>();
+    T twice_area = T(0);
+    Vec2<T> previous = vertex_at(count - 1);
     for (int i = 0; i < count; ++i) {
       const Vec2<T> v = vertex_at(i);
       vertices_[vertex_count_++] = v;
       room.box.extend(v);
+      twice_area += cross(previous, v);
+      previous = v;
     }
+    room.turn = twice_area >= T(0) ? T(1) : T(-1);
     return true;
   }
 
@@ -346,6 +362,7 @@ class Deployment {
   struct Room {
     int first = 0;
     int count = 0;
+    T turn = T(1);  // +1 counter-clockwise (inside on the left of each edge), −1 clockwise
     Box2<T> box;
   };
   struct Opening {
@@ -357,6 +374,40 @@ class Deployment {
     T height_m = T(0);
     Box2<T> box;
   };
+
+  // How near a wall or a corner a beacon hangs on it: SPEC §5's centimetre, and the header's
+  // rounding to millimetres.
+  static constexpr T kHang_m = T(0.011);
+
+  // Where a beacon's rays start for walls, as the host's Scene::sight_origin: on the wall it
+  // hangs on, in the corner when it hangs there, a tenth of a millimetre towards its facing.
+  // So a beacon hanging just behind its wall sees along it, one in a reflex corner sees round
+  // it, and the edge of an arc laid along a wall stays inside.
+  Vec2<T> sight_origin(Vec2<T> position, Vec2<T> facing) const {
+    T corner = kHang_m, wall = kHang_m;
+    bool at_corner = false, on_wall = false;
+    Vec2<T> at = position;
+    for (int r = 0; r < room_count_; ++r) {
+      const Vec2<T>* v = vertices_ + rooms_[r].first;
+      for (int i = 0, n = rooms_[r].count; i < n; ++i) {
+        const T to_vertex = norm(v[i] - position);
+        if (to_vertex <= corner) {
+          corner = to_vertex;
+          at_corner = true;
+          at = v[i];
+        }
+        if (at_corner) continue;
+        const Vec2<T> q = closest_on_segment(position, v[i], v[i + 1 < n ? i + 1 : 0]);
+        const T to_wall = norm(q - position);
+        if (to_wall <= wall) {
+          wall = to_wall;
+          on_wall = true;
+          at = q;
+        }
+      }
+    }
+    return at_corner || on_wall ? at + T(1e-4) * facing : position;
+  }
 
   static Vec2<T> closest_on_segment(Vec2<T> p, Vec2<T> a, Vec2<T> b) {
     const Vec2<T> s = b - a;

@@ -1,0 +1,192 @@
+// The robot's own hearing rule (the core's Deployment::hears, in float as the robot runs it and
+// in double as the tool does) against the host's definition (Scene::hears) on random scenes:
+// the robot must not believe a beacon hears it where the plan says it cannot, or the reverse,
+// except within a band around the edge of the heard region.
+//
+// The robot's header carries millimetres and hundredths of a degree. The rule is compared on
+// the geometry as rounded so (band 1 mm: float's own error); what the rounding itself moves
+// is measured apart, against the plan as drawn.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+
+#include "differential.hpp"
+#include "sappo/coverage/scene.hpp"
+#include "sappo/firmware_config/deployment.hpp"
+
+namespace sappo::test {
+namespace {
+
+// Float carries 1e-7 of 50 m, 5 µm; the region's chords lie 0.09 mm inside the arcs; the core
+// starts rays from a corner 0.1 mm towards the facing, the host 0.1 mm off a wall too.
+constexpr double kBand_m = 0.001;
+// The rounding moves a position by up to 0.7 mm and a height by 0.5 mm: a wall's shadow edge
+// moves by that times distance over distance to the wall's end, a furniture shadow's far edge
+// by the height change over the ray's slope (0.25 m in 3 m: twelvefold). A flip farther from
+// the drawn region's edge than this would be a difference of rule, not of rounding.
+constexpr double kRoundingBand_m = 0.02;
+
+// The plan as the robot's header has it (firmware_config/src/model.cpp): lengths to the
+// millimetre, angles to the hundredth of a degree. Built directly: a rounded plan need not pass
+// the loaders (a rounded obstacle flush against a slanted wall pokes 0.1 mm² out of its room).
+double mm(double m) { return std::nearbyint(m * 1000.0) / 1000.0; }
+double cdeg(double deg) { return std::nearbyint(deg * 100.0) / 100.0; }
+geometry::Vec2 mm(geometry::Vec2 p) { return {mm(p.x), mm(p.y)}; }
+
+geometry::FloorPlan as_headers(geometry::FloorPlan plan) {
+  for (auto& room : plan.rooms) {
+    for (auto& v : room.polygon) v = mm(v);
+    for (auto& o : room.obstacles) {
+      for (auto& v : o.polygon) v = mm(v);
+      o.height_m = mm(o.height_m);
+    }
+  }
+  for (auto& o : plan.openings) o.segment = {mm(o.segment.a), mm(o.segment.b)};
+  plan.system.emitter_height_m = mm(plan.system.emitter_height_m);
+  plan.system.emitter_cone_deg = cdeg(plan.system.emitter_cone_deg);
+  plan.system.emitter_tilt_deg = cdeg(plan.system.emitter_tilt_deg);
+  return plan;
+}
+
+std::vector<geometry::Beacon> as_headers(std::vector<geometry::Beacon> beacons) {
+  for (auto& b : beacons) {
+    b.x = mm(b.x);
+    b.y = mm(b.y);
+    b.z = mm(b.z);
+    b.range_m = mm(b.range_m);
+    b.yaw_deg = std::fmod(cdeg(b.yaw_deg), 360.0);
+    b.arc_deg = cdeg(b.arc_deg);
+    b.cone_deg = cdeg(b.cone_deg);
+    b.tilt_deg = cdeg(b.tilt_deg);
+  }
+  return beacons;
+}
+
+double edge_distance(const geometry::Region& region, geometry::Vec2 p) {
+  double best = 1e300;
+  for (const auto& path : region.paths()) {
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      best = std::min(best, geometry::distance_to_segment(p, {geometry::from_fixed(path[i]),
+                                                              geometry::from_fixed(path[(i + 1) % path.size()])}));
+    }
+  }
+  return region.empty() ? 1e300 : best;
+}
+
+struct Tally {
+  long compared = 0, heard = 0, outside_band = 0;
+  double worst_inside_band = 0.0;
+};
+
+// Random points of every room; for each, every beacon's verdict by `host(b, p)` and by `robot`.
+template <class Robot>
+void compare(const GeneratedScene& s, const coverage::Scene& scene, const std::vector<geometry::Beacon>& beacons,
+             Robot&& robot_hears, const std::vector<geometry::Region>& regions, Draw& draw, Tally& t, const char* kind) {
+  for (std::size_t r = 0; r < s.plan.rooms.size(); ++r) {
+    const auto& ring = s.plan.rooms[r].polygon;
+    const auto box = geometry::bounds_of(ring);
+    for (int k = 0; k < 400; ++k) {
+      const geometry::Vec2 p{draw.uniform(box.min.x, box.max.x), draw.uniform(box.min.y, box.max.y)};
+      if (!geometry::point_in_ring(ring, p)) continue;
+      for (std::size_t b = 0; b < beacons.size(); ++b) {
+        const bool host = scene.hears(beacons[b], p);
+        const bool robot = robot_hears(static_cast<int>(b), p);
+        ++t.compared;
+        t.heard += host;
+        if (host == robot) continue;
+        const double edge = edge_distance(regions[b], p);
+        if (edge <= kBand_m) {
+          t.worst_inside_band = std::max(t.worst_inside_band, edge);
+          continue;
+        }
+        ++t.outside_band;
+        if (t.outside_band <= 5) {
+          ADD_FAILURE() << kind << ": scene " << s.seed << ", " << beacons[b].id << " at (" << p.x << ", "
+                        << p.y << "): the plan says " << (host ? "heard" : "deaf") << ", the robot's core "
+                        << (robot ? "heard" : "deaf") << ", " << edge * 1000 << " mm from the region's edge\n"
+                        << scene_to_json(s).dump();
+        }
+      }
+    }
+  }
+}
+
+template <class Dep>
+auto core_of(const Dep& dep) {
+  return [&dep](int b, geometry::Vec2 p) {
+    using T = decltype(dep.beacon(0).z_m);
+    return dep.hears(b, core::Vec2<T>{static_cast<T>(p.x), static_cast<T>(p.y)});
+  };
+}
+
+TEST(CoreHearing, AgreesWithTheDefinitionOnRandomScenesInFloatAndDouble) {
+  Tally dbl, flt, rounding;
+  int scenes = 0;
+  // CI: seeds 1..200. The long run: SAPPO_DIFFERENTIAL_FIRST and SAPPO_DIFFERENTIAL_SCENES.
+  const char* first_env = std::getenv("SAPPO_DIFFERENTIAL_FIRST");
+  const char* count_env = std::getenv("SAPPO_DIFFERENTIAL_SCENES");
+  const std::uint64_t first = first_env ? std::strtoull(first_env, nullptr, 10) : 1;
+  const std::uint64_t count = count_env ? std::strtoull(count_env, nullptr, 10) : 200;
+  for (std::uint64_t seed = first; seed < first + count; ++seed) {
+    const GeneratedScene s = generate_scene(seed);
+    geometry::PlanFile plan;
+    plan.floorplan = s.plan;
+    plan.beacons = s.loaded_beacons;
+    auto host = std::make_unique<firmware_config::HostDeployment>();
+    auto robot = std::make_unique<firmware_config::RobotDeployment>();
+    auto error = firmware_config::build_deployment(plan, host.get());
+    ASSERT_FALSE(error) << "scene " << seed << ": " << error->str();
+    error = firmware_config::build_deployment(plan, robot.get());
+    ASSERT_FALSE(error) << "scene " << seed << ": " << error->str();
+    const coverage::Scene rounded(as_headers(s.plan));
+    const auto rounded_beacons = as_headers(s.loaded_beacons);
+    std::vector<geometry::Region> regions;
+    for (const auto& b : rounded_beacons) regions.push_back(rounded.covered_region(b));
+    Draw draw(seed * 7919u);
+    compare(s, rounded, rounded_beacons, core_of(*host), regions, draw, dbl, "double");
+    Draw again(seed * 7919u);
+    compare(s, rounded, rounded_beacons, core_of(*robot), regions, again, flt, "float");
+    ++scenes;
+    // What the millimetres alone change: the plan as drawn against the plan as rounded, with
+    // no band (a shadow's edge from furniture 0.3 m away moves tenfold at 3 m).
+    const coverage::Scene drawn(s.plan);
+    std::vector<geometry::Region> drawn_regions;
+    for (const auto& b : s.loaded_beacons) drawn_regions.push_back(drawn.covered_region(b));
+    Draw third(seed * 7919u);
+    for (std::size_t r = 0; r < s.plan.rooms.size(); ++r) {
+      const auto& ring = s.plan.rooms[r].polygon;
+      const auto box = geometry::bounds_of(ring);
+      for (int k = 0; k < 400; ++k) {
+        const geometry::Vec2 p{third.uniform(box.min.x, box.max.x), third.uniform(box.min.y, box.max.y)};
+        if (!geometry::point_in_ring(ring, p)) continue;
+        for (std::size_t b = 0; b < s.loaded_beacons.size(); ++b) {
+          ++rounding.compared;
+          if (drawn.hears(s.loaded_beacons[b], p) == rounded.hears(rounded_beacons[b], p)) continue;
+          ++rounding.heard;  // here: verdicts the rounding flips
+          const double edge = edge_distance(drawn_regions[b], p);
+          rounding.worst_inside_band = std::max(rounding.worst_inside_band, edge);
+          if (edge > kRoundingBand_m) {
+            ++rounding.outside_band;
+            ADD_FAILURE() << "scene " << seed << ", " << s.loaded_beacons[b].id << " at (" << p.x << ", " << p.y
+                          << "): rounding to the header flips the verdict " << edge * 1000 << " mm from the edge";
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(dbl.outside_band, 0) << "of " << dbl.compared;
+  EXPECT_EQ(flt.outside_band, 0) << "of " << flt.compared;
+  // Enough of both verdicts that the comparison means something.
+  EXPECT_GT(dbl.heard, dbl.compared / 5);
+  EXPECT_LT(dbl.heard, dbl.compared * 4 / 5);
+  EXPECT_EQ(rounding.outside_band, 0);
+  std::cout << scenes << " scenes, " << dbl.compared << " verdicts each; within the band: worst "
+            << dbl.worst_inside_band * 1000 << " mm (double), " << flt.worst_inside_band * 1000
+            << " mm (float); rounding to the header flips " << rounding.heard << " of " << rounding.compared
+            << ", the farthest " << rounding.worst_inside_band * 1000 << " mm from the edge\n";
+}
+
+}  // namespace
+}  // namespace sappo::test
