@@ -77,44 +77,24 @@ CoverageGrid coverage_grid(const Scene& scene, std::span<const Beacon> beacons,
       }
       g.count[cell] = static_cast<std::uint8_t>(std::min(n, 255));
       if (n < 2) continue;
-      const Vec2 p = g.grid.centre(i, j);
-      const double h = hdop_at(p, beacons, hearing.data(), n, ze);
-      g.hdop[cell] = static_cast<float>(h);
-      bool ambiguous = false;
-      if (const auto mirror = mirror_image(p, beacons, hearing.data(), n)) {
-        if (auto m = g.grid.cell_of(*mirror); m && g.navigable[*m]) {
-          ambiguous = true;
-          for (int k = 0; k < n && ambiguous; ++k) {
-            ambiguous = masks[static_cast<std::size_t>(hearing[k])].test(*m);
-          }
-        }
-      }
-      g.ambiguous[cell] = ambiguous ? 1 : 0;
-      g.localizable[cell] = (!ambiguous && h <= hdop_max) ? 1 : 0;
+      const auto verdict = judge_point(g.grid.centre(i, j), g.navigable[cell] != 0, beacons, hearing.data(), n, ze,
+                                       hdop_max, [&](Vec2 mirror) {
+                                         const auto m = g.grid.cell_of(mirror);
+                                         if (!m || !g.navigable[*m]) return false;
+                                         for (int k = 0; k < n; ++k) {
+                                           if (!masks[static_cast<std::size_t>(hearing[k])].test(*m)) return false;
+                                         }
+                                         return true;
+                                       });
+      g.hdop[cell] = static_cast<float>(verdict.hdop);
+      g.ambiguous[cell] = verdict.ambiguous ? 1 : 0;
+      g.localizable[cell] = verdict.localizable ? 1 : 0;
     }
   }
   return g;
 }
 
-std::optional<Vec2> mirror_image(Vec2 p, std::span<const Beacon> beacons, const int* hearing, int n) {
-  if (n < 2) return std::nullopt;
-  const Vec2 u0 = beacons[static_cast<std::size_t>(hearing[0])].position();
-  const Vec2 d = beacons[static_cast<std::size_t>(hearing[1])].position() - u0;
-  const double len = geometry::norm(d);
-  if (!(len > 1e-9)) return std::nullopt;
-  const Vec2 u = (1.0 / len) * d;
-  for (int k = 2; k < n; ++k) {
-    const Vec2 q = beacons[static_cast<std::size_t>(hearing[k])].position();
-    if (std::abs(geometry::cross(u, q - u0)) > 1e-6) return std::nullopt;
-  }
-  const Vec2 rel = p - u0;
-  const Vec2 mirror = u0 + (2.0 * geometry::dot(rel, u)) * u - rel;
-  if (!(geometry::distance(mirror, p) > 1e-9)) return std::nullopt;
-  return mirror;
-}
-
 PointCoverage coverage_at(const Scene& scene, std::span<const Beacon> beacons, Vec2 p) {
-  PointCoverage c;
   auto navigable = [&](Vec2 q) {
     for (std::size_t r = 0; r < scene.room_count(); ++r) {
       if (scene.navigable(r).contains(q)) return true;
@@ -125,15 +105,16 @@ PointCoverage coverage_at(const Scene& scene, std::span<const Beacon> beacons, V
   for (std::size_t b = 0; b < beacons.size(); ++b) {
     if (scene.hears(beacons[b], p)) hearing.push_back(static_cast<int>(b));
   }
-  c.count = static_cast<int>(hearing.size());
-  if (c.count < 2) return c;
-  c.hdop = hdop_at(p, beacons, hearing.data(), c.count, scene.system().emitter_height_m);
-  if (const auto mirror = mirror_image(p, beacons, hearing.data(), c.count); mirror && navigable(*mirror)) {
-    c.ambiguous = true;
-    for (int b : hearing) c.ambiguous = c.ambiguous && scene.hears(beacons[static_cast<std::size_t>(b)], *mirror);
-  }
-  c.localizable = navigable(p) && !c.ambiguous && c.hdop <= scene.system().hdop_max;
-  return c;
+  const int n = static_cast<int>(hearing.size());
+  const bool p_navigable = n >= 2 && navigable(p);
+  return judge_point(p, p_navigable, beacons, hearing.data(), n, scene.system().emitter_height_m,
+                     scene.system().hdop_max, [&](Vec2 mirror) {
+                       if (!navigable(mirror)) return false;
+                       for (int b : hearing) {
+                         if (!scene.hears(beacons[static_cast<std::size_t>(b)], mirror)) return false;
+                       }
+                       return true;
+                     });
 }
 
 double percentile(std::vector<double>& values, double p) {

@@ -77,37 +77,19 @@ RoomScore RoomEvaluator::score(std::span<const Beacon> beacons) {
     }
     const int i = static_cast<int>(cell % static_cast<std::uint32_t>(grid_.nx));
     const int j = static_cast<int>(cell / static_cast<std::uint32_t>(grid_.nx));
-    const coverage::Vec2 p = grid_.centre(i, j);
-    const double hdop = coverage::hdop_at(p, beacons, hearing.data(), n, ze);
-    if (!std::isfinite(hdop)) continue;
-    // Mirror ambiguity within the room, as in the full engine (docs/spec.md §3).
-    bool ambiguous = false;
-    const Beacon& b0 = beacons[static_cast<std::size_t>(hearing[0])];
-    const Beacon& b1 = beacons[static_cast<std::size_t>(hearing[1])];
-    const coverage::Vec2 d = b1.position() - b0.position();
-    const double len = geometry::norm(d);
-    if (len > 1e-9) {
-      const coverage::Vec2 u = (1.0 / len) * d;
-      bool collinear = true;
-      for (int k = 2; k < n && collinear; ++k) {
-        const auto q = beacons[static_cast<std::size_t>(hearing[static_cast<std::size_t>(k)])].position();
-        collinear = std::abs(geometry::cross(u, q - b0.position())) <= 1e-6;
-      }
-      if (collinear) {
-        const coverage::Vec2 rel = p - b0.position();
-        const coverage::Vec2 mirror = b0.position() + (2.0 * geometry::dot(rel, u)) * u - rel;
-        if (geometry::distance(mirror, p) > 1e-9) {
-          if (auto m = grid_.cell_of(mirror); m && navigable_.test(*m)) {
-            ambiguous = true;
-            for (int k = 0; k < n && ambiguous; ++k) {
-              ambiguous = masks[static_cast<std::size_t>(hearing[static_cast<std::size_t>(k)])]->test(*m);
-            }
-          }
-        }
-      }
-    }
-    if (ambiguous) continue;
-    if (hdop <= hdop_max) ++good;
+    // The engine's verdict (localizable.hpp), with the mirror looked up on this room's grid.
+    const auto verdict = coverage::judge_point(grid_.centre(i, j), true, beacons, hearing.data(), n, ze, hdop_max,
+                                               [&](coverage::Vec2 mirror) {
+                                                 const auto m = grid_.cell_of(mirror);
+                                                 if (!m || !navigable_.test(*m)) return false;
+                                                 for (int k = 0; k < n; ++k) {
+                                                   if (!masks[static_cast<std::size_t>(hearing[k])]->test(*m)) return false;
+                                                 }
+                                                 return true;
+                                               });
+    const double hdop = verdict.hdop;
+    if (!std::isfinite(hdop) || verdict.ambiguous) continue;
+    if (verdict.localizable) ++good;
     // Full credit at HDOP 1, falling to nothing at twice the limit.
     quality += std::clamp((2.0 * hdop_max - hdop) / (2.0 * hdop_max - 1.0), 0.0, 1.0);
   }

@@ -153,8 +153,11 @@ void floor_texels(const MapInputs& in, Layer layer, const GridSpec& samples, int
           texel = palette::ambiguous_base;
           return;
         }
+        // Inside the exact k ≥ 2 level of the navigable region, with the HDOP interpolated to
+        // the sample: the engine's rule (localizable.hpp) at the map's resolution.
         const double h = hdop_at(i, j, c);
-        texel = h <= hdop_max ? palette::for_hdop(h, hdop_max) : palette::poor_geometry;
+        texel = coverage::is_localizable(2, true, false, h, hdop_max) ? palette::for_hdop(h, hdop_max)
+                                                                       : palette::poor_geometry;
       });
     }
     if (hatch_period > 0 && ambiguous_rooms[r]) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sappo/coverage/grid.hpp"
+#include "sappo/coverage/localizable.hpp"
 #include "sappo/coverage/scene.hpp"
 
 namespace sappo::coverage {
@@ -95,38 +96,8 @@ CoverageReport evaluate(const Scene& scene, std::span<const Beacon> beacons,
 std::string to_json(const CoverageReport& report);
 std::string to_text(const CoverageReport& report);
 
-// HDOP at p (SPEC §3) for the n beacons hearing[0..n) of `beacons`, the emitter at height ze:
-// sqrt(trace((HᵀH)⁻¹)) with rows ((x − x_b)/s, (y − y_b)/s), s the slant range; +inf where
-// the geometry is singular. Inline: the planner calls it for every cell it scores.
-inline double hdop_at(Vec2 p, std::span<const Beacon> beacons, const int* hearing, int n, double ze) {
-  double a = 0.0, b = 0.0, c = 0.0;
-  for (int k = 0; k < n; ++k) {
-    const Beacon& bc = beacons[static_cast<std::size_t>(hearing[k])];
-    const double dx = p.x - bc.x, dy = p.y - bc.y, dz = bc.z - ze;
-    const double s2 = dx * dx + dy * dy + dz * dz;
-    if (s2 <= 0.0) return std::numeric_limits<double>::infinity();
-    a += dx * dx / s2;
-    b += dx * dy / s2;
-    c += dy * dy / s2;
-  }
-  const double det = a * c - b * b;
-  // Relative test: collinear geometry leaves det at rounding level of (a + c)².
-  if (!(det > 1e-12 * (a + c) * (a + c))) return std::numeric_limits<double>::infinity();
-  return std::sqrt((a + c) / det);
-}
-
-// Mirror ambiguity's candidate (SPEC §3): when the n beacons hearing[0..n) of `beacons` lie on
-// one line (always so for two), the mirror image of p across it; nothing otherwise.
-std::optional<Vec2> mirror_image(Vec2 p, std::span<const Beacon> beacons, const int* hearing, int n);
-
 // SPEC §3 evaluated exactly at one point, hearing by ray casting (Scene::hears): what the grid
 // says of a cell's centre, without the cell. For points near the edge of a region.
-struct PointCoverage {
-  int count = 0;  // beacons that hear p
-  double hdop = std::numeric_limits<double>::infinity();
-  bool ambiguous = false;
-  bool localizable = false;  // navigable, not ambiguous, HDOP within hdop_max
-};
 PointCoverage coverage_at(const Scene& scene, std::span<const Beacon> beacons, Vec2 p);
 
 // Nearest-rank percentile of unsorted values (p in [0, 100]); values are reordered.
