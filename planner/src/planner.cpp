@@ -8,6 +8,7 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <thread>
 
@@ -102,10 +103,14 @@ class RoomSearch {
     return f;
   }
 
-  TopPoints run(int k, int mains = 0) {
+  // `fewer`: what the search with one beacon fewer found, if it ran. Its best layouts, each
+  // with one more beacon at every anchor, seed this search too: then k beacons never score
+  // below the k − 1 found, however the room's walls happen to lie on the search grid.
+  TopPoints run(int k, int mains = 0, const TopPoints* fewer = nullptr) {
     const std::size_t dims = static_cast<std::size_t>(k) * per_beacon_;
     TopPoints top(static_cast<std::size_t>(std::max(8, options_.final_checks)));
     seed_combinations(k, mains, top);
+    if (fewer && mains == 0) seed_from_fewer(*fewer, k, top);
     struct Context {
       RoomSearch* search;
       int k;
@@ -179,6 +184,21 @@ class RoomSearch {
       }
     }
     return out;
+  }
+
+  void seed_from_fewer(const TopPoints& fewer, int k, TopPoints& top) {
+    const auto extra = anchors(spaces_);
+    const std::size_t head = static_cast<std::size_t>(k - 1) * per_beacon_;
+    std::vector<double> x(static_cast<std::size_t>(k) * per_beacon_);
+    for (std::size_t s = 0; s < std::min<std::size_t>(3, fewer.points().size()); ++s) {
+      const auto& base = fewer.points()[s].first;
+      if (base.size() != head) continue;
+      std::copy(base.begin(), base.end(), x.begin());
+      for (const auto& anchor : extra) {
+        std::copy(anchor.begin(), anchor.end(), x.begin() + static_cast<std::ptrdiff_t>(head));
+        objective(x.data(), k, 0, top);
+      }
+    }
   }
 
   // Combinations of anchors seed the search: they include the layouts an installer would try
@@ -391,11 +411,14 @@ RoomPlan plan_room(const coverage::Scene& scene, std::size_t room, const Planner
   rp.best_by_count.push_back(0.0);  // one beacon never localizes: k(p) ≥ 2 is required
   Candidate best_overall;
   bool have_best = false;
+  std::optional<TopPoints> fewer;
   for (int k = 2; k <= options.max_per_room; ++k) {
     if (progress) progress(0, 0, rp.id, k);
     // The search grid ranks layouts; the final grid decides between the best few.
     Candidate best;
-    const bool have = best_of(search.run(k), k, 0, best);
+    TopPoints found = search.run(k, 0, fewer ? &*fewer : nullptr);
+    const bool have = best_of(found, k, 0, best);
+    fewer = std::move(found);
     rp.best_by_count.push_back(have ? best.check.fraction : 0.0);
     if (have && (!have_best || best.check.fraction > best_overall.check.fraction)) {
       best_overall = best;
