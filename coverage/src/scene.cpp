@@ -12,6 +12,7 @@ namespace sappo::coverage {
 namespace {
 
 using geometry::Box;
+using geometry::MultiPolygon;
 using geometry::Obstacle;
 using geometry::Ring;
 
@@ -95,7 +96,7 @@ Region Scene::visibility(const Beacon& beacon) const {
 }
 
 Region Scene::obstacle_shadows(const Beacon& beacon, const Box& within) const {
-  const Vec2 b = beacon.position();
+  const Vec2 b = sight_origin(beacon);
   const HearingGeometry g = hearing_geometry(beacon, system());
   const double reach = std::max(g.d_max, 0.0) + 1.0;
   std::vector<Region> parts;
@@ -106,26 +107,52 @@ Region Scene::obstacle_shadows(const Beacon& beacon, const Box& within) const {
     // Blocked set {b + s(q − b) : q ∈ F, s ∈ [s_lo, s_hi]} = s_lo-scaled copy of the sweep
     // for s ∈ [1, s_hi/s_lo]: the footprint itself plus, for each edge the rays leave the
     // footprint through (b on its inner side), the trapezoid that edge sweeps.
-    Ring footprint = ref.obstacle->polygon;
-    for (auto& v : footprint) v = b + span.s_lo * (v - b);
+    // The footprint less the beacon's body (kBody_m around it), as rings with the footprint
+    // on their left (outer rings counter-clockwise, holes clockwise).
+    Region base = Region::from_ring(ref.obstacle->polygon);
+    std::vector<Ring> boundary{ref.obstacle->polygon};
+    const bool touches_body = geometry::point_in_ring(ref.obstacle->polygon, b) ||
+                              geometry::distance_to_ring_boundary(ref.obstacle->polygon, b) < kBody_m;
+    if (touches_body) {
+      base = difference(base, geometry::annular_sector(b, 0.0, kBody_m, 0.0, 2.0 * geometry::kPi, kArcStep_rad));
+      boundary.clear();
+      for (const auto& polygon : base.polygons()) {
+        boundary.push_back(polygon.outer);
+        boundary.insert(boundary.end(), polygon.holes.begin(), polygon.holes.end());
+      }
+    }
     const double s_max = span.s_hi / span.s_lo;
     rings.clear();
-    rings.push_back(footprint);
-    for (std::size_t i = 0, n = footprint.size(); i < n; ++i) {
-      const Vec2 v0 = footprint[i], v1 = footprint[(i + 1) % n];
-      if (geometry::cross(v1 - v0, b - v0) <= 0.0) continue;  // rays enter here, or graze
-      const double near = geometry::distance_to_segment(b, {v0, v1});
-      if (near < 1e-9) continue;
-      const double s = std::isfinite(s_max) ? s_max : std::max(1.0, reach / near);
-      rings.push_back({v0, v1, b + s * (v1 - b), b + s * (v0 - b)});
+    for (Ring ring : boundary) {
+      for (auto& v : ring) v = b + span.s_lo * (v - b);
+      for (std::size_t i = 0, n = ring.size(); i < n; ++i) {
+        const Vec2 v0 = ring[i], v1 = ring[(i + 1) % n];
+        if (geometry::cross(v1 - v0, b - v0) <= 0.0) continue;  // rays enter here, or graze
+        const double near = geometry::distance_to_segment(b, {v0, v1});
+        if (near < 1e-9) continue;
+        const double s = std::isfinite(s_max) ? s_max : std::max(1.0, reach / near);
+        rings.push_back({v0, v1, b + s * (v1 - b), b + s * (v0 - b)});
+      }
     }
     // Cull by the shadow's own extent, not the footprint's: an obstacle nearer the beacon
     // than the region (inside its blind zone) still shades the region beyond it.
-    Box shadow_box = Box::none();
+    Box shadow_box = base.bounds();
     for (const auto& ring : rings) {
       for (const Vec2 v : ring) shadow_box.extend(v);
     }
     if (!geometry::overlaps(shadow_box, within)) continue;
+    if (span.s_lo != 1.0) {
+      // The footprint itself scaled about the beacon, as its edges were.
+      MultiPolygon scaled = base.polygons();
+      for (auto& polygon : scaled) {
+        for (auto& v : polygon.outer) v = b + span.s_lo * (v - b);
+        for (auto& hole : polygon.holes) {
+          for (auto& v : hole) v = b + span.s_lo * (v - b);
+        }
+      }
+      base = Region::from_polygons(scaled);
+    }
+    parts.push_back(std::move(base));
     for (const auto& ring : rings) parts.push_back(Region::from_ring(ring));
   }
   return Region::union_all(parts);
@@ -164,11 +191,12 @@ Vec2 Scene::sight_origin(const Beacon& beacon) const {
 bool Scene::hears(const Beacon& beacon, Vec2 p) const {
   const HearingGeometry g = hearing_geometry(beacon, system());
   if (!in_range_and_arc(g, p)) return false;
-  if (wall_between(sight_origin(beacon), p, 0.0)) return false;
-  return !obstacle_between(beacon.position(), beacon.z, p, system().emitter_height_m);
+  const Vec2 from = sight_origin(beacon);
+  if (wall_between(from, p, 0.0)) return false;
+  return !obstacle_between(from, beacon.z, p, system().emitter_height_m, kBody_m);
 }
 
-bool Scene::obstacle_between(Vec2 from, double z_from, Vec2 to, double z_to) const {
+bool Scene::obstacle_between(Vec2 from, double z_from, Vec2 to, double z_to, double skip_m) const {
   for (const auto& ref : impl_->obstacles) {
     const Obstacle& o = *ref.obstacle;
     if (!shadow_span(z_from, z_to, o.height_m).any) continue;
@@ -191,13 +219,15 @@ bool Scene::obstacle_between(Vec2 from, double z_from, Vec2 to, double z_to) con
       if (t > 0.0 && t < 1.0 && u >= 0.0 && u <= 1.0) cuts.push_back(t);
     }
     std::sort(cuts.begin(), cuts.end());
+    const double length = geometry::norm(r);
+    const double t_skip = length > 0.0 ? skip_m / length : 1.0;
     double t_min = 2.0, t_max = -1.0;
     for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
-      if (cuts[k + 1] - cuts[k] <= 1e-12) continue;
+      if (cuts[k + 1] - cuts[k] <= 1e-12 || cuts[k + 1] <= t_skip) continue;
       const Vec2 mid = from + (0.5 * (cuts[k] + cuts[k + 1])) * r;
       if (geometry::point_in_ring(o.polygon, mid) &&
           geometry::distance_to_ring_boundary(o.polygon, mid) > 1e-12) {
-        t_min = std::min(t_min, cuts[k]);
+        t_min = std::min(t_min, std::max(cuts[k], t_skip));
         t_max = std::max(t_max, cuts[k + 1]);
       }
     }

@@ -46,9 +46,9 @@ class Scene {
   // definition: the reference the exact regions are tested against, and the simulator's model.
   bool hears(const Beacon& beacon, Vec2 p) const;
 
-  // Where the beacon's rays start for line of sight to walls: a beacon within 1 cm of a wall
-  // hangs on it (SPEC §5), so its rays start on the wall (in the corner when as near a
-  // wall's end), kSightNudge_m towards its facing; elsewhere its position.
+  // Where the beacon's rays start for line of sight (walls and furniture): a beacon within
+  // 1 cm of a wall hangs on it (SPEC §5), so its rays start on the wall (in the corner when as
+  // near a wall's end), kSightNudge_m towards its facing; elsewhere its position.
   Vec2 sight_origin(const Beacon& beacon) const;
   static constexpr double kSightNudge_m = 1e-4;
 
@@ -59,7 +59,14 @@ class Scene {
   // Whether the straight 3D ray from `from` at height z_from to `to` at height z_to passes
   // below the top of a piece of furniture while over its footprint (SPEC §3's height rule for
   // any ray: the direct one, or one leg of a wall reflection).
-  bool obstacle_between(Vec2 from, double z_from, Vec2 to, double z_to) const;
+  // The first `skip_m` of the path do not count (a beacon's own body: kBody_m).
+  bool obstacle_between(Vec2 from, double z_from, Vec2 to, double z_to, double skip_m = 0.0) const;
+
+  // A beacon's body: furniture over the first kBody_m of its rays does not block them. Flush
+  // beside it, a bookcase would otherwise shade half its arc by a sliver, and furniture the
+  // robot header's millimetres push through a shared wall would deafen it. The robot's core
+  // uses the same length (Deployment::kHang_m).
+  static constexpr double kBody_m = 0.011;
 
   // Largest angle between chord vertices on an arc of a covered region: 0.5° keeps the
   // relative area error of regions cut by walls far below 1e-4 (whole arcs are exact).

@@ -173,7 +173,7 @@ class Deployment {
       }
     }
     for (int o = 0; o < obstacle_count_; ++o) {
-      if (blocks(obstacles_[o], b.position_m, p, b.z_m)) return false;
+      if (blocks(obstacles_[o], from, p, b.z_m)) return false;
     }
     return true;
   }
@@ -379,7 +379,7 @@ class Deployment {
   // rounding to millimetres.
   static constexpr T kHang_m = T(0.011);
 
-  // Where a beacon's rays start for walls, as the host's Scene::sight_origin: on the wall it
+  // Where a beacon's rays start for walls and furniture, as the host's Scene::sight_origin: on the wall it
   // hangs on, in the corner when it hangs there, a tenth of a millimetre towards its facing.
   // So a beacon hanging just behind its wall sees along it, one in a reflex corner sees round
   // it, and the edge of an arc laid along a wall stays inside.
@@ -460,7 +460,9 @@ class Deployment {
     return false;
   }
 
-  // SPEC §3's height rule for one obstacle on the path b → p.
+  // SPEC §3's height rule for one obstacle on the path b → p, but for its first kHang_m: the
+  // beacon's own body, where furniture beside it (or a neighbour's, the header's millimetres
+  // through the shared wall) would otherwise shade half its arc by a sliver.
   bool blocks(const Obstacle& o, Vec2<T> b, Vec2<T> p, T zb) const {
     const T ze = emitter_z_m;
     if (o.height_m <= (zb < ze ? zb : ze)) return false;  // lower than both ends
@@ -489,12 +491,15 @@ class Deployment {
       }
       cuts[j + 1] = x;
     }
+    const T length = norm(d);
+    const T t_skip = length > T(0) ? kHang_m / length : T(1);
     T t_min = T(2), t_max = T(-1);
     for (int i = 0; i + 1 < n; ++i) {
-      if (cuts[i + 1] - cuts[i] <= T(1e-9)) continue;
+      if (cuts[i + 1] - cuts[i] <= T(1e-9) || cuts[i + 1] <= t_skip) continue;
       const Vec2<T> mid = b + ((cuts[i] + cuts[i + 1]) / T(2)) * d;
       if (inside_polygon(v, o.count, mid)) {
-        if (cuts[i] < t_min) t_min = cuts[i];
+        const T from = cuts[i] > t_skip ? cuts[i] : t_skip;
+        if (from < t_min) t_min = from;
         if (cuts[i + 1] > t_max) t_max = cuts[i + 1];
       }
     }
