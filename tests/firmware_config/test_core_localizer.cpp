@@ -1059,6 +1059,34 @@ TEST(Localizer, ATrackerStartsFromTheMedianOfItsBeaconsFirstThreeReadings) {
   EXPECT_TRUE(run(sparse, exact, 2.0).usable());
 }
 
+TEST(Localizer, AStartingTrackPassesItsOwnReadingToAMovingRobotsFix) {
+  // The median of three is a cycle old: 8 mm behind a robot driving 0.3 m/s away from the
+  // beacon. The third reading, on the line of the two before it, goes into the fix itself;
+  // one late by five carrier cycles (43 mm) does not, and the median stands in for it.
+  const auto s = seed_room<double>();
+  for (const bool late_third : {false, true}) {
+    SCOPED_TRACE(late_third ? "late third reading" : "exact readings");
+    Localizer<double> loc(s.deployment, LocalizerOptions<double>());
+    auto at = [](int k) { return Vec2<double>{4.0 + 0.009 * k, 2.0}; };  // 0.3 m/s, 30 ms apart
+    run(loc, s.readings({1}, at(0).x, at(0).y), 0.0);  // beacon 0 not yet in reach
+    for (int k = 1; k <= 2; ++k) {
+      EXPECT_EQ(run(loc, s.readings({0, 1}, at(k).x, at(k).y), 0.03 * k).reading_status[0], ReadingStatus::kUntracked);
+    }
+    auto third = s.readings({0, 1}, at(3).x, at(3).y);
+    if (late_third) third[0].tof_us += 5 * 25.0;
+    const auto fix = run(loc, third, 0.09);
+    ASSERT_TRUE(fix.usable());
+    EXPECT_EQ(fix.reading_status[0], ReadingStatus::kUsed);
+    if (late_third) {
+      // The reading before it, 9 mm behind, instead of 43 mm: the fix a centimetre off at most.
+      EXPECT_LT(norm(fix.position - at(3)), 0.01);
+      EXPECT_GT(norm(fix.position - at(3)), 0.001);
+    } else {
+      EXPECT_LT(norm(fix.position - at(3)), 1e-6);
+    }
+  }
+}
+
 TEST(Localizer, ARunOfLateReadingsTakesLongerToRestartTheTrackerThanAnEarlyOne) {
   // Late detections come in runs by chance; early readings do not. A settled tracker, then
   // four late readings in a row: rejected, and the tracker stays where it was. Three early

@@ -645,6 +645,11 @@ class Localizer {
   // 10 cm move a projection by micrometres.
   static constexpr double kFarReference_m = 0.1;
   static constexpr int kMaxRefinePasses = 6;
+  // start_reading(): how near the line of its two readings before a track's (re)start the
+  // cycle's own reading must lie to count as exact. Exact flights lie on it to a millimetre
+  // (a range's curve over three bursts at 1 m/s, 0.93 m from its beacon, the nearest it
+  // hears); noisy ones scatter 2.4σ (1σ) about it, and one in twelve lies that near.
+  static constexpr double kStartOnLineSigmas = 0.25;
 
   struct HearingLimits {
     ArcTest<T> arc;
@@ -781,8 +786,8 @@ class Localizer {
   }
 
   // The range gate (see LocalizerOptions): kUsed, kOffTrack (rejected) or kUntracked (held
-  // until the tracker can start). Keeps the tracker; a (re)start replaces *reading by the
-  // value the tracker starts from.
+  // until the tracker can start). Keeps the tracker; a (re)start may replace *reading by the
+  // value the tracker starts from (start_reading()).
   ReadingStatus pass_gate(BeaconState& s, T* reading, T t_s) {
     const T horizontal = *reading;
     const bool gating = options_.gate_late_sigmas > T(0) || options_.gate_early_sigmas > T(0);
@@ -795,8 +800,9 @@ class Localizer {
       // One reading alone cannot be judged (one in ten is late): while cycles come often,
       // start from the median of the first three, and hold them until then.
       if (s.raw_count < 3 || !raw_agree(s)) return ReadingStatus::kUntracked;
-      *reading = median3(s.raw);
-      s.tracker.start(*reading, t_s, 3);
+      const T median = median3(s.raw);
+      s.tracker.start(median, t_s, 3);
+      *reading = start_reading(s, median, horizontal, t_s);
       s.new_readings = options_.motion_new_track_readings;
       return ReadingStatus::kUsed;
     }
@@ -821,7 +827,7 @@ class Localizer {
         s.gated_in_row = 0;
         // Nothing arrives early: a track restarted on early readings is as good as ever.
         s.new_readings = late ? options_.motion_new_track_readings : 0;
-        *reading = median;
+        *reading = start_reading(s, median, horizontal, t_s);
         return ReadingStatus::kUsed;
       }
     }
@@ -850,6 +856,30 @@ class Localizer {
       t1 = s.raw_t[k] > t1 ? s.raw_t[k] : t1;
     }
     return hi - lo <= options_.track_agree_sigmas * options_.sigma_range_m + top_speed() * (t1 - t0);
+  }
+
+  // What a track's (re)start passes on to the cycle's fix. The median of the last three is
+  // where the track starts (one reading in ten is late, and one alone cannot be judged), but
+  // it is a cycle old: behind a moving robot by what it drove since. The cycle's own reading
+  // goes into the fix instead when it is no late detection: on the line of the two readings
+  // before it (their range and rate) within kStartOnLineSigmas, as exact flights are at any
+  // speed; or within the gate of that line and no later than the gate allows against the
+  // median itself (the line of two noisy readings alone would let late ones through). Else
+  // the median stands.
+  T start_reading(const BeaconState& s, T median, T horizontal, T t_s) const {
+    if (s.raw_count < 3) return median;
+    const int oldest = s.raw_next, middle = (s.raw_next + 1) % 3;  // the newest is this reading
+    const T span = s.raw_t[middle] - s.raw_t[oldest];
+    if (!(span > T(0))) return median;
+    const T sigma = options_.sigma_range_m;
+    const T rate = (s.raw[middle] - s.raw[oldest]) / span;
+    const T off_line = horizontal - (s.raw[middle] + rate * (t_s - s.raw_t[middle]));
+    const T on_line = T(kStartOnLineSigmas) * sigma;
+    if (off_line <= on_line && -off_line <= on_line) return horizontal;
+    const T late = options_.gate_late_sigmas * sigma, early = options_.gate_early_sigmas * sigma;
+    const bool too_late = late > T(0) && (off_line > late || horizontal - median > late);
+    const bool too_early = early > T(0) && -off_line > early;
+    return too_late || too_early ? median : horizontal;
   }
 
   static T median3(const T v[3]) {
