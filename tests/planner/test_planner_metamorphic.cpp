@@ -75,6 +75,15 @@ TEST(PlannerTruth, WithTallFurnitureAgainstTheWallsWhatItStatesIsWhatTheDefiniti
   }
 }
 
+TEST(PlannerTruth, TheExampleHousesPlanIsWhatTheDefinitionGives) {
+  // Its living room has the bookcase against the west wall: the planner once mounted a
+  // beacon 25 cm from it and stated 96.7 % where the definition gives 94.7 %.
+  const FloorPlan house = example_house();
+  PlannerOptions options;
+  options.threads = 2;
+  expect_stated_matches_definition("example house", house, planner::plan_house(house, options));
+}
+
 TEST(PlannerTruth, OnRandomFurnishedRoomsWhatItStatesIsWhatTheDefinitionGives) {
   // Single rooms of the differential generator, its beacons dropped: the planner's own.
   int planned = 0;
