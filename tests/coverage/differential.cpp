@@ -133,6 +133,16 @@ double region_edge_distance(const geometry::Region& region, Vec2 p) {
   return best;
 }
 
+// Whether the definition gives the same verdict a band's width around p: when it does not, p
+// lies within the band of the definition's own edge (a sliver a beam grazing a doorway's jamb
+// sees through, 30 µm wide, is one), and either verdict of the exact region is fair.
+bool steady(const coverage::Scene& engine, const geometry::Beacon& beacon, Vec2 p, bool verdict, double band) {
+  for (const Vec2 d : {Vec2{band, 0}, Vec2{-band, 0}, Vec2{0, band}, Vec2{0, -band}}) {
+    if (engine.hears(beacon, p + d) != verdict) return false;
+  }
+  return true;
+}
+
 std::string fmt(double v) {
   std::ostringstream os;
   os.precision(4);
@@ -184,7 +194,8 @@ DifferentialResult compare_with_definition(const GeneratedScene& scene, const Di
           const bool direct = engine.hears(beacons[b], p);
           if (direct) heard.push_back(&beacons[b]);
           const auto& region = exact.beacon_regions[b];
-          if (direct != region.contains(p) && region_edge_distance(region, p) > options.boundary_band_m) {
+          if (direct != region.contains(p) && region_edge_distance(region, p) > options.boundary_band_m &&
+              steady(engine, beacons[b], p, direct, options.boundary_band_m)) {
             ++result.region_mismatches;
             if (result.problems.size() < 8) {
               result.problems.push_back(beacons[b].id + "'s exact region says " + (direct ? "deaf" : "heard") +
