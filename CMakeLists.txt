@@ -31,6 +31,7 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(Polyclipping REQUIRED)
 
+add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(coverage)
 # Later stages: each folder joins the build once it has a CMakeLists.txt. The tool comes last

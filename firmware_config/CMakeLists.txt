@@ -1,18 +1,5 @@
-# The portable localization core (header-only, C++17, no dependencies) and the generator of
-# the beacons' and the robot's configuration headers.
-
-# ---- sappo::firmware_core: what travels to the robot --------------------------------------------
-file(GLOB SAPPO_CORE_HEADERS CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/core/include/sappo/core/*.hpp)
-add_library(sappo_firmware_core INTERFACE)
-add_library(sappo::firmware_core ALIAS sappo_firmware_core)
-set_target_properties(sappo_firmware_core PROPERTIES EXPORT_NAME firmware_core)
-target_include_directories(sappo_firmware_core INTERFACE
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_compile_features(sappo_firmware_core INTERFACE cxx_std_17)
-install(TARGETS sappo_firmware_core EXPORT sappoTargets)
-install(DIRECTORY core/include/sappo/core DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sappo)
+# The generator of the beacons' and the robot's configuration headers, which writes out the
+# localization core (core/) beside them.
 
 # ---- the core's headers inside the tool, so `sappo firmware` writes exactly these ---------------
 set(core_sources "")
@@ -49,7 +36,7 @@ sappo_add_library(firmware_config
   SOURCES src/generate.cpp src/model.cpp src/radio.cpp src/deployment.cpp src/c_text.cpp
           src/logs.cpp src/simulate.cpp src/verify.cpp
           ${core_table_source} ${core_sources}
-  PUBLIC_DEPS sappo::geometry sappo::coverage sappo::firmware_core
+  PUBLIC_DEPS sappo::geometry sappo::coverage sappo::core
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 target_include_directories(sappo_firmware_config PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(sappo_firmware_config PRIVATE

@@ -25,7 +25,7 @@ add_test(NAME InstalledPackage.ExampleProgram
 set_tests_properties(InstalledPackage.ExampleProgram PROPERTIES TIMEOUT 600)
 
 # Tests of the later stages live in their own folders.
-foreach(area coverage planner ${SAPPO_STAGES} verify)
+foreach(area core coverage planner ${SAPPO_STAGES} verify)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

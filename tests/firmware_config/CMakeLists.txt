@@ -1,11 +1,9 @@
 # Tests of the localization core and the firmware headers (docs/firmware.md).
 
-sappo_add_test(test_core_models SOURCES test_core_models.cpp LIBS sappo::firmware_core GTest::gtest)
-sappo_add_test(test_core_localizer SOURCES test_core_localizer.cpp LIBS sappo::firmware_core GTest::gtest)
 sappo_add_test(test_firmware_generator SOURCES test_firmware_generator.cpp
                LIBS sappo::firmware_config sappo_test_support)
 target_compile_definitions(test_firmware_generator PRIVATE
-  SAPPO_CORE_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/firmware_config/core/include")
+  SAPPO_CORE_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/core/include")
 sappo_add_test(test_firmware_cli SOURCES test_firmware_cli.cpp LIBS sappo_test_support)
 
 # The generated headers on the beacons' and the robot's own compilers. setup.sh installs them

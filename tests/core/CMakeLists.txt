@@ -1,0 +1,4 @@
+# The localization core on its own: its models (ranging, apothems, trilateration, filters)
+# and the Localizer, cycle by cycle.
+sappo_add_test(test_core_models SOURCES test_core_models.cpp LIBS sappo::core GTest::gtest)
+sappo_add_test(test_core_localizer SOURCES test_core_localizer.cpp LIBS sappo::core GTest::gtest)
