@@ -31,18 +31,16 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(Polyclipping REQUIRED)
 
+# Dependencies point one way: core alone; geometry ← coverage ← planner; render, firmware_config
+# and verification beside the planner; the command-line tool (cli/) on top of them all.
 add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(coverage)
-# Later stages: each folder joins the build once it has a CMakeLists.txt. The tool comes last
-# so that it can link whatever libraries exist.
-set(SAPPO_STAGES "render;firmware_config" CACHE STRING "Later stages to build when present")
-foreach(stage IN LISTS SAPPO_STAGES)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
-    add_subdirectory(${stage})
-  endif()
-endforeach()
 add_subdirectory(planner)
+add_subdirectory(render)
+add_subdirectory(firmware_config)
+add_subdirectory(verification)
+add_subdirectory(cli)
 
 if(SAPPO_BUILD_TESTS)
   enable_testing()

@@ -10,9 +10,7 @@ endfunction()
 
 sappo_add_benchmark(bench_coverage bench_coverage.cpp sappo::coverage)
 
-# Benchmarks of the later stages, each in bench/<area>.cmake.
-foreach(area planner ${SAPPO_STAGES} verify)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
-    include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
-  endif()
+# The other libraries' benchmarks, each in bench/<area>.cmake.
+foreach(area planner render firmware_config verify)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${area}.cmake)
 endforeach()

@@ -11,14 +11,14 @@
 #include <string>
 
 #include "sappo/coverage/coverage.hpp"
-#include "sappo/firmware_config/simulate.hpp"
-#include "sappo/firmware_config/verify.hpp"
+#include "sappo/verification/simulate.hpp"
+#include "sappo/verification/verify.hpp"
 #include "sappo/geometry/io.hpp"
 
 namespace {
 
 using namespace sappo;
-using namespace sappo::firmware_config;
+using namespace sappo::verification;
 
 constexpr std::size_t kReadings = 1'000'000;
 

@@ -30,13 +30,11 @@ const std::vector<CoreHeader>& core_headers() {
 }  // namespace sappo::firmware_config::detail
 ]])
 
-# ---- sappo::firmware_config: the generator, and the core's offline verification (simulated
-# logs, replay through the core) -------------------------------------------------------------
+# ---- sappo::firmware_config: the generator ----------------------------------------------------
 sappo_add_library(firmware_config
   SOURCES src/generate.cpp src/model.cpp src/radio.cpp src/deployment.cpp src/c_text.cpp
-          src/logs.cpp src/simulate.cpp src/verify.cpp
           ${core_table_source} ${core_sources}
-  PUBLIC_DEPS sappo::geometry sappo::coverage sappo::core
+  PUBLIC_DEPS sappo::geometry sappo::core
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 target_include_directories(sappo_firmware_config PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(sappo_firmware_config PRIVATE

@@ -24,9 +24,7 @@ add_test(NAME InstalledPackage.ExampleProgram
                  -DWORK_DIR=${PROJECT_BINARY_DIR}/install-example -P ${CMAKE_CURRENT_SOURCE_DIR}/install_example.cmake)
 set_tests_properties(InstalledPackage.ExampleProgram PROPERTIES TIMEOUT 600)
 
-# Tests of the later stages live in their own folders.
-foreach(area core coverage planner ${SAPPO_STAGES} verify)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
-  endif()
+# Each library's tests in the folder of its name.
+foreach(area core coverage planner render firmware_config verification)
+  add_subdirectory(${area})
 endforeach()

@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "sappo/firmware_config/simulate.hpp"
+#include "sappo/verification/simulate.hpp"
 
 namespace sappo::cli {
 namespace {
@@ -82,9 +82,9 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--robot", args->robot, "robot name in the log")->capture_default_str();
   return [cmd, args, &global]() -> int {
     if (!cmd->parsed()) return -1;
-    firmware_config::SimulationOptions o;
+    verification::SimulationOptions o;
     if (args->noiseless) {
-      o = firmware_config::SimulationOptions::noiseless();
+      o = verification::SimulationOptions::noiseless();
     } else {
       o.jitter_us = args->jitter_us;
       o.outlier_share = args->outliers;
@@ -97,15 +97,15 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
     o.robot = args->robot;
     o.dither_ms = args->dither_ms;
     if (args->cycle == "echo") {
-      o.cycle = firmware_config::CycleAlgorithm::echo_wait;
+      o.cycle = verification::CycleAlgorithm::echo_wait;
     } else if (args->cycle == "confirm") {
-      o.cycle = firmware_config::CycleAlgorithm::confirmation;
+      o.cycle = verification::CycleAlgorithm::confirmation;
     } else if (args->cycle == "quiet") {
-      o.cycle = firmware_config::CycleAlgorithm::quiet;
+      o.cycle = verification::CycleAlgorithm::quiet;
     } else {
       throw UsageError("--cycle: must be echo, confirm or quiet, got '" + args->cycle + "'");
     }
-    if (o.cycle == firmware_config::CycleAlgorithm::echo_wait && args->dither_ms != 0.0) {
+    if (o.cycle == verification::CycleAlgorithm::echo_wait && args->dither_ms != 0.0) {
       throw UsageError("--dither-ms: applies to --cycle confirm or quiet, not to the echo wait");
     }
     std::string error;
@@ -126,19 +126,19 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
     }
     const auto plan = load_plan_or_beacons(args->plan, args->beacons);
     const coverage::Scene scene(plan.floorplan);
-    firmware_config::Trajectory trajectory;
+    verification::Trajectory trajectory;
     if (args->path.rfind("grid:", 0) == 0) {
-      trajectory = firmware_config::grid_stations(scene, parse_positive(args->path.substr(5), "--path grid:"),
+      trajectory = verification::grid_stations(scene, parse_positive(args->path.substr(5), "--path grid:"),
                                                   args->bursts, args->seed);
     } else if (args->path.rfind("walk:", 0) == 0) {
-      trajectory = firmware_config::random_walk(scene, parse_positive(args->path.substr(5), "--path walk:"),
+      trajectory = verification::random_walk(scene, parse_positive(args->path.substr(5), "--path walk:"),
                                                 args->duration_s, args->seed);
     } else {
-      auto loaded = firmware_config::load_path(args->path);
+      auto loaded = verification::load_path(args->path);
       if (!loaded.ok()) throw UsageError(loaded.error->str());
       // A robot is on the floor of the house: a point outside every room and doorway, or in
       // a piece of furniture, is a mistake.
-      if (const auto off = firmware_config::first_off_floor(scene, *loaded.value)) {
+      if (const auto off = verification::first_off_floor(scene, *loaded.value)) {
         throw UsageError(args->path + ": line " + std::to_string(off->index + 2) + ": " + off->why);
       }
       trajectory.path = std::move(*loaded.value);
@@ -147,15 +147,15 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
     std::filesystem::path log_path(args->out);
     const std::string dir = log_path.has_parent_path() ? log_path.parent_path().string() : ".";
     check_output_dir(dir);
-    const auto sim = firmware_config::simulate(scene, plan, trajectory, o);
+    const auto sim = verification::simulate(scene, plan, trajectory, o);
     const std::filesystem::path truth_path(truth_out);
     // Both files in one go when they share a directory; the log last otherwise.
     if (truth_path.parent_path() == log_path.parent_path()) {
-      write_outputs(dir, {{log_path.filename().string(), firmware_config::log_to_csv(sim.log, plan)},
-                          {truth_path.filename().string(), firmware_config::path_to_csv(sim.truth)}});
+      write_outputs(dir, {{log_path.filename().string(), verification::log_to_csv(sim.log, plan)},
+                          {truth_path.filename().string(), verification::path_to_csv(sim.truth)}});
     } else {
-      write_output_file(truth_out, firmware_config::path_to_csv(sim.truth));
-      write_output_file(args->out, firmware_config::log_to_csv(sim.log, plan));
+      write_output_file(truth_out, verification::path_to_csv(sim.truth));
+      write_output_file(args->out, verification::log_to_csv(sim.log, plan));
     }
     if (!global.quiet) {
       std::fprintf(stderr, "sappo simulate: %zu bursts, %zu readings over %.1f s; wrote %s and %s\n", sim.bursts,

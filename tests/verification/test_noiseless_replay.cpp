@@ -5,7 +5,7 @@
 // centre to centre). Every fix from exact readings must be exact: nothing the core does to
 // late detections, echoes or a starting range track may move a reading that is none of those.
 //
-// Through the library (firmware_config::replay, as `sappo verify` replays; and the core in
+// Through the library (verification::replay, as `sappo verify` replays; and the core in
 // float, as the robot runs it) and once through the binary, as a user would.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -24,8 +24,8 @@
 
 #include "sappo/core/core.hpp"
 #include "sappo/firmware_config/deployment.hpp"
-#include "sappo/firmware_config/logs.hpp"
-#include "sappo/firmware_config/verify.hpp"
+#include "sappo/verification/logs.hpp"
+#include "sappo/verification/verify.hpp"
 #include "sappo/geometry/plan_file.hpp"
 #include "support.hpp"
 
@@ -33,6 +33,7 @@ namespace sappo::test {
 namespace {
 
 namespace fc = firmware_config;
+namespace vf = verification;
 namespace fs = std::filesystem;
 using nlohmann::json;
 
@@ -146,7 +147,7 @@ bool hears(const geometry::Beacon& b, const geometry::SystemParams& sys, double 
 }
 
 struct NoiselessLog {
-  std::vector<fc::LogRow> rows;
+  std::vector<vf::LogRow> rows;
   std::vector<Pose> poses;  // by burst (= cycle number)
   std::string csv, truth_csv;
   int two_heard = 0;  // bursts that at least two beacons heard: where a fix can be
@@ -160,8 +161,8 @@ NoiselessLog write_log(const geometry::PlanFile& plan, const std::vector<Pose>& 
   const auto& sys = plan.floorplan.system;
   const double c = 331.3 * std::sqrt(1.0 + 20.0 / 273.15);
   std::ostringstream csv, truth;
-  csv << fc::kLogHeader << '\n';
-  truth << fc::kPathHeader << '\n';
+  csv << vf::kLogHeader << '\n';
+  truth << vf::kPathHeader << '\n';
   char buf[256];
   for (std::size_t k = 0; k < poses.size(); ++k) {
     const Pose& p = poses[k];
@@ -219,10 +220,10 @@ struct Judge {
 };
 
 Outcome replay_double(const geometry::PlanFile& plan, const NoiselessLog& log, core::RangeFilter filter, double settle_s = 0) {
-  fc::VerifyOptions options;
+  vf::VerifyOptions options;
   options.filter = filter;
   Judge judge{log, settle_s, {}};
-  for (const fc::FixRecord& f : fc::replay(plan, log.rows, options)) judge(f.cycle, f.usable(), f.x, f.y);
+  for (const vf::FixRecord& f : vf::replay(plan, log.rows, options)) judge(f.cycle, f.usable(), f.x, f.y);
   return judge.out;
 }
 

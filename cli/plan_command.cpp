@@ -6,12 +6,8 @@
 
 #include "commands.hpp"
 #include "sappo/planner/report.hpp"
-#if SAPPO_WITH_FIRMWARE
 #include "sappo/firmware_config/firmware.hpp"
-#endif
-#if SAPPO_WITH_RENDER
 #include "sappo/render/maps.hpp"
-#endif
 
 namespace sappo::cli {
 namespace {
@@ -124,7 +120,6 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     // The maps of the house and of every room (when the render stage is built), and the
     // firmware, in the same atomic write.
     std::size_t map_count = 0;
-#if SAPPO_WITH_RENDER
     bar.update(1.0, "drawing the maps");
     const coverage::Scene scene(result.floorplan);
     const auto maps = render::render_plan_maps(scene, result.beacons, result.exact, result.grid);
@@ -134,9 +129,7 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     }
     for (auto& [name, bytes] : maps.named_bytes()) files.emplace_back("maps/" + name, std::move(bytes));
     map_count = maps.files.size() / 2;
-#endif
     std::size_t firmware_count = 0;
-#if SAPPO_WITH_FIRMWARE
     firmware_config::FirmwareOptions firmware;
     firmware.tool_version = SAPPO_VERSION;
     firmware.plan_label = args->out + "/plan.json";
@@ -145,7 +138,6 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     if (!headers.ok()) throw UsageError(headers.error->str());
     for (const auto& [name, text] : headers.files) files.emplace_back("firmware/" + name, text);
     firmware_count = headers.files.size();
-#endif
     bar.done();
     write_outputs(args->out, files);
     if (!global.quiet) {

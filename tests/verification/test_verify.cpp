@@ -15,7 +15,7 @@
 #include "plans.hpp"
 #include "support.hpp"
 #include "sappo/coverage/scene.hpp"
-#include "sappo/firmware_config/simulate.hpp"
+#include "sappo/verification/simulate.hpp"
 #include "sappo/geometry/plan_file.hpp"
 
 namespace sappo::test {
@@ -182,7 +182,7 @@ TEST(RandomWalk, DrivesLikeARobotBrakingAndTurningOnTheSpotAtWalls) {
   // gets around: it stops at walls and drives off again.
   const geometry::PlanFile p = example_plan();
   const coverage::Scene scene(p.floorplan);
-  const auto walk = firmware_config::random_walk(scene, 0.3, 300.0, 3);
+  const auto walk = verification::random_walk(scene, 0.3, 300.0, 3);
   ASSERT_GT(walk.path.size(), 2900u);
   double distance = 0.0, previous_speed = 0.0;
   int stops = 0;
@@ -221,15 +221,15 @@ std::vector<double> bounce_flights_m(double box_height_m) {
                                   "bounce.json");
   plan.beacons = beacons_from_json({{{"id", "A"}, {"room", "r"}, {"x", 0}, {"y", 1}, {"yaw_deg", 0}}}, plan.floorplan);
   const coverage::Scene scene(plan.floorplan);
-  firmware_config::SimulationOptions o = firmware_config::SimulationOptions::noiseless();
+  verification::SimulationOptions o = verification::SimulationOptions::noiseless();
   o.reflections = true;
-  firmware_config::Trajectory path;
+  verification::Trajectory path;
   path.path = {{0.0, 5.0, 1.0, 180.0}};
   path.stations = true;
   path.bursts_per_station = 1;
   EXPECT_FALSE(scene.hears(plan.beacons[0], {5.0, 1.0}));
   std::vector<double> out;
-  for (const auto& row : firmware_config::simulate(scene, plan, path, o).log) {
+  for (const auto& row : verification::simulate(scene, plan, path, o).log) {
     out.push_back(row.tof_us * 1e-6 * 343.4);
   }
   return out;
@@ -264,7 +264,7 @@ TEST_F(Verify, AWalksTruthThroughADoorwayIsAPathSimulateAccepts) {
                       path("door.csv"), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const coverage::Scene scene(example_plan().floorplan);
-  const auto truth = firmware_config::load_path(path("door.truth.csv"));
+  const auto truth = verification::load_path(path("door.truth.csv"));
   ASSERT_TRUE(truth.ok()) << truth.error->str();
   int in_doorway = 0;
   for (const auto& at : *truth.value) {
@@ -273,7 +273,7 @@ TEST_F(Verify, AWalksTruthThroughADoorwayIsAPathSimulateAccepts) {
     in_doorway += in_room ? 0 : 1;
   }
   EXPECT_GT(in_doorway, 0);
-  const auto off = firmware_config::first_off_floor(scene, *truth.value);
+  const auto off = verification::first_off_floor(scene, *truth.value);
   EXPECT_FALSE(off.has_value()) << (off ? off->why : "");
   r = run_sappo({"simulate", plan(), "--path", path("door.truth.csv"), "-o", path("door-again.csv"), "--quiet"});
   EXPECT_EQ(r.exit_code, 0) << r.err;

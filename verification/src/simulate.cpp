@@ -1,4 +1,4 @@
-#include "sappo/firmware_config/simulate.hpp"
+#include "sappo/verification/simulate.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +15,14 @@
 #include "sappo/firmware_config/deployment.hpp"
 #include "sappo/geometry/walls.hpp"
 
-namespace sappo::firmware_config {
+namespace sappo::verification {
+
+// The plan as the robot's core has it: the firmware headers' own conversion.
+using firmware_config::HostDeployment;
+using firmware_config::HostFix;
+using firmware_config::HostLocalizer;
+using firmware_config::build_deployment;
+using firmware_config::localizer_options;
 namespace {
 
 using geometry::Vec2;
@@ -435,4 +442,4 @@ Trajectory random_walk(const coverage::Scene& scene, double speed, double durati
   return tr;
 }
 
-}  // namespace sappo::firmware_config
+}  // namespace sappo::verification

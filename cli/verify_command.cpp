@@ -8,10 +8,8 @@
 
 #include "commands.hpp"
 #include "sappo/firmware_config/deployment.hpp"
-#include "sappo/firmware_config/verify.hpp"
-#if SAPPO_WITH_RENDER
+#include "sappo/verification/verify.hpp"
 #include "sappo/render/verify_maps.hpp"
-#endif
 
 namespace sappo::cli {
 namespace {
@@ -44,13 +42,9 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
   add_plan_or_beacons(cmd, &args->plan, &args->beacons);
   cmd->add_option("--log", args->log, "LOG.csv (cycle,t_s,robot,beacon,tof_us,temperature_c)")->required();
   cmd->add_option("--truth", args->truth, "PATH.csv (t_s,x,y,heading_deg): where the robot really was");
-#if SAPPO_WITH_RENDER
   cmd->add_option("-o,--out", args->out,
                   "directory for positions.csv and, with --truth, track.png and error_cdf.png")
       ->capture_default_str();
-#else
-  cmd->add_option("-o,--out", args->out, "directory for positions.csv")->capture_default_str();
-#endif
   cmd->add_option("--filter", args->filter, "a range filter per beacon, none, ma (moving average), median, ema, kalman (seed §13) or track (the gate's alpha-beta tracker), or motion (a constant-velocity Kalman filter of the robot's position)")
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "print the statistics as JSON");
@@ -65,14 +59,12 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
                   "motion filter: " + firmware_config::motion_max_sigma_rule());
   cmd->add_option("--motion-late-share", args->motion_late_share,
                   "motion filter: " + firmware_config::motion_late_share_rule());
-#if SAPPO_WITH_RENDER
   args->font_dir = render::kDefaultFontDir;
   cmd->add_option("--font-dir", args->font_dir, "directory with DejaVuSans.ttf and DejaVuSans-Bold.ttf, for the pictures")
       ->capture_default_str();
-#endif
   return [cmd, args, &global]() -> int {
     if (!cmd->parsed()) return -1;
-    firmware_config::VerifyOptions options;
+    verification::VerifyOptions options;
     const auto filter = firmware_config::filter_from_name(args->filter);
     if (!filter) throw UsageError(std::string("--filter: must be ") + firmware_config::kFilterNames + ", got '" + args->filter + "'");
     options.filter = *filter;
@@ -100,17 +92,15 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
       }
       throw UsageError(flag + error.substr(error.find(':')));
     }
-#if SAPPO_WITH_RENDER
     render::VerifyMapOptions map_options;
     map_options.font_dir = args->font_dir;
     if (!map_options.IsValid(&error)) throw UsageError("--font-dir" + error.substr(error.find(':')));
-#endif
     const auto plan = load_plan_or_beacons(args->plan, args->beacons);
-    auto log = firmware_config::load_log(args->log, plan);
+    auto log = verification::load_log(args->log, plan);
     if (!log.ok()) throw UsageError(log.error->str());
-    std::optional<std::vector<firmware_config::PathPoint>> truth;
+    std::optional<std::vector<verification::PathPoint>> truth;
     if (!args->truth.empty()) {
-      auto loaded = firmware_config::load_path(args->truth);
+      auto loaded = verification::load_path(args->truth);
       if (!loaded.ok()) throw UsageError(loaded.error->str());
       truth = std::move(*loaded.value);
     }
@@ -123,11 +113,10 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
       exact = coverage::exact_coverage(scene, plan.beacons);
       grid = coverage::coverage_grid(scene, plan.beacons, exact->beacon_regions, 0.02);
     }
-    const auto fixes = firmware_config::replay(plan, *log.value, options);
-    const auto v = firmware_config::evaluate_fixes(plan, scene, grid ? *grid : coverage::CoverageGrid{}, fixes,
+    const auto fixes = verification::replay(plan, *log.value, options);
+    const auto v = verification::evaluate_fixes(plan, scene, grid ? *grid : coverage::CoverageGrid{}, fixes,
                                                    truth ? &*truth : nullptr);
-    std::vector<std::pair<std::string, std::string>> files{{"positions.csv", firmware_config::positions_csv(fixes, v)}};
-#if SAPPO_WITH_RENDER
+    std::vector<std::pair<std::string, std::string>> files{{"positions.csv", verification::positions_csv(fixes, v)}};
     // The pictures go in the same atomic write: a failure to draw leaves nothing behind.
     if (truth) {
       std::vector<render::TrackPoint> track(fixes.size());
@@ -143,11 +132,10 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
       }
       for (auto& [name, bytes] : maps.named_bytes()) files.emplace_back(name, std::move(bytes));
     }
-#endif
     write_outputs(args->out, files);
-    std::cout << (args->json ? firmware_config::verification_json(v)
-                             : firmware_config::verification_text(v, args->filter));
-    if (args->json && v.echo_overlap() && !global.quiet) std::cerr << "sappo verify: " << firmware_config::echo_overlap_warning(v) << "\n";
+    std::cout << (args->json ? verification::verification_json(v)
+                             : verification::verification_text(v, args->filter));
+    if (args->json && v.echo_overlap() && !global.quiet) std::cerr << "sappo verify: " << verification::echo_overlap_warning(v) << "\n";
     if (!global.quiet && !args->json) {
       // The pictures, not their sidecars, are what a person opens.
       std::string names;

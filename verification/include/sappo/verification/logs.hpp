@@ -10,7 +10,7 @@
 #include "sappo/geometry/io.hpp"
 #include "sappo/geometry/plan_file.hpp"
 
-namespace sappo::firmware_config {
+namespace sappo::verification {
 
 // LOG.csv: cycle,t_s,robot,beacon,tof_us,temperature_c (one row per reading).
 struct LogRow {
@@ -49,4 +49,4 @@ std::string path_to_csv(const std::vector<PathPoint>& path);
 // turn), clamped at the ends.
 PathPoint path_at(const std::vector<PathPoint>& path, double t_s);
 
-}  // namespace sappo::firmware_config
+}  // namespace sappo::verification

@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "sappo/coverage/scene.hpp"
-#include "sappo/firmware_config/logs.hpp"
+#include "sappo/verification/logs.hpp"
 
-namespace sappo::firmware_config {
+namespace sappo::verification {
 
 // The seed's two cycle algorithms (§11.1).
 enum class CycleAlgorithm {
@@ -91,4 +91,4 @@ std::optional<OffFloor> first_off_floor(const coverage::Scene& scene, const std:
 Trajectory grid_stations(const coverage::Scene& scene, double spacing_m, int bursts, std::uint64_t seed);
 Trajectory random_walk(const coverage::Scene& scene, double speed_mps, double duration_s, std::uint64_t seed);
 
-}  // namespace sappo::firmware_config
+}  // namespace sappo::verification

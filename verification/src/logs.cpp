@@ -1,4 +1,4 @@
-#include "sappo/firmware_config/logs.hpp"
+#include "sappo/verification/logs.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -7,7 +7,7 @@
 #include <map>
 #include <optional>
 
-namespace sappo::firmware_config {
+namespace sappo::verification {
 namespace {
 
 using geometry::Diagnostic;
@@ -230,4 +230,4 @@ PathPoint path_at(const std::vector<PathPoint>& path, double t_s) {
   return {t_s, a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), a.heading_deg + f * turn};
 }
 
-}  // namespace sappo::firmware_config
+}  // namespace sappo::verification

@@ -11,9 +11,9 @@
 
 #include "sappo/core/localizer.hpp"
 #include "sappo/coverage/coverage.hpp"
-#include "sappo/firmware_config/logs.hpp"
+#include "sappo/verification/logs.hpp"
 
-namespace sappo::firmware_config {
+namespace sappo::verification {
 
 struct VerifyOptions {
   core::RangeFilter filter = core::RangeFilter::kNone;
@@ -110,4 +110,4 @@ std::string verification_text(const Verification& v, const std::string& filter);
 // The line verification_text() adds when v.echo_overlap(), for a caller that prints JSON.
 std::string echo_overlap_warning(const Verification& v);
 
-}  // namespace sappo::firmware_config
+}  // namespace sappo::verification

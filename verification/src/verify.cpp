@@ -1,4 +1,4 @@
-#include "sappo/firmware_config/verify.hpp"
+#include "sappo/verification/verify.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -12,7 +12,17 @@
 
 #include "sappo/firmware_config/deployment.hpp"
 
-namespace sappo::firmware_config {
+namespace sappo::verification {
+
+// The plan as the robot's core has it: the firmware headers' own conversion.
+using firmware_config::HostDeployment;
+using firmware_config::HostFix;
+using firmware_config::HostLimits;
+using firmware_config::HostLocalizer;
+using firmware_config::build_deployment;
+using firmware_config::localizer_options;
+using firmware_config::motion_late_share_in_range;
+using firmware_config::motion_max_sigma_in_range;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -410,4 +420,4 @@ std::string verification_text(const Verification& v, const std::string& filter) 
   return os.str();
 }
 
-}  // namespace sappo::firmware_config
+}  // namespace sappo::verification
