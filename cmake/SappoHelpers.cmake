@@ -42,13 +42,18 @@ function(sappo_embed_text out_var symbol input)
   set(${out_var} ${output} PARENT_SCOPE)
 endfunction()
 
-# sappo_add_test(<name> SOURCES ... LIBS ...): one GoogleTest executable, its tests run by CTest.
+# sappo_add_test(<name> SOURCES ... LIBS ... [LABELS ...]): one GoogleTest executable, its
+# tests run by CTest, each with the labels given (e.g. slow).
 function(sappo_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
   sappo_target_defaults(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(ARG_LABELS)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 function(sappo_install_package)

@@ -5,7 +5,13 @@ target_link_libraries(sappo_test_scenes PUBLIC sappo::coverage nlohmann_json::nl
 target_include_directories(sappo_test_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 sappo_target_defaults(sappo_test_scenes)
 
-sappo_add_test(test_differential SOURCES test_differential.cpp LIBS sappo_test_support sappo_test_scenes)
+sappo_add_test(test_differential SOURCES test_differential.cpp LIBS sappo_test_support sappo_test_scenes LABELS slow)
+
+# The engine against the seed's numbers, hand-worked cases, symmetries and ray casting.
+sappo_add_test(test_reference SOURCES test_reference.cpp LIBS sappo_test_support)
+sappo_add_test(test_hand_cases SOURCES test_hand_cases.cpp LIBS sappo_test_support)
+sappo_add_test(test_metamorphic SOURCES test_metamorphic.cpp LIBS sappo_test_support)
+sappo_add_test(test_consistency SOURCES test_consistency.cpp LIBS sappo_test_support)
 
 # The long run, by hand: differential_run --scenes 5000 --first 100000
 add_executable(differential_run differential_run.cpp)

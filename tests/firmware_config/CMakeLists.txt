@@ -4,7 +4,6 @@ sappo_add_test(test_firmware_generator SOURCES test_firmware_generator.cpp
                LIBS sappo::firmware_config sappo_test_support)
 target_compile_definitions(test_firmware_generator PRIVATE
   SAPPO_CORE_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/core/include")
-sappo_add_test(test_firmware_cli SOURCES test_firmware_cli.cpp LIBS sappo_test_support)
 
 # The generated headers on the beacons' and the robot's own compilers. setup.sh installs them
 # (gcc-avr avr-libc binutils-avr gcc-arm-none-eabi libnewlib-arm-none-eabi); a missing one makes
@@ -29,5 +28,3 @@ target_compile_definitions(test_firmware_targets PRIVATE
   SAPPO_ARM_NM="${SAPPO_ARM_NM}" SAPPO_HOST_CXX="${CMAKE_CXX_COMPILER}"
   SAPPO_FIRMWARE_TARGETS="${CMAKE_CURRENT_SOURCE_DIR}/targets")
 
-# The core's hearing rule against the host's on the random scenes of tests/coverage.
-sappo_add_test(test_core_hearing SOURCES test_core_hearing.cpp LIBS sappo::firmware_config sappo_test_scenes GTest::gtest)

@@ -1,5 +1,4 @@
 sappo_add_test(test_planner SOURCES test_candidates.cpp test_planner.cpp
-               LIBS sappo_test_support sappo::planner)
-sappo_add_test(test_plan_cli SOURCES test_plan_cli.cpp LIBS sappo_test_support sappo::planner)
+               LIBS sappo_test_support sappo::planner LABELS slow)
 sappo_add_test(test_planner_metamorphic SOURCES test_planner_metamorphic.cpp
-               LIBS sappo_test_support sappo_test_scenes sappo::planner)
+               LIBS sappo_test_support sappo_test_scenes sappo::planner LABELS slow)

@@ -10,7 +10,7 @@
 #include <limits>
 #include <sstream>
 
-#include "firmware_config/plans.hpp"
+#include "plans.hpp"
 #include "pictures.hpp"
 #include "sappo/render/verify_maps.hpp"
 #include "support.hpp"

@@ -1,6 +1,5 @@
 # `sappo simulate` and `sappo verify` (docs/verify.md): what the replayed fixes show against the
 # truth, and every malformed log refused.
-sappo_add_test(test_verify SOURCES test_verify.cpp LIBS sappo::verification sappo_test_support)
-target_include_directories(test_verify PRIVATE ${PROJECT_SOURCE_DIR}/tests/firmware_config)
+sappo_add_test(test_verify SOURCES test_verify.cpp LIBS sappo::verification sappo_test_support LABELS slow)
 # A noiseless log the test writes itself (its own paths, hearing and flights): every fix exact.
 sappo_add_test(test_noiseless_replay SOURCES test_noiseless_replay.cpp LIBS sappo::verification sappo_test_support)
