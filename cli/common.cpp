@@ -21,7 +21,7 @@ namespace sappo::cli {
 namespace {
 
 template <class T>
-T take(geometry::Loaded<T>&& loaded) {
+T take(geometry::Result<T>&& loaded) {
   for (const auto& w : loaded.warnings) std::cerr << "sappo: warning: " << w.str() << "\n";
   if (!loaded.ok()) throw UsageError(loaded.error->str());
   return std::move(*loaded.value);

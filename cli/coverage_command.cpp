@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "flags.hpp"
 #include "sappo/coverage/coverage.hpp"
 
 namespace sappo::cli {
@@ -30,8 +31,9 @@ Runner add_coverage_command(CLI::App& app, const GlobalOptions& /*global*/) {
     if (!cmd->parsed()) return -1;
     coverage::CoverageOptions options;
     options.cell_m = args->cell_m;
-    std::string error;
-    if (!options.IsValid(&error)) throw UsageError("--cell: " + error.substr(error.find(':') + 2));
+    BoundFlags flags(cmd);
+    flags.name("cell_m", "--cell");
+    check_options(options, flags);
     auto [plan, beacons] = load_house_and_beacons("coverage", args->floorplan, args->beacons);
     const coverage::Scene scene(std::move(plan));
     const auto report = coverage::evaluate(scene, beacons, options);

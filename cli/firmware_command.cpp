@@ -6,6 +6,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "flags.hpp"
 #include "sappo/firmware_config/deployment.hpp"
 #include "sappo/firmware_config/firmware.hpp"
 #include "sappo/geometry/plan_file.hpp"
@@ -67,8 +68,13 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
     options.motion_max_sigma_m = args->motion_max_sigma;
     options.motion_late_share = args->motion_late_share;
     options.cycle = args->cycle;
-    std::string error;
-    if (!options.IsValid(&error)) throw UsageError("firmware: " + error);
+    BoundFlags flags(cmd);
+    for (const auto& [field, flag] : {std::pair{"nrf_channel", "--channel"}, {"motion_max_sigma_m", "--motion-max-sigma"},
+                                      {"motion_late_share", "--motion-late-share"}, {"filter", "--filter"},
+                                      {"cycle", "--cycle"}, {"coldest_c", "--coldest"}}) {
+      flags.name(field, flag);
+    }
+    check_options(options, flags);
 
     const geometry::PlanFile plan = load_plan_or_beacons(args->plan, args->beacons);
     if (!args->beacons.empty()) options.plan_label = args->plan + " + " + args->beacons;

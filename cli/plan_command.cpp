@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "flags.hpp"
 #include "sappo/planner/report.hpp"
 #include "sappo/firmware_config/firmware.hpp"
 #include "sappo/render/maps.hpp"
@@ -84,22 +85,17 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     options.arcs = parse_arcs(args->arcs);
     options.simplified = args->simplified;
     options.search_cell_m = args->search_cell;
-    std::string error;
-    if (!options.IsValid(&error)) {
-      // Name the flag the user typed rather than the field.
-      const std::string field = error.substr(0, error.find(':'));
-      const std::string flag = field == "max_per_room" ? "--max-per-room"
-                               : field == "search_cell_m" ? "--search-cell"
-                                                          : "--" + field;
-      throw UsageError(flag + error.substr(error.find(':')));
+    BoundFlags flags(cmd);
+    for (const auto& [field, flag] : {std::pair{"target", "--target"}, {"max_per_room", "--max-per-room"},
+                                      {"threads", "--threads"}, {"arcs", "--arcs"}, {"search_cell_m", "--search-cell"},
+                                      {"battery_mAh", "--battery-mah"}, {"active_minutes_per_day", "--active-minutes"}}) {
+      flags.name(field, flag);
     }
+    check_options(options, flags);
     planner::PowerModel power;
     power.battery_mAh = args->battery_mah;
     power.active_minutes_per_day = args->active_minutes;
-    if (!power.IsValid(&error)) {
-      throw UsageError(error.rfind("battery", 0) == 0 ? "--battery-mah: must be positive"
-                                                      : "--active-minutes: must be in [0, 1440]");
-    }
+    check_options(power, flags);
 
     check_output_dir(args->out);
     Progress bar(global, "planning");

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "commands.hpp"
+#include "flags.hpp"
 #include "sappo/coverage/coverage.hpp"
 #include "sappo/render/maps.hpp"
 
@@ -68,15 +69,16 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
     } else if (width->count() > 0 || height->count() > 0) {
       throw UsageError("--width, --height: apply to --view 3d; a top view is sized by --px-per-m");
     }
-    std::string error;
-    if (!options.IsValid(&error)) {
-      const std::string field = error.substr(0, error.find(':'));
-      const std::string flag = field == "px_per_m" ? "--px-per-m" : field == "font_dir" ? "--font-dir" : "--width, --height";
-      throw UsageError(flag + error.substr(error.find(':')));
-    }
+    BoundFlags flags(cmd);
+    flags.name("px_per_m", "--px-per-m");
+    flags.name("font_dir", "--font-dir");
+    flags.name("width, height", "--width, --height");
+    flags.name("supersample", "--supersample");
+    flags.name("cell_m", "--cell");
+    check_options(options, flags);
     coverage::CoverageOptions coverage_options;
     coverage_options.cell_m = args->cell_m;
-    if (!coverage_options.IsValid(&error)) throw UsageError("--cell: " + error.substr(error.find(':') + 2));
+    check_options(coverage_options, flags);
 
     namespace fs = std::filesystem;
     const fs::path png(args->output);

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "flags.hpp"
 #include "sappo/verification/simulate.hpp"
 
 namespace sappo::cli {
@@ -108,15 +109,13 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
     if (o.cycle == verification::CycleAlgorithm::echo_wait && args->dither_ms != 0.0) {
       throw UsageError("--dither-ms: applies to --cycle confirm or quiet, not to the echo wait");
     }
-    std::string error;
-    if (!o.IsValid(&error)) {
-      const std::string field = error.substr(0, error.find(':'));
-      const std::string flag = field == "jitter_us" ? "--jitter-us" : field == "outlier_share" ? "--outliers"
-                               : field == "loss_share" ? "--losses" : field == "dither_ms" ? "--dither-ms"
-                               : field == "drift_c_per_min" ? "--drift"
-                                                                                                 : "--" + field;
-      throw UsageError(flag + error.substr(error.find(':')));
+    BoundFlags flags(cmd);
+    for (const auto& [field, flag] : {std::pair{"jitter_us", "--jitter-us"}, {"outlier_share", "--outliers"},
+                                      {"loss_share", "--losses"}, {"dither_ms", "--dither-ms"},
+                                      {"drift_c_per_min", "--drift"}, {"robot", "--robot"}}) {
+      flags.name(field, flag);
     }
+    check_options(o, flags);
     if (args->bursts < 1 || args->bursts > 100000) throw UsageError("--bursts: must be in 1..100000");
     if (!(args->duration_s > 0.0 && args->duration_s <= 86400.0)) throw UsageError("--duration: must be in (0, 86400] s");
     const std::string truth_out = !args->truth_out.empty() ? args->truth_out

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "commands.hpp"
+#include "flags.hpp"
 #include "sappo/firmware_config/deployment.hpp"
 #include "sappo/verification/verify.hpp"
 #include "sappo/render/verify_maps.hpp"
@@ -77,24 +78,18 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
     options.motion_accel_psd = args->motion_q;
     options.motion_max_sigma_m = args->motion_max_sigma;
     options.motion_late_share = args->motion_late_share;
-    std::string error;
-    if (!options.IsValid(&error)) {
-      // VerifyOptions names its field; the user typed the flag.
-      static const std::pair<const char*, const char*> kFlagOf[] = {
-          {"max_speed_mps", "--max-speed"}, {"window", "--window"},           {"ema_alpha", "--ema-alpha"},
-          {"kalman_q_m2", "--kalman-q"},    {"track_alpha", "--track-alpha"}, {"track_beta", "--track-beta"},
-          {"motion_accel_psd", "--motion-q"}, {"motion_max_sigma_m", "--motion-max-sigma"},
-          {"motion_late_share", "--motion-late-share"}};
-      const std::string field = error.substr(0, error.find(':'));
-      std::string flag = field;
-      for (const auto& [name, option] : kFlagOf) {
-        if (field == name) flag = option;
-      }
-      throw UsageError(flag + error.substr(error.find(':')));
+    BoundFlags flags(cmd);
+    for (const auto& [field, flag] : {std::pair{"max_speed_mps", "--max-speed"}, {"window", "--window"},
+                                      {"ema_alpha", "--ema-alpha"}, {"kalman_q_m2", "--kalman-q"},
+                                      {"track_alpha", "--track-alpha"}, {"track_beta", "--track-beta"},
+                                      {"motion_accel_psd", "--motion-q"}, {"motion_max_sigma_m", "--motion-max-sigma"},
+                                      {"motion_late_share", "--motion-late-share"}, {"font_dir", "--font-dir"}}) {
+      flags.name(field, flag);
     }
+    check_options(options, flags);
     render::VerifyMapOptions map_options;
     map_options.font_dir = args->font_dir;
-    if (!map_options.IsValid(&error)) throw UsageError("--font-dir" + error.substr(error.find(':')));
+    check_options(map_options, flags);
     const auto plan = load_plan_or_beacons(args->plan, args->beacons);
     auto log = verification::load_log(args->log, plan);
     if (!log.ok()) throw UsageError(log.error->str());

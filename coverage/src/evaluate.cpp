@@ -6,9 +6,9 @@
 
 namespace sappo::coverage {
 
-bool CoverageOptions::IsValid(std::string* error) const {
+bool CoverageOptions::IsValid(geometry::FieldError* error) const {
   if (!(cell_m >= 0.001 && cell_m <= 1.0)) {
-    if (error) *error = "cell_m: must be in [0.001, 1] m";
+    if (error) *error = geometry::FieldError{"cell_m", "must be in [0.001, 1] m"};
     return false;
   }
   return true;

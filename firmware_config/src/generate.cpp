@@ -14,30 +14,30 @@ namespace sappo::firmware_config {
 
 const char* default_tool_version() { return SAPPO_FIRMWARE_TOOL_VERSION; }
 
-bool FirmwareOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& message) {
-    if (error) *error = message;
+bool FirmwareOptions::IsValid(geometry::FieldError* error) const {
+  auto fail = [&](const std::string& field, const std::string& rule) {
+    if (error) *error = {field, rule};
     return false;
   };
   if (nrf_channel && (*nrf_channel < 0 || *nrf_channel > 125)) {
-    return fail("nrf_channel: must be 0..125 (2400..2525 MHz), got " + std::to_string(*nrf_channel));
+    return fail("nrf_channel", "must be 0..125 (2400..2525 MHz), got " + std::to_string(*nrf_channel));
   }
   if (!(coldest_c >= -40.0 && coldest_c <= 60.0)) {
-    return fail("coldest_c: must be in [-40, 60] °C, got " + std::to_string(coldest_c));
+    return fail("coldest_c", "must be in [-40, 60] °C, got " + std::to_string(coldest_c));
   }
   if (!(timeout_margin >= 0.0 && timeout_margin <= 1.0)) {
-    return fail("timeout_margin: must be in [0, 1], got " + std::to_string(timeout_margin));
+    return fail("timeout_margin", "must be in [0, 1], got " + std::to_string(timeout_margin));
   }
   if (motion_max_sigma_m && !motion_max_sigma_in_range(*motion_max_sigma_m)) {
-    return fail("motion_max_sigma_m: must be in [0, 1] m, got " + std::to_string(*motion_max_sigma_m));
+    return fail("motion_max_sigma_m", "must be in [0, 1] m, got " + std::to_string(*motion_max_sigma_m));
   }
   if (motion_late_share && !motion_late_share_in_range(*motion_late_share)) {
-    return fail("motion_late_share: must be in [0, 0.5], got " + std::to_string(*motion_late_share));
+    return fail("motion_late_share", "must be in [0, 0.5], got " + std::to_string(*motion_late_share));
   }
   if (!filter_from_name(filter)) {
-    return fail(std::string("filter: must be ") + kFilterNames + ", got '" + filter + "'");
+    return fail("filter", std::string("must be ") + kFilterNames + ", got '" + filter + "'");
   }
-  if (cycle != "echo" && cycle != "quiet") return fail("cycle: must be echo or quiet, got '" + cycle + "'");
+  if (cycle != "echo" && cycle != "quiet") return fail("cycle", "must be echo or quiet, got '" + cycle + "'");
   return true;
 }
 

@@ -304,8 +304,7 @@ std::variant<FirmwareModel, geometry::Diagnostic> build_model(
                                                       : std::string("(plan)");
   std::vector<Diagnostic> local;
   Converter cv(file, &local);
-  std::string why;
-  if (!options.IsValid(&why)) return Diagnostic{file, "(options)", why};
+  if (geometry::FieldError why; !options.IsValid(&why)) return Diagnostic{file, "(options) " + why.field, why.rule};
   try {
     FirmwareModel model = build(plan, options, cv);
     warnings->insert(warnings->end(), local.begin(), local.end());

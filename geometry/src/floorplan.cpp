@@ -7,8 +7,8 @@
 namespace sappo::geometry {
 namespace {
 
-bool fail(std::string* error, const std::string& message) {
-  if (error) *error = message;
+bool fail(FieldError* error, const std::string& field, const std::string& rule) {
+  if (error) *error = {field, rule};
   return false;
 }
 
@@ -20,7 +20,7 @@ std::string fmt(double v) {
 
 }  // namespace
 
-bool SystemParams::IsValid(std::string* error) const {
+bool SystemParams::IsValid(geometry::FieldError* error) const {
   struct Rule {
     const char* name;
     double value;
@@ -52,30 +52,30 @@ bool SystemParams::IsValid(std::string* error) const {
       {"cable_reach_m", cable_reach_m, 0.0, 1e3, false},
   };
   for (const auto& r : rules) {
-    if (!std::isfinite(r.value)) return fail(error, std::string(r.name) + ": must be a finite number");
+    if (!std::isfinite(r.value)) return fail(error, r.name, "must be a finite number");
     const bool below = r.lo_open ? r.value <= r.lo : r.value < r.lo;
     if (below || r.value > r.hi) {
-      return fail(error, std::string(r.name) + ": must be in " + (r.lo_open ? "(" : "[") +
+      return fail(error, r.name, std::string("must be in ") + (r.lo_open ? "(" : "[") +
                              fmt(r.lo) + ", " + fmt(r.hi) + "], got " + fmt(r.value));
     }
   }
   if (std::fmod(arc_deg, 22.5) != 0.0) {
-    return fail(error, "arc_deg: must be a multiple of 22.5 (one transducer per 22.5°), got " +
+    return fail(error, "arc_deg", "must be a multiple of 22.5 (one transducer per 22.5°), got " +
                            fmt(arc_deg));
   }
   if (ring_sides != 0 && (ring_sides < 3 || ring_sides > 64)) {
-    return fail(error, "ring_sides: must be 0 (point emitter) or 3..64, got " +
+    return fail(error, "ring_sides", "must be 0 (point emitter) or 3..64, got " +
                            std::to_string(ring_sides));
   }
   if (humidity_pct && !(*humidity_pct >= 0.0 && *humidity_pct <= 100.0)) {
-    return fail(error, "humidity_pct: must be in [0, 100], got " + fmt(*humidity_pct));
+    return fail(error, "humidity_pct", "must be in [0, 100], got " + fmt(*humidity_pct));
   }
   if (!transducer_range_m(transducer)) {
-    return fail(error, "transducer: unknown '" + transducer +
+    return fail(error, "transducer", "unknown '" + transducer +
                            "' (known: hc-sr04, srf02, long-range)");
   }
   if (beacon_height_m > ceiling_height_m) {
-    return fail(error, "beacon_height_m: " + fmt(beacon_height_m) +
+    return fail(error, "beacon_height_m", fmt(beacon_height_m) +
                            " is above ceiling_height_m " + fmt(ceiling_height_m));
   }
   return true;

@@ -100,12 +100,7 @@ SystemParams read_system(const Node& node) {
   if (!node.has("range_m")) {
     if (auto r = transducer_range_m(s.transducer)) s.range_m = *r;
   }
-  std::string error;
-  if (!s.IsValid(&error)) {
-    const auto colon = error.find(':');
-    const std::string field = error.substr(0, colon);
-    throw InputError{node.path() + "." + field, error.substr(colon + 2)};
-  }
+  if (FieldError why; !s.IsValid(&why)) throw InputError{node.path() + "." + why.field, why.rule};
   return s;
 }
 
@@ -350,8 +345,8 @@ std::vector<Beacon> read_beacon_array(const Node& array, const FloorPlan& plan) 
 }
 
 template <class T, class Reader>
-Loaded<T> run_loader(std::string_view text, const std::string& source, Reader reader) {
-  Loaded<T> out;
+Result<T> run_loader(std::string_view text, const std::string& source, Reader reader) {
+  Result<T> out;
   try {
     const nlohmann::json doc = detail::parse_json_strict(text);
     Node root(doc, "", &out.warnings, &source);
@@ -376,23 +371,23 @@ std::optional<std::string> read_text_file(const std::string& path) {
   return os.str();
 }
 
-Loaded<FloorPlan> parse_floorplan(std::string_view text, const std::string& source) {
+Result<FloorPlan> parse_floorplan(std::string_view text, const std::string& source) {
   auto out = run_loader<FloorPlan>(text, source, [](const Node& root) { return read_floorplan(root); });
   if (out.value) out.value->source = source;
   return out;
 }
 
-Loaded<FloorPlan> load_floorplan(const std::string& path) {
+Result<FloorPlan> load_floorplan(const std::string& path) {
   auto text = read_text_file(path);
   if (!text) {
-    Loaded<FloorPlan> out;
+    Result<FloorPlan> out;
     out.error = Diagnostic{path, "(file)", "cannot be read"};
     return out;
   }
   return parse_floorplan(*text, path);
 }
 
-Loaded<std::vector<Beacon>> parse_beacons(std::string_view text, const std::string& source,
+Result<std::vector<Beacon>> parse_beacons(std::string_view text, const std::string& source,
                                           const FloorPlan& plan) {
   return run_loader<std::vector<Beacon>>(text, source, [&](const Node& root) {
     check_format(root, "sappo-beacons");
@@ -401,7 +396,7 @@ Loaded<std::vector<Beacon>> parse_beacons(std::string_view text, const std::stri
   });
 }
 
-Loaded<PlanFile> parse_plan(std::string_view text, const std::string& source) {
+Result<PlanFile> parse_plan(std::string_view text, const std::string& source) {
   auto out = run_loader<PlanFile>(text, source, [&](const Node& root) {
     check_format(root, "sappo-plan");
     root.expect_object({"format", "version", "tool_version", "floorplan_file", "floorplan",
@@ -422,10 +417,10 @@ Loaded<PlanFile> parse_plan(std::string_view text, const std::string& source) {
   return out;
 }
 
-Loaded<PlanFile> load_plan(const std::string& path) {
+Result<PlanFile> load_plan(const std::string& path) {
   auto text = read_text_file(path);
   if (!text) {
-    Loaded<PlanFile> out;
+    Result<PlanFile> out;
     out.error = Diagnostic{path, "(file)", "cannot be read"};
     return out;
   }
@@ -448,10 +443,10 @@ std::string plan_to_json(const PlanFile& plan) {
   return doc.dump(2) + "\n";
 }
 
-Loaded<std::vector<Beacon>> load_beacons(const std::string& path, const FloorPlan& plan) {
+Result<std::vector<Beacon>> load_beacons(const std::string& path, const FloorPlan& plan) {
   auto text = read_text_file(path);
   if (!text) {
-    Loaded<std::vector<Beacon>> out;
+    Result<std::vector<Beacon>> out;
     out.error = Diagnostic{path, "(file)", "cannot be read"};
     return out;
   }

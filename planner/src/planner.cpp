@@ -296,29 +296,29 @@ bool better(const Candidate& a, const Candidate& b, double target) {
 
 }  // namespace
 
-bool PlannerOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& m) {
-    if (error) *error = m;
+bool PlannerOptions::IsValid(geometry::FieldError* error) const {
+  auto fail = [&](const std::string& field, const std::string& rule) {
+    if (error) *error = {field, rule};
     return false;
   };
-  if (!(target > 0.0 && target <= 1.0)) return fail("target: must be in (0, 1]");
-  if (max_per_room < 1 || max_per_room > 32) return fail("max_per_room: must be in 1..32");
-  if (threads < 1 || threads > 256) return fail("threads: must be in 1..256");
-  if (arcs.empty()) return fail("arcs: at least one arc");
+  if (!(target > 0.0 && target <= 1.0)) return fail("target", "must be in (0, 1]");
+  if (max_per_room < 1 || max_per_room > 32) return fail("max_per_room", "must be in 1..32");
+  if (threads < 1 || threads > 256) return fail("threads", "must be in 1..256");
+  if (arcs.empty()) return fail("arcs", "at least one arc");
   for (double a : arcs) {
     if (!(a > 0.0 && a <= 180.0) || std::fmod(a, 22.5) != 0.0) {
-      return fail("arcs: a wall beacon's arc is a multiple of 22.5 up to 180, got " + std::to_string(a));
+      return fail("arcs", "a wall beacon's arc is a multiple of 22.5 up to 180, got " + std::to_string(a));
     }
   }
-  if (!(search_cell_m >= 0.02 && search_cell_m <= 0.5)) return fail("search_cell_m: must be in [0.02, 0.5]");
-  if (!(final_cell_m >= 0.005 && final_cell_m <= 0.2)) return fail("final_cell_m: must be in [0.005, 0.2]");
+  if (!(search_cell_m >= 0.02 && search_cell_m <= 0.5)) return fail("search_cell_m", "must be in [0.02, 0.5]");
+  if (!(final_cell_m >= 0.005 && final_cell_m <= 0.2)) return fail("final_cell_m", "must be in [0.005, 0.2]");
   if (nlopt_algorithm_from_string(global_algorithm.c_str()) < 0 ||
       nlopt_algorithm_from_string(local_algorithm.c_str()) < 0) {
-    return fail("algorithms: unknown NLopt algorithm name");
+    return fail("algorithms", "unknown NLopt algorithm name");
   }
-  if (final_checks < 1) return fail("final_checks: at least 1");
+  if (final_checks < 1) return fail("final_checks", "at least 1");
   if (global_evals_per_dim < 10 || local_evals_per_dim < 0 || seed_combinations < 0) {
-    return fail("evaluation budgets: global ≥ 10, local and seed ≥ 0");
+    return fail("evaluation budgets", "global ≥ 10, local and seed ≥ 0");
   }
   return true;
 }

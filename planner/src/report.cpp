@@ -72,13 +72,13 @@ double PowerModel::life_days(int transducers, double minutes_per_day) const {
   return battery_mAh / per_day;
 }
 
-bool PowerModel::IsValid(std::string* error) const {
+bool PowerModel::IsValid(geometry::FieldError* error) const {
   if (!(battery_mAh > 0 && battery_mAh < 1e6)) {
-    if (error) *error = "battery_mAh: must be positive";
+    if (error) *error = geometry::FieldError{"battery_mAh", "must be positive"};
     return false;
   }
   if (!(active_minutes_per_day >= 0 && active_minutes_per_day <= 1440)) {
-    if (error) *error = "active_minutes_per_day: must be in [0, 1440]";
+    if (error) *error = geometry::FieldError{"active_minutes_per_day", "must be in [0, 1440]"};
     return false;
   }
   return true;

@@ -56,8 +56,8 @@ struct Curve {
 
 RenderedMap render_error_cdf(MapRenderer& renderer, std::span<const TrackPoint> points, const CdfOptions& options) {
   using Failure = RenderedMap::Failure;
+  if (geometry::FieldError why; !options.IsValid(&why)) return failed(Failure::options, why.str());
   std::string error;
-  if (!options.IsValid(&error)) return failed(Failure::options, error);
   Failure why = Failure::none;
   const RendererAccess::Parts parts = RendererAccess::ready(renderer, options.font_dir, &why, &error);
   if (why != Failure::none) return failed(why, error);

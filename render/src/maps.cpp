@@ -71,27 +71,27 @@ int samples_for(const MapOptions& o) {
 
 }  // namespace
 
-bool MapOptions::IsValid(std::string* error) const {
+bool MapOptions::IsValid(geometry::FieldError* error) const {
   if (!(std::isfinite(px_per_m) && px_per_m >= 5.0 && px_per_m <= kMaxPxPerM)) {
-    *error = "px_per_m: must be between 5 and " + std::to_string(static_cast<int>(kMaxPxPerM));
+    *error = geometry::FieldError{"px_per_m", "must be between 5 and " + std::to_string(static_cast<int>(kMaxPxPerM))};
     return false;
   }
   if (width < 64 || width > kMaxSide || height < 64 || height > kMaxSide) {
-    *error = "width, height: must be between 64 and " + std::to_string(kMaxSide) + " pixels";
+    *error = geometry::FieldError{"width, height", "must be between 64 and " + std::to_string(kMaxSide) + " pixels"};
     return false;
   }
   if (supersample < 0 || supersample > kMaxSupersample) {
-    *error = "supersample: must be 0 (automatic) or 1 to " + std::to_string(kMaxSupersample);
+    *error = geometry::FieldError{"supersample", "must be 0 (automatic) or 1 to " + std::to_string(kMaxSupersample)};
     return false;
   }
   if (font_dir.empty()) {
-    *error = "font_dir: must name the directory holding DejaVuSans.ttf";
+    *error = geometry::FieldError{"font_dir", "must name the directory holding DejaVuSans.ttf"};
     return false;
   }
   return true;
 }
 
-bool PlanMapOptions::IsValid(std::string* error) const {
+bool PlanMapOptions::IsValid(geometry::FieldError* error) const {
   MapOptions house;
   house.px_per_m = px_per_m;
   house.width = width_3d;
@@ -99,7 +99,7 @@ bool PlanMapOptions::IsValid(std::string* error) const {
   house.font_dir = font_dir;
   if (!house.IsValid(error)) return false;
   if (!(std::isfinite(room_px_per_m) && room_px_per_m >= 5.0 && room_px_per_m <= kMaxPxPerM)) {
-    *error = "room_px_per_m: must be between 5 and " + std::to_string(static_cast<int>(kMaxPxPerM));
+    *error = geometry::FieldError{"room_px_per_m", "must be between 5 and " + std::to_string(static_cast<int>(kMaxPxPerM))};
     return false;
   }
   return true;
@@ -150,7 +150,10 @@ RenderedMap RendererAccess::render(MapRenderer& renderer, const coverage::Scene&
     out.failure = why;
     return out;
   };
-  if (!options.IsValid(&out.error)) return fail(Failure::options);
+  if (geometry::FieldError why; !options.IsValid(&why)) {
+    out.error = why.str();
+    return fail(Failure::options);
+  }
   if (options.room && *options.room >= scene.room_count()) {
     out.error = "room: index " + std::to_string(*options.room) + " beyond the floor plan's " +
                 std::to_string(scene.room_count()) + " rooms";
@@ -229,7 +232,8 @@ PlanMaps render_plan_maps(const coverage::Scene& scene, std::span<const geometry
                           const coverage::ExactCoverage& exact, const coverage::CoverageGrid& grid,
                           const PlanMapOptions& options) {
   PlanMaps out;
-  if (!options.IsValid(&out.error)) {
+  if (geometry::FieldError why; !options.IsValid(&why)) {
+    out.error = why.str();
     out.failure = RenderedMap::Failure::options;
     return out;
   }

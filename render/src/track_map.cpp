@@ -85,8 +85,7 @@ RenderedMap render_track_map(MapRenderer& renderer, const coverage::Scene& scene
                              std::span<const geometry::Beacon> beacons, const coverage::ExactCoverage& exact,
                              const coverage::CoverageGrid& grid, std::span<const TrackPoint> points,
                              const TrackMapOptions& options) {
-  std::string error;
-  if (!options.IsValid(&error)) return failed(RenderedMap::Failure::options, error);
+  if (geometry::FieldError why; !options.IsValid(&why)) return failed(RenderedMap::Failure::options, why.str());
   const ErrorSets errors = error_sets(points);
   const auto pieces = truth_pieces(points);
   const bool stations = std::any_of(pieces.begin(), pieces.end(), still);

@@ -14,9 +14,9 @@ namespace {
 constexpr double kMaxPxPerM = 400.0;
 constexpr int kMaxSide = 4096;
 
-bool font_dir_ok(const std::string& dir, std::string* error) {
+bool font_dir_ok(const std::string& dir, geometry::FieldError* error) {
   if (!dir.empty()) return true;
-  *error = "font_dir: must name the directory holding DejaVuSans.ttf";
+  *error = geometry::FieldError{"font_dir", "must name the directory holding DejaVuSans.ttf"};
   return false;
 }
 
@@ -67,32 +67,32 @@ CdfPalette cdf_palette() {
   return {{0x00, 0x72, 0xB2}, {0xD5, 0x5E, 0x00}, {0x00, 0x9E, 0x73}};
 }
 
-bool TrackMapOptions::IsValid(std::string* error) const {
+bool TrackMapOptions::IsValid(geometry::FieldError* error) const {
   if (!(std::isfinite(px_per_m) && px_per_m >= 5.0 && px_per_m <= kMaxPxPerM)) {
-    *error = "px_per_m: must be between 5 and " + std::to_string(static_cast<int>(kMaxPxPerM));
+    *error = geometry::FieldError{"px_per_m", "must be between 5 and " + std::to_string(static_cast<int>(kMaxPxPerM))};
     return false;
   }
   if (!(std::isfinite(error_max_m) && error_max_m >= 0.001 && error_max_m <= 10.0)) {
-    *error = "error_max_m: must be between 0.001 and 10";
+    *error = geometry::FieldError{"error_max_m", "must be between 0.001 and 10"};
     return false;
   }
   return font_dir_ok(font_dir, error);
 }
 
-bool CdfOptions::IsValid(std::string* error) const {
+bool CdfOptions::IsValid(geometry::FieldError* error) const {
   if (width < 640 || width > kMaxSide || height < 360 || height > kMaxSide) {
-    *error = "width, height: must be 640 to " + std::to_string(kMaxSide) + " by 360 to " +
-             std::to_string(kMaxSide) + " pixels";
+    *error = geometry::FieldError{"width, height", "must be 640 to " + std::to_string(kMaxSide) + " by 360 to " +
+             std::to_string(kMaxSide) + " pixels"};
     return false;
   }
   if (!(error_max_m == 0.0 || (std::isfinite(error_max_m) && error_max_m >= 0.001 && error_max_m <= 100.0))) {
-    *error = "error_max_m: must be 0 (automatic) or between 0.001 and 100";
+    *error = geometry::FieldError{"error_max_m", "must be 0 (automatic) or between 0.001 and 100"};
     return false;
   }
   return font_dir_ok(font_dir, error);
 }
 
-bool VerifyMapOptions::IsValid(std::string* error) const {
+bool VerifyMapOptions::IsValid(geometry::FieldError* error) const {
   TrackMapOptions track;
   track.px_per_m = px_per_m;
   track.error_max_m = error_max_m;
@@ -103,7 +103,7 @@ bool VerifyMapOptions::IsValid(std::string* error) const {
   cdf.font_dir = font_dir;
   if (!track.IsValid(error)) return false;
   if (!cdf.IsValid(error)) {
-    *error = "cdf_" + *error;  // "cdf_width, height: ..."
+    error->field = "cdf_" + error->field;  // "cdf_width, height"
     return false;
   }
   return true;
@@ -113,7 +113,8 @@ PlanMaps render_verify_maps(const coverage::Scene& scene, std::span<const geomet
                             const coverage::ExactCoverage& exact, const coverage::CoverageGrid& grid,
                             std::span<const TrackPoint> points, const VerifyMapOptions& options) {
   PlanMaps out;
-  if (!options.IsValid(&out.error)) {
+  if (geometry::FieldError why; !options.IsValid(&why)) {
+    out.error = why.str();
     out.failure = RenderedMap::Failure::options;
     return out;
   }

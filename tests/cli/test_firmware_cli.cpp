@@ -115,15 +115,15 @@ TEST(FirmwareCli, UnreadableOrInvalidPlansAreRefused) {
                  "seed_room.json");
   const std::string plan = write_plan(dir, example_plan());
   expect_refused({"firmware", plan, "-o", dir + "/out", "--channel", "126"}, dir + "/out",
-                 "firmware: nrf_channel: must be 0..125");
+                 "--channel: must be 0..125");
   expect_refused({"firmware", plan, "-o", dir + "/out", "--filter", "lowpass"}, dir + "/out",
-                 "firmware: filter: must be none, ma, median, ema, kalman, track or motion, got 'lowpass'");
+                 "--filter: must be none, ma, median, ema, kalman, track or motion, got 'lowpass'");
   expect_refused({"firmware", plan, "-o", dir + "/out", "--filter", "motion", "--motion-max-sigma", "-0.01"},
-                 dir + "/out", "firmware: motion_max_sigma_m: must be in [0, 1] m");
+                 dir + "/out", "--motion-max-sigma: must be in [0, 1] m");
   expect_refused({"firmware", plan, "-o", dir + "/out", "--filter", "motion", "--motion-late-share", "0.7"},
-                 dir + "/out", "firmware: motion_late_share: must be in [0, 0.5], got 0.7");
+                 dir + "/out", "--motion-late-share: must be in [0, 0.5], got 0.7");
   expect_refused({"firmware", plan, "-o", dir + "/out", "--cycle", "confirm"}, dir + "/out",
-                 "firmware: cycle: must be echo or quiet, got 'confirm'");
+                 "--cycle: must be echo or quiet, got 'confirm'");
   fs::remove_all(dir);
 }
 

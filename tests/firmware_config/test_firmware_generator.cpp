@@ -137,7 +137,7 @@ TEST(FirmwareGenerator, ChannelIsClearOfWifiAndDerivedFromTheHouse) {
   options.nrf_channel = 126;
   out = generate_firmware(example_plan(), options);
   ASSERT_FALSE(out.ok());
-  EXPECT_EQ(out.error->message, "nrf_channel: must be 0..125 (2400..2525 MHz), got 126");
+  EXPECT_EQ(out.error->path + ": " + out.error->message, "(options) nrf_channel: must be 0..125 (2400..2525 MHz), got 126");
   options.nrf_channel.reset();
   options.filter = "motion";
   out = generate_firmware(example_plan(), options);
@@ -151,7 +151,8 @@ TEST(FirmwareGenerator, ChannelIsClearOfWifiAndDerivedFromTheHouse) {
   options.motion_max_sigma_m = 2.0;
   out = generate_firmware(example_plan(), options);
   ASSERT_FALSE(out.ok());
-  EXPECT_EQ(out.error->message.rfind("motion_max_sigma_m: must be in [0, 1] m", 0), 0u) << out.error->message;
+  EXPECT_EQ(out.error->path, "(options) motion_max_sigma_m");
+  EXPECT_EQ(out.error->message.rfind("must be in [0, 1] m", 0), 0u) << out.error->message;
   options.motion_max_sigma_m.reset();
   options.motion_late_share = 0.05;
   out = generate_firmware(example_plan(), options);
@@ -160,7 +161,8 @@ TEST(FirmwareGenerator, ChannelIsClearOfWifiAndDerivedFromTheHouse) {
   options.motion_late_share = 0.6;
   out = generate_firmware(example_plan(), options);
   ASSERT_FALSE(out.ok());
-  EXPECT_EQ(out.error->message.rfind("motion_late_share: must be in [0, 0.5]", 0), 0u) << out.error->message;
+  EXPECT_EQ(out.error->path, "(options) motion_late_share");
+  EXPECT_EQ(out.error->message.rfind("must be in [0, 0.5]", 0), 0u) << out.error->message;
   options.motion_late_share.reset();
   out = generate_firmware(example_plan(), options);
   ASSERT_TRUE(out.ok());
@@ -172,12 +174,12 @@ TEST(FirmwareGenerator, ChannelIsClearOfWifiAndDerivedFromTheHouse) {
   options.cycle = "confirm";  // the seed's plain confirmation cycle: metres off (docs/verify.md)
   out = generate_firmware(example_plan(), options);
   ASSERT_FALSE(out.ok());
-  EXPECT_EQ(out.error->message, "cycle: must be echo or quiet, got 'confirm'");
+  EXPECT_EQ(out.error->path + ": " + out.error->message, "(options) cycle: must be echo or quiet, got 'confirm'");
   options.cycle = "echo";
   options.filter = "lowpass";
   out = generate_firmware(example_plan(), options);
   ASSERT_FALSE(out.ok());
-  EXPECT_EQ(out.error->message, "filter: must be none, ma, median, ema, kalman, track or motion, got 'lowpass'");
+  EXPECT_EQ(out.error->path + ": " + out.error->message, "(options) filter: must be none, ma, median, ema, kalman, track or motion, got 'lowpass'");
 }
 
 TEST(FirmwareGenerator, RobotHeaderListsBeaconsRoomsWakeListsAndTheRing) {
@@ -311,11 +313,11 @@ TEST(FirmwareGenerator, HeaderNamesMustNotCollideAndTextIsEscaped) {
 
 TEST(FirmwareGenerator, OptionsAreChecked) {
   FirmwareOptions o;
-  std::string why;
+  geometry::FieldError why;
   EXPECT_TRUE(o.IsValid(&why));
   o.coldest_c = -80;
   EXPECT_FALSE(o.IsValid(&why));
-  EXPECT_NE(why.find("coldest_c"), std::string::npos);
+  EXPECT_EQ(why.field, "coldest_c");
   // A colder limit lengthens the timeout: 9 m at -30 °C (312.58 m/s) + 10 %.
   o.coldest_c = -30;
   const auto out = generate_firmware(example_plan(), o);

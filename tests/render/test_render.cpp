@@ -253,16 +253,16 @@ TEST(RenderPerspective, ImageOfTheRequestedSizeWithContent) {
 }
 
 TEST(RenderOptions, RejectedWithTheFieldNamed) {
-  std::string error;
+  geometry::FieldError error;
   render::MapOptions o;
   EXPECT_TRUE(o.IsValid(&error));
   o.px_per_m = 0;
   EXPECT_FALSE(o.IsValid(&error));
-  EXPECT_NE(error.find("px_per_m"), std::string::npos);
+  EXPECT_EQ(error.field, "px_per_m");
   o = {};
   o.supersample = 9;
   EXPECT_FALSE(o.IsValid(&error));
-  EXPECT_NE(error.find("supersample"), std::string::npos);
+  EXPECT_EQ(error.field, "supersample");
   o = {};
   o.font_dir = "/nonexistent-fonts";
   const Case& c = two_beacon_room();

@@ -363,19 +363,19 @@ TEST(VerifyMaps, MissingFontsAndBadOptionsFailWithNoFiles) {
   EXPECT_NE(maps.error.find("/nonexistent-fonts/DejaVuSans.ttf"), std::string::npos) << maps.error;
   EXPECT_TRUE(maps.files.empty());
 
-  std::string error;
+  geometry::FieldError error;
   render::TrackMapOptions track;
   track.px_per_m = 1;
   EXPECT_FALSE(track.IsValid(&error));
-  EXPECT_EQ(error.rfind("px_per_m:", 0), 0u) << error;
+  EXPECT_EQ(error.field, "px_per_m") << error.str();
   track = {};
   track.error_max_m = 0.0;
   EXPECT_FALSE(track.IsValid(&error));
-  EXPECT_EQ(error.rfind("error_max_m:", 0), 0u) << error;
+  EXPECT_EQ(error.field, "error_max_m") << error.str();
   render::CdfOptions cdf;
   cdf.width = 100;
   EXPECT_FALSE(cdf.IsValid(&error));
-  EXPECT_EQ(error.rfind("width, height:", 0), 0u) << error;
+  EXPECT_EQ(error.field, "width, height") << error.str();
   cdf = {};
   cdf.error_max_m = -1;
   EXPECT_FALSE(cdf.IsValid(&error));

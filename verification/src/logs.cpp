@@ -11,7 +11,7 @@ namespace sappo::verification {
 namespace {
 
 using geometry::Diagnostic;
-using geometry::Loaded;
+using geometry::Result;
 
 struct LineError {
   std::size_t line;
@@ -69,9 +69,9 @@ long long integer(std::string_view field, const char* name, std::size_t line) {
 }
 
 template <class T, class Parse>
-Loaded<T> parse_csv(std::string_view text, const std::string& source, std::string_view header,
+Result<T> parse_csv(std::string_view text, const std::string& source, std::string_view header,
                     Parse parse_rows) {
-  Loaded<T> out;
+  Result<T> out;
   try {
     const auto lines = lines_of(text);
     if (lines.empty()) throw LineError{1, "empty file: expected the header '" + std::string(header) + "'"};
@@ -87,10 +87,10 @@ Loaded<T> parse_csv(std::string_view text, const std::string& source, std::strin
 }
 
 template <class T, class F>
-Loaded<T> load_with(const std::string& path, F parse) {
+Result<T> load_with(const std::string& path, F parse) {
   auto text = geometry::read_text_file(path);
   if (!text) {
-    Loaded<T> out;
+    Result<T> out;
     out.error = Diagnostic{path, "(file)", "cannot be read"};
     return out;
   }
@@ -124,7 +124,7 @@ std::string fixed(double v, int decimals) {
 
 }  // namespace
 
-Loaded<std::vector<LogRow>> parse_log(std::string_view text, const std::string& source,
+Result<std::vector<LogRow>> parse_log(std::string_view text, const std::string& source,
                                       const geometry::PlanFile& plan) {
   std::map<std::string, int, std::less<>> index;
   for (std::size_t i = 0; i < plan.beacons.size(); ++i) index[plan.beacons[i].id] = static_cast<int>(i);
@@ -171,7 +171,7 @@ Loaded<std::vector<LogRow>> parse_log(std::string_view text, const std::string& 
   });
 }
 
-Loaded<std::vector<LogRow>> load_log(const std::string& path, const geometry::PlanFile& plan) {
+Result<std::vector<LogRow>> load_log(const std::string& path, const geometry::PlanFile& plan) {
   return load_with<std::vector<LogRow>>(path, [&](const std::string& text) { return parse_log(text, path, plan); });
 }
 
@@ -186,7 +186,7 @@ std::string log_to_csv(const std::vector<LogRow>& rows, const geometry::PlanFile
   return out;
 }
 
-Loaded<std::vector<PathPoint>> parse_path(std::string_view text, const std::string& source) {
+Result<std::vector<PathPoint>> parse_path(std::string_view text, const std::string& source) {
   return parse_csv<std::vector<PathPoint>>(text, source, kPathHeader, [&](const auto& lines) {
     std::vector<PathPoint> path;
     for (std::size_t k = 1; k < lines.size(); ++k) {
@@ -204,7 +204,7 @@ Loaded<std::vector<PathPoint>> parse_path(std::string_view text, const std::stri
   });
 }
 
-Loaded<std::vector<PathPoint>> load_path(const std::string& path) {
+Result<std::vector<PathPoint>> load_path(const std::string& path) {
   return load_with<std::vector<PathPoint>>(path, [&](const std::string& text) { return parse_path(text, path); });
 }
 

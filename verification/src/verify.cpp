@@ -115,20 +115,20 @@ std::string status_name(core::FixStatus s) {
   return "unknown";
 }
 
-bool VerifyOptions::IsValid(std::string* error) const {
-  auto fail = [&](const char* m) {
-    if (error) *error = m;
+bool VerifyOptions::IsValid(geometry::FieldError* error) const {
+  auto fail = [&](const std::string& field, const std::string& rule) {
+    if (error) *error = {field, rule};
     return false;
   };
-  if (max_speed_mps && !(*max_speed_mps >= 0.0 && *max_speed_mps <= 20.0)) return fail("max_speed_mps: must be in [0, 20] m/s");
-  if (window && (*window < 1 || *window > HostLimits::kMaxWindow)) return fail("window: must be in 1..16");
-  if (ema_alpha && !(*ema_alpha > 0.0 && *ema_alpha <= 1.0)) return fail("ema_alpha: must be in (0, 1]");
-  if (kalman_q_m2 && !(*kalman_q_m2 >= 0.0 && *kalman_q_m2 <= 1.0)) return fail("kalman_q_m2: must be in [0, 1] m²");
-  if (track_alpha && !(*track_alpha > 0.0 && *track_alpha <= 1.0)) return fail("track_alpha: must be in (0, 1]");
-  if (track_beta && !(*track_beta >= 0.0 && *track_beta <= 1.0)) return fail("track_beta: must be in [0, 1]");
-  if (motion_accel_psd && !(*motion_accel_psd > 0.0 && *motion_accel_psd <= 100.0)) return fail("motion_accel_psd: must be in (0, 100] m²/s³");
-  if (motion_max_sigma_m && !motion_max_sigma_in_range(*motion_max_sigma_m)) return fail("motion_max_sigma_m: must be in [0, 1] m");
-  if (motion_late_share && !motion_late_share_in_range(*motion_late_share)) return fail("motion_late_share: must be in [0, 0.5]");
+  if (max_speed_mps && !(*max_speed_mps >= 0.0 && *max_speed_mps <= 20.0)) return fail("max_speed_mps", "must be in [0, 20] m/s");
+  if (window && (*window < 1 || *window > HostLimits::kMaxWindow)) return fail("window", "must be in 1..16");
+  if (ema_alpha && !(*ema_alpha > 0.0 && *ema_alpha <= 1.0)) return fail("ema_alpha", "must be in (0, 1]");
+  if (kalman_q_m2 && !(*kalman_q_m2 >= 0.0 && *kalman_q_m2 <= 1.0)) return fail("kalman_q_m2", "must be in [0, 1] m²");
+  if (track_alpha && !(*track_alpha > 0.0 && *track_alpha <= 1.0)) return fail("track_alpha", "must be in (0, 1]");
+  if (track_beta && !(*track_beta >= 0.0 && *track_beta <= 1.0)) return fail("track_beta", "must be in [0, 1]");
+  if (motion_accel_psd && !(*motion_accel_psd > 0.0 && *motion_accel_psd <= 100.0)) return fail("motion_accel_psd", "must be in (0, 100] m²/s³");
+  if (motion_max_sigma_m && !motion_max_sigma_in_range(*motion_max_sigma_m)) return fail("motion_max_sigma_m", "must be in [0, 1] m");
+  if (motion_late_share && !motion_late_share_in_range(*motion_late_share)) return fail("motion_late_share", "must be in [0, 0.5]");
   return true;
 }
 

@@ -2,6 +2,8 @@
 // done exactly for areas and on a fine grid for HDOP-derived figures.
 #pragma once
 
+#include "sappo/geometry/result.hpp"
+
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -19,7 +21,7 @@ namespace sappo::coverage {
 
 struct CoverageOptions {
   double cell_m = 0.02;  // grid for HDOP, ambiguity and the localizable share
-  bool IsValid(std::string* error) const;
+  bool IsValid(geometry::FieldError* error) const;
 };
 
 // Exact regions: where each beacon hears the robot, and per room the navigable points that

@@ -56,7 +56,7 @@ struct FirmwareOptions {
   // as no wall bounce of the last bursts can beat a direct path (Localizer::quiet_delay_s).
   std::string cycle = "echo";
 
-  bool IsValid(std::string* error) const;
+  bool IsValid(geometry::FieldError* error) const;
 };
 
 struct FirmwareOutput {

@@ -3,6 +3,8 @@
 // (outer rings counter-clockwise, system defaults resolved).
 #pragma once
 
+#include "sappo/geometry/result.hpp"
+
 #include <array>
 #include <optional>
 #include <string>
@@ -42,7 +44,7 @@ struct SystemParams {
   double cable_reach_m = 1.5;
 
   // Checks ranges and consistency; on failure names the parameter and the rule.
-  bool IsValid(std::string* error) const;
+  bool IsValid(geometry::FieldError* error) const;
 };
 
 struct Obstacle {

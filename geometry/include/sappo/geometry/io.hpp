@@ -13,32 +13,18 @@
 #include <vector>
 
 #include "sappo/geometry/floorplan.hpp"
+#include "sappo/geometry/result.hpp"
 
 namespace sappo::geometry {
 
-struct Diagnostic {
-  std::string file;
-  std::string path;     // JSON path such as "rooms[2].polygon", or "line 3, column 7"
-  std::string message;  // the rule that was broken
-  std::string str() const;
-};
-
-template <class T>
-struct Loaded {
-  std::optional<T> value;
-  std::optional<Diagnostic> error;
-  std::vector<Diagnostic> warnings;
-  bool ok() const { return value.has_value(); }
-};
-
 // Reads a file; a file that cannot be read is an error naming it.
-Loaded<FloorPlan> load_floorplan(const std::string& path);
-Loaded<FloorPlan> parse_floorplan(std::string_view text, const std::string& source);
+Result<FloorPlan> load_floorplan(const std::string& path);
+Result<FloorPlan> parse_floorplan(std::string_view text, const std::string& source);
 
 // Beacons are checked against the floor plan they will be evaluated in; missing fields take
 // the plan's `system` values and SPEC §2 defaults, power follows the outlets when not given.
-Loaded<std::vector<Beacon>> load_beacons(const std::string& path, const FloorPlan& plan);
-Loaded<std::vector<Beacon>> parse_beacons(std::string_view text, const std::string& source,
+Result<std::vector<Beacon>> load_beacons(const std::string& path, const FloorPlan& plan);
+Result<std::vector<Beacon>> parse_beacons(std::string_view text, const std::string& source,
                                           const FloorPlan& plan);
 
 // The geometric rules for one beacon (in its room, not inside an obstacle taller than it,

@@ -26,8 +26,8 @@ struct PlanFile {
 
 // Reads and validates a plan: the embedded floor plan by every floor plan rule (paths start
 // with "floorplan."), the beacons by every beacon rule against it.
-Loaded<PlanFile> load_plan(const std::string& path);
-Loaded<PlanFile> parse_plan(std::string_view text, const std::string& source);
+Result<PlanFile> load_plan(const std::string& path);
+Result<PlanFile> parse_plan(std::string_view text, const std::string& source);
 
 // Writes a plan document (stable key order, two-space indent).
 std::string plan_to_json(const PlanFile& plan);

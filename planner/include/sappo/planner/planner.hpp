@@ -7,6 +7,8 @@
 // found with one beacon fewer is kept as the evidence that k is minimal.
 #pragma once
 
+#include "sappo/geometry/result.hpp"
+
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -39,7 +41,7 @@ struct PlannerOptions {
   std::string global_algorithm = "GN_DIRECT_L";
   std::string local_algorithm = "LN_SBPLX";
 
-  bool IsValid(std::string* error) const;
+  bool IsValid(geometry::FieldError* error) const;
 };
 
 // What the optimiser found for one room.

@@ -2,6 +2,8 @@
 // life, the bill of materials and the update rates the seed's two cycle algorithms allow.
 #pragma once
 
+#include "sappo/geometry/result.hpp"
+
 #include <string>
 #include <vector>
 
@@ -26,7 +28,7 @@ struct PowerModel {
   double standby_mA() const;                    // sleeping with the 5 s / 100 ms schedule
   double active_mA(int transducers) const;      // awake and measuring
   double life_days(int transducers, double minutes_per_day) const;
-  bool IsValid(std::string* error) const;
+  bool IsValid(geometry::FieldError* error) const;
 };
 
 // Update rate a room allows (seed §11.1): waiting out the echo gives a fixed cycle; waiting

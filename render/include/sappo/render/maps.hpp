@@ -10,6 +10,8 @@
 // the whole house (coverage_grid without only_room).
 #pragma once
 
+#include "sappo/geometry/result.hpp"
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -78,7 +80,7 @@ struct MapOptions {
   std::string font_dir = kDefaultFontDir;  // DejaVuSans.ttf and DejaVuSans-Bold.ttf
 
   // Names the field and the rule on failure.
-  bool IsValid(std::string* error) const;
+  bool IsValid(geometry::FieldError* error) const;
 };
 
 // Where a piece of text went, in output pixels [x0, x1) × [y0, y1).
@@ -135,7 +137,7 @@ struct PlanMapOptions {
   int width_3d = 1280;
   int height_3d = 960;
   std::string font_dir = kDefaultFontDir;
-  bool IsValid(std::string* error) const;
+  bool IsValid(geometry::FieldError* error) const;
 };
 
 struct RenderedFile {

@@ -11,6 +11,8 @@
 // logs (firmware_config): the caller turns its records into TrackPoints.
 #pragma once
 
+#include "sappo/geometry/result.hpp"
+
 #include <span>
 #include <string>
 #include <vector>
@@ -39,7 +41,7 @@ struct TrackMapOptions {
   double error_max_m = 0.05;  // the colour scale's end: "≥ 50 mm" in the legend
   std::string title;          // empty: "<floor plan name>: fixes coloured by error against the truth"
   std::string font_dir = kDefaultFontDir;
-  bool IsValid(std::string* error) const;
+  bool IsValid(geometry::FieldError* error) const;
 };
 
 struct CdfOptions {
@@ -50,7 +52,7 @@ struct CdfOptions {
   double error_max_m = 0.0;
   std::string title;  // empty: "Error against the truth"
   std::string font_dir = kDefaultFontDir;
-  bool IsValid(std::string* error) const;
+  bool IsValid(geometry::FieldError* error) const;
 };
 
 // The curve colours of the CDF plot: all usable fixes, where the plan localizes, settled.
@@ -75,7 +77,7 @@ struct VerifyMapOptions {
   int cdf_width = 900;
   int cdf_height = 540;
   std::string font_dir = kDefaultFontDir;
-  bool IsValid(std::string* error) const;
+  bool IsValid(geometry::FieldError* error) const;
 };
 
 // track.png, track.json, error_cdf.png and error_cdf.json, drawn with one renderer; titles

@@ -34,15 +34,15 @@ inline constexpr std::string_view kLogHeader = "cycle,t_s,robot,beacon,tof_us,te
 inline constexpr std::string_view kPathHeader = "t_s,x,y,heading_deg";
 
 // Beacons are named by their plan ids; `plan` maps them to indices.
-geometry::Loaded<std::vector<LogRow>> parse_log(std::string_view text, const std::string& source,
+geometry::Result<std::vector<LogRow>> parse_log(std::string_view text, const std::string& source,
                                                 const geometry::PlanFile& plan);
-geometry::Loaded<std::vector<LogRow>> load_log(const std::string& path, const geometry::PlanFile& plan);
+geometry::Result<std::vector<LogRow>> load_log(const std::string& path, const geometry::PlanFile& plan);
 std::string log_to_csv(const std::vector<LogRow>& rows, const geometry::PlanFile& plan);
 
 // Time strictly increasing; positions finite. (Whether a point lies in the house is the
 // simulator's business: a truth path may wander.)
-geometry::Loaded<std::vector<PathPoint>> parse_path(std::string_view text, const std::string& source);
-geometry::Loaded<std::vector<PathPoint>> load_path(const std::string& path);
+geometry::Result<std::vector<PathPoint>> parse_path(std::string_view text, const std::string& source);
+geometry::Result<std::vector<PathPoint>> load_path(const std::string& path);
 std::string path_to_csv(const std::vector<PathPoint>& path);
 
 // The path's position and heading at time t: linear between rows (heading along the shorter

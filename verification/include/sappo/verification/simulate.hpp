@@ -10,6 +10,8 @@
 // and a slow temperature drift. The same seed always gives the same log.
 #pragma once
 
+#include "sappo/geometry/result.hpp"
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -51,7 +53,7 @@ struct SimulationOptions {
   double dither_ms = 0.0;
   std::string robot = "R1";
 
-  bool IsValid(std::string* error) const;
+  bool IsValid(geometry::FieldError* error) const;
   // Every effect off: jitter, outliers, reflections, losses, drift, transducer geometry.
   static SimulationOptions noiseless();
 };

@@ -3,6 +3,8 @@
 // sappo_deployment.h describes it), and the fixes compared with the truth.
 #pragma once
 
+#include "sappo/geometry/result.hpp"
+
 #include <array>
 #include <map>
 #include <optional>
@@ -27,7 +29,7 @@ struct VerifyOptions {
   std::optional<double> motion_accel_psd;
   std::optional<double> motion_max_sigma_m;  // 0: no fix withheld as uncertain
   std::optional<double> motion_late_share;   // 0: every range taken for noise
-  bool IsValid(std::string* error) const;
+  bool IsValid(geometry::FieldError* error) const;
 };
 
 // One cycle's outcome.
