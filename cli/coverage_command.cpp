@@ -14,7 +14,7 @@ Runner add_coverage_command(CLI::App& app, const GlobalOptions& /*global*/) {
     std::string floorplan;
     std::string beacons;
     bool json = false;
-    double cell_m = 0.02;
+    coverage::CoverageOptions options;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -25,15 +25,12 @@ Runner add_coverage_command(CLI::App& app, const GlobalOptions& /*global*/) {
   cmd->add_option("FLOORPLAN", args->floorplan, "sappo-floorplan v1 JSON file");
   cmd->add_option("--beacons", args->beacons, "sappo-beacons v1 JSON file");
   cmd->add_flag("--json", args->json, "print the JSON report instead of a table");
-  cmd->add_option("--cell", args->cell_m, "grid cell for HDOP-derived figures, metres")
-      ->capture_default_str();
-  return [cmd, args]() -> int {
+  auto flags = std::make_shared<BoundFlags>(cmd);
+  flags->add("--cell", args->options.cell_m, "cell_m", "grid cell for HDOP-derived figures, metres");
+  return [cmd, args, flags]() -> int {
     if (!cmd->parsed()) return -1;
-    coverage::CoverageOptions options;
-    options.cell_m = args->cell_m;
-    BoundFlags flags(cmd);
-    flags.name("cell_m", "--cell");
-    check_options(options, flags);
+    const coverage::CoverageOptions& options = args->options;
+    check_options(options, *flags);
     auto [plan, beacons] = load_house_and_beacons("coverage", args->floorplan, args->beacons);
     const coverage::Scene scene(std::move(plan));
     const auto report = coverage::evaluate(scene, beacons, options);

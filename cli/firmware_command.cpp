@@ -20,13 +20,9 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
     std::string plan;
     std::string beacons;
     std::string out_dir;
-    std::optional<int> channel;
-    std::string radio_key;
-    double coldest_c = -10.0;
-    std::string filter = "none";
-    std::optional<double> motion_max_sigma;
-    std::optional<double> motion_late_share;
+    std::string filter = firmware_config::filter_name(firmware_config::FirmwareOptions{}.filter);
     std::string cycle = "echo";
+    firmware_config::FirmwareOptions options;  // the flags below write into it
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -34,47 +30,46 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
       "Configuration headers for every beacon (beacon_<id>.h, ATmega328) and for the robot "
       "(sappo_deployment.h), plus the localization core (sappo/core/*.hpp) they run with.");
   add_plan_or_beacons(cmd, &args->plan, &args->beacons);
+  auto flags = std::make_shared<BoundFlags>(cmd);
   cmd->add_option("-o,--out", args->out_dir, "output directory (created if missing)")->required();
-  cmd->add_option("--channel", args->channel,
+  cmd->add_option("--channel", args->options.nrf_channel,
                   "nRF24L01 channel 0..125 instead of the one derived from the house (74..81)");
-  cmd->add_option("--radio-key", args->radio_key,
+  flags->name("nrf_channel", "--channel");
+  cmd->add_option("--radio-key", args->options.radio_key,
                   "seed of the house's radio channel and addresses (default: the floor plan's "
                   "name); give neighbouring houses different keys");
-  cmd->add_option("--coldest", args->coldest_c,
-                  "coldest air temperature the time-of-flight timeout allows for, °C")
-      ->capture_default_str();
+  flags->add("--coldest", args->options.coldest_c, "coldest_c",
+             "coldest air temperature the time-of-flight timeout allows for, °C");
   cmd->add_option("--filter", args->filter,
                   std::string("the filter the robot's localizer runs: ") + firmware_config::kFilterNames +
                       " (as sappo verify --filter)")
       ->capture_default_str();
-  cmd->add_option("--motion-max-sigma", args->motion_max_sigma,
-                  "with --filter motion: " + firmware_config::motion_max_sigma_rule() +
-                      ", as sappo verify --motion-max-sigma");
-  cmd->add_option("--motion-late-share", args->motion_late_share,
-                  "with --filter motion: " + firmware_config::motion_late_share_rule() +
-                      ", as sappo verify --motion-late-share");
+  flags->add("--motion-max-sigma", args->options.motion_max_sigma_m, "motion_max_sigma_m",
+             "with --filter motion: " + firmware_config::motion_max_sigma_rule() + ", as sappo verify --motion-max-sigma");
+  flags->add("--motion-late-share", args->options.motion_late_share, "motion_late_share",
+             "with --filter motion: " + firmware_config::motion_late_share_rule() +
+                 ", as sappo verify --motion-late-share");
   cmd->add_option("--cycle", args->cycle,
                   "when the robot bursts next (sappo_deployment::next_burst_delay_s): echo, "
                   "SAPPO_MIN_CYCLE_MS after each burst (the seed's echo wait); quiet, as soon as no "
                   "wall bounce can beat a direct path (as sappo simulate --cycle quiet)")
       ->capture_default_str();
-  return [cmd, args, &global]() -> int {
+  return [cmd, args, flags, &global]() -> int {
     if (!cmd->parsed()) return -1;
-    firmware_config::FirmwareOptions options;
-    options.nrf_channel = args->channel;
-    options.radio_key = args->radio_key;
-    options.coldest_c = args->coldest_c;
-    options.filter = args->filter;
-    options.motion_max_sigma_m = args->motion_max_sigma;
-    options.motion_late_share = args->motion_late_share;
-    options.cycle = args->cycle;
-    BoundFlags flags(cmd);
-    for (const auto& [field, flag] : {std::pair{"nrf_channel", "--channel"}, {"motion_max_sigma_m", "--motion-max-sigma"},
-                                      {"motion_late_share", "--motion-late-share"}, {"filter", "--filter"},
-                                      {"cycle", "--cycle"}, {"coldest_c", "--coldest"}}) {
-      flags.name(field, flag);
+    firmware_config::FirmwareOptions options = args->options;
+    const auto filter = firmware_config::filter_from_name(args->filter);
+    if (!filter) {
+      throw UsageError(std::string("--filter: must be ") + firmware_config::kFilterNames + ", got '" + args->filter + "'");
     }
-    check_options(options, flags);
+    options.filter = *filter;
+    if (args->cycle == "echo") {
+      options.cycle = firmware_config::FirmwareOptions::Cycle::echo;
+    } else if (args->cycle == "quiet") {
+      options.cycle = firmware_config::FirmwareOptions::Cycle::quiet;
+    } else {
+      throw UsageError("--cycle: must be echo or quiet, got '" + args->cycle + "'");
+    }
+    check_options(options, *flags);
 
     const geometry::PlanFile plan = load_plan_or_beacons(args->plan, args->beacons);
     if (!args->beacons.empty()) options.plan_label = args->plan + " + " + args->beacons;
@@ -93,7 +88,7 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
       }
       throw UsageError(refusal.str());
     }
-    write_outputs(args->out_dir, output.files);
+    write_outputs(args->out_dir, *output.value);
     if (!global.quiet) {
       std::cout << "sappo firmware: wrote " << plan.beacons.size()
                 << " beacon headers, sappo_deployment.h and " << firmware_config::core_header_files().size()

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "commands.hpp"
@@ -34,18 +35,15 @@ std::vector<double> parse_arcs(const std::string& text) {
 }
 
 Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
+  // The flags write straight into the planner's options and power model: their defaults are
+  // the library's.
   struct Args {
     std::string floorplan;
     std::string out;
-    double target = -1.0;
-    int max_per_room = 8;
-    std::uint64_t seed = 1;
-    int threads = 1;
+    std::optional<double> target;  // unset: the floor plan's target_fraction
     std::string arcs = "90";
-    bool simplified = false;
-    double search_cell = 0.10;
-    double battery_mah = 2000.0;
-    double active_minutes = 30.0;
+    planner::PlannerOptions options;
+    planner::PowerModel power;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -53,49 +51,34 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
       "Place the fewest wall beacons per room that make the target share of it localizable; "
       "writes plan.json, report.md, beacons.json, coverage maps (maps/) and the firmware "
       "headers (firmware/) into DIR. Without FLOORPLAN: the built-in example house.");
+  auto flags = std::make_shared<BoundFlags>(cmd);
   cmd->add_option("FLOORPLAN", args->floorplan, "sappo-floorplan v1 JSON file");
   cmd->add_option("-o,--out", args->out, "output directory (created if missing)")->required();
   cmd->add_option("--target", args->target,
                   "share of each room's navigable area to make localizable, in (0, 1] "
                   "(default: the floor plan's target_fraction, 0.95)");
-  cmd->add_option("--max-per-room", args->max_per_room, "most beacons per room")->capture_default_str();
-  cmd->add_option("--seed", args->seed, "seed of the search; a seed always gives the same plan")
-      ->capture_default_str();
-  cmd->add_option("--threads", args->threads, "rooms planned in parallel")->capture_default_str();
-  cmd->add_option("--arcs", args->arcs, "arc variants allowed, degrees, e.g. 90 or 90,180")
-      ->capture_default_str();
-  cmd->add_flag("--simplified", args->simplified,
-                "the seed's simplified mode: beacon and emitter at one height, robot radius 0, "
-                "two-beacon coverage as the criterion");
-  cmd->add_option("--search-cell", args->search_cell, "grid the optimiser scores on, metres")
-      ->capture_default_str();
-  cmd->add_option("--battery-mah", args->battery_mah, "battery pack assumed for battery beacons")
-      ->capture_default_str();
-  cmd->add_option("--active-minutes", args->active_minutes,
-                  "minutes a day a robot works within reach of a battery beacon")
-      ->capture_default_str();
-  return [cmd, args, &global]() -> int {
+  flags->name("target", "--target");
+  flags->add("--max-per-room", args->options.max_per_room, "max_per_room", "most beacons per room");
+  flags->add("--seed", args->options.seed, "seed", "seed of the search; a seed always gives the same plan");
+  flags->add("--threads", args->options.threads, "threads", "rooms planned in parallel");
+  cmd->add_option("--arcs", args->arcs, "arc variants allowed, degrees, e.g. 90 or 90,180")->capture_default_str();
+  flags->name("arcs", "--arcs");
+  flags->add_flag("--simplified", args->options.simplified, "simplified",
+                  "the seed's simplified mode: beacon and emitter at one height, robot radius 0, "
+                  "two-beacon coverage as the criterion");
+  flags->add("--search-cell", args->options.search_cell_m, "search_cell_m", "grid the optimiser scores on, metres");
+  flags->add("--battery-mah", args->power.battery_mAh, "battery_mAh", "battery pack assumed for battery beacons");
+  flags->add("--active-minutes", args->power.active_minutes_per_day, "active_minutes_per_day",
+             "minutes a day a robot works within reach of a battery beacon");
+  return [cmd, args, flags, &global]() -> int {
     if (!cmd->parsed()) return -1;
     const auto plan = load_floorplan_or_builtin(args->floorplan);
-    planner::PlannerOptions options;
-    options.target = cmd->count("--target") ? args->target : plan.system.target_fraction;
-    options.max_per_room = args->max_per_room;
-    options.seed = args->seed;
-    options.threads = args->threads;
+    planner::PlannerOptions options = args->options;
+    options.target = args->target.value_or(plan.system.target_fraction);
     options.arcs = parse_arcs(args->arcs);
-    options.simplified = args->simplified;
-    options.search_cell_m = args->search_cell;
-    BoundFlags flags(cmd);
-    for (const auto& [field, flag] : {std::pair{"target", "--target"}, {"max_per_room", "--max-per-room"},
-                                      {"threads", "--threads"}, {"arcs", "--arcs"}, {"search_cell_m", "--search-cell"},
-                                      {"battery_mAh", "--battery-mah"}, {"active_minutes_per_day", "--active-minutes"}}) {
-      flags.name(field, flag);
-    }
-    check_options(options, flags);
-    planner::PowerModel power;
-    power.battery_mAh = args->battery_mah;
-    power.active_minutes_per_day = args->active_minutes;
-    check_options(power, flags);
+    check_options(options, *flags);
+    const planner::PowerModel& power = args->power;
+    check_options(power, *flags);
 
     check_output_dir(args->out);
     Progress bar(global, "planning");
@@ -132,8 +115,8 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     const auto headers = firmware_config::generate_firmware(planner::plan_file(result, source, SAPPO_VERSION), firmware);
     for (const auto& w : headers.warnings) std::cerr << "sappo: warning: " << w.str() << "\n";
     if (!headers.ok()) throw UsageError(headers.error->str());
-    for (const auto& [name, text] : headers.files) files.emplace_back("firmware/" + name, text);
-    firmware_count = headers.files.size();
+    for (const auto& [name, text] : *headers.value) files.emplace_back("firmware/" + name, text);
+    firmware_count = headers.value->size();
     bar.done();
     write_outputs(args->out, files);
     if (!global.quiet) {

@@ -20,11 +20,8 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
     std::string output;
     std::string layer = "count";
     std::string view = "top";
-    double px_per_m = 50.0;
-    int width = 1280;
-    int height = 960;
-    double cell_m = 0.02;
-    std::string font_dir = render::kDefaultFontDir;
+    render::MapOptions options;
+    coverage::CoverageOptions coverage;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -39,28 +36,24 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
       ->required();
   CLI::Option* layer = cmd->add_option("--layer", args->layer, "count, hdop or error")->capture_default_str();
   cmd->add_option("--view", args->view, "top (a plan) or 3d")->capture_default_str();
-  CLI::Option* scale = cmd->add_option("--px-per-m", args->px_per_m, "top view scale, pixels per metre")
-                           ->capture_default_str();
-  CLI::Option* width = cmd->add_option("--width", args->width, "3D view width, pixels")->capture_default_str();
-  CLI::Option* height = cmd->add_option("--height", args->height, "3D view height, pixels")->capture_default_str();
-  cmd->add_option("--cell", args->cell_m, "grid cell for HDOP, ambiguity and error, metres")->capture_default_str();
-  cmd->add_option("--font-dir", args->font_dir, "directory with DejaVuSans.ttf and DejaVuSans-Bold.ttf")
-      ->capture_default_str();
-  return [cmd, args, layer, scale, width, height, &global]() -> int {
+  auto flags = std::make_shared<BoundFlags>(cmd);
+  CLI::Option* scale = flags->add("--px-per-m", args->options.px_per_m, "px_per_m", "top view scale, pixels per metre");
+  CLI::Option* width = flags->add("--width", args->options.width, "width", "3D view width, pixels");
+  CLI::Option* height = flags->add("--height", args->options.height, "height", "3D view height, pixels");
+  flags->name("width, height", "--width, --height");
+  flags->add("--cell", args->coverage.cell_m, "cell_m", "grid cell for HDOP, ambiguity and error, metres");
+  flags->add("--font-dir", args->options.font_dir, "font_dir", "directory with DejaVuSans.ttf and DejaVuSans-Bold.ttf");
+  return [cmd, args, flags, layer, scale, width, height, &global]() -> int {
     if (!cmd->parsed()) return -1;
     // Every flag and the output path are checked before any work, so that a mistake costs
     // nothing and leaves nothing behind.
-    render::MapOptions options;
+    render::MapOptions options = args->options;
     const auto parsed_layer = render::parse_layer(args->layer);
     if (!parsed_layer) throw UsageError("--layer: '" + args->layer + "' is not one of count, hdop, error");
     const auto parsed_view = render::parse_view(args->view);
     if (!parsed_view) throw UsageError("--view: '" + args->view + "' is not one of top, 3d");
     options.layer = *parsed_layer;
     options.view = *parsed_view;
-    options.px_per_m = args->px_per_m;
-    options.width = args->width;
-    options.height = args->height;
-    options.font_dir = args->font_dir;
     if (options.view == render::View::perspective) {
       if (layer->count() > 0 && options.layer != render::Layer::count) {
         throw UsageError("--layer: the 3D view shows the count layer only");
@@ -69,16 +62,9 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
     } else if (width->count() > 0 || height->count() > 0) {
       throw UsageError("--width, --height: apply to --view 3d; a top view is sized by --px-per-m");
     }
-    BoundFlags flags(cmd);
-    flags.name("px_per_m", "--px-per-m");
-    flags.name("font_dir", "--font-dir");
-    flags.name("width, height", "--width, --height");
-    flags.name("supersample", "--supersample");
-    flags.name("cell_m", "--cell");
-    check_options(options, flags);
-    coverage::CoverageOptions coverage_options;
-    coverage_options.cell_m = args->cell_m;
-    check_options(coverage_options, flags);
+    check_options(options, *flags);
+    const coverage::CoverageOptions& coverage_options = args->coverage;
+    check_options(coverage_options, *flags);
 
     namespace fs = std::filesystem;
     const fs::path png(args->output);

@@ -32,19 +32,13 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
     std::string path;
     std::string out;
     std::string truth_out;
-    std::uint64_t seed = 1;
-    int bursts = 20;
+    int bursts = 20;           // the trajectories' own: the library takes them as given
     double duration_s = 120.0;
     std::string cycle = "echo";
-    double jitter_us = 25.0;
-    double outliers = 0.10;
-    double losses = 0.02;
-    double drift = 0.0;
-    double dither_ms = 0.0;
     bool no_reflections = false;
     bool no_geometry = false;
     bool noiseless = false;
-    std::string robot = "R1";
+    verification::SimulationOptions options;  // the flags below write into it
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -59,7 +53,8 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("-o,--out", args->out, "LOG.csv to write")->required();
   cmd->add_option("--truth-out", args->truth_out,
                   "where the robot was at each burst (default: LOG.truth.csv beside LOG.csv)");
-  cmd->add_option("--seed", args->seed, "seed: the same seed gives the same log")->capture_default_str();
+  auto flags = std::make_shared<BoundFlags>(cmd);
+  flags->add("--seed", args->options.seed, "seed", "seed: the same seed gives the same log");
   cmd->add_option("--bursts", args->bursts, "bursts per grid station")->capture_default_str();
   cmd->add_option("--duration", args->duration_s, "seconds of random walk")->capture_default_str();
   cmd->add_option("--cycle", args->cycle,
@@ -68,35 +63,30 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
                   "first (sappo verify warns); quiet: confirm, but the robot's core holds the burst "
                   "until no wall bounce of the last ones can beat a direct path")
       ->capture_default_str();
-  cmd->add_option("--dither-ms", args->dither_ms,
-                  "confirm, quiet: after the last reply wait a random 0..MS ms more, so that an echo "
-                  "of the previous burst does not land at the same range burst after burst (0: off)")
-      ->capture_default_str();
-  cmd->add_option("--jitter-us", args->jitter_us, "1σ timing jitter (0: off)")->capture_default_str();
-  cmd->add_option("--outliers", args->outliers, "share of late detections (0: off)")->capture_default_str();
-  cmd->add_option("--losses", args->losses, "share of lost reply packets (0: off)")->capture_default_str();
-  cmd->add_option("--drift", args->drift, "temperature drift, °C per minute (0: off)")->capture_default_str();
+  CLI::Option* dither = flags->add("--dither-ms", args->options.dither_ms, "dither_ms",
+                                   "confirm, quiet: after the last reply wait a random 0..MS ms more, so that an echo "
+                                   "of the previous burst does not land at the same range burst after burst (0: off)");
+  flags->add("--jitter-us", args->options.jitter_us, "jitter_us", "1σ timing jitter (0: off)");
+  flags->add("--outliers", args->options.outlier_share, "outlier_share", "share of late detections (0: off)");
+  flags->add("--losses", args->options.loss_share, "loss_share", "share of lost reply packets (0: off)");
+  flags->add("--drift", args->options.drift_c_per_min, "drift_c_per_min", "temperature drift, °C per minute (0: off)");
   cmd->add_flag("--no-reflections", args->no_reflections, "no wall reflections");
   cmd->add_flag("--no-transducer-geometry", args->no_geometry,
                 "flights between the centres less the apothems as the core projects them on the line between the centres (the core's own model)");
   cmd->add_flag("--noiseless", args->noiseless, "every effect off");
-  cmd->add_option("--robot", args->robot, "robot name in the log")->capture_default_str();
-  return [cmd, args, &global]() -> int {
+  flags->add("--robot", args->options.robot, "robot", "robot name in the log");
+  return [cmd, args, flags, dither, &global]() -> int {
     if (!cmd->parsed()) return -1;
-    verification::SimulationOptions o;
+    verification::SimulationOptions o = args->options;
     if (args->noiseless) {
       o = verification::SimulationOptions::noiseless();
+      o.seed = args->options.seed;
+      o.robot = args->options.robot;
+      o.dither_ms = args->options.dither_ms;
     } else {
-      o.jitter_us = args->jitter_us;
-      o.outlier_share = args->outliers;
-      o.loss_share = args->losses;
-      o.drift_c_per_min = args->drift;
       o.reflections = !args->no_reflections;
       o.transducer_geometry = !args->no_geometry;
     }
-    o.seed = args->seed;
-    o.robot = args->robot;
-    o.dither_ms = args->dither_ms;
     if (args->cycle == "echo") {
       o.cycle = verification::CycleAlgorithm::echo_wait;
     } else if (args->cycle == "confirm") {
@@ -106,16 +96,10 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
     } else {
       throw UsageError("--cycle: must be echo, confirm or quiet, got '" + args->cycle + "'");
     }
-    if (o.cycle == verification::CycleAlgorithm::echo_wait && args->dither_ms != 0.0) {
+    if (o.cycle == verification::CycleAlgorithm::echo_wait && dither->count() > 0 && o.dither_ms != 0.0) {
       throw UsageError("--dither-ms: applies to --cycle confirm or quiet, not to the echo wait");
     }
-    BoundFlags flags(cmd);
-    for (const auto& [field, flag] : {std::pair{"jitter_us", "--jitter-us"}, {"outlier_share", "--outliers"},
-                                      {"loss_share", "--losses"}, {"dither_ms", "--dither-ms"},
-                                      {"drift_c_per_min", "--drift"}, {"robot", "--robot"}}) {
-      flags.name(field, flag);
-    }
-    check_options(o, flags);
+    check_options(o, *flags);
     if (args->bursts < 1 || args->bursts > 100000) throw UsageError("--bursts: must be in 1..100000");
     if (!(args->duration_s > 0.0 && args->duration_s <= 86400.0)) throw UsageError("--duration: must be in (0, 86400] s");
     const std::string truth_out = !args->truth_out.empty() ? args->truth_out
@@ -128,10 +112,10 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
     verification::Trajectory trajectory;
     if (args->path.rfind("grid:", 0) == 0) {
       trajectory = verification::grid_stations(scene, parse_positive(args->path.substr(5), "--path grid:"),
-                                                  args->bursts, args->seed);
+                                                  args->bursts, o.seed);
     } else if (args->path.rfind("walk:", 0) == 0) {
       trajectory = verification::random_walk(scene, parse_positive(args->path.substr(5), "--path walk:"),
-                                                args->duration_s, args->seed);
+                                                args->duration_s, o.seed);
     } else {
       auto loaded = verification::load_path(args->path);
       if (!loaded.ok()) throw UsageError(loaded.error->str());

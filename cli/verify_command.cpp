@@ -1,6 +1,7 @@
 // `sappo verify PLAN --log LOG.csv [--truth PATH.csv]`: the log replayed through the robot's
 // localization core, positions and error statistics (docs/spec.md §11, docs/verify.md); with
 // the truth, and the render stage built, the track map and the error's CDF (docs/render.md).
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -15,25 +16,24 @@
 namespace sappo::cli {
 namespace {
 
+// Where verify writes without -o: a folder beside the log, named after it (walk.csv:
+// walk.verify/), never the current directory.
+std::string default_out_dir(const std::string& log) {
+  std::filesystem::path p(log);
+  return (p.parent_path() / (p.stem().string() + ".verify")).string();
+}
+
 Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
   struct Args {
     std::string plan;
     std::string beacons;
     std::string log;
     std::string truth;
-    std::string out = ".";
-    std::string filter = "none";
+    std::string out;
+    std::string filter = firmware_config::filter_name(verification::VerifyOptions{}.filter);
     bool json = false;
-    std::optional<double> max_speed;
-    std::optional<int> window;
-    std::optional<double> ema_alpha;
-    std::optional<double> kalman_q;
-    std::optional<double> track_alpha;
-    std::optional<double> track_beta;
-    std::optional<double> motion_q;
-    std::optional<double> motion_max_sigma;
-    std::optional<double> motion_late_share;
-    std::string font_dir;
+    verification::VerifyOptions options;  // the flags below write into it
+    render::VerifyMapOptions maps;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand(
@@ -41,55 +41,38 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
       "Replay a time-of-flight log through the robot's localization core; write positions.csv "
       "and, with the truth, print the error statistics.");
   add_plan_or_beacons(cmd, &args->plan, &args->beacons);
+  auto flags = std::make_shared<BoundFlags>(cmd);
   cmd->add_option("--log", args->log, "LOG.csv (cycle,t_s,robot,beacon,tof_us,temperature_c)")->required();
   cmd->add_option("--truth", args->truth, "PATH.csv (t_s,x,y,heading_deg): where the robot really was");
   cmd->add_option("-o,--out", args->out,
-                  "directory for positions.csv and, with --truth, track.png and error_cdf.png")
-      ->capture_default_str();
+                  "directory for positions.csv and, with --truth, track.png and error_cdf.png "
+                  "(default: LOG.verify/ beside the log)");
   cmd->add_option("--filter", args->filter, "a range filter per beacon, none, ma (moving average), median, ema, kalman (seed §13) or track (the gate's alpha-beta tracker), or motion (a constant-velocity Kalman filter of the robot's position)")
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "print the statistics as JSON");
-  cmd->add_option("--max-speed", args->max_speed, "the robot's top speed, m/s, for gating (default 1)");
-  cmd->add_option("--window", args->window, "moving-average window, readings (default 4)");
-  cmd->add_option("--ema-alpha", args->ema_alpha, "EMA smoothing factor in (0, 1] (default 0.5)");
-  cmd->add_option("--kalman-q", args->kalman_q, "Kalman process variance per reading, m² (default 1e-4)");
-  cmd->add_option("--track-alpha", args->track_alpha, "range tracker's gain on the range, (0, 1] (default 0.4)");
-  cmd->add_option("--track-beta", args->track_beta, "range tracker's gain on the rate, [0, 1] (default 0.1)");
-  cmd->add_option("--motion-q", args->motion_q, "motion filter: the robot's acceleration noise density, m²/s³ (default 0.03)");
-  cmd->add_option("--motion-max-sigma", args->motion_max_sigma,
-                  "motion filter: " + firmware_config::motion_max_sigma_rule());
-  cmd->add_option("--motion-late-share", args->motion_late_share,
-                  "motion filter: " + firmware_config::motion_late_share_rule());
-  args->font_dir = render::kDefaultFontDir;
-  cmd->add_option("--font-dir", args->font_dir, "directory with DejaVuSans.ttf and DejaVuSans-Bold.ttf, for the pictures")
-      ->capture_default_str();
-  return [cmd, args, &global]() -> int {
+  verification::VerifyOptions& o = args->options;
+  flags->add("--max-speed", o.max_speed_mps, "max_speed_mps", "the robot's top speed, m/s, for gating");
+  flags->add("--window", o.window, "window", "moving-average window, readings");
+  flags->add("--ema-alpha", o.ema_alpha, "ema_alpha", "EMA smoothing factor in (0, 1]");
+  flags->add("--kalman-q", o.kalman_q_m2, "kalman_q_m2", "Kalman process variance per reading, m²");
+  flags->add("--track-alpha", o.track_alpha, "track_alpha", "range tracker's gain on the range, (0, 1]");
+  flags->add("--track-beta", o.track_beta, "track_beta", "range tracker's gain on the rate, [0, 1]");
+  flags->add("--motion-q", o.motion_accel_psd, "motion_accel_psd", "motion filter: the robot's acceleration noise density, m²/s³");
+  flags->add("--motion-max-sigma", o.motion_max_sigma_m, "motion_max_sigma_m",
+             "motion filter: " + firmware_config::motion_max_sigma_rule());
+  flags->add("--motion-late-share", o.motion_late_share, "motion_late_share",
+             "motion filter: " + firmware_config::motion_late_share_rule());
+  flags->add("--font-dir", args->maps.font_dir, "font_dir", "directory with DejaVuSans.ttf and DejaVuSans-Bold.ttf, for the pictures");
+  return [cmd, args, flags, &global]() -> int {
     if (!cmd->parsed()) return -1;
-    verification::VerifyOptions options;
+    verification::VerifyOptions options = args->options;
     const auto filter = firmware_config::filter_from_name(args->filter);
     if (!filter) throw UsageError(std::string("--filter: must be ") + firmware_config::kFilterNames + ", got '" + args->filter + "'");
     options.filter = *filter;
-    options.max_speed_mps = args->max_speed;
-    options.window = args->window;
-    options.ema_alpha = args->ema_alpha;
-    options.kalman_q_m2 = args->kalman_q;
-    options.track_alpha = args->track_alpha;
-    options.track_beta = args->track_beta;
-    options.motion_accel_psd = args->motion_q;
-    options.motion_max_sigma_m = args->motion_max_sigma;
-    options.motion_late_share = args->motion_late_share;
-    BoundFlags flags(cmd);
-    for (const auto& [field, flag] : {std::pair{"max_speed_mps", "--max-speed"}, {"window", "--window"},
-                                      {"ema_alpha", "--ema-alpha"}, {"kalman_q_m2", "--kalman-q"},
-                                      {"track_alpha", "--track-alpha"}, {"track_beta", "--track-beta"},
-                                      {"motion_accel_psd", "--motion-q"}, {"motion_max_sigma_m", "--motion-max-sigma"},
-                                      {"motion_late_share", "--motion-late-share"}, {"font_dir", "--font-dir"}}) {
-      flags.name(field, flag);
-    }
-    check_options(options, flags);
-    render::VerifyMapOptions map_options;
-    map_options.font_dir = args->font_dir;
-    check_options(map_options, flags);
+    check_options(options, *flags);
+    const render::VerifyMapOptions& map_options = args->maps;
+    check_options(map_options, *flags);
+    const std::string out_dir = args->out.empty() ? default_out_dir(args->log) : args->out;
     const auto plan = load_plan_or_beacons(args->plan, args->beacons);
     auto log = verification::load_log(args->log, plan);
     if (!log.ok()) throw UsageError(log.error->str());
@@ -99,7 +82,7 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
       if (!loaded.ok()) throw UsageError(loaded.error->str());
       truth = std::move(*loaded.value);
     }
-    check_output_dir(args->out);
+    check_output_dir(out_dir);
     const coverage::Scene scene(plan.floorplan);
     // Where the plan localizes matters only against the truth: without it, no coverage grid.
     std::optional<coverage::ExactCoverage> exact;
@@ -127,7 +110,7 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
       }
       for (auto& [name, bytes] : maps.named_bytes()) files.emplace_back(name, std::move(bytes));
     }
-    write_outputs(args->out, files);
+    write_outputs(out_dir, files);
     std::cout << (args->json ? verification::verification_json(v)
                              : verification::verification_text(v, args->filter));
     if (args->json && v.echo_overlap() && !global.quiet) std::cerr << "sappo verify: " << verification::echo_overlap_warning(v) << "\n";
@@ -136,7 +119,7 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
       std::string names;
       for (const auto& [name, bytes] : files) {
         if (name.size() > 5 && name.compare(name.size() - 5, 5, ".json") == 0) continue;
-        names += (names.empty() ? "" : ", ") + args->out + "/" + name;
+        names += (names.empty() ? "" : ", ") + out_dir + "/" + name;
       }
       std::cerr << "sappo verify: wrote " << names << "\n";
     }

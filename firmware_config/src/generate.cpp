@@ -28,16 +28,12 @@ bool FirmwareOptions::IsValid(geometry::FieldError* error) const {
   if (!(timeout_margin >= 0.0 && timeout_margin <= 1.0)) {
     return fail("timeout_margin", "must be in [0, 1], got " + std::to_string(timeout_margin));
   }
-  if (motion_max_sigma_m && !motion_max_sigma_in_range(*motion_max_sigma_m)) {
-    return fail("motion_max_sigma_m", "must be in [0, 1] m, got " + std::to_string(*motion_max_sigma_m));
+  if (!motion_max_sigma_in_range(motion_max_sigma_m)) {
+    return fail("motion_max_sigma_m", "must be in [0, 1] m, got " + std::to_string(motion_max_sigma_m));
   }
-  if (motion_late_share && !motion_late_share_in_range(*motion_late_share)) {
-    return fail("motion_late_share", "must be in [0, 0.5], got " + std::to_string(*motion_late_share));
+  if (!motion_late_share_in_range(motion_late_share)) {
+    return fail("motion_late_share", "must be in [0, 0.5], got " + std::to_string(motion_late_share));
   }
-  if (!filter_from_name(filter)) {
-    return fail("filter", std::string("must be ") + kFilterNames + ", got '" + filter + "'");
-  }
-  if (cycle != "echo" && cycle != "quiet") return fail("cycle", "must be echo or quiet, got '" + cycle + "'");
   return true;
 }
 
@@ -415,20 +411,20 @@ std::string robot_header(const Context& ctx) {
   robot.add("SAPPO_HUMIDITY_PERMILLE", c_int16(m.humidity_permille), "-1: not known");
   robot.add("SAPPO_SIGMA_TOF_NS", c_uint32(m.sigma_tof_ns), "flight-time noise, 1 sigma");
   robot.add("SAPPO_HDOP_MAX_MILLI", c_uint32(m.hdop_max_milli), "a fix with a higher HDOP is poor geometry");
-  const core::RangeFilter filter = filter_from_name(ctx.options.filter).value_or(core::RangeFilter::kNone);
+  const core::RangeFilter filter = ctx.options.filter;
   robot.add("SAPPO_FILTER", c_uint16(static_cast<unsigned>(filter)),
             std::string("the Localizer's filter, sappo::core::RangeFilter: ") + filter_name(filter));
-  const double max_sigma_m = ctx.options.motion_max_sigma_m.value_or(core::LocalizerOptions<double>{}.motion_max_sigma_m);
+  const double max_sigma_m = ctx.options.motion_max_sigma_m;
   char ratio[16];
   std::snprintf(ratio, sizeof ratio, "%g", core::LocalizerOptions<double>::kMotionPriorSigmaRatio);
   robot.add("SAPPO_MOTION_MAX_SIGMA_UM", c_uint32(static_cast<std::uint32_t>(std::lround(max_sigma_m * 1e6))),
             std::string("motion filter: a fix whose 1 sigma exceeds this is uncertain (its prediction's: ") + ratio +
                 " times); 0: never");
-  const double late_share = ctx.options.motion_late_share.value_or(core::LocalizerOptions<double>{}.motion_late_share);
+  const double late_share = ctx.options.motion_late_share;
   robot.add("SAPPO_MOTION_LATE_SHARE_PPM", c_uint32(static_cast<std::uint32_t>(std::lround(late_share * 1e6))),
             "motion filter: readings taken to be late detections, per million; 0: none");
   robot.add("SAPPO_MIN_CYCLE_MS", c_uint16(m.min_cycle_ms), "bursts at least this far apart");
-  robot.add("SAPPO_QUIET_CYCLE", c_uint16(ctx.options.cycle == "quiet" ? 1u : 0u),
+  robot.add("SAPPO_QUIET_CYCLE", c_uint16(ctx.options.cycle == FirmwareOptions::Cycle::quiet ? 1u : 0u),
             "1: the next burst as soon as no wall bounce can beat a direct path; 0: the echo wait");
   robot.add("SAPPO_WAKE_BURST_MS", c_uint16(kWakeBurstMs), "repeat wake requests this long");
   out += "\n/* Robot, air and timing */\n" + robot.str();
@@ -568,20 +564,22 @@ typedef struct {
 
 }  // namespace
 
-FirmwareOutput generate_firmware(const geometry::PlanFile& plan, const FirmwareOptions& options) {
-  FirmwareOutput out;
+geometry::Result<FirmwareFiles> generate_firmware(const geometry::PlanFile& plan, const FirmwareOptions& options) {
+  geometry::Result<FirmwareFiles> out;
   auto built = detail::build_model(plan, options, &out.warnings);
   if (auto* error = std::get_if<geometry::Diagnostic>(&built)) {
     out.error = *error;
     return out;
   }
+  FirmwareFiles files;
   const FirmwareModel& model = std::get<FirmwareModel>(built);
   Context ctx{plan, options, model, options.plan_label, ""};
   if (ctx.label.empty()) ctx.label = plan.floorplan.source.empty() ? "(plan)" : plan.floorplan.source;
   ctx.fingerprint = hex64(fnv1a64(geometry::plan_to_json(plan)));
-  for (const auto& b : model.beacons) out.files.emplace_back(b.file, beacon_header(ctx, b));
-  out.files.emplace_back("sappo_deployment.h", robot_header(ctx));
-  for (auto& f : core_header_files()) out.files.push_back(std::move(f));
+  for (const auto& b : model.beacons) files.emplace_back(b.file, beacon_header(ctx, b));
+  files.emplace_back("sappo_deployment.h", robot_header(ctx));
+  for (auto& f : core_header_files()) files.push_back(std::move(f));
+  out.value = std::move(files);
   return out;
 }
 

@@ -33,8 +33,9 @@ std::map<std::string, std::string> defines(const std::string& text) {
   return out;
 }
 
-std::map<std::string, std::string> files_of(const firmware_config::FirmwareOutput& out) {
-  return {out.files.begin(), out.files.end()};
+std::map<std::string, std::string> files_of(const geometry::Result<firmware_config::FirmwareFiles>& out) {
+  if (!out.ok()) return {};
+  return {out.value->begin(), out.value->end()};
 }
 
 nlohmann::json golden() { return nlohmann::json::parse(read_file(data_path("firmware_example_house.json"))); }
@@ -139,7 +140,7 @@ TEST(FirmwareGenerator, ChannelIsClearOfWifiAndDerivedFromTheHouse) {
   ASSERT_FALSE(out.ok());
   EXPECT_EQ(out.error->path + ": " + out.error->message, "(options) nrf_channel: must be 0..125 (2400..2525 MHz), got 126");
   options.nrf_channel.reset();
-  options.filter = "motion";
+  options.filter = core::RangeFilter::kMotion;
   out = generate_firmware(example_plan(), options);
   ASSERT_TRUE(out.ok());
   EXPECT_EQ(defines(files_of(out).at("sappo_deployment.h")).at("SAPPO_FILTER"),
@@ -153,7 +154,7 @@ TEST(FirmwareGenerator, ChannelIsClearOfWifiAndDerivedFromTheHouse) {
   ASSERT_FALSE(out.ok());
   EXPECT_EQ(out.error->path, "(options) motion_max_sigma_m");
   EXPECT_EQ(out.error->message.rfind("must be in [0, 1] m", 0), 0u) << out.error->message;
-  options.motion_max_sigma_m.reset();
+  options.motion_max_sigma_m = FirmwareOptions{}.motion_max_sigma_m;
   options.motion_late_share = 0.05;
   out = generate_firmware(example_plan(), options);
   ASSERT_TRUE(out.ok());
@@ -163,23 +164,16 @@ TEST(FirmwareGenerator, ChannelIsClearOfWifiAndDerivedFromTheHouse) {
   ASSERT_FALSE(out.ok());
   EXPECT_EQ(out.error->path, "(options) motion_late_share");
   EXPECT_EQ(out.error->message.rfind("must be in [0, 0.5]", 0), 0u) << out.error->message;
-  options.motion_late_share.reset();
+  options.motion_late_share = FirmwareOptions{}.motion_late_share;
   out = generate_firmware(example_plan(), options);
   ASSERT_TRUE(out.ok());
   EXPECT_EQ(defines(files_of(out).at("sappo_deployment.h")).at("SAPPO_QUIET_CYCLE"), "0");  // the echo wait
-  options.cycle = "quiet";
+  options.cycle = FirmwareOptions::Cycle::quiet;
   out = generate_firmware(example_plan(), options);
   ASSERT_TRUE(out.ok());
   EXPECT_EQ(defines(files_of(out).at("sappo_deployment.h")).at("SAPPO_QUIET_CYCLE"), "1");
-  options.cycle = "confirm";  // the seed's plain confirmation cycle: metres off (docs/verify.md)
-  out = generate_firmware(example_plan(), options);
-  ASSERT_FALSE(out.ok());
-  EXPECT_EQ(out.error->path + ": " + out.error->message, "(options) cycle: must be echo or quiet, got 'confirm'");
-  options.cycle = "echo";
-  options.filter = "lowpass";
-  out = generate_firmware(example_plan(), options);
-  ASSERT_FALSE(out.ok());
-  EXPECT_EQ(out.error->path + ": " + out.error->message, "(options) filter: must be none, ma, median, ema, kalman, track or motion, got 'lowpass'");
+  // Unknown cycle and filter names are the command line's to refuse (tests/cli): here they are
+  // enums.
 }
 
 TEST(FirmwareGenerator, RobotHeaderListsBeaconsRoomsWakeListsAndTheRing) {
@@ -232,14 +226,14 @@ TEST(FirmwareGenerator, CoreHeadersAreWrittenExactlyAsTheToolBuiltThem) {
   const auto out = generate_firmware(example_plan());
   ASSERT_TRUE(out.ok());
   int core = 0;
-  for (const auto& [name, text] : out.files) {
+  for (const auto& [name, text] : *out.value) {
     if (name.rfind("sappo/core/", 0) != 0) continue;
     ++core;
     EXPECT_EQ(text, read_file(std::string(SAPPO_CORE_INCLUDE_DIR) + "/" + name)) << name;
   }
   EXPECT_EQ(core, golden()["house"]["core_headers"].get<int>());
   // Regenerating changes nothing.
-  EXPECT_EQ(generate_firmware(example_plan()).files, out.files);
+  EXPECT_EQ(*generate_firmware(example_plan()).value, *out.value);
 }
 
 TEST(FirmwareGenerator, HostDeploymentHoldsTheHeadersNumbers) {
@@ -270,7 +264,7 @@ TEST(FirmwareGenerator, MoreBeaconsThanTheIdSpaceIsAnError) {
   EXPECT_TRUE(generate_firmware(crowded_plan(254)).ok());
   const auto out = generate_firmware(crowded_plan(255));
   ASSERT_FALSE(out.ok());
-  EXPECT_TRUE(out.files.empty());
+  EXPECT_FALSE(out.value.has_value());
   EXPECT_EQ(out.error->file, "crowded.json");
   EXPECT_EQ(out.error->path, "beacons[254]");
   EXPECT_NE(out.error->message.find("at most 254 beacons"), std::string::npos) << out.error->message;

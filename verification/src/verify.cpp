@@ -120,15 +120,15 @@ bool VerifyOptions::IsValid(geometry::FieldError* error) const {
     if (error) *error = {field, rule};
     return false;
   };
-  if (max_speed_mps && !(*max_speed_mps >= 0.0 && *max_speed_mps <= 20.0)) return fail("max_speed_mps", "must be in [0, 20] m/s");
-  if (window && (*window < 1 || *window > HostLimits::kMaxWindow)) return fail("window", "must be in 1..16");
-  if (ema_alpha && !(*ema_alpha > 0.0 && *ema_alpha <= 1.0)) return fail("ema_alpha", "must be in (0, 1]");
-  if (kalman_q_m2 && !(*kalman_q_m2 >= 0.0 && *kalman_q_m2 <= 1.0)) return fail("kalman_q_m2", "must be in [0, 1] m²");
-  if (track_alpha && !(*track_alpha > 0.0 && *track_alpha <= 1.0)) return fail("track_alpha", "must be in (0, 1]");
-  if (track_beta && !(*track_beta >= 0.0 && *track_beta <= 1.0)) return fail("track_beta", "must be in [0, 1]");
-  if (motion_accel_psd && !(*motion_accel_psd > 0.0 && *motion_accel_psd <= 100.0)) return fail("motion_accel_psd", "must be in (0, 100] m²/s³");
-  if (motion_max_sigma_m && !motion_max_sigma_in_range(*motion_max_sigma_m)) return fail("motion_max_sigma_m", "must be in [0, 1] m");
-  if (motion_late_share && !motion_late_share_in_range(*motion_late_share)) return fail("motion_late_share", "must be in [0, 0.5]");
+  if (!(max_speed_mps >= 0.0 && max_speed_mps <= 20.0)) return fail("max_speed_mps", "must be in [0, 20] m/s");
+  if (window < 1 || window > HostLimits::kMaxWindow) return fail("window", "must be in 1..16");
+  if (!(ema_alpha > 0.0 && ema_alpha <= 1.0)) return fail("ema_alpha", "must be in (0, 1]");
+  if (!(kalman_q_m2 >= 0.0 && kalman_q_m2 <= 1.0)) return fail("kalman_q_m2", "must be in [0, 1] m²");
+  if (!(track_alpha > 0.0 && track_alpha <= 1.0)) return fail("track_alpha", "must be in (0, 1]");
+  if (!(track_beta >= 0.0 && track_beta <= 1.0)) return fail("track_beta", "must be in [0, 1]");
+  if (!(motion_accel_psd > 0.0 && motion_accel_psd <= 100.0)) return fail("motion_accel_psd", "must be in (0, 100] m²/s³");
+  if (!motion_max_sigma_in_range(motion_max_sigma_m)) return fail("motion_max_sigma_m", "must be in [0, 1] m");
+  if (!motion_late_share_in_range(motion_late_share)) return fail("motion_late_share", "must be in [0, 0.5]");
   return true;
 }
 
@@ -144,15 +144,15 @@ std::vector<FixRecord> replay(const geometry::PlanFile& plan, const std::vector<
   if (auto error = build_deployment(plan, deployment.get())) throw std::runtime_error(error->str());
   auto localizer_opts = localizer_options(plan);
   localizer_opts.filter = options.filter;
-  if (options.max_speed_mps) localizer_opts.max_speed_mps = *options.max_speed_mps;
-  if (options.window) localizer_opts.window = *options.window;
-  if (options.ema_alpha) localizer_opts.ema_alpha = *options.ema_alpha;
-  if (options.kalman_q_m2) localizer_opts.kalman_q_m2 = *options.kalman_q_m2;
-  if (options.track_alpha) localizer_opts.track_alpha = *options.track_alpha;
-  if (options.track_beta) localizer_opts.track_beta = *options.track_beta;
-  if (options.motion_accel_psd) localizer_opts.motion_accel_psd = *options.motion_accel_psd;
-  if (options.motion_max_sigma_m) localizer_opts.set_motion_max_sigma(*options.motion_max_sigma_m);
-  if (options.motion_late_share) localizer_opts.motion_late_share = *options.motion_late_share;
+  localizer_opts.max_speed_mps = options.max_speed_mps;
+  localizer_opts.window = options.window;
+  localizer_opts.ema_alpha = options.ema_alpha;
+  localizer_opts.kalman_q_m2 = options.kalman_q_m2;
+  localizer_opts.track_alpha = options.track_alpha;
+  localizer_opts.track_beta = options.track_beta;
+  localizer_opts.motion_accel_psd = options.motion_accel_psd;
+  localizer_opts.set_motion_max_sigma(options.motion_max_sigma_m);
+  localizer_opts.motion_late_share = options.motion_late_share;
   struct RobotState {
     std::unique_ptr<HostLocalizer> localizer;
     std::unique_ptr<HostFix> fix;

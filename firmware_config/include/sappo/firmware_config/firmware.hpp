@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "sappo/core/localizer.hpp"
 #include "sappo/geometry/io.hpp"
 #include "sappo/geometry/plan_file.hpp"
 
@@ -41,37 +42,34 @@ struct FirmwareOptions {
   double coldest_c = -10.0;
   // Added to the longest flight for the timeout, as a fraction of it.
   double timeout_margin = 0.10;
-  // The filter the robot's Localizer runs (sappo_deployment::options(), SAPPO_FILTER), by
-  // its command-line name: none, ma, median, ema, kalman, track or motion.
-  std::string filter = "none";
+  // The filter the robot's Localizer runs (sappo_deployment::options(), SAPPO_FILTER).
+  core::RangeFilter filter = core::RangeFilter::kNone;
   // With the motion filter: a fix whose own 1σ exceeds this many metres (or whose
-  // prediction's exceeded 1.5 times it) is kUncertain; 0: never. Unset: the core's default
-  // (as sappo verify --motion-max-sigma). SAPPO_MOTION_MAX_SIGMA_UM.
-  std::optional<double> motion_max_sigma_m;
+  // prediction's exceeded 1.5 times it) is kUncertain; 0: never (as sappo verify
+  // --motion-max-sigma). SAPPO_MOTION_MAX_SIGMA_UM. The default is the core's.
+  double motion_max_sigma_m = core::LocalizerOptions<double>{}.motion_max_sigma_m;
   // With the motion filter: the share of readings taken to be late detections (as sappo
-  // verify --motion-late-share). Unset: the core's default. SAPPO_MOTION_LATE_SHARE_PPM.
-  std::optional<double> motion_late_share;
-  // When the robot bursts next (sappo_deployment::next_burst_delay_s, SAPPO_QUIET_CYCLE):
-  // "echo", SAPPO_MIN_CYCLE_MS after each burst (the seed's echo wait), or "quiet", as soon
-  // as no wall bounce of the last bursts can beat a direct path (Localizer::quiet_delay_s).
-  std::string cycle = "echo";
+  // verify --motion-late-share). SAPPO_MOTION_LATE_SHARE_PPM. The default is the core's.
+  double motion_late_share = core::LocalizerOptions<double>{}.motion_late_share;
+  // When the robot bursts next (sappo_deployment::next_burst_delay_s, SAPPO_QUIET_CYCLE).
+  enum class Cycle {
+    echo,   // SAPPO_MIN_CYCLE_MS after each burst (the seed's echo wait)
+    quiet,  // as soon as no wall bounce of the last bursts can beat a direct path
+  };
+  Cycle cycle = Cycle::echo;
 
   bool IsValid(geometry::FieldError* error) const;
 };
 
-struct FirmwareOutput {
-  // (path relative to the output directory, text): beacon_<id>.h in plan order,
-  // sappo_deployment.h, then sappo/core/*.hpp.
-  std::vector<std::pair<std::string, std::string>> files;
-  std::optional<geometry::Diagnostic> error;  // set: nothing may be written
-  std::vector<geometry::Diagnostic> warnings;
-  bool ok() const { return !error.has_value(); }
-};
+// (path relative to the output directory, text): beacon_<id>.h in plan order,
+// sappo_deployment.h, then sappo/core/*.hpp.
+using FirmwareFiles = std::vector<std::pair<std::string, std::string>>;
 
-FirmwareOutput generate_firmware(const geometry::PlanFile& plan,
-                                 const FirmwareOptions& options = FirmwareOptions());
+// The files, or the rule the plan breaks (then nothing may be written); warnings either way.
+geometry::Result<FirmwareFiles> generate_firmware(const geometry::PlanFile& plan,
+                                                  const FirmwareOptions& options = FirmwareOptions());
 
 // The core's headers as embedded in the tool: (path such as "sappo/core/localizer.hpp", text).
-std::vector<std::pair<std::string, std::string>> core_header_files();
+FirmwareFiles core_header_files();
 
 }  // namespace sappo::firmware_config

@@ -17,19 +17,23 @@
 
 namespace sappo::verification {
 
+// The core's options a replay may change (docs/firmware.md), each starting at the core's own
+// default; the rest follow the plan (localizer_options: its noise, humidity and HDOP limit).
 struct VerifyOptions {
   core::RangeFilter filter = core::RangeFilter::kNone;
-  // Overrides of the core's options (docs/firmware.md); unset: the core's defaults.
-  std::optional<double> max_speed_mps;  // the robot's top speed, for gating
-  std::optional<int> window;            // moving average
-  std::optional<double> ema_alpha;
-  std::optional<double> kalman_q_m2;
-  std::optional<double> track_alpha;    // the range tracker's gains (gate and track filter)
-  std::optional<double> track_beta;
-  std::optional<double> motion_accel_psd;
-  std::optional<double> motion_max_sigma_m;  // 0: no fix withheld as uncertain
-  std::optional<double> motion_late_share;   // 0: every range taken for noise
+  double max_speed_mps = kCore.max_speed_mps;  // the robot's top speed, for gating
+  int window = kCore.window;                   // moving average
+  double ema_alpha = kCore.ema_alpha;
+  double kalman_q_m2 = kCore.kalman_q_m2;
+  double track_alpha = kCore.track_alpha;      // the range tracker's gains (gate and track filter)
+  double track_beta = kCore.track_beta;
+  double motion_accel_psd = kCore.motion_accel_psd;
+  double motion_max_sigma_m = kCore.motion_max_sigma_m;  // 0: no fix withheld as uncertain
+  double motion_late_share = kCore.motion_late_share;    // 0: every range taken for noise
   bool IsValid(geometry::FieldError* error) const;
+
+ private:
+  static inline const core::LocalizerOptions<double> kCore{};
 };
 
 // One cycle's outcome.
