@@ -260,8 +260,7 @@ FirmwareModel build(const geometry::PlanFile& plan, const FirmwareOptions& optio
     bm.range_mm = cv.integer<std::uint32_t>(b.range_m, 1000.0, path + ".range_m", "range_m", "m");
     // The longest flight: the whole range at the coldest temperature, plus the margin, plus a
     // late sync detection.
-    const double flight_us = b.range_m / model.coldest_speed_mps * 1e6 * (1.0 + options.timeout_margin) +
-                             std::max(0.0, static_cast<double>(latency_us));
+    const double flight_us = tof_timeout_us(b.range_m, static_cast<double>(latency_us), options);
     bm.tof_timeout_us = cv.integer<std::uint32_t>(std::ceil(flight_us), 1.0, path + ".range_m",
                                                   "time-of-flight timeout", "us");
     bm.latency_us = latency_us;
@@ -315,3 +314,12 @@ std::variant<FirmwareModel, geometry::Diagnostic> build_model(
 }
 
 }  // namespace sappo::firmware_config::detail
+
+namespace sappo::firmware_config {
+
+double tof_timeout_us(double range_m, double latency_us, const FirmwareOptions& options) {
+  return range_m / core::speed_of_sound(options.coldest_c) * 1e6 * (1.0 + options.timeout_margin) +
+         std::max(0.0, latency_us);
+}
+
+}  // namespace sappo::firmware_config

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <set>
 
+#include "limits.hpp"
 #include "sappo/render/maps.hpp"
 #include "views.hpp"
 
@@ -60,9 +61,6 @@ namespace {
 
 // Bounds keep the supersampled drawing within what llvmpipe draws (16384 pixels a side) and
 // a picture within what a person looks at.
-constexpr double kMaxPxPerM = 400.0;
-constexpr int kMaxSide = 4096;
-constexpr int kMaxSupersample = 4;
 
 int samples_for(const MapOptions& o) {
   if (o.supersample > 0) return o.supersample;
@@ -72,16 +70,13 @@ int samples_for(const MapOptions& o) {
 }  // namespace
 
 bool MapOptions::IsValid(geometry::FieldError* error) const {
-  if (!(std::isfinite(px_per_m) && px_per_m >= 5.0 && px_per_m <= kMaxPxPerM)) {
-    *error = geometry::FieldError{"px_per_m", "must be between 5 and " + std::to_string(static_cast<int>(kMaxPxPerM))};
+  if (!detail::scale_ok(px_per_m, "px_per_m", error)) return false;
+  if (width < 64 || width > detail::kMaxSide || height < 64 || height > detail::kMaxSide) {
+    *error = geometry::FieldError{"width, height", "must be between 64 and " + std::to_string(detail::kMaxSide) + " pixels"};
     return false;
   }
-  if (width < 64 || width > kMaxSide || height < 64 || height > kMaxSide) {
-    *error = geometry::FieldError{"width, height", "must be between 64 and " + std::to_string(kMaxSide) + " pixels"};
-    return false;
-  }
-  if (supersample < 0 || supersample > kMaxSupersample) {
-    *error = geometry::FieldError{"supersample", "must be 0 (automatic) or 1 to " + std::to_string(kMaxSupersample)};
+  if (supersample < 0 || supersample > detail::kMaxSupersample) {
+    *error = geometry::FieldError{"supersample", "must be 0 (automatic) or 1 to " + std::to_string(detail::kMaxSupersample)};
     return false;
   }
   if (font_dir.empty()) {
@@ -98,10 +93,7 @@ bool PlanMapOptions::IsValid(geometry::FieldError* error) const {
   house.height = height_3d;
   house.font_dir = font_dir;
   if (!house.IsValid(error)) return false;
-  if (!(std::isfinite(room_px_per_m) && room_px_per_m >= 5.0 && room_px_per_m <= kMaxPxPerM)) {
-    *error = geometry::FieldError{"room_px_per_m", "must be between 5 and " + std::to_string(static_cast<int>(kMaxPxPerM))};
-    return false;
-  }
+  if (!detail::scale_ok(room_px_per_m, "room_px_per_m", error)) return false;
   return true;
 }
 

@@ -4,15 +4,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "limits.hpp"
 #include "verify_views.hpp"
 #include "views.hpp"
 
 namespace sappo::render {
 namespace {
 
-// The bounds of MapOptions: what llvmpipe draws, and what a person looks at.
-constexpr double kMaxPxPerM = 400.0;
-constexpr int kMaxSide = 4096;
 
 bool font_dir_ok(const std::string& dir, geometry::FieldError* error) {
   if (!dir.empty()) return true;
@@ -68,10 +66,7 @@ CdfPalette cdf_palette() {
 }
 
 bool TrackMapOptions::IsValid(geometry::FieldError* error) const {
-  if (!(std::isfinite(px_per_m) && px_per_m >= 5.0 && px_per_m <= kMaxPxPerM)) {
-    *error = geometry::FieldError{"px_per_m", "must be between 5 and " + std::to_string(static_cast<int>(kMaxPxPerM))};
-    return false;
-  }
+  if (!detail::scale_ok(px_per_m, "px_per_m", error)) return false;
   if (!(std::isfinite(error_max_m) && error_max_m >= 0.001 && error_max_m <= 10.0)) {
     *error = geometry::FieldError{"error_max_m", "must be between 0.001 and 10"};
     return false;
@@ -80,9 +75,9 @@ bool TrackMapOptions::IsValid(geometry::FieldError* error) const {
 }
 
 bool CdfOptions::IsValid(geometry::FieldError* error) const {
-  if (width < 640 || width > kMaxSide || height < 360 || height > kMaxSide) {
-    *error = geometry::FieldError{"width, height", "must be 640 to " + std::to_string(kMaxSide) + " by 360 to " +
-             std::to_string(kMaxSide) + " pixels"};
+  if (width < 640 || width > detail::kMaxSide || height < 360 || height > detail::kMaxSide) {
+    *error = geometry::FieldError{"width, height", "must be 640 to " + std::to_string(detail::kMaxSide) + " by 360 to " +
+             std::to_string(detail::kMaxSide) + " pixels"};
     return false;
   }
   if (!(error_max_m == 0.0 || (std::isfinite(error_max_m) && error_max_m >= 0.001 && error_max_m <= 100.0))) {

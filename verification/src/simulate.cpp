@@ -13,6 +13,7 @@
 #include "sappo/coverage/grid.hpp"
 #include "sappo/coverage/hearing.hpp"
 #include "sappo/firmware_config/deployment.hpp"
+#include "sappo/firmware_config/firmware.hpp"
 #include "sappo/geometry/walls.hpp"
 
 namespace sappo::verification {
@@ -64,7 +65,7 @@ double path_loss_db(double slant_m, double absorption_db_per_m) {
   return 20.0 * std::log10(std::max(slant_m, 1e-3)) + absorption_db_per_m * slant_m;
 }
 
-struct BeaconModel {
+struct SimulatedBeacon {
   const geometry::Beacon* beacon;
   coverage::HearingGeometry hearing;
   core::BeaconSite<double> site;
@@ -74,7 +75,7 @@ struct BeaconModel {
 // The first-order reflections of the path from p to beacon b off every wall (image sources):
 // unfolded horizontal lengths (centre to centre), for the paths the beacon can hear and that
 // are loud enough.
-std::vector<double> reflections(const coverage::Scene& scene, const BeaconModel& m, Vec2 p,
+std::vector<double> reflections(const coverage::Scene& scene, const SimulatedBeacon& m, Vec2 p,
                                 const SimulationOptions& o) {
   std::vector<double> out;
   const Vec2 b = m.beacon->position();
@@ -162,11 +163,11 @@ Simulation simulate(const coverage::Scene& scene, const geometry::PlanFile& plan
   const double ring_apothem = deployment->ring.mean_projected_apothem();
   const double apothems = ring_apothem + deployment->receivers.apothem();
   const double arc_margin = localizer_options(plan).arc_margin_rad;
-  std::vector<BeaconModel> beacons;
+  std::vector<SimulatedBeacon> beacons;
   for (std::size_t i = 0; i < plan.beacons.size(); ++i) {
     const auto& b = plan.beacons[i];
-    // The beacons' own timeout: the range at −10 °C plus 10 % (docs/firmware.md).
-    const double timeout = b.range_m / core::speed_of_sound(-10.0) * 1e6 * 1.10;
+    // The beacons' own timeout, as their headers have it by default.
+    const double timeout = firmware_config::tof_timeout_us(b.range_m, sys.latency_us, firmware_config::FirmwareOptions{});
     beacons.push_back({&b, coverage::hearing_geometry(b, sys), deployment->beacon(static_cast<int>(i)), timeout});
   }
   // Under the quiet cycle the robot runs its core as it goes, to know where it is.
@@ -191,7 +192,7 @@ Simulation simulate(const coverage::Scene& scene, const geometry::PlanFile& plan
     std::vector<LogRow> rows;
     double longest_us = 0.0;
     for (std::size_t i = 0; i < beacons.size(); ++i) {
-      const BeaconModel& m = beacons[i];
+      const SimulatedBeacon& m = beacons[i];
       const geometry::Beacon& b = *m.beacon;
       const double dz = b.z - sys.emitter_height_m;
       std::optional<double> slant;

@@ -61,6 +61,11 @@ struct FirmwareOptions {
   bool IsValid(geometry::FieldError* error) const;
 };
 
+// How long a beacon listens for a burst after the sync pulse (SAPPO_TOF_TIMEOUT_US, µs): its
+// whole slant range at the coldest air the options allow for, plus their margin, plus a late
+// sync detection (latency_us, when positive). The simulator drops longer flights by it too.
+double tof_timeout_us(double range_m, double latency_us, const FirmwareOptions& options);
+
 // (path relative to the output directory, text): beacon_<id>.h in plan order,
 // sappo_deployment.h, then sappo/core/*.hpp.
 using FirmwareFiles = std::vector<std::pair<std::string, std::string>>;

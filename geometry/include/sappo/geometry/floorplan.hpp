@@ -47,6 +47,10 @@ struct SystemParams {
   bool IsValid(geometry::FieldError* error) const;
 };
 
+// How long one beacon's radio reply with its ACK holds the channel (nRF24L01): our assumption,
+// the same for the planner's update rates and the simulator's confirmation cycles.
+inline constexpr double kReplySlot_ms = 0.5;
+
 struct Obstacle {
   std::string name;
   Ring polygon;            // counter-clockwise

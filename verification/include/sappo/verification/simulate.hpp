@@ -47,7 +47,7 @@ struct SimulationOptions {
   double absorption_db_per_m = 1.3;  // air at 40 kHz, 20 °C, 50 % RH (ISO 9613-1)
   double loss_share = 0.02;         // reply packets lost on the radio; 0: off
   double drift_c_per_min = 0.0;     // temperature drift; 0: off
-  double reply_slot_ms = 0.5;       // one nRF24L01 reply with its ACK (confirmation cycles)
+  double reply_slot_ms = geometry::kReplySlot_ms;  // one reply with its ACK (confirmation cycles)
   // Confirmation cycles: after the last reply the robot waits a random 0..dither_ms more, so
   // that an echo of the previous burst does not land at the same range burst after burst.
   double dither_ms = 0.0;
