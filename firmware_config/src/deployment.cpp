@@ -7,11 +7,58 @@
 
 #include "model.hpp"
 #include "sappo/core/ranging.hpp"
+#include "sappo/core/tables.hpp"
 
 namespace sappo::firmware_config {
 
-// The same conversions as sappo_deployment::load() in the robot header, in double for the tool
-// or float as the robot computes.
+namespace {
+
+// The FirmwareModel's integers as the core's table source (core/tables.hpp): the numbers the
+// robot's header carries, read by the very function the robot reads its header with.
+struct ModelTables {
+  const detail::FirmwareModel& m;
+
+  core::TableRobot robot() const {
+    return {m.emitter_z_mm, m.ring_sides, m.ring_side_um, m.ring_gap_um, m.receiver_faces, m.receiver_side_um,
+            m.robot_radius_mm, m.emitter_cone_cdeg, m.emitter_tilt_cdeg};
+  }
+  int openings() const { return static_cast<int>(m.openings.size()); }
+  const std::int32_t* opening_mm(int i) const { return m.openings[static_cast<std::size_t>(i)].mm; }
+  int obstacles() const { return static_cast<int>(m.obstacles.size()); }
+  core::TableObstacle obstacle(int k) const {
+    const auto& o = m.obstacles[static_cast<std::size_t>(k)];
+    return {{static_cast<int>(o.vertices_mm.size() / 2), o.vertices_mm.data()}, o.height_mm};
+  }
+  int rooms() const { return static_cast<int>(m.rooms.size()); }
+  core::TablePolygon room(int r) const {
+    const auto& v = m.rooms[static_cast<std::size_t>(r)].vertices_mm;
+    return {static_cast<int>(v.size() / 2), v.data()};
+  }
+  int beacons() const { return static_cast<int>(m.beacons.size()); }
+  core::TableBeacon beacon(int i) const {
+    const auto& b = m.beacons[static_cast<std::size_t>(i)];
+    return {b.id, b.room, b.transducers, b.x_mm, b.y_mm, b.z_mm, b.yaw_cdeg, b.arc_cdeg, b.range_mm,
+            b.latency_us, b.cone_cdeg, b.tilt_cdeg};
+  }
+};
+
+std::string plan_file_name(const geometry::PlanFile& plan) {
+  return plan.floorplan.source.empty() ? "(plan)" : plan.floorplan.source;
+}
+
+// Where in the plan a table's entry came from, for messages.
+std::string plan_path(const detail::FirmwareModel& m, const core::TableError& e) {
+  const std::string table = e.table ? e.table : "deployment";
+  const auto i = static_cast<std::size_t>(e.index);
+  if (table == "rooms") return "floorplan.rooms[" + std::to_string(e.index) + "]";
+  if (table == "openings") return "floorplan.openings";
+  if (table == "obstacles") return "floorplan.rooms[" + std::to_string(m.obstacles[i].room) + "].obstacles";
+  if (table == "beacons") return "beacons[" + std::to_string(e.index) + "]";
+  return "(plan)";
+}
+
+}  // namespace
+
 template <class T>
 std::optional<geometry::Diagnostic> build_deployment(const geometry::PlanFile& plan,
                                                      core::Deployment<T, HostLimits>* out) {
@@ -19,79 +66,21 @@ std::optional<geometry::Diagnostic> build_deployment(const geometry::PlanFile& p
   auto built = detail::build_model(plan, FirmwareOptions(), &warnings);
   if (auto* error = std::get_if<geometry::Diagnostic>(&built)) return *error;
   const detail::FirmwareModel& m = std::get<detail::FirmwareModel>(built);
-  const std::string file = plan.floorplan.source.empty() ? "(plan)" : plan.floorplan.source;
-  auto fail = [&](const std::string& path, const char* why) {
-    return geometry::Diagnostic{file, path, why ? why : "rejected by the core"};
-  };
-  out->clear();
-  out->emitter_z_m = static_cast<T>(m.emitter_z_mm) / T(1000);
-  out->ring.sides = m.ring_sides;
-  out->ring.side_m = static_cast<T>(m.ring_side_um) / T(1e6);
-  out->ring.gap_m = static_cast<T>(m.ring_gap_um) / T(1e6);
-  out->receivers.faces_per_turn = m.receiver_faces;
-  out->receivers.side_m = static_cast<T>(m.receiver_side_um) / T(1e6);
-  const char* why = nullptr;
-  for (std::size_t r = 0; r < m.rooms.size(); ++r) {
-    const auto& mm = m.rooms[r].vertices_mm;
-    const auto vertex = [&mm](int i) {
-      const auto k = 2 * static_cast<std::size_t>(i);
-      return core::Vec2<T>{static_cast<T>(mm[k]) / T(1000), static_cast<T>(mm[k + 1]) / T(1000)};
-    };
-    if (!out->add_room_with(static_cast<int>(mm.size() / 2), vertex, &why)) {
-      return fail("floorplan.rooms[" + std::to_string(r) + "]", why);
-    }
-  }
-  out->robot_radius_m = static_cast<T>(m.robot_radius_mm) / T(1000);
-  out->emitter_cone_rad = static_cast<T>(m.emitter_cone_cdeg) * core::kPi<T> / T(18000);
-  out->emitter_tilt_rad = static_cast<T>(m.emitter_tilt_cdeg) * core::kPi<T> / T(18000);
-  for (std::size_t i = 0; i < m.openings.size(); ++i) {
-    const auto& o = m.openings[i].mm;
-    if (!out->add_opening(core::Vec2<T>{static_cast<T>(o[0]) / T(1000), static_cast<T>(o[1]) / T(1000)}, core::Vec2<T>{static_cast<T>(o[2]) / T(1000), static_cast<T>(o[3]) / T(1000)}, &why)) {
-      return fail("floorplan.openings", why);
-    }
-  }
-  for (const auto& ob : m.obstacles) {
-    const auto& mm = ob.vertices_mm;
-    const auto vertex = [&mm](int i) {
-      const auto k = 2 * static_cast<std::size_t>(i);
-      return core::Vec2<T>{static_cast<T>(mm[k]) / T(1000), static_cast<T>(mm[k + 1]) / T(1000)};
-    };
-    if (!out->add_obstacle_with(static_cast<int>(mm.size() / 2), vertex, static_cast<T>(ob.height_mm) / T(1000), &why)) {
-      return fail("floorplan.rooms[" + std::to_string(ob.room) + "].obstacles", why);
-    }
-  }
-  for (std::size_t i = 0; i < m.beacons.size(); ++i) {
-    const auto& b = m.beacons[i];
-    core::BeaconSite<T> site;
-    site.id = b.id;
-    site.position_m = {static_cast<T>(b.x_mm) / T(1000), static_cast<T>(b.y_mm) / T(1000)};
-    site.z_m = static_cast<T>(b.z_mm) / T(1000);
-    site.yaw_rad = static_cast<T>(b.yaw_cdeg) * core::kPi<T> / T(18000);
-    site.arc_rad = static_cast<T>(b.arc_cdeg) * core::kPi<T> / T(18000);
-    site.transducers = b.transducers;
-    site.range_m = static_cast<T>(b.range_mm) / T(1000);
-    site.latency_us = static_cast<T>(b.latency_us);
-    site.room = b.room;
-    site.cone_rad = static_cast<T>(b.cone_cdeg) * core::kPi<T> / T(18000);
-    site.tilt_rad = static_cast<T>(b.tilt_cdeg) * core::kPi<T> / T(18000);
-    if (!out->add_beacon(site, &why)) return fail("beacons[" + std::to_string(i) + "]", why);
-  }
-  if (!out->IsValid(&why)) return fail("(plan)", why);
-  return std::nullopt;
+  core::TableError error;
+  if (core::load_tables(ModelTables{m}, out, &error)) return std::nullopt;
+  return geometry::Diagnostic{plan_file_name(plan), plan_path(m, error), error.why ? error.why : "rejected by the core"};
 }
 
 template std::optional<geometry::Diagnostic> build_deployment(const geometry::PlanFile&, HostDeployment*);
 template std::optional<geometry::Diagnostic> build_deployment(const geometry::PlanFile&, RobotDeployment*);
 
 core::LocalizerOptions<double> localizer_options(const geometry::PlanFile& plan) {
-  // Rounded as the robot header rounds them (SAPPO_SIGMA_TOF_NS, _TEMPERATURE_CDEGC, ...).
-  const auto& sys = plan.floorplan.system;
-  const double temperature_c = std::nearbyint(sys.temperature_c * 100.0) / 100.0;
-  core::LocalizerOptions<double> o;
-  o.sigma_range_m = std::nearbyint(sys.sigma_tof_us * 1000.0) * 1e-9 * core::speed_of_sound(temperature_c);
-  o.humidity_pct = sys.humidity_pct ? std::nearbyint(*sys.humidity_pct * 10.0) / 10.0 : -1.0;
-  o.max_hdop = std::nearbyint(sys.hdop_max * 1000.0) / 1000.0;
-  return o;
+  std::vector<geometry::Diagnostic> warnings;
+  auto built = detail::build_model(plan, FirmwareOptions(), &warnings);
+  // A plan the headers refuse (build_deployment says why) has no options of its own.
+  if (std::holds_alternative<geometry::Diagnostic>(built)) return core::LocalizerOptions<double>{};
+  const detail::FirmwareModel& m = std::get<detail::FirmwareModel>(built);
+  return core::table_options<double>({m.temperature_cdegc, m.humidity_permille, m.sigma_tof_ns, m.hdop_max_milli});
 }
 
 namespace {

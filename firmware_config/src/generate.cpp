@@ -10,6 +10,11 @@
 #include "sappo/firmware_config/deployment.hpp"
 #include "sappo/firmware_config/firmware.hpp"
 
+namespace sappo::embedded {
+const char* firmware_prelude();     // firmware_config/templates/prelude.h
+const char* firmware_robot_core();  // firmware_config/templates/robot_core.hpp
+}  // namespace sappo::embedded
+
 namespace sappo::firmware_config {
 
 const char* default_tool_version() { return SAPPO_FIRMWARE_TOOL_VERSION; }
@@ -111,33 +116,6 @@ const char* kUnits =
     " * _US microseconds, _MS milliseconds. docs/firmware.md describes every field.\n";
 
 // Macros both kinds of header define; guarded so that a program may include both.
-const char* kPrelude = R"(#include <stdint.h>
-#ifdef __AVR__
-#include <avr/pgmspace.h>
-#endif
-
-#ifndef SAPPO_COMMON_DEFINITIONS
-#define SAPPO_COMMON_DEFINITIONS
-#ifdef __AVR__
-#define SAPPO_PROGMEM PROGMEM /* tables stay in flash: read with pgm_read_*() */
-#else
-#define SAPPO_PROGMEM
-#endif
-#ifdef __GNUC__
-#define SAPPO_UNUSED __attribute__((unused))
-#else
-#define SAPPO_UNUSED
-#endif
-#define SAPPO_POWER_MAINS         0U
-#define SAPPO_POWER_BATTERY       1U
-#define SAPPO_TRANSDUCER_HC_SR04  0U
-#define SAPPO_TRANSDUCER_SRF02    1U
-#define SAPPO_TRANSDUCER_LONG     2U
-#define SAPPO_ROBOT_RADIO_ID      0U   /* beacons are 1..254 */
-#define SAPPO_BROADCAST_RADIO_ID  255U
-#endif
-)";
-
 std::string transducer_macro(const std::string& name) {
   if (name == "srf02") return "SAPPO_TRANSDUCER_SRF02";
   if (name == "long-range") return "SAPPO_TRANSDUCER_LONG";
@@ -190,7 +168,7 @@ std::string beacon_header(const Context& ctx, const BeaconModel& b) {
   out += "#ifndef " + guard + "\n#define " + guard + "\n\n";
   out += "#ifdef SAPPO_BEACON_ID\n#error \"one beacon_<id>.h per beacon firmware: another is "
          "already included\"\n#endif\n\n";
-  out += kPrelude;
+  out += embedded::firmware_prelude();
 
   DefineBlock id;
   id.add("SAPPO_BEACON_ID", c_uint16(b.id), "radio id, 1..254");
@@ -246,117 +224,6 @@ std::string beacon_header(const Context& ctx, const BeaconModel& b) {
 }
 
 // The C++ part of the robot header: the core's Deployment filled from the tables.
-const char* kRobotCpp = R"(
-/* ---- C++: the localization core over these tables (not on AVR) --------------------------- */
-#if defined(__cplusplus) && !defined(__AVR__)
-#include "sappo/core/deployment.hpp"
-#include "sappo/core/localizer.hpp"
-#if SAPPO_CORE_API_VERSION != 2
-#error "sappo_deployment.h was written for core API 2: use the sappo/core/ written beside it"
-#endif
-
-namespace sappo_deployment {
-
-using Limits = sappo::core::Limits<SAPPO_DEPLOYMENT_BEACONS, SAPPO_DEPLOYMENT_ROOMS,
-                                   SAPPO_DEPLOYMENT_VERTICES, SAPPO_DEPLOYMENT_BEACONS, 8,
-                                   SAPPO_DEPLOYMENT_OPENINGS_CAPACITY, SAPPO_DEPLOYMENT_OBSTACLES_CAPACITY,
-                                   SAPPO_DEPLOYMENT_OBSTACLE_VERTICES_CAPACITY>;
-template <class T> using Deployment = sappo::core::Deployment<T, Limits>;
-template <class T> using Localizer = sappo::core::Localizer<T, Limits>;
-template <class T> using Fix = sappo::core::Fix<T, Limits>;
-
-// Fills *out from the tables, in their order (beacon index i has radio id sappo_beacons[i].id).
-template <class T>
-inline bool load(Deployment<T>* out, const char** error = nullptr) {
-  out->clear();
-  out->emitter_z_m = T(SAPPO_EMITTER_Z_MM) / T(1000);
-  out->ring.sides = SAPPO_RING_SIDES;
-  out->ring.side_m = T(SAPPO_RING_SIDE_UM) / T(1000000);
-  out->ring.gap_m = T(SAPPO_RING_GAP_UM) / T(1000000);
-  out->receivers.faces_per_turn = SAPPO_RECEIVER_FACES_PER_TURN;
-  out->receivers.side_m = T(SAPPO_RECEIVER_SIDE_UM) / T(1000000);
-  out->robot_radius_m = T(SAPPO_ROBOT_RADIUS_MM) / T(1000);
-  out->emitter_cone_rad = T(SAPPO_EMITTER_CONE_CDEG) * sappo::core::kPi<T> / T(18000);
-  out->emitter_tilt_rad = T(SAPPO_EMITTER_TILT_CDEG) * sappo::core::kPi<T> / T(18000);
-  for (unsigned i = 0; i < SAPPO_DEPLOYMENT_OPENINGS; ++i) {
-    const int32_t* o = sappo_openings_mm[i];
-    if (!out->add_opening({T(o[0]) / T(1000), T(o[1]) / T(1000)}, {T(o[2]) / T(1000), T(o[3]) / T(1000)}, error)) {
-      return false;
-    }
-  }
-  for (unsigned k = 0; k < SAPPO_DEPLOYMENT_OBSTACLES; ++k) {
-    const int32_t(*v)[2] = sappo_obstacle_vertices_mm + sappo_obstacles[k].first_vertex;
-    const auto vertex = [v](int i) {
-      return sappo::core::Vec2<T>{T(v[i][0]) / T(1000), T(v[i][1]) / T(1000)};
-    };
-    if (!out->add_obstacle_with(sappo_obstacles[k].vertex_count, vertex,
-                                T(sappo_obstacles[k].height_mm) / T(1000), error)) {
-      return false;
-    }
-  }
-  for (unsigned r = 0; r < SAPPO_DEPLOYMENT_ROOMS; ++r) {
-    const int32_t(*v)[2] = sappo_room_vertices_mm + sappo_rooms[r].first_vertex;
-    const auto vertex = [v](int i) {
-      return sappo::core::Vec2<T>{T(v[i][0]) / T(1000), T(v[i][1]) / T(1000)};
-    };
-    if (!out->add_room_with(sappo_rooms[r].vertex_count, vertex, error)) return false;
-  }
-  for (unsigned i = 0; i < SAPPO_DEPLOYMENT_BEACONS; ++i) {
-    const sappo_beacon_t& b = sappo_beacons[i];
-    sappo::core::BeaconSite<T> site;
-    site.id = b.id;
-    site.position_m = {T(b.x_mm) / T(1000), T(b.y_mm) / T(1000)};
-    site.z_m = T(b.z_mm) / T(1000);
-    site.yaw_rad = T(b.yaw_cdeg) * sappo::core::kPi<T> / T(18000);
-    site.arc_rad = T(b.arc_cdeg) * sappo::core::kPi<T> / T(18000);
-    site.transducers = b.transducers;
-    site.range_m = T(b.range_mm) / T(1000);
-    site.latency_us = T(b.latency_us);
-    site.room = b.room;
-    site.cone_rad = T(b.cone_cdeg) * sappo::core::kPi<T> / T(18000);
-    site.tilt_rad = T(b.tilt_cdeg) * sappo::core::kPi<T> / T(18000);
-    if (!out->add_beacon(site, error)) return false;
-  }
-  return out->IsValid(error);
-}
-
-// Localizer options for this house: the plan's timing noise at its temperature and humidity,
-// its HDOP limit (a fix above it is kPoorGeometry, as the planner counts it unlocalizable)
-// and the filter `sappo firmware --filter` chose.
-template <class T>
-inline sappo::core::LocalizerOptions<T> options() {
-  sappo::core::LocalizerOptions<T> o;
-  const T c = sappo::core::speed_of_sound(T(SAPPO_TEMPERATURE_CDEGC) / T(100));
-  o.sigma_range_m = T(SAPPO_SIGMA_TOF_NS) * T(1e-9) * c;
-  o.humidity_pct = SAPPO_HUMIDITY_PERMILLE < 0 ? T(-1) : T(SAPPO_HUMIDITY_PERMILLE) / T(10);
-  o.max_hdop = T(SAPPO_HDOP_MAX_MILLI) / T(1000);
-  o.filter = static_cast<sappo::core::RangeFilter>(SAPPO_FILTER);
-  o.set_motion_max_sigma(T(SAPPO_MOTION_MAX_SIGMA_UM) * T(1e-6));
-  o.motion_late_share = T(SAPPO_MOTION_LATE_SHARE_PPM) * T(1e-6);
-  return o;
-}
-
-// How long after a burst the next may go, called after update() for that burst's cycle, whose
-// replies were all in `ready_s` after it: SAPPO_MIN_CYCLE_MS (the echo wait), or with
-// SAPPO_QUIET_CYCLE as soon as no wall bounce of the last bursts can beat a direct path, and
-// SAPPO_MIN_CYCLE_MS at the latest (Localizer::quiet_delay_s).
-template <class T>
-inline T next_burst_delay_s(Localizer<T>& localizer, T ready_s, T temperature_c) {
-  const T latest = T(SAPPO_MIN_CYCLE_MS) / T(1000);
-#if SAPPO_QUIET_CYCLE
-  return localizer.quiet_delay_s(ready_s, latest, temperature_c);
-#else
-  (void)localizer;
-  (void)ready_s;
-  (void)temperature_c;
-  return latest;
-#endif
-}
-
-}  // namespace sappo_deployment
-#endif
-)";
-
 std::string robot_header(const Context& ctx) {
   const FirmwareModel& m = ctx.model;
   std::string out = "/* sappo_deployment.h: the SAPPO deployment as the robot needs it: every beacon,\n"
@@ -367,7 +234,7 @@ std::string robot_header(const Context& ctx) {
          " * fills the localization core's Deployment from them (the sappo/core/ headers beside\n"
          " * this file). Include it in one translation unit: the tables are static.\n */\n";
   out += "#ifndef SAPPO_DEPLOYMENT_H\n#define SAPPO_DEPLOYMENT_H\n\n";
-  out += kPrelude;
+  out += embedded::firmware_prelude();
 
   std::size_t vertices = 0, max_room = 0, wakes = 0, neighbours = 0;
   for (const auto& r : m.rooms) {
@@ -557,7 +424,7 @@ typedef struct {
          detail::c_initializer(obstacles, 4) + ";\n";
   out += "static const int32_t sappo_obstacle_vertices_mm[SAPPO_DEPLOYMENT_OBSTACLE_VERTICES_CAPACITY][2] SAPPO_PROGMEM "
          "SAPPO_UNUSED =\n    " + detail::c_initializer(obstacle_verts, 4) + ";\n";
-  out += kRobotCpp;
+  out += embedded::firmware_robot_core();
   out += "\n#endif /* SAPPO_DEPLOYMENT_H */\n";
   return out;
 }

@@ -6,6 +6,7 @@
 
 #include "plans.hpp"
 #include "support.hpp"
+#include "sappo/firmware_config/firmware.hpp"
 #include "sappo/geometry/plan_file.hpp"
 
 namespace sappo::test {
@@ -19,6 +20,9 @@ std::string write_plan(const std::string& dir, const PlanFile& plan, const std::
   write_file(path, geometry::plan_to_json(plan));
   return path;
 }
+
+// How many headers the core has: sappo firmware writes each.
+int core_headers() { return static_cast<int>(firmware_config::core_header_files().size()); }
 
 int count_files(const std::string& dir) {
   if (!fs::exists(dir)) return 0;
@@ -38,13 +42,13 @@ TEST(FirmwareCli, WritesBeaconHeadersTheRobotHeaderAndTheCore) {
                         "sappo/core/core.hpp"}) {
     EXPECT_TRUE(fs::is_regular_file(dir + "/out/" + f)) << f;
   }
-  EXPECT_EQ(count_files(dir + "/out"), 13 + 1 + 10);
+  EXPECT_EQ(count_files(dir + "/out"), 13 + 1 + core_headers());
   EXPECT_NE(read_file(dir + "/out/beacon_L1.h").find("Plan: \"" + plan + "\""), std::string::npos);
   // No temporary files left behind, and running again gives the same bytes.
   const std::string first = read_file(dir + "/out/sappo_deployment.h");
   ASSERT_EQ(run_sappo({"firmware", plan, "-o", dir + "/out"}).exit_code, 0);
   EXPECT_EQ(read_file(dir + "/out/sappo_deployment.h"), first);
-  EXPECT_EQ(count_files(dir + "/out"), 24);
+  EXPECT_EQ(count_files(dir + "/out"), 13 + 1 + core_headers());
   fs::remove_all(dir);
 }
 
@@ -56,7 +60,7 @@ TEST(FirmwareCli, TakesAFloorPlanAndBeaconsBeforeThePlannerExists) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string b1 = read_file(dir + "/out/beacon_B1.h");
   EXPECT_NE(b1.find("#define SAPPO_NRF_CHANNEL        80U"), std::string::npos);
-  EXPECT_EQ(count_files(dir + "/out"), 2 + 1 + 10);
+  EXPECT_EQ(count_files(dir + "/out"), 2 + 1 + core_headers());
   fs::remove_all(dir);
 }
 

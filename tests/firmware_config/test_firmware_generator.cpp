@@ -2,6 +2,7 @@
 // the rules that make it refuse a plan.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <regex>
@@ -231,7 +232,12 @@ TEST(FirmwareGenerator, CoreHeadersAreWrittenExactlyAsTheToolBuiltThem) {
     ++core;
     EXPECT_EQ(text, read_file(std::string(SAPPO_CORE_INCLUDE_DIR) + "/" + name)) << name;
   }
-  EXPECT_EQ(core, golden()["house"]["core_headers"].get<int>());
+  // Every header of the core, none left out.
+  int in_core = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(SAPPO_CORE_INCLUDE_DIR) + "/sappo/core")) {
+    in_core += entry.path().extension() == ".hpp";
+  }
+  EXPECT_EQ(core, in_core);
   // Regenerating changes nothing.
   EXPECT_EQ(*generate_firmware(example_plan()).value, *out.value);
 }
