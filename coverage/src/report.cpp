@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "sappo/coverage/coverage.hpp"
+#include "sappo/geometry/text.hpp"
 
 namespace sappo::coverage {
 namespace {
@@ -35,11 +36,7 @@ ordered_json spread_json(const Percentiles& p, double unit, bool with_max) {
   return j;
 }
 
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
+using geometry::fixed;
 
 }  // namespace
 

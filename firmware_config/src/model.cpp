@@ -12,6 +12,7 @@
 #include <type_traits>
 
 #include "sappo/core/ranging.hpp"
+#include "sappo/geometry/text.hpp"
 
 namespace sappo::firmware_config::detail {
 namespace {
@@ -22,12 +23,7 @@ using geometry::Diagnostic;
 // core cannot tell millimetres apart.
 constexpr double kFloatExactMm = 16777216.0;
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return geometry::general(v, 12); }
 
 struct Failure {
   Diagnostic diagnostic;

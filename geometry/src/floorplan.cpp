@@ -1,4 +1,5 @@
 #include "sappo/geometry/floorplan.hpp"
+#include "sappo/geometry/text.hpp"
 
 #include <cmath>
 #include <limits>
@@ -12,11 +13,7 @@ bool fail(FieldError* error, const std::string& field, const std::string& rule) 
   return false;
 }
 
-std::string fmt(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
+std::string fmt(double v) { return general(v); }
 
 }  // namespace
 

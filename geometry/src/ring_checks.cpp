@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "sappo/geometry/region.hpp"
+#include "sappo/geometry/text.hpp"
 
 namespace sappo::geometry::detail {
 namespace {
@@ -48,17 +49,7 @@ Vec2 meeting_point(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
 
 }  // namespace
 
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.4f", v);
-  std::string s = buf;
-  if (s.find('.') != std::string::npos) {
-    while (!s.empty() && s.back() == '0') s.pop_back();
-    if (!s.empty() && s.back() == '.') s.pop_back();
-  }
-  if (s == "-0") s = "0";
-  return s;
-}
+std::string num(double v) { return compact(v); }
 
 std::string point_text(Vec2 p) {
   // Appending (rather than "(" + ...) sidesteps GCC 12's false -Wrestrict (bug 105329).

@@ -7,6 +7,7 @@
 
 #include "verify_views.hpp"
 #include "views.hpp"
+#include "sappo/geometry/text.hpp"
 
 namespace sappo::render {
 namespace {
@@ -23,11 +24,7 @@ constexpr double kMarkersM[] = {0.010, 0.020};
 
 Rgba rgba(Colour c) { return {c.r, c.g, c.b}; }
 
-std::string percent_text(double share) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f %%", share * 100.0);
-  return buf;
-}
+std::string percent_text(double share) { return geometry::percent(share, 1); }
 
 // A round error axis covering the p99 of the fixes the plan localizes (of all when none) with
 // a little room, so that the curves reach their top inside the plot; but at most twice their

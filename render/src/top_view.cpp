@@ -7,6 +7,7 @@
 #include "sappo/geometry/region.hpp"
 #include "sappo/geometry/walls.hpp"
 #include "views.hpp"
+#include "sappo/geometry/text.hpp"
 
 namespace sappo::render {
 namespace {
@@ -22,17 +23,7 @@ constexpr double kSymbolPx = 14.0;  // beacon wedge radius: a symbol, the same a
 // A world direction (radians, counter-clockwise) in pixel space, where y points down.
 Vec2 pixel_direction(double theta) { return {std::cos(theta), -std::sin(theta)}; }
 
-std::string percent(double fraction) {
-  char buf[16];
-  std::snprintf(buf, sizeof buf, "%.0f %%", fraction * 100.0);
-  return buf;
-}
-
-std::string metres(double v, int decimals) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
+std::string percent(double fraction) { return geometry::percent(fraction, 0); }
 
 Ring mapped(const Ring& ring, const ToPixels& to) {
   Ring out;
@@ -141,7 +132,7 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
     }
     subtitle = std::to_string(beacons) + (beacons == 1 ? " beacon" : " beacons") +
                (o.room ? " in the room" : "") + ". The robot is localizable on " + percent(fraction) +
-               " of the floor it can reach (" + metres(loc, 1) + " of " + metres(nav, 1) + " m\u00b2).";
+               " of the floor it can reach (" + geometry::fixed(loc, 1) + " of " + geometry::fixed(nav, 1) + " m\u00b2).";
   }
 
   Layout L;
@@ -185,7 +176,7 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
   if (L.width * ss > kMaxDrawn || L.height * ss > kMaxDrawn) {
     return failed(RenderedMap::Failure::options,
                   "px_per_m: a map of " + std::to_string(L.width) + " x " + std::to_string(L.height) + " pixels at " +
-                      metres(s, 0) + " px/m is larger than the " + std::to_string(kMaxDrawn / ss) +
+                      geometry::fixed(s, 0) + " px/m is larger than the " + std::to_string(kMaxDrawn / ss) +
                       " pixels a side that can be drawn; use a smaller scale");
   }
   Painter p(target, L.width, L.height, ss);
@@ -345,7 +336,7 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
   for (const auto& room : plan.rooms) {
     for (const auto& obstacle : room.obstacles) {
       const Box b = geometry::bounds_of(mapped(obstacle.polygon, to));
-      const std::string text = metres(obstacle.height_m, 1) + " m";
+      const std::string text = geometry::fixed(obstacle.height_m, 1) + " m";
       const auto [w, h] = labels.size(text, 10, false, 1);
       if (w + 2 > b.max.x - b.min.x || h > b.max.y - b.min.y) continue;
       const int x = static_cast<int>(std::lround((b.min.x + b.max.x - w) / 2));

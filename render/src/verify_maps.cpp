@@ -7,6 +7,7 @@
 #include "limits.hpp"
 #include "verify_views.hpp"
 #include "views.hpp"
+#include "sappo/geometry/text.hpp"
 
 namespace sappo::render {
 namespace {
@@ -47,11 +48,7 @@ double share_within(const std::vector<double>& sorted, double limit) {
   return static_cast<double>(n) / static_cast<double>(sorted.size());
 }
 
-std::string mm_text(double metres) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f mm", metres * 1000.0);
-  return buf;
-}
+std::string mm_text(double metres) { return geometry::fixed(metres * 1000.0, 1) + " mm"; }
 
 double sidecar_mm(double metres) { return std::round(metres * 1e6) / 1e3; }
 

@@ -1,4 +1,5 @@
 #include "views.hpp"
+#include "sappo/geometry/text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -166,11 +167,7 @@ std::vector<Vec2> rect(double x0, double y0, double x1, double y1) {
   return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
 }
 
-std::string format_number(double v, int decimals) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
+std::string format_number(double v, int decimals) { return geometry::fixed(v, decimals); }
 
 std::vector<double> ticks(double lo, double hi, int* decimals, double most) {
   const double steps[] = {0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100, 200, 500, 1000};

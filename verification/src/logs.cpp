@@ -1,4 +1,5 @@
 #include "sappo/verification/logs.hpp"
+#include "sappo/geometry/text.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -109,18 +110,7 @@ std::vector<std::string_view> row_fields(std::size_t line, std::string_view cont
   return f;
 }
 
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  std::string s = buf;
-  if (s == "-0" || s.rfind("-0.", 0) == 0) {
-    // Keep "-0.000" out of files: it reads back the same, but looks like a sign error.
-    bool zero = true;
-    for (char c : s) zero = zero && (c == '-' || c == '0' || c == '.');
-    if (zero) s.erase(0, 1);
-  }
-  return s;
-}
+std::string fixed(double v, int decimals) { return geometry::fixed_unsigned_zero(v, decimals); }
 
 }  // namespace
 

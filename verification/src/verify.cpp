@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "sappo/firmware_config/deployment.hpp"
+#include "sappo/geometry/text.hpp"
 
 namespace sappo::verification {
 
@@ -83,17 +84,8 @@ nlohmann::ordered_json stats_json(const ErrorStats& s) {
   return j;
 }
 
-std::string mm(double m) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", m * 1000.0);
-  return buf;
-}
-
-std::string pct(double f) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f %%", f * 100.0);
-  return buf;
-}
+std::string mm(double m) { return geometry::fixed(m * 1000.0, 1); }
+std::string pct(double f) { return geometry::percent(f, 1); }
 
 }  // namespace
 
