@@ -1,0 +1,223 @@
+// The `sappo-floorplan` v1 reader (SPEC §4): rooms, obstacles, openings, outlets and the
+// system parameters, with every rule that ties them together.
+#include "sappo/geometry/io.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "formats.hpp"
+#include "ring_checks.hpp"
+#include "sappo/geometry/region.hpp"
+#include "sappo/geometry/walls.hpp"
+
+namespace sappo::geometry {
+namespace {
+
+using detail::InputError;
+using detail::kOnWall_m;
+using detail::kSystemNumbers;
+using detail::Node;
+using detail::num;
+using detail::point_text;
+using detail::positive;
+using detail::read_floorplan;
+using detail::run_loader;
+
+// Areas below this are rounding, not overlap (1 mm²).
+constexpr double kAreaTolerance_m2 = 1e-6;
+
+Ring checked_ring(const Node& node) {
+  Ring ring = node.ring();
+  if (auto problem = detail::ring_problem(ring)) node.fail(*problem);
+  if (signed_area(ring) < 0) std::reverse(ring.begin(), ring.end());
+  return ring;
+}
+
+SystemParams read_system(const Node& node) {
+  SystemParams s;
+  node.expect_object({"beacon_height_m", "emitter_height_m", "arc_deg", "cone_deg", "tilt_deg",
+                      "emitter_cone_deg", "emitter_tilt_deg", "transducer", "range_m",
+                      "ring_sides", "ring_side_m", "ring_gap_m", "beacon_side_m", "latency_us",
+                      "sigma_tof_us", "outlier_share", "temperature_c", "humidity_pct",
+                      "min_cycle_ms", "robot_radius_m", "ceiling_height_m", "hdop_max",
+                      "target_fraction", "cable_reach_m"});
+  for (const auto& f : kSystemNumbers) {
+    if (auto v = node.find(f.name)) s.*f.member = v->number();
+  }
+  if (auto v = node.find("transducer")) s.transducer = v->string();
+  if (auto v = node.find("ring_sides")) s.ring_sides = v->integer();
+  if (auto v = node.find("humidity_pct")) s.humidity_pct = v->number();
+  // The range follows the transducer unless it is given (SPEC §2).
+  if (!node.has("range_m")) {
+    if (auto r = transducer_range_m(s.transducer)) s.range_m = *r;
+  }
+  if (FieldError why; !s.IsValid(&why)) throw InputError{node.path() + "." + why.field, why.rule};
+  return s;
+}
+
+Obstacle read_obstacle(const Node& node, const Room& room) {
+  node.expect_object({"name", "polygon", "height_m"});
+  Obstacle o;
+  o.name = node.find("name") ? node.at("name").string() : std::string();
+  o.polygon = checked_ring(node.at("polygon"));
+  if (auto h = node.find("height_m")) o.height_m = positive(*h);
+  const double outside =
+      difference(Region::from_ring(o.polygon), Region::from_ring(room.polygon)).area();
+  if (outside > kAreaTolerance_m2) {
+    node.at("polygon").fail("obstacle '" + o.name + "' lies outside its room '" + room.id +
+                            "' (" + num(outside) + " m² outside)");
+  }
+  return o;
+}
+
+Room read_room(const Node& node) {
+  node.expect_object({"id", "name", "polygon", "obstacles", "no_mount"});
+  Room room;
+  room.id = node.at("id").string();
+  if (room.id.empty()) node.at("id").fail("must not be empty");
+  room.name = node.find("name") ? node.at("name").string() : room.id;
+  room.polygon = checked_ring(node.at("polygon"));
+  if (auto obstacles = node.find("obstacles")) {
+    for (std::size_t i = 0; i < obstacles->size(); ++i) {
+      room.obstacles.push_back(read_obstacle((*obstacles)[i], room));
+    }
+  }
+  if (auto stretches = node.find("no_mount")) {
+    for (std::size_t i = 0; i < stretches->size(); ++i) {
+      const Node s = (*stretches)[i];
+      Segment seg = s.segment();
+      if (!detail::segment_on_ring_boundary(room.polygon, seg, kOnWall_m)) {
+        s.fail("no_mount stretch does not lie on the boundary of room '" + room.id + "'");
+      }
+      room.no_mount.push_back(seg);
+    }
+  }
+  return room;
+}
+
+Opening read_opening(const Node& node, const FloorPlan& plan) {
+  node.expect_object({"id", "rooms", "segment", "wall_thickness_m", "closed"});
+  Opening o;
+  o.id = node.at("id").string();
+  if (o.id.empty()) node.at("id").fail("must not be empty");
+  const Node rooms = node.at("rooms");
+  if (rooms.size() != 2) rooms.fail("must name exactly two rooms");
+  for (std::size_t i = 0; i < 2; ++i) {
+    o.rooms[i] = rooms[i].string();
+    if (plan.room_index(o.rooms[i]) < 0) rooms[i].fail("unknown room '" + o.rooms[i] + "'");
+  }
+  if (o.rooms[0] == o.rooms[1]) rooms.fail("an opening joins two different rooms");
+  o.segment = node.at("segment").segment();
+  if (auto t = node.find("wall_thickness_m")) {
+    o.wall_thickness_m = t->number();
+    if (o.wall_thickness_m < 0 || o.wall_thickness_m > 2.0) {
+      t->fail("must be in [0, 2] m, got " + num(o.wall_thickness_m));
+    }
+  }
+  if (auto c = node.find("closed")) o.closed = c->boolean();
+  const Room& first = plan.rooms[static_cast<std::size_t>(plan.room_index(o.rooms[0]))];
+  const Room& second = plan.rooms[static_cast<std::size_t>(plan.room_index(o.rooms[1]))];
+  if (!detail::segment_on_ring_boundary(first.polygon, o.segment, kOnWall_m)) {
+    node.at("segment").fail("does not lie on the boundary of its first room '" + first.id + "'");
+  }
+  if (!detail::segment_on_ring_boundary(second.polygon, opening_far_side(o, first), kOnWall_m)) {
+    node.at("segment").fail(
+        o.wall_thickness_m > 0
+            ? "its passage (" + num(o.wall_thickness_m) + " m through the wall) does not reach "
+                  "the boundary of room '" + second.id + "'"
+            : "does not lie on the boundary of room '" + second.id +
+                  "' (with wall_thickness_m 0 both rooms must touch along it)");
+  }
+  return o;
+}
+
+void check_overlaps(const Node& rooms_node, const FloorPlan& plan) {
+  std::vector<Region> regions;
+  std::vector<Box> boxes;
+  for (const auto& r : plan.rooms) {
+    regions.push_back(Region::from_ring(r.polygon));
+    boxes.push_back(bounds_of(r.polygon));
+  }
+  for (std::size_t i = 0; i < plan.rooms.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (boxes[i].min.x >= boxes[j].max.x || boxes[j].min.x >= boxes[i].max.x ||
+          boxes[i].min.y >= boxes[j].max.y || boxes[j].min.y >= boxes[i].max.y) {
+        continue;
+      }
+      const double overlap = intersection(regions[i], regions[j]).area();
+      if (overlap > kAreaTolerance_m2) {
+        rooms_node[i].at("polygon").fail("room '" + plan.rooms[i].id + "' overlaps room '" +
+                                         plan.rooms[j].id + "' (rooms[" + std::to_string(j) +
+                                         "]) by " + num(overlap) + " m²");
+      }
+    }
+  }
+}
+
+void check_opening_overlaps(const Node& node, const FloorPlan& plan) {
+  for (std::size_t i = 0; i < plan.openings.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      const Segment& a = plan.openings[i].segment;
+      const Segment& b = plan.openings[j].segment;
+      // Collinear and sharing more than a point.
+      const Vec2 d = b.b - b.a;
+      const double len = norm(d);
+      const Vec2 u = (1.0 / len) * d;
+      auto off = [&](Vec2 p) { return std::abs(cross(u, p - b.a)); };
+      if (off(a.a) > 1e-6 || off(a.b) > 1e-6) continue;
+      const double t0 = dot(a.a - b.a, u), t1 = dot(a.b - b.a, u);
+      const double lo = std::max(std::min(t0, t1), 0.0), hi = std::min(std::max(t0, t1), len);
+      if (hi - lo > 1e-6) {
+        node[i].at("segment").fail("overlaps opening '" + plan.openings[j].id + "'");
+      }
+    }
+  }
+}
+
+}  // namespace
+
+FloorPlan detail::read_floorplan(const Node& root) {
+  // The format first: a file of another kind gets that one message, not its keys' warnings.
+  check_format(root, "sappo-floorplan");
+  root.expect_object({"format", "version", "name", "rooms", "openings", "outlets", "system"});
+  FloorPlan plan;
+  plan.name = root.find("name") ? root.at("name").string() : std::string("Floor plan");
+  if (auto system = root.find("system")) plan.system = read_system(*system);
+  const Node rooms = root.at("rooms");
+  if (rooms.size() == 0) rooms.fail("a floor plan needs at least one room");
+  for (std::size_t i = 0; i < rooms.size(); ++i) plan.rooms.push_back(read_room(rooms[i]));
+  check_unique_ids(rooms, plan.rooms, [](const Room& r) { return r.id; }, "room");
+  check_overlaps(rooms, plan);
+  if (auto openings = root.find("openings")) {
+    for (std::size_t i = 0; i < openings->size(); ++i) {
+      plan.openings.push_back(read_opening((*openings)[i], plan));
+    }
+    check_unique_ids(*openings, plan.openings, [](const Opening& o) { return o.id; }, "opening");
+    check_opening_overlaps(*openings, plan);
+  }
+  if (auto outlets = root.find("outlets")) {
+    for (std::size_t i = 0; i < outlets->size(); ++i) {
+      const Vec2 p = (*outlets)[i].point();
+      bool in_house = false;
+      for (const auto& r : plan.rooms) {
+        in_house = in_house || point_in_ring(r.polygon, p) ||
+                   distance_to_ring_boundary(r.polygon, p) <= kOnWall_m;
+      }
+      if (!in_house) (*outlets)[i].fail("outlet " + point_text(p) + " is not in any room");
+      plan.outlets.push_back(p);
+    }
+  }
+  return plan;
+}
+
+Result<FloorPlan> parse_floorplan(std::string_view text, const std::string& source) {
+  auto out = run_loader<FloorPlan>(text, source, [](const Node& root) { return read_floorplan(root); });
+  if (out.value) out.value->source = source;
+  return out;
+}
+
+Result<FloorPlan> load_floorplan(const std::string& path) {
+  return detail::load_file<FloorPlan>(path, parse_floorplan);
+}
+
+}  // namespace sappo::geometry
