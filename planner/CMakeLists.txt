@@ -1,5 +1,6 @@
 # The planner library: candidate spaces, the room objective, the NLopt search.
 sappo_add_library(planner
-  SOURCES src/candidates.cpp src/evaluator.cpp src/planner.cpp src/report.cpp
+  SOURCES src/beacon_ids.cpp src/candidates.cpp src/doorways.cpp src/evaluator.cpp
+          src/planner.cpp src/report.cpp src/room_plan.cpp src/room_search.cpp
   PUBLIC_DEPS sappo::coverage
   PRIVATE_DEPS ${SAPPO_NLOPT} nlohmann_json::nlohmann_json)

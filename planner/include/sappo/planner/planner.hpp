@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "sappo/coverage/coverage.hpp"
+#include "sappo/planner/doorways.hpp"
 #include "sappo/planner/evaluator.hpp"
 
 namespace sappo::planner {
@@ -57,18 +58,6 @@ struct RoomPlan {
   std::size_t evaluations = 0;      // objective evaluations on the search grid
   double seconds = 0.0;             // wall time (reported on stderr, never in files)
   std::string note;                 // why a room has no plan, if it has none
-};
-
-// What the robot meets crossing an open doorway: samples along the line through the middle
-// of the passage, from 0.6 m inside one room to 0.6 m inside the other.
-struct DoorwayCrossing {
-  std::string id;
-  std::array<std::string, 2> rooms;
-  std::size_t samples = 0;       // navigable samples on the crossing
-  double localizable_share = 0.0;
-  int min_heard = 0;
-  int max_heard = 0;
-  double worst_hdop = 0.0;       // over localizable samples
 };
 
 struct PlanResult {
