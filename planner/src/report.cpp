@@ -1,31 +1,20 @@
 #include "sappo/planner/report.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <limits>
 #include <sstream>
 
+#include "bill_of_materials.hpp"
+#include "report_text.hpp"
 #include "sappo/planner/candidates.hpp"
 
 namespace sappo::planner {
 namespace {
 
-using ordered_json = nlohmann::ordered_json;
-
-std::string fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
-std::string pct(double f) { return fmt("%.1f", f * 100.0) + " %"; }
-std::string metres(double v) { return fmt("%.2f", v) + " m"; }
-
-double rounded(double v, double unit) {
-  const double scale = std::round(1.0 / unit);
-  return std::round(v * scale) / scale;
-}
+using detail::fmt;
+using detail::metres;
+using detail::pct;
 
 std::string room_name(const FloorPlan& plan, const std::string& id) {
   const int i = plan.room_index(id);
@@ -38,150 +27,7 @@ double nearest_outlet(const FloorPlan& plan, Vec2 p) {
   return best;
 }
 
-// Unit costs. The seed prices the receivers and the radio (§9.1-9.2); the rest are our
-// assumptions for common modules in 2025, marked as such in the report.
-struct Part {
-  const char* name;
-  double unit_eur;
-  bool from_seed;
-};
-constexpr Part kReceiver{"HC-SR04 module, emitter removed (receiver)", 1.00, true};
-constexpr Part kEmitter{"HC-SR04 module (robot ring emitter)", 1.00, true};
-constexpr Part kLongRange{"SRF02 transducer", 30.00, true};
-constexpr Part kRadio{"nRF24L01 radio", 0.60, true};
-constexpr Part kSync{"433 MHz receiver (sync)", 0.50, false};
-constexpr Part kSyncTx{"433 MHz transmitter (sync)", 0.50, false};
-constexpr Part kMcu{"ATmega328P with 16 MHz crystal", 2.50, false};
-constexpr Part kMains{"230 V to 5 V module and 3.3 V regulator", 2.50, false};
-constexpr Part kBattery{"two battery packs (5 V and 3.3 V) with holders", 4.00, false};
-constexpr Part kBoard{"PCB and enclosure", 2.00, false};
-
 }  // namespace
-
-double PowerModel::standby_mA() const {
-  return power_down_mA + (mcu_awake_mA + radio_rx_mA) * listen_s / wake_period_s;
-}
-
-double PowerModel::active_mA(int transducers) const {
-  return mcu_awake_mA + radio_rx_mA + receiver_mA * transducers;
-}
-
-double PowerModel::life_days(int transducers, double minutes_per_day) const {
-  const double active_h = minutes_per_day / 60.0;
-  const double per_day = standby_mA() * (24.0 - active_h) + active_mA(transducers) * active_h;
-  return battery_mAh / per_day;
-}
-
-bool PowerModel::IsValid(geometry::FieldError* error) const {
-  if (!(battery_mAh > 0 && battery_mAh < 1e6)) {
-    if (error) *error = geometry::FieldError{"battery_mAh", "must be positive"};
-    return false;
-  }
-  if (!(active_minutes_per_day >= 0 && active_minutes_per_day <= 1440)) {
-    if (error) *error = geometry::FieldError{"active_minutes_per_day", "must be in [0, 1440]"};
-    return false;
-  }
-  return true;
-}
-
-std::vector<UpdateRate> update_rates(const PlanResult& plan) {
-  const auto& g = plan.grid;
-  const auto& sys = plan.floorplan.system;
-  const double c = coverage::speed_of_sound(sys.temperature_c);
-  std::vector<coverage::CellMask> masks;
-  for (const auto& r : plan.exact.beacon_regions) masks.push_back(coverage::rasterize(r, g.grid));
-  std::vector<std::vector<double>> cycles(plan.floorplan.rooms.size());
-  for (int j = 0; j < g.grid.ny; ++j) {
-    for (int i = 0; i < g.grid.nx; ++i) {
-      const std::size_t cell = g.grid.index(i, j);
-      if (g.room[cell] < 0 || !g.navigable[cell] || !g.localizable[cell]) continue;
-      const Vec2 p = g.grid.centre(i, j);
-      double farthest = 0.0;
-      int heard = 0;
-      for (std::size_t b = 0; b < masks.size(); ++b) {
-        if (!masks[b].test(cell)) continue;
-        const auto& bc = plan.beacons[b];
-        const double dz = bc.z - sys.emitter_height_m;
-        farthest = std::max(farthest, std::hypot(geometry::distance(p, bc.position()), dz));
-        ++heard;
-      }
-      cycles[static_cast<std::size_t>(g.room[cell])].push_back(farthest / c + heard * kReplySlot_ms * 1e-3);
-    }
-  }
-  std::vector<UpdateRate> out(cycles.size());
-  for (std::size_t r = 0; r < cycles.size(); ++r) {
-    out[r].echo_wait_hz = 1000.0 / sys.min_cycle_ms;
-    if (cycles[r].empty()) continue;
-    out[r].confirm_worst_hz = 1.0 / *std::max_element(cycles[r].begin(), cycles[r].end());
-    out[r].confirm_typical_hz = 1.0 / coverage::percentile(cycles[r], 50.0);
-  }
-  return out;
-}
-
-geometry::PlanFile plan_file(const PlanResult& plan, const std::string& floorplan_file,
-                             const std::string& tool_version) {
-  geometry::PlanFile file;
-  file.floorplan = plan.floorplan;
-  file.beacons = plan.beacons;
-  file.floorplan_file = floorplan_file;
-  file.tool_version = tool_version;
-  const auto& o = plan.options;
-  ordered_json settings;
-  settings["target"] = o.target;
-  settings["max_per_room"] = o.max_per_room;
-  settings["seed"] = o.seed;
-  settings["arcs_deg"] = o.arcs;
-  settings["simplified"] = o.simplified;
-  settings["criterion"] = o.simplified ? "covered-2" : "localizable";
-  settings["search_cell_m"] = o.search_cell_m;
-  settings["final_cell_m"] = o.final_cell_m;
-  settings["global_evals_per_dim"] = o.global_evals_per_dim;
-  settings["local_evals_per_dim"] = o.local_evals_per_dim;
-  settings["seed_combinations"] = o.seed_combinations;
-  file.settings_json = settings.dump();
-  file.coverage_json = coverage::to_json(plan.house);
-  ordered_json rooms = ordered_json::array();
-  for (std::size_t r = 0; r < plan.rooms.size(); ++r) {
-    const RoomPlan& rp = plan.rooms[r];
-    ordered_json j;
-    j["id"] = rp.id;
-    j["beacons"] = rp.beacons.size();
-    ordered_json ids = ordered_json::array();
-    int mains = 0;
-    for (const auto& b : rp.beacons) {
-      ids.push_back(b.id);
-      mains += b.power == geometry::Power::mains;
-    }
-    j["beacon_ids"] = ids;
-    j["mains"] = mains;
-    j["battery"] = static_cast<int>(rp.beacons.size()) - mains;
-    j["target_met"] = rp.target_met;
-    j["localizable_fraction"] = rounded(rp.fraction, 1e-6);
-    j["localizable_fraction_house"] = rounded(plan.house.rooms[r].localizable_fraction, 1e-6);
-    j["best_with_one_fewer"] = rounded(rp.best_with_one_fewer, 1e-6);
-    ordered_json by_count = ordered_json::array();
-    for (double f : rp.best_by_count) by_count.push_back(rounded(f, 1e-6));
-    j["best_by_count"] = by_count;
-    j["p95_hdop"] = rounded(rp.p95_hdop, 1e-4);
-    j["evaluations"] = rp.evaluations;
-    if (!rp.note.empty()) j["note"] = rp.note;
-    rooms.push_back(std::move(j));
-  }
-  file.rooms_json = rooms.dump();
-  ordered_json doors = ordered_json::array();
-  for (const auto& d : plan.doorways) {
-    ordered_json j;
-    j["id"] = d.id;
-    j["rooms"] = {d.rooms[0], d.rooms[1]};
-    j["samples"] = d.samples;
-    j["localizable_share"] = rounded(d.localizable_share, 1e-6);
-    j["beacons_heard"] = {d.min_heard, d.max_heard};
-    j["worst_hdop"] = rounded(d.worst_hdop, 1e-4);
-    doors.push_back(std::move(j));
-  }
-  file.doorways_json = doors.dump();
-  return file;
-}
 
 PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_file,
                          const std::string& tool_version, const PowerModel& power) {
@@ -349,35 +195,7 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
        << (rates[r].confirm_worst_hz > 0 ? fmt("%.0f", rates[r].confirm_worst_hz) + " Hz" : "-") << " |\n";
   }
 
-  md << "\n## Bill of materials\n\n";
-  int transducers = 0, long_range = 0;
-  for (const auto& b : plan.beacons) {
-    (b.transducer == "hc-sr04" ? transducers : long_range) += b.transducer_count();
-  }
-  const int n = static_cast<int>(plan.beacons.size());
-  const int battery = n - mains_total;
-  struct Line {
-    Part part;
-    int count;
-  };
-  std::vector<Line> lines = {{kReceiver, transducers}, {kLongRange, long_range}, {kRadio, n},
-                             {kSync, n},               {kMcu, n},               {kMains, mains_total},
-                             {kBattery, battery},      {kBoard, n}};
-  const int ring = std::max(sys.ring_sides, 1);
-  std::vector<Line> robot = {{kEmitter, ring}, {kRadio, 1}, {kSyncTx, 1}};
-  md << "| item | count | unit | total | price from |\n|---|---|---|---|---|\n";
-  double total = 0.0;
-  auto line = [&](const Line& l, const char* prefix) {
-    if (l.count == 0) return;
-    const double t = l.part.unit_eur * l.count;
-    total += t;
-    md << "| " << prefix << l.part.name << " | " << l.count << " | " << fmt("%.2f", l.part.unit_eur)
-       << " € | " << fmt("%.2f", t) << " € | " << (l.part.from_seed ? "seed §9" : "our estimate") << " |\n";
-  };
-  for (const auto& l : lines) line(l, "beacons: ");
-  for (const auto& l : robot) line(l, "robot: ");
-  md << "| **total** | | | **" << fmt("%.2f", total) << " €** | |\n";
-  md << "\nThe robot's own microcontroller is not counted.\n";
+  detail::write_bill_of_materials(md, plan, mains_total);
   out.report_md = md.str();
   return out;
 }

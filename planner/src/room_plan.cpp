@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "room_search.hpp"
+#include "rounding.hpp"
 #include "sappo/geometry/io.hpp"
 #include "sappo/planner/candidates.hpp"
 
@@ -15,15 +16,10 @@ namespace sappo::planner {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using detail::round_to;
 using detail::RoomSearch;
 using detail::TopPoints;
 using geometry::Region;
-
-// Dividing by a power of ten gives the double nearest the decimal (clean JSON numbers).
-double round_to(double v, double step) {
-  const double scale = std::round(1.0 / step);
-  return std::round(v * scale) / scale;
-}
 
 // What the installer is given: millimetres and tenths of a degree. The rounded beacon is
 // kept only if it still passes every placement rule.
