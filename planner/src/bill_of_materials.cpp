@@ -52,12 +52,12 @@ void write_bill_of_materials(std::ostream& md, const PlanResult& plan, int mains
     if (l.count == 0) return;
     const double t = l.part.unit_eur * l.count;
     total += t;
-    md << "| " << prefix << l.part.name << " | " << l.count << " | " << fmt("%.2f", l.part.unit_eur)
-       << " € | " << fmt("%.2f", t) << " € | " << (l.part.from_seed ? "seed §9" : "our estimate") << " |\n";
+    md << "| " << prefix << l.part.name << " | " << l.count << " | " << fixed(l.part.unit_eur, 2)
+       << " € | " << fixed(t, 2) << " € | " << (l.part.from_seed ? "seed §9" : "our estimate") << " |\n";
   };
   for (const auto& l : lines) line(l, "beacons: ");
   for (const auto& l : robot) line(l, "robot: ");
-  md << "| **total** | | | **" << fmt("%.2f", total) << " €** | |\n";
+  md << "| **total** | | | **" << fixed(total, 2) << " €** | |\n";
   md << "\nThe robot's own microcontroller is not counted.\n";
 }
 

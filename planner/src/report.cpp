@@ -12,7 +12,7 @@
 namespace sappo::planner {
 namespace {
 
-using detail::fmt;
+using detail::fixed;
 using detail::metres;
 using detail::pct;
 
@@ -46,14 +46,14 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
      << "). Target: " << pct(o.target) << " of each room's navigable area "
      << (o.simplified ? "heard by two or more beacons" : "localizable") << ", at most "
      << o.max_per_room << " beacons per room, arcs";
-  for (double a : o.arcs) md << " " << fmt("%.0f", a) << "°";
+  for (double a : o.arcs) md << " " << fixed(a, 0) << "°";
   md << ".\n\n";
   md << "Model: beacons at " << metres(sys.beacon_height_m) << ", robot emitters at "
      << metres(sys.emitter_height_m) << ", " << metres(sys.range_m) << " range ("
      << sys.transducer << "), robot radius " << metres(sys.robot_radius_m) << ". Localizable: "
-     << "two or more beacons hear the robot, no mirror ambiguity, HDOP ≤ " << fmt("%.1f", sys.hdop_max)
-     << " (expected error ≤ " << fmt("%.1f", sys.hdop_max * sigma_mm) << " mm with "
-     << fmt("%.0f", sys.sigma_tof_us) << " µs of timing jitter).\n";
+     << "two or more beacons hear the robot, no mirror ambiguity, HDOP ≤ " << fixed(sys.hdop_max, 1)
+     << " (expected error ≤ " << fixed(sys.hdop_max * sigma_mm, 1) << " mm with "
+     << fixed(sys.sigma_tof_us, 0) << " µs of timing jitter).\n";
   if (o.simplified) {
     md << "\n**The seed's simplified mode**: beacon and emitter at the same height (no blind "
           "zone), a robot of no size, and two-beacon coverage as the criterion, as in the "
@@ -65,7 +65,7 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
   md << plan.beacons.size() << " beacons (" << mains_total << " mains, "
      << plan.beacons.size() - static_cast<std::size_t>(mains_total) << " battery). With every beacon "
      << "working together, " << pct(plan.house.house.localizable_fraction) << " of the house's "
-     << fmt("%.1f", plan.house.house.navigable_m2) << " m² of navigable floor is localizable.\n\n";
+     << fixed(plan.house.house.navigable_m2, 1) << " m² of navigable floor is localizable.\n\n";
   std::vector<std::string> missed;
   for (const auto& rp : plan.rooms) {
     if (!rp.target_met) missed.push_back(rp.id);
@@ -87,7 +87,7 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
   for (std::size_t r = 0; r < plan.rooms.size(); ++r) {
     const RoomPlan& rp = plan.rooms[r];
     const auto& hr = plan.house.rooms[r];
-    const std::string err = hr.expected_error_m.valid ? fmt("%.1f", hr.expected_error_m.p95 * 1000.0) + " mm" : "-";
+    const std::string err = hr.expected_error_m.valid ? fixed(hr.expected_error_m.p95 * 1000.0, 1) + " mm" : "-";
     md << "| " << fp.rooms[r].name << " (" << rp.id << ") | " << rp.beacons.size()
        << (rp.target_met ? "" : " (target missed)") << " | " << pct(rp.fraction) << " | "
        << pct(hr.localizable_fraction) << " | " << err << " | ";
@@ -117,7 +117,7 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
   if (o.simplified) {
     md << " in that same simplified model.\n\n";
   } else {
-    md << ": the " << fmt("%.2f", blind) << " m blind zone under each beacon, the robot's size, "
+    md << ": the " << fixed(blind, 2) << " m blind zone under each beacon, the robot's size, "
        << "mirror ambiguity and HDOP all take their share.\n\n";
   }
   md << "| room | best share with 2 beacons | beacons planned |\n|---|---|---|\n";
@@ -138,9 +138,9 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
     const auto room = static_cast<std::size_t>(fp.room_index(b.room));
     md << "- **" << b.id << "**, " << fp.rooms[room].name << ", "
        << describe_wall_position(fp, room, b.position()) << ", " << metres(b.z) << " high, facing "
-       << fmt("%.1f", b.yaw_deg) << "° (" << compass_point(b.yaw_deg) << "), "
-       << fmt("%.0f", b.arc_deg) << "° arc, " << (b.power == geometry::Power::mains ? "mains" : "battery")
-       << ". At (" << fmt("%.3f", b.x) << ", " << fmt("%.3f", b.y) << ").\n";
+       << fixed(b.yaw_deg, 1) << "° (" << compass_point(b.yaw_deg) << "), "
+       << fixed(b.arc_deg, 0) << "° arc, " << (b.power == geometry::Power::mains ? "mains" : "battery")
+       << ". At (" << fixed(b.x, 3) << ", " << fixed(b.y, 3) << ").\n";
   }
 
   if (!plan.doorways.empty()) {
@@ -151,7 +151,7 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
     for (const auto& d : plan.doorways) {
       md << "| " << d.id << " | " << room_name(fp, d.rooms[0]) << " – " << room_name(fp, d.rooms[1])
          << " | " << pct(d.localizable_share) << " | " << d.min_heard << "–" << d.max_heard << " | "
-         << (d.localizable_share > 0 ? fmt("%.2f", d.worst_hdop) : std::string("-")) << " |\n";
+         << (d.localizable_share > 0 ? fixed(d.worst_hdop, 2) : std::string("-")) << " |\n";
     }
   }
 
@@ -160,23 +160,23 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
         "others run on batteries (seed §10.4-10.5).\n\n";
   const bool any_battery = mains_total < static_cast<int>(plan.beacons.size());
   if (any_battery) {
-    md << "| beacon | nearest outlet | life on standby | life with " << fmt("%.0f", power.active_minutes_per_day)
+    md << "| beacon | nearest outlet | life on standby | life with " << fixed(power.active_minutes_per_day, 0)
        << " min of use a day |\n|---|---|---|---|\n";
     for (const auto& b : plan.beacons) {
       if (b.power == geometry::Power::mains) continue;
       const double d = nearest_outlet(fp, b.position());
       md << "| " << b.id << " | " << (std::isfinite(d) ? metres(d) : std::string("none")) << " | "
-         << fmt("%.0f", power.life_days(b.transducer_count(), 0.0)) << " days | "
-         << fmt("%.0f", power.life_days(b.transducer_count(), power.active_minutes_per_day)) << " days |\n";
+         << fixed(power.life_days(b.transducer_count(), 0.0), 0) << " days | "
+         << fixed(power.life_days(b.transducer_count(), power.active_minutes_per_day), 0) << " days |\n";
     }
-    md << "\nAssumptions: a " << fmt("%.0f", power.battery_mAh) << " mAh pack; the ATmega328 "
-       << "sleeps in power-down at " << fmt("%.2f", power.power_down_mA) << " mA and wakes every "
-       << fmt("%.0f", power.wake_period_s) << " s to listen " << fmt("%.0f", power.listen_s * 1000)
-       << " ms (seed §10.4.1, §10.5) at " << fmt("%.1f", power.mcu_awake_mA) << " mA (seed Table 1, "
-       << "idle at 16 MHz) plus " << fmt("%.1f", power.radio_rx_mA) << " mA for the nRF24L01 "
-       << "receiving (datasheet): " << fmt("%.2f", power.standby_mA()) << " mA on average. While "
+    md << "\nAssumptions: a " << fixed(power.battery_mAh, 0) << " mAh pack; the ATmega328 "
+       << "sleeps in power-down at " << fixed(power.power_down_mA, 2) << " mA and wakes every "
+       << fixed(power.wake_period_s, 0) << " s to listen " << fixed(power.listen_s * 1000, 0)
+       << " ms (seed §10.4.1, §10.5) at " << fixed(power.mcu_awake_mA, 1) << " mA (seed Table 1, "
+       << "idle at 16 MHz) plus " << fixed(power.radio_rx_mA, 1) << " mA for the nRF24L01 "
+       << "receiving (datasheet): " << fixed(power.standby_mA(), 2) << " mA on average. While "
        << "a robot is in reach the beacon stays awake with its receivers powered ("
-       << fmt("%.1f", power.receiver_mA) << " mA each, datasheet). The seed reports more than "
+       << fixed(power.receiver_mA, 1) << " mA each, datasheet). The seed reports more than "
        << "four months on five AA cells in standby.\n";
   } else {
     md << "Every beacon is mains-powered.\n";
@@ -184,15 +184,15 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
 
   md << "\n## Update rate\n\n";
   md << "The seed's two cycle algorithms (§11.1): waiting for the echo to die out ("
-     << fmt("%.0f", sys.min_cycle_ms) << " ms a cycle), or ending the cycle when the last "
+     << fixed(sys.min_cycle_ms, 0) << " ms a cycle), or ending the cycle when the last "
         "hearing beacon has confirmed (the longest flight plus one "
-     << fmt("%.1f", kReplySlot_ms) << " ms radio reply per beacon, our assumption).\n\n";
+     << fixed(kReplySlot_ms, 1) << " ms radio reply per beacon, our assumption).\n\n";
   md << "| room | echo wait | confirmation, typical | confirmation, slowest spot |\n|---|---|---|---|\n";
   const auto rates = update_rates(plan);
   for (std::size_t r = 0; r < rates.size(); ++r) {
-    md << "| " << fp.rooms[r].name << " | " << fmt("%.0f", rates[r].echo_wait_hz) << " Hz | "
-       << (rates[r].confirm_typical_hz > 0 ? fmt("%.0f", rates[r].confirm_typical_hz) + " Hz" : "-") << " | "
-       << (rates[r].confirm_worst_hz > 0 ? fmt("%.0f", rates[r].confirm_worst_hz) + " Hz" : "-") << " |\n";
+    md << "| " << fp.rooms[r].name << " | " << fixed(rates[r].echo_wait_hz, 0) << " Hz | "
+       << (rates[r].confirm_typical_hz > 0 ? fixed(rates[r].confirm_typical_hz, 0) + " Hz" : "-") << " | "
+       << (rates[r].confirm_worst_hz > 0 ? fixed(rates[r].confirm_worst_hz, 0) + " Hz" : "-") << " |\n";
   }
 
   detail::write_bill_of_materials(md, plan, mains_total);

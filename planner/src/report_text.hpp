@@ -1,17 +1,14 @@
-// Number formatting shared by report.md's sections (internal header).
+// Number formatting shared by report.md's sections (internal header): geometry/text.hpp's.
 #pragma once
 
-#include <cstdio>
 #include <string>
+
+#include "sappo/geometry/text.hpp"
 
 namespace sappo::planner::detail {
 
-inline std::string fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
-inline std::string pct(double f) { return fmt("%.1f", f * 100.0) + " %"; }
-inline std::string metres(double v) { return fmt("%.2f", v) + " m"; }
+using geometry::fixed;
+inline std::string pct(double f) { return geometry::percent(f, 1); }
+inline std::string metres(double v) { return fixed(v, 2) + " m"; }
 
 }  // namespace sappo::planner::detail

@@ -14,7 +14,7 @@ struct UpdateRate {
   double confirm_typical_hz = 0.0;  // median over the room's localizable cells
   double confirm_worst_hz = 0.0;    // the slowest localizable cell
 };
-inline constexpr double kReplySlot_ms = 0.5;  // assumption: one nRF24L01 reply with its ACK
+using geometry::kReplySlot_ms;  // one nRF24L01 reply with its ACK, as the simulator has it
 // One entry per room, from the whole house's beacons.
 std::vector<UpdateRate> update_rates(const PlanResult& plan);
 
