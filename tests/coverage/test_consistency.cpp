@@ -1,9 +1,8 @@
 // The exact covered regions against the definition evaluated point by point (SPEC §3).
 #include <gtest/gtest.h>
 
-#include <random>
-
 #include "sappo/coverage/coverage.hpp"
+#include "random.hpp"
 #include "support.hpp"
 
 namespace sappo::test {
@@ -30,13 +29,12 @@ double distance_to_boundary(const geometry::Region& region, Vec2 p) {
 void check_plan(const FloorPlan& plan, const std::vector<Beacon>& beacons, int samples) {
   const Scene scene(plan);
   const geometry::Box box = scene.bounds();
-  std::mt19937_64 rng(12345);
-  std::uniform_real_distribution<double> ux(box.min.x, box.max.x), uy(box.min.y, box.max.y);
+  PortableRandom rng(12345);  // the same sample points with every standard library
   for (const auto& beacon : beacons) {
     const geometry::Region region = scene.covered_region(beacon);
     int heard = 0, mismatches = 0;
     for (int k = 0; k < samples; ++k) {
-      const Vec2 p{ux(rng), uy(rng)};
+      const Vec2 p{rng.uniform(box.min.x, box.max.x), rng.uniform(box.min.y, box.max.y)};
       const bool exact = region.contains(p);
       const bool direct = scene.hears(beacon, p);
       heard += direct;

@@ -17,7 +17,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -27,6 +26,7 @@
 #include "sappo/verification/logs.hpp"
 #include "sappo/verification/verify.hpp"
 #include "sappo/geometry/plan_file.hpp"
+#include "random.hpp"
 #include "support.hpp"
 
 namespace sappo::test {
@@ -107,13 +107,13 @@ std::vector<Pose> lawn_mower(bool along_x) {
   return out;
 }
 
-// A smooth random drive at constant speed: the turn rate wanders (uniform steps, so that the
-// path is the same with every standard library; std::normal_distribution is not), up to
+// A smooth random drive at constant speed: the turn rate wanders (uniform steps from
+// PortableRandom, so that the path is the same with every standard library), up to
 // 0.8 rad/s, and turns hard (1.5 rad/s) towards the middle when 0.8 m ahead leaves the room
 // less 0.25 m. Always turning: a constant-velocity filter lags it (the motion filter's test).
 std::vector<Pose> smooth_walk(std::uint64_t seed, double seconds) {
-  std::mt19937_64 rng(seed);
-  auto uniform = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  PortableRandom rng(seed);
+  auto uniform = [&rng] { return rng.uniform(); };
   double x = 3.0 + 4.0 * uniform(), y = 1.5 + 1.5 * uniform(), heading = 2.0 * kPi * uniform(), turn = 0.0;
   std::vector<Pose> out;
   for (long k = 0; kBurst_s * static_cast<double>(k) <= seconds; ++k) {

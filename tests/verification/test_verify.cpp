@@ -9,10 +9,10 @@
 
 #include <cmath>
 #include <filesystem>
-#include <random>
 #include <sstream>
 
 #include "plans.hpp"
+#include "random.hpp"
 #include "support.hpp"
 #include "sappo/coverage/scene.hpp"
 #include "sappo/verification/simulate.hpp"
@@ -420,8 +420,7 @@ TEST_F(Verify, ALogWrittenByAnotherProgramGivesTheExpectedAccuracy) {
   const coverage::Scene scene(p.floorplan);
   const double c = 331.3 * std::sqrt(1.0 + 20.0 / 273.15);  // dry air at 20 °C (SPEC §2)
   const double sigma_us = 25.0;
-  std::mt19937_64 rng(42);
-  std::normal_distribution<double> noise(0.0, sigma_us);
+  PortableRandom rng(42);  // the same noise with every standard library
   std::ostringstream log, truth;
   log << "cycle,t_s,robot,beacon,tof_us,temperature_c\n";
   truth << "t_s,x,y,heading_deg\n";
@@ -436,7 +435,7 @@ TEST_F(Verify, ALogWrittenByAnotherProgramGivesTheExpectedAccuracy) {
         const double slant = std::sqrt((x - b.x) * (x - b.x) + (y - b.y) * (y - b.y) + dz * dz);
         char row[160];
         std::snprintf(row, sizeof row, "%d,%.3f,robot,%s,%.3f,20\n", cycle, 2.0 * cycle, b.id.c_str(),
-                      slant / c * 1e6 + noise(rng));
+                      slant / c * 1e6 + rng.normal(0.0, sigma_us));
         rows << row;
         ++heard;
       }
@@ -456,6 +455,8 @@ TEST_F(Verify, ALogWrittenByAnotherProgramGivesTheExpectedAccuracy) {
   const json j = json::parse(r.out);
   const json& loc = j["localizable"];
   ASSERT_GT(loc["fixes"].get<int>(), 200) << j.dump();
+  // The RMSE of about 270 fixes against the bound: its spread is about 1/√(2·270) ≈ 4 %
+  // (twelve noise seeds: 0.93-1.05, mean 0.99, sd 0.036), so the band is ±3-4 spreads.
   EXPECT_LE(ratio(loc), 1.1) << loc.dump();
   EXPECT_GE(ratio(loc), 0.85) << loc.dump();
   // σ = 8.6 mm per range and HDOP between 1 and 2.5: a median of about 1 cm.
