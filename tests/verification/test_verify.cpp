@@ -96,84 +96,143 @@ TEST_F(Verify, SeedDefaultsAtStaticPointsWithAFilterSettleIntoTheMillimetres) {
   EXPECT_LE(r["localizable"]["error_m"]["p50"].get<double>(), 0.0065);
 }
 
+// A five-minute walk no tuning has seen (seed 5101, picked before it was run; tuning used
+// seeds 1-412), for the tests that compare one log under several settings. Each figure below
+// is a statistic of its thousands of fixes; the bounds stand off what seven such walks
+// (seeds 5101-5107) give by their spread, except where a target sets them.
+const std::string kFreshShortWalkSeed = "5101";
+
 TEST_F(Verify, SeedDefaultsAlongAWalkCostLittleOverJitterAlone) {
   // The same random walk at 0.3 m/s (same seed), with every effect and with jitter only.
-  const json all = simulate_and_verify("walk", {"--path", "walk:0.3", "--duration", "300"});
-  const json jitter = simulate_and_verify("walk-jitter", {"--path", "walk:0.3", "--duration", "300", "--outliers",
-                                                          "0", "--losses", "0", "--no-reflections"});
+  const std::vector<std::string> walk = {"--path", "walk:0.3", "--duration", "300", "--seed", kFreshShortWalkSeed};
+  std::vector<std::string> jitter_only = walk;
+  jitter_only.insert(jitter_only.end(), {"--outliers", "0", "--losses", "0", "--no-reflections"});
+  const json all = simulate_and_verify("walk", walk);
+  const json jitter = simulate_and_verify("walk-jitter", jitter_only);
   const json& a = all["localizable"];
   const json& j = jitter["localizable"];
   ASSERT_GT(a["fixes"].get<int>(), 3000);
+  // 1.04-1.09 on the seven walks.
   EXPECT_LE(a["error_m"]["p50"].get<double>(), 1.3 * j["error_m"]["p50"].get<double>());
   // Late detections and echoes are caught: no gross error. (Not the issue's 5 cm for every
-  // fix: jitter alone, unfiltered, reaches 47 mm on this walk; see docs/verify.md.)
+  // fix: jitter alone, unfiltered, reaches 44-67 mm on these walks; see docs/verify.md.)
+  // p99 31-43 mm, the worst fix 56-71 mm.
   EXPECT_LE(a["error_m"]["p99"].get<double>(), 0.05) << a.dump();
   EXPECT_LE(a["error_m"]["max"].get<double>(), 0.08) << a.dump();
   // The same log through the track filter (each beacon's range from the gate's alpha-beta
-  // tracker): a third less error, and no lag to pay for it. This walk's worst fix is 53 mm.
+  // tracker): a third less error (a median 0.60-0.66 of none's), and no lag to pay for it.
+  // p99 20-30 mm, the worst fix 37-60 mm: below the bounds of the fresh ten-minute walks.
   const json tracked = verify("walk", {"--filter", "track"});
   const json& t = tracked["localizable"];
   EXPECT_LE(t["error_m"]["p50"].get<double>(), 0.8 * a["error_m"]["p50"].get<double>()) << t.dump();
-  EXPECT_LE(t["error_m"]["p99"].get<double>(), 0.03) << t.dump();
-  EXPECT_LE(t["error_m"]["max"].get<double>(), 0.06) << t.dump();
+  EXPECT_LE(t["error_m"]["p99"].get<double>(), 0.035) << t.dump();
+  EXPECT_LE(t["error_m"]["max"].get<double>(), 0.075) << t.dump();
   // And through the motion filter (one constant-velocity Kalman filter of the position fed
-  // every range): less error again, most where two beacons alone fix the robot, and the 5 cm
-  // of the issue on this walk with room to spare (29 mm; 44 mm before the two filters were
-  // mixed, early readings rescued and uncertain fixes withheld).
+  // every range): less error again (p99 0.68-0.85 of the track filter's), most where two
+  // beacons alone fix the robot, and the issue's 5 cm (the worst fix 25-32 mm).
   const json moved = verify("walk", {"--filter", "motion"});
   const json& m = moved["localizable"];
   // The tentative first fixes, and the few the filter itself calls uncertain (1σ > 1.15 cm,
-  // most of them while a beacon's new track counts for less): 97.4 % of the track filter's.
-  EXPECT_GE(m["fixes"].get<int>(), 0.965 * t["fixes"].get<int>());
+  // most of them while a beacon's new track counts for less): 82-99 % of the track filter's,
+  // fewest on walks that spend long where two beacons alone fix the robot.
+  EXPECT_GE(m["fixes"].get<int>(), 0.8 * t["fixes"].get<int>());
   EXPECT_LE(m["error_m"]["p50"].get<double>(), t["error_m"]["p50"].get<double>()) << m.dump();
   EXPECT_LE(m["error_m"]["p99"].get<double>(), 0.9 * t["error_m"]["p99"].get<double>()) << m.dump();
-  EXPECT_LE(m["error_m"]["max"].get<double>(), 0.04) << m.dump();
+  EXPECT_LE(m["error_m"]["max"].get<double>(), 0.05) << m.dump();
   // --motion-max-sigma 0 withholds nothing, neither for the fix's own 1σ nor its prediction's.
   const json all_fixes = verify("walk", {"--filter", "motion", "--motion-max-sigma", "0"});
   EXPECT_GT(all_fixes["localizable"]["fixes"].get<int>(), m["fixes"].get<int>());
 }
 
-TEST_F(Verify, ALongWalkNeverLocksOntoAnEchosSolution) {
-  // Ten minutes through the house, where two beacons per room and echoes through the doors
-  // make two-beacon solutions that fit the readings metres from the robot: the core must not
-  // follow one (before it checked that a lone root is heard and that no reading left out is
-  // shorter than the fix allows, walks like this one had fixes metres off for seconds).
-  const json r = simulate_and_verify("long-walk", {"--path", "walk:0.3", "--duration", "600", "--seed", "2"},
-                                     {"--filter", "track"});
-  const json& l = r["localizable"];
-  ASSERT_GT(l["fixes"].get<int>(), 8000);
-  EXPECT_LE(l["error_m"]["p99"].get<double>(), 0.03) << l.dump();
-  EXPECT_LE(l["error_m"]["max"].get<double>(), 0.075) << l.dump();
-  // The motion filter on the same log: 38 mm at most (48 mm before the mixture).
-  const json m = verify("long-walk", {"--filter", "motion"});
-  EXPECT_LE(m["localizable"]["error_m"]["p99"].get<double>(), 0.025) << m.dump();
-  EXPECT_LE(m["localizable"]["error_m"]["max"].get<double>(), 0.045) << m.dump();
+// Ten-minute walks no tuning has seen: the motion filter's settings were chosen on example
+// house seeds 1-412 and planned layout seeds 1-138 (docs/verify.md), and these twelve were
+// picked once, before any of them was run. A walk that never goes where the plan localizes
+// (a few in a hundred: a robot that stays in the bath) has nothing to count.
+const std::vector<std::string> kFreshWalkSeeds = {"5001", "5002", "5003", "5004", "5005", "5006",
+                                                  "5007", "5008", "5009", "5010", "5011", "5012"};
+
+// From a verify run's positions.csv: the cycles whose true position the plan localizes, the
+// usable fixes among them, and the worst of those (for the failure message).
+struct WhereTheFixesAre {
+  int localizable_cycles = 0;
+  int usable = 0;
+  double worst_m = -1.0;
+  std::string worst;
+};
+
+WhereTheFixesAre where_the_fixes_are(const std::string& positions_csv) {
+  WhereTheFixesAre w;
+  std::istringstream lines(read_file(positions_csv));
+  std::string line;
+  std::getline(lines, line);  // robot,cycle,t_s,status,x,y,hdop,used,room,truth_x,truth_y,error_m,plan_localizable,settled
+  while (std::getline(lines, line)) {
+    std::vector<std::string> f;
+    std::istringstream fields(line);
+    for (std::string field; std::getline(fields, field, ',');) f.push_back(field);
+    if (f.size() < 13 || f[12] != "1") continue;
+    ++w.localizable_cycles;
+    if (f[3] != "ok" && f[3] != "not_converged") continue;
+    ++w.usable;
+    const double e = std::stod(f[11]);
+    if (e > w.worst_m) {
+      w.worst_m = e;
+      w.worst = "t " + f[2] + " s, fix (" + f[4] + ", " + f[5] + "), truth (" + f[9] + ", " + f[10] + "), room " +
+                f[8] + ", " + f[7] + " beacons, HDOP " + f[6];
+    }
+  }
+  return w;
 }
 
-TEST_F(Verify, TheWalksThatCrossedFiveCentimetresLastStayWithinThem) {
-  // The issue's 5 cm along a walk, on the ten-minute walks that crossed it last
-  // (docs/verify.md): a turn by the kitchen's west wall at HDOP 2.1 where eight of K2's ten
-  // readings come long (seed 195: 53.3 mm), and R1 and R2 alone in a turn with two readings
-  // 3σ short at once (seed 190: 50.9 mm). Counting each range by the chance that it is not
-  // a late detection took them to 46.6 and 49.9 mm; without it (share 0) they cross again.
-  // Then H1 and H2 alone as the robot sets off from a turn on the spot, the smooth model's
-  // velocity lagging, and four late H1 readings (seed 282: 52.7 mm), and K1 and K2 alone
-  // after two bursts with one reading (seed 321: 56.6 mm): a fix's 1σ limit of 1.15 cm
-  // instead of 1.2 cm withholds them (36.9 and 37.4 mm).
-  for (const char* seed : {"195", "190", "282", "321"}) {
-    const std::string name = std::string("walk-") + seed;
+TEST_F(Verify, FreshWalksKeepEveryFixWithinFiveCentimetres) {
+  // The issue's target along a walk: no fix more than 5 cm off where the plan localizes, on
+  // every walk; and the motion filter's accuracy and availability there, as statistics over
+  // the walks. Across walks a walk's p99 spreads by about 1.2 mm and its median by 0.3 mm
+  // (docs/verify.md: over 532 walks p99 16.0-23.8 mm, mean 19.4; median 5.5-7.1 mm, mean 6.2;
+  // 83.6 % of the cycles give a usable fix), so the means' bounds stand several spreads off.
+  int walks = 0, localizable_cycles = 0, usable = 0;
+  double p99_sum = 0.0, p50_sum = 0.0;
+  for (const std::string& seed : kFreshWalkSeeds) {
+    const std::string name = "fresh-" + seed;
     const json r = simulate_and_verify(name, {"--path", "walk:0.3", "--duration", "600", "--seed", seed},
                                        {"--filter", "motion"});
     const json& l = r["localizable"];
-    ASSERT_GT(l["fixes"].get<int>(), 3000) << seed;
-    EXPECT_LE(l["error_m"]["max"].get<double>(), 0.05) << seed << " " << l.dump();
+    if (l["fixes"].get<int>() == 0) continue;
+    const WhereTheFixesAre w = where_the_fixes_are(path(name + "-out/positions.csv"));
+    EXPECT_LE(l["error_m"]["max"].get<double>(), 0.05) << "seed " << seed << ": " << w.worst << "; " << l.dump();
+    EXPECT_LE(l["error_m"]["p99"].get<double>(), 0.025) << "seed " << seed << " " << l.dump();
+    ++walks;
+    p99_sum += l["error_m"]["p99"].get<double>();
+    p50_sum += l["error_m"]["p50"].get<double>();
+    localizable_cycles += w.localizable_cycles;
+    usable += w.usable;
   }
-  // --motion-late-share 0 is the filter before it: seed 195 at 53.3 mm again.
-  const json before = verify("walk-195", {"--filter", "motion", "--motion-late-share", "0"});
-  EXPECT_GT(before["localizable"]["error_m"]["max"].get<double>(), 0.05) << before.dump();
-  // --motion-max-sigma 0.012, the limit before: seed 321 at 56.6 mm again.
-  const json wider = verify("walk-321", {"--filter", "motion", "--motion-max-sigma", "0.012"});
-  EXPECT_GT(wider["localizable"]["error_m"]["max"].get<double>(), 0.05) << wider.dump();
+  ASSERT_GE(walks, 10);
+  EXPECT_LE(p99_sum / walks, 0.021);
+  EXPECT_LE(p50_sum / walks, 0.007);
+  // The limit on a fix's 1σ buys the target with fixes withheld: not with most of them.
+  EXPECT_GE(static_cast<double>(usable) / localizable_cycles, 0.80) << usable << " of " << localizable_cycles;
+}
+
+TEST_F(Verify, FreshWalksNeverLockOntoAnEchosSolution) {
+  // The same ten-minute walks through the house, where two beacons per room and echoes
+  // through the doors make two-beacon solutions that fit the readings metres from the robot:
+  // the core must not follow one (before it checked that a lone root is heard and that no
+  // reading left out is shorter than the fix allows, walks had fixes metres off for seconds).
+  // Through the track filter, which does not smooth a gross error away: on these walks the
+  // worst fix is 40-69 mm, the p99 20-26 mm (docs/verify.md).
+  int walks = 0;
+  for (const std::string& seed : kFreshWalkSeeds) {
+    const std::string name = "echo-" + seed;
+    const json r = simulate_and_verify(name, {"--path", "walk:0.3", "--duration", "600", "--seed", seed},
+                                       {"--filter", "track"});
+    const json& l = r["localizable"];
+    if (l["fixes"].get<int>() == 0) continue;
+    ++walks;
+    const WhereTheFixesAre w = where_the_fixes_are(path(name + "-out/positions.csv"));
+    EXPECT_LE(l["error_m"]["max"].get<double>(), 0.075) << "seed " << seed << ": " << w.worst << "; " << l.dump();
+    EXPECT_LE(l["error_m"]["p99"].get<double>(), 0.03) << "seed " << seed << " " << l.dump();
+  }
+  EXPECT_GE(walks, 10);
 }
 
 TEST(RandomWalk, DrivesLikeARobotBrakingAndTurningOnTheSpotAtWalls) {
@@ -335,9 +394,14 @@ TEST_F(Verify, TheQuietCycleBurstsSoonerThanTheEchoWaitAndKeepsEveryFixWithinFiv
   // The seed's confirmation cycle with the robot's core holding each burst until no wall
   // bounce of the last ones can beat a beacon's direct path: more fixes a second than the
   // 30 ms echo wait, on the same walk, and none of them further off (docs/verify.md).
-  const json quiet = simulate_and_verify("quiet-walk", {"--path", "walk:0.3", "--duration", "300", "--cycle", "quiet"},
-                                         {"--filter", "motion"});
-  const json echo = simulate_and_verify("echo-walk", {"--path", "walk:0.3", "--duration", "300"}, {"--filter", "motion"});
+  // On the fresh five-minute walk; on seeds 5101-5107 the quiet cycle's worst fix is 24-35
+  // mm, its median 0.85-0.95 of the echo wait's, 1.3-2.6 times as many fixes, bursts 20-25 ms
+  // apart at the median.
+  const std::vector<std::string> walk = {"--path", "walk:0.3", "--duration", "300", "--seed", kFreshShortWalkSeed};
+  std::vector<std::string> quiet_walk = walk;
+  quiet_walk.insert(quiet_walk.end(), {"--cycle", "quiet"});
+  const json quiet = simulate_and_verify("quiet-walk", quiet_walk, {"--filter", "motion"});
+  const json echo = simulate_and_verify("echo-walk", walk, {"--filter", "motion"});
   const auto& q = quiet["localizable"];
   ASSERT_GT(q["fixes"].get<int>(), 0) << quiet.dump();
   EXPECT_LE(q["error_m"]["max"].get<double>(), 0.05) << quiet.dump();
