@@ -121,7 +121,8 @@ TEST_F(Verify, SeedDefaultsAlongAWalkCostLittleOverJitterAlone) {
   EXPECT_LE(a["error_m"]["max"].get<double>(), 0.08) << a.dump();
   // The same log through the track filter (each beacon's range from the gate's alpha-beta
   // tracker): a third less error (a median 0.60-0.66 of none's), and no lag to pay for it.
-  // p99 20-30 mm, the worst fix 37-60 mm: below the bounds of the fresh ten-minute walks.
+  // p99 20-30 mm (mean 25, sd 3.6: the bound is three spreads up), the worst fix 37-60 mm
+  // (the bound: no echo's solution, as on the ten-minute walks below).
   const json tracked = verify("walk", {"--filter", "track"});
   const json& t = tracked["localizable"];
   EXPECT_LE(t["error_m"]["p50"].get<double>(), 0.8 * a["error_m"]["p50"].get<double>()) << t.dump();
