@@ -43,7 +43,7 @@ const Workload& workload() {
     // About 2.5 readings per burst: walk long enough for a million, then cut at a cycle.
     double duration = 1.2e4;
     for (;;) {
-      const auto sim = simulate(*out.scene, out.plan, random_walk(*out.scene, 0.3, duration, 1), SimulationOptions{});
+      const auto sim = *simulate(*out.scene, out.plan, random_walk(*out.scene, 0.3, duration, 1), SimulationOptions{}).value;
       if (sim.log.size() >= kReadings) {
         std::size_t n = kReadings;
         while (n < sim.log.size() && sim.log[n].cycle == sim.log[n - 1].cycle) ++n;
@@ -76,7 +76,7 @@ void BM_Replay(benchmark::State& state) {
   options.filter = static_cast<core::RangeFilter>(state.range(0));
   std::size_t fixes = 0;
   for (auto _ : state) {
-    const auto out = replay(w.plan, w.log, options);
+    const auto out = *replay(w.plan, w.log, options).value;
     fixes = out.size();
     benchmark::DoNotOptimize(out.data());
   }
@@ -99,7 +99,7 @@ void BM_VerifyEndToEnd(benchmark::State& state) {
     auto log = parse_log(w.csv, "log.csv", w.plan);
     const auto exact = coverage::exact_coverage(*w.scene, w.plan.beacons);
     const auto grid = coverage::coverage_grid(*w.scene, w.plan.beacons, exact.beacon_regions, 0.02);
-    const auto fixes = replay(w.plan, *log.value, VerifyOptions{});
+    const auto fixes = *replay(w.plan, *log.value, VerifyOptions{}).value;
     const auto v = evaluate_fixes(w.plan, *w.scene, grid, fixes, &w.truth);
     const std::string csv = positions_csv(fixes, v);
     benchmark::DoNotOptimize(csv.data());

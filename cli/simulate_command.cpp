@@ -130,7 +130,9 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
     std::filesystem::path log_path(args->out);
     const std::string dir = log_path.has_parent_path() ? log_path.parent_path().string() : ".";
     check_output_dir(dir);
-    const auto sim = verification::simulate(scene, plan, trajectory, o);
+    const auto simulated = verification::simulate(scene, plan, trajectory, o);
+    if (!simulated.ok()) throw UsageError(simulated.error->str());
+    const auto& sim = *simulated.value;
     const std::filesystem::path truth_path(truth_out);
     // Both files in one go when they share a directory; the log last otherwise.
     if (truth_path.parent_path() == log_path.parent_path()) {

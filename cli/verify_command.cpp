@@ -91,7 +91,9 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
       exact = coverage::exact_coverage(scene, plan.beacons);
       grid = coverage::coverage_grid(scene, plan.beacons, exact->beacon_regions, 0.02);
     }
-    const auto fixes = verification::replay(plan, *log.value, options);
+    const auto replayed = verification::replay(plan, *log.value, options);
+    if (!replayed.ok()) throw UsageError(replayed.error->str());
+    const auto& fixes = *replayed.value;
     const auto v = verification::evaluate_fixes(plan, scene, grid ? *grid : coverage::CoverageGrid{}, fixes,
                                                    truth ? &*truth : nullptr);
     std::vector<std::pair<std::string, std::string>> files{{"positions.csv", verification::positions_csv(fixes, v)}};

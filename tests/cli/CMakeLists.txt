@@ -2,4 +2,4 @@
 sappo_add_test(test_cli SOURCES test_cli.cpp LIBS sappo_test_support)
 sappo_add_test(test_plan_cli SOURCES test_plan_cli.cpp LIBS sappo_test_support sappo::planner LABELS slow)
 sappo_add_test(test_firmware_cli SOURCES test_firmware_cli.cpp LIBS sappo_test_support sappo::firmware_config)
-sappo_add_test(test_verify_cli SOURCES test_verify_cli.cpp LIBS sappo_test_support)
+sappo_add_test(test_verify_cli SOURCES test_verify_cli.cpp LIBS sappo_test_support sappo::geometry)

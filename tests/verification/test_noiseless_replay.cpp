@@ -223,7 +223,10 @@ Outcome replay_double(const geometry::PlanFile& plan, const NoiselessLog& log, c
   vf::VerifyOptions options;
   options.filter = filter;
   Judge judge{log, settle_s, {}};
-  for (const vf::FixRecord& f : vf::replay(plan, log.rows, options)) judge(f.cycle, f.usable(), f.x, f.y);
+  const auto replayed = vf::replay(plan, log.rows, options);
+  EXPECT_TRUE(replayed.ok()) << replayed.error->str();
+  if (!replayed.ok()) return {};
+  for (const vf::FixRecord& f : *replayed.value) judge(f.cycle, f.usable(), f.x, f.y);
   return judge.out;
 }
 

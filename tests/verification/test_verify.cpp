@@ -289,7 +289,10 @@ std::vector<double> bounce_flights_m(double box_height_m) {
   path.bursts_per_station = 1;
   EXPECT_FALSE(scene.hears(plan.beacons[0], {5.0, 1.0}));
   std::vector<double> out;
-  for (const auto& row : verification::simulate(scene, plan, path, o).log) {
+  const auto simulated = verification::simulate(scene, plan, path, o);
+  EXPECT_TRUE(simulated.ok()) << simulated.error->str();
+  if (!simulated.ok()) return {};
+  for (const auto& row : simulated.value->log) {
     out.push_back(row.tof_us * 1e-6 * 343.4);
   }
   return out;

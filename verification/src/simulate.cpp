@@ -150,14 +150,14 @@ SimulationOptions SimulationOptions::noiseless() {
   return o;
 }
 
-Simulation simulate(const coverage::Scene& scene, const geometry::PlanFile& plan,
-                    const Trajectory& trajectory, const SimulationOptions& o) {
+geometry::Result<Simulation> simulate(const coverage::Scene& scene, const geometry::PlanFile& plan,
+                                      const Trajectory& trajectory, const SimulationOptions& o) {
   Simulation sim;
-  if (trajectory.path.empty()) return sim;
-  const auto& sys = scene.system();
   // The core's own view of the hardware, so that a noiseless log matches its model exactly.
   auto deployment = std::make_unique<HostDeployment>();
-  if (auto error = build_deployment(plan, deployment.get())) throw std::runtime_error(error->str());
+  if (auto error = build_deployment(plan, deployment.get())) return geometry::Result<Simulation>::failure(*error);
+  if (trajectory.path.empty()) return geometry::Result<Simulation>::success(std::move(sim));
+  const auto& sys = scene.system();
   // A bounce's unfolded path less the apothems as the core takes them for one (its direction
   // at the beacon unknown: the receiver's whole apothem).
   const double ring_apothem = deployment->ring.mean_projected_apothem();
@@ -262,7 +262,7 @@ Simulation simulate(const coverage::Scene& scene, const geometry::PlanFile& plan
   } else {
     while (t <= trajectory.path.back().t_s) t += burst(t, path_at(trajectory.path, t));
   }
-  return sim;
+  return geometry::Result<Simulation>::success(std::move(sim));
 }
 
 namespace {

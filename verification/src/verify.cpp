@@ -130,10 +130,10 @@ namespace {
 constexpr double kQuietSlack_s = 3e-4;
 }  // namespace
 
-std::vector<FixRecord> replay(const geometry::PlanFile& plan, const std::vector<LogRow>& log,
-                              const VerifyOptions& options) {
+geometry::Result<std::vector<FixRecord>> replay(const geometry::PlanFile& plan, const std::vector<LogRow>& log,
+                                                const VerifyOptions& options) {
   auto deployment = std::make_unique<HostDeployment>();
-  if (auto error = build_deployment(plan, deployment.get())) throw std::runtime_error(error->str());
+  if (auto error = build_deployment(plan, deployment.get())) return geometry::Result<std::vector<FixRecord>>::failure(*error);
   auto localizer_opts = localizer_options(plan);
   localizer_opts.filter = options.filter;
   localizer_opts.max_speed_mps = options.max_speed_mps;
@@ -207,7 +207,7 @@ std::vector<FixRecord> replay(const geometry::PlanFile& plan, const std::vector<
   }
   // Keep the deployment alive as long as the localizers: they point into it.
   robots.clear();
-  return out;
+  return geometry::Result<std::vector<FixRecord>>::success(std::move(out));
 }
 
 namespace {

@@ -73,8 +73,10 @@ struct Simulation {
   std::size_t bursts = 0;
 };
 
-Simulation simulate(const coverage::Scene& scene, const geometry::PlanFile& plan,
-                    const Trajectory& trajectory, const SimulationOptions& options);
+// The log, or why the plan does not fit the robot's header (then there is no log: the robot
+// could not run this plan).
+geometry::Result<Simulation> simulate(const coverage::Scene& scene, const geometry::PlanFile& plan,
+                                      const Trajectory& trajectory, const SimulationOptions& options);
 
 // The first of the path's points where no robot can be, if any, and why: a robot is inside a
 // room, or in an open doorway's passage through a thick wall (a path through a door crosses

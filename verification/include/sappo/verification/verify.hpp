@@ -57,9 +57,10 @@ struct FixRecord {
   }
 };
 
-// Replays the log robot by robot, cycle by cycle, exactly as the robot would.
-std::vector<FixRecord> replay(const geometry::PlanFile& plan, const std::vector<LogRow>& log,
-                              const VerifyOptions& options);
+// Replays the log robot by robot, cycle by cycle, exactly as the robot would; or says why the
+// plan does not fit the robot's header (and the robot could not run it).
+geometry::Result<std::vector<FixRecord>> replay(const geometry::PlanFile& plan, const std::vector<LogRow>& log,
+                                                const VerifyOptions& options);
 
 struct ErrorStats {
   std::size_t fixes = 0;
