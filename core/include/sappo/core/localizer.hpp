@@ -1206,6 +1206,12 @@ class Localizer {
   // statuses are rearranged accordingly. Subsets are searched only up to kMaxConsistencyReadings
   // readings (enough for one room; beyond, the plain solution stands).
   static constexpr int kMaxConsistencyReadings = 8;
+  // The number of readings a subset mask holds (portable: no compiler builtin).
+  static int bit_count(unsigned mask) {
+    int n = 0;
+    for (; mask != 0u; mask &= mask - 1u) ++n;
+    return n;
+  }
   int keep_consistent(int m, int n, Fix<T, L>* fix) {
     if (fix->usable() && feasible(fix->position, m) && hearable(fix->position, m)) {
       bool all = true;
@@ -1225,7 +1231,7 @@ class Localizer {
     RangeObservation<T> sub[kMaxConsistencyReadings];
     for (int size = m - 1; size >= 2 && best_mask == 0; --size) {
       for (unsigned mask = 0; mask < (1u << m); ++mask) {
-        if (__builtin_popcount(mask) != size) continue;
+        if (bit_count(mask) != size) continue;
         int k = 0;
         for (int j = 0; j < m; ++j) {
           if (mask & (1u << j)) sub[k++] = obs_[j];
