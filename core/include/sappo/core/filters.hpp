@@ -1,10 +1,19 @@
 // SAPPO localization core: the per-beacon range filters of seed §13.
 //
-// Each filters one beacon's distances; all three start from the first value they see, keep
-// their state in the object (no heap) and return the filtered value from update().
+// Each filters one beacon's distances; all start from the first value they see, keep their
+// state in the object (no heap) and return the filtered value from update(). RangeSmoother
+// holds one beacon's set and applies the one the options pick.
 #pragma once
 
+#include "sappo/core/scalar.hpp"
+
 namespace sappo::core {
+
+// The optional range filter per beacon (seed §13; kMedian and kTrack are ours). kTrack takes
+// the range from the range gate's alpha-beta tracker (track_alpha, track_beta), which follows
+// the range's rate: no lag behind a robot moving at constant speed. kMotion filters no range
+// but the position (motion.hpp; the motion_* options).
+enum class RangeFilter : uint8_t { kNone, kMovingAverage, kEma, kKalman, kMedian, kTrack, kMotion };
 
 // The last `window` values (fewer until that many arrived), in a ring of kMaxWindow slots;
 // the window is chosen at run time, 1..kMaxWindow. The storage of the moving filters below.
@@ -225,6 +234,49 @@ class ScalarKalman {
   T p_ = T(0);
   T k_ = T(0);
   bool started_ = false;
+};
+
+// One beacon's range filters: the one `filter` names smooths its ranges (kNone, kTrack and
+// kMotion pass them through), and filtered() counts the readings it has averaged since it
+// (re)started, up to what a settled fix needs.
+template <class T, int kMaxWindow>
+class RangeSmoother {
+ public:
+  void configure(int window, T ema_alpha, T kalman_q_m2, T kalman_r_m2) {
+    moving_average_.set_window(window);
+    moving_median_.set_window(window);
+    ema_.set_alpha(ema_alpha);
+    kalman_.set_noise(kalman_q_m2, kalman_r_m2);
+  }
+  // Empties the filters: nothing averaged, nothing settled.
+  void restart() {
+    moving_average_.reset();
+    moving_median_.reset();
+    ema_.reset();
+    kalman_.reset();
+    filtered_ = 0;
+  }
+  T update(RangeFilter filter, T x) {
+    switch (filter) {
+      case RangeFilter::kMovingAverage: return moving_average_.update(x);
+      case RangeFilter::kMedian: return moving_median_.update(x);
+      case RangeFilter::kEma: return ema_.update(x);
+      case RangeFilter::kKalman: return kalman_.update(x);
+      default: return x;
+    }
+  }
+  // One more reading through the filter (or through the tracker, for kTrack).
+  void count(int settle) {
+    if (filtered_ < settle) ++filtered_;
+  }
+  int filtered() const { return filtered_; }
+
+ private:
+  MovingAverage<T, kMaxWindow> moving_average_;
+  MovingMedian<T, kMaxWindow> moving_median_;
+  Ema<T> ema_;
+  ScalarKalman<T> kalman_;
+  int filtered_ = 0;
 };
 
 }  // namespace sappo::core

@@ -24,365 +24,13 @@
 #include "sappo/core/filters.hpp"
 #include "sappo/core/geometry.hpp"
 #include "sappo/core/motion.hpp"
+#include "sappo/core/options.hpp"
 #include "sappo/core/ranging.hpp"
+#include "sappo/core/readings.hpp"
 #include "sappo/core/scalar.hpp"
 #include "sappo/core/trilateration.hpp"
 
 namespace sappo::core {
-
-// The optional range filter per beacon (seed §13; kMedian and kTrack are ours). kTrack takes
-// the range from the gate's alpha-beta tracker (track_alpha, track_beta), which follows the
-// range's rate: no lag behind a robot moving at constant speed. kMotion filters no range but
-// the position (motion.hpp; the motion_* options).
-enum class RangeFilter : uint8_t { kNone, kMovingAverage, kEma, kKalman, kMedian, kTrack, kMotion };
-
-template <class T>
-struct LocalizerOptions {
-  // 1σ of a slant range, c·σ_t (SPEC §2: 25 µs at 343 m/s is 8.6 mm): weights and covariance.
-  T sigma_range_m = T(0.0086);
-  // Relative humidity for the speed of sound; negative: not known, dry-air formula.
-  T humidity_pct = T(-1);
-  // Gating (seed §11.1.2): a reading whose horizontal range differs from the distance between
-  // the last fix and its beacon by more than max_speed_mps·Δt + gate_margin_m is dropped.
-  // 0: the robot stands still (only the margin); negative disables gating. A last fix older
-  // than fix_expiry_s gates nothing (the robot may have been carried anywhere).
-  T max_speed_mps = T(1);
-  T gate_margin_m = T(0.05);
-  T fix_expiry_s = T(1);
-  // After this many cycles in a row that gated two readings or more, or one shorter than the
-  // last fix allows (kGated: against the last fix, not the range gate's kOffTrack), and
-  // produced no usable fix, the last fix is forgotten (it was probably wrong) and the next
-  // readings are taken ungated.
-  int reset_after_rejected_cycles = 5;
-  // A fix whose HDOP exceeds this (the beacons nearly in line with the robot) is reported as
-  // kPoorGeometry: its position stays in the Fix, but it is not usable and gates nothing.
-  T max_hdop = T(5);
-  // Two circles that miss each other by less than this (noise near the line of the two
-  // beacons) are read as touching; by more, the cycle gives kNoIntersection.
-  T max_circle_gap_m = T(0.05);
-  // A root must lie within each hearing beacon's arc widened by this much on both sides.
-  T arc_margin_rad = T(0.1745329);  // 10°
-  // Consistency (seed §11.1.2): with three or more readings, a reading farther than
-  // consistency_sigmas·σ (at least consistency_floor_m) from the fix marks the cycle as holding
-  // a bad reading; the largest subset that fits is kept, provided every dropped reading is
-  // longer than its beacon's distance (an echo or a late detection: nothing arrives before
-  // the direct path). 0 disables the check.
-  T consistency_sigmas = T(4);
-  T consistency_floor_m = T(0.02);
-  // How much longer than the direct path a late detection makes a reading of a beacon that
-  // does hear the robot directly (seed §13: whole 40 kHz cycles of 8.6 mm; six of them). A
-  // reading longer than that comes from a beacon that cannot hear the position directly: an echo.
-  T late_detection_m = T(0.06);
-  // The late detections themselves: whole cycles of the 40 kHz carrier (8.6 mm), 1 to
-  // late_cycles of them (the motion filter's model of them).
-  T late_cycle_m = T(0.0086);
-  int late_cycles = 6;
-  // Margin on the range, arc and cone limits when the hearing model judges a reading: a
-  // kept beacon may hear a position this far outside them, a dropped one must not hear it
-  // even this far inside to be taken for an echo (metres; radians for the angles).
-  T hearing_slack = T(0.035);
-  // A root must be where the robot's centre can be (the deployment's navigable region), give
-  // or take this much: the mirror image of a position near a wall is often not.
-  T navigable_tolerance_m = T(0.05);
-  // Of two roots, one is dismissed in favour of the other for lying off the navigable region
-  // only when it lies off by more than this: noise (a late detection) puts a true root near a
-  // wall past navigable_tolerance_m now and then, and the mirror image a cycle of noise
-  // chose is what every later two-beacon fix stays nearest to. Closer, the pair is ambiguous
-  // (or the last fix picks). At least navigable_tolerance_m.
-  T mirror_navigable_tolerance_m = T(0.10);
-  // A cycle in which at least two readings are gated and fewer are used, or one reading is
-  // gated for being shorter than the last fix allows (an echo or a late detection is only
-  // ever longer), repeated this many times, means the last fix is the one that is wrong: it
-  // is forgotten. (A reading gated for being too long is more likely an echo.)
-  int reset_after_outvoted_cycles = 3;
-  // A beacon that surely hears a fix's position (the hearing model with hearing_slack
-  // inside its limits and a clear path) but has given no reading at all at the last
-  // silent_beacon_cycles fixes it should have heard says the fix is wrong (kContradicted):
-  // a direct beacon and an echo that put the robot where a third beacon would hear it, or
-  // a two-beacon solution followed into its mirror image. A lost reply is one in fifty; five
-  // in a row are not chance. After silent_beacon_give_up such fixes the beacon is taken for
-  // off or covered and its silence no longer counts, until it answers again. 0: no check.
-  int silent_beacon_cycles = 5;
-  int silent_beacon_give_up = 300;
-  // When bursts come sooner than their echoes die out (the seed's confirmation algorithm,
-  // §11.1.2: the next burst as soon as every beacon has answered), a beacon may time a wall
-  // bounce of the previous burst before the new burst's direct path arrives. Such a reading
-  // is kEcho, not used and no evidence against any fix, when (1) with its beacon's reading of
-  // the cycle before it agrees as the flight of one bounce of each previous burst and not as
-  // a direct range (cycles of different lengths tell them apart), or (2) it is shorter than
-  // the last fix allows (the gate, above) and lies where a wall bounce of the previous burst
-  // from there (Deployment::for_each_bounce) arrives, within the gate's allowance. A reading
-  // shorter than a fix allows contradicts it (kContradicted) unless it lies where such a
-  // bounce from the fix arrives. false: no such checks.
-  bool previous_burst_echoes = true;
-  // Range gate (any filter, or none): each beacon's range is tracked (alpha-beta on range and
-  // rate); once the tracker has gate_after readings, a reading later than its prediction by
-  // more than gate_late_sigmas·σ, or earlier by more than gate_early_sigmas·σ, is rejected
-  // (kOffTrack): a late detection or an echo. After gate_restart_after early rejections in a
-  // row, or gate_restart_after_late late ones (late detections come in runs by chance, early
-  // readings do not), the readings agree with each other and not with the tracker, so it (and
-  // the filter) restarts from the median of the last three. With hold_until_tracked, while
-  // cycles come within filter_reset_s / 2 of each other, a tracker also starts from the
-  // median of its beacon's first three readings (a beacon coming into reach, back from a
-  // silence, after a reset), and the first two are held (kUntracked): no reading goes into a
-  // fix unjudged. When cycles are sparser (a log of single bursts, the first burst after a
-  // pause) every reading counts at once. 0 sigmas: no gate. A reading the gate lets through
-  // moves the tracker as if it were at most track_late_clip_sigmas·σ later than predicted:
-  // a late detection of a cycle or two passes the gate, and would otherwise drag the tracker
-  // (and the next gate) after it; nothing limits an early reading. 0: no limit.
-  T gate_late_sigmas = T(3);
-  T gate_early_sigmas = T(4);
-  int gate_after = 2;
-  int gate_restart_after = 3;
-  int gate_restart_after_late = 5;
-  bool hold_until_tracked = true;
-  T track_alpha = T(0.4);
-  T track_beta = T(0.1);
-  T track_late_clip_sigmas = T(1.5);
-  // A tracker starts, or restarts, only from three readings in a row that agree: within
-  // track_agree_sigmas·σ of each other, plus max_speed_mps times the time between the first
-  // and the last (echoes of an earlier burst, under a cycle shorter than their die-out, lie
-  // anywhere). 0: no such check.
-  T track_agree_sigmas = T(7);
-  // kMotion (motion.hpp): the ranges go unfiltered (but gated) into the cycle's fix, and the
-  // fix's ranges into a constant-velocity Kalman filter of the robot's position and velocity,
-  // whose position the Fix reports (covariance and HDOP stay the cycle's own). Cycles with
-  // one reading, or too poor a geometry for a fix, update the filter too. motion_accel_psd
-  // (m²/s³) is how briskly the robot may change its velocity. The filter starts at a fix,
-  // standing still give or take motion_start_speed_mps (1σ); it starts again after
-  // filter_reset_s without a fix, or when motion_restart_after fixes in a row lie farther
-  // than motion_restart_sigmas from its prediction (the fix's covariance and the filter's
-  // together: the robot was carried, or the filter followed a wrong fix). After a (re)start
-  // the first motion_confirm_fixes − 1 fixes are kTentative: one fix alone is the cycle's
-  // noise, the filter has nothing to average yet. A range farther than motion_gate_sigmas
-  // from the filter's prediction is left out of it; one longer than predicted counts as at
-  // most motion_late_clip_sigmas longer (late detections pass any gate; 0: no limit), and
-  // a range counts as much as the chance that it is not late: motion_late_share of the
-  // readings come late (seed §13: about one in ten), by 1 to late_cycles whole carrier
-  // cycles of late_cycle_m, as likely, the rest with the noise alone (0 share: off).
-  // A turn or a stop is more than the filter's motion_accel_psd allows, and it would lag:
-  // a second, agile filter (motion_agile_accel_psd) takes the same ranges, and the two are
-  // one interacting multiple model (motion.hpp's MotionModels): the robot switches from
-  // driving smoothly to manoeuvring at motion_to_agile_hz and back at motion_to_smooth_hz
-  // (rates per second), and how well each filter predicted a cycle's ranges weighs them.
-  // 0 psd: the smooth filter alone. In a turn the range tracker lags behind a range's rate
-  // and rejects good readings as early: one it rejects as early is used all the same when
-  // it lies within motion_early_sigmas of the agile filter's prediction (0: never). One that
-  // lies farther short of that prediction, but within motion_doubt_sigmas, says the filters
-  // are off (nothing arrives before the direct path; echoes of an earlier burst lie anywhere,
-  // mostly farther): their position covariance is widened along its direction until it lies
-  // within motion_widen_sigmas, so that the fixes that follow are kUncertain until the ranges
-  // have pulled the filters back (0 motion_doubt_sigmas: never). A beacon whose readings lie
-  // more than motion_bounce_sigmas longer than both filters predict motion_bounce_after times
-  // in a row is left out of them until one does not: a wall bounce its tracker has settled on
-  // (a late detection is one reading in ten; 0: never). A fix
-  // whose 1σ (the root of the filter's position covariance's trace) exceeds
-  // motion_max_sigma_m is kUncertain, not usable: after a gap, a turn without ranges or a
-  // start, the filter's own covariance says it may be 4.3σ, 5 cm, off (0: no limit). Over
-  // 532 simulated walks in two houses 1.15 cm keeps every fix within 5 cm; 1.2 cm left two
-  // of them 5.3 and 5.7 cm off, at 1.4 points more of the cycles usable (docs/verify.md).
-  T motion_accel_psd = T(0.03);
-  T motion_agile_accel_psd = T(0.5);
-  T motion_to_agile_hz = T(0.5);
-  T motion_to_smooth_hz = T(2);
-  T motion_early_sigmas = T(3.5);
-  T motion_doubt_sigmas = T(12);
-  T motion_widen_sigmas = T(2);
-  T motion_bounce_sigmas = T(4);
-  int motion_bounce_after = 3;
-  T motion_max_sigma_m = T(0.0115);
-  // A fix is kUncertain, too, when the filter's own 1σ before it (predicted, before the
-  // cycle's ranges) exceeded this: ranges after a gap can agree with a filter that drifted
-  // in it, through a late detection, and shrink its covariance at once (0: no limit).
-  // By default kMotionPriorSigmaRatio times motion_max_sigma_m: 1.725 cm.
-  static constexpr double kMotionPriorSigmaRatio = 1.5;
-  T motion_max_prior_sigma_m = T(kMotionPriorSigmaRatio) * motion_max_sigma_m;
-  // One knob for both limits, as `sappo verify --motion-max-sigma` and `sappo firmware
-  // --motion-max-sigma` set them: the fix's 1σ limit, and the ratio times it for the prediction's.
-  void set_motion_max_sigma(T m) {
-    motion_max_sigma_m = m;
-    motion_max_prior_sigma_m = T(kMotionPriorSigmaRatio) * m;
-  }
-  T motion_start_speed_mps = T(0.2);
-  // The filter starts from a fix's covariance times this (2σ for σ): a single fix may hold a
-  // bounce or a late detection that its covariance knows nothing of; with 1.15 cm as
-  // motion_max_sigma_m the fixes after a start are kUncertain until a few more agree.
-  T motion_start_variance_scale = T(4);
-  // A beacon's range tracker has not yet seen its track through when it (re)started from
-  // a few readings of which one in ten is late: a run of late detections looks like a range
-  // that grows, and where that beacon alone fixes one direction no other beacon's residual
-  // shows it. Its first motion_new_track_readings readings after a (re)start (a restart on
-  // early readings excepted: nothing arrives early) count in the motion filter with
-  // motion_new_track_variance_scale times their variance beside beacons whose tracks are
-  // settled, so the fixes that lean on them are kUncertain rather than wrong (0: never).
-  int motion_new_track_readings = 3;
-  T motion_new_track_variance_scale = T(4);
-  T motion_restart_sigmas = T(5);
-  int motion_restart_after = 2;
-  int motion_confirm_fixes = 2;
-  T motion_gate_sigmas = T(6);
-  T motion_late_clip_sigmas = T(1);
-  T motion_late_share = T(0.1);
-  RangeFilter filter = RangeFilter::kNone;
-  int window = 4;             // moving average and median, 1..Limits::kMaxWindow
-  T ema_alpha = T(0.5);       // EMA, (0, 1]
-  T kalman_q_m2 = T(1e-4);    // Kalman process variance per reading; r is sigma_range_m²
-  T filter_reset_s = T(1);    // a beacon silent for longer restarts its filter
-  // A fix is settled (Fix::settled) when every reading in it has been through its beacon's
-  // filter at least this many times since the filter (re)started: before that the filter has
-  // not averaged anything yet (after a start, a kidnap, a silence). 0: the filter's own
-  // length (settle_length()): the window, 2/α − 1 for the EMA, √(r/q) for the Kalman filter,
-  // at most Limits::kMaxWindow. With kMotion: this many fixes since the motion filter
-  // (re)started (0: four). Without a filter every fix is settled.
-  int settle_readings = 0;
-  SolverOptions<T> solver;
-
-  int settle_length(int max_window) const {
-    if (settle_readings > 0) return settle_readings;
-    T n = T(1);
-    switch (filter) {
-      case RangeFilter::kMovingAverage:
-      case RangeFilter::kMedian: n = T(window); break;
-      case RangeFilter::kEma: n = T(2) / ema_alpha - T(1); break;
-      case RangeFilter::kTrack: n = T(2) / track_alpha - T(1); break;
-      case RangeFilter::kMotion: n = T(4); break;  // fixes since the motion filter started
-      case RangeFilter::kKalman:
-        n = kalman_q_m2 > T(0) ? math::sqrt(sigma_range_m * sigma_range_m / kalman_q_m2) : T(max_window);
-        break;
-      default: break;
-    }
-    if (!(n < T(max_window))) return max_window;  // also NaN
-    int k = static_cast<int>(n);
-    if (T(k) < n) ++k;  // ceil
-    return k < 1 ? 1 : k;
-  }
-
-  bool IsValid(const char** error) const {
-    const char* why = nullptr;
-    if (!(sigma_range_m > T(0))) why = "sigma_range_m: must be > 0";
-    else if (!(humidity_pct <= T(100))) why = "humidity_pct: must be <= 100 (negative: unknown)";
-    else if (!(max_speed_mps == max_speed_mps)) why = "max_speed_mps: must be a number";
-    else if (!(fix_expiry_s > T(0))) why = "fix_expiry_s: must be > 0";
-    else if (!(gate_margin_m >= T(0))) why = "gate_margin_m: must be >= 0";
-    else if (reset_after_rejected_cycles < 1) why = "reset_after_rejected_cycles: must be >= 1";
-    else if (!(max_hdop > T(0))) why = "max_hdop: must be > 0";
-    else if (!(max_circle_gap_m >= T(0))) why = "max_circle_gap_m: must be >= 0";
-    else if (!(arc_margin_rad >= T(0))) why = "arc_margin_rad: must be >= 0";
-    else if (window < 1) why = "window: must be >= 1";
-    else if (!(ema_alpha > T(0) && ema_alpha <= T(1))) why = "ema_alpha: must be in (0, 1]";
-    else if (!(kalman_q_m2 >= T(0))) why = "kalman_q_m2: must be >= 0";
-    else if (!(filter_reset_s >= T(0))) why = "filter_reset_s: must be >= 0";
-    else if (settle_readings < 0) why = "settle_readings: must be >= 0";
-    else if (!(consistency_sigmas >= T(0))) why = "consistency_sigmas: must be >= 0";
-    else if (silent_beacon_cycles < 0 || silent_beacon_give_up < silent_beacon_cycles) why = "silent_beacon_cycles: must be >= 0 and <= silent_beacon_give_up";
-    else if (!(consistency_floor_m >= T(0))) why = "consistency_floor_m: must be >= 0";
-    else if (!(late_detection_m >= T(0))) why = "late_detection_m: must be >= 0";
-    else if (!(hearing_slack >= T(0))) why = "hearing_slack: must be >= 0";
-    else if (reset_after_outvoted_cycles < 1) why = "reset_after_outvoted_cycles: must be >= 1";
-    else if (!(gate_late_sigmas >= T(0)) || !(gate_early_sigmas >= T(0))) why = "gate sigmas: must be >= 0";
-    else if (gate_after < 1 || gate_restart_after < 1 || gate_restart_after_late < 1) why = "gate_after, gate_restart_after, gate_restart_after_late: must be >= 1";
-    else if (!(track_alpha > T(0) && track_alpha <= T(1)) || !(track_beta >= T(0) && track_beta <= T(1))) why = "track_alpha in (0, 1], track_beta in [0, 1]";
-    else if (!(track_late_clip_sigmas >= T(0))) why = "track_late_clip_sigmas: must be >= 0";
-    else if (!(track_agree_sigmas >= T(0))) why = "track_agree_sigmas: must be >= 0";
-    else if (!(motion_accel_psd > T(0))) why = "motion_accel_psd: must be > 0";
-    else if (!(motion_agile_accel_psd >= T(0))) why = "motion_agile_accel_psd: must be >= 0";
-    else if (!(motion_to_agile_hz > T(0)) || !(motion_to_smooth_hz > T(0))) why = "motion_to_agile_hz, motion_to_smooth_hz: must be > 0";
-    else if (!(motion_early_sigmas >= T(0))) why = "motion_early_sigmas: must be >= 0";
-    else if (!(motion_doubt_sigmas == T(0) || motion_doubt_sigmas >= motion_early_sigmas)) why = "motion_doubt_sigmas: must be 0 or >= motion_early_sigmas";
-    else if (!(motion_widen_sigmas > T(0))) why = "motion_widen_sigmas: must be > 0";
-    else if (!(motion_bounce_sigmas > T(0)) || motion_bounce_after < 0) why = "motion_bounce_sigmas: must be > 0, motion_bounce_after >= 0";
-    else if (!(motion_max_prior_sigma_m >= T(0))) why = "motion_max_prior_sigma_m: must be >= 0";
-    else if (!(mirror_navigable_tolerance_m >= navigable_tolerance_m)) why = "mirror_navigable_tolerance_m: must be >= navigable_tolerance_m";
-    else if (!(motion_max_sigma_m >= T(0))) why = "motion_max_sigma_m: must be >= 0";
-    else if (!(motion_start_speed_mps > T(0))) why = "motion_start_speed_mps: must be > 0";
-    else if (!(motion_start_variance_scale >= T(1))) why = "motion_start_variance_scale: must be >= 1";
-    else if (motion_new_track_readings < 0 || !(motion_new_track_variance_scale >= T(1))) why = "motion_new_track_readings: must be >= 0, motion_new_track_variance_scale >= 1";
-    else if (!(motion_restart_sigmas > T(0))) why = "motion_restart_sigmas: must be > 0";
-    else if (motion_restart_after < 1 || motion_confirm_fixes < 1) why = "motion_restart_after, motion_confirm_fixes: must be >= 1";
-    else if (!(motion_gate_sigmas >= T(0))) why = "motion_gate_sigmas: must be >= 0";
-    else if (!(motion_late_clip_sigmas >= T(0))) why = "motion_late_clip_sigmas: must be >= 0";
-    else if (!(motion_late_share >= T(0) && motion_late_share < T(1))) why = "motion_late_share: must be in [0, 1)";
-    else if (!(late_cycle_m > T(0)) || late_cycles < 1) why = "late_cycle_m: must be > 0, late_cycles >= 1";
-    else solver.IsValid(&why);
-    if (error) *error = why;
-    return why == nullptr;
-  }
-};
-
-// One beacon's report for this cycle.
-template <class T>
-struct Reading {
-  int beacon = -1;          // index in the Deployment (plan order)
-  T tof_us = T(0);          // as timed by the beacon: sync to burst, transducer to transducer
-  T temperature_c = T(20);  // air temperature for this flight
-};
-
-template <class T>
-struct Cycle {
-  T t_s = T(0);  // time of the burst, seconds, increasing
-  const Reading<T>* readings = nullptr;
-  int count = 0;
-  // The robot's heading (radians, counter-clockwise from +x), when it knows it: with a gap
-  // between the ring's halves it picks each emitter's own modified apothem.
-  bool has_heading = false;
-  T heading_rad = T(0);
-};
-
-enum class FixStatus : uint8_t {
-  kOk,               // position usable
-  kNotConverged,     // least squares stopped at max_iterations; position usable
-  kAmbiguous,        // both mirror roots possible and no last fix: position and alternative
-  kTooFewReadings,   // fewer than two usable readings
-  kNoIntersection,   // two circles miss by more than max_circle_gap_m
-  kNoFeasibleRoot,   // neither root lies in a room and in both beacons' arcs
-  kSingular,         // coincident beacons, or a degenerate least-squares problem
-  kInvalidSetup,     // the Deployment or the options fail IsValid
-  kPoorGeometry,     // a position, but HDOP above max_hdop: too uncertain to use or to gate by
-  kContradicted,     // a position, but a reading left out of it is shorter than it allows
-                     // (nothing arrives before the direct path), or the same two beacons
-                     // gave it so contradicted within fix_expiry_s: an echo's; not usable
-  kTentative,        // kMotion: the motion filter's position, but the filter (re)started
-                     // fewer than motion_confirm_fixes fixes ago; not usable yet
-  kUncertain,        // kMotion: the motion filter's position, but its own 1σ exceeds
-                     // motion_max_sigma_m; not usable
-};
-
-enum class ReadingStatus : uint8_t {
-  kUsed,
-  kUnknownBeacon,  // index outside the deployment
-  kDuplicate,      // a second reading of one beacon in this cycle (the first counts)
-  kInvalidTime,    // not finite, or not later than the beacon's latency
-  kBelowHeight,    // slant shorter than the height difference
-  kGated,          // farther from the last fix than the robot can have moved
-  kInconsistent,   // longer than the other readings allow: an echo or a late detection
-  kOffTrack,       // too far from its beacon's range track: a late detection or an echo
-  kUntracked,      // its beacon's range track is starting (its first two readings): held
-  kEcho,           // a wall bounce of the previous burst, timed before this burst's
-                   // direct path (previous_burst_echoes): not used
-};
-
-template <class T, class L = DefaultLimits>
-struct Fix {
-  FixStatus status = FixStatus::kTooFewReadings;
-  T t_s = T(0);
-  Vec2<T> position;      // floor plan frame, metres; meaningful when usable() or kAmbiguous
-  Vec2<T> alternative;   // the other root (two beacons or collinear ones), when has_alternative
-  bool has_alternative = false;
-  Sym2<T> covariance;    // m², Cramér-Rao for independent ranges of sigma_range_m
-  T hdop = T(0);         // sqrt(trace(covariance)) / sigma_range_m
-  int room = -1;         // room containing the position, -1 when none
-  int used = 0;          // readings that went into the fix
-  bool settled = true;   // every used reading's filter has settle_readings behind it
-  int iterations = 0;    // least-squares iterations (0 for two beacons)
-  T initial_cost = T(0);
-  T final_cost = T(0);   // ½ Σ wᵢ rᵢ²: about (used − 2)/2 when the noise is as assumed
-  int reading_count = 0;     // readings examined: min(count, Limits::kMaxReadings)
-  int readings_dropped = 0;  // beyond Limits::kMaxReadings
-  ReadingStatus reading_status[L::kMaxReadings] = {};
-  T range_m[L::kMaxReadings] = {};  // corrected centre-to-centre horizontal range, if used
-
-  bool usable() const { return status == FixStatus::kOk || status == FixStatus::kNotConverged; }
-};
 
 template <class T, class L = DefaultLimits>
 class Localizer {
@@ -420,11 +68,9 @@ class Localizer {
         if (rhi < hi) hi = rhi;
         elevation_distances(s.dh_m, lo, hi, &h.d_lo, &h.d_hi);
       }
-      s.moving_average.set_window(options.window);
-      s.moving_median.set_window(options.window);
       s.tracker.set_gains(options.track_alpha, options.track_beta);
-      s.ema.set_alpha(options.ema_alpha);
-      s.kalman.set_noise(options.kalman_q_m2, options.sigma_range_m * options.sigma_range_m);
+      s.smoother.configure(options.window, options.ema_alpha, options.kalman_q_m2,
+                           options.sigma_range_m * options.sigma_range_m);
     }
   }
 
@@ -565,7 +211,7 @@ class Localizer {
     }
     fix->settled = m >= 2;
     if (options_.filter != RangeFilter::kNone && options_.filter != RangeFilter::kMotion) {
-      for (int j = 0; j < m; ++j) fix->settled = fix->settled && beacons_[index_[j]].filtered >= settle_;
+      for (int j = 0; j < m; ++j) fix->settled = fix->settled && beacons_[index_[j]].smoother.filtered() >= settle_;
     }
     if (fix->usable() || fix->status == FixStatus::kAmbiguous) {
       fix->room = deployment_->room_at(fix->position, last_room_);
@@ -666,10 +312,7 @@ class Localizer {
     uint32_t seen_cycle = 0;
     T last_reading_s = T(0);
     bool has_reading = false;
-    MovingAverage<T, L::kMaxWindow> moving_average;
-    MovingMedian<T, L::kMaxWindow> moving_median;
-    Ema<T> ema;
-    ScalarKalman<T> kalman;
+    RangeSmoother<T, L::kMaxWindow> smoother;
     T raw[3] = {};         // the last three readings before filtering, for restarts
     T raw_t[3] = {};       // and their cycles' times
     uint32_t echo_cycle = 0;  // previous_burst_echoes: the cycle of its last reading,
@@ -679,7 +322,6 @@ class Localizer {
     int raw_next = 0;
     RangeTracker<T> tracker;
     int gated_in_row = 0;  // readings the gate rejected in a row: > 0 late, < 0 early
-    int filtered = 0;      // readings through the filter since it (re)started
     int silent = 0;        // fixes it surely heard without a reading, since its last one
     int long_in_row = 0;   // kMotion: readings in a row far longer than both filters predict
     int new_readings = 0;  // kMotion: readings before its tracker's new track counts in full
@@ -766,24 +408,7 @@ class Localizer {
     s.tracker.reset();
   }
 
-  // Empties the range filters: nothing averaged, nothing settled.
-  static void restart_smoothing(BeaconState& s) {
-    s.moving_average.reset();
-    s.moving_median.reset();
-    s.ema.reset();
-    s.kalman.reset();
-    s.filtered = 0;
-  }
-
-  T filter_update(BeaconState& s, T x) {
-    switch (options_.filter) {
-      case RangeFilter::kMovingAverage: return s.moving_average.update(x);
-      case RangeFilter::kMedian: return s.moving_median.update(x);
-      case RangeFilter::kEma: return s.ema.update(x);
-      case RangeFilter::kKalman: return s.kalman.update(x);
-      default: return x;
-    }
-  }
+  static void restart_smoothing(BeaconState& s) { s.smoother.restart(); }
 
   // The range gate (see LocalizerOptions): kUsed, kOffTrack (rejected) or kUntracked (held
   // until the tracker can start). Keeps the tracker; a (re)start may replace *reading by the
@@ -957,10 +582,10 @@ class Localizer {
     }
     if (options_.filter == RangeFilter::kTrack) {
       horizontal = s.tracker.value();
-      if (s.filtered < settle_) ++s.filtered;
+      s.smoother.count(settle_);
     } else if (options_.filter != RangeFilter::kNone && options_.filter != RangeFilter::kMotion) {
-      horizontal = filter_update(s, horizontal);
-      if (s.filtered < settle_) ++s.filtered;
+      horizontal = s.smoother.update(options_.filter, horizontal);
+      s.smoother.count(settle_);
     }
     obs_[slot] = {site.position_m, horizontal + apothems, range_weight(horizontal / slant)};
     new_track_[slot] = s.new_readings > 0;
