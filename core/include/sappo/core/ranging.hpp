@@ -43,6 +43,26 @@ T speed_of_sound(T temperature_c, T humidity_pct) {
          cramer_speed_of_sound(temperature_c, T(0));
 }
 
+// The speed of sound at a reading's temperature, worked out again only when the temperature
+// changes: the humid formula takes a few exponentials, and a cycle's readings share one air.
+template <class T>
+class SpeedOfSound {
+ public:
+  explicit SpeedOfSound(T humidity_pct = T(-1)) : humidity_pct_(humidity_pct) {}
+  T at(T temperature_c) {
+    if (!(temperature_c == temperature_c_)) {
+      temperature_c_ = temperature_c;
+      speed_ = humidity_pct_ >= T(0) ? speed_of_sound(temperature_c, humidity_pct_) : speed_of_sound(temperature_c);
+    }
+    return speed_;
+  }
+
+ private:
+  T humidity_pct_;  // negative: not known, the dry-air formula
+  T temperature_c_ = math::limits<T>::quiet_nan();
+  T speed_ = T(0);
+};
+
 // Slant distance between the two transducers: the flight time after subtracting the beacon's
 // sync-detection latency (seed §8), times the speed of sound.
 template <class T>

@@ -1,0 +1,275 @@
+// SAPPO localization core: whether a fix agrees with every reading (seed §11.1.2).
+//
+// Nothing arrives before the direct path: a reading may be longer than its beacon's distance
+// (a late detection, an echo), never shorter but for noise. With three or more readings the
+// largest subset that fits is kept (keep_consistent); a reading left out of the fix that is
+// shorter than the fix allows contradicts it (LeftOut), and so does a beacon that surely
+// hears the fix's position but stays silent (Silence). Two readings fit any position they
+// make, an echo's too: a contradicted two-beacon solution stays so for a while
+// (ContradictedPair), so a lost reply of the third beacon does not bring it back.
+#pragma once
+
+#include "sappo/core/echoes.hpp"
+#include "sappo/core/geometry.hpp"
+#include "sappo/core/options.hpp"
+#include "sappo/core/readings.hpp"
+#include "sappo/core/roots.hpp"
+#include "sappo/core/scalar.hpp"
+#include "sappo/core/sites.hpp"
+#include "sappo/core/solve.hpp"
+
+namespace sappo::core {
+
+// How an observation sits against a position: +1 within the tolerance, 0 longer (an echo or a
+// late detection can be), -1 shorter (nothing arrives before the direct path). *excess_out:
+// how far it is longer than the tolerance allows.
+template <class T>
+int consistency(const RangeObservation<T>& o, Vec2<T> p, const ConsistencyOptions<T>& options, T* excess_out = nullptr) {
+  const T sigma = T(1) / math::sqrt(o.weight);
+  T tolerance = options.consistency_sigmas * sigma;
+  if (tolerance < options.consistency_floor_m) tolerance = options.consistency_floor_m;
+  const T excess = o.range_m - norm(p - o.beacon);
+  if (excess_out) *excess_out = excess - tolerance;
+  if (excess <= tolerance && -excess <= tolerance) return 1;
+  return excess > T(0) ? 0 : -1;
+}
+
+// The number of readings a subset mask holds (portable: no compiler builtin).
+inline int bit_count(unsigned mask) {
+  int n = 0;
+  for (; mask != 0u; mask &= mask - 1u) ++n;
+  return n;
+}
+
+// Subsets are searched only up to this many readings (2⁸ subsets; enough for one room; beyond,
+// the plain solution stands).
+constexpr int kMaxConsistencyReadings = 8;
+
+// With three or more observations: if one does not fit the fix, or the fix lies outside every
+// room or outside a hearing beacon's arc (a mirror image that an echo made look consistent),
+// keep the largest subset that fits (smallest cost among equals), dropping only readings
+// longer than the distance the subset's fix gives them: those are kInconsistent. n: the
+// cycle's readings in the fix. Returns the observations kept, compacted, and solved again.
+template <class T, class L>
+int keep_consistent(CycleSolver<T, L>& solver, const RootChoice<T, L>& roots, Observations<T, L>& observations,
+                    int n, Fix<T, L>* fix) {
+  const int m = observations.count;
+  const RangeObservation<T>* obs = observations.obs;
+  const LocalizerOptions<T>& options = roots.options();
+  if (fix->usable() && roots.feasible(fix->position, m) && roots.hearable(fix->position, m)) {
+    bool all = true;
+    for (int j = 0; j < m && all; ++j) all = consistency(obs[j], fix->position, options) == 1;
+    if (all) return m;
+  }
+  if (m > kMaxConsistencyReadings) return m;
+  const Deployment<T, L>& deployment = roots.sites().deployment();
+  unsigned best_mask = 0;
+  bool best_both_roots = false;  // both roots of a two-reading subset fit: still a mirror choice
+  Vec2<T> best_position;
+  T best_cost = math::limits<T>::max();
+  // Another layout of the same size that fits, at a position of its own: without a recent
+  // last fix nothing tells which readings are the echoes.
+  bool rival = false;
+  Vec2<T> rival_position;
+  const bool guided = roots.guided();  // a recent last fix decides between layouts
+  RangeObservation<T> sub[kMaxConsistencyReadings];
+  for (int size = m - 1; size >= 2 && best_mask == 0; --size) {
+    for (unsigned mask = 0; mask < (1u << m); ++mask) {
+      if (bit_count(mask) != size) continue;
+      int k = 0;
+      for (int j = 0; j < m; ++j) {
+        if (mask & (1u << j)) sub[k++] = obs[j];
+      }
+      Vec2<T> candidates[2];
+      int count = 0;
+      if (size == 2) {
+        const CircleIntersection<T> ci = intersect_circles(sub[0].beacon, sub[0].range_m, sub[1].beacon, sub[1].range_m);
+        if (ci.kind == CircleCase::kConcentric) continue;
+        candidates[count++] = ci.roots[0];
+        if (ci.kind == CircleCase::kTwoPoints) candidates[count++] = ci.roots[1];
+      } else {
+        Vec2<T> x;
+        if (!linearized_position(sub, size, &x)) continue;
+        const SolverSummary<T> summary = solve_ranges(sub, size, &x, options.solver);
+        if (summary.status != SolverStatus::kConverged && summary.status != SolverStatus::kMaxIterations) continue;
+        candidates[count++] = x;
+      }
+      int fitting = 0;
+      for (int c = 0; c < count; ++c) {
+        const Vec2<T> p = candidates[c];
+        const int room = deployment.room_count() > 0 ? roots.room_at(p) : -1;
+        if (deployment.room_count() > 0 && room < 0) continue;
+        if (!roots.within_reach(p)) continue;
+        bool fits = true;
+        T cost = T(0);
+        T excess = T(0);
+        for (int j = 0; j < m && fits; ++j) {
+          T beyond = T(0);  // how far a longer reading exceeds the tolerance
+          const int verdict = consistency(obs[j], p, options, &beyond);
+          if (mask & (1u << j)) {
+            // A kept reading fits and its beacon hears the position directly.
+            fits = verdict == 1 && roots.sites().hears(observations.index[j], p, room, true);
+            const T r = norm(p - obs[j].beacon) - obs[j].range_m;
+            cost += obs[j].weight * r * r;
+          } else {
+            // A dropped one is longer: a late detection if its beacon hears the position,
+            // else an echo.
+            fits = verdict == 0 &&
+                   (beyond <= options.late_detection_m || !roots.sites().hears(observations.index[j], p, room, false));
+            excess += beyond;
+          }
+        }
+        if (!fits) continue;
+        ++fitting;
+        // Between layouts that fit equally, a recent last fix knows where the robot is; two
+        // readings fit their own circles exactly, so without it the smaller excess decides,
+        // and a rival layout elsewhere leaves the fix kAmbiguous.
+        cost = guided ? roots.last().distance2(p) : cost + excess * excess;
+        if (!guided && best_mask != 0 && squared_norm(p - best_position) > T(0.01)) {
+          rival = true;
+          rival_position = cost < best_cost ? best_position : p;
+        }
+        if (cost < best_cost) {
+          best_cost = cost;
+          best_mask = mask;
+          best_position = p;
+        }
+      }
+      if (best_mask == mask) best_both_roots = fitting == 2;
+    }
+  }
+  if (best_mask == 0) {
+    // Nothing fits: with no consistent subset, a solution outside the rooms or the arcs is
+    // no fix at all.
+    if (fix->usable() && !roots.feasible(fix->position, m)) fix->status = FixStatus::kNoFeasibleRoot;
+    return m;
+  }
+  // Keep the subset, mark the others, and solve again with the kept ones.
+  observations.keep(best_mask, n, fix);
+  const int k = observations.count;
+  fix->position = best_position;
+  if (k == 2) {
+    solver.solve_two(fix);
+    // When the dropped readings rule out one root, the other is the fix.
+    if (!best_both_roots && fix->has_alternative) {
+      if (squared_norm(fix->alternative - best_position) < squared_norm(fix->position - best_position)) {
+        const Vec2<T> t = fix->position;
+        fix->position = fix->alternative;
+        fix->alternative = t;
+        solver.covariance_and_cost(2, fix);
+      }
+      fix->status = FixStatus::kOk;
+    }
+  } else {
+    solver.least_squares(k, fix);
+  }
+  if (rival && fix->usable()) {
+    fix->status = FixStatus::kAmbiguous;
+    fix->has_alternative = true;
+    fix->alternative = rival_position;
+  }
+  return k;
+}
+
+// The cycle's readings that went into no fix (gated, off their track, held), kept for the
+// check that none is shorter than the fix allows.
+template <class T, class L>
+class LeftOut {
+ public:
+  void clear() { count_ = 0; }
+  // Beacon b's reading: its slant as measured at speed of sound c, and its range centre to centre.
+  void add(int b, T slant, T c, T range_m) {
+    if (count_ < L::kMaxReadings) items_[count_++] = {b, range_m, slant, c};
+  }
+
+  // Whether one of them is shorter than the usable fix allows and no bounce of the previous
+  // burst from the fix (EchoRules::echo_by_bounce) explains it: the fix is contradicted.
+  bool contradict(const Fix<T, L>& fix, const SiteModel<T, L>& sites, const CycleClock<T>& clock,
+                  const LocalizerOptions<T>& o) const {
+    for (int k = 0; k < count_; ++k) {
+      const Item& u = items_[k];
+      if (u.range_m + o.gate_margin_m < norm(fix.position - sites.deployment().beacon(u.beacon).position_m)) {
+        const T trace = fix.covariance.trace();
+        const T within = o.top_speed() * (clock.t_s - clock.previous_t_s) + o.gate_margin_m +
+                         T(3) * math::sqrt(trace > T(0) ? trace : T(0));
+        if (!EchoRules<T, L>::echo_by_bounce(u.beacon, u.slant_m, u.speed_mps, fix.position, within, clock, sites, o)) {
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+ private:
+  struct Item {
+    int beacon = 0;
+    T range_m = T(0);    // centre to centre
+    T slant_m = T(0);    // as measured, for the echo rules
+    T speed_mps = T(0);  // the speed of sound it was measured at
+  };
+  Item items_[L::kMaxReadings];
+  int count_ = 0;
+};
+
+// Silent beacons (ConsistencyOptions::silent_beacon_cycles): for each beacon without a
+// reading this cycle that surely hears a fix's position, one more silent fix.
+template <class T, class L>
+class Silence {
+ public:
+  void reset() {
+    for (int i = 0; i < L::kMaxBeacons; ++i) silent_[i] = 0;
+  }
+  // Counts the fix at p (in `room`); whether a beacon has now been silent for
+  // silent_beacon_cycles fixes (and not yet given up on). heard(b): beacon b gave a reading.
+  template <class Heard>
+  bool silenced(Vec2<T> p, int room, const SiteModel<T, L>& sites, const ConsistencyOptions<T>& o, Heard heard) {
+    if (o.silent_beacon_cycles <= 0) return false;
+    bool silent = false;
+    for (int b = 0; b < sites.deployment().beacon_count(); ++b) {
+      if (heard(b)) {
+        silent_[b] = 0;
+        continue;
+      }
+      if (silent_[b] >= o.silent_beacon_give_up || !sites.hears(b, p, room, false)) continue;
+      ++silent_[b];
+      silent = silent || (silent_[b] >= o.silent_beacon_cycles && silent_[b] < o.silent_beacon_give_up);
+    }
+    return silent;
+  }
+
+ private:
+  int silent_[L::kMaxBeacons] = {};  // fixes each surely heard without a reading, since its last
+};
+
+// The last contradicted two-reading solution: the same two beacons putting the robot where a
+// shorter reading said it is not are not believed for fix_expiry_s because that reading was
+// lost this time.
+template <class T>
+class ContradictedPair {
+ public:
+  void reset() { has_ = false; }
+  // A two-reading fix from beacons b0 and b1 at t_s: remembered when contradicted, else
+  // contradicted when it lies where the remembered one was (within the robot's reach).
+  template <class L>
+  void judge(int b0, int b1, T t_s, const GateOptions<T>& o, Fix<T, L>* fix) {
+    const int lo = b0 < b1 ? b0 : b1, hi = b0 ^ b1 ^ lo;
+    if (fix->status == FixStatus::kContradicted) {
+      has_ = true;
+      position_ = fix->position;
+      t_s_ = t_s;
+      pair_[0] = lo;
+      pair_[1] = hi;
+    } else if (fix->usable() && has_ && lo == pair_[0] && hi == pair_[1] && t_s - t_s_ <= o.fix_expiry_s) {
+      const T reach = o.max_speed_mps * (t_s - t_s_) + o.gate_margin_m;
+      if (squared_norm(fix->position - position_) <= reach * reach) fix->status = FixStatus::kContradicted;
+    }
+  }
+
+ private:
+  bool has_ = false;
+  Vec2<T> position_;
+  T t_s_ = T(0);
+  int pair_[2] = {-1, -1};  // the two beacons that made it, lower index first
+};
+
+}  // namespace sappo::core
