@@ -38,13 +38,13 @@ TEST(FirmwareCli, WritesBeaconHeadersTheRobotHeaderAndTheCore) {
                         "sappo/core/core.hpp"}) {
     EXPECT_TRUE(fs::is_regular_file(dir + "/out/" + f)) << f;
   }
-  EXPECT_EQ(count_files(dir + "/out"), 13 + 1 + 20);
+  EXPECT_EQ(count_files(dir + "/out"), 13 + 1 + 21);
   EXPECT_NE(read_file(dir + "/out/beacon_L1.h").find("Plan: \"" + plan + "\""), std::string::npos);
   // No temporary files left behind, and running again gives the same bytes.
   const std::string first = read_file(dir + "/out/sappo_deployment.h");
   ASSERT_EQ(run_sappo({"firmware", plan, "-o", dir + "/out"}).exit_code, 0);
   EXPECT_EQ(read_file(dir + "/out/sappo_deployment.h"), first);
-  EXPECT_EQ(count_files(dir + "/out"), 34);
+  EXPECT_EQ(count_files(dir + "/out"), 35);
   fs::remove_all(dir);
 }
 
@@ -56,7 +56,7 @@ TEST(FirmwareCli, TakesAFloorPlanAndBeaconsBeforeThePlannerExists) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string b1 = read_file(dir + "/out/beacon_B1.h");
   EXPECT_NE(b1.find("#define SAPPO_NRF_CHANNEL        80U"), std::string::npos);
-  EXPECT_EQ(count_files(dir + "/out"), 2 + 1 + 20);
+  EXPECT_EQ(count_files(dir + "/out"), 2 + 1 + 21);
   fs::remove_all(dir);
 }
 

@@ -12,6 +12,7 @@
 //   trilateration.hpp  two-circle intersection, least squares with covariance (§11.2)
 //   filters.hpp        moving average, median, EMA, scalar Kalman (§13), range tracker
 //   motion.hpp         the robot's motion filter (constant velocity, Kalman)
+//   floorplan.hpp      rooms, openings, furniture: line of sight, bounces, navigable region
 //   deployment.hpp     beacons, rooms, arrays: what the Localizer works in
 //   options.hpp        the Localizer's options, one struct per concern
 //   readings.hpp       readings and cycles in, fixes out
@@ -31,6 +32,7 @@
 #include "sappo/core/deployment.hpp"
 #include "sappo/core/echoes.hpp"
 #include "sappo/core/filters.hpp"
+#include "sappo/core/floorplan.hpp"
 #include "sappo/core/gate.hpp"
 #include "sappo/core/geometry.hpp"
 #include "sappo/core/localizer.hpp"
