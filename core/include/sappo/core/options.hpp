@@ -91,7 +91,7 @@ struct TrackOptions {
   // While cycles come within filter_reset_s / 2 of each other, a tracker starts from the
   // median of its beacon's first three readings and holds the first two (kUntracked): one
   // reading alone cannot be judged, and one in ten is late. Sparser cycles (a log of single
-  // bursts) take every reading at once: holding them would cost seconds.
+  // bursts, the first burst after a pause) take every reading at once.
   bool hold_until_tracked = true;
   T track_alpha = T(0.4);
   T track_beta = T(0.1);
@@ -237,8 +237,8 @@ struct MotionOptions {
   int motion_bounce_after = 3;
   // A fix whose 1σ (the root of the trace of the filters' position covariance) exceeds
   // motion_max_sigma_m is kUncertain: after a gap, a turn without ranges or a start, the
-  // filter says itself that it may be 4.3σ, 5 cm, off, and the walks' 5 cm bound is what the
-  // limit keeps (docs/firmware.md §5.5; 0: no limit).
+  // filter says itself that it may be off by 5 cm (4.3σ), the error a usable fix must stay
+  // within (docs/firmware.md §5.6; 0: no limit).
   T motion_max_sigma_m = T(0.0115);
   // So is one whose prediction, before the cycle's ranges, had a 1σ above
   // motion_max_prior_sigma_m: ranges after a gap can agree with a filter that drifted in it,
