@@ -2,6 +2,7 @@
 # and the Localizer, cycle by cycle.
 sappo_add_test(test_core_models SOURCES test_core_models.cpp LIBS sappo::core GTest::gtest)
 sappo_add_test(test_core_localizer SOURCES test_core_localizer.cpp LIBS sappo::core GTest::gtest)
+target_include_directories(test_core_localizer PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # random.hpp
 # The core's hearing rule against the host's on the random scenes of tests/coverage, through
 # the headers' own conversion of a plan.
 sappo_add_test(test_core_hearing SOURCES test_core_hearing.cpp LIBS sappo::firmware_config sappo_test_scenes GTest::gtest)

@@ -4,15 +4,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
-#include <random>
 #include <string>
 #include <vector>
 
+#include "random.hpp"
 #include "sappo/core/core.hpp"
 
 namespace sappo::core {
 namespace {
+
+using sappo::test::PortableRandom;
 
 constexpr double kDeg = kPi<double> / 180.0;
 
@@ -152,8 +155,7 @@ TEST(Localizer, RmseOf10000NoisyFixesIsWithin10PercentOfTheCramerRaoBound) {
   LocalizerOptions<double> options = at_once<double>();
   options.sigma_range_m = sigma;
   options.max_speed_mps = 0;  // independent trials: no gating against the previous one
-  std::mt19937_64 rng(20240601);
-  std::normal_distribution<double> noise(0.0, sigma);
+  PortableRandom rng(20240601);
   struct Case {
     std::vector<int> set;
     Vec2<double> p;
@@ -169,7 +171,7 @@ TEST(Localizer, RmseOf10000NoisyFixesIsWithin10PercentOfTheCramerRaoBound) {
     const int trials = 10000;
     for (int t = 0; t < trials; ++t) {
       auto r = s.readings(k.set, k.p.x, k.p.y);
-      for (auto& reading : r) reading.tof_us += noise(rng) / c * 1e6;
+      for (auto& reading : r) reading.tof_us += rng.normal(0.0, sigma) / c * 1e6;
       loc.reset();
       const auto fix = run(loc, r);
       ASSERT_TRUE(fix.usable()) << "trial " << t;
@@ -404,14 +406,13 @@ TEST(Localizer, TrackFilterFollowsAMovingRobotWithLessNoiseAndNoLag) {
   slow_options.window = 8;  // DefaultLimits' longest
   Localizer<double> raw(s.deployment, at_once<double>()), track(s.deployment, track_options),
       slow(s.deployment, slow_options);
-  std::mt19937 rng(5);
-  std::normal_distribution<double> jitter(0.0, 25.0);
+  PortableRandom rng(5);
   double sq_raw = 0, sq_track = 0, along_track = 0, along_slow = 0;
   int n = 0;
   for (int k = 0; k < 400; ++k) {
     const double t = 0.03 * k, x = 2.0 + 0.3 * t, y = 1.5;
     auto r = s.readings({0, 1, 2, 3}, x, y);
-    for (auto& reading : r) reading.tof_us += jitter(rng);
+    for (auto& reading : r) reading.tof_us += rng.normal(0.0, 25.0);
     const auto a = run(raw, r, t), b = run(track, r, t), m = run(slow, r, t);
     // The gate turns down a reading now and then (3σ late), and two beacons alone
     // sometimes fix poorly here: such cycles are left out of the comparison.
@@ -443,43 +444,55 @@ TEST(Localizer, MotionFilterHoldsTwoBeaconFixesBetterThanARangeFilter) {
   // along the poorly determined direction is HDOP times a range's. The motion filter shares
   // one velocity between the two ranges and averages in the frame where the robot drives
   // straight; the range tracker cannot average as long without lagging the curving ranges.
+  // One 18 s drive is a small sample (its errors are correlated over many cycles): the
+  // statistics are pooled over ten noise seeds.
   const auto s = seed_room<double>();
   LocalizerOptions<double> raw_options = at_once<double>();
   raw_options.silent_beacon_cycles = 0;  // the other two are silent on purpose
   LocalizerOptions<double> track_options = raw_options, motion_options = raw_options;
   track_options.filter = RangeFilter::kTrack;
   motion_options.filter = RangeFilter::kMotion;
-  Localizer<double> raw(s.deployment, raw_options), track(s.deployment, track_options),
-      motion(s.deployment, motion_options);
-  std::mt19937 rng(11);
-  std::normal_distribution<double> jitter(0.0, 25.0);
+  const int seeds = 10;
   double sq_raw = 0, sq_track = 0, sq_motion = 0, along = 0;
   int n = 0;
-  for (int k = 0; k < 600; ++k) {
-    const double t = 0.03 * k;
-    const Vec2<double> p = drive(t);
-    auto r = s.readings({0, 2}, p.x, p.y);
-    for (auto& reading : r) reading.tof_us += jitter(rng);
-    const auto a = run(raw, r, t), b = run(track, r, t), m = run(motion, r, t);
-    if (k == 0) {
-      EXPECT_EQ(m.status, FixStatus::kTentative);  // one fix: nothing to average yet
+  for (int seed = 1; seed <= seeds; ++seed) {
+    Localizer<double> raw(s.deployment, raw_options), track(s.deployment, track_options),
+        motion(s.deployment, motion_options);
+    PortableRandom rng(static_cast<std::uint64_t>(seed));
+    for (int k = 0; k < 600; ++k) {
+      const double t = 0.03 * k;
+      const Vec2<double> p = drive(t);
+      auto r = s.readings({0, 2}, p.x, p.y);
+      for (auto& reading : r) reading.tof_us += rng.normal(0.0, 25.0);
+      const auto a = run(raw, r, t), b = run(track, r, t), m = run(motion, r, t);
+      if (k == 0) {
+        EXPECT_EQ(m.status, FixStatus::kTentative);  // one fix: nothing to average yet
+      }
+      if (k < 30 || !a.usable() || !b.usable() || !m.usable()) continue;
+      sq_raw += std::pow(norm(a.position - p), 2);
+      sq_track += std::pow(norm(b.position - p), 2);
+      sq_motion += std::pow(norm(m.position - p), 2);
+      along += m.position.x - p.x;
+      ++n;
     }
-    if (k < 30 || !a.usable() || !b.usable() || !m.usable()) continue;
-    sq_raw += std::pow(norm(a.position - p), 2);
-    sq_track += std::pow(norm(b.position - p), 2);
-    sq_motion += std::pow(norm(m.position - p), 2);
-    along += m.position.x - p.x;
-    ++n;
   }
-  // 224 of the 570 fixes after the first 30 are usable: the filter's 1σ on these HDOP-2 fixes
-  // lies about the 1.15 cm limit, a little wider for allowing for late detections (one
-  // reading in ten, by default), which this log has none of (433 at a 1.2 cm limit; 521 there
-  // without late detections).
-  ASSERT_GT(n, 200);
-  // RMSE 19.1 mm raw, 11.6 mm through the range tracker, 10.1 mm through the motion filter.
-  EXPECT_LT(std::sqrt(sq_motion / n), 0.55 * std::sqrt(sq_raw / n));
-  EXPECT_LT(std::sqrt(sq_motion / n), 0.9 * std::sqrt(sq_track / n));
-  EXPECT_LT(std::abs(along / n), 1e-3);  // and no lag at constant speed
+  const double rmse_raw = std::sqrt(sq_raw / n), rmse_track = std::sqrt(sq_track / n),
+               rmse_motion = std::sqrt(sq_motion / n);
+  std::printf("%d usable fixes of %d; RMSE raw %.2f mm, track %.2f mm, motion %.2f mm; along %.3f mm\n", n,
+              seeds * 570, rmse_raw * 1e3, rmse_track * 1e3, rmse_motion * 1e3, along / n * 1e3);
+  // About 233 of each drive's 570 fixes after the first 30 are usable (200 to 253 over 40
+  // seeds): the filter's 1σ on these HDOP-2 fixes lies about the 1.15 cm limit, a little wider
+  // for allowing for late detections (one reading in ten, by default), which this log has
+  // none of.
+  ASSERT_GT(n, seeds * 200);
+  // Pooled, 18.0 mm raw, 10.4 mm through the range tracker, 9.3 mm through the motion filter.
+  // A single drive's ratios spread 0.41-0.59 (to raw) and 0.83-0.94 (to the tracker) over 40
+  // seeds; pooled over ten, 0.52 and 0.89, give or take about 0.01.
+  EXPECT_LT(rmse_motion, 0.6 * rmse_raw);
+  EXPECT_LT(rmse_motion, 0.95 * rmse_track);
+  // And no lag at constant speed: a drive's mean error along the track is noise, ±1.2 mm
+  // (±0.2 mm pooled), where a moving average of a few readings trails by centimetres.
+  EXPECT_LT(std::abs(along / n), 1e-3);
 }
 
 TEST(Localizer, MotionFilterInFloatMatchesDoubleOverAnHourOfDriving) {
@@ -494,8 +507,7 @@ TEST(Localizer, MotionFilterInFloatMatchesDoubleOverAnHourOfDriving) {
   of.filter = RangeFilter::kMotion;
   Localizer<double> ld(sd.deployment, od);
   Localizer<float> lf(sf.deployment, of);
-  std::mt19937 rng(3);
-  std::normal_distribution<double> jitter(0.0, 25.0);
+  PortableRandom rng(3);
   double sq_d = 0, sq_f = 0, worst_gap = 0;
   int n = 0, differ = 0, apart = 0, withheld = 0;
   const int per_lap = 720;  // 21.6 s a lap
@@ -507,7 +519,7 @@ TEST(Localizer, MotionFilterInFloatMatchesDoubleOverAnHourOfDriving) {
     auto rd = sd.readings(set, p.x, p.y);
     std::vector<Reading<float>> rf;
     for (auto& r : rd) {
-      r.tof_us += jitter(rng);
+      r.tof_us += rng.normal(0.0, 25.0);
       rf.push_back({r.beacon, float(r.tof_us), float(r.temperature_c)});
     }
     const auto fd = run(ld, rd, t);
@@ -525,15 +537,18 @@ TEST(Localizer, MotionFilterInFloatMatchesDoubleOverAnHourOfDriving) {
   }
   // Of 120 000 cycles, the first fix of each start is tentative, and in the two-beacon half
   // (beacons 0 and 2 on one wall, HDOP up to 2.6) about one fix in four is uncertain: the
-  // filter's 1σ above 1.15 cm (14 438; 12 209 at 1.2 cm, 10 685 there for a filter that did
-  // not allow for late detections).
+  // filter's 1σ above 1.15 cm (14 319; 14 196-14 633 over ten other seeds).
   ASSERT_GT(n + withheld, 110000);
   EXPECT_LT(withheld, 15500);
-  // Both 7.1 mm. The two take the same decisions but for a handful of fixes at a threshold
-  // (a restart, the 1.15 cm limit), and part by up to 14 mm for a few cycles where the two
-  // models' weights differ in float: 505 of 108 000 fixes are more than 0.1 mm apart.
+  // Both 7.0 mm. The two take the same decisions but for a handful of fixes at a threshold
+  // (a restart, the 1.15 cm limit) where float's rounding tips the verdict: rare events, 16
+  // here and 4-14 over ten other seeds, about 9 on average with a Poisson count's spread of
+  // 3; 30 is far beyond that and far below what a float covariance gone wrong would give
+  // (thousands). They part by up to 5 mm (up to 13 mm on other seeds) for a few cycles
+  // where the two models' weights differ in float: 250 of 103 861 fixes are more than
+  // 0.1 mm apart.
   EXPECT_LT(std::abs(std::sqrt(sq_f / n) - std::sqrt(sq_d / n)), 0.01 * std::sqrt(sq_d / n));
-  EXPECT_LT(differ, 10);
+  EXPECT_LT(differ, 30);
   EXPECT_LT(apart, n / 100);
   EXPECT_LT(worst_gap, 0.03);
 }
@@ -583,16 +598,14 @@ TEST(Localizer, MotionFilterUsesEarlyReadingsTheRangeTrackerRejectsInATurn) {
   for (const std::vector<int>& set : {std::vector<int>{0, 2}, std::vector<int>{0, 1, 2, 3}}) {
     for (unsigned seed = 1; seed <= 10; ++seed) {
       Localizer<double> a(s.deployment, rescue), b(s.deployment, strict);
-      std::mt19937 rng(seed);
-      std::normal_distribution<double> normal(0.0, 1.0);
-      std::uniform_real_distribution<double> uniform(0.0, 1.0);
+      PortableRandom rng(seed);
       int rejected_a = 0, rejected_b = 0;
       double worst_a = 0, worst_b = 0;
       Vec2<double> p{2.0, 2.0};
       double heading = 0.0;
       for (int k = 0; k < 20000; ++k) {
         const double t = 0.03 * k;
-        heading += 0.5 * std::sqrt(0.03) * normal(rng);
+        heading += 0.5 * std::sqrt(0.03) * rng.normal();
         const Vec2<double> next{p.x + 0.009 * std::cos(heading), p.y + 0.009 * std::sin(heading)};
         if (next.x < 1 || next.x > 9 || next.y < 0.8 || next.y > 3.7) {
           heading += kPi<double>;  // turns on the spot: no burst meanwhile
@@ -601,8 +614,8 @@ TEST(Localizer, MotionFilterUsesEarlyReadingsTheRangeTrackerRejectsInATurn) {
         p = next;
         auto r = s.readings(set, p.x, p.y);
         for (auto& reading : r) {
-          reading.tof_us += 25.0 * normal(rng);
-          if (uniform(rng) < 0.1) reading.tof_us += 25.0 * (1 + static_cast<int>(uniform(rng) * 6));
+          reading.tof_us += 25.0 * rng.normal();
+          if (rng.uniform() < 0.1) reading.tof_us += 25.0 * (1 + static_cast<int>(rng.uniform() * 6));
         }
         const auto fa = run(a, r, t), fb = run(b, r, t);
         for (std::size_t i = 0; i < r.size(); ++i) {
