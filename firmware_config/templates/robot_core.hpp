@@ -4,8 +4,8 @@
 #include "sappo/core/deployment.hpp"
 #include "sappo/core/localizer.hpp"
 #include "sappo/core/tables.hpp"
-#if SAPPO_CORE_API_VERSION != 2
-#error "sappo_deployment.h was written for core API 2: use the sappo/core/ written beside it"
+#if SAPPO_CORE_API_VERSION != 3
+#error "sappo_deployment.h was written for core API 3: use the sappo/core/ written beside it"
 #endif
 
 namespace sappo_deployment {
