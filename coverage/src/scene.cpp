@@ -24,31 +24,37 @@ struct ObstacleRef {
   Box box;
 };
 
-// How an obstacle of height h shades a beacon at zb from an emitter at ze: the blocked
-// points are p = b + s·(q − b) for q in the footprint and s in [s_lo, s_hi] (SPEC §3: the
-// ray's height falls linearly from zb to ze; it is blocked where it passes below the top).
+// How an obstacle from `base` up to `top` shades a beacon at zb from an emitter at ze: the
+// blocked points are p = b + s·(q − b) for q in the footprint and s in [s_lo, s_hi] (SPEC §3:
+// the ray's height goes linearly from zb to ze; it is blocked where it passes between the
+// obstacle's base and top, strictly).
 struct ShadowSpan {
   bool any = false;
   double s_lo = 1.0;
   double s_hi = std::numeric_limits<double>::infinity();
 };
 
-ShadowSpan shadow_span(double zb, double ze, double h) {
+ShadowSpan shadow_span(double zb, double ze, double base, double top) {
   ShadowSpan span;
   const double dz = zb - ze;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
   if (dz > 0.0) {
-    if (h <= ze) return span;
-    span.any = true;
-    // Over q at fraction t of the way the ray is at zb − dz·t; below h when t > (zb − h)/dz.
-    if (h < zb) span.s_hi = dz / (zb - h);
+    // Over q at fraction t of the way the ray is at zb − dz·t: below the top when
+    // t > (zb − top)/dz, above the base when t < (zb − base)/dz; s = 1/t.
+    if (top <= ze || base >= zb) return span;
+    span.s_hi = top < zb ? dz / (zb - top) : kInf;
+    span.s_lo = base > ze ? dz / (zb - base) : 1.0;
   } else if (dz < 0.0) {
-    if (h <= zb) return span;
-    span.any = true;
-    // Rising ray: below h while t < (h − zb)/(ze − zb), so only far points are shaded.
-    if (h < ze) span.s_lo = (ze - zb) / (h - zb);
+    // Rising: above the base when t > (base − zb)/|dz|, below the top when t < (top − zb)/|dz|.
+    if (top <= zb || base >= ze) return span;
+    span.s_lo = top < ze ? (ze - zb) / (top - zb) : 1.0;
+    span.s_hi = base > zb ? (ze - zb) / (base - zb) : kInf;
   } else {
-    span.any = h > zb;
+    span.any = base < zb && zb < top;
+    return span;
   }
+  span.s_lo = std::max(span.s_lo, 1.0);
+  span.any = span.s_lo < span.s_hi;
   return span;
 }
 
@@ -102,7 +108,8 @@ Region Scene::obstacle_shadows(const Beacon& beacon, const Box& within) const {
   std::vector<Region> parts;
   std::vector<Ring> rings;
   for (const auto& ref : impl_->obstacles) {
-    const ShadowSpan span = shadow_span(beacon.z, system().emitter_height_m, ref.obstacle->height_m);
+    const ShadowSpan span =
+        shadow_span(beacon.z, system().emitter_height_m, ref.obstacle->base_m, ref.obstacle->height_m);
     if (!span.any) continue;
     // Blocked set {b + s(q − b) : q ∈ F, s ∈ [s_lo, s_hi]} = s_lo-scaled copy of the sweep
     // for s ∈ [1, s_hi/s_lo]: the footprint itself plus, for each edge the rays leave the
@@ -199,7 +206,7 @@ bool Scene::hears(const Beacon& beacon, Vec2 p) const {
 bool Scene::obstacle_between(Vec2 from, double z_from, Vec2 to, double z_to, double skip_m) const {
   for (const auto& ref : impl_->obstacles) {
     const Obstacle& o = *ref.obstacle;
-    if (!shadow_span(z_from, z_to, o.height_m).any) continue;
+    if (!shadow_span(z_from, z_to, o.base_m, o.height_m).any) continue;
     Box seg_box = Box::none();
     seg_box.extend(from);
     seg_box.extend(to);
@@ -221,20 +228,19 @@ bool Scene::obstacle_between(Vec2 from, double z_from, Vec2 to, double z_to, dou
     std::sort(cuts.begin(), cuts.end());
     const double length = geometry::norm(r);
     const double t_skip = length > 0.0 ? skip_m / length : 1.0;
-    double t_min = 2.0, t_max = -1.0;
     for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
       if (cuts[k + 1] - cuts[k] <= 1e-12 || cuts[k + 1] <= t_skip) continue;
       const Vec2 mid = from + (0.5 * (cuts[k] + cuts[k + 1])) * r;
-      if (geometry::point_in_ring(o.polygon, mid) &&
-          geometry::distance_to_ring_boundary(o.polygon, mid) > 1e-12) {
-        t_min = std::min(t_min, std::max(cuts[k], t_skip));
-        t_max = std::max(t_max, cuts[k + 1]);
+      if (!geometry::point_in_ring(o.polygon, mid) || geometry::distance_to_ring_boundary(o.polygon, mid) <= 1e-12) {
+        continue;
       }
+      // The ray's height is linear in t: over this piece it spans the heights at its ends, and
+      // is blocked where that span meets the obstacle's, open at both ends.
+      const double z0 = z_from + (z_to - z_from) * std::max(cuts[k], t_skip);
+      const double z1 = z_from + (z_to - z_from) * cuts[k + 1];
+      const double lo = std::min(z0, z1), hi = std::max(z0, z1);
+      if (lo < o.height_m && hi > o.base_m) return true;
     }
-    if (t_max < 0.0) continue;
-    // The ray's height is linear in t, so its lowest point over the footprint is at an end.
-    const double low = std::min(z_from + (z_to - z_from) * t_min, z_from + (z_to - z_from) * t_max);
-    if (o.height_m > low) return true;
   }
   return false;
 }

@@ -27,7 +27,7 @@ struct ModelTables {
   int obstacles() const { return static_cast<int>(m.obstacles.size()); }
   core::TableObstacle obstacle(int k) const {
     const auto& o = m.obstacles[static_cast<std::size_t>(k)];
-    return {{static_cast<int>(o.vertices_mm.size() / 2), o.vertices_mm.data()}, o.height_mm};
+    return {{static_cast<int>(o.vertices_mm.size() / 2), o.vertices_mm.data()}, o.height_mm, o.base_mm};
   }
   int rooms() const { return static_cast<int>(m.rooms.size()); }
   core::TablePolygon room(int r) const {

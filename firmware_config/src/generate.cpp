@@ -391,12 +391,14 @@ typedef struct {
 /* Line of sight and the navigable region, as the planner models them (SPEC §3): open openings
  * let sound (and the robot) through the room boundaries (through a thick wall, both sides of
  * the passage); furniture taller than the lower end of a ray blocks it where the ray passes
- * below its top, and all furniture keeps the robot's centre SAPPO_ROBOT_RADIUS_MM away. */
+ * between its base and top, and furniture reaching below the emitters keeps the robot's centre
+ * SAPPO_ROBOT_RADIUS_MM away. */
 typedef struct {
   uint16_t first_vertex;  /* into sappo_obstacle_vertices_mm */
   uint16_t vertex_count;
   uint16_t height_mm;
   uint8_t room;
+  uint16_t base_mm;       /* 0: on the floor; else it hangs from here up to height_mm */
 } sappo_obstacle_t;
 
 )";
@@ -409,14 +411,14 @@ typedef struct {
   for (const auto& o : m.obstacles) {
     const std::size_t nv = o.vertices_mm.size() / 2;
     obstacles.push_back("{" + c_uint16(ov) + ", " + c_uint16(nv) + ", " + c_uint16(o.height_mm) + ", " +
-                        c_uint16(o.room) + "} /* " + c_comment_text(o.name) + " */");
+                        c_uint16(o.room) + ", " + c_uint16(o.base_mm) + "} /* " + c_comment_text(o.name) + " */");
     for (std::size_t i = 0; i < nv; ++i) {
       obstacle_verts.push_back("{" + c_int32(o.vertices_mm[2 * i]) + ", " + c_int32(o.vertices_mm[2 * i + 1]) + "}");
     }
     ov += nv;
   }
   if (openings.empty()) openings.push_back("{0, 0, 0, 0} /* none */");
-  if (obstacles.empty()) obstacles.push_back("{0U, 0U, 0U, 0U} /* none */");
+  if (obstacles.empty()) obstacles.push_back("{0U, 0U, 0U, 0U, 0U} /* none */");
   while (obstacle_verts.size() < 3) obstacle_verts.push_back("{0, 0} /* none */");
   out += "static const int32_t sappo_openings_mm[SAPPO_DEPLOYMENT_OPENINGS_CAPACITY][4] SAPPO_PROGMEM SAPPO_UNUSED =\n    " +
          detail::c_initializer(openings, 4) + ";\n";

@@ -178,6 +178,7 @@ FirmwareModel build(const geometry::PlanFile& plan, const FirmwareOptions& optio
       om.name = o.name;
       om.room = static_cast<std::uint8_t>(r);
       om.height_mm = cv.integer<std::uint16_t>(o.height_m, 1000.0, path + ".height_m", "height_m", "m");
+      om.base_mm = cv.integer<std::uint16_t>(o.base_m, 1000.0, path + ".base_m", "base_m", "m");
       cv.polygon_mm(o.polygon, path, path + ".polygon", "obstacles", &obstacle_vertices, &om.vertices_mm);
       model.obstacles.push_back(std::move(om));
     }

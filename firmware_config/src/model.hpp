@@ -55,6 +55,7 @@ struct ObstacleModel {
   std::string name;
   std::uint8_t room = 0;
   std::uint16_t height_mm = 0;
+  std::uint16_t base_mm = 0;  // above the floor: hangs (a cabinet, a lamp)
   std::vector<std::int32_t> vertices_mm;  // x0, y0, x1, y1, ...
 };
 

@@ -31,7 +31,7 @@ struct Tables {
   int obstacles() const { return SAPPO_DEPLOYMENT_OBSTACLES; }
   sappo::core::TableObstacle obstacle(int k) const {
     const sappo_obstacle_t& o = sappo_obstacles[k];
-    return {{o.vertex_count, sappo_obstacle_vertices_mm[o.first_vertex]}, o.height_mm};
+    return {{o.vertex_count, sappo_obstacle_vertices_mm[o.first_vertex]}, o.height_mm, o.base_mm};
   }
   int rooms() const { return SAPPO_DEPLOYMENT_ROOMS; }
   sappo::core::TablePolygon room(int r) const {

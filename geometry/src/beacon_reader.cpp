@@ -128,7 +128,7 @@ std::optional<std::string> check_beacon_placement(const FloorPlan& plan, const B
            num(to_wall * 100.0) + " cm from its boundary)";
   }
   for (const auto& o : room.obstacles) {
-    if (o.height_m >= b.z && point_in_ring(o.polygon, p) &&
+    if (o.height_m >= b.z && o.base_m <= b.z && point_in_ring(o.polygon, p) &&
         distance_to_ring_boundary(o.polygon, p) > kOnWall_m) {
       return "beacon " + point_text(p) + " is inside obstacle '" + o.name + "' (" +
              num(o.height_m) + " m tall, the beacon hangs at " + num(b.z) + " m)";

@@ -56,11 +56,17 @@ SystemParams read_system(const Node& node) {
 }
 
 Obstacle read_obstacle(const Node& node, const Room& room) {
-  node.expect_object({"name", "polygon", "height_m"});
+  node.expect_object({"name", "polygon", "height_m", "base_m"});
   Obstacle o;
   o.name = node.find("name") ? node.at("name").string() : std::string();
   o.polygon = checked_ring(node.at("polygon"));
   if (auto h = node.find("height_m")) o.height_m = positive(*h);
+  if (auto b = node.find("base_m")) {
+    o.base_m = b->number();
+    if (!(o.base_m >= 0.0 && o.base_m < o.height_m)) {
+      b->fail("must be at least 0 and below height_m " + num(o.height_m) + ", got " + num(o.base_m));
+    }
+  }
   const double outside =
       difference(Region::from_ring(o.polygon), Region::from_ring(room.polygon)).area();
   if (outside > kAreaTolerance_m2) {
@@ -71,12 +77,13 @@ Obstacle read_obstacle(const Node& node, const Room& room) {
 }
 
 Room read_room(const Node& node) {
-  node.expect_object({"id", "name", "polygon", "obstacles", "no_mount"});
+  node.expect_object({"id", "name", "polygon", "obstacles", "no_mount", "outdoor"});
   Room room;
   room.id = node.at("id").string();
   if (room.id.empty()) node.at("id").fail("must not be empty");
   room.name = node.find("name") ? node.at("name").string() : room.id;
   room.polygon = checked_ring(node.at("polygon"));
+  if (auto outdoor = node.find("outdoor")) room.outdoor = outdoor->boolean();
   if (auto obstacles = node.find("obstacles")) {
     for (std::size_t i = 0; i < obstacles->size(); ++i) {
       room.obstacles.push_back(read_obstacle((*obstacles)[i], room));
@@ -179,9 +186,15 @@ void check_opening_overlaps(const Node& node, const FloorPlan& plan) {
 FloorPlan detail::read_floorplan(const Node& root) {
   // The format first: a file of another kind gets that one message, not its keys' warnings.
   check_format(root, "sappo-floorplan");
-  root.expect_object({"format", "version", "name", "rooms", "openings", "outlets", "system"});
+  root.expect_object({"format", "version", "name", "north_deg", "rooms", "openings", "outlets", "system"});
   FloorPlan plan;
   plan.name = root.find("name") ? root.at("name").string() : std::string("Floor plan");
+  if (auto north = root.find("north_deg")) {
+    plan.north_deg = north->number();
+    if (!(*plan.north_deg >= 0.0 && *plan.north_deg < 360.0)) {
+      north->fail("must be in [0, 360) degrees, got " + num(*plan.north_deg));
+    }
+  }
   if (auto system = root.find("system")) plan.system = read_system(*system);
   const Node rooms = root.at("rooms");
   if (rooms.size() == 0) rooms.fail("a floor plan needs at least one room");

@@ -142,6 +142,7 @@ Region navigable_region(const FloorPlan& plan, std::size_t index) {
     blocked.push_back(Region::around_segments(walls, radius));
   }
   for (const auto& o : room.obstacles) {
+    if (!o.in_the_robots_way(plan.system.emitter_height_m)) continue;
     Region footprint = Region::from_ring(o.polygon);
     blocked.push_back(radius > 0.0 ? footprint.offset(radius) : footprint);
   }

@@ -38,16 +38,19 @@ std::string floorplan_to_json(const FloorPlan& plan) {
   using oj = nlohmann::ordered_json;
   oj doc = document("sappo-floorplan");
   doc["name"] = plan.name;
+  if (plan.north_deg) doc["north_deg"] = *plan.north_deg;
   doc["rooms"] = oj::array();
   for (const auto& r : plan.rooms) {
     oj room;
     room["id"] = r.id;
     room["name"] = r.name;
     room["polygon"] = ring_json(r.polygon);
+    if (r.outdoor) room["outdoor"] = true;
     room["obstacles"] = oj::array();
     for (const auto& o : r.obstacles) {
-      room["obstacles"].push_back({{"name", o.name}, {"polygon", ring_json(o.polygon)},
-                                   {"height_m", o.height_m}});
+      oj obstacle = {{"name", o.name}, {"polygon", ring_json(o.polygon)}, {"height_m", o.height_m}};
+      if (o.base_m > 0.0) obstacle["base_m"] = o.base_m;
+      room["obstacles"].push_back(std::move(obstacle));
     }
     room["no_mount"] = oj::array();
     for (const auto& s : r.no_mount) room["no_mount"].push_back(segment_json(s));

@@ -121,7 +121,7 @@ CandidateSpace candidate_space(const FloorPlan& plan, std::size_t room_index, do
       }
     }
     for (const auto& o : room.obstacles) {
-      if (o.height_m < space.height_m) continue;
+      if (o.height_m < space.height_m || o.base_m > space.height_m) continue;
       if (auto iv = blocked_by(edge, o)) {
         blocked[i].push_back({iv->first - kMountClearance_m, iv->second + kMountClearance_m});
       }

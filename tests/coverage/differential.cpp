@@ -98,6 +98,8 @@ struct Reference {
       if (seg_distance(p, w.a, w.b) < radius) return false;
     }
     for (const auto& o : room.obstacles) {
+      // Above the robot's emitter ring (a wall cabinet) it is not in the robot's way.
+      if (o.base_m >= plan.system.emitter_height_m) continue;
       if (inside(o.polygon, p) || ring_distance(o.polygon, p) < radius) return false;
     }
     return true;

@@ -297,7 +297,10 @@ void draw_obstacles(Draw& d, Draft& draft) {
       if (holds_beacon) continue;
       json poly = json::array();
       for (const Vec2 v : *f) poly.push_back({v.x, v.y});
-      room.obstacles.push_back({{"name", "o" + std::to_string(k)}, {"polygon", poly}, {"height_m", height}});
+      json obstacle = {{"name", "o" + std::to_string(k)}, {"polygon", poly}, {"height_m", height}};
+      // Now and then hanging: a wall cabinet, a shelf, a pendant lamp.
+      if (d.chance(0.15)) obstacle["base_m"] = d.uniform(0.2, 0.9) * height;
+      room.obstacles.push_back(obstacle);
       room.obstacle_rings.push_back(*f);
       ++k;
     }

@@ -177,5 +177,54 @@ TEST(HandCases, MirrorAmbiguityDependsOnTheLayout) {
   EXPECT_LT(r2.localizable_m2, r2.covered_m2[1] - r2.ambiguous_m2 + 0.05);
 }
 
+TEST(HandCases, AWallCabinetShadesOnlyWhereTheRayPassesBetweenItsBaseAndTop) {
+  // Default heights: beacon 1.70 m, emitters 1.45 m, robot radius 0.2 m. A cabinet from 1.50 to
+  // 2.20 m over x in [2, 2.5] of a 6 × 3 m room, a beacon in the middle of the west wall facing
+  // east. A ray to a point at distance D falls 0.25 m over D: at x it is 1.70 − 0.25·x/D,
+  // above the cabinet's base while x < 0.8·D. It passes through the cabinet when that holds at
+  // the cabinet's near side x = 2, i.e. for D > 2.5 m: everything beyond the cabinet is
+  // shaded, the robot under it (the ray already below 1.50 m at x = 2) is heard. The robot
+  // passes under it: the navigable area keeps its footprint.
+  const FloorPlan plan = plan_from_json(plan_doc(
+      json::array({{{"id", "r"},
+                    {"polygon", {{0, 0}, {6, 0}, {6, 3}, {0, 3}}},
+                    {"obstacles", json::array({{{"name", "cabinet"},
+                                                {"polygon", {{2, 1}, {2.5, 1}, {2.5, 2}, {2, 2}}},
+                                                {"height_m", 2.2},
+                                                {"base_m", 1.5}}})}}}),
+      json::array(), json::object()));
+  ASSERT_DOUBLE_EQ(plan.rooms[0].obstacles[0].base_m, 1.5);
+  const auto beacons = beacons_from_json(
+      json::array({{{"id", "B"}, {"room", "r"}, {"x", 0}, {"y", 1.5}, {"yaw_deg", 0}}}), plan);
+  const Scene scene(plan);
+  EXPECT_TRUE(scene.hears(beacons[0], {2.3, 1.5}));   // under the cabinet: below its base
+  EXPECT_TRUE(scene.hears(beacons[0], {2.45, 1.5}));
+  EXPECT_FALSE(scene.hears(beacons[0], {2.6, 1.5}));  // D > 2.5: through the cabinet
+  EXPECT_FALSE(scene.hears(beacons[0], {5.0, 1.5}));
+  const geometry::Region region = scene.covered_region(beacons[0]);
+  EXPECT_TRUE(region.contains({2.3, 1.5}));
+  EXPECT_FALSE(region.contains({2.6, 1.5}));
+  EXPECT_NEAR(scene.navigable(0).area(), 5.6 * 2.6, 1e-6);  // the cabinet takes nothing from the floor
+}
+
+TEST(HandCases, APendantLampAboveTheBeaconsBlocksNothing) {
+  // Rays run between the emitters (1.45 m) and the beacon (1.70 m): a lamp from 1.80 m up
+  // casts no shadow, and the robot passes under it.
+  json rooms = json::array({{{"id", "r"},
+                             {"polygon", {{0, 0}, {6, 0}, {6, 3}, {0, 3}}},
+                             {"obstacles", json::array({{{"name", "lamp"},
+                                                         {"polygon", {{2, 1}, {3, 1}, {3, 2}, {2, 2}}},
+                                                         {"height_m", 2.4},
+                                                         {"base_m", 1.8}}})}}});
+  const FloorPlan lamp = plan_from_json(plan_doc(rooms, json::array(), json::object()));
+  rooms[0].erase("obstacles");
+  const FloorPlan empty = plan_from_json(plan_doc(rooms, json::array(), json::object()));
+  const json beacon = json::array({{{"id", "B"}, {"room", "r"}, {"x", 0}, {"y", 1.5}, {"yaw_deg", 0}}});
+  const auto a = coverage::evaluate(Scene(lamp), beacons_from_json(beacon, lamp));
+  const auto b = coverage::evaluate(Scene(empty), beacons_from_json(beacon, empty));
+  EXPECT_NEAR(a.rooms[0].covered_m2[0], b.rooms[0].covered_m2[0], 1e-9);
+  EXPECT_NEAR(a.rooms[0].navigable_m2, b.rooms[0].navigable_m2, 1e-9);
+}
+
 }  // namespace
 }  // namespace sappo::test

@@ -152,7 +152,7 @@ class Deployment : public FloorPlan<T, L> {
   // SPEC §3's navigable region: p at least robot_radius_m − tolerance from every wall (a room
   // boundary not covered by an open opening) and outside every obstacle footprint by as much.
   // Rooms are the caller's business (room_at).
-  bool navigable(Vec2<T> p, T tolerance) const { return this->keeps_clear(p, robot_radius_m - tolerance); }
+  bool navigable(Vec2<T> p, T tolerance) const { return this->keeps_clear(p, robot_radius_m - tolerance, emitter_z_m); }
 
   // Checks the ring, the receivers, the height and every beacon's room index.
   bool IsValid(const char** error) const {

@@ -65,9 +65,14 @@ class FloorPlan {
     return true;
   }
 
-  // An obstacle footprint (either orientation) and its height above the floor.
+  // An obstacle footprint (either orientation) standing on the floor up to height_m.
   template <class VertexAt>
   bool add_obstacle_with(int count, VertexAt vertex_at, T height_m, const char** error = nullptr) {
+    return add_obstacle_with(count, vertex_at, height_m, T(0), error);
+  }
+  // The same from base_m up to height_m: a wall cabinet, a shelf, a pendant lamp.
+  template <class VertexAt>
+  bool add_obstacle_with(int count, VertexAt vertex_at, T height_m, T base_m, const char** error = nullptr) {
     const char* why = nullptr;
     if (obstacle_count_ >= L::kMaxObstacles) why = "add_obstacle: Limits::kMaxObstacles reached";
     else if (count < 3) why = "add_obstacle: a footprint needs 3 or more vertices";
@@ -78,6 +83,7 @@ class FloorPlan {
     o.first = obstacle_vertex_count_;
     o.count = count;
     o.height_m = height_m;
+    o.base_m = base_m;
     o.box = Box2<T>();
     for (int i = 0; i < count; ++i) {
       const Vec2<T> v = vertex_at(i);
@@ -194,8 +200,9 @@ class FloorPlan {
   }
 
   // p at least `clearance` from every wall (a room boundary not covered by an open opening)
-  // and outside every obstacle footprint by as much. Rooms are the caller's business.
-  bool keeps_clear(Vec2<T> p, T clearance) const {
+  // and outside every obstacle footprint by as much, but for obstacles that hang at or above
+  // robot_top (the robot passes under a wall cabinet). Rooms are the caller's business.
+  bool keeps_clear(Vec2<T> p, T clearance, T robot_top) const {
     const T c2 = clearance > T(0) ? clearance * clearance : T(0);
     for (int r = 0; r < room_count_; ++r) {
       Box2<T> near = rooms_[r].box;
@@ -210,6 +217,7 @@ class FloorPlan {
     }
     for (int o = 0; o < obstacle_count_; ++o) {
       const Obstacle& ob = obstacles_[o];
+      if (ob.base_m >= robot_top) continue;
       Box2<T> near = ob.box;
       near.min = near.min - Vec2<T>{clearance, clearance};
       near.max = near.max + Vec2<T>{clearance, clearance};
@@ -237,6 +245,7 @@ class FloorPlan {
     int first = 0;
     int count = 0;
     T height_m = T(0);
+    T base_m = T(0);
     Box2<T> box;
   };
 
@@ -327,6 +336,7 @@ class FloorPlan {
   // its arc by a sliver.
   bool blocks(const Obstacle& o, Vec2<T> b, Vec2<T> p, T zb, T ze) const {
     if (o.height_m <= (zb < ze ? zb : ze)) return false;  // lower than both ends
+    if (o.base_m >= (zb > ze ? zb : ze)) return false;    // higher than both ends
     Box2<T> path;
     path.extend(b);
     path.extend(p);
@@ -354,20 +364,18 @@ class FloorPlan {
     }
     const T length = norm(d);
     const T t_skip = length > T(0) ? kHang_m / length : T(1);
-    T t_min = T(2), t_max = T(-1);
     for (int i = 0; i + 1 < n; ++i) {
       if (cuts[i + 1] - cuts[i] <= T(1e-9) || cuts[i + 1] <= t_skip) continue;
       const Vec2<T> mid = b + ((cuts[i] + cuts[i + 1]) / T(2)) * d;
-      if (inside_polygon(v, o.count, mid)) {
-        const T from = cuts[i] > t_skip ? cuts[i] : t_skip;
-        if (from < t_min) t_min = from;
-        if (cuts[i + 1] > t_max) t_max = cuts[i + 1];
-      }
+      if (!inside_polygon(v, o.count, mid)) continue;
+      // The ray's height is linear in t: over this piece it spans the heights at its ends, and
+      // is blocked where that span meets the obstacle's, open at both ends.
+      const T from = cuts[i] > t_skip ? cuts[i] : t_skip;
+      const T z0 = zb + (ze - zb) * from, z1 = zb + (ze - zb) * cuts[i + 1];
+      const T lo = z0 < z1 ? z0 : z1, hi = z0 < z1 ? z1 : z0;
+      if (lo < o.height_m && hi > o.base_m) return true;
     }
-    if (t_max < T(0)) return false;
-    // The ray's height is linear in t: its lowest point over the footprint is at an end.
-    const T z0 = zb + (ze - zb) * t_min, z1 = zb + (ze - zb) * t_max;
-    return o.height_m > (z0 < z1 ? z0 : z1);
+    return false;
   }
 
   bool in_room(int r, Vec2<T> p) const {

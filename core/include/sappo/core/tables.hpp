@@ -40,6 +40,7 @@ struct TablePolygon {
 struct TableObstacle {
   TablePolygon footprint;
   uint16_t height_mm;
+  uint16_t base_mm;  // 0: on the floor
 };
 
 struct TableBeacon {
@@ -116,7 +117,9 @@ bool load_tables(const Source& source, Deployment<T, L>* out, TableError* error 
   for (int k = 0; k < source.obstacles(); ++k) {
     const TableObstacle o = source.obstacle(k);
     const auto vertex = [&o](int i) { return Vec2<T>{mm<T>(o.footprint.xy_mm[2 * i]), mm<T>(o.footprint.xy_mm[2 * i + 1])}; };
-    if (!out->add_obstacle_with(o.footprint.count, vertex, mm<T>(o.height_mm), &why)) return fail("obstacles", k);
+    if (!out->add_obstacle_with(o.footprint.count, vertex, mm<T>(o.height_mm), mm<T>(o.base_mm), &why)) {
+      return fail("obstacles", k);
+    }
   }
   for (int r = 0; r < source.rooms(); ++r) {
     const TablePolygon p = source.room(r);

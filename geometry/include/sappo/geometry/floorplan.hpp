@@ -54,7 +54,11 @@ inline constexpr double kReplySlot_ms = 0.5;
 struct Obstacle {
   std::string name;
   Ring polygon;            // counter-clockwise
-  double height_m = 3.0;   // default: floor to ceiling, e.g. a pillar
+  double height_m = 3.0;   // its top; default: floor to ceiling, e.g. a pillar
+  double base_m = 0.0;     // its bottom: a wall cabinet or a pendant lamp hangs above the floor
+  // Whether the robot's centre must keep clear of it: anything reaching below the robot's
+  // emitter ring (its top) is in the robot's way; a cabinet above it is not.
+  bool in_the_robots_way(double emitter_height_m) const { return base_m < emitter_height_m; }
 };
 
 struct Room {
@@ -63,6 +67,7 @@ struct Room {
   Ring polygon;                    // counter-clockwise
   std::vector<Obstacle> obstacles;
   std::vector<Segment> no_mount;   // wall stretches where no beacon may go
+  bool outdoor = false;            // a terrace or balcony: planned only when asked
 };
 
 struct Opening {
@@ -80,6 +85,10 @@ struct FloorPlan {
   std::vector<Opening> openings;
   std::vector<Vec2> outlets;
   SystemParams system;
+  // Where north is, counter-clockwise from the plan's +x axis, when the plan says (a Sweet Home
+  // 3D compass); otherwise 90: +y is north. Names the walls and facings in the report.
+  std::optional<double> north_deg;
+  double north() const { return north_deg.value_or(90.0); }
 
   // Index of the room with this id, or -1.
   int room_index(std::string_view id) const;
