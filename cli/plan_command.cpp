@@ -67,6 +67,8 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
                   "the seed's simplified mode: beacon and emitter at one height, robot radius 0, "
                   "two-beacon coverage as the criterion");
   flags->add("--search-cell", args->options.search_cell_m, "search_cell_m", "grid the optimiser scores on, metres");
+  flags->add_flag("--include-outdoor", args->options.include_outdoor, "include_outdoor",
+                  "plan rooms marked outdoor (terraces, balconies) too");
   flags->add("--battery-mah", args->power.battery_mAh, "battery_mAh", "battery pack assumed for battery beacons");
   flags->add("--active-minutes", args->power.active_minutes_per_day, "active_minutes_per_day",
              "minutes a day a robot works within reach of a battery beacon");

@@ -254,19 +254,20 @@ double CandidateSpace::u_of(std::size_t index, double along_m) const {
   return total_length > 0 ? std::clamp((s + along_m) / total_length, 0.0, 1.0) : 0.0;
 }
 
-std::string compass_point(double bearing) {
+std::string compass_point(double bearing, double north_deg) {
   static const char* names[] = {"N", "NNE", "NE", "ENE", "E", "ESE", "SE", "SSE",
                                 "S", "SSW", "SW", "WSW", "W", "WNW", "NW", "NNW"};
-  // Compass headings run clockwise from north; ours counter-clockwise from east.
-  const double heading = normalise_deg(90.0 - bearing);
+  // Compass headings run clockwise from north; ours counter-clockwise from the plan's x axis.
+  const double heading = normalise_deg(north_deg - bearing);
   return names[static_cast<int>(std::floor(heading / 22.5 + 0.5)) % 16];
 }
 
 std::string describe_wall_position(const FloorPlan& plan, std::size_t room_index, Vec2 p) {
   static const char* sides[] = {"north", "north-east", "east", "south-east",
                                 "south", "south-west", "west", "north-west"};
-  auto side_name = [](double bearing) {
-    const double heading = normalise_deg(90.0 - bearing);
+  const double north = plan.north();
+  auto side_name = [north](double bearing) {
+    const double heading = normalise_deg(north - bearing);
     return sides[static_cast<int>(std::floor(heading / 45.0 + 0.5)) % 8];
   };
   const auto& ring = plan.rooms[room_index].polygon;
@@ -294,9 +295,17 @@ std::string describe_wall_position(const FloorPlan& plan, std::size_t room_index
   const Vec2 dir = b - a;
   const double outward = bearing_deg({dir.y, -dir.x});
   // Measure from the end an installer finds first on a plan: the west end of an east-west
-  // wall, the south end of a north-south one.
-  const bool horizontal = std::abs(dir.x) >= std::abs(dir.y);
-  const Vec2 ref = horizontal ? (a.x <= b.x ? a : b) : (a.y <= b.y ? a : b);
+  // wall, the south end of a north-south one (by the compass when the plan says where north
+  // is; the plan's axes are east and north otherwise).
+  Vec2 east{1.0, 0.0}, up{0.0, 1.0};
+  if (plan.north_deg) {
+    const double n = geometry::deg_to_rad(*plan.north_deg);
+    up = {std::cos(n), std::sin(n)};
+    east = {up.y, -up.x};
+  }
+  const bool horizontal = std::abs(geometry::dot(dir, east)) >= std::abs(geometry::dot(dir, up));
+  const Vec2 ref = horizontal ? (geometry::dot(a, east) <= geometry::dot(b, east) ? a : b)
+                              : (geometry::dot(a, up) <= geometry::dot(b, up) ? a : b);
   char buf[128];
   std::snprintf(buf, sizeof buf, "%s wall, %.2f m from the %s corner", side_name(outward),
                 geometry::distance(p, ref), horizontal ? "west" : "south");

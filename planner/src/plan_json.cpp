@@ -28,6 +28,7 @@ geometry::PlanFile plan_file(const PlanResult& plan, const std::string& floorpla
   settings["seed"] = o.seed;
   settings["arcs_deg"] = o.arcs;
   settings["simplified"] = o.simplified;
+  if (o.include_outdoor) settings["include_outdoor"] = true;
   settings["criterion"] = o.simplified ? "covered-2" : "localizable";
   settings["search_cell_m"] = o.search_cell_m;
   settings["final_cell_m"] = o.final_cell_m;

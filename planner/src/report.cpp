@@ -138,7 +138,7 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
     const auto room = static_cast<std::size_t>(fp.room_index(b.room));
     md << "- **" << b.id << "**, " << fp.rooms[room].name << ", "
        << describe_wall_position(fp, room, b.position()) << ", " << metres(b.z) << " high, facing "
-       << fixed(b.yaw_deg, 1) << "° (" << compass_point(b.yaw_deg) << "), "
+       << fixed(b.yaw_deg, 1) << "° (" << compass_point(b.yaw_deg, fp.north()) << "), "
        << fixed(b.arc_deg, 0) << "° arc, " << (b.power == geometry::Power::mains ? "mains" : "battery")
        << ". At (" << fixed(b.x, 3) << ", " << fixed(b.y, 3) << ").\n";
   }

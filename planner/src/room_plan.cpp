@@ -99,6 +99,11 @@ RoomPlan plan_room(const coverage::Scene& scene, std::size_t room, const Planner
     rp.seconds = std::chrono::duration<double>(Clock::now() - started).count();
     return rp;
   };
+  if (plan.rooms[room].outdoor && !options.include_outdoor) {
+    rp.target_met = true;
+    rp.note = "outdoor: not planned (sappo plan --include-outdoor plans it)";
+    return finish();
+  }
   std::vector<CandidateSpace> spaces, mains_spaces;
   for (double arc : options.arcs) {
     auto space = candidate_space(plan, room, arc);

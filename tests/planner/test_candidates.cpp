@@ -106,5 +106,18 @@ TEST(Candidates, WallPositionsInWords) {
   EXPECT_EQ(planner::compass_point(0.0), "E");
 }
 
+TEST(Candidates, WallPositionsFollowTheCompassWhenThePlanSaysWhereNorthIs) {
+  // North along the plan's +x axis: the plan's "east" wall (x = 6) is the real north wall, and
+  // its stretch is measured from its real west end, the plan's top (y = 4).
+  FloorPlan plan = plan_from_json(room_doc());
+  plan.north_deg = 0.0;
+  EXPECT_EQ(planner::describe_wall_position(plan, 0, {6, 1}), "north wall, 3.00 m from the west corner");
+  EXPECT_EQ(planner::describe_wall_position(plan, 0, {2.35, 4}), "west wall, 2.35 m from the south corner");
+  EXPECT_EQ(planner::describe_wall_position(plan, 0, {6, 4}), "north-west corner");
+  EXPECT_EQ(planner::compass_point(0.0, 0.0), "N");
+  EXPECT_EQ(planner::compass_point(90.0, 0.0), "W");
+  EXPECT_EQ(planner::compass_point(200.0, 20.0), "S");
+}
+
 }  // namespace
 }  // namespace sappo::test

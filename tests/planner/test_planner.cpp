@@ -220,5 +220,19 @@ TEST(Planner, BatteryLifeFollowsTheSeedsFigures) {
   EXPECT_LT(power.life_days(4, 30.0), power.life_days(4, 0.0));
 }
 
+TEST(Planner, AnOutdoorRoomIsPlannedOnlyWhenAsked) {
+  json doc = one_room({{0, 0}, {4, 0}, {4, 3}, {0, 3}});
+  doc["rooms"].push_back({{"id", "terrace"}, {"polygon", {{4, 0}, {7, 0}, {7, 3}, {4, 3}}}, {"outdoor", true}});
+  const FloorPlan plan = plan_from_json(doc);
+  const auto skipped = planner::plan_house(plan, PlannerOptions{});
+  ASSERT_EQ(skipped.rooms.size(), 2u);
+  EXPECT_GE(skipped.rooms[0].beacons.size(), 2u);
+  EXPECT_TRUE(skipped.rooms[1].beacons.empty());
+  EXPECT_NE(skipped.rooms[1].note.find("outdoor"), std::string::npos);
+  PlannerOptions with;
+  with.include_outdoor = true;
+  EXPECT_GE(planner::plan_house(plan, with).rooms[1].beacons.size(), 2u);
+}
+
 }  // namespace
 }  // namespace sappo::test

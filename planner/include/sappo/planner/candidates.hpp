@@ -59,6 +59,6 @@ CandidateSpace within_cable_reach(const CandidateSpace& space, const FloorPlan& 
 // "north wall, 2.35 m from the west corner" or "north-west corner".
 std::string describe_wall_position(const FloorPlan& plan, std::size_t room, Vec2 p);
 // Compass name of a direction (degrees counter-clockwise from east): "N", "NE", ... 16 points.
-std::string compass_point(double bearing_deg);
+std::string compass_point(double bearing_deg, double north_deg = 90.0);
 
 }  // namespace sappo::planner

@@ -31,6 +31,9 @@ struct PlannerOptions {
   // The seed's simplified mode: beacon and emitter at the same height, a robot of no size,
   // and two-beacon coverage (not localizability) as the criterion, to compare with its claims.
   bool simplified = false;
+  // Rooms marked outdoor (terraces, balconies) get beacons only when asked: a terrace can take a
+  // fifth of a house's beacons for a robot that never goes there.
+  bool include_outdoor = false;
   double search_cell_m = 0.10;  // grid the optimiser scores on
   double final_cell_m = 0.02;   // grid the chosen layouts are checked and reported on
   int global_evals_per_dim = 250;  // DIRECT-L budget per optimisation variable
