@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "sappo/coverage/hearing.hpp"
+#include "label_layout.hpp"
 #include "views.hpp"
 
 namespace sappo::render {
@@ -176,6 +177,22 @@ void wall_box(std::vector<Vertex>& sides, std::vector<Vertex>& tops, const geome
   quad(tops, at(a0, z1), at(b0, z1), at(b1, z1), at(a1, z1), top);
 }
 
+// The corners of the small box that stands for a beacon: 12 cm along its wall, 10 cm out of
+// it, 10 cm tall, facing `yaw` (the drawing below and the labels' marks share it).
+constexpr double kBeaconHalfWidth = 0.06, kBeaconDepth = 0.10, kBeaconHalfHeight = 0.05;
+std::array<Vec3, 8> beacon_box_corners(Vec2 at, double z, double yaw) {
+  const Vec2 d{std::cos(yaw), std::sin(yaw)}, n{-d.y, d.x};
+  std::array<Vec3, 8> out;
+  int k = 0;
+  for (const double a : {0.0, kBeaconDepth}) {
+    for (const double b : {-kBeaconHalfWidth, kBeaconHalfWidth}) {
+      const Vec2 q = at + a * d + b * n;
+      for (const double dz : {-kBeaconHalfHeight, kBeaconHalfHeight}) out[static_cast<std::size_t>(k++)] = {q.x, q.y, z + dz};
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, const MapInputs& in,
@@ -238,9 +255,10 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
   for (const auto& b : in.beacons) {
     const auto g = coverage::hearing_geometry(b, system);
     const Vec2 d{std::cos(g.yaw_rad), std::sin(g.yaw_rad)};
-    const Vec2 c = b.position() + 0.05 * d;
-    const geometry::Segment s{c - 0.06 * Vec2{-d.y, d.x}, c + 0.06 * Vec2{-d.y, d.x}};
-    wall_box(beacon_boxes, beacon_boxes, s, 0.10, b.z - 0.05, b.z + 0.05, palette::beacon, palette::beacon);
+    const Vec2 c = b.position() + (kBeaconDepth / 2) * d;
+    const geometry::Segment s{c - kBeaconHalfWidth * Vec2{-d.y, d.x}, c + kBeaconHalfWidth * Vec2{-d.y, d.x}};
+    wall_box(beacon_boxes, beacon_boxes, s, kBeaconDepth, b.z - kBeaconHalfHeight, b.z + kBeaconHalfHeight, palette::beacon,
+             palette::beacon);
   }
   p.triangles(beacon_boxes);
 
@@ -310,6 +328,66 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
   // Overlays in pixels: room names, beacon ids, title, legend.
   p.pixel_space();
   Labeller labels(p, fonts, in.scratch.labels);
+  std::string title = o.title;
+  if (title.empty()) title = (plan.name.empty() ? std::string("Floor plan") : plan.name) + ": beacons that hear the robot, in 3D";
+  labels.draw(title, kTitlePx, true, kPad, kPad, LabelBox::Kind::title, palette::text, 0);
+  labels.draw(std::to_string(in.beacons.size()) + " beacons at " + std::to_string(static_cast<int>(std::lround(system.beacon_height_m * 100))) +
+                  " cm with their emission cones up to the first wall; walls " +
+                  std::to_string(static_cast<int>(std::lround(ceiling * 100))) + " cm high, shown translucent",
+              kSubtitlePx, false, kPad, kPad + fonts.height(kTitlePx, true) + 2, LabelBox::Kind::title, palette::faint_text, 0);
+  // The title is drawn first and kept clear; then each beacon's box, as the camera sees it, is
+  // a mark no label covers; then the legend; then the rooms' names and the beacons' ids go
+  // where they are preferred when free, else to the nearest free place, tied back by a leader.
+  const geometry::Box picture{{0.0, 0.0}, {static_cast<double>(o.width), static_cast<double>(o.height)}};
+  detail::LabelLayout layout(picture);
+  std::vector<MarkBox> marks;
+  std::vector<std::optional<Vec2>> beacon_px(in.beacons.size());
+  std::vector<geometry::Box> mark_boxes(in.beacons.size());
+  for (std::size_t i = 0; i < in.beacons.size(); ++i) {
+    const auto& b = in.beacons[i];
+    const auto c = beacon_box_corners(b.position(), b.z, coverage::hearing_geometry(b, system).yaw_rad);
+    std::vector<Vec2> seen;
+    for (const Vec3& q : c) {
+      Vec2 px;
+      if (project(cam.clip_from_world, q, o.width, o.height, &px)) seen.push_back(px);
+    }
+    if (seen.size() != c.size()) continue;  // behind the camera: no mark, no id
+    geometry::Box mark = geometry::bounds_of(seen);
+    mark = {{std::floor(mark.min.x - 1), std::floor(mark.min.y - 1)}, {std::ceil(mark.max.x + 1), std::ceil(mark.max.y + 1)}};
+    layout.take(mark);
+    marks.push_back({b.id, static_cast<int>(mark.min.x), static_cast<int>(mark.min.y), static_cast<int>(mark.max.x),
+                     static_cast<int>(mark.max.y)});
+    beacon_px[i] = 0.5 * (mark.min + mark.max);
+    mark_boxes[i] = mark;
+  }
+  // The legend goes in the first corner where it hides no beacon (the house fills the picture).
+  LegendSpec spec;
+  spec.layer = Layer::count;
+  spec.plan_items = false;
+  const int legend_h = legend(nullptr, nullptr, fonts, spec, 0, 0);
+  const int title_bottom = kPad + fonts.height(kTitlePx, true) + 2 + fonts.height(kSubtitlePx, false) + 8;
+  const std::array<std::pair<int, int>, 3> corners{{{kPad, o.height - kPad - legend_h},
+                                                    {o.width - kPad - kLegendWidth, o.height - kPad - legend_h},
+                                                    {o.width - kPad - kLegendWidth, title_bottom}}};
+  auto legend_box = [&](std::pair<int, int> c) {
+    return geometry::Box{{static_cast<double>(c.first), static_cast<double>(c.second)},
+                         {static_cast<double>(c.first + kLegendWidth), static_cast<double>(c.second + legend_h)}};
+  };
+  std::size_t corner = 0, fewest = marks.size() + 1;
+  for (std::size_t k = 0; k < corners.size() && fewest > 0; ++k) {
+    const auto hidden = static_cast<std::size_t>(std::count_if(marks.begin(), marks.end(), [&](const MarkBox& m) {
+      return detail::boxes_overlap(legend_box(corners[k]), {{static_cast<double>(m.x0), static_cast<double>(m.y0)},
+                                                            {static_cast<double>(m.x1), static_cast<double>(m.y1)}});
+    }));
+    if (hidden < fewest) fewest = hidden, corner = k;
+  }
+  legend(&p, &labels, fonts, spec, corners[corner].first, corners[corner].second);
+  for (const auto& box : labels.boxes) {
+    layout.take({{static_cast<double>(box.x0), static_cast<double>(box.y0)},
+                 {static_cast<double>(box.x1), static_cast<double>(box.y1)}});
+  }
+  layout.take(legend_box(corners[corner]));
+  const double diagonal = std::hypot(o.width, o.height);
   for (std::size_t r = 0; r < plan.rooms.size(); ++r) {
     const auto& room = plan.rooms[r];
     Vec2 c = ring_centroid(room.polygon);
@@ -318,37 +396,35 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
     if (!project(cam.clip_from_world, {c.x, c.y, 0.0}, o.width, o.height, &px)) continue;
     const std::string name = room.name.empty() ? room.id : room.name;
     const auto [w, h] = labels.size(name, 14, true);
-    labels.draw(name, 14, true, static_cast<int>(std::lround(px.x - w / 2.0)), static_cast<int>(std::lround(px.y - h / 2.0)),
-                LabelBox::Kind::room);
+    const auto box = layout.place(px, px, w, h, 0.0, diagonal / 4, 4.0);
+    if (!box) continue;
+    labels.draw(name, 14, true, static_cast<int>(box->min.x), static_cast<int>(box->min.y), LabelBox::Kind::room);
+    if (const auto tie = detail::leader(px, geometry::Box{px, px}, *box)) draw_leader(p, labels.boxes.back(), *tie, palette::faint_text);
   }
-  for (const auto& b : in.beacons) {
-    // Above a point a little into the room, so that beacons back to back on one wall keep
-    // their ids apart.
+  for (std::size_t i = 0; i < in.beacons.size(); ++i) {
+    if (!beacon_px[i]) continue;
+    const auto& b = in.beacons[i];
+    // Preferred above a point a little into the room, so that beacons back to back on one
+    // wall keep their ids apart.
     const double yaw = geometry::deg_to_rad(b.yaw_deg);
     const Vec3 at{b.x + 0.3 * std::cos(yaw), b.y + 0.3 * std::sin(yaw), b.z + 0.12};
-    Vec2 px;
-    if (!project(cam.clip_from_world, at, o.width, o.height, &px)) continue;
+    Vec2 want;
+    if (!project(cam.clip_from_world, at, o.width, o.height, &want)) want = *beacon_px[i];
     const auto [w, h] = labels.size(b.id, 12, true);
-    labels.draw(b.id, 12, true, static_cast<int>(std::lround(px.x - w / 2.0)), static_cast<int>(std::lround(px.y - h)),
-                LabelBox::Kind::beacon, palette::shaded(palette::beacon, 0.72));
+    const Vec2 preferred = want - Vec2{0.0, 0.5 * h};
+    auto box = layout.place(preferred, *beacon_px[i], w, h, 0.5 * h, 4.0 * h + w);
+    if (!box) box = layout.place(preferred, *beacon_px[i], w, h, 4.0 * h + w, diagonal, 6.0);
+    if (!box) continue;  // a picture full of labels: the beacon keeps its box, not its id
+    const Rgba ink = palette::shaded(palette::beacon, 0.72);
+    labels.draw(b.id, 12, true, static_cast<int>(box->min.x), static_cast<int>(box->min.y), LabelBox::Kind::beacon, ink);
+    if (const auto tie = detail::leader(*beacon_px[i], mark_boxes[i], *box)) draw_leader(p, labels.boxes.back(), *tie, ink);
   }
-  std::string title = o.title;
-  if (title.empty()) title = (plan.name.empty() ? std::string("Floor plan") : plan.name) + ": beacons that hear the robot, in 3D";
-  labels.draw(title, kTitlePx, true, kPad, kPad, LabelBox::Kind::title, palette::text, 0);
-  labels.draw(std::to_string(in.beacons.size()) + " beacons at " + std::to_string(static_cast<int>(std::lround(system.beacon_height_m * 100))) +
-                  " cm with their emission cones up to the first wall; walls " +
-                  std::to_string(static_cast<int>(std::lround(ceiling * 100))) + " cm high, shown translucent",
-              kSubtitlePx, false, kPad, kPad + fonts.height(kTitlePx, true) + 2, LabelBox::Kind::title, palette::faint_text, 0);
-  LegendSpec spec;
-  spec.layer = Layer::count;
-  spec.plan_items = false;
-  const int legend_h = legend(nullptr, nullptr, fonts, spec, 0, 0);
-  legend(&p, &labels, fonts, spec, kPad, o.height - kPad - legend_h);
 
   labels.flush();
   RenderedMap out;
   out.image = p.finish();
   out.labels = std::move(labels.boxes);
+  out.marks = std::move(marks);
   nlohmann::ordered_json sidecar = sidecar_head(View::perspective, Layer::count, o.width, o.height);
   sidecar["eye"] = {cam.eye.x, cam.eye.y, cam.eye.z};
   sidecar["target"] = {cam.target.x, cam.target.y, cam.target.z};

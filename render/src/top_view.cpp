@@ -1,13 +1,15 @@
 // The top view: an orthographic plan at px_per_m, legend on the right, scale bar below.
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <cstdio>
 
 #include "sappo/coverage/hearing.hpp"
 #include "sappo/geometry/region.hpp"
 #include "sappo/geometry/walls.hpp"
-#include "views.hpp"
 #include "sappo/geometry/text.hpp"
+#include "label_layout.hpp"
+#include "views.hpp"
 
 namespace sappo::render {
 namespace {
@@ -15,6 +17,8 @@ namespace {
 using geometry::Box;
 using geometry::kPi;
 using geometry::Ring;
+using detail::box_gap;
+using detail::boxes_overlap;
 
 constexpr int kPad = 16;
 constexpr int kTitlePx = 18, kSubtitlePx = 12, kRoomPx = 13, kRoomNotePx = 11, kBeaconPx = 11;
@@ -32,28 +36,20 @@ Ring mapped(const Ring& ring, const ToPixels& to) {
   return out;
 }
 
-double box_gap(const Box& a, const Box& b) {
-  const double dx = std::max({0.0, b.min.x - a.max.x, a.min.x - b.max.x});
-  const double dy = std::max({0.0, b.min.y - a.max.y, a.min.y - b.max.y});
-  return std::hypot(dx, dy);
-}
-
-bool boxes_overlap(const Box& a, const Box& b) {
-  return a.min.x < b.max.x && b.min.x < a.max.x && a.min.y < b.max.y && b.min.y < a.max.y;
-}
-
 // Centre for a w × h label inside the room: clear of walls, obstacles and `blockers`, and
-// among equally clear places the one nearest the room's centroid.
-Vec2 place_label(const Ring& room, const std::vector<Ring>& obstacles, const std::vector<Box>& blockers,
+// among equally clear places the one nearest the room's centroid; nothing when it fits nowhere.
+std::optional<Vec2> place_label(const Ring& room, const std::vector<Ring>& obstacles, const std::vector<Box>& blockers,
                  double w, double h, double step) {
   const Box bounds = geometry::bounds_of(room);
   const Vec2 centroid = ring_centroid(room);
-  Vec2 best = centroid;
+  std::optional<Vec2> best;
   double best_score = -1e300;
   constexpr double kEnough = 28.0;  // clearance beyond which the place no longer matters
   for (double cy = bounds.min.y + h / 2; cy <= bounds.max.y - h / 2; cy += step) {
     for (double cx = bounds.min.x + w / 2; cx <= bounds.max.x - w / 2; cx += step) {
-      const Box box{{cx - w / 2, cy - h / 2}, {cx + w / 2, cy + h / 2}};
+      // Whole pixels, as the label will be drawn.
+      const Vec2 corner{std::round(cx - w / 2), std::round(cy - h / 2)};
+      const Box box{corner, {corner.x + w, corner.y + h}};
       bool fits = true;
       for (const Vec2 v : room) {
         fits = fits && !(v.x > box.min.x && v.x < box.max.x && v.y > box.min.y && v.y < box.max.y);
@@ -80,7 +76,7 @@ Vec2 place_label(const Ring& room, const std::vector<Ring>& obstacles, const std
       const double score = clearance - 0.01 * geometry::distance({cx, cy}, centroid);
       if (score > best_score) {
         best_score = score;
-        best = {cx, cy};
+        best = corner + Vec2{w / 2, h / 2};
       }
     }
   }
@@ -262,13 +258,15 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
     }
   }
 
-  // Beacons: blind zone (dashed), then the wedge of the arc.
-  std::vector<Box> blockers;
-  struct BeaconMark {
-    Vec2 at;
-    double yaw;
-  };
-  std::vector<BeaconMark> marks;
+  // Beacons: blind zone (dashed), then the wedge of the arc. The wedge's box is kept clear of
+  // every label.
+  // Labels may also use the gutter round the map (a crowded map's ids move there on leaders),
+  // short of the subtitle, the legend and the scale bar.
+  const Box label_area{{2.0, static_cast<double>(L.map_y - 10)},
+                       {static_cast<double>(L.legend_x - 8), static_cast<double>(L.map_y + L.map_h + 8)}};
+  detail::LabelLayout layout(label_area);
+  std::vector<Box> mark_boxes;
+  std::vector<MarkBox> marks;
   for (const auto& beacon : in.beacons) {
     const auto g = coverage::hearing_geometry(beacon, system);
     const Vec2 at = to(beacon.position());
@@ -297,8 +295,12 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
     }
     p.fill({wedge}, palette::beacon);
     p.stroke(wedge, 1.3, palette::beacon_edge, true);
-    blockers.push_back({{at.x - kSymbolPx, at.y - kSymbolPx}, {at.x + kSymbolPx, at.y + kSymbolPx}});
-    marks.push_back({at, g.yaw_rad});
+    Box mark = geometry::bounds_of(wedge);
+    mark = {{std::floor(mark.min.x - 1), std::floor(mark.min.y - 1)}, {std::ceil(mark.max.x + 1), std::ceil(mark.max.y + 1)}};
+    layout.take(mark);
+    mark_boxes.push_back(mark);
+    marks.push_back({beacon.id, static_cast<int>(mark.min.x), static_cast<int>(mark.min.y),
+                     static_cast<int>(mark.max.x), static_cast<int>(mark.max.y)});
   }
   if (overlay && overlay->draw) overlay->draw(p, to);
   p.unclip();
@@ -308,31 +310,61 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
     p.stroke(std::vector<Vec2>{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, 1.0, Rgba{0xB0, 0xB0, 0xB0}, true);
   }
 
-  // Labels.
-  const Box map_box{{static_cast<double>(L.map_x), static_cast<double>(L.map_y)},
-                    {static_cast<double>(L.map_x + L.map_w), static_cast<double>(L.map_y + L.map_h)}};
-  auto inside_map = [&](const Box& b) {
-    return b.min.x >= map_box.min.x && b.min.y >= map_box.min.y && b.max.x <= map_box.max.x &&
-           b.max.y <= map_box.max.y;
+  // Labels, in the order that keeps the most of them: each room's name and share where they
+  // fit inside the room; the beacons' ids, each off the tip of its wedge when that is free,
+  // else in the nearest free place round the beacon; the obstacles' heights where they fit;
+  // last the names of rooms too small for them, beside the room.
+  const double map_diagonal = std::hypot(L.map_w, L.map_h);
+  struct RoomLabel {
+    std::size_t room;
+    std::string name, note;
+    int w1, h1, w2, h2;
+    Vec2 anchor;
+    std::optional<Box> block;
+    std::optional<std::pair<Vec2, Vec2>> tie;
   };
-  struct Pending {
-    std::string text;
-    int x, y;
-  };
-  std::vector<Pending> beacon_labels;
-  for (std::size_t i = 0; i < in.beacons.size(); ++i) {
-    const auto [w, h] = labels.size(in.beacons[i].id, kBeaconPx, true);
-    const Vec2 d = pixel_direction(marks[i].yaw);
-    const double reach = kSymbolPx + 2.0 + 0.5 * w * std::fabs(d.x) + 0.5 * h * std::fabs(d.y);
-    const Vec2 c = marks[i].at + reach * d;
-    const int x = static_cast<int>(std::lround(c.x - w / 2.0));
-    const int y = static_cast<int>(std::lround(c.y - h / 2.0));
-    const Box box{{static_cast<double>(x), static_cast<double>(y)}, {static_cast<double>(x + w), static_cast<double>(y + h)}};
-    if (!inside_map(box)) continue;
-    blockers.push_back(box);
-    beacon_labels.push_back({in.beacons[i].id, x, y});
+  std::vector<RoomLabel> room_labels;
+  for (std::size_t r = 0; r < plan.rooms.size(); ++r) {
+    if (o.room && *o.room != r) continue;
+    const auto& room = plan.rooms[r];
+    const auto& rc = in.report.rooms[r];
+    RoomLabel label{r, room.name.empty() ? room.id : room.name,
+                    rc.navigable_m2 > 0.0 ? "localizable " + percent(rc.localizable_fraction) : "out of the robot's reach",
+                    0, 0, 0, 0, {}, {}, {}};
+    std::tie(label.w1, label.h1) = labels.size(label.name, kRoomPx, true);
+    std::tie(label.w2, label.h2) = labels.size(label.note, kRoomNotePx, false);
+    const double w = std::max(label.w1, label.w2) + 4, h = label.h1 + label.h2;
+    std::vector<Ring> obstacles;
+    for (const auto& ob : room.obstacles) obstacles.push_back(mapped(ob.polygon, to));
+    const Ring ring = mapped(room.polygon, to);
+    const Vec2 centroid = ring_centroid(ring);
+    label.anchor = geometry::point_in_ring(ring, centroid) ? centroid : ring.front();
+    if (const auto c = place_label(ring, obstacles, layout.taken(), w, h, std::max(5.0, s / 10.0))) {
+      const Box block{*c - Vec2{w / 2, h / 2}, *c + Vec2{w / 2, h / 2}};
+      if (layout.free(block)) {  // not over the map's edge
+        layout.take(block);
+        label.block = block;
+      }
+    }
+    room_labels.push_back(std::move(label));
   }
-  // Obstacle heights, where they fit inside the obstacle.
+  struct BeaconLabel {
+    std::string text;
+    Box box;
+    std::optional<std::pair<Vec2, Vec2>> leader;
+  };
+  std::vector<BeaconLabel> beacon_labels;
+  for (std::size_t i = 0; i < in.beacons.size(); ++i) {
+    const auto& beacon = in.beacons[i];
+    const auto [w, h] = labels.size(beacon.id, kBeaconPx, true);
+    const Vec2 at = to(beacon.position());
+    const Vec2 d = pixel_direction(geometry::deg_to_rad(beacon.yaw_deg));
+    const double reach = kSymbolPx + 2.0 + 0.5 * w * std::fabs(d.x) + 0.5 * h * std::fabs(d.y);
+    auto box = layout.place(at + reach * d, at, w, h, 0.5 * h, 5.0 * kSymbolPx + w);
+    if (!box) box = layout.place(at + reach * d, at, w, h, 5.0 * kSymbolPx + w, map_diagonal, 6.0);
+    if (!box) continue;  // a map full of labels: the beacon keeps its symbol, not its id
+    beacon_labels.push_back({beacon.id, *box, detail::leader(at, mark_boxes[i], *box)});
+  }
   for (const auto& room : plan.rooms) {
     for (const auto& obstacle : room.obstacles) {
       const Box b = geometry::bounds_of(mapped(obstacle.polygon, to));
@@ -342,36 +374,39 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
       const int x = static_cast<int>(std::lround((b.min.x + b.max.x - w) / 2));
       const int y = static_cast<int>(std::lround((b.min.y + b.max.y - h) / 2));
       const Box box{{static_cast<double>(x), static_cast<double>(y)}, {static_cast<double>(x + w), static_cast<double>(y + h)}};
-      if (!inside_map(box) ||
-          std::any_of(blockers.begin(), blockers.end(), [&](const Box& k) { return boxes_overlap(box, k); })) {
-        continue;
-      }
+      if (!layout.free(box)) continue;
+      layout.take(box);
       labels.draw(text, 10, false, x, y, LabelBox::Kind::obstacle, palette::text, 1);
     }
   }
-  for (std::size_t r = 0; r < plan.rooms.size(); ++r) {
-    if (o.room && *o.room != r) continue;
-    const auto& room = plan.rooms[r];
-    const std::string name = room.name.empty() ? room.id : room.name;
-    const auto& rc = in.report.rooms[r];
-    const std::string note = rc.navigable_m2 > 0.0 ? "localizable " + percent(rc.localizable_fraction)
-                                                   : "out of the robot's reach";
-    const auto [w1, h1] = labels.size(name, kRoomPx, true);
-    const auto [w2, h2] = labels.size(note, kRoomNotePx, false);
-    const double w = std::max(w1, w2), h = h1 + h2 - 2;
-    std::vector<Ring> obstacles;
-    for (const auto& ob : room.obstacles) obstacles.push_back(mapped(ob.polygon, to));
-    const Vec2 c = place_label(mapped(room.polygon, to), obstacles, blockers, w + 4, h + 2, std::max(5.0, s / 10.0));
-    const int x1 = static_cast<int>(std::lround(c.x - w1 / 2.0));
-    const int y1 = static_cast<int>(std::lround(c.y - h / 2.0));
-    const int x2 = static_cast<int>(std::lround(c.x - w2 / 2.0));
-    labels.draw(name, kRoomPx, true, x1, y1, LabelBox::Kind::room);
-    labels.draw(note, kRoomNotePx, false, x2, y1 + h1 - 2, LabelBox::Kind::room, palette::faint_text);
+  for (auto& label : room_labels) {
+    if (label.block) continue;
+    // Too small for its name: beside the room, tied to a point inside it.
+    const double w = std::max(label.w1, label.w2) + 4, h = label.h1 + label.h2;
+    label.block = layout.place(label.anchor, label.anchor, w, h, 0.0, map_diagonal, 5.0);
+    if (!label.block) {
+      // Not even there: the name alone (the report gives the share).
+      label.note.clear();
+      label.block = layout.place(label.anchor, label.anchor, label.w1 + 4, label.h1, 0.0, map_diagonal, 4.0);
+    }
+    if (label.block) label.tie = detail::leader(label.anchor, Box{label.anchor, label.anchor}, *label.block);
+  }
+  for (const auto& label : room_labels) {
+    if (!label.block) continue;  // nowhere free on the map
+    const double cx = (label.block->min.x + label.block->max.x) / 2;
+    const int y1 = static_cast<int>(label.block->min.y);
+    labels.draw(label.name, kRoomPx, true, static_cast<int>(std::lround(cx - label.w1 / 2.0)), y1, LabelBox::Kind::room);
+    if (label.tie) draw_leader(p, labels.boxes.back(), *label.tie, palette::faint_text);
+    if (label.note.empty()) continue;
+    labels.draw(label.note, kRoomNotePx, false, static_cast<int>(std::lround(cx - label.w2 / 2.0)), y1 + label.h1 - 2,
+                LabelBox::Kind::room, palette::faint_text);
   }
   for (const auto& b : beacon_labels) {
-    labels.draw(b.text, kBeaconPx, true, b.x, b.y, LabelBox::Kind::beacon, palette::shaded(palette::beacon, 0.72));
+    const Rgba ink = palette::shaded(palette::beacon, 0.72);
+    labels.draw(b.text, kBeaconPx, true, static_cast<int>(b.box.min.x), static_cast<int>(b.box.min.y),
+                LabelBox::Kind::beacon, ink);
+    if (b.leader) draw_leader(p, labels.boxes.back(), *b.leader, ink);
   }
-
 
   // Title, legend, scale bar.
   labels.draw(title, kTitlePx, true, kPad - Labeller::kHalo, kPad - Labeller::kHalo, LabelBox::Kind::title,
@@ -389,13 +424,19 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
     labels.draw("1 m", 12, false, static_cast<int>(x0 + s + 6), static_cast<int>(y0) - 5, LabelBox::Kind::legend,
                 palette::text, 0);
     const int nx = static_cast<int>(x0 + s + 6 + labels.size("1 m", 12, false, 0).first + 18);
-    labels.draw("\u2191 N", 12, true, nx, static_cast<int>(y0) - 5, LabelBox::Kind::legend, palette::text, 0);
+    // A compass needle towards the plan's north (north_deg, up unless the plan says otherwise).
+    const Vec2 c{nx + 7.0, y0 + 3.0}, n = pixel_direction(geometry::deg_to_rad(plan.north()));
+    const Vec2 side{-n.y, n.x};
+    p.stroke(std::vector<Vec2>{c - 7.0 * n, c + 7.0 * n}, 1.5, palette::text);
+    p.fill({std::vector<Vec2>{c + 8.0 * n, c + 2.0 * n + 3.5 * side, c + 2.0 * n - 3.5 * side}}, palette::text);
+    labels.draw("N", 12, true, nx + 18, static_cast<int>(y0) - 5, LabelBox::Kind::legend, palette::text, 0);
   }
 
   labels.flush();
   RenderedMap out;
   out.image = p.finish();
   out.labels = std::move(labels.boxes);
+  out.marks = std::move(marks);
   nlohmann::ordered_json sidecar = sidecar_head(View::top, o.layer, out.image.width, out.image.height);
   // The origin is a whole pixel by construction; the scale is written as given.
   if (s == std::round(s)) sidecar["px_per_m"] = static_cast<long>(s);

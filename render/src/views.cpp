@@ -132,6 +132,12 @@ std::vector<Vec2> arc_points(Vec2 centre, double radius, double start, double sw
   return out;
 }
 
+void draw_leader(Painter& painter, LabelBox& box, const std::pair<Vec2, Vec2>& tie, Rgba colour) {
+  painter.stroke(std::vector<Vec2>{tie.first, tie.second}, 1.0, colour);
+  painter.fill({arc_points(tie.first, 2.0, 0.0, 2 * geometry::kPi, 0.4)}, colour);
+  box.leader = LabelBox::Leader{tie.first.x, tie.first.y, tie.second.x, tie.second.y};
+}
+
 std::vector<std::vector<Vec2>> dashes(std::span<const Vec2> points, double dash, double gap) {
   std::vector<std::vector<Vec2>> out;
   std::vector<Vec2> current;

@@ -104,6 +104,10 @@ class Labeller {
   bool dirty_ = false;
 };
 
+// A leader line from `tie.first`, at what a label names, to `tie.second`, on the label's box,
+// with a dot at the first end; `box` remembers it.
+void draw_leader(Painter& painter, LabelBox& box, const std::pair<Vec2, Vec2>& tie, Rgba colour);
+
 // What the title says a layer shows.
 std::string layer_caption(Layer layer);
 

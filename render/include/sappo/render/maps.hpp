@@ -89,6 +89,19 @@ struct LabelBox {
   Kind kind = Kind::legend;
   std::string text;
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  // A label that had to move away from what it names (a beacon crowded by others, a room too
+  // small for its name) is tied back by a line from (x0, y0), at the thing, to (x1, y1), on
+  // the box.
+  struct Leader {
+    double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  };
+  std::optional<Leader> leader;
+};
+
+// Where a beacon's symbol went, in output pixels: no label covers one.
+struct MarkBox {
+  std::string beacon;
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
 };
 
 struct RenderedMap {
@@ -101,6 +114,7 @@ struct RenderedMap {
   std::string png;              // image, encoded
   std::string sidecar_json;     // the transform (SPEC §9), see docs/render.md
   std::vector<LabelBox> labels;
+  std::vector<MarkBox> marks;
   bool ok() const { return failure == Failure::none; }
 };
 
