@@ -9,6 +9,7 @@
 
 #include "sappo/geometry/io.hpp"
 #include "sappo/geometry/plan_file.hpp"
+#include "outputs.hpp"  // OutputSet: every command writes through it
 
 namespace sappo::cli {
 
@@ -36,17 +37,6 @@ geometry::PlanFile load_plan_file(const std::string& path);
 // What the firmware, simulate and verify commands work on: a sappo-plan file, or (when
 // `beacons_path` is given) a sappo-floorplan file with a sappo-beacons file placed in it.
 geometry::PlanFile load_plan_or_beacons(const std::string& path, const std::string& beacons_path);
-
-// Writes a set of files into `dir` (created if missing) so that either all of them appear or
-// none does: each goes to a temporary name first and is renamed once every write succeeded.
-// An unwritable directory or file is a UsageError naming it. `files` are (name, bytes).
-void write_outputs(const std::string& dir,
-                   const std::vector<std::pair<std::string, std::string>>& files);
-// Checks, before any long work, that write_outputs(dir, ...) can succeed: dir is a writable
-// directory, or could be created in a writable one. Creates nothing.
-void check_output_dir(const std::string& dir);
-// The same for one file given by its path.
-void write_output_file(const std::string& path, const std::string& bytes);
 
 // Progress on stderr, shown only when stderr is a terminal and --quiet is not given.
 class Progress {

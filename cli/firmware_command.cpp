@@ -71,6 +71,8 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
     }
     check_options(options, *flags);
 
+    OutputSet out({args->plan, args->beacons});
+    out.expect_dir(args->out_dir);
     const geometry::PlanFile plan = load_plan_or_beacons(args->plan, args->beacons);
     if (!args->beacons.empty()) options.plan_label = args->plan + " + " + args->beacons;
     const auto output = firmware_config::generate_firmware(plan, options);
@@ -88,7 +90,8 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
       }
       throw UsageError(refusal.str());
     }
-    write_outputs(args->out_dir, *output.value);
+    out.add_in(args->out_dir, *output.value);
+    out.commit();
     if (!global.quiet) {
       std::cout << "sappo firmware: wrote " << plan.beacons.size()
                 << " beacon headers, sappo_deployment.h and " << firmware_config::core_header_files().size()

@@ -1,5 +1,6 @@
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -82,7 +83,13 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     const planner::PowerModel& power = args->power;
     check_options(power, *flags);
 
-    check_output_dir(args->out);
+    // plan.json, report.md and beacons.json are named now; maps/ and firmware/ get names from
+    // the rooms and beacons, so no input may lie in them.
+    const std::string out_dir = args->out;
+    auto in_out = [&](const char* name) { return (std::filesystem::path(out_dir) / name).string(); };
+    OutputSet out({args->floorplan});
+    out.expect_dir(out_dir).expect_file(in_out("plan.json")).expect_file(in_out("report.md"));
+    out.expect_file(in_out("beacons.json")).expect_tree(in_out("maps")).expect_tree(in_out("firmware"));
     Progress bar(global, "planning");
     const auto started = std::chrono::steady_clock::now();
     const auto result = planner::plan_house(
@@ -95,32 +102,40 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const std::string source = args->floorplan.empty() ? kBuiltinHouse : args->floorplan;
     const auto outputs = planner::plan_outputs(result, source, SAPPO_VERSION, power);
-    std::vector<std::pair<std::string, std::string>> files{{"plan.json", outputs.plan_json},
-                                                          {"report.md", outputs.report_md},
-                                                          {"beacons.json", outputs.beacons_json}};
-    // The maps of the house and of every room (when the render stage is built), and the
-    // firmware, in the same atomic write.
+    out.add_in(out_dir, {{"plan.json", outputs.plan_json},
+                         {"report.md", outputs.report_md},
+                         {"beacons.json", outputs.beacons_json}});
+    // The maps and the firmware follow from the plan. One that cannot be made (the firmware's
+    // refusal of more beacons than radio ids, a map that cannot be drawn) must not cost the
+    // plan: the rest is written without it, and the message says what is missing and why.
+    std::vector<std::string> missing;  // "maps/: why"
+    std::string internal;              // a render backend failure: a bug, exit 1 after saving
     std::size_t map_count = 0;
     bar.update(1.0, "drawing the maps");
     const coverage::Scene scene(result.floorplan);
     const auto maps = render::render_plan_maps(scene, result.beacons, result.exact, result.grid);
-    if (!maps.ok()) {
-      if (maps.failure == render::RenderedMap::Failure::backend) throw std::runtime_error(maps.error);
-      throw UsageError(maps.error);
+    if (maps.ok()) {
+      for (auto& [name, bytes] : maps.named_bytes()) out.add(in_out("maps") + "/" + name, std::move(bytes));
+      map_count = maps.files.size() / 2;
+    } else if (maps.failure == render::RenderedMap::Failure::backend) {
+      internal = maps.error;
     }
-    for (auto& [name, bytes] : maps.named_bytes()) files.emplace_back("maps/" + name, std::move(bytes));
-    map_count = maps.files.size() / 2;
+    if (!maps.ok()) missing.push_back("maps/ (" + maps.error + ")");
     std::size_t firmware_count = 0;
     firmware_config::FirmwareOptions firmware;
     firmware.tool_version = SAPPO_VERSION;
     firmware.plan_label = args->out + "/plan.json";
     const auto headers = firmware_config::generate_firmware(planner::plan_file(result, source, SAPPO_VERSION), firmware);
     for (const auto& w : headers.warnings) std::cerr << "sappo: warning: " << w.str() << "\n";
-    if (!headers.ok()) throw UsageError(headers.error->str());
-    for (const auto& [name, text] : *headers.value) files.emplace_back("firmware/" + name, text);
-    firmware_count = headers.value->size();
+    if (headers.ok()) {
+      for (const auto& [name, text] : *headers.value) out.add(in_out("firmware") + "/" + name, text);
+      firmware_count = headers.value->size();
+    } else {
+      missing.push_back("firmware/ (" + headers.error->str() + ")");
+    }
     bar.done();
-    write_outputs(args->out, files);
+    // The summary comes before the files are written: if they cannot be, the user still sees
+    // what the plan was.
     if (!global.quiet) {
       std::fprintf(stderr, "%-12s %8s %10s %12s %9s\n", "room", "beacons", "localizable", "evaluations",
                    "seconds");
@@ -133,8 +148,30 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
       std::fprintf(stderr, "house: %zu beacons, %.1f%% localizable; %zu evaluations in %.1f s\n",
                    result.beacons.size(), result.house.house.localizable_fraction * 100.0, evaluations,
                    seconds);
+    }
+    try {
+      out.commit();
+    } catch (const UsageError& e) {
+      throw UsageError(std::string(e.what()) + (global.quiet ? "; the plan" : "; the plan summarised above") +
+                       " is not saved: the same command (same --seed) plans it again once the files can be written");
+    }
+    if (!missing.empty()) {
+      std::string what;
+      for (const auto& m : missing) {
+        what += (what.empty() ? "" : "; ") + m;
+        std::error_code ec;
+        if (std::filesystem::exists(in_out(m.substr(0, m.find('/')).c_str()), ec)) what += ", the files already there are from an earlier run";
+      }
+      const std::string message = out_dir + ": wrote plan.json, report.md, beacons.json" +
+                                  (map_count ? std::string(" and maps/") : std::string()) +
+                                  (firmware_count ? std::string(" and firmware/") : std::string()) +
+                                  "; not written: " + what;
+      if (!internal.empty()) throw std::runtime_error(message);
+      throw UsageError(message);
+    }
+    if (!global.quiet) {
       std::fprintf(stderr, "wrote %s/: plan.json, report.md, beacons.json, %zu maps in maps/, %zu firmware files in firmware/\n",
-                   args->out.c_str(), map_count, firmware_count);
+                   out_dir.c_str(), map_count, firmware_count);
     }
     return 0;
   };

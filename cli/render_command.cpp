@@ -76,13 +76,10 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
     if (fs::is_directory(png)) throw UsageError(args->output + ": is a directory");
     fs::path sidecar = png;
     sidecar.replace_extension(".json");
-    // `sappo render house.json ... -o house.png` must not replace the floor plan by the sidecar.
-    for (const std::string* input : {&args->floorplan, &args->beacons}) {
-      std::error_code ec;
-      if (!input->empty() && fs::equivalent(*input, sidecar, ec)) {
-        throw UsageError(args->output + ": its sidecar " + sidecar.string() + " would overwrite the input " + *input);
-      }
-    }
+    // `sappo render house.json ... -o house.png` must replace neither the floor plan by the
+    // sidecar nor, with -o fp.png, a floor plan or beacon file called so.
+    OutputSet out({args->floorplan, args->beacons});
+    out.expect_file(png.string()).expect_file(sidecar.string());
 
     auto [plan, beacons] = load_house_and_beacons("render", args->floorplan, args->beacons);
     Progress progress(global, "render");
@@ -98,7 +95,9 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
       if (map.failure == render::RenderedMap::Failure::backend) throw std::runtime_error(map.error);
       throw UsageError(map.error);
     }
-    write_outputs(dir.string(), {{png.filename().string(), map.png}, {sidecar.filename().string(), map.sidecar_json}});
+    out.add(png.string(), map.png);
+    out.add(sidecar.string(), map.sidecar_json);
+    out.commit();
     std::cout << png.string() << ": " << map.image.width << " x " << map.image.height << " pixels";
     if (options.view == render::View::top) std::cout << ", " << options.px_per_m << " px/m";
     std::cout << "; transform in " << sidecar.string() << "\n";

@@ -107,6 +107,9 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
     if (std::filesystem::absolute(truth_out) == std::filesystem::absolute(args->out)) {
       throw UsageError("--truth-out: must differ from the log file");
     }
+    const bool path_is_file = args->path.rfind("grid:", 0) != 0 && args->path.rfind("walk:", 0) != 0;
+    OutputSet out({args->plan, args->beacons, path_is_file ? args->path : std::string()});
+    out.expect_file(args->out).expect_file(truth_out);
     const auto plan = load_plan_or_beacons(args->plan, args->beacons);
     const coverage::Scene scene(plan.floorplan);
     verification::Trajectory trajectory;
@@ -127,21 +130,12 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
       trajectory.path = std::move(*loaded.value);
     }
     if (trajectory.path.empty()) throw UsageError("--path: the house has no navigable point for it");
-    std::filesystem::path log_path(args->out);
-    const std::string dir = log_path.has_parent_path() ? log_path.parent_path().string() : ".";
-    check_output_dir(dir);
     const auto simulated = verification::simulate(scene, plan, trajectory, o);
     if (!simulated.ok()) throw UsageError(simulated.error->str());
     const auto& sim = *simulated.value;
-    const std::filesystem::path truth_path(truth_out);
-    // Both files in one go when they share a directory; the log last otherwise.
-    if (truth_path.parent_path() == log_path.parent_path()) {
-      write_outputs(dir, {{log_path.filename().string(), verification::log_to_csv(sim.log, plan)},
-                          {truth_path.filename().string(), verification::path_to_csv(sim.truth)}});
-    } else {
-      write_output_file(truth_out, verification::path_to_csv(sim.truth));
-      write_output_file(args->out, verification::log_to_csv(sim.log, plan));
-    }
+    out.add(args->out, verification::log_to_csv(sim.log, plan));
+    out.add(truth_out, verification::path_to_csv(sim.truth));
+    out.commit();
     if (!global.quiet) {
       std::fprintf(stderr, "sappo simulate: %zu bursts, %zu readings over %.1f s; wrote %s and %s\n", sim.bursts,
                    sim.log.size(), sim.truth.empty() ? 0.0 : sim.truth.back().t_s - sim.truth.front().t_s,

@@ -73,6 +73,13 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
     const render::VerifyMapOptions& map_options = args->maps;
     check_options(map_options, *flags);
     const std::string out_dir = args->out.empty() ? default_out_dir(args->log) : args->out;
+    // The pictures' names are known here so that a truth file called v/track.json is refused
+    // before the work; commit() checks every name again.
+    OutputSet out({args->plan, args->beacons, args->log, args->truth});
+    out.expect_dir(out_dir).expect_file(out_dir + "/positions.csv");
+    if (!args->truth.empty()) {
+      for (const char* name : {"track.png", "track.json", "error_cdf.png", "error_cdf.json"}) out.expect_file(out_dir + "/" + name);
+    }
     const auto plan = load_plan_or_beacons(args->plan, args->beacons);
     auto log = verification::load_log(args->log, plan);
     if (!log.ok()) throw UsageError(log.error->str());
@@ -82,7 +89,6 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
       if (!loaded.ok()) throw UsageError(loaded.error->str());
       truth = std::move(*loaded.value);
     }
-    check_output_dir(out_dir);
     const coverage::Scene scene(plan.floorplan);
     // Where the plan localizes matters only against the truth: without it, no coverage grid.
     std::optional<coverage::ExactCoverage> exact;
@@ -112,7 +118,8 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
       }
       for (auto& [name, bytes] : maps.named_bytes()) files.emplace_back(name, std::move(bytes));
     }
-    write_outputs(out_dir, files);
+    out.add_in(out_dir, files);
+    out.commit();
     std::cout << (args->json ? verification::verification_json(v)
                              : verification::verification_text(v, args->filter));
     if (args->json && v.echo_overlap() && !global.quiet) std::cerr << "sappo verify: " << verification::echo_overlap_warning(v) << "\n";
