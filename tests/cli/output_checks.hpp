@@ -46,10 +46,11 @@ inline std::string names(const Tree& tree) {
 }
 
 // Runs the built `sappo` with every file it writes limited to `max_file_bytes`, from `cwd`
-// when given. SIGXFSZ keeps its default action (death) in the child: the tool must ignore it
+// when given, and as user `uid` when given and the tests run as root (root ignores file
+// permissions). SIGXFSZ keeps its default action (death) in the child: the tool must ignore it
 // itself to report the failure.
 inline RunResult run_sappo_limited(const std::vector<std::string>& args, rlim_t max_file_bytes,
-                                   const std::string& cwd = "") {
+                                   const std::string& cwd = "", uid_t uid = 0) {
   const std::string dir = temp_dir("run-limited");
   const std::string out_path = dir + "/out", err_path = dir + "/err";
   std::vector<std::string> all{SAPPO_BINARY};
@@ -63,6 +64,7 @@ inline RunResult run_sappo_limited(const std::vector<std::string>& args, rlim_t 
     const int err = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (out < 0 || err < 0 || ::dup2(out, 1) < 0 || ::dup2(err, 2) < 0) ::_exit(126);
     if (!cwd.empty() && ::chdir(cwd.c_str()) != 0) ::_exit(126);
+    if (uid != 0 && ::getuid() == 0 && (::setgid(uid) != 0 || ::setuid(uid) != 0)) ::_exit(126);
     std::signal(SIGXFSZ, SIG_DFL);
     const rlimit limit{max_file_bytes, max_file_bytes};
     if (::setrlimit(RLIMIT_FSIZE, &limit) != 0) ::_exit(126);

@@ -105,6 +105,31 @@ TEST(AllOrNone, FirmwareReplacesAnEarlierRunAndLeavesNoTemporaryFolder) {
   EXPECT_NE(second.at("sappo_deployment.h"), first.at("sappo_deployment.h"));
 }
 
+TEST(AllOrNone, ReadOnlyFoldersAreRefusedWithTheSystemsReason) {
+  // As an ordinary user (nobody, when the tests run as root, which ignores permissions): an
+  // output folder in a read-only one, and a read-only subfolder the firmware's core goes into
+  // while the rest could be written.
+  Inputs in;
+  const std::string plan = in.dir + "/plan.json";
+  write_file(plan, geometry::plan_to_json(example_plan()));
+  fs::create_directories(in.dir + "/ro");
+  fs::create_directories(in.dir + "/out/sappo/core");
+  for (const char* d : {"/ro", "/out/sappo/core"}) {
+    fs::permissions(in.dir + d, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+                                    fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
+  }
+  fs::permissions(in.dir + "/out", fs::perms::all);
+  fs::permissions(in.dir + "/out/sappo", fs::perms::all);
+  const uid_t nobody = 65534;
+  const Tree before = snapshot(in.dir);
+  expect_nothing_written(run_sappo_limited({"firmware", plan, "-o", in.dir + "/ro/out"}, RLIM_INFINITY, "", nobody),
+                         in.dir + "/ro/out: cannot create the output directory: directory " + in.dir +
+                             "/ro is not writable (Permission denied)",
+                         in.dir, before);
+  expect_nothing_written(run_sappo_limited({"firmware", plan, "-o", in.dir + "/out"}, RLIM_INFINITY, "", nobody),
+                         "/out/sappo/core is not writable (Permission denied)", in.dir, before);
+}
+
 TEST(AllOrNone, VerifyUnderAFileSizeLimitCreatesNoFolder) {
   Inputs in;
   ASSERT_EQ(run_sappo({"simulate", in.floorplan, "--beacons", in.beacons, "--path", "grid:2", "--bursts", "3", "-o",
