@@ -133,8 +133,8 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
     const auto simulated = verification::simulate(scene, plan, trajectory, o);
     if (!simulated.ok()) throw UsageError(simulated.error->str());
     const auto& sim = *simulated.value;
-    out.add(args->out, verification::log_to_csv(sim.log, plan));
     out.add(truth_out, verification::path_to_csv(sim.truth));
+    out.add(args->out, verification::log_to_csv(sim.log, plan));
     out.commit();
     if (!global.quiet) {
       std::fprintf(stderr, "sappo simulate: %zu bursts, %zu readings over %.1f s; wrote %s and %s\n", sim.bursts,

@@ -37,6 +37,12 @@ TEST(AllOrNone, SimulateUnderAFileSizeLimitWritesNeitherTheTruthNorTheLog) {
   write_file(in.dir + "/logs/run.truth.csv", "an earlier truth\n");
   const Tree earlier = snapshot(in.dir);
   expect_nothing_written(run_sappo_limited(args, truth + 1), "File too large", in.dir, earlier);
+  // The truth in a folder of its own, staged there: that folder does not appear either.
+  std::vector<std::string> apart = args;
+  apart.back() = in.dir + "/new/run.csv";
+  apart.insert(apart.end(), {"--truth-out", in.dir + "/truths/run.truth.csv"});
+  expect_nothing_written(run_sappo_limited(apart, truth + 1), in.dir + "/new/run.csv: cannot be written (File too large)",
+                         in.dir, earlier);
 }
 
 TEST(AllOrNone, SimulateChecksTheLogsFolderBeforeWritingTheTruth) {
