@@ -30,11 +30,15 @@ endif()
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(Polyclipping REQUIRED)
+# Sweet Home 3D homes (sweethome/): Debian's libzip-dev and libpugixml-dev.
+find_package(Libzip MODULE REQUIRED)
+find_package(pugixml REQUIRED)
 
 # Dependencies point one way: core alone; geometry ← coverage ← planner; render, firmware_config
-# and verification beside the planner; the command-line tool (cli/) on top of them all.
+# and verification beside the planner; sweethome on geometry alone; the command-line tool (cli/) on top of them all.
 add_subdirectory(core)
 add_subdirectory(geometry)
+add_subdirectory(sweethome)
 add_subdirectory(coverage)
 add_subdirectory(planner)
 add_subdirectory(render)

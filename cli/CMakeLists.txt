@@ -7,7 +7,7 @@ file(GLOB SAPPO_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_
 add_executable(sappo main.cpp common.cpp ${SAPPO_COMMAND_SOURCES} ${HOUSE_SRC} ${HOUSE_BEACONS_SRC})
 target_include_directories(sappo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sappo PRIVATE sappo::coverage sappo::planner sappo::render sappo::firmware_config
-                                    sappo::verification CLI11::CLI11)
+                                    sappo::verification sappo::sweethome CLI11::CLI11)
 target_compile_definitions(sappo PRIVATE SAPPO_VERSION="${PROJECT_VERSION}")
 set_target_properties(sappo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 sappo_target_defaults(sappo)

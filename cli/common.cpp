@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "commands.hpp"
+#include "sappo/sweethome/home.hpp"
 
 namespace sappo::embedded {
 const char* example_house();
@@ -27,7 +28,32 @@ T take(geometry::Result<T>&& loaded) {
   return std::move(*loaded.value);
 }
 
+GlobalOptions& globals() {
+  static GlobalOptions options;
+  return options;
+}
+
+// The one place a home becomes a floor plan for the commands: imported, summarised on stderr.
+sweethome::ImportedHome import_home_file(const std::string& path) {
+  sweethome::ImportOptions options;
+  options.level = globals().level;
+  auto home = take(sweethome::import_home(path, options));
+  if (!globals().quiet) std::cerr << path << ": " << home.summary.text();
+  return home;
+}
+
+// A home's own beacons, checked by the beacon rules against the floor plan imported with them.
+std::vector<geometry::Beacon> home_beacons(const std::string& path, const sweethome::ImportedHome& home) {
+  if (home.beacons.empty()) {
+    throw UsageError(path + ": holds no sappo beacons (pieces named \"... sappo beacon\"): give --beacons BEACONS, "
+                     "or export a plan into it with sappo export");
+  }
+  return take(geometry::parse_beacons(geometry::beacons_to_json(home.beacons), path + " (its sappo beacons)", home.plan));
+}
+
 }  // namespace
+
+void set_global_options(const GlobalOptions& global) { globals() = global; }
 
 namespace {
 std::map<int, CommandFactory>& registry() {
@@ -140,6 +166,7 @@ void Progress::done() {
 
 geometry::FloorPlan load_floorplan_or_builtin(const std::string& path) {
   if (path.empty()) return take(geometry::parse_floorplan(embedded::example_house(), kBuiltinHouse));
+  if (sweethome::is_home_file(path)) return import_home_file(path).plan;
   return take(geometry::load_floorplan(path));
 }
 
@@ -153,6 +180,12 @@ std::vector<geometry::Beacon> load_beacons_or_builtin(const std::string& path,
 
 std::pair<geometry::FloorPlan, std::vector<geometry::Beacon>> load_house_and_beacons(
     const std::string& command, const std::string& floorplan_path, const std::string& beacons_path) {
+  if (!floorplan_path.empty() && sweethome::is_home_file(floorplan_path)) {
+    auto home = import_home_file(floorplan_path);
+    auto beacons = beacons_path.empty() ? home_beacons(floorplan_path, home)
+                                        : take(geometry::load_beacons(beacons_path, home.plan));
+    return {std::move(home.plan), std::move(beacons)};
+  }
   if (!floorplan_path.empty() && beacons_path.empty()) {
     throw UsageError(command + ": --beacons BEACONS is required with a floor plan");
   }
@@ -167,6 +200,14 @@ std::pair<geometry::FloorPlan, std::vector<geometry::Beacon>> load_house_and_bea
 geometry::PlanFile load_plan_file(const std::string& path) { return take(geometry::load_plan(path)); }
 
 geometry::PlanFile load_plan_or_beacons(const std::string& path, const std::string& beacons_path) {
+  if (sweethome::is_home_file(path)) {
+    auto home = import_home_file(path);
+    geometry::PlanFile plan;
+    plan.beacons = beacons_path.empty() ? home_beacons(path, home) : take(geometry::load_beacons(beacons_path, home.plan));
+    plan.floorplan = std::move(home.plan);
+    plan.floorplan_file = path;
+    return plan;
+  }
   if (beacons_path.empty()) return load_plan_file(path);
   geometry::PlanFile plan;
   plan.floorplan = take(geometry::load_floorplan(path));

@@ -20,21 +20,29 @@ struct UsageError : std::runtime_error {
 // Global flags every command sees.
 struct GlobalOptions {
   bool quiet = false;
+  std::string level;  // --level: the level of a Sweet Home 3D home to import
 };
 
+// Makes the global flags known to the loaders below (main calls it once after parsing).
+void set_global_options(const GlobalOptions& global);
+
 // Loads a floor plan, or the built-in example house when `path` is empty. Warnings go to
-// stderr; an error throws UsageError with the file, JSON path and rule.
+// stderr; an error throws UsageError with the file, JSON path and rule. A Sweet Home 3D home
+// (.sh3d, .sh3x, Home.xml) is imported on the fly (--level chooses its level), with the import's
+// summary on stderr: every command taking a FLOORPLAN takes a home through here.
 geometry::FloorPlan load_floorplan_or_builtin(const std::string& path);
 std::vector<geometry::Beacon> load_beacons_or_builtin(const std::string& path,
                                                       const geometry::FloorPlan& plan);
 // FLOORPLAN and --beacons together, or neither (the built-in house with its example beacons):
-// the pair `command` (coverage, render) works on. One without the other is a usage error.
+// the pair `command` (coverage, render) works on. One without the other is a usage error,
+// except for a home holding sappo beacons (an exported plan), whose beacons are used.
 std::pair<geometry::FloorPlan, std::vector<geometry::Beacon>> load_house_and_beacons(
     const std::string& command, const std::string& floorplan_path, const std::string& beacons_path);
 // Loads a sappo-plan file the same way.
 geometry::PlanFile load_plan_file(const std::string& path);
 // What the firmware, simulate and verify commands work on: a sappo-plan file, or (when
-// `beacons_path` is given) a sappo-floorplan file with a sappo-beacons file placed in it.
+// `beacons_path` is given) a sappo-floorplan file with a sappo-beacons file placed in it, or a
+// home with the sappo beacons an export put into it (or with --beacons).
 geometry::PlanFile load_plan_or_beacons(const std::string& path, const std::string& beacons_path);
 
 // Writes a set of files into `dir` (created if missing) so that either all of them appear or

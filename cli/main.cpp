@@ -15,6 +15,9 @@ int main(int argc, char** argv) {
   app.fallthrough();
   GlobalOptions global;
   app.add_flag("--quiet", global.quiet, "no progress output on stderr");
+  app.add_option("--level", global.level,
+                 "the level of a Sweet Home 3D home to import, by name or id (default: the level with the "
+                 "most room floor area)");
   std::vector<Runner> runners;
   for (const auto& command : registered_commands()) runners.push_back(command.add(app, global));
   if (argc > 1 && argv[1][0] != '-') {
@@ -41,6 +44,7 @@ int main(int argc, char** argv) {
     std::cerr << "sappo: " << e.what() << "\n(run 'sappo --help' or 'sappo COMMAND --help')\n";
     return 2;
   }
+  set_global_options(global);
   try {
     for (auto& run : runners) {
       const int rc = run();

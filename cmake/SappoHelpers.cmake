@@ -65,6 +65,6 @@ function(sappo_install_package)
   write_basic_package_version_file(${PROJECT_BINARY_DIR}/sappoConfigVersion.cmake
     COMPATIBILITY SameMinorVersion)
   install(FILES ${PROJECT_BINARY_DIR}/sappoConfig.cmake ${PROJECT_BINARY_DIR}/sappoConfigVersion.cmake
-                ${PROJECT_SOURCE_DIR}/cmake/FindPolyclipping.cmake
+                ${PROJECT_SOURCE_DIR}/cmake/FindPolyclipping.cmake ${PROJECT_SOURCE_DIR}/cmake/FindLibzip.cmake
           DESTINATION ${cfgdir})
 endfunction()
