@@ -36,6 +36,10 @@ const Level* lowest(const Home& home) {
   return best;
 }
 
+// A room without a ceiling is a double-height room, not outdoor, when this share of it lies
+// under rooms without a floor on the levels above (the void of a mezzanine or a gallery).
+constexpr double kUnderVoidShare = 0.4;
+
 Ring box_ring(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
 
 // A polygon with holes becomes hole-free pieces, cut by vertical lines through the holes; the
@@ -98,14 +102,14 @@ void add_floor(Context& ctx, const Floor& floor, int unnamed_number, std::set<st
   for (auto& ring : pieces) {
     const double area = std::abs(geometry::signed_area(ring));
     if (area < kSliver_m2) {
-      ctx.leave_out(floor.where, "a piece of " + geometry::fixed(area, 3) +
-                                     " m² (under 0.25 m², left by overlapping rooms or voids) dropped");
+      ctx.leave_out(floor.where, "a piece of " + geometry::general(area, 2) +
+                                     " m² (under 0.25 m², left by overlapping rooms) dropped");
       continue;
     }
     kept.push_back(std::move(ring));
   }
   if (kept.empty()) {
-    if (pieces.empty()) ctx.leave_out(floor.where, "wholly covered by rooms drawn after it or by voids");
+    if (pieces.empty()) ctx.leave_out(floor.where, "wholly covered by rooms drawn after it");
     return;
   }
   const std::string base_name = floor.name.empty() ? "room-" + std::to_string(unnamed_number) : floor.name;
@@ -262,21 +266,42 @@ Ring wall_footprint(const Wall& wall) {
 void map_rooms(Context& ctx) {
   const Home& home = ctx.home;
   std::vector<Floor> floors;
-  std::vector<Region> voids;
   std::vector<const Room*> rooms;
   for (const auto& r : home.rooms) {
     if (ctx.on_level(r.level)) rooms.push_back(&r);
   }
+  // Rooms without a floor on the levels above: what lies under them is open to the upper level
+  // (a double-height living room under a mezzanine's void), not to the sky.
+  std::vector<Region> open_above;
+  if (ctx.level) {
+    for (const auto& r : home.rooms) {
+      if (r.floor_visible || r.points.size() < 3) continue;
+      for (const auto& l : home.levels) {
+        if (l.id == r.level && l.elevation > ctx.level->elevation) {
+          Ring ring;
+          for (const auto& p : r.points) ring.push_back(plan_point(p));
+          open_above.push_back(Region::from_ring(ring));
+        }
+      }
+    }
+  }
+  const Region all_open_above = Region::union_all(open_above);
   for (const Room* r : rooms) {
     const Ring ring = checked_room_ring(home, *r);
     // Non-zero filling: an outline that crosses itself covers what it encloses.
     Region region = Region::from_ring(ring);
     if (!r->floor_visible) {
-      voids.push_back(region);
-      ctx.leave_out(r->where, "its floor is not visible: a void (stairwell, opening to the level below), cut from the floors");
+      // Not a floor: a void or a room drawn for its ceiling only. It takes nothing from the
+      // rooms it overlaps: Sweet Home 3D shows their floors there.
+      ctx.leave_out(r->where, "its floor is not visible: not a floor (a void, or a room drawn for its ceiling)");
       continue;
     }
-    floors.push_back({std::move(region), r->name, r->where, !r->ceiling_visible});
+    bool outdoor = !r->ceiling_visible;
+    if (outdoor && intersection(region, all_open_above).area() >= kUnderVoidShare * region.area()) {
+      outdoor = false;
+      ctx.summary.left_out.push_back(r->where.text() + ": no ceiling, but under an open upper floor: a double-height room, not outdoor");
+    }
+    floors.push_back({std::move(region), r->name, r->where, outdoor});
   }
   if (rooms.empty()) {
     // No rooms: the areas the walls enclose, as Sweet Home 3D finds them on a double click.
@@ -312,10 +337,9 @@ void map_rooms(Context& ctx) {
     });
   }
   // Overlaps: the room drawn later (on top) keeps the common area.
-  const Region all_voids = Region::union_all(voids);
   Region taken;
   for (std::size_t k = floors.size(); k-- > 0;) {
-    Region own = difference(difference(floors[k].region, taken), all_voids);
+    Region own = difference(floors[k].region, taken);
     taken = union_of(taken, floors[k].region);
     floors[k].region = std::move(own);
   }
