@@ -2,4 +2,4 @@
 # an export, the bad inputs, and Debian's example homes (tests/data/sweethome/).
 sappo_add_test(test_sweethome_import SOURCES test_import.cpp LIBS sappo::sweethome Libzip::zip)
 sappo_add_test(test_sweethome_cli SOURCES test_cli.cpp LIBS sappo_test_support sappo::sweethome Libzip::zip pugixml::pugixml)
-sappo_add_test(test_sweethome_examples SOURCES test_examples.cpp LIBS sappo_test_support sappo::sweethome LABELS slow)
+sappo_add_test(test_sweethome_examples SOURCES test_examples.cpp LIBS sappo_test_support sappo::sweethome pugixml::pugixml LABELS slow)
