@@ -9,7 +9,8 @@ cd "$(dirname "$0")"
 
 # Debian 12 packages only; nothing is downloaded at build time.
 packages="g++ cmake make libcgal-dev libboost-dev libeigen3-dev libnlopt-cxx-dev libosmesa6-dev
-  libcli11-dev nlohmann-json3-dev libpng-dev libpolyclipping-dev libfreetype-dev fonts-dejavu-core"
+  libcli11-dev nlohmann-json3-dev libpng-dev libpolyclipping-dev libfreetype-dev fonts-dejavu-core
+  libzip-dev libpugixml-dev"
 if [ "$mode" = test ]; then
   # The tests also compile the generated firmware headers for the beacons' ATmega328 and a
   # Cortex-M4 robot.

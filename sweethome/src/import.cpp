@@ -59,18 +59,21 @@ geometry::Result<ImportedHome> map_home(const detail::Home& home, const ImportOp
 }  // namespace
 
 std::string ImportSummary::text() const {
+  auto count = [](int n, const std::string& one, const std::string& many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+  };
   std::string s = "imported";
   if (!level.empty()) s += " level '" + level + "' (of " + std::to_string(levels.size()) + ")";
-  s += ": " + std::to_string(rooms) + " rooms" + (rooms_from_walls ? " found between the walls" : "");
+  s += ": " + count(rooms, "room", "rooms") + (rooms_from_walls ? " found between the walls" : "");
   if (!outdoor_rooms.empty()) {
     s += " (" + std::to_string(outdoor_rooms.size()) + " outdoor, planned only with --include-outdoor:";
     for (std::size_t i = 0; i < outdoor_rooms.size(); ++i) s += (i ? ", " : " ") + outdoor_rooms[i];
     s += ")";
   }
-  s += ", " + std::to_string(openings) + " doors between rooms, " + std::to_string(doors_outside) +
-       " doors to the outside and " + std::to_string(windows) + " windows (no_mount), " +
-       std::to_string(obstacles) + " obstacles, " + std::to_string(outlets) + " outlets";
-  if (beacons > 0) s += ", " + std::to_string(beacons) + " sappo beacons";
+  s += ", " + count(openings, "door", "doors") + " between rooms, " + count(doors_outside, "door", "doors") +
+       " to the outside and " + count(windows, "window", "windows") + " (no_mount), " +
+       count(obstacles, "obstacle", "obstacles") + ", " + count(outlets, "outlet", "outlets");
+  if (beacons > 0) s += ", " + count(beacons, "sappo beacon", "sappo beacons");
   s += "\n";
   if (!left_out.empty()) {
     s += "left out (" + std::to_string(left_out.size()) + "):\n";

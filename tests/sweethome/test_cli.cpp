@@ -53,7 +53,7 @@ TEST(ImportCommand, WritesTheFloorPlanAndSaysWhatItTook) {
   write_file(dir + "/small.sh3d", zip_of({{"Home.xml", small_home()}}));
   const RunResult r = run_sappo({"import", dir + "/small.sh3d", "-o", dir + "/small.json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("imported: 2 rooms, 1 doors between rooms, 0 doors to the outside and 1 windows (no_mount), 1 obstacles, 1 outlets"),
+  EXPECT_NE(r.err.find("imported: 2 rooms, 1 door between rooms, 0 doors to the outside and 1 window (no_mount), 1 obstacle, 1 outlet"),
             std::string::npos) << r.err;
   const FloorPlan plan = plan_from_text(read_file(dir + "/small.json"));
   EXPECT_EQ(plan.rooms.size(), 2u);
