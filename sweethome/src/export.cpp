@@ -73,7 +73,7 @@ std::string export_xml(const std::string& xml, const std::string& source, const 
   const detail::Level* level = detail::choose_level(home, options);
   pugi::xml_document doc;
   // Whitespace, comments and the declaration are kept so that the copy reads as the original.
-  if (!doc.load_buffer(xml.data(), xml.size(), pugi::parse_full, pugi::encoding_auto)) {
+  if (!doc.load_buffer(xml.data(), xml.size(), pugi::parse_full | pugi::parse_ws_pcdata, pugi::encoding_auto)) {
     throw HomeError({source, "Home.xml", "malformed XML"});
   }
   pugi::xml_node root = doc.document_element();
@@ -92,6 +92,13 @@ std::string export_xml(const std::string& xml, const std::string& source, const 
       break;
     }
   }
+  // Labels go before the whitespace that ends the home, each on a line of its own.
+  const pugi::xml_node tail = root.last_child().type() == pugi::node_pcdata ? root.last_child() : pugi::xml_node();
+  auto append = [&](const char* element) {
+    pugi::xml_node indent = tail ? root.insert_child_before(pugi::node_pcdata, tail) : root.append_child(pugi::node_pcdata);
+    indent.set_value("\n  ");
+    return root.insert_child_after(element, indent);
+  };
   std::set<std::string> ids;
   for (const auto& n : root.children()) ids.insert(n.attribute("id").as_string());
   for (const auto& b : beacons) {
@@ -104,8 +111,13 @@ std::string export_xml(const std::string& xml, const std::string& source, const 
     std::string id = "sappo-beacon-" + b.id;
     while (ids.count(id)) id += "-";
     ids.insert(id);
-    pugi::xml_node piece = before ? root.insert_child_before("pieceOfFurniture", before) : root.append_child("pieceOfFurniture");
-    root.insert_child_before(pugi::node_pcdata, piece).set_value("\n  ");
+    pugi::xml_node piece;
+    if (before) {
+      piece = root.insert_child_before("pieceOfFurniture", before);
+      root.insert_child_before(pugi::node_pcdata, before).set_value("\n  ");
+    } else {
+      piece = append("pieceOfFurniture");
+    }
     piece.append_attribute("id") = id.c_str();
     if (level) piece.append_attribute("level") = level->id.c_str();
     piece.append_attribute("catalogId") = "sappo#beacon";
@@ -133,8 +145,7 @@ std::string export_xml(const std::string& xml, const std::string& source, const 
 
     // The label floats above the box, a hand in front of it, readable from the room.
     const Vec2 at = b.position() + 0.15 * facing;
-    pugi::xml_node label = root.append_child("label");
-    root.insert_child_before(pugi::node_pcdata, label).set_value("\n  ");
+    pugi::xml_node label = append("label");
     label.append_attribute("id") = ("sappo-label-" + b.id).c_str();
     if (level) label.append_attribute("level") = level->id.c_str();
     label.append_attribute("x") = number(at.x * 100.0, 3).c_str();
@@ -146,9 +157,7 @@ std::string export_xml(const std::string& xml, const std::string& source, const 
     add_property(label, kLabelProperty, b.id);
     label.append_child("text").append_child(pugi::node_pcdata).set_value(b.id.c_str());
   }
-  // The closing tag on its own line again.
-  pugi::xml_node last = root.last_child();
-  if (!(last && last.type() == pugi::node_pcdata)) root.append_child(pugi::node_pcdata).set_value("\n");
+  if (!tail) root.append_child(pugi::node_pcdata).set_value("\n");  // the closing tag on its own line
   std::ostringstream out;
   doc.save(out, "", pugi::format_raw, pugi::encoding_utf8);
   return out.str();

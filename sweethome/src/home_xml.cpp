@@ -106,7 +106,7 @@ void read_piece(const Reader& r, const pugi::xml_node& node, Home& home, const s
 std::string Where::text() const {
   std::string s = element;
   if (!label.empty()) s += " '" + label + "'";
-  return s + " (line " + std::to_string(line) + ")";
+  return line > 0 ? s + " (line " + std::to_string(line) + ")" : s;
 }
 
 std::string lower(std::string_view s) {

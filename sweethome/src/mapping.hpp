@@ -25,7 +25,6 @@ struct Context {
   const Level* level = nullptr;  // null: a home without levels, everything is taken
   geometry::FloorPlan plan;
   std::vector<Region> regions;   // one per plan room, the same polygon
-  std::vector<std::string> origin;  // per plan room: the home element it came from
   ImportSummary summary;
   std::vector<geometry::Beacon> beacons;
 

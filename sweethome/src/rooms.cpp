@@ -126,7 +126,6 @@ void add_floor(Context& ctx, const Floor& floor, int unnamed_number, std::set<st
     room.outdoor = floor.outdoor;
     if (floor.outdoor) ctx.summary.outdoor_rooms.push_back(room.name);
     ctx.regions.push_back(Region::from_ring(room.polygon));
-    ctx.origin.push_back(floor.where.text());
     ctx.plan.rooms.push_back(std::move(room));
   }
   // Pieces of one room cut apart around a hole touch along the cuts: open openings there.
