@@ -30,16 +30,15 @@ Runner add_export_command(CLI::App& app, const GlobalOptions& global) {
     if (!cmd->parsed()) return -1;
     namespace fs = std::filesystem;
     if (fs::path(args->out).extension() != ".sh3d") throw UsageError(args->out + ": the output must be a FILE.sh3d");
-    std::error_code ec;
-    if (fs::equivalent(args->out, args->home, ec)) {
-      throw UsageError(args->out + ": would overwrite the home it copies; write the copy elsewhere");
-    }
+    OutputSet out({args->plan, args->home});
+    out.expect_file(args->out);
     const geometry::PlanFile plan = load_plan_file(args->plan);
     sweethome::ImportOptions options;
     options.level = global.level;
     auto bytes = sweethome::export_home(args->home, plan.beacons, options);
     if (!bytes.ok()) throw UsageError(bytes.error->str());
-    write_output_file(args->out, *bytes.value);
+    out.add(args->out, *bytes.value);
+    out.commit();
     std::cout << "wrote " << args->out << ": " << plan.beacons.size() << " beacons added to " << args->home << "\n";
     return 0;
   };

@@ -24,12 +24,15 @@ Runner add_import_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("-o,--output", args->out, "the floor plan to write (FLOORPLAN.json)")->required();
   return [cmd, args, &global]() -> int {
     if (!cmd->parsed()) return -1;
+    OutputSet out({args->home});
+    out.expect_file(args->out);
     sweethome::ImportOptions options;
     options.level = global.level;
     auto home = sweethome::import_home(args->home, options);
     for (const auto& w : home.warnings) std::cerr << "sappo: warning: " << w.str() << "\n";
     if (!home.ok()) throw UsageError(home.error->str());
-    write_output_file(args->out, geometry::floorplan_to_json(home.value->plan));
+    out.add(args->out, geometry::floorplan_to_json(home.value->plan));
+    out.commit();
     if (!global.quiet) std::cerr << args->home << ": " << home.value->summary.text();
     std::cout << "wrote " << args->out << "\n";
     return 0;

@@ -67,7 +67,7 @@ TEST(NoOverwrite, AHardLinkOrASymbolicLinkToAnInputCounts) {
   fs::create_symlink(path, in.dir + "/soft.csv");
   fs::create_directories(in.dir + "/sub");
   fs::create_directory_symlink(in.dir, in.dir + "/sub/up");  // the same folder under another name
-  for (const std::string alias : {in.dir + "/hard.csv", in.dir + "/soft.csv", in.dir + "/sub/up/path.csv",
+  for (const std::string& alias : {in.dir + "/hard.csv", in.dir + "/soft.csv", in.dir + "/sub/up/path.csv",
                                   in.dir + "/sub/../path.csv"}) {
     SCOPED_TRACE(alias);
     expect_refused(in.dir, {"simulate", in.floorplan, "--beacons", in.beacons, "--path", path, "-o", alias}, alias,
