@@ -38,6 +38,9 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("--radio-key", args->options.radio_key,
                   "seed of the house's radio channel and addresses (default: the floor plan's "
                   "name); give neighbouring houses different keys");
+  flags->add("--zone-beacons", args->options.zone_max_beacons, "zone_max_beacons",
+             "most beacons in a radio zone's table, 2..254: a house with more is split into zones of "
+             "whole rooms, each on its own channel with its own ids (docs/firmware.md §4.1)");
   flags->add("--coldest", args->options.coldest_c, "coldest_c",
              "coldest air temperature the time-of-flight timeout allows for, °C");
   cmd->add_option("--filter", args->filter,
@@ -90,8 +93,17 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
     }
     write_outputs(args->out_dir, *output.value);
     if (!global.quiet) {
+      std::string zones;
+      if (plan.beacons.size() > static_cast<std::size_t>(options.zone_max_beacons)) {
+        const auto radio = firmware_config::radio_zones(plan, options);
+        if (radio.ok()) {
+          zones = " in " + std::to_string(radio.value->size()) + " radio zones (channels";
+          for (const auto& z : *radio.value) zones += " " + std::to_string(z.channel);
+          zones += ")";
+        }
+      }
       std::cout << "sappo firmware: wrote " << plan.beacons.size()
-                << " beacon headers, sappo_deployment.h and " << firmware_config::core_header_files().size()
+                << " beacon headers" << zones << ", sappo_deployment.h and " << firmware_config::core_header_files().size()
                 << " core headers (sappo/core/) to " << args->out_dir << "\n";
     }
     return 0;

@@ -33,11 +33,12 @@ const std::vector<CoreHeader>& core_headers() {
 # ---- the robot header's fixed parts, templates/ embedded at build time -----------------------------
 sappo_embed_text(prelude_source firmware_prelude ${CMAKE_CURRENT_SOURCE_DIR}/templates/prelude.h)
 sappo_embed_text(robot_core_source firmware_robot_core ${CMAKE_CURRENT_SOURCE_DIR}/templates/robot_core.hpp)
+sappo_embed_text(robot_zones_source firmware_robot_zones ${CMAKE_CURRENT_SOURCE_DIR}/templates/robot_zones.hpp)
 
 # ---- sappo::firmware_config: the generator ----------------------------------------------------
 sappo_add_library(firmware_config
-  SOURCES src/generate.cpp src/model.cpp src/radio.cpp src/deployment.cpp src/c_text.cpp
-          ${core_table_source} ${core_sources} ${prelude_source} ${robot_core_source}
+  SOURCES src/generate.cpp src/model.cpp src/radio.cpp src/deployment.cpp src/zones.cpp src/c_text.cpp
+          ${core_table_source} ${core_sources} ${prelude_source} ${robot_core_source} ${robot_zones_source}
   PUBLIC_DEPS sappo::geometry sappo::core
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 target_include_directories(sappo_firmware_config PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "model.hpp"
+#include "model_tables.hpp"
 #include "sappo/core/ranging.hpp"
 #include "sappo/core/tables.hpp"
 
@@ -13,34 +14,7 @@ namespace sappo::firmware_config {
 
 namespace {
 
-// The FirmwareModel's integers as the core's table source (core/tables.hpp): the numbers the
-// robot's header carries, read by the very function the robot reads its header with.
-struct ModelTables {
-  const detail::FirmwareModel& m;
-
-  core::TableRobot robot() const {
-    return {m.emitter_z_mm, m.ring_sides, m.ring_side_um, m.ring_gap_um, m.receiver_faces, m.receiver_side_um,
-            m.robot_radius_mm, m.emitter_cone_cdeg, m.emitter_tilt_cdeg};
-  }
-  int openings() const { return static_cast<int>(m.openings.size()); }
-  const std::int32_t* opening_mm(int i) const { return m.openings[static_cast<std::size_t>(i)].mm; }
-  int obstacles() const { return static_cast<int>(m.obstacles.size()); }
-  core::TableObstacle obstacle(int k) const {
-    const auto& o = m.obstacles[static_cast<std::size_t>(k)];
-    return {{static_cast<int>(o.vertices_mm.size() / 2), o.vertices_mm.data()}, o.height_mm, o.base_mm};
-  }
-  int rooms() const { return static_cast<int>(m.rooms.size()); }
-  core::TablePolygon room(int r) const {
-    const auto& v = m.rooms[static_cast<std::size_t>(r)].vertices_mm;
-    return {static_cast<int>(v.size() / 2), v.data()};
-  }
-  int beacons() const { return static_cast<int>(m.beacons.size()); }
-  core::TableBeacon beacon(int i) const {
-    const auto& b = m.beacons[static_cast<std::size_t>(i)];
-    return {b.id, b.room, b.transducers, b.x_mm, b.y_mm, b.z_mm, b.yaw_cdeg, b.arc_cdeg, b.range_mm,
-            b.latency_us, b.cone_cdeg, b.tilt_cdeg};
-  }
-};
+using detail::ModelTables;
 
 std::string plan_file_name(const geometry::PlanFile& plan) {
   return plan.floorplan.source.empty() ? "(plan)" : plan.floorplan.source;
@@ -66,6 +40,13 @@ std::optional<geometry::Diagnostic> build_deployment(const geometry::PlanFile& p
   auto built = detail::build_model(plan, FirmwareOptions(), &warnings);
   if (auto* error = std::get_if<geometry::Diagnostic>(&built)) return *error;
   const detail::FirmwareModel& m = std::get<detail::FirmwareModel>(built);
+  if (m.zones.size() > 1) {
+    return geometry::Diagnostic{plan_file_name(plan), "beacons",
+                                "the plan has " + std::to_string(m.beacons.size()) + " beacons, in " +
+                                    std::to_string(m.zones.size()) + " radio zones of their own ids; the robot "
+                                    "localizes in one zone at a time, and so far only houses of one zone (at most " +
+                                    std::to_string(kMaxBeacons) + " beacons) can be simulated or verified"};
+  }
   core::TableError error;
   if (core::load_tables(ModelTables{m}, out, &error)) return std::nullopt;
   return geometry::Diagnostic{plan_file_name(plan), plan_path(m, error), error.why ? error.why : "rejected by the core"};
@@ -73,6 +54,48 @@ std::optional<geometry::Diagnostic> build_deployment(const geometry::PlanFile& p
 
 template std::optional<geometry::Diagnostic> build_deployment(const geometry::PlanFile&, HostDeployment*);
 template std::optional<geometry::Diagnostic> build_deployment(const geometry::PlanFile&, RobotDeployment*);
+
+geometry::Result<std::vector<RadioZone>> radio_zones(const geometry::PlanFile& plan, const FirmwareOptions& options) {
+  geometry::Result<std::vector<RadioZone>> out;
+  auto built = detail::build_model(plan, options, &out.warnings);
+  if (auto* error = std::get_if<geometry::Diagnostic>(&built)) {
+    out.error = *error;
+    return out;
+  }
+  std::vector<RadioZone> zones;
+  for (const auto& z : std::get<detail::FirmwareModel>(built).zones) {
+    RadioZone rz;
+    rz.channel = z.channel;
+    rz.rooms.assign(z.rooms.begin(), z.rooms.end());
+    rz.members.assign(z.members.begin(), z.members.end());
+    rz.home = static_cast<int>(z.home);
+    zones.push_back(std::move(rz));
+  }
+  out.value = std::move(zones);
+  return out;
+}
+
+template <class T>
+std::optional<geometry::Diagnostic> build_zone_deployment(const geometry::PlanFile& plan, const FirmwareOptions& options,
+                                                          int zone, core::Deployment<T, HostLimits>* out) {
+  std::vector<geometry::Diagnostic> warnings;
+  auto built = detail::build_model(plan, options, &warnings);
+  if (auto* error = std::get_if<geometry::Diagnostic>(&built)) return *error;
+  const detail::FirmwareModel& m = std::get<detail::FirmwareModel>(built);
+  if (zone < 0 || static_cast<std::size_t>(zone) >= m.zones.size()) {
+    return geometry::Diagnostic{plan_file_name(plan), "beacons", "no radio zone " + std::to_string(zone)};
+  }
+  core::TableError error;
+  const auto& members = m.zones[static_cast<std::size_t>(zone)].members;
+  if (core::load_tables(ModelTables{m, &members}, out, &error)) return std::nullopt;
+  if (error.table && std::string(error.table) == "beacons") error.index = members[static_cast<std::size_t>(error.index)];
+  return geometry::Diagnostic{plan_file_name(plan), plan_path(m, error), error.why ? error.why : "rejected by the core"};
+}
+
+template std::optional<geometry::Diagnostic> build_zone_deployment(const geometry::PlanFile&, const FirmwareOptions&, int,
+                                                                   HostDeployment*);
+template std::optional<geometry::Diagnostic> build_zone_deployment(const geometry::PlanFile&, const FirmwareOptions&, int,
+                                                                   RobotDeployment*);
 
 core::LocalizerOptions<double> localizer_options(const geometry::PlanFile& plan) {
   std::vector<geometry::Diagnostic> warnings;

@@ -1,4 +1,5 @@
 // The beacon headers and the robot header (SPEC §10; docs/firmware.md lists every field).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -13,6 +14,7 @@
 namespace sappo::embedded {
 const char* firmware_prelude();     // firmware_config/templates/prelude.h
 const char* firmware_robot_core();  // firmware_config/templates/robot_core.hpp
+const char* firmware_robot_zones(); // firmware_config/templates/robot_zones.hpp
 }  // namespace sappo::embedded
 
 namespace sappo::firmware_config {
@@ -26,6 +28,9 @@ bool FirmwareOptions::IsValid(geometry::FieldError* error) const {
   };
   if (nrf_channel && (*nrf_channel < 0 || *nrf_channel > 125)) {
     return fail("nrf_channel", "must be 0..125 (2400..2525 MHz), got " + std::to_string(*nrf_channel));
+  }
+  if (zone_max_beacons < 2 || zone_max_beacons > kMaxBeacons) {
+    return fail("zone_max_beacons", "must be 2.." + std::to_string(kMaxBeacons) + ", got " + std::to_string(zone_max_beacons));
   }
   if (!(coldest_c >= -40.0 && coldest_c <= 60.0)) {
     return fail("coldest_c", "must be in [-40, 60] °C, got " + std::to_string(coldest_c));
@@ -130,9 +135,12 @@ std::string tof_note(const Context& ctx, const BeaconModel& b) {
   return buf;
 }
 
-void add_radio(DefineBlock& d, const Context& ctx) {
-  const int ch = ctx.model.radio.nrf_channel;
-  d.add("SAPPO_NRF_CHANNEL", c_uint16(static_cast<unsigned>(ch)), "one per house, from the plan");
+// `zone`: whose channel (a beacon's home zone; the robot's first, zone 0).
+void add_radio(DefineBlock& d, const Context& ctx, std::size_t zone = 0) {
+  const bool zoned = ctx.model.zones.size() > 1;
+  const int ch = zoned ? ctx.model.zones[zone].channel : ctx.model.radio.nrf_channel;
+  d.add("SAPPO_NRF_CHANNEL", c_uint16(static_cast<unsigned>(ch)),
+        zoned ? "its zone's (the robot's: zone 0's; sappo_zones has each)" : "one per house, from the plan");
   d.add("SAPPO_NRF_FREQUENCY_MHZ", c_uint16(static_cast<unsigned>(2400 + ch)));
   d.add("SAPPO_NRF_DATA_RATE_KBPS", c_uint16(kNrfDataRateKbps));
   d.add("SAPPO_NRF_ADDRESS_WIDTH", c_uint16(5));
@@ -155,23 +163,45 @@ void add_schedule(DefineBlock& d) {
   d.add("SAPPO_IDLE_TIMEOUT_MS", c_uint32(kIdleTimeoutMs), "awake, no request: sleep again");
 }
 
+// A beacon of a house with radio zones: its zone, and every (channel, id) to report under.
+std::string beacon_zone_part(const Context& ctx, const BeaconModel& b) {
+  DefineBlock d;
+  d.add("SAPPO_ZONES", c_uint16(ctx.model.zones.size()), "radio zones in the house");
+  d.add("SAPPO_BEACON_ZONE", c_uint16(b.zone), "its home zone: its room's");
+  d.add("SAPPO_BEACON_REPORTS", c_uint16(1 + b.guest_of.size()), "report each flight this many times");
+  std::vector<std::string> reports{"{" + c_uint16(static_cast<unsigned>(ctx.model.zones[b.zone].channel)) + ", " +
+                                   c_uint16(b.id) + "}"};
+  for (const auto& [zone, id] : b.guest_of) {
+    reports.push_back("{" + c_uint16(static_cast<unsigned>(ctx.model.zones[zone].channel)) + ", " + c_uint16(id) +
+                      "} /* zone " + std::to_string(zone) + " */");
+  }
+  return "\n/* Radio zones (docs/firmware.md §4.1): the house is split into zones, each on its own channel\n"
+         " * with its own ids. This beacon also hears the floor of the zones listed after its own:\n"
+         " * report every flight once per row, {channel, radio id}, then listen on SAPPO_NRF_CHANNEL. */\n" +
+         d.str() + "static const uint8_t sappo_reports[SAPPO_BEACON_REPORTS][2] SAPPO_PROGMEM SAPPO_UNUSED =\n    " +
+         detail::c_initializer(reports, 4) + ";\n";
+}
+
 std::string beacon_header(const Context& ctx, const BeaconModel& b) {
   const auto& room = ctx.model.rooms[b.room];
+  const bool zoned = ctx.model.zones.size() > 1;
+  const std::string zone_text = zoned ? "zone " + std::to_string(b.zone) + ", " : "";
   std::string out = "/* " + b.file + ": SAPPO beacon " + c_comment_text(c_string(b.name)) +
-                    " (radio id " + std::to_string(b.id) + "), room " +
+                    " (" + zone_text + "radio id " + std::to_string(b.id) + "), room " +
                     c_comment_text(c_string(room.id)) + ", " +
                     (b.battery ? "battery" : "mains") + " powered.\n *\n";
   out += provenance(ctx);
   out += kUnits;
   out += " * Scalars are macros (no RAM); tables live in flash (PROGMEM) on AVR.\n */\n";
-  const std::string guard = "SAPPO_BEACON_" + std::to_string(b.id) + "_H";
+  const std::string guard = "SAPPO_BEACON_" + (zoned ? "Z" + std::to_string(b.zone) + "_" : std::string()) +
+                            std::to_string(b.id) + "_H";
   out += "#ifndef " + guard + "\n#define " + guard + "\n\n";
   out += "#ifdef SAPPO_BEACON_ID\n#error \"one beacon_<id>.h per beacon firmware: another is "
          "already included\"\n#endif\n\n";
   out += embedded::firmware_prelude();
 
   DefineBlock id;
-  id.add("SAPPO_BEACON_ID", c_uint16(b.id), "radio id, 1..254");
+  id.add("SAPPO_BEACON_ID", c_uint16(b.id), zoned ? "radio id in its zone, 1..254" : "radio id, 1..254");
   id.add("SAPPO_BEACON_NAME", c_string(b.name), "the plan's id");
   id.add("SAPPO_BEACON_ROOM", c_uint16(b.room), "room index in sappo_deployment.h");
   id.add("SAPPO_BEACON_ROOM_NAME", c_string(room.id));
@@ -206,13 +236,14 @@ std::string beacon_header(const Context& ctx, const BeaconModel& b) {
 
   DefineBlock radio;
   radio.add("SAPPO_NRF_PIPE_ADDRESS", address_value(b.address), "this beacon listens here");
-  add_radio(radio, ctx);
+  add_radio(radio, ctx, b.zone);
   out += "\n/* Radio: nRF24L01 for requests and reports, 433 MHz for the sync pulse */\n" + radio.str();
   out += "/* The same addresses as bytes, least significant first (the order on air). */\n";
   out += "static const uint8_t sappo_nrf_pipe_address[SAPPO_NRF_ADDRESS_WIDTH] SAPPO_PROGMEM "
          "SAPPO_UNUSED =\n    " + address_bytes(b.address) + ";\n";
   out += "static const uint8_t sappo_nrf_robot_address[SAPPO_NRF_ADDRESS_WIDTH] SAPPO_PROGMEM "
          "SAPPO_UNUSED =\n    " + address_bytes(ctx.model.radio.robot_address) + ";\n";
+  if (zoned) out += beacon_zone_part(ctx, b);
 
   DefineBlock power;
   power.add("SAPPO_BEACON_POWER", b.battery ? "SAPPO_POWER_BATTERY" : "SAPPO_POWER_MAINS",
@@ -220,6 +251,67 @@ std::string beacon_header(const Context& ctx, const BeaconModel& b) {
   add_schedule(power);
   out += "\n/* Power (seed §10.5): the schedule applies to battery beacons */\n" + power.str();
   out += "\n#endif /* " + guard + " */\n";
+  return out;
+}
+
+// The robot header's zone tables: each zone's channel, rooms and members, each room's zone.
+std::string robot_zone_tables(const Context& ctx) {
+  const FirmwareModel& m = ctx.model;
+  std::size_t members = 0, largest = 0;
+  for (const auto& z : m.zones) {
+    members += z.members.size();
+    largest = std::max(largest, z.members.size());
+  }
+  DefineBlock d;
+  d.add("SAPPO_ZONES", c_uint16(m.zones.size()), "radio zones, each on its own channel with ids 1..254");
+  d.add("SAPPO_ZONE_MAX_BEACONS", c_uint16(largest), "the largest zone table: the core's capacity");
+  d.add("SAPPO_ZONE_MEMBERS", c_uint16(members), "all zone tables");
+  d.add("SAPPO_ZONE_SEARCH_CYCLES", c_uint16(20), "bursts without a usable fix before trying the next zone");
+  std::string out = R"(
+/* Radio zones (docs/firmware.md §4.1). More beacons than one id space holds: the rooms are
+ * grouped into zones, each on its own nRF24L01 channel with its own radio ids 1..254. A zone's
+ * table lists its members: the beacons mounted in its rooms (home), then those of other zones
+ * that hear its floor or 0.3 m beyond it (guests; they report on this channel too). Member k
+ * has radio id k + 1 on the zone's channel. Listen to the zone of the room the robot is in:
+ * sappo_deployment::Zones does (load_zone() loads one zone's table into the core; load() does
+ * not fit the ids of a zoned house). Borders need no more: both tables cover them. */
+)";
+  out += d.str();
+  out += R"(typedef struct {
+  uint8_t channel;        /* nRF24L01 channel of its beacons' reports */
+  uint8_t home_count;     /* members 0..home_count-1 are mounted in its rooms */
+  uint16_t first_member;  /* into sappo_zone_members */
+  uint16_t member_count;  /* radio ids 1..member_count */
+  int32_t min_x_mm;       /* bounding box of its rooms */
+  int32_t min_y_mm;
+  int32_t max_x_mm;
+  int32_t max_y_mm;
+} sappo_zone_t;
+
+)";
+  out += "static const sappo_zone_t sappo_zones[SAPPO_ZONES] SAPPO_PROGMEM SAPPO_UNUSED = {\n";
+  std::size_t first = 0;
+  std::vector<std::string> list, room_zone, beacon_zone;
+  for (std::size_t z = 0; z < m.zones.size(); ++z) {
+    const auto& zone = m.zones[z];
+    out += "    {" + c_uint16(static_cast<unsigned>(zone.channel)) + ", " + c_uint16(zone.home) + ", " +
+           c_uint16(first) + ", " + c_uint16(zone.members.size()) + ", " + c_int32(zone.box_mm[0]) + ", " +
+           c_int32(zone.box_mm[1]) + ", " + c_int32(zone.box_mm[2]) + ", " + c_int32(zone.box_mm[3]) +
+           "}, /* zone " + std::to_string(z) + ": " + std::to_string(zone.rooms.size()) + " rooms */\n";
+    for (auto b : zone.members) list.push_back(c_uint16(b));
+    first += zone.members.size();
+  }
+  out += "};\n";
+  for (auto z : m.room_zone) room_zone.push_back(c_uint16(z));
+  for (const auto& b : m.beacons) beacon_zone.push_back(c_uint16(b.zone));
+  out += "/* Each zone's members, index into sappo_beacons: member k of a zone has radio id k + 1 there. */\n";
+  out += "static const uint16_t sappo_zone_members[SAPPO_ZONE_MEMBERS] SAPPO_PROGMEM SAPPO_UNUSED =\n    " +
+         detail::c_initializer(list, 4) + ";\n";
+  out += "/* The zone of each room (listen to it there) and of each beacon (sappo_beacons[i].id is its id there). */\n";
+  out += "static const uint8_t sappo_room_zone[SAPPO_DEPLOYMENT_ROOMS] SAPPO_PROGMEM SAPPO_UNUSED =\n    " +
+         detail::c_initializer(room_zone, 4) + ";\n";
+  out += "static const uint8_t sappo_beacon_zone[SAPPO_DEPLOYMENT_BEACONS] SAPPO_PROGMEM SAPPO_UNUSED =\n    " +
+         detail::c_initializer(beacon_zone, 4) + ";\n";
   return out;
 }
 
@@ -341,13 +433,14 @@ typedef struct {
   out += "static const char* const sappo_beacon_names[SAPPO_DEPLOYMENT_BEACONS] SAPPO_UNUSED =\n    " +
          detail::c_initializer(names, 4) + ";\n";
 
-  out += R"(
+  // More than 255 battery beacons (a house of radio zones) need a 16-bit index into the wake list.
+  out += std::string(R"(
 /* Rooms, in floor plan order: polygon (counter-clockwise), the battery beacons to wake on
  * entering (seed §10.5), and the rooms an open opening leads to (wake theirs ahead). */
 typedef struct {
   uint16_t first_vertex;    /* into sappo_room_vertices_mm */
   uint16_t vertex_count;
-  uint8_t first_wake;       /* into sappo_wake_ids */
+)") + (wakes > 255 ? "  uint16_t first_wake;      /* into sappo_wake_ids */" : "  uint8_t first_wake;       /* into sappo_wake_ids */") + R"(
   uint8_t wake_count;
   uint16_t first_neighbour; /* into sappo_room_neighbours */
   uint8_t neighbour_count;
@@ -426,7 +519,9 @@ typedef struct {
          detail::c_initializer(obstacles, 4) + ";\n";
   out += "static const int32_t sappo_obstacle_vertices_mm[SAPPO_DEPLOYMENT_OBSTACLE_VERTICES_CAPACITY][2] SAPPO_PROGMEM "
          "SAPPO_UNUSED =\n    " + detail::c_initializer(obstacle_verts, 4) + ";\n";
+  if (m.zones.size() > 1) out += robot_zone_tables(ctx);
   out += embedded::firmware_robot_core();
+  if (m.zones.size() > 1) out += embedded::firmware_robot_zones();
   out += "\n#endif /* SAPPO_DEPLOYMENT_H */\n";
   return out;
 }

@@ -129,13 +129,6 @@ FirmwareModel build(const geometry::PlanFile& plan, const FirmwareOptions& optio
                 ": the headers' room index is one byte, so a house holds at most " +
                 std::to_string(kMaxRooms) + " rooms");
   }
-  if (plan.beacons.size() > static_cast<std::size_t>(kMaxBeacons)) {
-    cv.fail("beacons[" + std::to_string(kMaxBeacons) + "]",
-            "beacon " + std::to_string(kMaxBeacons + 1) + " of " +
-                std::to_string(plan.beacons.size()) +
-                ": radio ids are one byte (0 is the robot, 255 a broadcast), so a house holds "
-                "at most " + std::to_string(kMaxBeacons) + " beacons");
-  }
   if (plan.beacons.empty()) cv.fail("beacons", "the plan has no beacons: nothing to configure");
 
   // Rooms.
@@ -262,7 +255,6 @@ FirmwareModel build(const geometry::PlanFile& plan, const FirmwareOptions& optio
                                                   "time-of-flight timeout", "us");
     bm.latency_us = latency_us;
     bm.battery = b.power == geometry::Power::battery;
-    if (bm.battery) model.rooms[static_cast<std::size_t>(room)].wake_ids.push_back(bm.id);
     model.beacons.push_back(std::move(bm));
   }
 
@@ -273,6 +265,12 @@ FirmwareModel build(const geometry::PlanFile& plan, const FirmwareOptions& optio
   model.radio = plan_radio(key, static_cast<int>(plan.beacons.size()), options.nrf_channel);
   for (std::size_t i = 0; i < model.beacons.size(); ++i) {
     model.beacons[i].address = model.radio.beacon_addresses[i];
+  }
+  // Beyond one id space: radio zones, each beacon's id in its own (zones.cpp).
+  if (auto failed = assign_zones(&model, options)) cv.fail(failed->first, failed->second);
+  // Wake lists name radio ids: a room's battery beacons are all of the room's zone.
+  for (const auto& b : model.beacons) {
+    if (b.battery) model.rooms[b.room].wake_ids.push_back(b.id);
   }
   if (options.nrf_channel) {
     const int ch = *options.nrf_channel;

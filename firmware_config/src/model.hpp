@@ -4,7 +4,9 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -14,7 +16,8 @@
 namespace sappo::firmware_config::detail {
 
 struct BeaconModel {
-  std::uint8_t id = 0;         // plan index + 1
+  std::uint8_t id = 0;         // radio id in its zone: plan index + 1 in a one-zone house
+  std::uint8_t zone = 0;       // its home zone: the zone of the room it is mounted in
   std::string name;            // the plan's id
   std::string file;            // beacon_<name>.h
   std::uint8_t room = 0;
@@ -33,6 +36,9 @@ struct BeaconModel {
   std::int32_t latency_us = 0;
   bool battery = false;
   PipeAddress address{};
+  // The zones it also reports to, beside its home zone (it hears some of their floor), and its
+  // radio id in each: (zone, id). Empty in a one-zone house.
+  std::vector<std::pair<std::uint8_t, std::uint8_t>> guest_of;
 };
 
 struct RoomModel {
@@ -59,6 +65,17 @@ struct ObstacleModel {
   std::vector<std::int32_t> vertices_mm;  // x0, y0, x1, y1, ...
 };
 
+// A radio zone (docs/firmware.md §4.1): a group of adjacent rooms on its own nRF24L01 channel
+// with its own id space. Its members are the beacons mounted in its rooms (home) and those of
+// other zones that hear some of its floor (guests); member k has radio id k + 1 in it.
+struct ZoneModel {
+  int channel = 0;
+  std::vector<std::uint8_t> rooms;     // the floor it covers, in floor plan order
+  std::vector<std::uint16_t> members;  // plan indices: home ones in plan order, then guests
+  std::size_t home = 0;                // members[0..home) are mounted in its rooms
+  std::int32_t box_mm[4] = {0, 0, 0, 0};  // its rooms' bounding box: min x, min y, max x, max y
+};
+
 struct FirmwareModel {
   std::vector<BeaconModel> beacons;
   std::vector<RoomModel> rooms;
@@ -68,6 +85,10 @@ struct FirmwareModel {
   std::uint16_t emitter_cone_cdeg = 3000;
   std::int16_t emitter_tilt_cdeg = 0;
   RadioPlan radio;
+  // One zone (all beacons, the house's channel) unless there are more beacons than
+  // FirmwareOptions::zone_max_beacons; room_zone[r] is room r's zone.
+  std::vector<ZoneModel> zones;
+  std::vector<std::uint8_t> room_zone;
   std::uint8_t ring_sides = 0;
   std::uint32_t ring_side_um = 0;
   std::uint32_t ring_gap_um = 0;
@@ -89,5 +110,13 @@ struct FirmwareModel {
 std::variant<FirmwareModel, geometry::Diagnostic> build_model(
     const geometry::PlanFile& plan, const FirmwareOptions& options,
     std::vector<geometry::Diagnostic>* warnings);
+
+// Splits the beacons into radio zones when there are more than options.zone_max_beacons and
+// gives each beacon its zone, radio ids and each zone its channel (zones.cpp); else one zone of
+// every beacon, ids in plan order. model->beacons, rooms and radio must be filled. Returns the
+// plan path and the rule when a room alone needs more ids than a zone has, or the zones cannot
+// get distinct channels.
+std::optional<std::pair<std::string, std::string>> assign_zones(FirmwareModel* model,
+                                                                const FirmwareOptions& options);
 
 }  // namespace sappo::firmware_config::detail

@@ -4,6 +4,8 @@ sappo_add_test(test_firmware_generator SOURCES test_firmware_generator.cpp
                LIBS sappo::firmware_config sappo_test_support)
 target_compile_definitions(test_firmware_generator PRIVATE
   SAPPO_CORE_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/core/include")
+sappo_add_test(test_firmware_zones SOURCES test_firmware_zones.cpp
+               LIBS sappo::firmware_config sappo_test_support)
 
 # The generated headers on the beacons' and the robot's own compilers. setup.sh installs them
 # (gcc-avr avr-libc binutils-avr gcc-arm-none-eabi libnewlib-arm-none-eabi); a missing one makes

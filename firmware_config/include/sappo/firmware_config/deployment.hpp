@@ -5,9 +5,11 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "sappo/core/deployment.hpp"
 #include "sappo/core/localizer.hpp"
+#include "sappo/firmware_config/firmware.hpp"
 #include "sappo/geometry/io.hpp"
 #include "sappo/geometry/plan_file.hpp"
 
@@ -24,11 +26,35 @@ using RobotDeployment = core::Deployment<float, HostLimits>;
 // Fills *out (large: allocate it, e.g. std::make_unique<HostDeployment>()) with the plan's
 // beacons in plan order (index i is plan.beacons[i], radio id i + 1), its rooms in floor plan
 // order, the ring and receiver geometry and the emitter height. Returns the first rule the
-// plan breaks, as generate_firmware() would.
+// plan breaks, as generate_firmware() would. A house of several radio zones (more than 254
+// beacons) is refused here: its beacons have no one id space (build_zone_deployment).
 // Defined for HostDeployment and RobotDeployment.
 template <class T>
 std::optional<geometry::Diagnostic> build_deployment(const geometry::PlanFile& plan,
                                                      core::Deployment<T, HostLimits>* out);
+
+// A radio zone as the headers have it (docs/firmware.md §4.1): its channel, its rooms (floor
+// plan indices) and its members (plan indices of beacons; member k has radio id k + 1 on its
+// channel), the first `home` of them mounted in its rooms, the others guests that hear its
+// floor. A house of at most FirmwareOptions::zone_max_beacons beacons is one zone of all.
+struct RadioZone {
+  int channel = 0;
+  std::vector<int> rooms;
+  std::vector<int> members;
+  int home = 0;
+};
+
+// The plan's zones, as generate_firmware() writes them with these options, or the rule the
+// plan breaks.
+geometry::Result<std::vector<RadioZone>> radio_zones(const geometry::PlanFile& plan,
+                                                     const FirmwareOptions& options = FirmwareOptions());
+
+// Fills *out with zone `zone`'s table, as the robot's sappo_deployment::load_zone() does:
+// every room, and the zone's members, index k with radio id k + 1. Defined for HostDeployment
+// and RobotDeployment.
+template <class T>
+std::optional<geometry::Diagnostic> build_zone_deployment(const geometry::PlanFile& plan, const FirmwareOptions& options,
+                                                          int zone, core::Deployment<T, HostLimits>* out);
 
 // Options matching the plan: sigma_range_m = c(temperature_c)·sigma_tof_us, its humidity.
 core::LocalizerOptions<double> localizer_options(const geometry::PlanFile& plan);

@@ -19,7 +19,9 @@
 
 namespace sappo::firmware_config {
 
-// Radio ids are one byte: 0 is the robot, 255 a broadcast, so 254 beacons per house.
+// Radio ids are one byte: 0 is the robot, 255 a broadcast, so 254 beacons per radio zone. A
+// house with more is split into zones, each on its own channel with its own ids
+// (docs/firmware.md §4.1).
 inline constexpr int kMaxBeacons = 254;
 // Room indices are one byte, 255 meaning none.
 inline constexpr int kMaxRooms = 255;
@@ -38,6 +40,9 @@ struct FirmwareOptions {
   std::string radio_key;
   // nRF24L01 channel 0..125 instead of the derived one (74..81).
   std::optional<int> nrf_channel;
+  // The most beacons a radio zone's table may hold (its own and the guests that hear its
+  // floor), 2..kMaxBeacons. A house with no more beacons than this is one zone, on one channel.
+  int zone_max_beacons = kMaxBeacons;
   // Coldest air the time-of-flight timeout must allow for, °C (sound is slowest then).
   double coldest_c = -10.0;
   // Added to the longest flight for the timeout, as a fraction of it.
