@@ -75,13 +75,11 @@ geometry::Result<std::vector<RadioZone>> radio_zones(const geometry::PlanFile& p
   return out;
 }
 
+namespace {
+
 template <class T>
-std::optional<geometry::Diagnostic> build_zone_deployment(const geometry::PlanFile& plan, const FirmwareOptions& options,
-                                                          int zone, core::Deployment<T, HostLimits>* out) {
-  std::vector<geometry::Diagnostic> warnings;
-  auto built = detail::build_model(plan, options, &warnings);
-  if (auto* error = std::get_if<geometry::Diagnostic>(&built)) return *error;
-  const detail::FirmwareModel& m = std::get<detail::FirmwareModel>(built);
+std::optional<geometry::Diagnostic> load_zone(const geometry::PlanFile& plan, const detail::FirmwareModel& m, int zone,
+                                              core::Deployment<T, HostLimits>* out) {
   if (zone < 0 || static_cast<std::size_t>(zone) >= m.zones.size()) {
     return geometry::Diagnostic{plan_file_name(plan), "beacons", "no radio zone " + std::to_string(zone)};
   }
@@ -90,6 +88,31 @@ std::optional<geometry::Diagnostic> build_zone_deployment(const geometry::PlanFi
   if (core::load_tables(ModelTables{m, &members}, out, &error)) return std::nullopt;
   if (error.table && std::string(error.table) == "beacons") error.index = members[static_cast<std::size_t>(error.index)];
   return geometry::Diagnostic{plan_file_name(plan), plan_path(m, error), error.why ? error.why : "rejected by the core"};
+}
+
+}  // namespace
+
+template <class T>
+std::optional<geometry::Diagnostic> build_zone_deployment(const geometry::PlanFile& plan, const FirmwareOptions& options,
+                                                          int zone, core::Deployment<T, HostLimits>* out) {
+  std::vector<geometry::Diagnostic> warnings;
+  auto built = detail::build_model(plan, options, &warnings);
+  if (auto* error = std::get_if<geometry::Diagnostic>(&built)) return *error;
+  return load_zone(plan, std::get<detail::FirmwareModel>(built), zone, out);
+}
+
+std::optional<geometry::Diagnostic> build_zone_deployments(const geometry::PlanFile& plan, const FirmwareOptions& options,
+                                                           std::vector<std::unique_ptr<HostDeployment>>* out) {
+  std::vector<geometry::Diagnostic> warnings;
+  auto built = detail::build_model(plan, options, &warnings);
+  if (auto* error = std::get_if<geometry::Diagnostic>(&built)) return *error;
+  const auto& m = std::get<detail::FirmwareModel>(built);
+  out->clear();
+  for (std::size_t z = 0; z < m.zones.size(); ++z) {
+    out->push_back(std::make_unique<HostDeployment>());
+    if (auto error = load_zone(plan, m, static_cast<int>(z), out->back().get())) return error;
+  }
+  return std::nullopt;
 }
 
 template std::optional<geometry::Diagnostic> build_zone_deployment(const geometry::PlanFile&, const FirmwareOptions&, int,

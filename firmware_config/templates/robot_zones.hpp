@@ -40,7 +40,7 @@ struct ZoneTables : Tables {
 // Fills *out with zone z's table: index k is member k, radio id k + 1.
 template <class T>
 inline bool load_zone(ZoneDeployment<T>* out, int zone, const char** error = nullptr) {
-  if (zone < 0 || zone >= SAPPO_ZONES) {
+  if (zone < 0 || zone >= static_cast<int>(SAPPO_ZONES)) {
     if (error) *error = "load_zone: no such zone";
     return false;
   }
@@ -53,7 +53,7 @@ inline bool load_zone(ZoneDeployment<T>* out, int zone, const char** error = nul
 }
 
 // The zone a room belongs to, or -1 for no room.
-inline int zone_of_room(int room) { return room >= 0 && room < SAPPO_DEPLOYMENT_ROOMS ? sappo_room_zone[room] : -1; }
+inline int zone_of_room(int room) { return room >= 0 && room < static_cast<int>(SAPPO_DEPLOYMENT_ROOMS) ? sappo_room_zone[room] : -1; }
 
 // The robot's localizer over the zones: it listens to one zone's channel and localizes with
 // that zone's table, which holds every beacon that hears its floor and 0.3 m beyond it. A
@@ -102,8 +102,8 @@ class Zones {
     const int next = fix->usable() ? zone_of_room(fix->room) : -1;
     if (fix->usable()) {
       lost_cycles_ = 0;
-    } else if (++lost_cycles_ >= SAPPO_ZONE_SEARCH_CYCLES) {
-      return enter((zone_ + 1) % SAPPO_ZONES, options_);
+    } else if (++lost_cycles_ >= static_cast<int>(SAPPO_ZONE_SEARCH_CYCLES)) {
+      return enter((zone_ + 1) % static_cast<int>(SAPPO_ZONES), options_);
     }
     if (next >= 0 && next != zone_) return enter(next, options_);
     return false;

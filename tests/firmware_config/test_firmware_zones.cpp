@@ -96,10 +96,15 @@ TEST(FirmwareZones, AZonesTableHoldsEveryBeaconThatHearsItsFloor) {
   const auto& zones = grid_zones();
   ASSERT_FALSE(zones.empty());
   std::vector<std::unique_ptr<firmware_config::HostDeployment>> tables;
-  for (std::size_t z = 0; z < zones.size(); ++z) {
-    tables.push_back(std::make_unique<firmware_config::HostDeployment>());
-    ASSERT_FALSE(firmware_config::build_zone_deployment(grid(), FirmwareOptions(), static_cast<int>(z), tables.back().get()));
-  }
+  ASSERT_FALSE(firmware_config::build_zone_deployments(grid(), FirmwareOptions(), &tables));
+  ASSERT_EQ(tables.size(), zones.size());
+  // One zone alone, as the robot's load_zone() fills it: member k is radio id k + 1.
+  auto last = std::make_unique<firmware_config::HostDeployment>();
+  const int z_last = static_cast<int>(zones.size()) - 1;
+  ASSERT_FALSE(firmware_config::build_zone_deployment(grid(), FirmwareOptions(), z_last, last.get()));
+  ASSERT_EQ(last->beacon_count(), static_cast<int>(zones.back().members.size()));
+  EXPECT_EQ(last->index_of_id(static_cast<std::uint8_t>(zones.back().home + 1)), zones.back().home);
+  EXPECT_TRUE(firmware_config::build_zone_deployment(grid(), FirmwareOptions(), z_last + 1, last.get()).has_value());
   std::vector<int> room_zone(200);
   for (std::size_t z = 0; z < zones.size(); ++z) {
     for (int r : zones[z].rooms) room_zone[static_cast<std::size_t>(r)] = static_cast<int>(z);

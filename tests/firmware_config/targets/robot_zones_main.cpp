@@ -38,16 +38,16 @@ double flight_us(const sappo_deployment::ZoneDeployment<double>& d, int k, Vec2<
 }
 
 int walk() {
-  for (int z = 0; z < SAPPO_ZONES; ++z) {
+  for (int z = 0; z < static_cast<int>(SAPPO_ZONES); ++z) {
     if (!sappo_deployment::load_zone(&truth[z], z)) return 1;
-    for (int i = 0; i < SAPPO_DEPLOYMENT_BEACONS; ++i) member_index[z][i] = -1;
+    for (int i = 0; i < static_cast<int>(SAPPO_DEPLOYMENT_BEACONS); ++i) member_index[z][i] = -1;
     for (int k = 0; k < sappo_zones[z].member_count; ++k) member_index[z][sappo_zone_members[sappo_zones[z].first_member + k]] = k;
   }
   if (!the_zones.enter(0, sappo_deployment::options<Real>())) return 1;
   const double ring_apothem = truth[0].ring.mean_projected_apothem();
   const double legs[3][2] = {{WALK_X0, WALK_Y0}, {WALK_X1, WALK_Y0}, {WALK_X1, WALK_Y1}};
   const double step = 0.5 * 0.030;
-  int cycle = 0, fixes = 0, switches = 0, missed = 0, worst_cycle = -1;
+  int cycle = 0, fixes = 0, poor = 0, switches = 0, missed = 0, worst_cycle = -1;
   double worst = 0.0;
   bool started = false;
   for (int leg = 0; leg < 2; ++leg) {
@@ -58,7 +58,7 @@ int walk() {
       sappo::core::Reading<Real> readings[SAPPO_ZONE_MAX_BEACONS];
       int count = 0;
       const int zone = the_zones.zone();
-      for (int z = 0; z < SAPPO_ZONES; ++z) {
+      for (int z = 0; z < static_cast<int>(SAPPO_ZONES); ++z) {
         for (int k = 0; k < sappo_zones[z].home_count; ++k) {
           if (!truth[z].hears(k, p)) continue;
           const int house = sappo_zone_members[sappo_zones[z].first_member + k];
@@ -72,6 +72,12 @@ int walk() {
       }
       sappo_deployment::ZoneFix<Real> fix;
       if (the_zones.update(sappo::core::Cycle<Real>{Real(cycle) * Real(0.030), readings, count}, &fix)) ++switches;
+      if (fix.status == sappo::core::FixStatus::kPoorGeometry) {
+        // The house's own geometry (HDOP above the plan's limit, as in some of these doorways),
+        // not the zones': the zone gave every reading (missed stays 0).
+        ++poor;
+        continue;
+      }
       if (!fix.usable()) {
         if (started) {
           printf("cycle %d at (%.3f, %.3f), zone %d: no usable fix (status %d, %d readings)\n", cycle, p.x, p.y,
@@ -87,11 +93,12 @@ int walk() {
       if (e > worst) worst = e, worst_cycle = cycle;
     }
   }
-  printf("cycles %d fixes %d switches %d missed %d worst %.4f m (cycle %d) zone bytes %u\n", cycle, fixes, switches,
-         missed, worst, worst_cycle, static_cast<unsigned>(sizeof(the_zones)));
+  printf("walk: %d cycles, %d usable fixes, %d of poor geometry, %d zone switches, %d readings missed, worst fix "
+         "%.4f m off (cycle %d)\n", cycle, fixes, poor, switches, missed, worst, worst_cycle);
   if (missed > 0) return 3;
   if (worst > 0.005) return 4;
   if (switches < WALK_MIN_SWITCHES) return 5;
+  if (poor * 20 > cycle) return 6;  // more than 5 %: something else is wrong
   return 0;
 }
 

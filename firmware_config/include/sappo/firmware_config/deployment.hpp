@@ -3,6 +3,7 @@
 // carry (millimetres, hundredths of a degree), so the tool sees what the robot sees.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -55,6 +56,9 @@ geometry::Result<std::vector<RadioZone>> radio_zones(const geometry::PlanFile& p
 template <class T>
 std::optional<geometry::Diagnostic> build_zone_deployment(const geometry::PlanFile& plan, const FirmwareOptions& options,
                                                           int zone, core::Deployment<T, HostLimits>* out);
+// Every zone's, zone z in (*out)[z] (the zones worked out once).
+std::optional<geometry::Diagnostic> build_zone_deployments(const geometry::PlanFile& plan, const FirmwareOptions& options,
+                                                           std::vector<std::unique_ptr<HostDeployment>>* out);
 
 // Options matching the plan: sigma_range_m = c(temperature_c)·sigma_tof_us, its humidity.
 core::LocalizerOptions<double> localizer_options(const geometry::PlanFile& plan);
