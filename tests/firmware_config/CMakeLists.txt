@@ -5,7 +5,7 @@ sappo_add_test(test_firmware_generator SOURCES test_firmware_generator.cpp
 target_compile_definitions(test_firmware_generator PRIVATE
   SAPPO_CORE_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/core/include")
 sappo_add_test(test_firmware_zones SOURCES test_firmware_zones.cpp
-               LIBS sappo::firmware_config sappo_test_support)
+               LIBS sappo::firmware_config sappo_test_support LABELS slow)
 
 # The generated headers on the beacons' and the robot's own compilers. setup.sh installs them
 # (gcc-avr avr-libc binutils-avr gcc-arm-none-eabi libnewlib-arm-none-eabi); a missing one makes
@@ -24,9 +24,12 @@ foreach(tool SAPPO_AVR_GCC SAPPO_AVR_GXX SAPPO_AVR_SIZE SAPPO_ARM_GCC SAPPO_ARM_
   endif()
 endforeach()
 sappo_add_test(test_firmware_targets SOURCES test_firmware_targets.cpp LIBS sappo_test_support)
-target_compile_definitions(test_firmware_targets PRIVATE
+sappo_add_test(test_firmware_zone_targets SOURCES test_firmware_zone_targets.cpp LIBS sappo_test_support LABELS slow)
+foreach(test test_firmware_targets test_firmware_zone_targets)
+target_compile_definitions(${test} PRIVATE
   SAPPO_AVR_GCC="${SAPPO_AVR_GCC}" SAPPO_AVR_GXX="${SAPPO_AVR_GXX}"
   SAPPO_AVR_SIZE="${SAPPO_AVR_SIZE}" SAPPO_ARM_GCC="${SAPPO_ARM_GCC}" SAPPO_ARM_GXX="${SAPPO_ARM_GXX}"
   SAPPO_ARM_NM="${SAPPO_ARM_NM}" SAPPO_HOST_CXX="${CMAKE_CXX_COMPILER}"
   SAPPO_FIRMWARE_TARGETS="${CMAKE_CURRENT_SOURCE_DIR}/targets")
+endforeach()
 
