@@ -230,9 +230,9 @@ std::optional<std::pair<std::string, std::string>> assign_zones(FirmwareModel* m
       // A room is never split between zones: its beacons share its zone's id space.
       return std::make_pair("beacons[" + std::to_string(mounted[r][cap]) + "]",
                             "beacon " + std::to_string(cap + 1) + " of " + std::to_string(mounted[r].size()) +
-                                " in room '" + m.rooms[r].id + "': radio ids are one byte (0 is the robot, 255 a "
-                                "broadcast), so a radio zone holds at most " + std::to_string(cap) +
-                                " beacons, and a room is never split between zones");
+                                ": radio ids are one byte (0 is the robot, 255 a broadcast), so a radio zone "
+                                "holds at most " + std::to_string(cap) + " beacons, and all of these are in room '" +
+                                m.rooms[r].id + "', which is never split between zones");
     }
     if (need[r].size() > cap) {
       return std::make_pair("floorplan.rooms[" + std::to_string(r) + "]",

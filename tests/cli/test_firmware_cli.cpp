@@ -75,6 +75,28 @@ void expect_refused(const std::vector<std::string>& args, const std::string& out
   EXPECT_EQ(count_files(out_dir), 0) << "something was written to " << out_dir;
 }
 
+// Beyond one radio id space: zones (docs/firmware.md §4.1). --zone-beacons caps a zone lower,
+// so the 13-beacon example house shows it; a plan of zones is not one simulate can replay.
+TEST(FirmwareCli, SplitsAHouseIntoRadioZonesBeyondTheCap) {
+  const std::string dir = temp_dir("fw-cli");
+  const std::string plan = write_plan(dir, example_plan());
+  auto r = run_sappo({"firmware", plan, "-o", dir + "/out", "--zone-beacons", "10"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("wrote 13 beacon headers in 2 radio zones (channels "), std::string::npos) << r.out;
+  EXPECT_EQ(count_files(dir + "/out"), 13 + 1 + core_headers());
+  EXPECT_NE(read_file(dir + "/out/sappo_deployment.h").find("#define SAPPO_ZONES "), std::string::npos);
+  expect_refused({"firmware", plan, "-o", dir + "/bad", "--zone-beacons", "1"}, dir + "/bad", "--zone-beacons: must be 2..254, got 1");
+  expect_refused({"firmware", plan, "-o", dir + "/bad", "--zone-beacons", "255"}, dir + "/bad", "must be 2..254");
+  // 300 beacons: written in zones, but not simulated (exit 2, saying why).
+  const std::string big = write_plan(dir, grid_plan(10, 10), "big.json");
+  r = run_sappo({"firmware", big, "-o", dir + "/big"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("wrote 300 beacon headers in "), std::string::npos) << r.out;
+  expect_refused({"simulate", big, "--path", "grid:1", "-o", dir + "/sim/log.csv"}, dir + "/sim",
+                 "radio zones of their own ids");
+  fs::remove_all(dir);
+}
+
 TEST(FirmwareCli, MoreBeaconsThanTheIdSpaceIsRefused) {
   const std::string dir = temp_dir("fw-cli");
   const PlanFile plan = crowded_plan(255);
