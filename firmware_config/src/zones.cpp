@@ -96,8 +96,9 @@ bool may_leave_room(const HearingDeployment& d, int room, const std::vector<Side
 }
 
 // For each room, the plan indices of the beacons that hear some sampled point of it or of a
-// neighbouring room's floor within kBorderMarginM of it.
-std::vector<std::set<std::uint16_t>> hearing_by_room(const FirmwareModel& m) {
+// neighbouring room's floor within kBorderMarginM of it; *why says what the core refused of
+// the tables (then no hearing is known, and no zone can be trusted).
+std::vector<std::set<std::uint16_t>> hearing_by_room(const FirmwareModel& m, core::TableError* why) {
   auto deployment = std::make_unique<HearingDeployment>();  // large: heap
   const std::size_t rooms = m.rooms.size();
   std::vector<Box> boxes(rooms);
@@ -112,10 +113,10 @@ std::vector<std::set<std::uint16_t>> hearing_by_room(const FirmwareModel& m) {
     for (std::size_t i = first; i < m.beacons.size() && batch.size() < 254; ++i) {
       batch.push_back(static_cast<std::uint16_t>(i));
     }
-    return core::load_tables(ModelTables{m, &batch}, deployment.get());
+    return core::load_tables(ModelTables{m, &batch}, deployment.get(), why);
   };
   std::vector<std::set<std::uint16_t>> heard(rooms);
-  if (m.beacons.empty() || !load(0)) return heard;  // build_deployment reports a refused table
+  if (m.beacons.empty() || !load(0)) return heard;  // *why says what was refused
   std::vector<std::vector<core::Vec2<double>>> own(rooms);
   for (std::size_t r = 0; r < rooms; ++r) {
     const Box& b = boxes[r];
@@ -213,7 +214,13 @@ std::optional<std::pair<std::string, std::string>> assign_zones(FirmwareModel* m
   }
 
   // What each room needs: its own beacons and those that hear it.
-  std::vector<std::set<std::uint16_t>> need = hearing_by_room(m);
+  core::TableError refused;
+  std::vector<std::set<std::uint16_t>> need = hearing_by_room(m, &refused);
+  if (refused.why) {
+    return std::make_pair(std::string("floorplan"), std::string("the house is too large to work out which beacons "
+                                                                "hear which rooms for radio zones: ") +
+                                                        refused.why);
+  }
   std::vector<std::vector<std::uint16_t>> mounted(rooms);
   for (std::size_t i = 0; i < m.beacons.size(); ++i) {
     mounted[m.beacons[i].room].push_back(static_cast<std::uint16_t>(i));
