@@ -125,6 +125,14 @@ std::vector<std::set<std::uint16_t>> hearing_by_room(const FirmwareModel& m, cor
         if (deployment->room_at({x, y}, static_cast<int>(r)) == static_cast<int>(r)) own[r].push_back({x, y});
       }
     }
+    // A room narrower than the grid still gets its vertices' mean (or a vertex) as a sample.
+    if (own[r].empty()) {
+      const int count = deployment->room_vertex_count(static_cast<int>(r));
+      const core::Vec2<double>* v = deployment->room_vertices(static_cast<int>(r));
+      core::Vec2<double> mean{0, 0};
+      for (int i = 0; i < count; ++i) mean = mean + v[i] * (1.0 / count);
+      own[r].push_back(deployment->room_at(mean, static_cast<int>(r)) == static_cast<int>(r) ? mean : v[0]);
+    }
   }
   // Each room's points, then its neighbours' points near it.
   std::vector<std::vector<core::Vec2<double>>> points = own;
