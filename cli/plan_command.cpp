@@ -145,9 +145,17 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
         std::fprintf(stderr, "%-12s %8zu %9.1f%% %12zu %9.2f%s\n", rp.id.c_str(), rp.beacons.size(),
                      rp.fraction * 100.0, rp.evaluations, rp.seconds, rp.target_met ? "" : "  target missed");
       }
-      std::fprintf(stderr, "house: %zu beacons, %.1f%% localizable; %zu evaluations in %.1f s\n",
-                   result.beacons.size(), result.house.house.localizable_fraction * 100.0, evaluations,
-                   seconds);
+      if (result.left_out.empty()) {
+        std::fprintf(stderr, "house: %zu beacons, %.1f%% localizable; %zu evaluations in %.1f s\n",
+                     result.beacons.size(), result.house.house.localizable_fraction * 100.0, evaluations,
+                     seconds);
+      } else {
+        std::fprintf(stderr,
+                     "house: %zu beacons, %.1f%% localizable in the rooms planned (%.1f%% counting the %zu outdoor "
+                     "room(s) left out); %zu evaluations in %.1f s\n",
+                     result.beacons.size(), result.planned.localizable_fraction * 100.0,
+                     result.house.house.localizable_fraction * 100.0, result.left_out.size(), evaluations, seconds);
+      }
     }
     try {
       out.commit();

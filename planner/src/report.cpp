@@ -64,8 +64,18 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
   md << "\n## Summary\n\n";
   md << plan.beacons.size() << " beacons (" << mains_total << " mains, "
      << plan.beacons.size() - static_cast<std::size_t>(mains_total) << " battery). With every beacon "
-     << "working together, " << pct(plan.house.house.localizable_fraction) << " of the house's "
-     << fixed(plan.house.house.navigable_m2, 1) << " m² of navigable floor is localizable.\n\n";
+     << "working together, ";
+  if (plan.left_out.empty()) {
+    md << pct(plan.house.house.localizable_fraction) << " of the house's " << fixed(plan.house.house.navigable_m2, 1)
+       << " m² of navigable floor is localizable.\n\n";
+  } else {
+    md << pct(plan.planned.localizable_fraction) << " of the " << fixed(plan.planned.navigable_m2, 1)
+       << " m² of navigable floor in the rooms planned is localizable. Outdoor rooms left out (`sappo plan "
+          "--include-outdoor` plans them):";
+    for (const auto& id : plan.left_out) md << " " << id;
+    md << "; with them the house's " << fixed(plan.house.house.navigable_m2, 1) << " m² are "
+       << pct(plan.house.house.localizable_fraction) << " localizable.\n\n";
+  }
   std::vector<std::string> missed;
   for (const auto& rp : plan.rooms) {
     if (!rp.target_met) missed.push_back(rp.id);

@@ -36,6 +36,11 @@ Ring mapped(const Ring& ring, const ToPixels& to) {
   return out;
 }
 
+bool outdoor_without_beacons(const geometry::Room& room, std::span<const geometry::Beacon> beacons) {
+  return room.outdoor &&
+         std::none_of(beacons.begin(), beacons.end(), [&](const geometry::Beacon& b) { return b.room == room.id; });
+}
+
 // Centre for a w × h label inside the room: clear of walls, obstacles and `blockers`, and
 // among equally clear places the one nearest the room's centroid; nothing when it fits nowhere.
 std::optional<Vec2> place_label(const Ring& room, const std::vector<Ring>& obstacles, const std::vector<Box>& blockers,
@@ -126,9 +131,25 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
         return b.room == plan.rooms[*o.room].id;
       }));
     }
+    // An outdoor room none of the beacons is in was left out of the plan (sappo plan without
+    // --include-outdoor): the house's share is over the other rooms, as the report's.
+    std::size_t left_out = 0;
+    if (!o.room) {
+      double l = 0.0, n = 0.0;
+      for (std::size_t r = 0; r < plan.rooms.size(); ++r) {
+        if (outdoor_without_beacons(plan.rooms[r], in.beacons)) {
+          ++left_out;
+          continue;
+        }
+        l += in.report.rooms[r].localizable_m2;
+        n += in.report.rooms[r].navigable_m2;
+      }
+      if (left_out > 0) loc = l, nav = n, fraction = n > 0.0 ? l / n : 0.0;
+    }
     subtitle = std::to_string(beacons) + (beacons == 1 ? " beacon" : " beacons") +
                (o.room ? " in the room" : "") + ". The robot is localizable on " + percent(fraction) +
-               " of the floor it can reach (" + geometry::fixed(loc, 1) + " of " + geometry::fixed(nav, 1) + " m\u00b2).";
+               " of the floor it can reach (" + geometry::fixed(loc, 1) + " of " + geometry::fixed(nav, 1) + " m\u00b2" +
+               (left_out > 0 ? ", outdoor rooms without beacons left out" : "") + ").";
   }
 
   Layout L;
@@ -329,7 +350,9 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
     const auto& room = plan.rooms[r];
     const auto& rc = in.report.rooms[r];
     RoomLabel label{r, room.name.empty() ? room.id : room.name,
-                    rc.navigable_m2 > 0.0 ? "localizable " + percent(rc.localizable_fraction) : "out of the robot's reach",
+                    outdoor_without_beacons(room, in.beacons) ? "outdoor, no beacons"
+                    : rc.navigable_m2 > 0.0                  ? "localizable " + percent(rc.localizable_fraction)
+                                                             : "out of the robot's reach",
                     0, 0, 0, 0, {}, {}, {}};
     std::tie(label.w1, label.h1) = labels.size(label.name, kRoomPx, true);
     std::tie(label.w2, label.h2) = labels.size(label.note, kRoomNotePx, false);

@@ -71,6 +71,11 @@ struct PlanResult {
   coverage::ExactCoverage exact;          // of the whole house with every beacon
   coverage::CoverageGrid grid;            // on the final grid
   coverage::CoverageReport house;
+  // The same totals over the rooms the plan is for: every room but the outdoor ones left out
+  // (a terrace nobody planned would otherwise pull the house's share down). Equal to
+  // house.house when none is left out.
+  coverage::HouseCoverage planned;
+  std::vector<std::string> left_out;  // ids of the outdoor rooms not planned
   std::vector<DoorwayCrossing> doorways;
 };
 
