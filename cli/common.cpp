@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +12,9 @@
 #include <system_error>
 
 #include "commands.hpp"
+#include "sappo/geometry/limits.hpp"
+#include "sappo/geometry/region.hpp"
+#include "sappo/geometry/text.hpp"
 
 namespace sappo::embedded {
 const char* example_house();
@@ -126,7 +130,7 @@ void Progress::update(double fraction, const std::string& detail) {
   const int filled = std::clamp(static_cast<int>(fraction * width + 0.5), 0, width);
   std::fprintf(stderr, "\r%s [%s%s] %3d%% %-40.40s", what_.c_str(), std::string(filled, '#').c_str(),
                std::string(width - filled, '.').c_str(), static_cast<int>(fraction * 100 + 0.5),
-               detail.c_str());
+               geometry::printable(detail).c_str());
   std::fflush(stderr);
   drawn_ = true;
 }
@@ -135,6 +139,19 @@ void Progress::done() {
   if (enabled_ && drawn_) {
     std::fprintf(stderr, "\n");
     drawn_ = false;
+  }
+}
+
+void check_grid_cells(const geometry::FloorPlan& plan, double cell_m, const std::string& flag) {
+  double cells = 0.0;
+  for (const auto& room : plan.rooms) {
+    const auto box = geometry::bounds_of(room.polygon);
+    cells += (std::ceil((box.max.x - box.min.x) / cell_m) + 1.0) * (std::ceil((box.max.y - box.min.y) / cell_m) + 1.0);
+  }
+  if (cells > geometry::limits::kMaxGridCells) {
+    throw UsageError(flag + " " + geometry::general(cell_m) + ": the grid over the rooms " +
+                     geometry::limits::over_limit("cells", cells, geometry::limits::kMaxGridCells) +
+                     "; a coarser cell fits");
   }
 }
 

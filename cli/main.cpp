@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "sappo/geometry/limits.hpp"
 
 int main(int argc, char** argv) {
   using namespace sappo::cli;
@@ -25,7 +26,7 @@ int main(int argc, char** argv) {
       names += (names.empty() ? "" : ", ") + sub->get_name();
     }
     if (!known) {
-      std::cerr << "sappo: unknown command '" << argv[1] << "' (commands: " << names << ")\n";
+      std::cerr << "sappo: unknown command '" << sappo::geometry::printable(argv[1]) << "' (commands: " << names << ")\n";
       return 2;
     }
   }
@@ -38,7 +39,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "sappo: " << e.what() << "\n(run 'sappo --help' or 'sappo COMMAND --help')\n";
+    std::cerr << "sappo: " << sappo::geometry::printable(e.what()) << "\n(run 'sappo --help' or 'sappo COMMAND --help')\n";
     return 2;
   }
   try {
@@ -48,7 +49,8 @@ int main(int argc, char** argv) {
     }
     return 0;
   } catch (const UsageError& e) {
-    std::cerr << "sappo: " << e.what() << "\n";
+    // A message may quote a name or a flag's value: one line, never a terminal escape.
+    std::cerr << "sappo: " << sappo::geometry::printable(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "sappo: internal error: " << e.what() << "\n";

@@ -7,6 +7,10 @@
 
 #include "commands.hpp"
 #include "flags.hpp"
+#include "sappo/coverage/scene.hpp"
+#include "sappo/geometry/limits.hpp"
+#include "sappo/geometry/text.hpp"
+#include "sappo/planner/planner.hpp"
 #include "sappo/planner/report.hpp"
 #include "sappo/firmware_config/firmware.hpp"
 #include "sappo/render/maps.hpp"
@@ -32,6 +36,37 @@ std::vector<double> parse_arcs(const std::string& text) {
   }
   if (arcs.empty()) throw UsageError("--arcs: give at least one arc, e.g. 90 or 90,180");
   return arcs;
+}
+
+// What the user set that leaves the planner nothing to place beacons for, said before any
+// planning (otherwise the first thing to notice it is the firmware, naming a plan.json that
+// is never written).
+void check_nothing_to_plan(const geometry::FloorPlan& floorplan, const planner::PlannerOptions& options,
+                           const std::string& source) {
+  const geometry::FloorPlan planned = planner::planning_floorplan(floorplan, options);
+  std::vector<std::size_t> rooms;
+  for (std::size_t r = 0; r < planned.rooms.size(); ++r) {
+    if (!planned.rooms[r].outdoor || options.include_outdoor) rooms.push_back(r);
+  }
+  if (rooms.empty()) {
+    throw UsageError(source + ": every room is marked outdoor and --include-outdoor is not given: no room to plan");
+  }
+  const coverage::Scene scene(planned);
+  std::string without_floor;
+  std::size_t empty = 0;
+  for (const std::size_t r : rooms) {
+    if (scene.navigable(r).area() > 0.0) continue;
+    ++empty;
+    without_floor += (without_floor.empty() ? "" : ", ") + geometry::printable(planned.rooms[r].id);
+  }
+  const std::string radius = "system.robot_radius_m " + geometry::general(planned.system.robot_radius_m) + " m";
+  if (empty == rooms.size()) {
+    throw UsageError(source + ": " + radius + " leaves no floor the robot can reach in any room: no room to plan");
+  }
+  if (empty > 0) {
+    std::cerr << "sappo: warning: " << source << ": " << radius << " leaves no floor the robot can reach in "
+              << without_floor << ": no beacons there\n";
+  }
 }
 
 Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
@@ -82,6 +117,7 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     const planner::PowerModel& power = args->power;
     check_options(power, *flags);
 
+    check_nothing_to_plan(plan, options, args->floorplan.empty() ? kBuiltinHouse : args->floorplan);
     check_output_dir(args->out);
     Progress bar(global, "planning");
     const auto started = std::chrono::steady_clock::now();
@@ -94,6 +130,10 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const std::string source = args->floorplan.empty() ? kBuiltinHouse : args->floorplan;
+    if (result.beacons.empty()) {
+      throw UsageError(source + ": no room has a wall stretch where a beacon may hang and localize "
+                                "(openings, no_mount stretches and tall obstacles cover the walls): nothing planned");
+    }
     const auto outputs = planner::plan_outputs(result, source, SAPPO_VERSION, power);
     std::vector<std::pair<std::string, std::string>> files{{"plan.json", outputs.plan_json},
                                                           {"report.md", outputs.report_md},
@@ -127,7 +167,7 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
       std::size_t evaluations = 0;
       for (const auto& rp : result.rooms) {
         evaluations += rp.evaluations;
-        std::fprintf(stderr, "%-12s %8zu %9.1f%% %12zu %9.2f%s\n", rp.id.c_str(), rp.beacons.size(),
+        std::fprintf(stderr, "%-12s %8zu %9.1f%% %12zu %9.2f%s\n", geometry::printable(rp.id).c_str(), rp.beacons.size(),
                      rp.fraction * 100.0, rp.evaluations, rp.seconds, rp.target_met ? "" : "  target missed");
       }
       std::fprintf(stderr, "house: %zu beacons, %.1f%% localizable; %zu evaluations in %.1f s\n",

@@ -6,12 +6,15 @@
 
 #include "commands.hpp"
 #include "flags.hpp"
+#include "sappo/geometry/limits.hpp"
+#include "sappo/geometry/text.hpp"
 #include "sappo/verification/simulate.hpp"
 
 namespace sappo::cli {
 namespace {
 
-double parse_positive(const std::string& text, const std::string& what) {
+// A number in (0, hi] for --path grid:S and walk:V.
+double parse_positive(const std::string& text, const std::string& what, double lo, double hi, const char* unit) {
   std::size_t used = 0;
   double v = 0.0;
   try {
@@ -22,7 +25,21 @@ double parse_positive(const std::string& text, const std::string& what) {
   if (used == 0 || used != text.size() || !(v > 0.0) || !std::isfinite(v)) {
     throw UsageError(what + ": '" + text + "' is not a positive number");
   }
+  if (v < lo || v > hi) {
+    throw UsageError(what + ": must be in [" + geometry::general(lo) + ", " + geometry::general(hi) + "] " + unit +
+                     ", got " + geometry::general(v));
+  }
   return v;
+}
+
+// Bursts a simulation will make, known or bounded before any is made: stations × bursts, or
+// the path's span over the shortest cycle (the echo wait's exactly; the confirmation cycles
+// are rarely shorter, and simulate() stops at the limit if they are).
+void check_bursts(double bursts, const std::string& what) {
+  if (bursts > static_cast<double>(geometry::limits::kMaxBursts)) {
+    throw UsageError(what + " needs about " + geometry::general(bursts, 4) + " bursts, more than the limit of " +
+                     std::to_string(geometry::limits::kMaxBursts) + " for one simulation");
+  }
 }
 
 Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
@@ -110,12 +127,23 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
     const auto plan = load_plan_or_beacons(args->plan, args->beacons);
     const coverage::Scene scene(plan.floorplan);
     verification::Trajectory trajectory;
+    const double cycle_s = plan.floorplan.system.min_cycle_ms * 1e-3;
     if (args->path.rfind("grid:", 0) == 0) {
-      trajectory = verification::grid_stations(scene, parse_positive(args->path.substr(5), "--path grid:"),
-                                                  args->bursts, o.seed);
+      const double spacing = parse_positive(args->path.substr(5), "--path grid:SPACING", 0.01, 100.0, "m");
+      // The stations' grid is counted before it is made; then the bursts it needs.
+      const double cells = verification::grid_station_cells(scene, spacing);
+      if (cells > geometry::limits::kMaxGridCells) {
+        throw UsageError("--path grid:" + geometry::general(spacing) + ": the grid over the house " +
+                         geometry::limits::over_limit("cells", cells, geometry::limits::kMaxGridCells));
+      }
+      trajectory = verification::grid_stations(scene, spacing, args->bursts, o.seed);
+      check_bursts(static_cast<double>(trajectory.path.size()) * args->bursts,
+                   "--path grid:" + geometry::general(spacing) + " with --bursts " + std::to_string(args->bursts) +
+                       " (" + std::to_string(trajectory.path.size()) + " stations)");
     } else if (args->path.rfind("walk:", 0) == 0) {
-      trajectory = verification::random_walk(scene, parse_positive(args->path.substr(5), "--path walk:"),
-                                                args->duration_s, o.seed);
+      const double speed = parse_positive(args->path.substr(5), "--path walk:SPEED", 1e-3, 20.0, "m/s");
+      check_bursts(args->duration_s / cycle_s, "--duration " + geometry::general(args->duration_s) + " s");
+      trajectory = verification::random_walk(scene, speed, args->duration_s, o.seed);
     } else {
       auto loaded = verification::load_path(args->path);
       if (!loaded.ok()) throw UsageError(loaded.error->str());
@@ -125,6 +153,9 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
         throw UsageError(args->path + ": line " + std::to_string(off->index + 2) + ": " + off->why);
       }
       trajectory.path = std::move(*loaded.value);
+      check_bursts((trajectory.path.back().t_s - trajectory.path.front().t_s) / cycle_s,
+                   args->path + ": the path's " +
+                       geometry::general(trajectory.path.back().t_s - trajectory.path.front().t_s) + " s");
     }
     if (trajectory.path.empty()) throw UsageError("--path: the house has no navigable point for it");
     std::filesystem::path log_path(args->out);

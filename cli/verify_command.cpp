@@ -5,11 +5,13 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <set>
 #include <utility>
 
 #include "commands.hpp"
 #include "flags.hpp"
 #include "sappo/firmware_config/deployment.hpp"
+#include "sappo/geometry/text.hpp"
 #include "sappo/verification/verify.hpp"
 #include "sappo/render/verify_maps.hpp"
 
@@ -21,6 +23,22 @@ namespace {
 std::string default_out_dir(const std::string& log) {
   std::filesystem::path p(log);
   return (p.parent_path() / (p.stem().string() + ".verify")).string();
+}
+
+// A truth that covers only part of the log compares the rest with its first or last point:
+// not an error (a truth may be cut to a stretch on purpose), but worth saying.
+void warn_if_truth_short(const std::vector<verification::LogRow>& log, const std::vector<verification::PathPoint>& truth,
+                         const std::string& log_path, const std::string& truth_path, const GlobalOptions& global) {
+  if (log.empty() || truth.empty() || global.quiet) return;
+  constexpr double kSlack_s = 1e-6;  // the files' times are written to the microsecond
+  std::size_t outside = 0;
+  for (const auto& row : log) outside += row.t_s < truth.front().t_s - kSlack_s || row.t_s > truth.back().t_s + kSlack_s;
+  if (outside == 0) return;
+  std::cerr << "sappo verify: warning: " << truth_path << " covers " << geometry::general(truth.back().t_s - truth.front().t_s, 4)
+            << " s (" << geometry::general(truth.front().t_s, 8) << " to " << geometry::general(truth.back().t_s, 8)
+            << " s) of " << log_path << "'s " << geometry::general(log.back().t_s - log.front().t_s, 4) << " s; "
+            << outside << " of its " << log.size()
+            << " readings lie outside it and are compared with the truth's first or last point\n";
 }
 
 Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
@@ -81,6 +99,17 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
       auto loaded = verification::load_path(args->truth);
       if (!loaded.ok()) throw UsageError(loaded.error->str());
       truth = std::move(*loaded.value);
+      // One truth is one robot's path: a log of several robots cannot be compared with it.
+      std::set<std::string> robots;
+      for (const auto& row : *log.value) robots.insert(row.robot);
+      if (robots.size() > 1) {
+        std::string names;
+        std::size_t k = 0;
+        for (const auto& r : robots) names += (k++ == 0 ? "" : k == robots.size() ? " and " : ", ") + r;
+        throw UsageError(args->log + ": the log holds robots " + names + ", and --truth " + args->truth +
+                         " is one robot's path: verify each robot's rows in a log of its own with its truth");
+      }
+      warn_if_truth_short(*log.value, *truth, args->log, args->truth, global);
     }
     check_output_dir(out_dir);
     const coverage::Scene scene(plan.floorplan);

@@ -6,6 +6,8 @@
 
 #include "formats.hpp"
 #include "ring_checks.hpp"
+#include "sappo/geometry/limits.hpp"
+#include "sappo/geometry/text.hpp"
 #include "sappo/geometry/walls.hpp"
 
 namespace sappo::geometry {
@@ -45,11 +47,15 @@ Beacon read_beacon(const Node& node, const FloorPlan& plan) {
   Beacon b;
   b.id = node.at("id").string();
   if (b.id.empty()) node.at("id").fail("must not be empty");
+  if (auto problem = name_problem(b.id); !problem.empty()) node.at("id").fail(problem);
   b.room = node.at("room").string();
-  if (plan.room_index(b.room) < 0) node.at("room").fail("unknown room '" + b.room + "'");
-  b.x = node.at("x").number();
-  b.y = node.at("y").number();
+  if (plan.room_index(b.room) < 0) node.at("room").fail("unknown room '" + printable(b.room) + "'");
+  b.x = node.at("x").coordinate();
+  b.y = node.at("y").coordinate();
   b.yaw_deg = node.at("yaw_deg").number();
+  if (!(std::abs(b.yaw_deg) <= limits::kMaxYaw_deg)) {
+    node.at("yaw_deg").fail("must be within ±" + num(limits::kMaxYaw_deg) + "°, got " + num(b.yaw_deg));
+  }
   b.z = node.find("z") ? node.at("z").number() : sys.beacon_height_m;
   if (!(b.z > 0.0 && b.z <= sys.ceiling_height_m)) {
     node.at("z").fail("must be above the floor and at most the ceiling height " +
@@ -76,7 +82,14 @@ Beacon read_beacon(const Node& node, const FloorPlan& plan) {
     if (!r) t->fail("unknown transducer '" + b.transducer + "' (known: hc-sr04, srf02, long-range)");
     b.range_m = *r;
   }
-  if (auto r = node.find("range_m")) b.range_m = positive(*r);
+  if (auto r = node.find("range_m")) {
+    b.range_m = positive(*r);
+    // The cap system.range_m has: no transducer reaches further, and the exact regions and
+    // the grids grow with it.
+    if (b.range_m > limits::kMaxBeaconRange_m) {
+      r->fail("must be in (0, " + num(limits::kMaxBeaconRange_m) + "] m, got " + general(b.range_m));
+    }
+  }
   if (auto p = node.find("power")) {
     const std::string power = p->string();
     if (power == "mains") {
@@ -97,6 +110,10 @@ Beacon read_beacon(const Node& node, const FloorPlan& plan) {
 
 std::vector<Beacon> detail::read_beacon_array(const Node& array, const FloorPlan& plan) {
   std::vector<Beacon> beacons;
+  if (array.size() > limits::kMaxBeacons) {
+    array.fail(limits::over_limit("beacons", static_cast<double>(array.size()),
+                                  static_cast<double>(limits::kMaxBeacons)));
+  }
   for (std::size_t i = 0; i < array.size(); ++i) beacons.push_back(read_beacon(array[i], plan));
   check_unique_ids(array, beacons, [](const Beacon& b) { return b.id; }, "beacon");
   return beacons;

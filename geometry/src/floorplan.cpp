@@ -64,6 +64,11 @@ bool SystemParams::IsValid(geometry::FieldError* error) const {
     return fail(error, "ring_sides", "must be 0 (point emitter) or 3..64, got " +
                            std::to_string(ring_sides));
   }
+  // A point emitter has no sides: 0 with the default 4.5 cm sides is a typo, not a robot.
+  if (ring_sides == 0 && (ring_side_m != 0.0 || ring_gap_m != 0.0)) {
+    return fail(error, "ring_sides", "0 (a point emitter) needs ring_side_m 0 and ring_gap_m 0, got " +
+                           fmt(ring_side_m) + " and " + fmt(ring_gap_m) + " (a ring has 3..64 sides)");
+  }
   if (humidity_pct && !(*humidity_pct >= 0.0 && *humidity_pct <= 100.0)) {
     return fail(error, "humidity_pct", "must be in [0, 100], got " + fmt(*humidity_pct));
   }

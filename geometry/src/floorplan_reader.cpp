@@ -7,6 +7,7 @@
 
 #include "formats.hpp"
 #include "ring_checks.hpp"
+#include "sappo/geometry/limits.hpp"
 #include "sappo/geometry/region.hpp"
 #include "sappo/geometry/walls.hpp"
 
@@ -25,6 +26,44 @@ using detail::run_loader;
 
 // Areas below this are rounding, not overlap (1 mm²).
 constexpr double kAreaTolerance_m2 = 1e-6;
+
+// An array of at most `limit` items, checked before any of them is read.
+std::size_t bounded_size(const Node& array, std::size_t limit, const char* what) {
+  const std::size_t n = array.size();
+  if (n > limit) array.fail(limits::over_limit(what, static_cast<double>(n), static_cast<double>(limit)));
+  return n;
+}
+
+// A user's id or name goes into files, firmware headers and the terminal: no control characters.
+std::string checked_name(const Node& node) {
+  std::string name = node.string();
+  if (auto problem = name_problem(name); !problem.empty()) node.fail(problem);
+  return name;
+}
+
+// Every polygon's vertices together, counted in the document before any polygon is checked,
+// since the checks cost more than linear time in them.
+void check_total_vertices(const Node& rooms) {
+  std::size_t total = 0;
+  auto add = [&](const nlohmann::json& ring) {
+    if (ring.is_array()) total += ring.size();
+  };
+  for (const auto& room : rooms.json()) {
+    if (!room.is_object()) continue;
+    if (auto it = room.find("polygon"); it != room.end()) add(*it);
+    auto obstacles = room.find("obstacles");
+    if (obstacles == room.end() || !obstacles->is_array()) continue;
+    for (const auto& o : *obstacles) {
+      if (!o.is_object()) continue;
+      if (auto it = o.find("polygon"); it != o.end()) add(*it);
+    }
+  }
+  if (total > limits::kMaxTotalVertices) {
+    rooms.fail("the rooms' and obstacles' polygons " +
+               limits::over_limit("vertices", static_cast<double>(total),
+                                  static_cast<double>(limits::kMaxTotalVertices)) + " in all");
+  }
+}
 
 Ring checked_ring(const Node& node) {
   Ring ring = node.ring();
@@ -58,9 +97,14 @@ SystemParams read_system(const Node& node) {
 Obstacle read_obstacle(const Node& node, const Room& room) {
   node.expect_object({"name", "polygon", "height_m", "base_m"});
   Obstacle o;
-  o.name = node.find("name") ? node.at("name").string() : std::string();
+  o.name = node.find("name") ? checked_name(node.at("name")) : std::string();
   o.polygon = checked_ring(node.at("polygon"));
-  if (auto h = node.find("height_m")) o.height_m = positive(*h);
+  if (auto h = node.find("height_m")) {
+    o.height_m = positive(*h);
+    if (o.height_m > limits::kMaxObstacleHeight_m) {
+      h->fail("must be at most " + num(limits::kMaxObstacleHeight_m) + " m, got " + num(o.height_m));
+    }
+  }
   if (auto b = node.find("base_m")) {
     o.base_m = b->number();
     if (!(o.base_m >= 0.0 && o.base_m < o.height_m)) {
@@ -79,18 +123,20 @@ Obstacle read_obstacle(const Node& node, const Room& room) {
 Room read_room(const Node& node) {
   node.expect_object({"id", "name", "polygon", "obstacles", "no_mount", "outdoor"});
   Room room;
-  room.id = node.at("id").string();
+  room.id = checked_name(node.at("id"));
   if (room.id.empty()) node.at("id").fail("must not be empty");
-  room.name = node.find("name") ? node.at("name").string() : room.id;
+  room.name = node.find("name") ? checked_name(node.at("name")) : room.id;
   room.polygon = checked_ring(node.at("polygon"));
   if (auto outdoor = node.find("outdoor")) room.outdoor = outdoor->boolean();
   if (auto obstacles = node.find("obstacles")) {
-    for (std::size_t i = 0; i < obstacles->size(); ++i) {
+    const std::size_t n = bounded_size(*obstacles, limits::kMaxObstaclesPerRoom, "obstacles");
+    for (std::size_t i = 0; i < n; ++i) {
       room.obstacles.push_back(read_obstacle((*obstacles)[i], room));
     }
   }
   if (auto stretches = node.find("no_mount")) {
-    for (std::size_t i = 0; i < stretches->size(); ++i) {
+    const std::size_t n = bounded_size(*stretches, limits::kMaxNoMountPerRoom, "no_mount stretches");
+    for (std::size_t i = 0; i < n; ++i) {
       const Node s = (*stretches)[i];
       Segment seg = s.segment();
       if (!detail::segment_on_ring_boundary(room.polygon, seg, kOnWall_m)) {
@@ -105,13 +151,13 @@ Room read_room(const Node& node) {
 Opening read_opening(const Node& node, const FloorPlan& plan) {
   node.expect_object({"id", "rooms", "segment", "wall_thickness_m", "closed"});
   Opening o;
-  o.id = node.at("id").string();
+  o.id = checked_name(node.at("id"));
   if (o.id.empty()) node.at("id").fail("must not be empty");
   const Node rooms = node.at("rooms");
   if (rooms.size() != 2) rooms.fail("must name exactly two rooms");
   for (std::size_t i = 0; i < 2; ++i) {
     o.rooms[i] = rooms[i].string();
-    if (plan.room_index(o.rooms[i]) < 0) rooms[i].fail("unknown room '" + o.rooms[i] + "'");
+    if (plan.room_index(o.rooms[i]) < 0) rooms[i].fail("unknown room '" + printable(o.rooms[i]) + "'");
   }
   if (o.rooms[0] == o.rooms[1]) rooms.fail("an opening joins two different rooms");
   o.segment = node.at("segment").segment();
@@ -188,7 +234,7 @@ FloorPlan detail::read_floorplan(const Node& root) {
   check_format(root, "sappo-floorplan");
   root.expect_object({"format", "version", "name", "north_deg", "rooms", "openings", "outlets", "system"});
   FloorPlan plan;
-  plan.name = root.find("name") ? root.at("name").string() : std::string("Floor plan");
+  plan.name = root.find("name") ? checked_name(root.at("name")) : std::string("Floor plan");
   if (auto north = root.find("north_deg")) {
     plan.north_deg = north->number();
     if (!(*plan.north_deg >= 0.0 && *plan.north_deg < 360.0)) {
@@ -198,18 +244,22 @@ FloorPlan detail::read_floorplan(const Node& root) {
   if (auto system = root.find("system")) plan.system = read_system(*system);
   const Node rooms = root.at("rooms");
   if (rooms.size() == 0) rooms.fail("a floor plan needs at least one room");
+  bounded_size(rooms, limits::kMaxRooms, "rooms");
+  check_total_vertices(rooms);
   for (std::size_t i = 0; i < rooms.size(); ++i) plan.rooms.push_back(read_room(rooms[i]));
   check_unique_ids(rooms, plan.rooms, [](const Room& r) { return r.id; }, "room");
   check_overlaps(rooms, plan);
   if (auto openings = root.find("openings")) {
-    for (std::size_t i = 0; i < openings->size(); ++i) {
+    const std::size_t n = bounded_size(*openings, limits::kMaxOpenings, "openings");
+    for (std::size_t i = 0; i < n; ++i) {
       plan.openings.push_back(read_opening((*openings)[i], plan));
     }
     check_unique_ids(*openings, plan.openings, [](const Opening& o) { return o.id; }, "opening");
     check_opening_overlaps(*openings, plan);
   }
   if (auto outlets = root.find("outlets")) {
-    for (std::size_t i = 0; i < outlets->size(); ++i) {
+    const std::size_t n = bounded_size(*outlets, limits::kMaxOutlets, "outlets");
+    for (std::size_t i = 0; i < n; ++i) {
       const Vec2 p = (*outlets)[i].point();
       bool in_house = false;
       for (const auto& r : plan.rooms) {

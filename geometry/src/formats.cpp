@@ -1,9 +1,17 @@
 #include "formats.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
 #include "ring_checks.hpp"
+#include "sappo/geometry/limits.hpp"
+#include "sappo/geometry/text.hpp"
 
 namespace sappo::geometry {
 namespace detail {
@@ -27,15 +35,111 @@ double positive(const Node& node) {
 
 }  // namespace detail
 
-std::string Diagnostic::str() const { return file + ": " + path + ": " + message; }
+// A message may quote what the user wrote (a key, a name): shown with its control characters
+// escaped, so that it is one line on the terminal and cannot move the cursor.
+std::string Diagnostic::str() const { return printable(file) + ": " + printable(path) + ": " + printable(message); }
 
 std::optional<std::string> read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream os;
-  os << in.rdbuf();
-  if (in.bad()) return std::nullopt;
-  return os.str();
+  auto read = read_input_file(path, limits::kMaxCsvFileBytes);
+  return read.value;
+}
+
+namespace {
+
+std::string file_kind(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a plain file";
+}
+
+std::string mib(double bytes) { return general(bytes / (1024.0 * 1024.0), 4) + " MiB"; }
+
+}  // namespace
+
+Result<std::string> read_input_file(const std::string& path, std::size_t max_bytes) {
+  auto fail = [&](const std::string& why) { return Result<std::string>::failure({path, "(file)", why}); };
+  // O_NONBLOCK: opening a FIFO with no writer must not wait; fstat then says what it is.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return fail(std::string("cannot be read (") + std::strerror(errno) + ")");
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) return fail(std::string("cannot be read (") + std::strerror(errno) + ")");
+  if (!S_ISREG(st.st_mode)) return fail("not a regular file (" + file_kind(st.st_mode) + ")");
+  const auto size = static_cast<std::size_t>(st.st_size);
+  if (size > max_bytes) {
+    return fail("the file has " + mib(static_cast<double>(size)) + ", more than the limit of " +
+                mib(static_cast<double>(max_bytes)) + " for this kind of input");
+  }
+  // A regular file does not block; clear the flag anyway so that reads behave as usual.
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  std::string text;
+  text.resize(size);
+  std::size_t got = 0;
+  while (got < size) {
+    const ssize_t n = ::read(fd, text.data() + got, size - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return fail(std::string("cannot be read (") + std::strerror(errno) + ")");
+    if (n == 0) break;  // the file shrank while being read: take what is there
+    got += static_cast<std::size_t>(n);
+  }
+  text.resize(got);
+  // Grown meanwhile: one more byte says so without reading the rest (nothing is dropped).
+  char extra;
+  if (got == size && ::read(fd, &extra, 1) == 1) return fail("changed while being read");
+  return Result<std::string>::success(std::move(text));
+}
+
+namespace limits {
+
+std::string over_limit(std::string_view what, double value, double limit) {
+  return "has " + general(value, 12) + " " + std::string(what) + ", more than the limit of " +
+         general(limit, 12);
+}
+
+}  // namespace limits
+
+std::string name_problem(std::string_view name) {
+  if (name.size() > limits::kMaxNameBytes) {
+    return "a name of at most " + std::to_string(limits::kMaxNameBytes) + " bytes, got " +
+           std::to_string(name.size());
+  }
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    const auto c = static_cast<unsigned char>(name[i]);
+    if (c < 0x20 || c == 0x7f) {
+      return "must not contain control characters (a newline, a tab or a terminal escape): "
+             "byte " + std::to_string(i) + " is " + printable(name.substr(i, 1));
+    }
+  }
+  return {};
+}
+
+std::string printable(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c != 0x7f) {
+      out += ch;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else {
+      static const char hex[] = "0123456789abcdef";
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  return out;
 }
 
 }  // namespace sappo::geometry

@@ -12,6 +12,7 @@
 #include "json_reader.hpp"
 #include "sappo/geometry/floorplan.hpp"
 #include "sappo/geometry/io.hpp"
+#include "sappo/geometry/limits.hpp"
 #include "sappo/geometry/result.hpp"
 
 namespace sappo::geometry::detail {
@@ -87,13 +88,9 @@ Result<T> run_loader(std::string_view text, const std::string& source, Reader re
 // Reads the file at `path` and parses its text with `parse(text, path)`.
 template <class T, class Parse>
 Result<T> load_file(const std::string& path, Parse parse) {
-  auto text = read_text_file(path);
-  if (!text) {
-    Result<T> out;
-    out.error = Diagnostic{path, "(file)", "cannot be read"};
-    return out;
-  }
-  return parse(*text, path);
+  auto text = read_input_file(path, limits::kMaxJsonFileBytes);
+  if (!text.ok()) return Result<T>::failure(*text.error);
+  return parse(*text.value, path);
 }
 
 }  // namespace sappo::geometry::detail

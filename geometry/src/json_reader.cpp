@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "ring_checks.hpp"
+#include "sappo/geometry/limits.hpp"
+#include "sappo/geometry/text.hpp"
 
 namespace sappo::geometry::detail {
 namespace {
@@ -113,9 +115,37 @@ std::string syntax_reason(const std::string& what) {
   return colon == std::string::npos ? what : what.substr(colon + 2);
 }
 
+// Nesting deeper than the limit, found by a scan of the brackets outside strings before any
+// value is built: the DOM and the paths kept for messages would otherwise grow with the
+// square of the depth.
+void check_depth(std::string_view text) {
+  int depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') {
+        ++i;
+      } else if (c == '"') {
+        in_string = false;
+      }
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > limits::kMaxJsonDepth) {
+        throw InputError{line_column(text, i), "nested deeper than the limit of " +
+                                                   std::to_string(limits::kMaxJsonDepth) + " levels"};
+      }
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+}
+
 }  // namespace
 
 json parse_json_strict(std::string_view text) {
+  check_depth(text);
   json root;
   TrackingSax sax(root);
   bool ok = false;
@@ -210,13 +240,26 @@ bool Node::boolean() const {
   return value_->get<bool>();
 }
 
+double Node::coordinate() const {
+  const double v = number();
+  if (!(std::abs(v) <= limits::kMaxCoordinate_m)) {
+    fail("outside the coordinate range: x and y must be within ±" + num(limits::kMaxCoordinate_m) +
+         " m, got " + general(v));
+  }
+  return v;
+}
+
 Vec2 Node::point() const {
   if (!value_->is_array() || value_->size() != 2) fail("must be a point [x, y]");
-  return {(*this)[0].number(), (*this)[1].number()};
+  return {(*this)[0].coordinate(), (*this)[1].coordinate()};
 }
 
 Ring Node::ring() const {
   const std::size_t n = size();
+  if (n > limits::kMaxRingVertices) {
+    fail("a polygon " + limits::over_limit("vertices", static_cast<double>(n),
+                                           static_cast<double>(limits::kMaxRingVertices)));
+  }
   Ring ring;
   ring.reserve(n);
   for (std::size_t i = 0; i < n; ++i) ring.push_back((*this)[i].point());

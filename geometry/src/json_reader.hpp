@@ -49,6 +49,7 @@ class Node {
   Node operator[](std::size_t index) const;
 
   double number() const;  // finite
+  double coordinate() const;  // a finite x or y within the coordinate range (limits.hpp)
   int integer() const;
   std::string string() const;
   bool boolean() const;

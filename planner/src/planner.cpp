@@ -21,7 +21,11 @@ bool PlannerOptions::IsValid(geometry::FieldError* error) const {
     return false;
   };
   if (!(target > 0.0 && target <= 1.0)) return fail("target", "must be in (0, 1]");
-  if (max_per_room < 1 || max_per_room > 32) return fail("max_per_room", "must be in 1..32");
+  // One beacon never localizes (a fix needs two ranges, §8): 1 would plan no room at all.
+  if (max_per_room < 2 || max_per_room > 32) {
+    return fail("max_per_room", "must be in 2..32 (a fix needs two beacons: with " + std::to_string(max_per_room) +
+                                    " no room could get any), got " + std::to_string(max_per_room));
+  }
   if (threads < 1 || threads > 256) return fail("threads", "must be in 1..256");
   if (arcs.empty()) return fail("arcs", "at least one arc");
   for (double a : arcs) {

@@ -7,6 +7,7 @@
 
 #include "bill_of_materials.hpp"
 #include "report_text.hpp"
+#include "sappo/geometry/limits.hpp"
 #include "sappo/planner/candidates.hpp"
 
 namespace sappo::planner {
@@ -16,9 +17,20 @@ using detail::fixed;
 using detail::metres;
 using detail::pct;
 
+// A name as the user wrote it, safe in a Markdown line or table cell: control characters
+// escaped (the readers refuse them, but a plan made in memory is not read), '|' kept literal.
+std::string md_text(const std::string& name) {
+  std::string out;
+  for (const char c : geometry::printable(name)) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
 std::string room_name(const FloorPlan& plan, const std::string& id) {
   const int i = plan.room_index(id);
-  return i >= 0 ? plan.rooms[static_cast<std::size_t>(i)].name : id;
+  return md_text(i >= 0 ? plan.rooms[static_cast<std::size_t>(i)].name : id);
 }
 
 double nearest_outlet(const FloorPlan& plan, Vec2 p) {
@@ -41,7 +53,7 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
   const auto& o = plan.options;
   const double sigma_mm = coverage::range_sigma_m(sys) * 1000.0;
   std::ostringstream md;
-  md << "# SAPPO deployment plan: " << fp.name << "\n\n";
+  md << "# SAPPO deployment plan: " << md_text(fp.name) << "\n\n";
   md << "Made by sappo " << tool_version << " from `" << floorplan_file << "` (seed " << o.seed
      << "). Target: " << pct(o.target) << " of each room's navigable area "
      << (o.simplified ? "heard by two or more beacons" : "localizable") << ", at most "
@@ -68,7 +80,7 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
      << fixed(plan.house.house.navigable_m2, 1) << " m² of navigable floor is localizable.\n\n";
   std::vector<std::string> missed;
   for (const auto& rp : plan.rooms) {
-    if (!rp.target_met) missed.push_back(rp.id);
+    if (!rp.target_met) missed.push_back(md_text(rp.id));
   }
   if (missed.empty()) {
     md << "Every room reaches the target with its own beacons.\n";
@@ -88,7 +100,7 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
     const RoomPlan& rp = plan.rooms[r];
     const auto& hr = plan.house.rooms[r];
     const std::string err = hr.expected_error_m.valid ? fixed(hr.expected_error_m.p95 * 1000.0, 1) + " mm" : "-";
-    md << "| " << fp.rooms[r].name << " (" << rp.id << ") | " << rp.beacons.size()
+    md << "| " << md_text(fp.rooms[r].name) << " (" << md_text(rp.id) << ") | " << rp.beacons.size()
        << (rp.target_met ? "" : " (target missed)") << " | " << pct(rp.fraction) << " | "
        << pct(hr.localizable_fraction) << " | " << err << " | ";
     if (rp.beacons.size() >= 2) {
@@ -126,7 +138,7 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
     const RoomPlan& rp = plan.rooms[r];
     const double two = rp.best_by_count.size() >= 2 ? rp.best_by_count[1] : 0.0;
     if (rp.target_met && rp.beacons.size() <= 2) ++two_enough;
-    md << "| " << fp.rooms[r].name << " | " << (rp.best_by_count.size() >= 2 ? pct(two) : std::string("-"))
+    md << "| " << md_text(fp.rooms[r].name) << " | " << (rp.best_by_count.size() >= 2 ? pct(two) : std::string("-"))
        << " | " << rp.beacons.size() << " |\n";
   }
   md << "\n" << two_enough << " of " << plan.rooms.size() << " rooms reach the target with two beacons.\n";
@@ -136,7 +148,7 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
         "degrees counter-clockwise from east (x), with the compass point.\n\n";
   for (const auto& b : plan.beacons) {
     const auto room = static_cast<std::size_t>(fp.room_index(b.room));
-    md << "- **" << b.id << "**, " << fp.rooms[room].name << ", "
+    md << "- **" << md_text(b.id) << "**, " << md_text(fp.rooms[room].name) << ", "
        << describe_wall_position(fp, room, b.position()) << ", " << metres(b.z) << " high, facing "
        << fixed(b.yaw_deg, 1) << "° (" << compass_point(b.yaw_deg, fp.north()) << "), "
        << fixed(b.arc_deg, 0) << "° arc, " << (b.power == geometry::Power::mains ? "mains" : "battery")
@@ -149,7 +161,7 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
           "inside the other, every beacon of the house working.\n\n";
     md << "| opening | between | localizable | beacons heard | worst HDOP |\n|---|---|---|---|---|\n";
     for (const auto& d : plan.doorways) {
-      md << "| " << d.id << " | " << room_name(fp, d.rooms[0]) << " – " << room_name(fp, d.rooms[1])
+      md << "| " << md_text(d.id) << " | " << room_name(fp, d.rooms[0]) << " – " << room_name(fp, d.rooms[1])
          << " | " << pct(d.localizable_share) << " | " << d.min_heard << "–" << d.max_heard << " | "
          << (d.localizable_share > 0 ? fixed(d.worst_hdop, 2) : std::string("-")) << " |\n";
     }
@@ -165,7 +177,7 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
     for (const auto& b : plan.beacons) {
       if (b.power == geometry::Power::mains) continue;
       const double d = nearest_outlet(fp, b.position());
-      md << "| " << b.id << " | " << (std::isfinite(d) ? metres(d) : std::string("none")) << " | "
+      md << "| " << md_text(b.id) << " | " << (std::isfinite(d) ? metres(d) : std::string("none")) << " | "
          << fixed(power.life_days(b.transducer_count(), 0.0), 0) << " days | "
          << fixed(power.life_days(b.transducer_count(), power.active_minutes_per_day), 0) << " days |\n";
     }
@@ -190,7 +202,7 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
   md << "| room | echo wait | confirmation, typical | confirmation, slowest spot |\n|---|---|---|---|\n";
   const auto rates = update_rates(plan);
   for (std::size_t r = 0; r < rates.size(); ++r) {
-    md << "| " << fp.rooms[r].name << " | " << fixed(rates[r].echo_wait_hz, 0) << " Hz | "
+    md << "| " << md_text(fp.rooms[r].name) << " | " << fixed(rates[r].echo_wait_hz, 0) << " Hz | "
        << (rates[r].confirm_typical_hz > 0 ? fixed(rates[r].confirm_typical_hz, 0) + " Hz" : "-") << " | "
        << (rates[r].confirm_worst_hz > 0 ? fixed(rates[r].confirm_worst_hz, 0) + " Hz" : "-") << " |\n";
   }

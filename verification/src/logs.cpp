@@ -1,4 +1,5 @@
 #include "sappo/verification/logs.hpp"
+#include "sappo/geometry/limits.hpp"
 #include "sappo/geometry/text.hpp"
 
 #include <algorithm>
@@ -60,6 +61,17 @@ double number(std::string_view field, const char* name, std::size_t line) {
   return v;
 }
 
+// A number within ±limit, with the unit and what the limit is, for the message.
+double bounded(std::string_view field, const char* name, std::size_t line, double limit, const char* unit,
+               const char* what) {
+  const double v = number(field, name, line);
+  if (!(std::abs(v) <= limit)) {
+    throw LineError{line, std::string(name) + ": must be within ±" + geometry::general(limit) + " " + unit + " (" +
+                              what + "), got " + geometry::general(v)};
+  }
+  return v;
+}
+
 long long integer(std::string_view field, const char* name, std::size_t line) {
   long long v = 0;
   const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
@@ -71,9 +83,17 @@ long long integer(std::string_view field, const char* name, std::size_t line) {
 
 template <class T, class Parse>
 Result<T> parse_csv(std::string_view text, const std::string& source, std::string_view header,
-                    Parse parse_rows) {
+                    std::size_t max_rows, Parse parse_rows) {
   Result<T> out;
   try {
+    // A UTF-8 byte order mark, as some spreadsheets write it, is not part of the header.
+    if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+    // The rows are counted before any is stored: a limit, not an exhausted machine.
+    const auto newlines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+    if (newlines > max_rows + 1) {
+      throw LineError{max_rows + 2, "the file " + geometry::limits::over_limit("rows", static_cast<double>(newlines - 1),
+                                                                               static_cast<double>(max_rows))};
+    }
     const auto lines = lines_of(text);
     if (lines.empty()) throw LineError{1, "empty file: expected the header '" + std::string(header) + "'"};
     if (lines[0].second != header) {
@@ -89,13 +109,9 @@ Result<T> parse_csv(std::string_view text, const std::string& source, std::strin
 
 template <class T, class F>
 Result<T> load_with(const std::string& path, F parse) {
-  auto text = geometry::read_text_file(path);
-  if (!text) {
-    Result<T> out;
-    out.error = Diagnostic{path, "(file)", "cannot be read"};
-    return out;
-  }
-  return parse(*text);
+  auto text = geometry::read_input_file(path, geometry::limits::kMaxCsvFileBytes);
+  if (!text.ok()) return Result<T>::failure(*text.error);
+  return parse(*text.value);
 }
 
 // A data row's fields: an empty line, or a row without the header's `count` fields, is refused.
@@ -118,9 +134,11 @@ Result<std::vector<LogRow>> parse_log(std::string_view text, const std::string& 
                                       const geometry::PlanFile& plan) {
   std::map<std::string, int, std::less<>> index;
   for (std::size_t i = 0; i < plan.beacons.size(); ++i) index[plan.beacons[i].id] = static_cast<int>(i);
-  return parse_csv<std::vector<LogRow>>(text, source, kLogHeader, [&](const auto& lines) {
+  return parse_csv<std::vector<LogRow>>(text, source, kLogHeader, geometry::limits::kMaxLogRows, [&](const auto& lines) {
     std::vector<LogRow> rows;
     rows.reserve(lines.size());
+    // Time and cycle increase per robot (§11): robots may share a log, their rows interleaved.
+    std::map<std::string, std::size_t, std::less<>> last_of_robot;  // index into rows
     std::optional<LogRow> previous;
     for (std::size_t k = 1; k < lines.size(); ++k) {
       const auto& [line, content] = lines[k];
@@ -128,9 +146,10 @@ Result<std::vector<LogRow>> parse_log(std::string_view text, const std::string& 
       LogRow r;
       r.cycle = integer(f[0], "cycle", line);
       if (r.cycle < 0) throw LineError{line, "cycle: must be >= 0"};
-      r.t_s = number(f[1], "t_s", line);
+      r.t_s = bounded(f[1], "t_s", line, geometry::limits::kMaxTime_s, "s", "the time range");
       r.robot = std::string(f[2]);
       if (r.robot.empty()) throw LineError{line, "robot: must not be empty"};
+      if (auto problem = geometry::name_problem(r.robot); !problem.empty()) throw LineError{line, "robot: " + problem};
       const auto it = index.find(f[3]);
       if (it == index.end()) {
         throw LineError{line, "beacon: '" + std::string(f[3]) + "' is not a beacon of the plan"};
@@ -142,18 +161,32 @@ Result<std::vector<LogRow>> parse_log(std::string_view text, const std::string& 
       if (r.temperature_c < -40.0 || r.temperature_c > 60.0) {
         throw LineError{line, "temperature_c: must be in [-40, 60] °C"};
       }
-      if (previous) {
-        if (r.t_s < previous->t_s) {
-          throw LineError{line, "t_s goes backwards (" + fixed(r.t_s, 6) + " after " + fixed(previous->t_s, 6) + ")"};
+      const auto last = last_of_robot.find(r.robot);
+      if (last != last_of_robot.end()) {
+        const LogRow& before = rows[last->second];
+        const std::string whose = " of robot '" + r.robot + "'";
+        if (r.t_s < before.t_s) {
+          throw LineError{line, "t_s" + whose + " goes backwards (" + fixed(r.t_s, 6) + " after " +
+                                    fixed(before.t_s, 6) + ")"};
         }
-        if (r.cycle < previous->cycle) throw LineError{line, "cycle goes backwards"};
-        if (r.cycle == previous->cycle && r.t_s != previous->t_s) {
-          throw LineError{line, "cycle " + std::to_string(r.cycle) + " has two times"};
+        if (r.cycle < before.cycle) {
+          throw LineError{line, "cycle" + whose + " goes backwards (" + std::to_string(r.cycle) + " after " +
+                                    std::to_string(before.cycle) + ")"};
         }
-        if (r.cycle != previous->cycle && r.t_s == previous->t_s && r.robot == previous->robot) {
-          throw LineError{line, "two cycles of robot '" + r.robot + "' at one time"};
+        if (r.cycle == before.cycle && r.t_s != before.t_s) {
+          throw LineError{line, "cycle " + std::to_string(r.cycle) + whose + " has two times"};
+        }
+        if (r.cycle != before.cycle && r.t_s == before.t_s) {
+          throw LineError{line, "two cycles" + whose + " at one time"};
+        }
+        // A cycle is the consecutive rows of one robot: one split by another robot's rows
+        // would be replayed as two bursts.
+        if (r.cycle == before.cycle && previous && (previous->robot != r.robot || previous->cycle != r.cycle)) {
+          throw LineError{line, "cycle " + std::to_string(r.cycle) + whose +
+                                    " is split by other rows: a cycle's rows must be consecutive"};
         }
       }
+      last_of_robot[r.robot] = rows.size();
       previous = r;
       rows.push_back(std::move(r));
     }
@@ -177,15 +210,25 @@ std::string log_to_csv(const std::vector<LogRow>& rows, const geometry::PlanFile
 }
 
 Result<std::vector<PathPoint>> parse_path(std::string_view text, const std::string& source) {
-  return parse_csv<std::vector<PathPoint>>(text, source, kPathHeader, [&](const auto& lines) {
+  using geometry::limits::kMaxCoordinate_m;
+  using geometry::limits::kMaxHeading_deg;
+  return parse_csv<std::vector<PathPoint>>(text, source, kPathHeader, geometry::limits::kMaxPathPoints, [&](const auto& lines) {
     std::vector<PathPoint> path;
     for (std::size_t k = 1; k < lines.size(); ++k) {
       const auto& [line, content] = lines[k];
       const auto f = row_fields(line, content, 4, kPathHeader);
-      PathPoint p{number(f[0], "t_s", line), number(f[1], "x", line), number(f[2], "y", line),
-                  number(f[3], "heading_deg", line)};
+      PathPoint p{bounded(f[0], "t_s", line, geometry::limits::kMaxTime_s, "s", "the time range"),
+                  bounded(f[1], "x", line, kMaxCoordinate_m, "m", "the coordinate range"),
+                  bounded(f[2], "y", line, kMaxCoordinate_m, "m", "the coordinate range"),
+                  bounded(f[3], "heading_deg", line, kMaxHeading_deg, "°", "the heading range")};
       if (!path.empty() && !(p.t_s > path.back().t_s)) {
         throw LineError{line, "t_s must increase (" + fixed(p.t_s, 6) + " after " + fixed(path.back().t_s, 6) + ")"};
+      }
+      // Simulating the span costs a burst every few milliseconds: a limit, checked as read.
+      if (!path.empty() && p.t_s - path.front().t_s > geometry::limits::kMaxPathSpan_s) {
+        throw LineError{line, "the path spans " + geometry::general(p.t_s - path.front().t_s) +
+                                  " s from its first row, more than the limit of " +
+                                  geometry::general(geometry::limits::kMaxPathSpan_s) + " s"};
       }
       path.push_back(p);
     }

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "sappo/core/apothem.hpp"
+#include "sappo/geometry/limits.hpp"
 #include "sappo/core/ranging.hpp"
 #include "sappo/coverage/grid.hpp"
 #include "sappo/coverage/hearing.hpp"
@@ -136,6 +137,8 @@ bool SimulationOptions::IsValid(geometry::FieldError* error) const {
   if (!(reply_slot_ms >= 0.0 && reply_slot_ms <= 100.0)) return fail("reply_slot_ms", "must be in [0, 100]");
   if (!(dither_ms >= 0.0 && dither_ms <= 100.0)) return fail("dither_ms", "must be in [0, 100]");
   if (robot.empty() || robot.find(',') != std::string::npos) return fail("robot", "a name without commas");
+  // It goes into every row of the log: a newline would start a row of its own.
+  if (auto problem = geometry::name_problem(robot); !problem.empty()) return fail("robot", problem);
   return true;
 }
 
@@ -254,13 +257,26 @@ geometry::Result<Simulation> simulate(const coverage::Scene& scene, const geomet
   };
 
   double t = trajectory.path.front().t_s;
+  // The callers bound the bursts beforehand; confirmation cycles shorter than min_cycle_ms
+  // could still exceed that bound, and memory follows the bursts: stop at the limit.
+  auto too_many = [&] {
+    return geometry::Result<Simulation>::failure(
+        {"(simulation)", "bursts", "the trajectory needs more than the limit of " +
+                                       std::to_string(geometry::limits::kMaxBursts) + " bursts for one simulation"});
+  };
   if (trajectory.stations) {
     for (const auto& station : trajectory.path) {
-      for (int k = 0; k < trajectory.bursts_per_station; ++k) t += burst(t, station);
+      for (int k = 0; k < trajectory.bursts_per_station; ++k) {
+        if (sim.bursts >= geometry::limits::kMaxBursts) return too_many();
+        t += burst(t, station);
+      }
       t += trajectory.pause_s;
     }
   } else {
-    while (t <= trajectory.path.back().t_s) t += burst(t, path_at(trajectory.path, t));
+    while (t <= trajectory.path.back().t_s) {
+      if (sim.bursts >= geometry::limits::kMaxBursts) return too_many();
+      t += burst(t, path_at(trajectory.path, t));
+    }
   }
   return geometry::Result<Simulation>::success(std::move(sim));
 }
@@ -347,6 +363,12 @@ std::optional<OffFloor> first_off_floor(const coverage::Scene& scene, const std:
     }
   }
   return std::nullopt;
+}
+
+double grid_station_cells(const coverage::Scene& scene, double spacing) {
+  const auto box = scene.bounds();
+  if (box.empty()) return 0.0;
+  return (std::ceil((box.max.x - box.min.x) / spacing) + 1.0) * (std::ceil((box.max.y - box.min.y) / spacing) + 1.0);
 }
 
 Trajectory grid_stations(const coverage::Scene& scene, double spacing, int bursts, std::uint64_t seed) {

@@ -1,4 +1,5 @@
 #include "sappo/verification/verify.hpp"
+#include "sappo/geometry/limits.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -112,7 +113,8 @@ bool VerifyOptions::IsValid(geometry::FieldError* error) const {
     if (error) *error = {field, rule};
     return false;
   };
-  if (!(max_speed_mps >= 0.0 && max_speed_mps <= 20.0)) return fail("max_speed_mps", "must be in [0, 20] m/s");
+  // 0 would gate every reading of a robot that moves at all: a top speed is above 0.
+  if (!(max_speed_mps > 0.0 && max_speed_mps <= 20.0)) return fail("max_speed_mps", "must be in (0, 20] m/s");
   if (window < 1 || window > HostLimits::kMaxWindow) return fail("window", "must be in 1..16");
   if (!(ema_alpha > 0.0 && ema_alpha <= 1.0)) return fail("ema_alpha", "must be in (0, 1]");
   if (!(kalman_q_m2 >= 0.0 && kalman_q_m2 <= 1.0)) return fail("kalman_q_m2", "must be in [0, 1] m²");
@@ -399,7 +401,7 @@ std::string verification_text(const Verification& v, const std::string& filter) 
   row("all fixes", *v.all);
   row("where the plan localizes", *v.localizable);
   row("  of those, settled", *v.settled);
-  for (const auto& r : v.rooms) row(("room " + r.id).c_str(), r.stats);
+  for (const auto& r : v.rooms) row(("room " + geometry::printable(r.id)).c_str(), r.stats);
   os << "\nCRLB: the Cramér–Rao bound at the true positions for the beacons each fix used, as an RMSE.\n";
   if (filter == "motion") {
     core::LocalizerOptions<double> motion;

@@ -40,4 +40,9 @@ std::string beacons_to_json(const std::vector<Beacon>& beacons);
 // Text of a whole file, or nullopt when it cannot be read.
 std::optional<std::string> read_text_file(const std::string& path);
 
+// The one way a user's input file is read: only a regular file (not a directory, a device such
+// as /dev/zero, or a FIFO that would wait for a writer forever) of at most `max_bytes`, checked
+// before anything is read. The error's path is "(file)" and its message the reason.
+Result<std::string> read_input_file(const std::string& path, std::size_t max_bytes);
+
 }  // namespace sappo::geometry

@@ -93,6 +93,8 @@ std::optional<OffFloor> first_off_floor(const coverage::Scene& scene, const std:
 // walls at 0.5 m/s², turns on the spot at 90°/s, drives off), through open doors, never closer
 // to a wall or furniture than the robot's radius.
 Trajectory grid_stations(const coverage::Scene& scene, double spacing_m, int bursts, std::uint64_t seed);
+// How many cells grid_stations lays over the house at this spacing, counted without making them.
+double grid_station_cells(const coverage::Scene& scene, double spacing_m);
 Trajectory random_walk(const coverage::Scene& scene, double speed_mps, double duration_s, std::uint64_t seed);
 
 }  // namespace sappo::verification
