@@ -142,16 +142,16 @@ void Progress::done() {
   }
 }
 
-void check_grid_cells(const geometry::FloorPlan& plan, double cell_m, const std::string& flag) {
+void check_grid_cells(const geometry::FloorPlan& plan, double cell_m, const std::string& what) {
   double cells = 0.0;
   for (const auto& room : plan.rooms) {
     const auto box = geometry::bounds_of(room.polygon);
     cells += (std::ceil((box.max.x - box.min.x) / cell_m) + 1.0) * (std::ceil((box.max.y - box.min.y) / cell_m) + 1.0);
   }
   if (cells > geometry::limits::kMaxGridCells) {
-    throw UsageError(flag + " " + geometry::general(cell_m) + ": the grid over the rooms " +
+    throw UsageError(what + ": the grid of " + geometry::general(cell_m * 100.0) + " cm cells over the rooms " +
                      geometry::limits::over_limit("cells", cells, geometry::limits::kMaxGridCells) +
-                     "; a coarser cell fits");
+                     " (the rooms' extents are too large for it)");
   }
 }
 

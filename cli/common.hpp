@@ -38,8 +38,9 @@ geometry::PlanFile load_plan_file(const std::string& path);
 geometry::PlanFile load_plan_or_beacons(const std::string& path, const std::string& beacons_path);
 
 // The grid of `cell_m` over the rooms of `plan` stays within limits::kMaxGridCells, counted on
-// the rooms' own extents before any grid is made; `flag` names what set the cell.
-void check_grid_cells(const geometry::FloorPlan& plan, double cell_m, const std::string& flag);
+// the rooms' own extents before any grid is made; `what` names what set the cell (a flag and
+// its value, or the floor plan when the grid is the tool's own).
+void check_grid_cells(const geometry::FloorPlan& plan, double cell_m, const std::string& what);
 
 // Writes a set of files into `dir` (created if missing) so that either all of them appear or
 // none does: each goes to a temporary name first and is renamed once every write succeeded.

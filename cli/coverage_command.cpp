@@ -3,6 +3,7 @@
 
 #include "commands.hpp"
 #include "flags.hpp"
+#include "sappo/geometry/text.hpp"
 #include "sappo/coverage/coverage.hpp"
 
 namespace sappo::cli {
@@ -32,7 +33,7 @@ Runner add_coverage_command(CLI::App& app, const GlobalOptions& /*global*/) {
     const coverage::CoverageOptions& options = args->options;
     check_options(options, *flags);
     auto [plan, beacons] = load_house_and_beacons("coverage", args->floorplan, args->beacons);
-    check_grid_cells(plan, options.cell_m, flags->flag_of("cell_m"));
+    check_grid_cells(plan, options.cell_m, flags->flag_of("cell_m") + " " + geometry::general(options.cell_m));
     const coverage::Scene scene(std::move(plan));
     const auto report = coverage::evaluate(scene, beacons, options);
     std::cout << (args->json ? coverage::to_json(report) : coverage::to_text(report));

@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "flags.hpp"
+#include "sappo/geometry/text.hpp"
 #include "sappo/coverage/coverage.hpp"
 #include "sappo/render/maps.hpp"
 
@@ -85,7 +86,7 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
     }
 
     auto [plan, beacons] = load_house_and_beacons("render", args->floorplan, args->beacons);
-    check_grid_cells(plan, args->coverage.cell_m, flags->flag_of("cell_m"));
+    check_grid_cells(plan, args->coverage.cell_m, flags->flag_of("cell_m") + " " + geometry::general(args->coverage.cell_m));
     Progress progress(global, "render");
     progress.update(0.0, "coverage");
     const coverage::Scene scene(std::move(plan));

@@ -111,6 +111,7 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
       }
       warn_if_truth_short(*log.value, *truth, args->log, args->truth, global);
     }
+    if (truth) check_grid_cells(plan.floorplan, 0.02, args->plan);  // the localizable map below
     check_output_dir(out_dir);
     const coverage::Scene scene(plan.floorplan);
     // Where the plan localizes matters only against the truth: without it, no coverage grid.

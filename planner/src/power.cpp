@@ -18,7 +18,7 @@ double PowerModel::life_days(int transducers, double minutes_per_day) const {
 
 bool PowerModel::IsValid(geometry::FieldError* error) const {
   if (!(battery_mAh > 0 && battery_mAh < 1e6)) {
-    if (error) *error = geometry::FieldError{"battery_mAh", "must be positive"};
+    if (error) *error = geometry::FieldError{"battery_mAh", "must be in (0, 1000000) mAh"};
     return false;
   }
   if (!(active_minutes_per_day >= 0 && active_minutes_per_day <= 1440)) {

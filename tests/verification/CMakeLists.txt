@@ -3,3 +3,5 @@
 sappo_add_test(test_verify SOURCES test_verify.cpp LIBS sappo::verification sappo_test_support LABELS slow)
 # A noiseless log the test writes itself (its own paths, hearing and flights): every fix exact.
 sappo_add_test(test_noiseless_replay SOURCES test_noiseless_replay.cpp LIBS sappo::verification sappo_test_support)
+# Every reader on thousands of mutated example files: a value or a Diagnostic, never an exception.
+sappo_add_test(test_fuzz_loaders SOURCES test_fuzz_loaders.cpp LIBS sappo::verification sappo_test_support)

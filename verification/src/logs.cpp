@@ -128,6 +128,8 @@ std::vector<std::string_view> row_fields(std::size_t line, std::string_view cont
 
 std::string fixed(double v, int decimals) { return geometry::fixed_unsigned_zero(v, decimals); }
 
+constexpr double kMaxFlight_us = 1e6;
+
 }  // namespace
 
 Result<std::vector<LogRow>> parse_log(std::string_view text, const std::string& source,
@@ -156,7 +158,11 @@ Result<std::vector<LogRow>> parse_log(std::string_view text, const std::string& 
       }
       r.beacon = it->second;
       r.tof_us = number(f[4], "tof_us", line);
-      if (!(r.tof_us > 0.0)) throw LineError{line, "tof_us: must be > 0"};
+      // A flight of a second is 343 m: no beacon times that far (range_m is at most 100 m).
+      if (!(r.tof_us > 0.0 && r.tof_us <= kMaxFlight_us)) {
+        throw LineError{line, "tof_us: must be in (0, " + geometry::general(kMaxFlight_us) + "] µs, got " +
+                                  geometry::general(r.tof_us)};
+      }
       r.temperature_c = number(f[5], "temperature_c", line);
       if (r.temperature_c < -40.0 || r.temperature_c > 60.0) {
         throw LineError{line, "temperature_c: must be in [-40, 60] °C"};
