@@ -144,14 +144,24 @@ void Progress::done() {
 
 void check_grid_cells(const geometry::FloorPlan& plan, double cell_m, const std::string& what) {
   double cells = 0.0;
+  double widest = 0.0;
+  std::string widest_room;
   for (const auto& room : plan.rooms) {
     const auto box = geometry::bounds_of(room.polygon);
     cells += (std::ceil((box.max.x - box.min.x) / cell_m) + 1.0) * (std::ceil((box.max.y - box.min.y) / cell_m) + 1.0);
+    const double span = std::max(box.max.x - box.min.x, box.max.y - box.min.y);
+    if (span > widest) {
+      widest = span;
+      widest_room = room.id;
+    }
   }
   if (cells > geometry::limits::kMaxGridCells) {
+    // A house drawn in millimetres is the usual way to get here.
+    const std::string hint = widest > 1000.0 ? "; room '" + widest_room + "' spans " + geometry::general(widest, 4) +
+                                                   " m: are the coordinates in metres?"
+                                             : "";
     throw UsageError(what + ": the grid of " + geometry::general(cell_m * 100.0) + " cm cells over the rooms " +
-                     geometry::limits::over_limit("cells", cells, geometry::limits::kMaxGridCells) +
-                     " (the rooms' extents are too large for it)");
+                     geometry::limits::over_limit("cells", cells, geometry::limits::kMaxGridCells) + hint);
   }
 }
 

@@ -118,10 +118,10 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     const planner::PowerModel& power = args->power;
     check_options(power, *flags);
 
-    check_nothing_to_plan(plan, options, args->floorplan.empty() ? kBuiltinHouse : args->floorplan);
     // The final grid is the finer of the planner's two.
     check_grid_cells(plan, std::min(options.final_cell_m, options.search_cell_m),
                      args->floorplan.empty() ? kBuiltinHouse : args->floorplan);
+    check_nothing_to_plan(plan, options, args->floorplan.empty() ? kBuiltinHouse : args->floorplan);
     check_output_dir(args->out);
     Progress bar(global, "planning");
     const auto started = std::chrono::steady_clock::now();

@@ -33,14 +33,18 @@ inline geometry::PlanFile crowded_plan(int beacons) {
   return plan;
 }
 
-// A 5 × 4 m room whose west wall is at x0, one corner beacon.
+// A 5 × 4 m room whose west wall is at x0, one corner beacon. Read at the origin through the
+// real loaders, then moved in memory: the readers refuse coordinates beyond ±10 km (docs/spec.md
+// §13), so only a plan made in memory reaches the firmware's own checks of its integers.
 inline geometry::PlanFile far_plan(double x0) {
   geometry::PlanFile plan;
   plan.floorplan = plan_from_json({{"format", "sappo-floorplan"}, {"version", 1}, {"name", "far"},
-                                   {"rooms", {{{"id", "r"}, {"polygon", {{x0, 0}, {x0 + 5, 0}, {x0 + 5, 4}, {x0, 4}}}}}}},
+                                   {"rooms", {{{"id", "r"}, {"polygon", {{0, 0}, {5, 0}, {5, 4}, {0, 4}}}}}}},
                                   "far.json");
-  plan.beacons = beacons_from_json({{{"id", "A"}, {"room", "r"}, {"x", x0}, {"y", 0}, {"yaw_deg", 45}}},
+  plan.beacons = beacons_from_json({{{"id", "A"}, {"room", "r"}, {"x", 0}, {"y", 0}, {"yaw_deg", 45}}},
                                    plan.floorplan);
+  for (auto& v : plan.floorplan.rooms[0].polygon) v.x += x0;
+  plan.beacons[0].x += x0;
   return plan;
 }
 

@@ -9,6 +9,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "sappo/geometry/io.hpp"
+#include "sappo/geometry/limits.hpp"
+
 namespace sappo::render {
 namespace {
 
@@ -90,10 +93,12 @@ std::unique_ptr<Fonts> Fonts::load(const std::string& dir, std::string* error) {
   impl->dir = dir;
   auto read = [&](const char* name, std::string* bytes) {
     const std::string path = (std::filesystem::path(dir) / name).string();
-    std::ifstream in(path, std::ios::binary);
-    if (in) bytes->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    if (!in || bytes->empty()) {
+    // --font-dir is the user's: the font is read as every input file is (a regular file only).
+    auto text = geometry::read_input_file(path, geometry::limits::kMaxJsonFileBytes);
+    if (text.ok()) *bytes = std::move(*text.value);
+    if (!text.ok() || bytes->empty()) {
       *error = "font " + path + " cannot be read (install the Debian package fonts-dejavu-core)";
+      if (!text.ok() && text.error->message.rfind("cannot be read", 0) != 0) *error += ": " + text.error->message;
       return false;
     }
     return true;

@@ -88,8 +88,10 @@ TEST(FirmwareCli, PositionsBeyondTheHeadersIntegersAreRefused) {
   const std::string dir = temp_dir("fw-cli");
   const PlanFile plan = far_plan(2147480.0);  // + 5 m passes int32 millimetres
   const std::string path = write_plan(dir, plan);
+  // The reader's coordinate range (±10 km) refuses it before the headers' integers could.
   expect_refused({"firmware", path, "-o", dir + "/out"}, dir + "/out",
-                 path + ": floorplan.rooms[0].polygon[1]: x 2147485 is beyond the headers' int32 range");
+                 path + ": floorplan.rooms[0].polygon[0][0]: outside the coordinate range: x and y must be within "
+                        "±10000 m, got 2.14748e+06");
   fs::remove_all(dir);
 }
 
@@ -99,7 +101,7 @@ TEST(FirmwareCli, RefusalsOfAFloorPlanAndBeaconsNameTheFileTheRuleIsAbout) {
   write_file(dir + "/far.json", geometry::floorplan_to_json(plan.floorplan));
   write_file(dir + "/far.beacons.json", geometry::beacons_to_json(plan.beacons));
   expect_refused({"firmware", dir + "/far.json", "--beacons", dir + "/far.beacons.json", "-o", dir + "/out"},
-                 dir + "/out", dir + "/far.json: rooms[0].polygon[1]: x 2147485 is beyond");
+                 dir + "/out", dir + "/far.json: rooms[0].polygon[0][0]: outside the coordinate range");
   const PlanFile crowded = crowded_plan(255);
   write_file(dir + "/hall.json", geometry::floorplan_to_json(crowded.floorplan));
   write_file(dir + "/hall.beacons.json", geometry::beacons_to_json(crowded.beacons));

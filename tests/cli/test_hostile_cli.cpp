@@ -93,6 +93,15 @@ TEST(Limits, AGridOfTooManyCellsIsRefusedBeforeItIsMade) {
     "beacons": [{"id": "B1", "room": "hall", "x": 0, "y": 0, "yaw_deg": 45}]})");
   expect_refused(run_sappo({"coverage", dir + "/hall.json", "--beacons", dir + "/b.json", "--cell", "0.001"}),
                  "--cell 0.001: the grid of 0.1 cm cells over the rooms has 160000800001 cells, more than the limit of 50000000");
+  // The seed room drawn in millimetres: the message says what is likely wrong.
+  write_file(dir + "/mm.json", R"({"format": "sappo-floorplan", "version": 1,
+    "rooms": [{"id": "seed", "polygon": [[0, 0], [10000, 0], [10000, 4500], [0, 4500]]}]})");
+  write_file(dir + "/mmb.json", R"({"format": "sappo-beacons", "version": 1,
+    "beacons": [{"id": "B1", "room": "seed", "x": 0, "y": 0, "yaw_deg": 45}]})");
+  expect_refused(run_sappo({"plan", dir + "/mm.json", "-o", dir + "/out"}),
+                 "mm.json: the grid of 2 cm cells over the rooms has 112500725001 cells, more than the limit of 50000000; "
+                 "room 'seed' spans 1e+04 m: are the coordinates in metres?");
+  expect_refused(run_sappo({"coverage", dir + "/mm.json", "--beacons", dir + "/mmb.json"}), "are the coordinates in metres?");
   fs::remove_all(dir);
 }
 

@@ -18,8 +18,8 @@ inline constexpr std::size_t kMaxCsvFileBytes = 512u << 20;   // logs and paths
 inline constexpr int kMaxJsonDepth = 64;                       // nested objects and arrays
 
 // Coordinates: every x and y, in metres, lies within ±kMaxCoordinate_m of the origin (a 20 km
-// square). Beyond it the fixed-point grid of the polygon checks and the clipping library lose
-// their exactness.
+// square): there the robot's single-precision float still holds every millimetre (it stops at
+// ±16.7 km), and the polygon checks' fixed-point grid and the clipping stay exact.
 inline constexpr double kMaxCoordinate_m = 10000.0;
 
 // A floor plan.
@@ -35,7 +35,7 @@ inline constexpr double kMaxObstacleHeight_m = 100.0;
 // Beacons (a plan or a beacon file).
 inline constexpr std::size_t kMaxBeacons = 10000;
 inline constexpr double kMaxBeaconRange_m = 100.0;  // the same cap as system.range_m
-inline constexpr double kMaxYaw_deg = 360.0;         // yaw_deg within ±360
+inline constexpr double kMaxYaw_deg = 720.0;         // yaw_deg within ±720: two turns either way
 
 // Paths, logs and simulations.
 inline constexpr std::size_t kMaxPathPoints = 1000000;
