@@ -3,12 +3,13 @@
 #include <limits>
 
 #include "sappo/coverage/coverage.hpp"
+#include "sappo/geometry/text.hpp"
 
 namespace sappo::coverage {
 
 bool CoverageOptions::IsValid(geometry::FieldError* error) const {
   if (!(cell_m >= 0.001 && cell_m <= 1.0)) {
-    if (error) *error = geometry::FieldError{"cell_m", "must be in [0.001, 1] m"};
+    if (error) *error = geometry::FieldError{"cell_m", "must be in [0.001, 1] m, got " + geometry::general(cell_m)};
     return false;
   }
   return true;

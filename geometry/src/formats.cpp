@@ -111,9 +111,12 @@ std::string name_problem(std::string_view name) {
   }
   for (std::size_t i = 0; i < name.size(); ++i) {
     const auto c = static_cast<unsigned char>(name[i]);
-    if (c < 0x20 || c == 0x7f) {
+    // C0 controls, DEL, and the C1 controls U+0080..U+009F (UTF-8 C2 80..C2 9F: U+009B is CSI).
+    const bool c1 = c == 0xC2 && i + 1 < name.size() && static_cast<unsigned char>(name[i + 1]) >= 0x80 &&
+                    static_cast<unsigned char>(name[i + 1]) <= 0x9F;
+    if (c < 0x20 || c == 0x7f || c1) {
       return "must not contain control characters (a newline, a tab or a terminal escape): "
-             "byte " + std::to_string(i) + " is " + printable(name.substr(i, 1));
+             "byte " + std::to_string(i) + " is " + printable(name.substr(i, c1 ? 2 : 1));
     }
   }
   return {};
@@ -122,9 +125,17 @@ std::string name_problem(std::string_view name) {
 std::string printable(std::string_view text) {
   std::string out;
   out.reserve(text.size());
-  for (const char ch : text) {
+  static const char hex[] = "0123456789abcdef";
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char ch = text[i];
     const auto c = static_cast<unsigned char>(ch);
-    if (c >= 0x20 && c != 0x7f) {
+    const auto next = i + 1 < text.size() ? static_cast<unsigned char>(text[i + 1]) : 0u;
+    if (c == 0xC2 && next >= 0x80 && next <= 0x9F) {  // a C1 control, as \u0080..\u009f
+      out += "\\u00";
+      out += hex[next >> 4];
+      out += hex[next & 15];
+      ++i;
+    } else if (c >= 0x20 && c != 0x7f) {
       out += ch;
     } else if (c == '\n') {
       out += "\\n";
@@ -133,7 +144,6 @@ std::string printable(std::string_view text) {
     } else if (c == '\r') {
       out += "\\r";
     } else {
-      static const char hex[] = "0123456789abcdef";
       out += "\\x";
       out += hex[c >> 4];
       out += hex[c & 15];

@@ -115,11 +115,12 @@ std::string syntax_reason(const std::string& what) {
   return colon == std::string::npos ? what : what.substr(colon + 2);
 }
 
-// Nesting deeper than the limit, found by a scan of the brackets outside strings before any
-// value is built: the DOM and the paths kept for messages would otherwise grow with the
-// square of the depth.
-void check_depth(std::string_view text) {
+// Nesting deeper than the limit, or more values than the limit, found by a scan of the brackets
+// and commas outside strings before any value is built: the DOM costs some 60 bytes a value,
+// and the paths kept for messages would grow with the square of the depth.
+void prescan(std::string_view text) {
   int depth = 0;
+  std::size_t values = 1;  // each comma and each opening bracket starts one more (or a key)
   bool in_string = false;
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
@@ -129,12 +130,19 @@ void check_depth(std::string_view text) {
       } else if (c == '"') {
         in_string = false;
       }
-    } else if (c == '"') {
+      continue;
+    }
+    if (c == '"') {
       in_string = true;
-    } else if (c == '[' || c == '{') {
-      if (++depth > limits::kMaxJsonDepth) {
+    } else if (c == '[' || c == '{' || c == ',') {
+      if (c != ',' && ++depth > limits::kMaxJsonDepth) {
         throw InputError{line_column(text, i), "nested deeper than the limit of " +
                                                    std::to_string(limits::kMaxJsonDepth) + " levels"};
+      }
+      if (++values > limits::kMaxJsonValues) {
+        throw InputError{line_column(text, i), "the document holds more than the limit of " +
+                                                   std::to_string(limits::kMaxJsonValues) +
+                                                   " values (numbers, strings, arrays and objects)"};
       }
     } else if (c == ']' || c == '}') {
       --depth;
@@ -145,7 +153,7 @@ void check_depth(std::string_view text) {
 }  // namespace
 
 json parse_json_strict(std::string_view text) {
-  check_depth(text);
+  prescan(text);
   json root;
   TrackingSax sax(root);
   bool ok = false;

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "beacon_ids.hpp"
+#include "sappo/geometry/text.hpp"
 #include "room_search.hpp"
 #include "sappo/planner/doorways.hpp"
 
@@ -20,21 +21,21 @@ bool PlannerOptions::IsValid(geometry::FieldError* error) const {
     if (error) *error = {field, rule};
     return false;
   };
-  if (!(target > 0.0 && target <= 1.0)) return fail("target", "must be in (0, 1]");
+  if (!(target > 0.0 && target <= 1.0)) return fail("target", "must be in (0, 1], got " + geometry::general(target));
   // One beacon never localizes (a fix needs two ranges, §8): 1 would plan no room at all.
   if (max_per_room < 2 || max_per_room > 32) {
     return fail("max_per_room", "must be in 2..32 (a fix needs two beacons: with " + std::to_string(max_per_room) +
                                     " no room could get any), got " + std::to_string(max_per_room));
   }
-  if (threads < 1 || threads > 256) return fail("threads", "must be in 1..256");
+  if (threads < 1 || threads > 256) return fail("threads", "must be in 1..256, got " + std::to_string(threads));
   if (arcs.empty()) return fail("arcs", "at least one arc");
   for (double a : arcs) {
     if (!(a > 0.0 && a <= 180.0) || std::fmod(a, 22.5) != 0.0) {
       return fail("arcs", "a wall beacon's arc is a multiple of 22.5 up to 180, got " + std::to_string(a));
     }
   }
-  if (!(search_cell_m >= 0.02 && search_cell_m <= 0.5)) return fail("search_cell_m", "must be in [0.02, 0.5]");
-  if (!(final_cell_m >= 0.005 && final_cell_m <= 0.2)) return fail("final_cell_m", "must be in [0.005, 0.2]");
+  if (!(search_cell_m >= 0.02 && search_cell_m <= 0.5)) return fail("search_cell_m", "must be in [0.02, 0.5] m, got " + geometry::general(search_cell_m));
+  if (!(final_cell_m >= 0.005 && final_cell_m <= 0.2)) return fail("final_cell_m", "must be in [0.005, 0.2] m, got " + geometry::general(final_cell_m));
   if (!detail::known_algorithm(global_algorithm) || !detail::known_algorithm(local_algorithm)) {
     return fail("algorithms", "unknown NLopt algorithm name");
   }

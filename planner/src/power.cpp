@@ -1,4 +1,5 @@
 #include "sappo/planner/power.hpp"
+#include "sappo/geometry/text.hpp"
 
 namespace sappo::planner {
 
@@ -18,11 +19,11 @@ double PowerModel::life_days(int transducers, double minutes_per_day) const {
 
 bool PowerModel::IsValid(geometry::FieldError* error) const {
   if (!(battery_mAh > 0 && battery_mAh < 1e6)) {
-    if (error) *error = geometry::FieldError{"battery_mAh", "must be in (0, 1000000) mAh"};
+    if (error) *error = geometry::FieldError{"battery_mAh", "must be in (0, 1000000) mAh, got " + geometry::general(battery_mAh)};
     return false;
   }
   if (!(active_minutes_per_day >= 0 && active_minutes_per_day <= 1440)) {
-    if (error) *error = geometry::FieldError{"active_minutes_per_day", "must be in [0, 1440]"};
+    if (error) *error = geometry::FieldError{"active_minutes_per_day", "must be in [0, 1440], got " + geometry::general(active_minutes_per_day)};
     return false;
   }
   return true;

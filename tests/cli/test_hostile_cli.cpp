@@ -85,6 +85,22 @@ TEST(Limits, DeepNestingIsRefusedFastWithItsPlace) {
   fs::remove_all(dir);
 }
 
+TEST(Limits, TooManyJsonValuesAreRefusedBeforeTheyAreBuilt) {
+  const std::string dir = temp_dir("hostile-values");
+  // A million vertices in one room, three million values: 6 MB, under the size limit.
+  std::string text = R"({"format": "sappo-floorplan", "version": 1, "rooms": [{"id": "a", "polygon": [)";
+  for (int i = 0; i < 1000000; ++i) text += "[0,0],";
+  text += "[0,0]]}]}";
+  write_file(dir + "/many.json", text);
+  const auto started = std::chrono::steady_clock::now();
+  expect_refused(run_sappo({"coverage", dir + "/many.json", "--beacons", kBeacons}),
+                 "many.json: line 1, column ");
+  expect_refused(run_sappo({"coverage", dir + "/many.json", "--beacons", kBeacons}),
+                 ": the document holds more than the limit of 2000000 values");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 3.0);
+  fs::remove_all(dir);
+}
+
 TEST(Limits, AGridOfTooManyCellsIsRefusedBeforeItIsMade) {
   const std::string dir = temp_dir("hostile-grid");
   write_file(dir + "/hall.json", R"({"format": "sappo-floorplan", "version": 1,

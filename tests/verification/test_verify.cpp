@@ -561,10 +561,10 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadLog{"too_few_fields", "1,0.0,R1,L1,5000\n", "expected 6 fields", 2},
         BadLog{"unknown_beacon", "1,0.0,R1,L1,5000,20\n1,0.0,R1,Z9,5000,20\n", "beacon: 'Z9' is not a beacon of the plan", 3},
-        BadLog{"time_backwards", "1,1.0,R1,L1,5000,20\n2,0.5,R1,L1,5000,20\n", "t_s goes backwards", 3},
+        BadLog{"time_backwards", "1,1.0,R1,L1,5000,20\n2,0.5,R1,L1,5000,20\n", "t_s of robot 'R1' goes backwards", 3},
         BadLog{"not_finite", "1,0.0,R1,L1,nan,20\n", "tof_us: must be finite", 2},
         BadLog{"not_a_number", "1,0.0,R1,L1,5 ms,20\n", "tof_us: '5 ms' is not a number", 2},
-        BadLog{"negative_flight", "1,0.0,R1,L1,-3,20\n", "tof_us: must be > 0", 2},
+        BadLog{"negative_flight", "1,0.0,R1,L1,-3,20\n", "tof_us: must be in (0, 1e+06] µs, got -3", 2},
         BadLog{"cold", "1,0.0,R1,L1,5000,-80\n", "temperature_c: must be in [-40, 60]", 2}),
     [](const ::testing::TestParamInfo<BadLog>& p) { return std::string(p.param.name); });
 

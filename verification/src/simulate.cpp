@@ -1,4 +1,5 @@
 #include "sappo/verification/simulate.hpp"
+#include "sappo/geometry/text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -125,17 +126,17 @@ bool SimulationOptions::IsValid(geometry::FieldError* error) const {
     if (error) *error = {field, rule};
     return false;
   };
-  if (!(jitter_us >= 0.0 && jitter_us <= 1e4)) return fail("jitter_us", "must be in [0, 10000]");
-  if (!(outlier_share >= 0.0 && outlier_share <= 1.0)) return fail("outlier_share", "must be in [0, 1]");
-  if (max_slip_cycles < 1 || max_slip_cycles > 100) return fail("max_slip_cycles", "must be in 1..100");
-  if (!(loss_share >= 0.0 && loss_share <= 1.0)) return fail("loss_share", "must be in [0, 1]");
-  if (!(reflection_loss_db >= 0.0)) return fail("reflection_loss_db", "must be >= 0");
-  if (!(absorption_db_per_m >= 0.0)) return fail("absorption_db_per_m", "must be >= 0");
+  if (!(jitter_us >= 0.0 && jitter_us <= 1e4)) return fail("jitter_us", "must be in [0, 10000], got " + geometry::general(jitter_us));
+  if (!(outlier_share >= 0.0 && outlier_share <= 1.0)) return fail("outlier_share", "must be in [0, 1], got " + geometry::general(outlier_share));
+  if (max_slip_cycles < 1 || max_slip_cycles > 100) return fail("max_slip_cycles", "must be in 1..100, got " + std::to_string(max_slip_cycles));
+  if (!(loss_share >= 0.0 && loss_share <= 1.0)) return fail("loss_share", "must be in [0, 1], got " + geometry::general(loss_share));
+  if (!(reflection_loss_db >= 0.0)) return fail("reflection_loss_db", "must be >= 0, got " + geometry::general(reflection_loss_db));
+  if (!(absorption_db_per_m >= 0.0)) return fail("absorption_db_per_m", "must be >= 0, got " + geometry::general(absorption_db_per_m));
   if (!std::isfinite(drift_c_per_min) || std::abs(drift_c_per_min) > 10.0) {
-    return fail("drift_c_per_min", "must be within ±10 °C per minute");
+    return fail("drift_c_per_min", "must be within ±10 °C per minute, got " + geometry::general(drift_c_per_min));
   }
-  if (!(reply_slot_ms >= 0.0 && reply_slot_ms <= 100.0)) return fail("reply_slot_ms", "must be in [0, 100]");
-  if (!(dither_ms >= 0.0 && dither_ms <= 100.0)) return fail("dither_ms", "must be in [0, 100]");
+  if (!(reply_slot_ms >= 0.0 && reply_slot_ms <= 100.0)) return fail("reply_slot_ms", "must be in [0, 100], got " + geometry::general(reply_slot_ms));
+  if (!(dither_ms >= 0.0 && dither_ms <= 100.0)) return fail("dither_ms", "must be in [0, 100], got " + geometry::general(dither_ms));
   if (robot.empty() || robot.find(',') != std::string::npos) return fail("robot", "a name without commas");
   // It goes into every row of the log: a newline would start a row of its own.
   if (auto problem = geometry::name_problem(robot); !problem.empty()) return fail("robot", problem);

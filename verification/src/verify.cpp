@@ -114,15 +114,15 @@ bool VerifyOptions::IsValid(geometry::FieldError* error) const {
     return false;
   };
   // 0 would gate every reading of a robot that moves at all: a top speed is above 0.
-  if (!(max_speed_mps > 0.0 && max_speed_mps <= 20.0)) return fail("max_speed_mps", "must be in (0, 20] m/s");
-  if (window < 1 || window > HostLimits::kMaxWindow) return fail("window", "must be in 1..16");
-  if (!(ema_alpha > 0.0 && ema_alpha <= 1.0)) return fail("ema_alpha", "must be in (0, 1]");
-  if (!(kalman_q_m2 >= 0.0 && kalman_q_m2 <= 1.0)) return fail("kalman_q_m2", "must be in [0, 1] m²");
-  if (!(track_alpha > 0.0 && track_alpha <= 1.0)) return fail("track_alpha", "must be in (0, 1]");
-  if (!(track_beta >= 0.0 && track_beta <= 1.0)) return fail("track_beta", "must be in [0, 1]");
-  if (!(motion_accel_psd > 0.0 && motion_accel_psd <= 100.0)) return fail("motion_accel_psd", "must be in (0, 100] m²/s³");
-  if (!motion_max_sigma_in_range(motion_max_sigma_m)) return fail("motion_max_sigma_m", "must be in [0, 1] m");
-  if (!motion_late_share_in_range(motion_late_share)) return fail("motion_late_share", "must be in [0, 0.5]");
+  if (!(max_speed_mps > 0.0 && max_speed_mps <= 20.0)) return fail("max_speed_mps", "must be in (0, 20] m/s, got " + geometry::general(max_speed_mps));
+  if (window < 1 || window > HostLimits::kMaxWindow) return fail("window", "must be in 1..16, got " + std::to_string(window));
+  if (!(ema_alpha > 0.0 && ema_alpha <= 1.0)) return fail("ema_alpha", "must be in (0, 1], got " + geometry::general(ema_alpha));
+  if (!(kalman_q_m2 >= 0.0 && kalman_q_m2 <= 1.0)) return fail("kalman_q_m2", "must be in [0, 1] m², got " + geometry::general(kalman_q_m2));
+  if (!(track_alpha > 0.0 && track_alpha <= 1.0)) return fail("track_alpha", "must be in (0, 1], got " + geometry::general(track_alpha));
+  if (!(track_beta >= 0.0 && track_beta <= 1.0)) return fail("track_beta", "must be in [0, 1], got " + geometry::general(track_beta));
+  if (!(motion_accel_psd > 0.0 && motion_accel_psd <= 100.0)) return fail("motion_accel_psd", "must be in (0, 100] m²/s³, got " + geometry::general(motion_accel_psd));
+  if (!motion_max_sigma_in_range(motion_max_sigma_m)) return fail("motion_max_sigma_m", "must be in [0, 1] m, got " + geometry::general(motion_max_sigma_m));
+  if (!motion_late_share_in_range(motion_late_share)) return fail("motion_late_share", "must be in [0, 0.5], got " + geometry::general(motion_late_share));
   return true;
 }
 

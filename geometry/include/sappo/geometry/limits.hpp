@@ -16,6 +16,8 @@ namespace sappo::geometry::limits {
 inline constexpr std::size_t kMaxJsonFileBytes = 64u << 20;   // floor plans, beacons, plans
 inline constexpr std::size_t kMaxCsvFileBytes = 512u << 20;   // logs and paths
 inline constexpr int kMaxJsonDepth = 64;                       // nested objects and arrays
+// Values in one JSON document (a 200-room plan holds some 35 000): the DOM stays near 100 MB.
+inline constexpr std::size_t kMaxJsonValues = 2000000;
 
 // Coordinates: every x and y, in metres, lies within ±kMaxCoordinate_m of the origin (a 20 km
 // square): there the robot's single-precision float still holds every millimetre (it stops at
@@ -43,7 +45,7 @@ inline constexpr double kMaxPathSpan_s = 86400.0;  // a day, as `simulate --dura
 inline constexpr double kMaxTime_s = 1e9;          // |t_s| of a path or log row (31 years)
 // Headings may wind up over a long walk (a truth file keeps them unwrapped), but not without end.
 inline constexpr double kMaxHeading_deg = 1e6;
-inline constexpr std::size_t kMaxLogRows = 20000000;
+inline constexpr std::size_t kMaxLogRows = 10000000;  // twice a simulation's largest log
 inline constexpr std::size_t kMaxBursts = 1000000;  // one simulation: over 8 h at 30 ms a burst
 
 // Grids (coverage --cell, render --cell, simulate --path grid:S): cells over the rooms' extents.
