@@ -1,6 +1,9 @@
 // Loading: what the loaders fill in and normalise, as opposed to what they reject (test_cli).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "sappo/geometry/limits.hpp"
 #include "sappo/geometry/plan_file.hpp"
 #include "sappo/geometry/region.hpp"
 #include "support.hpp"
@@ -100,6 +103,53 @@ TEST(PlanFile, RoundTripsAndValidatesWhatItEmbeds) {
   bad = geometry::parse_plan(doc.dump(), "plan.json");
   ASSERT_FALSE(bad.ok());
   EXPECT_EQ(bad.error->path, "beacons[0]");
+}
+
+// The counts of limits.hpp, each refused with the limit and the count before the items are
+// read (so fast: a room's polygon checks cost more than linear time in its vertices).
+TEST(Limits, CountsPastTheirLimitsAreRefusedWithTheCountAndTheLimit) {
+  using geometry::limits::kMaxRingVertices;
+  auto refused = [](const json& doc) {
+    const auto r = geometry::parse_floorplan(doc.dump(), "big.json");
+    EXPECT_FALSE(r.ok());
+    return r.error ? r.error->path + ": " + r.error->message : std::string();
+  };
+  // One polygon: a circle of kMaxRingVertices + 1 vertices (a valid polygon otherwise).
+  json circle = json::array();
+  for (std::size_t i = 0; i <= kMaxRingVertices; ++i) {
+    const double a = 6.283185307179586 * static_cast<double>(i) / static_cast<double>(kMaxRingVertices + 1);
+    circle.push_back({5.0 + 5.0 * std::cos(a), 5.0 + 5.0 * std::sin(a)});
+  }
+  auto round_room = [](const json& polygon) {
+    return json{{"format", "sappo-floorplan"}, {"version", 1}, {"rooms", {{{"id", "r"}, {"polygon", polygon}}}}};
+  };
+  EXPECT_EQ(refused(round_room(circle)), "rooms[0].polygon: a polygon has 5001 vertices, more than the limit of 5000");
+  // At the limit it is read.
+  circle.erase(circle.end() - 1);
+  const auto at_limit = geometry::parse_floorplan(round_room(circle).dump(), "big.json");
+  EXPECT_TRUE(at_limit.ok()) << (at_limit.error ? at_limit.error->str() : "");
+  // All polygons together: 41 rooms of 5000 vertices each, counted before any is checked.
+  json rooms = json::array();
+  for (int r = 0; r < 41; ++r) rooms.push_back({{"id", "r" + std::to_string(r)}, {"polygon", circle}});
+  EXPECT_EQ(refused({{"format", "sappo-floorplan"}, {"version", 1}, {"rooms", rooms}}),
+            "rooms: the rooms' and obstacles' polygons has 205000 vertices, more than the limit of 200000 in all");
+  // Rooms: 5001 unit squares in a row.
+  rooms = json::array();
+  for (int r = 0; r <= 5000; ++r) {
+    rooms.push_back({{"id", "r" + std::to_string(r)}, {"polygon", {{r, 0}, {r + 1, 0}, {r + 1, 1}, {r, 1}}}});
+  }
+  EXPECT_EQ(refused({{"format", "sappo-floorplan"}, {"version", 1}, {"rooms", rooms}}),
+            "rooms: has 5001 rooms, more than the limit of 5000");
+  // Beacons: 10001 in one room.
+  const FloorPlan room = plan_from_json(one_room({{0, 0}, {5, 0}, {5, 4}, {0, 4}}));
+  json beacons = json::array();
+  for (int b = 0; b <= 10000; ++b) {
+    beacons.push_back({{"id", "B" + std::to_string(b)}, {"room", "r"}, {"x", 2}, {"y", 2}, {"yaw_deg", 0}, {"arc_deg", 360}});
+  }
+  const json doc = {{"format", "sappo-beacons"}, {"version", 1}, {"beacons", beacons}};
+  const auto r = geometry::parse_beacons(doc.dump(), "b.json", room);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.error->path + ": " + r.error->message, "beacons: has 10001 beacons, more than the limit of 10000");
 }
 
 }  // namespace
