@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,9 @@
 
 #include "commands.hpp"
 #include "sappo/sweethome/home.hpp"
+#include "sappo/geometry/limits.hpp"
+#include "sappo/geometry/region.hpp"
+#include "sappo/geometry/text.hpp"
 
 namespace sappo::embedded {
 const char* example_house();
@@ -84,7 +88,7 @@ void Progress::update(double fraction, const std::string& detail) {
   const int filled = std::clamp(static_cast<int>(fraction * width + 0.5), 0, width);
   std::fprintf(stderr, "\r%s [%s%s] %3d%% %-40.40s", what_.c_str(), std::string(filled, '#').c_str(),
                std::string(width - filled, '.').c_str(), static_cast<int>(fraction * 100 + 0.5),
-               detail.c_str());
+               geometry::printable(detail).c_str());
   std::fflush(stderr);
   drawn_ = true;
 }
@@ -93,6 +97,29 @@ void Progress::done() {
   if (enabled_ && drawn_) {
     std::fprintf(stderr, "\n");
     drawn_ = false;
+  }
+}
+
+void check_grid_cells(const geometry::FloorPlan& plan, double cell_m, const std::string& what) {
+  double cells = 0.0;
+  double widest = 0.0;
+  std::string widest_room;
+  for (const auto& room : plan.rooms) {
+    const auto box = geometry::bounds_of(room.polygon);
+    cells += (std::ceil((box.max.x - box.min.x) / cell_m) + 1.0) * (std::ceil((box.max.y - box.min.y) / cell_m) + 1.0);
+    const double span = std::max(box.max.x - box.min.x, box.max.y - box.min.y);
+    if (span > widest) {
+      widest = span;
+      widest_room = room.id;
+    }
+  }
+  if (cells > geometry::limits::kMaxGridCells) {
+    // A house drawn in millimetres is the usual way to get here.
+    const std::string hint = widest > 1000.0 ? "; room '" + widest_room + "' spans " + geometry::general(widest, 4) +
+                                                   " m: are the coordinates in metres?"
+                                             : "";
+    throw UsageError(what + ": the grid of " + geometry::general(cell_m * 100.0) + " cm cells over the rooms " +
+                     geometry::limits::over_limit("cells", cells, geometry::limits::kMaxGridCells) + hint);
   }
 }
 

@@ -46,6 +46,11 @@ geometry::PlanFile load_plan_file(const std::string& path);
 // home with the sappo beacons an export put into it (or with --beacons).
 geometry::PlanFile load_plan_or_beacons(const std::string& path, const std::string& beacons_path);
 
+// The grid of `cell_m` over the rooms of `plan` stays within limits::kMaxGridCells, counted on
+// the rooms' own extents before any grid is made; `what` names what set the cell (a flag and
+// its value, or the floor plan when the grid is the tool's own).
+void check_grid_cells(const geometry::FloorPlan& plan, double cell_m, const std::string& what);
+
 // Progress on stderr, shown only when stderr is a terminal and --quiet is not given.
 class Progress {
  public:
