@@ -14,6 +14,7 @@ Runner add_coverage_command(CLI::App& app, const GlobalOptions& /*global*/) {
     std::string floorplan;
     std::string beacons;
     bool json = false;
+    std::string model;
     coverage::CoverageOptions options;
   };
   auto args = std::make_shared<Args>();
@@ -25,6 +26,7 @@ Runner add_coverage_command(CLI::App& app, const GlobalOptions& /*global*/) {
   cmd->add_option("FLOORPLAN", args->floorplan, "sappo-floorplan v1 JSON file");
   cmd->add_option("--beacons", args->beacons, "sappo-beacons v1 JSON file");
   cmd->add_flag("--json", args->json, "print the JSON report instead of a table");
+  add_model_flag(cmd, args->model);
   auto flags = std::make_shared<BoundFlags>(cmd);
   flags->add("--cell", args->options.cell_m, "cell_m", "grid cell for HDOP-derived figures, metres");
   return [cmd, args, flags]() -> int {
@@ -32,6 +34,7 @@ Runner add_coverage_command(CLI::App& app, const GlobalOptions& /*global*/) {
     const coverage::CoverageOptions& options = args->options;
     check_options(options, *flags);
     auto [plan, beacons] = load_house_and_beacons("coverage", args->floorplan, args->beacons);
+    apply_model(plan.system, args->model);
     const coverage::Scene scene(std::move(plan));
     const auto report = coverage::evaluate(scene, beacons, options);
     std::cout << (args->json ? coverage::to_json(report) : coverage::to_text(report));

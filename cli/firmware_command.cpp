@@ -17,6 +17,7 @@ namespace {
 
 Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
   struct Args {
+    std::string model;  // --model: empty keeps the floor plan's
     std::string plan;
     std::string beacons;
     std::string out_dir;
@@ -54,6 +55,7 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
                   "SAPPO_MIN_CYCLE_MS after each burst (the seed's echo wait); quiet, as soon as no "
                   "wall bounce can beat a direct path (as sappo simulate --cycle quiet)")
       ->capture_default_str();
+  add_model_flag(cmd, args->model);
   return [cmd, args, flags, &global]() -> int {
     if (!cmd->parsed()) return -1;
     firmware_config::FirmwareOptions options = args->options;
@@ -71,7 +73,8 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
     }
     check_options(options, *flags);
 
-    const geometry::PlanFile plan = load_plan_or_beacons(args->plan, args->beacons);
+    geometry::PlanFile plan = load_plan_or_beacons(args->plan, args->beacons);
+    apply_model(plan.floorplan.system, args->model);
     if (!args->beacons.empty()) options.plan_label = args->plan + " + " + args->beacons;
     const auto output = firmware_config::generate_firmware(plan, options);
     for (const auto& w : output.warnings) std::cerr << "sappo: warning: " << w.str() << "\n";

@@ -59,3 +59,20 @@ void check_options(const Options& options, const BoundFlags& flags) {
 }
 
 }  // namespace sappo::cli
+
+namespace sappo::cli {
+
+// `--model sector|beam` on every command that hears: overrides the floor plan's
+// system.hearing_model (SPEC §14) for this run; empty keeps the plan's.
+inline CLI::Option* add_model_flag(CLI::App* command, std::string& model) {
+  return command
+      ->add_option("--model", model,
+                   "hearing model: sector (SPEC §3, the default) or beam (SPEC §14); overrides the "
+                   "floor plan's system.hearing_model")
+      ->check(CLI::IsMember({"sector", "beam"}));
+}
+inline void apply_model(geometry::SystemParams& system, const std::string& model) {
+  if (!model.empty()) system.hearing_model = model;
+}
+
+}  // namespace sappo::cli

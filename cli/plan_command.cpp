@@ -38,6 +38,7 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
   // The flags write straight into the planner's options and power model: their defaults are
   // the library's.
   struct Args {
+    std::string model;  // --model: empty keeps the floor plan's
     std::string floorplan;
     std::string out;
     std::optional<double> target;  // unset: the floor plan's target_fraction
@@ -72,9 +73,11 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
   flags->add("--battery-mah", args->power.battery_mAh, "battery_mAh", "battery pack assumed for battery beacons");
   flags->add("--active-minutes", args->power.active_minutes_per_day, "active_minutes_per_day",
              "minutes a day a robot works within reach of a battery beacon");
+  add_model_flag(cmd, args->model);
   return [cmd, args, flags, &global]() -> int {
     if (!cmd->parsed()) return -1;
-    const auto plan = load_floorplan_or_builtin(args->floorplan);
+    auto plan = load_floorplan_or_builtin(args->floorplan);
+    apply_model(plan.system, args->model);
     planner::PlannerOptions options = args->options;
     options.target = args->target.value_or(plan.system.target_fraction);
     options.arcs = parse_arcs(args->arcs);

@@ -15,6 +15,7 @@ namespace {
 
 Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
   struct Args {
+    std::string model;  // --model: empty keeps the floor plan's
     std::string floorplan;
     std::string beacons;
     std::string output;
@@ -43,6 +44,7 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
   flags->name("width, height", "--width, --height");
   flags->add("--cell", args->coverage.cell_m, "cell_m", "grid cell for HDOP, ambiguity and error, metres");
   flags->add("--font-dir", args->options.font_dir, "font_dir", "directory with DejaVuSans.ttf and DejaVuSans-Bold.ttf");
+  add_model_flag(cmd, args->model);
   return [cmd, args, flags, layer, scale, width, height, &global]() -> int {
     if (!cmd->parsed()) return -1;
     // Every flag and the output path are checked before any work, so that a mistake costs
@@ -85,6 +87,7 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
     }
 
     auto [plan, beacons] = load_house_and_beacons("render", args->floorplan, args->beacons);
+    apply_model(plan.system, args->model);
     Progress progress(global, "render");
     progress.update(0.0, "coverage");
     const coverage::Scene scene(std::move(plan));

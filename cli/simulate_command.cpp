@@ -27,6 +27,7 @@ double parse_positive(const std::string& text, const std::string& what) {
 
 Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
   struct Args {
+    std::string model;  // --model: empty keeps the floor plan's
     std::string plan;
     std::string beacons;
     std::string path;
@@ -75,6 +76,7 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
                 "flights between the centres less the apothems as the core projects them on the line between the centres (the core's own model)");
   cmd->add_flag("--noiseless", args->noiseless, "every effect off");
   flags->add("--robot", args->options.robot, "robot", "robot name in the log");
+  add_model_flag(cmd, args->model);
   return [cmd, args, flags, dither, &global]() -> int {
     if (!cmd->parsed()) return -1;
     verification::SimulationOptions o = args->options;
@@ -107,7 +109,8 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
     if (std::filesystem::absolute(truth_out) == std::filesystem::absolute(args->out)) {
       throw UsageError("--truth-out: must differ from the log file");
     }
-    const auto plan = load_plan_or_beacons(args->plan, args->beacons);
+    auto plan = load_plan_or_beacons(args->plan, args->beacons);
+    apply_model(plan.floorplan.system, args->model);
     const coverage::Scene scene(plan.floorplan);
     verification::Trajectory trajectory;
     if (args->path.rfind("grid:", 0) == 0) {

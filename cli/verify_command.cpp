@@ -25,6 +25,7 @@ std::string default_out_dir(const std::string& log) {
 
 Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
   struct Args {
+    std::string model;  // --model: empty keeps the floor plan's
     std::string plan;
     std::string beacons;
     std::string log;
@@ -63,6 +64,7 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
   flags->add("--motion-late-share", o.motion_late_share, "motion_late_share",
              "motion filter: " + firmware_config::motion_late_share_rule());
   flags->add("--font-dir", args->maps.font_dir, "font_dir", "directory with DejaVuSans.ttf and DejaVuSans-Bold.ttf, for the pictures");
+  add_model_flag(cmd, args->model);
   return [cmd, args, flags, &global]() -> int {
     if (!cmd->parsed()) return -1;
     verification::VerifyOptions options = args->options;
@@ -73,7 +75,8 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
     const render::VerifyMapOptions& map_options = args->maps;
     check_options(map_options, *flags);
     const std::string out_dir = args->out.empty() ? default_out_dir(args->log) : args->out;
-    const auto plan = load_plan_or_beacons(args->plan, args->beacons);
+    auto plan = load_plan_or_beacons(args->plan, args->beacons);
+    apply_model(plan.floorplan.system, args->model);
     auto log = verification::load_log(args->log, plan);
     if (!log.ok()) throw UsageError(log.error->str());
     std::optional<std::vector<verification::PathPoint>> truth;

@@ -129,6 +129,7 @@ CoverageReport summarize(const Scene& scene, const ExactCoverage& exact, const C
                          std::size_t beacon_count) {
   CoverageReport report;
   report.name = scene.plan().name;
+  report.hearing_model = scene.system().hearing_model;
   report.beacons = beacon_count;
   report.cell_m = g.grid.cell;
   const double sigma = range_sigma_m(scene.system());

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "beam_profile.hpp"
+#include "sappo/core/beam.hpp"
+
 namespace sappo::coverage {
 namespace {
 
@@ -41,8 +44,38 @@ void distance_interval(double dz, double lo, double hi, double& d_lo, double& d_
 
 }  // namespace
 
+HearingModel hearing_model(const SystemParams& system) {
+  return system.hearing_model == "beam" ? HearingModel::beam : HearingModel::sector;
+}
+
+namespace {
+
+// SPEC §14's link for beacon b: k from the carrier and the speed of sound at the plan's
+// temperature, α_air from ISO 9613-1 (humidity 50 % unless given) or its override, and R0
+// given or calibrated so that both ends κ/2 off axis reach exactly the beacon's range.
+BeamLink beam_link(const Beacon& b, const SystemParams& s) {
+  namespace beam = core::beam;
+  BeamLink link;
+  link.k_a = 2.0 * kPi * s.beam_frequency_hz / speed_of_sound(s.temperature_c) * s.beam_piston_radius_m;
+  link.floor_db = s.beam_floor_db;
+  link.absorption_db_m = s.absorption_db_per_m
+                             ? *s.absorption_db_per_m
+                             : beam::air_absorption_db_per_m(s.beam_frequency_hz, s.temperature_c,
+                                                             s.humidity_pct.value_or(50.0));
+  const double edge = beam::gain_db(std::sin(deg_to_rad(b.cone_deg) / 2.0), link.k_a, link.floor_db);
+  link.r0_m = s.beam_r0_m ? *s.beam_r0_m : beam::calibrated_r0(b.range_m, link.absorption_db_m, -2.0 * edge);
+  link.cos_emitter = s.ring_sides > 0 ? std::cos(kPi / s.ring_sides) : 1.0;
+  link.cos_tilt = std::cos(deg_to_rad(b.tilt_deg));
+  link.sin_tilt = std::sin(deg_to_rad(b.tilt_deg));
+  link.receivers = std::max(1, b.transducer_count());
+  return link;
+}
+
+}  // namespace
+
 HearingGeometry hearing_geometry(const Beacon& b, const SystemParams& s) {
   HearingGeometry g;
+  g.model = hearing_model(s);
   g.position = b.position();
   g.beacon_z = b.z;
   g.emitter_z = s.emitter_height_m;
@@ -65,6 +98,11 @@ HearingGeometry hearing_geometry(const Beacon& b, const SystemParams& s) {
   distance_interval(dz, lo, hi, d_lo, d_hi);
   g.d_min = d_lo;
   g.d_max = std::min(d_hi, horizontal_range);
+  if (g.model == HearingModel::beam) {
+    g.beam = beam_link(b, s);
+    g.profile = detail::shared_beam_profile(g);
+    detail::profile_extent(*g.profile, g.arc_rad, g.d_min, g.d_max);
+  }
   return g;
 }
 
@@ -72,9 +110,40 @@ double blind_radius(const Beacon& beacon, const SystemParams& system) {
   return hearing_geometry(beacon, system).d_min;
 }
 
-bool in_range_and_arc(const HearingGeometry& g, Vec2 p) {
+double beam_margin_db(const HearingGeometry& g, double d, double bearing_rad) {
+  const BeamLink& l = g.beam;
+  const double dz = g.beacon_z - g.emitter_z;
+  const double s = std::hypot(d, dz);
+  // cos ε and sin ε of the elevation below horizontal, ε = atan2(Δh, d).
+  const double cos_e = s > 0.0 ? d / s : 1.0;
+  const double sin_e = s > 0.0 ? dz / s : 0.0;
+  // The best receiver: the gain only falls with the angle off axis, so it is the one whose
+  // axis is nearest in azimuth (largest cos(β − ψ_i)).
+  double best = -1.0;
+  for (int i = 0; i < l.receivers; ++i) {
+    const double psi = (i - (l.receivers - 1) / 2.0) * deg_to_rad(22.5);
+    best = std::max(best, std::cos(bearing_rad - psi));
+  }
+  const double cos_r = l.cos_tilt * cos_e * best + l.sin_tilt * sin_e;
+  const double cos_t = cos_e * l.cos_emitter;
+  const core::beam::Link<double> link{l.k_a, l.floor_db, l.absorption_db_m, l.r0_m};
+  return core::beam::margin_db_cos(link, s, cos_t, cos_r);
+}
+
+Region heard_region(const HearingGeometry& g, double max_step_rad) {
+  if (g.hears_nothing()) return {};
+  if (g.model == HearingModel::beam) return profile_region(*g.profile, g.position, g.yaw_rad);
+  return geometry::annular_sector(g.position, g.d_min, g.d_max, g.yaw_rad - g.arc_rad / 2.0, g.arc_rad,
+                                  max_step_rad);
+}
+
+bool heard_ignoring_sight(const HearingGeometry& g, Vec2 p) {
   const Vec2 v = p - g.position;
   const double d = geometry::norm(v);
+  if (g.model == HearingModel::beam) {
+    const double bearing = d == 0.0 ? 0.0 : std::remainder(std::atan2(v.y, v.x) - g.yaw_rad, 2.0 * kPi);
+    return beam_margin_db(g, d, bearing) >= 0.0;
+  }
   if (d < g.d_min || d > g.d_max) return false;
   if (g.arc_rad >= 2.0 * kPi) return true;
   if (d == 0.0) return true;

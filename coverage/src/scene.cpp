@@ -104,7 +104,7 @@ Region Scene::visibility(const Beacon& beacon) const {
 Region Scene::obstacle_shadows(const Beacon& beacon, const Box& within) const {
   const Vec2 b = sight_origin(beacon);
   const HearingGeometry g = hearing_geometry(beacon, system());
-  const double reach = std::max(g.d_max, 0.0) + 1.0;
+  const double reach = std::max(g.d_max, 0.0) + 1.0;  // the model's farthest distance heard
   std::vector<Region> parts;
   std::vector<Ring> rings;
   for (const auto& ref : impl_->obstacles) {
@@ -168,9 +168,7 @@ Region Scene::obstacle_shadows(const Beacon& beacon, const Box& within) const {
 Region Scene::covered_region(const Beacon& beacon) const {
   const HearingGeometry g = hearing_geometry(beacon, system());
   if (g.hears_nothing()) return {};
-  const Region sector = geometry::annular_sector(
-      g.position, g.d_min, g.d_max, g.yaw_rad - g.arc_rad / 2.0, g.arc_rad, kArcStep_rad);
-  Region covered = intersection(sector, visibility(beacon));
+  Region covered = intersection(heard_region(g, kArcStep_rad), visibility(beacon));
   if (covered.empty()) return covered;
   return difference(covered, obstacle_shadows(beacon, covered.bounds()));
 }
@@ -197,7 +195,7 @@ Vec2 Scene::sight_origin(const Beacon& beacon) const {
 
 bool Scene::hears(const Beacon& beacon, Vec2 p) const {
   const HearingGeometry g = hearing_geometry(beacon, system());
-  if (!in_range_and_arc(g, p)) return false;
+  if (!heard_ignoring_sight(g, p)) return false;
   const Vec2 from = sight_origin(beacon);
   if (wall_between(from, p, 0.0)) return false;
   return !obstacle_between(from, beacon.z, p, system().emitter_height_m, kBody_m);

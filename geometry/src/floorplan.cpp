@@ -47,6 +47,11 @@ bool SystemParams::IsValid(geometry::FieldError* error) const {
       {"hdop_max", hdop_max, 0.0, 1e6, true},
       {"target_fraction", target_fraction, 0.0, 1.0, true},
       {"cable_reach_m", cable_reach_m, 0.0, 1e3, false},
+      // Ultrasonic carriers; pistons from a pinhead to a 20 cm horn; a floor between "no side
+      // lobes at all" (−200 dB) and "as loud off axis as on it" (0 dB).
+      {"beam_frequency_hz", beam_frequency_hz, 1000.0, 500000.0, false},
+      {"beam_piston_radius_m", beam_piston_radius_m, 0.0, 0.1, true},
+      {"beam_floor_db", beam_floor_db, -200.0, 0.0, false},
   };
   for (const auto& r : rules) {
     if (!std::isfinite(r.value)) return fail(error, r.name, "must be a finite number");
@@ -66,6 +71,16 @@ bool SystemParams::IsValid(geometry::FieldError* error) const {
   }
   if (humidity_pct && !(*humidity_pct >= 0.0 && *humidity_pct <= 100.0)) {
     return fail(error, "humidity_pct", "must be in [0, 100], got " + fmt(*humidity_pct));
+  }
+  if (hearing_model != "sector" && hearing_model != "beam") {
+    return fail(error, "hearing_model", "must be \"sector\" or \"beam\", got \"" + hearing_model + "\"");
+  }
+  if (absorption_db_per_m && !(std::isfinite(*absorption_db_per_m) && *absorption_db_per_m >= 0.0 &&
+                               *absorption_db_per_m <= 100.0)) {
+    return fail(error, "absorption_db_per_m", "must be in [0, 100], got " + fmt(*absorption_db_per_m));
+  }
+  if (beam_r0_m && !(std::isfinite(*beam_r0_m) && *beam_r0_m > 0.0 && *beam_r0_m <= 1000.0)) {
+    return fail(error, "beam_r0_m", "must be in (0, 1000], got " + fmt(*beam_r0_m));
   }
   if (!transducer_range_m(transducer)) {
     return fail(error, "transducer", "unknown '" + transducer +

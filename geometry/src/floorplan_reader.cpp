@@ -40,13 +40,18 @@ SystemParams read_system(const Node& node) {
                       "ring_sides", "ring_side_m", "ring_gap_m", "beacon_side_m", "latency_us",
                       "sigma_tof_us", "outlier_share", "temperature_c", "humidity_pct",
                       "min_cycle_ms", "robot_radius_m", "ceiling_height_m", "hdop_max",
-                      "target_fraction", "cable_reach_m"});
+                      "target_fraction", "cable_reach_m", "hearing_model",
+                      "beam_frequency_hz", "beam_piston_radius_m", "beam_floor_db",
+                      "absorption_db_per_m", "beam_r0_m"});
   for (const auto& f : kSystemNumbers) {
     if (auto v = node.find(f.name)) s.*f.member = v->number();
   }
   if (auto v = node.find("transducer")) s.transducer = v->string();
   if (auto v = node.find("ring_sides")) s.ring_sides = v->integer();
   if (auto v = node.find("humidity_pct")) s.humidity_pct = v->number();
+  if (auto v = node.find("hearing_model")) s.hearing_model = v->string();
+  if (auto v = node.find("absorption_db_per_m")) s.absorption_db_per_m = v->number();
+  if (auto v = node.find("beam_r0_m")) s.beam_r0_m = v->number();
   // The range follows the transducer unless it is given (SPEC §2).
   if (!node.has("range_m")) {
     if (auto r = transducer_range_m(s.transducer)) s.range_m = *r;

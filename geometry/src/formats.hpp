@@ -52,6 +52,9 @@ inline constexpr SystemNumber kSystemNumbers[] = {
     {"hdop_max", &SystemParams::hdop_max},
     {"target_fraction", &SystemParams::target_fraction},
     {"cable_reach_m", &SystemParams::cable_reach_m},
+    {"beam_frequency_hz", &SystemParams::beam_frequency_hz},
+    {"beam_piston_radius_m", &SystemParams::beam_piston_radius_m},
+    {"beam_floor_db", &SystemParams::beam_floor_db},
 };
 
 // Every item of `array` has an id of its own.

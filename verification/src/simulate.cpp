@@ -91,7 +91,7 @@ std::vector<double> reflections(const coverage::Scene& scene, const SimulatedBea
     const Vec2 foot = w.a + geometry::dot(p - w.a, u) * u;
     const Vec2 image = 2.0 * foot - p;
     // The beacon sees the image in the direction of the bounce, at the unfolded distance.
-    if (!coverage::in_range_and_arc(m.hearing, image)) continue;
+    if (!coverage::heard_ignoring_sight(m.hearing, image)) continue;
     // Where the path meets the wall: on the segment b → image, inside the wall (1 cm margin).
     const double si = geometry::cross(d, image - w.a);
     const double t = sb / (sb - si);

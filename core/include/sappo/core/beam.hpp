@@ -78,6 +78,24 @@ T margin_db(const Link<T>& link, T s, T sin_t, T sin_r) {
          gain_db(sin_t, link.k_a, link.floor_db) + gain_db(sin_r, link.k_a, link.floor_db);
 }
 
+// The gain by the cosine of the off-axis angle, as the geometry gives it. The piston radiates
+// into its front half-space: at or beyond 90° off axis (cos θ ≤ 0) only the floor is left,
+// never the mirror of the main lobe that sin θ alone would give behind the can.
+template <class T>
+T gain_db_cos(T cos_theta, T k_a, T floor_db) {
+  if (!(cos_theta > T(0))) return floor_db;
+  const T c2 = cos_theta * cos_theta;
+  return gain_db(c2 >= T(1) ? T(0) : math::sqrt(T(1) - c2), k_a, floor_db);
+}
+
+// margin_db by the cosines of both ends' off-axis angles.
+template <class T>
+T margin_db_cos(const Link<T>& link, T s, T cos_t, T cos_r) {
+  if (!(s > T(0))) s = T(1e-6);
+  return T(20) * math::log(link.r0_m / s) / T(2.302585092994046) + link.absorption_db_m * (link.r0_m - s) +
+         gain_db_cos(cos_t, link.k_a, link.floor_db) + gain_db_cos(cos_r, link.k_a, link.floor_db);
+}
+
 // R0 such that a link losing `loss_db` off axis (−2·G(κ/2): both ends at the sector's cone edge) reaches
 // exactly `range_m`: 20·log10(R0/R) + α·(R0 − R) = loss_db. The left side grows with R0, so
 // bisection finds it.

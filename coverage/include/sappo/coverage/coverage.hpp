@@ -82,6 +82,7 @@ struct HouseCoverage {
 struct CoverageReport {
   std::string name;
   std::size_t beacons = 0;
+  std::string hearing_model = "sector";  // which rule heard: SPEC §3's sector or §14's beam
   double cell_m = 0.0;
   std::vector<RoomCoverage> rooms;
   HouseCoverage house;

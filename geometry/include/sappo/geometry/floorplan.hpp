@@ -42,6 +42,14 @@ struct SystemParams {
   double hdop_max = 2.5;
   double target_fraction = 0.95;
   double cable_reach_m = 1.5;
+  // Which rule says a beacon hears the robot (SPEC §3 conditions 1-3, or the link margin of
+  // SPEC §14); line of sight applies to both. The beam_* numbers only matter for "beam".
+  std::string hearing_model = "sector";
+  double beam_frequency_hz = 40000.0;     // the transducers' carrier
+  double beam_piston_radius_m = 0.0063;   // 16 mm cans
+  double beam_floor_db = -20.0;           // gain never below this off axis
+  std::optional<double> absorption_db_per_m;  // else ISO 9613-1 from temperature, humidity
+  std::optional<double> beam_r0_m;            // on-axis range; else calibrated from range_m, cone_deg
 
   // Checks ranges and consistency; on failure names the parameter and the rule.
   bool IsValid(geometry::FieldError* error) const;
