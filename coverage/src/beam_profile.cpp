@@ -22,41 +22,91 @@ using geometry::FixedPath;
 using geometry::kPi;
 using Interval = PolarProfile::Interval;
 
-// A bearing whose ends move more than this from its neighbour's is refined: chords are a good
-// boundary only where the boundary is continuous.
-constexpr double kJump_m = 0.1;
+// A wedge is halved while its middle bearing's ends lie farther than this from the chords
+// between its ends' (a kink where a gain leaves its floor, a jump where an interval ends). A
+// circle of 10 m stays within 0.1 mm of 0.5° chords and is never split.
+constexpr double kChord_m = 2e-4;
 constexpr double kBisect_m = 1e-9;
+
+// The extremum of m over [a, b] by golden-section search (a minimum when `lowest`): where the
+// samples show a local minimum still heard (or maximum still deaf), the margin may cross 0
+// and back between two samples. It does so at a kink (a gain leaving its floor), a dip of a
+// centimetre or less, narrower than the samples' spacing.
+double extremum(const std::function<double(double)>& m, double a, double b, bool lowest) {
+  constexpr double kGolden = 0.6180339887498949;
+  double x1 = b - kGolden * (b - a), x2 = a + kGolden * (b - a);
+  double f1 = m(x1), f2 = m(x2);
+  for (int i = 0; i < 60 && b - a > kBisect_m; ++i) {
+    if (lowest ? f1 < f2 : f1 > f2) {
+      b = x2, x2 = x1, f2 = f1;
+      x1 = b - kGolden * (b - a), f1 = m(x1);
+    } else {
+      a = x1, x1 = x2, f1 = f2;
+      x2 = a + kGolden * (b - a), f2 = m(x2);
+    }
+  }
+  return (lowest ? f1 < f2 : f1 > f2) ? x1 : x2;
+}
 
 std::vector<Interval> heard_along(const MarginFn& margin, double d_cap, double bearing) {
   std::vector<Interval> out;
   if (!(d_cap > 0.0)) return out;
-  auto heard = [&](double d) { return margin(d, bearing) >= 0.0; };
-  bool in = heard(0.0);
-  double start = 0.0, prev = 0.0;
-  for (int k = 1; k <= kProfileSamples; ++k) {
-    const double d = d_cap * k / kProfileSamples;
-    const bool now = heard(d);
-    if (now != in) {
-      // heard(a) == in, heard(b) == now: the boundary lies between.
-      double a = prev, b = d;
-      while (b - a > kBisect_m) {
-        const double mid = 0.5 * (a + b);
-        (heard(mid) == in ? a : b) = mid;
+  const std::function<double(double)> m = [&](double d) { return margin(d, bearing); };
+  std::vector<double> ds(kProfileSamples + 1), ms(kProfileSamples + 1);
+  for (int k = 0; k <= kProfileSamples; ++k) {
+    ds[k] = d_cap * k / kProfileSamples;
+    ms[k] = m(ds[k]);
+  }
+  // Local extrema on the heard (deaf) side get their true extremum added as a sample.
+  std::vector<double> d_all, m_all;
+  for (int k = 0; k <= kProfileSamples; ++k) {
+    if (k > 0 && k < kProfileSamples) {
+      const bool dip = ms[k] >= 0.0 && ms[k] <= ms[k - 1] && ms[k] <= ms[k + 1];
+      const bool bump = ms[k] < 0.0 && ms[k] >= ms[k - 1] && ms[k] >= ms[k + 1];
+      if (dip || bump) {
+        const double x = extremum(m, ds[k - 1], ds[k + 1], dip);
+        const double fx = m(x);
+        if ((fx >= 0.0) != (ms[k] >= 0.0) && x != ds[k]) {
+          if (x < ds[k]) d_all.push_back(x), m_all.push_back(fx);
+          d_all.push_back(ds[k]), m_all.push_back(ms[k]);
+          if (x > ds[k]) d_all.push_back(x), m_all.push_back(fx);
+          continue;
+        }
       }
-      if (in) out.push_back({start, a});  // the last heard distance
-      else start = b;                     // the first heard one
-      in = now;
     }
-    prev = d;
+    d_all.push_back(ds[k]);
+    m_all.push_back(ms[k]);
+  }
+  bool in = m_all[0] >= 0.0;
+  double start = 0.0;
+  for (std::size_t k = 1; k < d_all.size(); ++k) {
+    const bool now = m_all[k] >= 0.0;
+    if (now == in) continue;
+    // heard(a) == in, heard(b) == now: the boundary lies between.
+    double a = d_all[k - 1], b = d_all[k];
+    while (b - a > kBisect_m) {
+      const double mid = 0.5 * (a + b);
+      ((m(mid) >= 0.0) == in ? a : b) = mid;
+    }
+    if (in) out.push_back({start, a});  // the last heard distance
+    else start = b;                     // the first heard one
+    in = now;
   }
   if (in) out.push_back({start, d_cap});
   return out;
 }
 
-bool differs(const std::vector<Interval>& a, const std::vector<Interval>& b) {
-  if (a.size() != b.size()) return true;
+// Whether the wedge from a to b needs its middle bearing `mid`: the number of intervals changes,
+// or an end at the middle lies farther than kChord_m from the chord between its ends.
+bool needs_middle(const std::vector<Interval>& a, const std::vector<Interval>& mid,
+                  const std::vector<Interval>& b, double half_angle) {
+  if (a.size() != b.size() || a.size() != mid.size()) return true;
+  auto off_chord = [&](double r1, double r, double r2) {
+    const double chord = r1 + r2 > 0.0 ? 2.0 * r1 * r2 * std::cos(half_angle) / (r1 + r2) : 0.0;
+    return std::abs(r - chord) > kChord_m;
+  };
   for (std::size_t i = 0; i < a.size(); ++i) {
-    if (std::abs(a[i].lo - b[i].lo) > kJump_m || std::abs(a[i].hi - b[i].hi) > kJump_m) return true;
+    if (off_chord(a[i].lo, mid[i].lo, b[i].lo) || off_chord(a[i].hi, mid[i].hi, b[i].hi)) return true;
   }
   return false;
 }
@@ -76,11 +126,13 @@ PolarProfile polar_profile(const MarginFn& margin, double d_cap, double base_ste
   };
   auto sample = [&](double bearing) { return Sample{bearing, heard_along(margin, d_cap, bearing)}; };
   std::vector<Sample> out;
-  // Halves a wedge until its ends agree or it is kProfileMinStep_rad wide: where an interval
-  // appears or vanishes the error is confined to a wedge that narrow.
+  // Halves a wedge until its middle lies on its chords or it is kProfileMinStep_rad wide: where
+  // an interval appears or vanishes the error is confined to a wedge that narrow. A middle
+  // that is not needed is not kept: the equal-area radii are those of the base step.
   auto refine = [&](auto&& self, const Sample& a, const Sample& b) -> void {
-    if (b.bearing - a.bearing <= kProfileMinStep_rad || !differs(a.heard, b.heard)) return;
+    if (b.bearing - a.bearing <= kProfileMinStep_rad) return;
     Sample mid = sample(0.5 * (a.bearing + b.bearing));
+    if (!needs_middle(a.heard, mid.heard, b.heard, 0.5 * (b.bearing - a.bearing))) return;
     self(self, a, mid);
     out.push_back(mid);
     self(self, mid, b);

@@ -12,6 +12,8 @@ sappo_add_test(test_reference SOURCES test_reference.cpp LIBS sappo_test_support
 sappo_add_test(test_hand_cases SOURCES test_hand_cases.cpp LIBS sappo_test_support)
 sappo_add_test(test_metamorphic SOURCES test_metamorphic.cpp LIBS sappo_test_support)
 sappo_add_test(test_consistency SOURCES test_consistency.cpp LIBS sappo_test_support)
+# The beam link model (SPEC §14): its regions against a polar integration, the sector as a brick wall.
+sappo_add_test(test_beam SOURCES test_beam.cpp LIBS sappo_test_support)
 
 # The long run, by hand: differential_run --scenes 5000 --first 100000
 add_executable(differential_run differential_run.cpp)

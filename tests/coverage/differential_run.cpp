@@ -1,6 +1,6 @@
 // The long differential run, by hand (not in CTest): thousands of random scenes against the
 // definition, failures printed as regression records for tests/data/differential_regressions.json.
-//   differential_run [--scenes N] [--first SEED] [--cell M]
+//   differential_run [--scenes N] [--first SEED] [--cell M] [--model sector|beam]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -8,18 +8,22 @@
 #include <cstring>
 #include <iostream>
 
+#include <string>
+
 #include "differential.hpp"
 
 int main(int argc, char** argv) {
   long scenes = 1000;
   std::uint64_t first = 100000;
   sappo::test::DifferentialOptions options;
+  std::string model;  // --model beam: the scenes heard by SPEC §14's link model
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--scenes")) scenes = std::atol(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--first")) first = std::strtoull(argv[i + 1], nullptr, 10);
     else if (!std::strcmp(argv[i], "--cell")) options.cell_m = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--model")) model = argv[i + 1];
     else {
-      std::cerr << "usage: differential_run [--scenes N] [--first SEED] [--cell M]\n";
+      std::cerr << "usage: differential_run [--scenes N] [--first SEED] [--cell M] [--model sector|beam]\n";
       return 2;
     }
   }
@@ -29,7 +33,11 @@ int main(int argc, char** argv) {
   // and the worst share difference.
   double worst_area = 0.0, worst_share = 0.0;
   for (long k = 0; k < scenes; ++k) {
-    const auto scene = sappo::test::generate_scene(first + static_cast<std::uint64_t>(k));
+    auto scene = sappo::test::generate_scene(first + static_cast<std::uint64_t>(k));
+    if (!model.empty()) {
+      scene.plan.system.hearing_model = model;
+      scene.floorplan["system"]["hearing_model"] = model;
+    }
     const auto r = sappo::test::compare_with_definition(scene, options);
     samples += r.samples;
     for (const auto& room : r.rooms) {

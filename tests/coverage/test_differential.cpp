@@ -34,6 +34,24 @@ TEST_P(RandomScenes, ExactAreasAndSharesAgreeWithTheDefinitionPointByPoint) {
 }
 INSTANTIATE_TEST_SUITE_P(Blocks, RandomScenes, ::testing::Range(0, kBlocks));
 
+// The same scenes heard by the beam link model (SPEC §14): its polar profiles against Scene::hears
+// evaluating the margin at every sample. Fewer blocks: the profile's own accuracy is tested
+// against an integration in test_beam; here what is tested is the plumbing under every
+// layout, opening and obstacle (shadows culled by the beam's reach, several beacons, k-levels).
+constexpr int kBeamBlocks = 2;
+class RandomScenesBeam : public ::testing::TestWithParam<int> {};
+
+TEST_P(RandomScenesBeam, ExactAreasAndSharesAgreeWithTheBeamModelPointByPoint) {
+  for (int k = 0; k < kPerBlock; ++k) {
+    GeneratedScene scene = generate_scene(static_cast<std::uint64_t>(GetParam() * kPerBlock + k + 1));
+    scene.plan.system.hearing_model = "beam";
+    scene.floorplan["system"]["hearing_model"] = "beam";
+    scene.layout += " (beam)";
+    expect_agrees(scene);
+  }
+}
+INSTANTIATE_TEST_SUITE_P(Blocks, RandomScenesBeam, ::testing::Range(0, kBeamBlocks));
+
 class Regressions : public ::testing::TestWithParam<Record> {};
 
 TEST_P(Regressions, AgreeWithTheDefinition) { expect_agrees(scene_from_json(GetParam().data)); }

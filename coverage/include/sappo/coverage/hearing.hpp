@@ -85,7 +85,8 @@ Region heard_region(const HearingGeometry& g, double max_step_rad);
 
 // The polar profile of {margin(d, bearing) ≥ 0} for 0 ≤ d ≤ d_cap over the whole circle:
 // bearings every base_step_rad, refined down to kMinStep_rad wherever the number of intervals
-// changes or an end jumps; per bearing, kSamples samples of d and bisection of every change
+// changes or an end leaves the chords by 0.2 mm; per bearing, kProfileSamples samples of d (with
+// the true extremum of any local minimum heard or maximum deaf) and bisection of every change
 // of sign to 1e-9 m. An interval narrower than d_cap/kSamples between two samples can be
 // missed. Public so that tests can feed it other margins (the sector's, as a brick wall).
 using MarginFn = std::function<double(double d, double bearing_rad)>;
