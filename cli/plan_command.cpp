@@ -43,6 +43,7 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     std::string out;
     std::optional<double> target;  // unset: the floor plan's target_fraction
     std::string arcs = "90";
+    bool compare_models = false;
     planner::PlannerOptions options;
     planner::PowerModel power;
   };
@@ -74,6 +75,10 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
   flags->add("--active-minutes", args->power.active_minutes_per_day, "active_minutes_per_day",
              "minutes a day a robot works within reach of a battery beacon");
   add_model_flag(cmd, args->model);
+  cmd->add_flag("--compare-models", args->compare_models,
+                "also plan under the other hearing model and add the comparison to report.md "
+                "(beacons per room under each model, each plan judged by the other); about "
+                "doubles the planning time");
   return [cmd, args, flags, &global]() -> int {
     if (!cmd->parsed()) return -1;
     auto plan = load_floorplan_or_builtin(args->floorplan);
@@ -97,7 +102,18 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const std::string source = args->floorplan.empty() ? kBuiltinHouse : args->floorplan;
-    const auto outputs = planner::plan_outputs(result, source, SAPPO_VERSION, power);
+    std::optional<planner::ModelComparison> comparison;
+    double other_seconds = 0.0;
+    if (args->compare_models) {
+      bar.update(1.0, "planning under the other model");
+      geometry::FloorPlan other_plan = plan;
+      other_plan.system.hearing_model = plan.system.hearing_model == "beam" ? "sector" : "beam";
+      const auto other_started = std::chrono::steady_clock::now();
+      const auto other = planner::plan_house(other_plan, options);
+      other_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - other_started).count();
+      comparison = planner::compare_models(result, other);
+    }
+    const auto outputs = planner::plan_outputs(result, source, SAPPO_VERSION, power, comparison ? &*comparison : nullptr);
     std::vector<std::pair<std::string, std::string>> files{{"plan.json", outputs.plan_json},
                                                           {"report.md", outputs.report_md},
                                                           {"beacons.json", outputs.beacons_json}};
@@ -133,9 +149,15 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
         std::fprintf(stderr, "%-12s %8zu %9.1f%% %12zu %9.2f%s\n", rp.id.c_str(), rp.beacons.size(),
                      rp.fraction * 100.0, rp.evaluations, rp.seconds, rp.target_met ? "" : "  target missed");
       }
-      std::fprintf(stderr, "house: %zu beacons, %.1f%% localizable; %zu evaluations in %.1f s\n",
-                   result.beacons.size(), result.house.house.localizable_fraction * 100.0, evaluations,
-                   seconds);
+      std::fprintf(stderr, "house: %zu beacons, %.1f%% localizable (%s model); %zu evaluations in %.1f s\n",
+                   result.beacons.size(), result.house.house.localizable_fraction * 100.0,
+                   result.floorplan.system.hearing_model.c_str(), evaluations, seconds);
+      if (comparison) {
+        std::size_t other_count = 0;
+        for (const auto& r : comparison->rooms) other_count += r.beacons[result.floorplan.system.hearing_model == "beam" ? 0 : 1];
+        std::fprintf(stderr, "other model: %zu beacons, planned in %.1f s (comparison in report.md)\n", other_count,
+                     other_seconds);
+      }
       std::fprintf(stderr, "wrote %s/: plan.json, report.md, beacons.json, %zu maps in maps/, %zu firmware files in firmware/\n",
                    args->out.c_str(), map_count, firmware_count);
     }

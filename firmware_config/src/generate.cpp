@@ -440,6 +440,14 @@ geometry::Result<FirmwareFiles> generate_firmware(const geometry::PlanFile& plan
     out.error = *error;
     return out;
   }
+  // The robot's core knows only the sector rule (SPEC §3) so far: under the beam model it would
+  // expect fewer beacons near their feet and at wide bearings than will answer. Said, not hidden.
+  if (plan.floorplan.system.hearing_model == "beam") {
+    out.warnings.push_back({options.plan_label, "system.hearing_model",
+                            "the robot's core hears by the sector model (SPEC §3); the beam model "
+                            "(SPEC §14) is used by the tool only, so the robot's hearing predictions "
+                            "(gating, expected beacons) follow the sector"});
+  }
   FirmwareFiles files;
   const FirmwareModel& model = std::get<FirmwareModel>(built);
   Context ctx{plan, options, model, options.plan_label, ""};

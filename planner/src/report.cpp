@@ -7,6 +7,8 @@
 
 #include "bill_of_materials.hpp"
 #include "report_text.hpp"
+#include "sappo/coverage/coverage.hpp"
+#include "sappo/coverage/scene.hpp"
 #include "sappo/planner/candidates.hpp"
 
 namespace sappo::planner {
@@ -29,8 +31,36 @@ double nearest_outlet(const FloorPlan& plan, Vec2 p) {
 
 }  // namespace
 
+ModelComparison compare_models(const PlanResult& a, const PlanResult& b) {
+  const PlanResult* by_model[2] = {&a, &b};
+  if (coverage::hearing_model(a.floorplan.system) == coverage::HearingModel::beam) std::swap(by_model[0], by_model[1]);
+  ModelComparison c;
+  coverage::CoverageReport judged[2][2];
+  for (int made = 0; made < 2; ++made) {
+    for (int judge = 0; judge < 2; ++judge) {
+      FloorPlan fp = by_model[made]->floorplan;
+      fp.system.hearing_model = judge == 0 ? "sector" : "beam";
+      judged[made][judge] = made == judge ? by_model[made]->house
+                                          : coverage::evaluate(coverage::Scene(fp), by_model[made]->beacons);
+      c.house_share[made][judge] = judged[made][judge].house.localizable_fraction;
+    }
+  }
+  for (std::size_t r = 0; r < a.rooms.size(); ++r) {
+    ModelComparison::Room room;
+    room.id = a.rooms[r].id;
+    for (int m = 0; m < 2; ++m) {
+      room.beacons[m] = by_model[m]->rooms[r].beacons.size();
+      room.target_met[m] = by_model[m]->rooms[r].target_met;
+      for (int judge = 0; judge < 2; ++judge) room.share[m][judge] = judged[m][judge].rooms[r].localizable_fraction;
+    }
+    c.rooms.push_back(room);
+  }
+  return c;
+}
+
 PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_file,
-                         const std::string& tool_version, const PowerModel& power) {
+                         const std::string& tool_version, const PowerModel& power,
+                         const ModelComparison* comparison) {
   PlanOutputs out;
   const auto file = plan_file(plan, floorplan_file, tool_version);
   out.plan_json = geometry::plan_to_json(file);
@@ -54,6 +84,12 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
      << "two or more beacons hear the robot, no mirror ambiguity, HDOP ≤ " << fixed(sys.hdop_max, 1)
      << " (expected error ≤ " << fixed(sys.hdop_max * sigma_mm, 1) << " mm with "
      << fixed(sys.sigma_tof_us, 0) << " µs of timing jitter).\n";
+  const bool beam = coverage::hearing_model(sys) == coverage::HearingModel::beam;
+  md << "\nHearing model: **" << sys.hearing_model << "** "
+     << (beam ? "(SPEC §14: a link margin from the transducers' piston directivity, spreading and air "
+                "absorption; line of sight as in §3)"
+              : "(SPEC §3: range, the beacon's arc and both ends' vertical cones; line of sight)")
+     << ".\n";
   if (o.simplified) {
     md << "\n**The seed's simplified mode**: beacon and emitter at the same height (no blind "
           "zone), a robot of no size, and two-beacon coverage as the criterion, as in the "
@@ -117,8 +153,8 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
   if (o.simplified) {
     md << " in that same simplified model.\n\n";
   } else {
-    md << ": the " << fixed(blind, 2) << " m blind zone under each beacon, the robot's size, "
-       << "mirror ambiguity and HDOP all take their share.\n\n";
+    md << ": " << (blind > 0.0 ? "the " + fixed(blind, 2) + " m blind zone under each beacon, " : std::string())
+       << "the robot's size, mirror ambiguity and HDOP all take their share.\n\n";
   }
   md << "| room | best share with 2 beacons | beacons planned |\n|---|---|---|\n";
   std::size_t two_enough = 0;
@@ -130,6 +166,29 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
        << " | " << rp.beacons.size() << " |\n";
   }
   md << "\n" << two_enough << " of " << plan.rooms.size() << " rooms reach the target with two beacons.\n";
+
+  if (comparison) {
+    auto name = [&](const std::string& id) { return room_name(fp, id); };
+    md << "\n## Sector and beam models\n\n";
+    md << "The same house planned under both hearing models (the seed's sector, SPEC §3, and "
+          "the beam link model, SPEC §14), and each plan judged by the other model: the "
+          "localizable share of the room with every beacon of the house working.\n\n";
+    md << "| room | beacons (sector) | beacons (beam) | sector plan, judged by sector | by beam | "
+          "beam plan, judged by beam | by sector |\n|---|---|---|---|---|---|---|\n";
+    std::size_t totals[2] = {0, 0};
+    for (const auto& r : comparison->rooms) {
+      totals[0] += r.beacons[0];
+      totals[1] += r.beacons[1];
+      md << "| " << name(r.id) << " | " << r.beacons[0] << (r.target_met[0] ? "" : " (target missed)") << " | "
+         << r.beacons[1] << (r.target_met[1] ? "" : " (target missed)") << " | " << pct(r.share[0][0]) << " | "
+         << pct(r.share[0][1]) << " | " << pct(r.share[1][1]) << " | " << pct(r.share[1][0]) << " |\n";
+    }
+    const auto& h = comparison->house_share;
+    md << "| house | " << totals[0] << " | " << totals[1] << " | " << pct(h[0][0]) << " | " << pct(h[0][1])
+       << " | " << pct(h[1][1]) << " | " << pct(h[1][0]) << " |\n";
+    md << "\nThis plan was made under the **" << sys.hearing_model << "** model. The beam model's "
+          "parameters are a model, not a measurement (docs/beam.md says how to measure them).\n";
+  }
 
   md << "\n## Mounting list\n\n";
   md << "Heights are from the floor to the receivers. Facing is the middle of the arc, in "
