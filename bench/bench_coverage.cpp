@@ -48,6 +48,22 @@ void BM_ExactCoverage(benchmark::State& state) {
 }
 BENCHMARK(BM_ExactCoverage)->Unit(benchmark::kMillisecond);
 
+// The same under each hearing model (Arg 0: sector, 1: beam): the beam's polar profile is
+// computed once per distinct link and shared, so its cost per beacon is the polygon work.
+void BM_ExactCoverageByModel(benchmark::State& state) {
+  auto plan = geometry::load_floorplan(SAPPO_EXAMPLES "/house.json");
+  geometry::FloorPlan fp = *plan.value;
+  fp.system.hearing_model = state.range(0) ? "beam" : "sector";
+  const coverage::Scene scene(fp);
+  const auto beacons = *geometry::load_beacons(SAPPO_EXAMPLES "/house.beacons.json", fp).value;
+  for (auto _ : state) {
+    auto exact = coverage::exact_coverage(scene, beacons);
+    benchmark::DoNotOptimize(exact);
+  }
+  state.SetLabel(fp.system.hearing_model);
+}
+BENCHMARK(BM_ExactCoverageByModel)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 // HDOP, ambiguity and localizable share on the 2 cm grid, with the room summary.
 void BM_GridMetrics2cm(benchmark::State& state) {
   const House& h = house();

@@ -42,6 +42,25 @@ void BM_PlanHouse2Threads(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanHouse2Threads)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
+// The same house under each hearing model (SPEC §14's target: the beam at most twice the
+// sector's time). Arg 0: sector, 1: beam. CPU time counts both threads' work, less exposed to
+// a busy machine than wall time.
+//   ./build/bench/bench_planner --benchmark_filter=Model
+void BM_PlanHouseByModel(benchmark::State& state) {
+  auto house = load("house.json");
+  house.system.hearing_model = state.range(0) ? "beam" : "sector";
+  planner::PlannerOptions options;
+  options.threads = 2;
+  planner::PlanResult result;
+  for (auto _ : state) {
+    result = planner::plan_house(house, options);
+    benchmark::DoNotOptimize(result);
+  }
+  state.counters["beacons"] = static_cast<double>(result.beacons.size());
+  state.SetLabel(house.system.hearing_model);
+}
+BENCHMARK(BM_PlanHouseByModel)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);
+
 // Algorithm pairs on the seed's room in the default model and on two rooms of the house.
 // Counters: beacons needed, their share, evaluations; fewer beacons, then a higher share, win.
 const char* kGlobal[] = {"GN_DIRECT_L", "GN_CRS2_LM", "GN_ISRES", "GN_DIRECT_L_RAND"};
