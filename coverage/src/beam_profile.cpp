@@ -187,7 +187,7 @@ Region profile_region(const PolarProfile& profile, Vec2 centre, double yaw_rad) 
     star(k, true);
     star(k, false);
   }
-  return Region::from_paths(std::move(paths));
+  return Region::union_of_paths(std::move(paths));
 }
 
 namespace detail {

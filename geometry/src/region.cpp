@@ -118,6 +118,16 @@ Region Region::from_paths(std::vector<FixedPath> paths) {
   return r;
 }
 
+Region Region::union_of_paths(std::vector<FixedPath> paths) {
+  cl::Clipper clipper;
+  clipper.AddPaths(to_clipper(paths), cl::ptSubject, true);
+  cl::Paths solution;
+  clipper.Execute(cl::ctUnion, solution, cl::pftNonZero, cl::pftNonZero);
+  Region r;
+  r.paths_ = from_clipper(solution);
+  return r;
+}
+
 double Region::area() const {
   double sum = 0.0;
   for (const auto& path : paths_) {

@@ -35,6 +35,9 @@ class Region {
   static Region from_polygons(const MultiPolygon& polygons);
   // Closed paths in fixed point with non-zero filling (orientation of holes opposite).
   static Region from_paths(std::vector<FixedPath> paths);
+  // The same set by one non-zero union, without from_paths' strictly-simple pass (quadratic in
+  // the vertices: 3 ms for a 1000-vertex star polygon): output as the booleans give it.
+  static Region union_of_paths(std::vector<FixedPath> paths);
 
   bool empty() const { return paths_.empty(); }
   double area() const;  // m²
