@@ -108,3 +108,41 @@ TEST(Cli, VersionAndHelp) {
 
 }  // namespace
 }  // namespace sappo::test
+
+namespace sappo::test {
+namespace {
+
+// --model overrides the floor plan's hearing model; the report names the one used, and the beam
+// hears more of the built-in house than the sector (no blind zones, wider arcs).
+TEST(Cli, ModelFlagSelectsTheHearingModelAndTheReportSaysWhich) {
+  const RunResult sector = run_sappo({"coverage", "--json"});
+  const RunResult beam = run_sappo({"coverage", "--json", "--model", "beam"});
+  ASSERT_EQ(sector.exit_code, 0) << sector.err;
+  ASSERT_EQ(beam.exit_code, 0) << beam.err;
+  const json s = json::parse(sector.out), b = json::parse(beam.out);
+  EXPECT_EQ(s.at("hearing_model"), "sector");
+  EXPECT_EQ(b.at("hearing_model"), "beam");
+  EXPECT_GT(b.at("house").at("covered_m2").at("1").get<double>(), s.at("house").at("covered_m2").at("1").get<double>());
+  const RunResult text = run_sappo({"coverage", "--model", "beam"});
+  EXPECT_NE(text.out.find("beam model"), std::string::npos) << text.out;
+  const RunResult bad = run_sappo({"coverage", "--model", "cone"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--model"), std::string::npos) << bad.err;
+  EXPECT_TRUE(bad.out.empty());
+}
+
+TEST(Cli, ABadBeamParameterNamesItsField) {
+  const std::string dir = temp_dir("beam");
+  json plan = corpus().at("base").at("floorplan");
+  plan["system"]["beam_floor_db"] = 5.0;
+  write_file(dir + "/plan.json", plan.dump());
+  write_file(dir + "/beacons.json", corpus().at("base").at("beacons").dump());
+  const RunResult r = run_sappo({"coverage", dir + "/plan.json", "--beacons", dir + "/beacons.json"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("system.beam_floor_db"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sappo::test
