@@ -443,7 +443,7 @@ geometry::Result<FirmwareFiles> generate_firmware(const geometry::PlanFile& plan
   // The robot's core knows only the sector rule (SPEC §3) so far: under the beam model it would
   // expect fewer beacons near their feet and at wide bearings than will answer. Said, not hidden.
   if (plan.floorplan.system.hearing_model == "beam") {
-    out.warnings.push_back({options.plan_label, "system.hearing_model",
+    out.warnings.push_back({options.plan_label.empty() ? std::string("plan") : options.plan_label, "floorplan.system.hearing_model",
                             "the robot's core hears by the sector model (SPEC §3); the beam model "
                             "(SPEC §14) is used by the tool only, so the robot's hearing predictions "
                             "(gating, expected beacons) follow the sector"});
