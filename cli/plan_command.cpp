@@ -75,10 +75,12 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
   // The flags write straight into the planner's options and power model: their defaults are
   // the library's.
   struct Args {
+    std::string model;  // --model: empty keeps the floor plan's
     std::string floorplan;
     std::string out;
     std::optional<double> target;  // unset: the floor plan's target_fraction
     std::string arcs = "90";
+    bool compare_models = false;
     planner::PlannerOptions options;
     planner::PowerModel power;
   };
@@ -109,9 +111,15 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
   flags->add("--battery-mah", args->power.battery_mAh, "battery_mAh", "battery pack assumed for battery beacons");
   flags->add("--active-minutes", args->power.active_minutes_per_day, "active_minutes_per_day",
              "minutes a day a robot works within reach of a battery beacon");
+  add_model_flag(cmd, args->model);
+  cmd->add_flag("--compare-models", args->compare_models,
+                "also plan under the other hearing model and add the comparison to report.md "
+                "(beacons per room under each model, each plan judged by the other); about "
+                "doubles the planning time");
   return [cmd, args, flags, &global]() -> int {
     if (!cmd->parsed()) return -1;
-    const auto plan = load_floorplan_or_builtin(args->floorplan);
+    auto plan = load_floorplan_or_builtin(args->floorplan);
+    apply_model(plan.system, args->model);
     planner::PlannerOptions options = args->options;
     options.target = args->target.value_or(plan.system.target_fraction);
     options.arcs = parse_arcs(args->arcs);
@@ -145,7 +153,18 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
       throw UsageError(source + ": no room has a wall stretch where a beacon may hang and localize "
                                 "(openings, no_mount stretches and tall obstacles cover the walls): nothing planned");
     }
-    const auto outputs = planner::plan_outputs(result, source, SAPPO_VERSION, power);
+    std::optional<planner::ModelComparison> comparison;
+    double other_seconds = 0.0;
+    if (args->compare_models) {
+      bar.update(1.0, "planning under the other model");
+      geometry::FloorPlan other_plan = plan;
+      other_plan.system.hearing_model = plan.system.hearing_model == "beam" ? "sector" : "beam";
+      const auto other_started = std::chrono::steady_clock::now();
+      const auto other = planner::plan_house(other_plan, options);
+      other_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - other_started).count();
+      comparison = planner::compare_models(result, other);
+    }
+    const auto outputs = planner::plan_outputs(result, source, SAPPO_VERSION, power, comparison ? &*comparison : nullptr);
     out.add_in(out_dir, {{"plan.json", outputs.plan_json},
                          {"report.md", outputs.report_md},
                          {"beacons.json", outputs.beacons_json}});
@@ -190,15 +209,22 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
                      rp.fraction * 100.0, rp.evaluations, rp.seconds, rp.target_met ? "" : "  target missed");
       }
       if (result.left_out.empty()) {
-        std::fprintf(stderr, "house: %zu beacons, %.1f%% localizable; %zu evaluations in %.1f s\n",
-                     result.beacons.size(), result.house.house.localizable_fraction * 100.0, evaluations,
-                     seconds);
+        std::fprintf(stderr, "house: %zu beacons, %.1f%% localizable (%s model); %zu evaluations in %.1f s\n",
+                     result.beacons.size(), result.house.house.localizable_fraction * 100.0,
+                     result.floorplan.system.hearing_model.c_str(), evaluations, seconds);
       } else {
         std::fprintf(stderr,
                      "house: %zu beacons, %.1f%% localizable in the rooms planned (%.1f%% counting the %zu outdoor "
-                     "room(s) left out); %zu evaluations in %.1f s\n",
+                     "room(s) left out; %s model); %zu evaluations in %.1f s\n",
                      result.beacons.size(), result.planned.localizable_fraction * 100.0,
-                     result.house.house.localizable_fraction * 100.0, result.left_out.size(), evaluations, seconds);
+                     result.house.house.localizable_fraction * 100.0, result.left_out.size(),
+                     result.floorplan.system.hearing_model.c_str(), evaluations, seconds);
+      }
+      if (comparison) {
+        std::size_t other_count = 0;
+        for (const auto& r : comparison->rooms) other_count += r.beacons[result.floorplan.system.hearing_model == "beam" ? 0 : 1];
+        std::fprintf(stderr, "other model: %zu beacons, planned in %.1f s (comparison in report.md)\n", other_count,
+                     other_seconds);
       }
     }
     try {

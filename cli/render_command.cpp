@@ -16,6 +16,7 @@ namespace {
 
 Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
   struct Args {
+    std::string model;  // --model: empty keeps the floor plan's
     std::string floorplan;
     std::string beacons;
     std::string output;
@@ -44,6 +45,7 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
   flags->name("width, height", "--width, --height");
   flags->add("--cell", args->coverage.cell_m, "cell_m", "grid cell for HDOP, ambiguity and error, metres");
   flags->add("--font-dir", args->options.font_dir, "font_dir", "directory with DejaVuSans.ttf and DejaVuSans-Bold.ttf");
+  add_model_flag(cmd, args->model);
   return [cmd, args, flags, layer, scale, width, height, &global]() -> int {
     if (!cmd->parsed()) return -1;
     // Every flag and the output path are checked before any work, so that a mistake costs
@@ -83,6 +85,7 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
     out.expect_file(png.string()).expect_file(sidecar.string());
 
     auto [plan, beacons] = load_house_and_beacons("render", args->floorplan, args->beacons);
+    apply_model(plan.system, args->model);
     check_grid_cells(plan, args->coverage.cell_m, flags->flag_of("cell_m") + " " + geometry::general(args->coverage.cell_m));
     Progress progress(global, "render");
     progress.update(0.0, "coverage");

@@ -44,6 +44,7 @@ void check_bursts(double bursts, const std::string& what) {
 
 Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
   struct Args {
+    std::string model;  // --model: empty keeps the floor plan's
     std::string plan;
     std::string beacons;
     std::string path;
@@ -92,6 +93,7 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
                 "flights between the centres less the apothems as the core projects them on the line between the centres (the core's own model)");
   cmd->add_flag("--noiseless", args->noiseless, "every effect off");
   flags->add("--robot", args->options.robot, "robot", "robot name in the log");
+  add_model_flag(cmd, args->model);
   return [cmd, args, flags, dither, &global]() -> int {
     if (!cmd->parsed()) return -1;
     verification::SimulationOptions o = args->options;
@@ -127,7 +129,8 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
     const bool path_is_file = args->path.rfind("grid:", 0) != 0 && args->path.rfind("walk:", 0) != 0;
     OutputSet out({args->plan, args->beacons, path_is_file ? args->path : std::string()});
     out.expect_file(args->out).expect_file(truth_out);
-    const auto plan = load_plan_or_beacons(args->plan, args->beacons);
+    auto plan = load_plan_or_beacons(args->plan, args->beacons);
+    apply_model(plan.floorplan.system, args->model);
     const coverage::Scene scene(plan.floorplan);
     verification::Trajectory trajectory;
     const double cycle_s = plan.floorplan.system.min_cycle_ms * 1e-3;

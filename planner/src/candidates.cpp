@@ -299,8 +299,8 @@ std::string describe_wall_position(const FloorPlan& plan, std::size_t room_index
   // is; the plan's axes are east and north otherwise).
   Vec2 east{1.0, 0.0}, up{0.0, 1.0};
   if (plan.north_deg) {
-    const double n = geometry::deg_to_rad(*plan.north_deg);
-    up = {std::cos(n), std::sin(n)};
+    const double north_rad = geometry::deg_to_rad(*plan.north_deg);
+    up = {std::cos(north_rad), std::sin(north_rad)};
     east = {up.y, -up.x};
   }
   const bool horizontal = std::abs(geometry::dot(dir, east)) >= std::abs(geometry::dot(dir, up));

@@ -39,7 +39,7 @@ LabelBox Labeller::draw(std::string_view text, int px, bool bold, int x, int y, 
   const TextBitmap bitmap = fonts_.render(text, px, bold);
   if (halo > 0) composite(x, y, halo_of(bitmap, halo), palette::halo);
   composite(x + halo, y + halo, bitmap, colour);
-  LabelBox box{kind, std::string(text), x, y, x + bitmap.width + 2 * halo, y + bitmap.height + 2 * halo};
+  LabelBox box{kind, std::string(text), x, y, x + bitmap.width + 2 * halo, y + bitmap.height + 2 * halo, std::nullopt};
   boxes.push_back(box);
   return box;
 }
@@ -63,7 +63,7 @@ LabelBox Labeller::draw_up(std::string_view text, int px, bool bold, int x, int 
   const TextBitmap bitmap = turned(fonts_.render(text, px, bold));
   if (halo > 0) composite(x, y, halo_of(bitmap, halo), palette::halo);
   composite(x + halo, y + halo, bitmap, colour);
-  LabelBox box{kind, std::string(text), x, y, x + bitmap.width + 2 * halo, y + bitmap.height + 2 * halo};
+  LabelBox box{kind, std::string(text), x, y, x + bitmap.width + 2 * halo, y + bitmap.height + 2 * halo, std::nullopt};
   boxes.push_back(box);
   return box;
 }
