@@ -3,6 +3,7 @@
 
 #include "commands.hpp"
 #include "flags.hpp"
+#include "grid_limit.hpp"
 #include "sappo/coverage/coverage.hpp"
 
 namespace sappo::cli {
@@ -33,6 +34,7 @@ Runner add_coverage_command(CLI::App& app, const GlobalOptions& /*global*/) {
     check_options(options, *flags);
     auto [plan, beacons] = load_house_and_beacons("coverage", args->floorplan, args->beacons);
     const coverage::Scene scene(std::move(plan));
+    check_grid_size(scene, options.cell_m, "use a coarser --cell");
     const auto report = coverage::evaluate(scene, beacons, options);
     std::cout << (args->json ? coverage::to_json(report) : coverage::to_text(report));
     return 0;

@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "flags.hpp"
+#include "grid_limit.hpp"
 #include "sappo/coverage/coverage.hpp"
 #include "sappo/render/maps.hpp"
 
@@ -88,6 +89,7 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
     Progress progress(global, "render");
     progress.update(0.0, "coverage");
     const coverage::Scene scene(std::move(plan));
+    check_grid_size(scene, coverage_options.cell_m, "use a coarser --cell");
     const auto exact = coverage::exact_coverage(scene, beacons);
     progress.update(0.4, "grid");
     const auto grid = coverage::coverage_grid(scene, beacons, exact.beacon_regions, coverage_options.cell_m);

@@ -36,63 +36,7 @@ ExactCoverage exact_coverage(const Scene& scene, std::span<const Beacon> beacons
   return out;
 }
 
-CoverageGrid coverage_grid(const Scene& scene, std::span<const Beacon> beacons,
-                           std::span<const Region> beacon_regions, double cell_m,
-                           std::optional<std::size_t> only_room) {
-  CoverageGrid g;
-  g.grid = grid_covering(scene.bounds(), cell_m);
-  const std::size_t cells = g.grid.size();
-  g.room.assign(cells, -1);
-  g.navigable.assign(cells, 0);
-  g.count.assign(cells, 0);
-  g.hdop.assign(cells, std::numeric_limits<float>::infinity());
-  g.ambiguous.assign(cells, 0);
-  g.localizable.assign(cells, 0);
-
-  for (std::size_t r = 0; r < scene.room_count(); ++r) {
-    const CellMask in_room = rasterize(scene.room_region(r), g.grid);
-    const CellMask nav = rasterize(scene.navigable(r), g.grid);
-    for (std::size_t i = 0; i < cells; ++i) {
-      if (in_room.test(i) && g.room[i] < 0) g.room[i] = static_cast<std::int16_t>(r);
-      if (nav.test(i)) g.navigable[i] = 1;
-    }
-  }
-  std::vector<CellMask> masks;
-  masks.reserve(beacons.size());
-  for (const auto& region : beacon_regions) masks.push_back(rasterize(region, g.grid));
-
-  const double ze = scene.system().emitter_height_m;
-  const double hdop_max = scene.system().hdop_max;
-  std::vector<int> hearing(beacons.size());
-  for (int j = 0; j < g.grid.ny; ++j) {
-    for (int i = 0; i < g.grid.nx; ++i) {
-      const std::size_t cell = g.grid.index(i, j);
-      if (g.room[cell] < 0) continue;
-      if (only_room && (static_cast<std::size_t>(g.room[cell]) != *only_room || !g.navigable[cell])) {
-        continue;
-      }
-      int n = 0;
-      for (std::size_t b = 0; b < masks.size(); ++b) {
-        if (masks[b].test(cell)) hearing[static_cast<std::size_t>(n++)] = static_cast<int>(b);
-      }
-      g.count[cell] = static_cast<std::uint8_t>(std::min(n, 255));
-      if (n < 2) continue;
-      const auto verdict = judge_point(g.grid.centre(i, j), g.navigable[cell] != 0, beacons, hearing.data(), n, ze,
-                                       hdop_max, [&](Vec2 mirror) {
-                                         const auto m = g.grid.cell_of(mirror);
-                                         if (!m || !g.navigable[*m]) return false;
-                                         for (int k = 0; k < n; ++k) {
-                                           if (!masks[static_cast<std::size_t>(hearing[k])].test(*m)) return false;
-                                         }
-                                         return true;
-                                       });
-      g.hdop[cell] = static_cast<float>(verdict.hdop);
-      g.ambiguous[cell] = verdict.ambiguous ? 1 : 0;
-      g.localizable[cell] = verdict.localizable ? 1 : 0;
-    }
-  }
-  return g;
-}
+// coverage_grid: coverage_grid.cpp.
 
 PointCoverage coverage_at(const Scene& scene, std::span<const Beacon> beacons, Vec2 p) {
   auto navigable = [&](Vec2 q) {
@@ -135,14 +79,16 @@ CoverageReport summarize(const Scene& scene, const ExactCoverage& exact, const C
   std::vector<std::size_t> nav_cells(scene.room_count(), 0), amb_cells(scene.room_count(), 0),
       loc_cells(scene.room_count(), 0);
   std::vector<std::vector<double>> hdops(scene.room_count());
-  for (std::size_t cell = 0; cell < g.grid.size(); ++cell) {
-    if (g.room[cell] < 0 || !g.navigable[cell]) continue;
-    const auto r = static_cast<std::size_t>(g.room[cell]);
-    ++nav_cells[r];
-    amb_cells[r] += g.ambiguous[cell];
-    if (g.localizable[cell]) {
-      ++loc_cells[r];
-      hdops[r].push_back(static_cast<double>(g.hdop[cell]));
+  for (const RoomCells& rc : g.rooms) {
+    const std::size_t r = rc.room;
+    for (std::size_t cell = 0; cell < rc.grid.size(); ++cell) {
+      if (!rc.mine.test(cell) || !rc.navigable.test(cell)) continue;
+      ++nav_cells[r];
+      amb_cells[r] += rc.ambiguous[cell];
+      if (rc.localizable[cell]) {
+        ++loc_cells[r];
+        hdops[r].push_back(static_cast<double>(rc.hdop[cell]));
+      }
     }
   }
   for (std::size_t r = 0; r < scene.room_count(); ++r) {

@@ -7,8 +7,8 @@
 namespace sappo::coverage {
 
 std::optional<std::size_t> GridSpec::cell_of(Vec2 p) const {
-  const double fi = std::floor((p.x - origin.x) / cell);
-  const double fj = std::floor((p.y - origin.y) / cell);
+  const double fi = std::floor((p.x - origin.x) / cell) - i0;
+  const double fj = std::floor((p.y - origin.y) / cell) - j0;
   if (fi < 0 || fj < 0 || fi >= nx || fj >= ny) return std::nullopt;
   return index(static_cast<int>(fi), static_cast<int>(fj));
 }
@@ -56,14 +56,15 @@ CellMask rasterize(const geometry::Region& region, const GridSpec& grid) {
       const Vec2 b = geometry::from_fixed(path[(k + 1) % n]);
       if (a.y == b.y) continue;
       const Vec2 lo = a.y < b.y ? a : b, hi = a.y < b.y ? b : a;
-      // Rows whose centre y lies in [lo.y, hi.y).
-      int j0 = static_cast<int>(std::ceil((lo.y - grid.origin.y) / c - 0.5));
-      int j1 = static_cast<int>(std::ceil((hi.y - grid.origin.y) / c - 0.5)) - 1;
-      j0 = std::max(j0, 0);
-      j1 = std::min(j1, grid.ny - 1);
+      // Rows whose centre y lies in [lo.y, hi.y), counted on the lattice, then in this grid.
+      const double fj0 = std::ceil((lo.y - grid.origin.y) / c - 0.5) - grid.j0;
+      const double fj1 = std::ceil((hi.y - grid.origin.y) / c - 0.5) - 1 - grid.j0;
+      if (fj1 < 0 || fj0 > grid.ny - 1) continue;
+      const int j0 = static_cast<int>(std::max(fj0, 0.0));
+      const int j1 = static_cast<int>(std::min(fj1, static_cast<double>(grid.ny - 1)));
       const int w = b.y > a.y ? 1 : -1;
       for (int j = j0; j <= j1; ++j) {
-        const double y = grid.origin.y + (j + 0.5) * c;
+        const double y = grid.origin.y + ((grid.j0 + j) + 0.5) * c;
         const double x = lo.x + (y - lo.y) * (hi.x - lo.x) / (hi.y - lo.y);
         crossings.push_back({j, x, w});
       }
@@ -81,10 +82,10 @@ CellMask rasterize(const geometry::Region& region, const GridSpec& grid) {
       winding += crossings[k].winding;
       if (winding == 0) continue;
       // Cells whose centre x lies in [x_k, x_{k+1}).
-      int i0 = static_cast<int>(std::ceil((crossings[k].x - grid.origin.x) / c - 0.5));
-      int i1 = static_cast<int>(std::ceil((crossings[k + 1].x - grid.origin.x) / c - 0.5));
-      i0 = std::max(i0, 0);
-      i1 = std::min(i1, grid.nx);
+      const double fi0 = std::ceil((crossings[k].x - grid.origin.x) / c - 0.5) - grid.i0;
+      const double fi1 = std::ceil((crossings[k + 1].x - grid.origin.x) / c - 0.5) - grid.i0;
+      const int i0 = static_cast<int>(std::clamp(fi0, 0.0, static_cast<double>(grid.nx)));
+      const int i1 = static_cast<int>(std::clamp(fi1, 0.0, static_cast<double>(grid.nx)));
       if (i1 > i0) mask.set_range(grid.index(i0, row), grid.index(i1, row));
     }
     s = e;

@@ -35,14 +35,16 @@ std::vector<DoorwayCrossing> doorway_crossings(const geometry::FloorPlan& plan,
     dc.min_heard = 1 << 20;
     for (int s = 0; s <= steps; ++s) {
       const Vec2 p = from + (static_cast<double>(s) / steps) * (to - from);
-      const auto cell = grid.grid.cell_of(p);
-      if (!cell || !grid.navigable[*cell]) continue;
+      const auto index = grid.grid.cell_of(p);
+      if (!index) continue;
+      const auto cell = grid.at(*index);
+      if (!cell.navigable) continue;
       ++dc.samples;
-      dc.min_heard = std::min<int>(dc.min_heard, grid.count[*cell]);
-      dc.max_heard = std::max<int>(dc.max_heard, grid.count[*cell]);
-      if (grid.localizable[*cell]) {
+      dc.min_heard = std::min<int>(dc.min_heard, cell.count);
+      dc.max_heard = std::max<int>(dc.max_heard, cell.count);
+      if (cell.localizable) {
         ++good;
-        dc.worst_hdop = std::max(dc.worst_hdop, static_cast<double>(grid.hdop[*cell]));
+        dc.worst_hdop = std::max(dc.worst_hdop, static_cast<double>(cell.hdop));
       }
     }
     if (dc.samples == 0) dc.min_heard = 0;

@@ -75,12 +75,13 @@ RoomCheck check_room(const coverage::Scene& scene, std::size_t room,
   const auto grid = coverage::coverage_grid(scene, beacons, regions, options.final_cell_m, room);
   std::size_t cells = 0, good = 0;
   std::vector<double> hdops;
-  for (std::size_t c = 0; c < grid.grid.size(); ++c) {
-    if (grid.room[c] != static_cast<std::int16_t>(room) || !grid.navigable[c]) continue;
+  const coverage::RoomCells& rc = grid.rooms[room];
+  for (std::size_t c = 0; c < rc.grid.size(); ++c) {
+    if (!rc.mine.test(c) || !rc.navigable.test(c)) continue;
     ++cells;
-    if (grid.localizable[c]) {
+    if (rc.localizable[c]) {
       ++good;
-      hdops.push_back(static_cast<double>(grid.hdop[c]));
+      hdops.push_back(static_cast<double>(rc.hdop[c]));
     }
   }
   if (!options.simplified) out.fraction = cells ? static_cast<double>(good) / static_cast<double>(cells) : 0.0;

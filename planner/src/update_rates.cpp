@@ -14,24 +14,33 @@ std::vector<UpdateRate> update_rates(const PlanResult& plan) {
   const auto& g = plan.grid;
   const auto& sys = plan.floorplan.system;
   const double c = coverage::speed_of_sound(sys.temperature_c);
-  std::vector<coverage::CellMask> masks;
-  for (const auto& r : plan.exact.beacon_regions) masks.push_back(coverage::rasterize(r, g.grid));
   std::vector<std::vector<double>> cycles(plan.floorplan.rooms.size());
-  for (int j = 0; j < g.grid.ny; ++j) {
-    for (int i = 0; i < g.grid.nx; ++i) {
-      const std::size_t cell = g.grid.index(i, j);
-      if (g.room[cell] < 0 || !g.navigable[cell] || !g.localizable[cell]) continue;
-      const Vec2 p = g.grid.centre(i, j);
-      double farthest = 0.0;
-      int heard = 0;
-      for (std::size_t b = 0; b < masks.size(); ++b) {
-        if (!masks[b].test(cell)) continue;
-        const auto& bc = plan.beacons[b];
-        const double dz = bc.z - sys.emitter_height_m;
-        farthest = std::max(farthest, std::hypot(geometry::distance(p, bc.position()), dz));
-        ++heard;
+  // Room by room, with the masks of the beacons whose regions reach the room's part.
+  for (const auto& rc : g.rooms) {
+    if (rc.grid.size() == 0 || rc.localizable.empty()) continue;
+    const geometry::Box part{rc.grid.centre(0, 0), rc.grid.centre(rc.grid.nx - 1, rc.grid.ny - 1)};
+    std::vector<std::pair<std::size_t, coverage::CellMask>> masks;
+    for (std::size_t b = 0; b < plan.exact.beacon_regions.size(); ++b) {
+      const auto& region = plan.exact.beacon_regions[b];
+      if (region.empty() || !geometry::overlaps(region.bounds(), part)) continue;
+      masks.emplace_back(b, coverage::rasterize(region, rc.grid));
+    }
+    for (int j = 0; j < rc.grid.ny; ++j) {
+      for (int i = 0; i < rc.grid.nx; ++i) {
+        const std::size_t cell = rc.grid.index(i, j);
+        if (!rc.mine.test(cell) || !rc.navigable.test(cell) || !rc.localizable[cell]) continue;
+        const Vec2 p = rc.grid.centre(i, j);
+        double farthest = 0.0;
+        int heard = 0;
+        for (const auto& [b, mask] : masks) {
+          if (!mask.test(cell)) continue;
+          const auto& bc = plan.beacons[b];
+          const double dz = bc.z - sys.emitter_height_m;
+          farthest = std::max(farthest, std::hypot(geometry::distance(p, bc.position()), dz));
+          ++heard;
+        }
+        cycles[rc.room].push_back(farthest / c + heard * kReplySlot_ms * 1e-3);
       }
-      cycles[static_cast<std::size_t>(g.room[cell])].push_back(farthest / c + heard * kReplySlot_ms * 1e-3);
     }
   }
   std::vector<UpdateRate> out(cycles.size());

@@ -49,8 +49,9 @@ std::vector<float> hdop_field(const coverage::CoverageGrid& g) {
   std::vector<float> value(n, std::numeric_limits<float>::quiet_NaN());
   std::vector<std::uint8_t> known(n, 0);
   for (std::size_t c = 0; c < n; ++c) {
-    if (g.room[c] >= 0 && g.navigable[c] && g.count[c] >= 2) {
-      value[c] = g.hdop[c];  // +inf where the geometry is singular: poor geometry
+    const auto cell = g.at(c);
+    if (cell.room >= 0 && cell.navigable && cell.count >= 2) {
+      value[c] = cell.hdop;  // +inf where the geometry is singular: poor geometry
       known[c] = 1;
     }
   }
@@ -108,8 +109,10 @@ void floor_texels(const MapInputs& in, Layer layer, const GridSpec& samples, int
     return (h00 * (1 - fu) + h10 * fu) * (1 - fv) + (h01 * (1 - fu) + h11 * fu) * fv;
   };
   std::vector<std::uint8_t> ambiguous_rooms(in.scene.room_count(), 0);
-  for (std::size_t c = 0; c < cg.size(); ++c) {
-    if (in.grid.ambiguous[c] && in.grid.room[c] >= 0) ambiguous_rooms[static_cast<std::size_t>(in.grid.room[c])] = 1;
+  for (const auto& rc : in.grid.rooms) {
+    for (std::size_t c = 0; c < rc.ambiguous.size(); ++c) {
+      if (rc.ambiguous[c] && rc.mine.test(c)) ambiguous_rooms[rc.room] = 1;
+    }
   }
 
   for (std::size_t r = 0; r < in.scene.room_count(); ++r) {
@@ -149,7 +152,7 @@ void floor_texels(const MapInputs& in, Layer layer, const GridSpec& samples, int
       each(in.exact.room_levels[r][1], [&](Rgba& texel, int i, int j) {
         const long c = cell_at(i, j);
         if (c < 0 || std::isnan(hdop[static_cast<std::size_t>(c)])) return;
-        if (in.grid.ambiguous[static_cast<std::size_t>(c)]) {
+        if (in.grid.at(static_cast<std::size_t>(c)).ambiguous) {
           texel = palette::ambiguous_base;
           return;
         }
@@ -165,7 +168,7 @@ void floor_texels(const MapInputs& in, Layer layer, const GridSpec& samples, int
       each(navigable, [&](Rgba& texel, int i, int j) {
         if (((i - j) % hatch_period + hatch_period) % hatch_period >= hatch_width) return;
         const long c = cell_at(i, j);
-        if (c >= 0 && in.grid.ambiguous[static_cast<std::size_t>(c)]) texel = palette::hatch;
+        if (c >= 0 && in.grid.at(static_cast<std::size_t>(c)).ambiguous) texel = palette::hatch;
       });
     }
   }

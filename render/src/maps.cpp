@@ -152,10 +152,8 @@ RenderedMap RendererAccess::render(MapRenderer& renderer, const coverage::Scene&
     return fail(Failure::options);
   }
   // The coverage must belong to this scene and these beacons.
-  const std::size_t cells = grid.grid.size();
   if (exact.room_levels.size() != scene.room_count() || exact.beacon_regions.size() != beacons.size() ||
-      grid.room.size() != cells || grid.navigable.size() != cells || grid.count.size() != cells ||
-      grid.hdop.size() != cells || grid.ambiguous.size() != cells || grid.localizable.size() != cells) {
+      grid.rooms.size() != scene.room_count()) {
     out.error = "the coverage given does not match the floor plan and beacons";
     return fail(Failure::options);
   }

@@ -17,3 +17,7 @@ sappo_add_test(test_consistency SOURCES test_consistency.cpp LIBS sappo_test_sup
 add_executable(differential_run differential_run.cpp)
 target_link_libraries(differential_run PRIVATE sappo_test_scenes)
 sappo_target_defaults(differential_run)
+
+# The per-room grid against a dense grid over the whole house, and its limits.
+sappo_add_test(test_room_grid SOURCES test_room_grid.cpp LIBS sappo_test_support sappo_test_scenes)
+target_include_directories(test_room_grid PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -217,7 +217,10 @@ namespace {
 // from the centre may lie on the other side: there, SPEC §3 decides at p itself.
 bool plan_localizes(const geometry::PlanFile& plan, const coverage::Scene& scene,
                     const coverage::CoverageGrid& grid, geometry::Vec2 p, std::size_t cell) {
-  auto at = [&](std::size_t c) { return grid.localizable[c] && grid.navigable[c]; };
+  auto at = [&](std::size_t c) {
+    const auto cell = grid.at(c);
+    return cell.localizable && cell.navigable;
+  };
   const bool here = at(cell);
   const int nx = grid.grid.nx, ny = grid.grid.ny;
   const int i = static_cast<int>(cell % static_cast<std::size_t>(nx)), j = static_cast<int>(cell / static_cast<std::size_t>(nx));
@@ -280,7 +283,8 @@ Verification evaluate_fixes(const geometry::PlanFile& plan, const coverage::Scen
     all.push_back(sample);
     if (v.truth_localizable[i]) localizable.push_back(sample);
     if (v.truth_localizable[i] && f.settled) settled.push_back(sample);
-    if (truth_cell && grid.room[*truth_cell] >= 0) per_room[static_cast<std::size_t>(grid.room[*truth_cell])].push_back(sample);
+    const int truth_room = truth_cell ? grid.at(*truth_cell).room : -1;
+    if (truth_room >= 0) per_room[static_cast<std::size_t>(truth_room)].push_back(sample);
   }
   v.all = stats_of(all);
   v.localizable = stats_of(localizable);

@@ -11,6 +11,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "sappo/coverage/grid.hpp"
@@ -33,18 +34,63 @@ struct ExactCoverage {
 
 ExactCoverage exact_coverage(const Scene& scene, std::span<const Beacon> beacons);
 
-// Per-cell figures. Cells outside every room have room −1 and count 0.
-struct CoverageGrid {
+// One room's per-cell figures, on the room's own part of the house's lattice (its box).
+struct RoomCells {
+  std::size_t room = 0;
   GridSpec grid;
-  std::vector<std::int16_t> room;
-  std::vector<std::uint8_t> navigable;
+  CellMask mine;       // centre in this room (the first room that claims it)
+  CellMask navigable;  // centre navigable, in this room or a neighbour whose box meets it
   std::vector<std::uint8_t> count;   // k(p), saturating at 255
   std::vector<float> hdop;           // +inf where k < 2 or the geometry is singular
   std::vector<std::uint8_t> ambiguous;
   std::vector<std::uint8_t> localizable;
 };
 
-// `only_room` restricts the work to one room's cells (the planner's inner loop).
+// Per-cell figures, stored room by room: memory follows the rooms' areas, not the house's
+// bounding box. `grid` addresses cells of the whole house (and stores nothing); at() reads one.
+struct CoverageGrid {
+  GridSpec grid;
+  std::vector<RoomCells> rooms;  // one per room, in room order
+
+  struct Cell {
+    int room = -1;  // −1 outside every room (then count 0, hdop +inf)
+    bool navigable = false;
+    std::uint8_t count = 0;
+    float hdop = std::numeric_limits<float>::infinity();
+    bool ambiguous = false;
+    bool localizable = false;
+  };
+  Cell at(std::size_t cell) const;  // an index of `grid`
+
+  // The rooms whose parts may hold lattice cell (i, j) (counted from grid's origin), or null.
+  const std::vector<std::uint32_t>* candidates(int i, int j) const;
+  void build_index();  // after filling `rooms`
+
+ private:
+  std::unordered_map<std::int64_t, std::vector<std::uint32_t>> buckets_;
+};
+
+// At most this many grid cells over all rooms (about 7 bytes each, plus a bit per beacon that
+// reaches the room): 40 million cells are 16 000 m² at the default 2 cm.
+constexpr std::size_t kMaxGridCells = 40'000'000;
+
+// The room that takes the grid past the limit, with what it needs.
+struct GridLimitError {
+  std::size_t room = 0;
+  double area_m2 = 0.0;
+  double room_cells = 0.0;   // this room's part of the grid
+  double total_cells = 0.0;  // all rooms up to and including it
+  std::size_t limit = kMaxGridCells;
+};
+std::optional<GridLimitError> check_grid_cells(const Scene& scene, double cell_m,
+                                               std::size_t limit = kMaxGridCells);
+// The same from the rooms' polygons, before a scene is built.
+std::optional<GridLimitError> check_grid_cells(const geometry::FloorPlan& plan, double cell_m,
+                                               std::size_t limit = kMaxGridCells);
+
+// `only_room` restricts the work to one room's cells (the planner's checks): then the cost
+// follows that room and what its beacons reach. Throws std::length_error past kMaxGridCells
+// (callers check first with check_grid_cells).
 CoverageGrid coverage_grid(const Scene& scene, std::span<const Beacon> beacons,
                            std::span<const Region> beacon_regions, double cell_m,
                            std::optional<std::size_t> only_room = std::nullopt);
