@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "flags.hpp"
+#include "grid_limit.hpp"
 #include "sappo/planner/report.hpp"
 #include "sappo/firmware_config/firmware.hpp"
 #include "sappo/render/maps.hpp"
@@ -83,13 +84,28 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     check_options(power, *flags);
 
     check_output_dir(args->out);
+    // The finer of the two grids the planner builds per room decides.
+    check_grid_size(plan, std::min(options.search_cell_m, options.final_cell_m),
+                    "split the room into parts (a room of this size is a hall to plan in pieces)");
     Progress bar(global, "planning");
+    // Without a terminal (a log, CI, a pipe) the bar is not drawn: a line per room instead, so
+    // that a long plan shows it is moving.
+    const bool lines = !global.quiet && !::isatty(STDERR_FILENO);
     const auto started = std::chrono::steady_clock::now();
     const auto result = planner::plan_house(
-        plan, options, [&](std::size_t done, std::size_t total, const std::string& room, int k) {
+        plan, options,
+        [&](std::size_t done, std::size_t total, const std::string& room, int k) {
           bar.update(total ? static_cast<double>(done) / static_cast<double>(total) : 0.0,
                      std::to_string(done) + "/" + std::to_string(total) + " rooms, " + room + ": " +
                          std::to_string(k) + " beacons");
+        },
+        [&](std::size_t done, std::size_t total, const planner::RoomPlan& rp) {
+          if (!lines) return;
+          const auto& room = plan.rooms[rp.room];
+          std::fprintf(stderr, "planned room %zu/%zu (%s): %zu beacons, %.1f %%\n", done, total,
+                       (room.name.empty() ? room.id : room.name).c_str(), rp.beacons.size(), rp.fraction * 100.0);
+          if (done == total) std::fprintf(stderr, "evaluating the whole house\n");
+          std::fflush(stderr);
         });
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -102,6 +118,7 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     // firmware, in the same atomic write.
     std::size_t map_count = 0;
     bar.update(1.0, "drawing the maps");
+    if (lines) std::fprintf(stderr, "drawing the maps and writing the firmware\n");
     const coverage::Scene scene(result.floorplan);
     const auto maps = render::render_plan_maps(scene, result.beacons, result.exact, result.grid);
     if (!maps.ok()) {

@@ -51,7 +51,7 @@ FloorPlan planning_floorplan(const FloorPlan& plan, const PlannerOptions& option
 }
 
 PlanResult plan_house(const FloorPlan& input, const PlannerOptions& options,
-                      const PlanProgress& progress) {
+                      const PlanProgress& progress, const RoomDone& room_done) {
   PlanResult result;
   result.floorplan = planning_floorplan(input, options);
   result.options = options;
@@ -74,6 +74,7 @@ PlanResult plan_house(const FloorPlan& input, const PlannerOptions& options,
         ++done;
         std::lock_guard<std::mutex> lock(report_mutex);
         if (progress) progress(done.load(), rooms, result.rooms[r].id, static_cast<int>(result.rooms[r].beacons.size()));
+        if (room_done) room_done(done.load(), rooms, result.rooms[r]);
       }
     } catch (...) {
       std::lock_guard<std::mutex> lock(report_mutex);

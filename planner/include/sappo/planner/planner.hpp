@@ -78,11 +78,15 @@ struct PlanResult {
 using PlanProgress = std::function<void(std::size_t rooms_done, std::size_t rooms_total,
                                         const std::string& room, int beacons)>;
 
+// Called once per room as it is finished, with how many are (from the planning threads,
+// serialised): the CLI's progress lines when stderr is not a terminal.
+using RoomDone = std::function<void(std::size_t rooms_done, std::size_t rooms_total, const RoomPlan& room)>;
+
 // The floor plan the planner works on: unchanged, or in the seed's simplified mode.
 FloorPlan planning_floorplan(const FloorPlan& plan, const PlannerOptions& options);
 
 PlanResult plan_house(const FloorPlan& plan, const PlannerOptions& options,
-                      const PlanProgress& progress = {});
+                      const PlanProgress& progress = {}, const RoomDone& room_done = {});
 
 // Plans one room of a prepared scene (plan_house does this for every room).
 RoomPlan plan_room(const coverage::Scene& scene, std::size_t room, const PlannerOptions& options,
