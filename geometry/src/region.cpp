@@ -110,9 +110,41 @@ Region Region::from_polygons(const MultiPolygon& polygons) {
   return union_all(parts);
 }
 
+// Whether any point occurs twice in a ring of the solution (where Clipper's strictly simple
+// pass would split the ring).
+static bool repeats_a_point(const cl::Paths& paths) {
+  std::vector<std::pair<cl::cInt, cl::cInt>> points;
+  for (const auto& path : paths) {
+    points.clear();
+    for (const auto& q : path) points.emplace_back(q.X, q.Y);
+    std::sort(points.begin(), points.end());
+    if (std::adjacent_find(points.begin(), points.end()) != points.end()) return true;
+  }
+  return false;
+}
+
 Region Region::from_paths(std::vector<FixedPath> paths) {
   cl::Paths solution;
   cl::SimplifyPolygons(to_clipper(paths), solution, cl::pftNonZero);
+  Region r;
+  r.paths_ = from_clipper(solution);
+  return r;
+}
+
+Region Region::from_simple_paths(std::vector<FixedPath> paths) {
+  // SimplifyPolygons is a union with StrictlySimple, whose last pass over each output ring is
+  // quadratic in its points (a covered region's 360-point sector: half the planner's time) and
+  // splits rings only where they repeat a point. On simple rings the plain union gives the same
+  // points (tests/geometry/test_region.cpp); where a point repeats, the strict union decides.
+  const cl::Paths input = to_clipper(paths);
+  cl::Paths solution;
+  cl::Clipper clipper;
+  clipper.AddPaths(input, cl::ptSubject, true);
+  clipper.Execute(cl::ctUnion, solution, cl::pftNonZero, cl::pftNonZero);
+  if (repeats_a_point(input) || repeats_a_point(solution)) {
+    solution.clear();
+    cl::SimplifyPolygons(input, solution, cl::pftNonZero);
+  }
   Region r;
   r.paths_ = from_clipper(solution);
   return r;
@@ -302,7 +334,7 @@ Region annular_sector(Vec2 centre, double r_in, double r_out, double start_rad, 
     }
     paths.push_back(ring_to_fixed(ring));
   }
-  return Region::from_paths(std::move(paths));
+  return Region::from_simple_paths(std::move(paths));
 }
 
 double signed_area(const Ring& ring) {

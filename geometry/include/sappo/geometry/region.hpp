@@ -35,6 +35,9 @@ class Region {
   static Region from_polygons(const MultiPolygon& polygons);
   // Closed paths in fixed point with non-zero filling (orientation of holes opposite).
   static Region from_paths(std::vector<FixedPath> paths);
+  // The same for rings known to be simple (annular sectors), by a faster road to the same
+  // points: any other input may come out with other (equivalent) points.
+  static Region from_simple_paths(std::vector<FixedPath> paths);
 
   bool empty() const { return paths_.empty(); }
   double area() const;  // m²
