@@ -9,6 +9,9 @@ function(sappo_add_benchmark name source)
 endfunction()
 
 sappo_add_benchmark(bench_coverage bench_coverage.cpp sappo::coverage)
+# Generated buildings (tests/buildings) for the scaling benchmarks.
+target_include_directories(bench_coverage PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(bench_coverage PRIVATE nlohmann_json::nlohmann_json)
 
 # The other libraries' benchmarks, each in bench/<area>.cmake.
 foreach(area planner render firmware_config verify)

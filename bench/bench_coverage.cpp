@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "buildings/buildings.hpp"
 #include "sappo/coverage/coverage.hpp"
 #include "sappo/geometry/io.hpp"
 
@@ -105,6 +106,40 @@ void BM_BruteForceRayCasting2cm(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_BruteForceRayCasting2cm)->Unit(benchmark::kMillisecond);
+
+// Coverage of one room against its number of vertices (tests/buildings: a zigzag south wall),
+// three beacons on the plain walls: the time should grow no faster than the vertices.
+void BM_CoverageVertices(benchmark::State& state) {
+  const auto plan = geometry::parse_floorplan(buildings::many_vertices(static_cast<int>(state.range(0))).dump(), "v.json");
+  if (!plan.ok()) throw std::runtime_error(plan.error->str());
+  std::vector<geometry::Beacon> beacons;
+  for (const auto& [x, yaw] : {std::pair{0.0, 315.0}, {10.0, 225.0}, {5.0, 270.0}}) {
+    geometry::Beacon b;
+    b.id = "B" + std::to_string(beacons.size());
+    b.room = "zigzag";
+    b.x = x;
+    b.y = 6.0;
+    b.z = plan.value->system.beacon_height_m;
+    b.yaw_deg = yaw;
+    beacons.push_back(b);
+  }
+  for (auto _ : state) {
+    const coverage::Scene scene(*plan.value);
+    benchmark::DoNotOptimize(coverage::evaluate(scene, beacons));
+  }
+  state.counters["vertices"] = static_cast<double>(state.range(0));
+}
+BENCHMARK(BM_CoverageVertices)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// A 1 m room at (1000, 1000) beside a 4 × 3 m one: the grid follows the rooms (peak memory
+// by command: /usr/bin/time -v ./build/sappo coverage far.json --beacons ...).
+void BM_FarApartGrid(benchmark::State& state) {
+  const auto plan = geometry::parse_floorplan(buildings::far_apart(1000.0).dump(), "far.json");
+  if (!plan.ok()) throw std::runtime_error(plan.error->str());
+  const coverage::Scene scene(*plan.value);
+  for (auto _ : state) benchmark::DoNotOptimize(coverage::evaluate(scene, {}));
+}
+BENCHMARK(BM_FarApartGrid)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "sappo/geometry/io.hpp"
+#include "buildings/buildings.hpp"
 #include "sappo/planner/planner.hpp"
 
 namespace {
@@ -77,6 +78,29 @@ BENCHMARK(BM_Algorithms)
     ->Unit(benchmark::kSecond)
     ->Iterations(1)
     ->UseRealTime();
+
+// Plan time against the number of rooms (tests/buildings: rooms of 3 × 3 m in rows of 20,
+// doors to the east and north neighbours), two threads. Linear in rooms is the target: the
+// time per room (counter) should stay flat. The 200-room figure is measured by command:
+//   ./build/bench/make_building grid 200 > b200.json && time ./build/sappo plan b200.json --threads 2 -o out
+void BM_PlanGridBuilding(benchmark::State& state) {
+  const int rooms = static_cast<int>(state.range(0));
+  const auto parsed = geometry::parse_floorplan(buildings::grid_building(rooms).dump(), "grid.json");
+  if (!parsed.ok()) throw std::runtime_error(parsed.error->str());
+  planner::PlannerOptions options;
+  options.threads = 2;
+  planner::PlanResult result;
+  for (auto _ : state) {
+    result = planner::plan_house(*parsed.value, options);
+    benchmark::DoNotOptimize(result);
+  }
+  state.counters["rooms"] = rooms;
+  state.counters["beacons"] = static_cast<double>(result.beacons.size());
+  state.counters["s_per_room"] = benchmark::Counter(static_cast<double>(rooms),
+                                                    benchmark::Counter::kIsIterationInvariantRate |
+                                                        benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_PlanGridBuilding)->Arg(1)->Arg(5)->Arg(10)->Arg(20)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 

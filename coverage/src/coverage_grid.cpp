@@ -164,6 +164,28 @@ CoverageGrid coverage_grid(const Scene& scene, std::span<const Beacon> beacons,
       if (!region.empty()) reach.extend(region.bounds());
     }
   }
+  // A part's cells: its room's (less those of earlier rooms, which own a centre on a shared
+  // edge) and the navigable ones of every room whose box meets the part.
+  std::vector<std::uint8_t> filled(rooms, 0);
+  auto fill = [&](std::size_t r) {
+    RoomCells& rc = g.rooms[r];
+    filled[r] = 1;
+    const std::size_t cells = rc.grid.size();
+    rc.navigable = CellMask(cells);
+    if (!wanted(r)) {
+      rc.mine = CellMask(cells);
+    } else {
+      rc.mine = rasterize(scene.room_region(r), rc.grid);
+    }
+    if (cells == 0) return;
+    const Box part = grid_box(rc.grid);
+    for (std::size_t q = 0; q < rooms; ++q) {
+      // Any centre of this part inside room q lies in both boxes.
+      if (!geometry::overlaps(boxes[q], part)) continue;
+      if (wanted(r) && q < r && !scene.room_region(q).empty()) rc.mine.subtract(rasterize(scene.room_region(q), rc.grid));
+      if (!scene.navigable(q).empty()) rc.navigable.unite(rasterize(scene.navigable(q), rc.grid));
+    }
+  };
   for (std::size_t r = 0; r < rooms; ++r) {
     RoomCells& rc = g.rooms[r];
     rc.room = r;
@@ -172,24 +194,9 @@ CoverageGrid coverage_grid(const Scene& scene, std::span<const Beacon> beacons,
     const bool needed = wanted(r) || geometry::overlaps(boxes[r], reach);
     if (!needed) continue;
     rc.grid = sub_grid(g.grid, boxes[r]);
+    if (!wanted(r)) continue;  // its navigable cells only if a mirror image falls there
+    fill(r);
     const std::size_t cells = rc.grid.size();
-    const Box part = grid_box(rc.grid);
-    rc.mine = rasterize(scene.room_region(r), rc.grid);
-    rc.navigable = CellMask(cells);
-    for (std::size_t q = 0; q < rooms; ++q) {
-      // Any centre of this part inside room q lies in both boxes.
-      if (cells == 0 || !geometry::overlaps(boxes[q], part)) continue;
-      if (q < r && !scene.room_region(q).empty()) {
-        // A centre on a shared edge belongs to the first room that claims it.
-        const CellMask earlier = rasterize(scene.room_region(q), rc.grid);
-        rc.mine.subtract(earlier);
-      }
-      if (!scene.navigable(q).empty()) rc.navigable.unite(rasterize(scene.navigable(q), rc.grid));
-    }
-    if (!wanted(r)) {
-      rc.mine = CellMask(cells);  // only its navigable cells are needed
-      continue;
-    }
     rc.count.assign(cells, 0);
     rc.hdop.assign(cells, std::numeric_limits<float>::infinity());
     rc.ambiguous.assign(cells, 0);
@@ -248,6 +255,7 @@ CoverageGrid coverage_grid(const Scene& scene, std::span<const Beacon> beacons,
                 const int li = mi - pg.i0, lj = mj - pg.j0;
                 if (li < 0 || lj < 0 || li >= pg.nx || lj >= pg.ny) continue;
                 const std::size_t k = pg.index(li, lj);
+                if (!filled[t]) fill(t);
                 // Every part holding the cell knows whether it is navigable: the first decides.
                 if (!g.rooms[t].navigable.test(k)) return false;
                 for (int h = 0; h < n; ++h) {
@@ -262,6 +270,13 @@ CoverageGrid coverage_grid(const Scene& scene, std::span<const Beacon> beacons,
         rc.ambiguous[cell] = verdict.ambiguous ? 1 : 0;
         rc.localizable[cell] = verdict.localizable ? 1 : 0;
       }
+    }
+  }
+  // Parts no mirror image needed hold no cells of their own (only_room: that room is filled).
+  for (std::size_t r = 0; r < rooms; ++r) {
+    if (!filled[r]) {
+      g.rooms[r].mine = CellMask(g.rooms[r].grid.size());
+      g.rooms[r].navigable = CellMask(g.rooms[r].grid.size());
     }
   }
   return g;
