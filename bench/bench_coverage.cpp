@@ -82,7 +82,7 @@ void BM_BruteForceRayCasting2cm(benchmark::State& state) {
     double hdop_sum = 0;
     for (int j = 0; j < frame.grid.ny; ++j) {
       for (int i = 0; i < frame.grid.nx; ++i) {
-        if (frame.room[frame.grid.index(i, j)] < 0) continue;
+        if (frame.at(frame.grid.index(i, j)).room < 0) continue;
         const geometry::Vec2 p = frame.grid.centre(i, j);
         double a = 0, b = 0, c = 0;
         int n = 0;

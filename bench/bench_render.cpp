@@ -93,7 +93,7 @@ void BM_CoverageGrid2cm(benchmark::State& state) {
   const House& h = house();
   for (auto _ : state) {
     auto grid = coverage::coverage_grid(h.scene, h.beacons, h.exact.beacon_regions, 0.02);
-    benchmark::DoNotOptimize(grid.hdop.data());
+    benchmark::DoNotOptimize(grid.rooms.data());
   }
 }
 BENCHMARK(BM_CoverageGrid2cm)->Unit(benchmark::kMillisecond);

@@ -44,18 +44,24 @@ void grow(const GridSpec& g, std::vector<T>& value, std::vector<std::uint8_t>& k
 // HDOP where two or more beacons hear the cell centre, grown into the cells around so that
 // the samples just inside the exact two-beacon region, whose nearest centres lie outside it,
 // interpolate between real values. NaN where nothing is known.
-std::vector<float> hdop_field(const coverage::CoverageGrid& g) {
-  const std::size_t n = g.grid.size();
+// Over `window` (a part of the house grid: a map needs only the cells under it, so a house of
+// 200 rooms is not walked for each of its 200 room maps); a window reaching 4 cells beyond the
+// samples gives them the values the whole grid would (growing looks 3 cells away, bilinear 1).
+std::vector<float> hdop_field(const coverage::CoverageGrid& g, const GridSpec& window) {
+  const std::size_t n = window.size();
   std::vector<float> value(n, std::numeric_limits<float>::quiet_NaN());
   std::vector<std::uint8_t> known(n, 0);
-  for (std::size_t c = 0; c < n; ++c) {
-    const auto cell = g.at(c);
-    if (cell.room >= 0 && cell.navigable && cell.count >= 2) {
-      value[c] = cell.hdop;  // +inf where the geometry is singular: poor geometry
-      known[c] = 1;
+  for (int j = 0; j < window.ny; ++j) {
+    for (int i = 0; i < window.nx; ++i) {
+      const auto cell = g.at(g.grid.index(window.i0 + i, window.j0 + j));
+      const std::size_t c = window.index(i, j);
+      if (cell.room >= 0 && cell.navigable && cell.count >= 2) {
+        value[c] = cell.hdop;  // +inf where the geometry is singular: poor geometry
+        known[c] = 1;
+      }
     }
   }
-  grow(g.grid, value, known);
+  grow(window, value, known);
   return value;
 }
 
@@ -92,18 +98,47 @@ void floor_texels(const MapInputs& in, Layer layer, const GridSpec& samples, int
     return a < 0 || b < 0 ? -1 : static_cast<long>(cg.index(a, b));
   };
   const double hdop_max = in.scene.system().hdop_max;
-  const std::vector<float> hdop = layer == Layer::count ? std::vector<float>() : hdop_field(in.grid);
+  // The house-grid cells the samples read, 4 cells more each side (hdop_field).
+  GridSpec window;
+  {
+    int a0 = cg.nx, a1 = -1, b0 = cg.ny, b1 = -1;
+    for (const auto& x : col) {
+      a0 = std::min({a0, x.first, x.cell < 0 ? a0 : x.cell});
+      a1 = std::max({a1, x.first + 1, x.cell});
+    }
+    for (const auto& y : row) {
+      b0 = std::min({b0, y.first, y.cell < 0 ? b0 : y.cell});
+      b1 = std::max({b1, y.first + 1, y.cell});
+    }
+    a0 = std::max(0, a0 - 4);
+    b0 = std::max(0, b0 - 4);
+    a1 = std::min(cg.nx - 1, a1 + 4);
+    b1 = std::min(cg.ny - 1, b1 + 4);
+    // Offsets relative to the house grid, whose own i0/j0 are 0.
+    window.i0 = a0;
+    window.j0 = b0;
+    window.nx = std::max(0, a1 - a0 + 1);
+    window.ny = std::max(0, b1 - b0 + 1);
+  }
+  const std::vector<float> hdop = layer == Layer::count ? std::vector<float>() : hdop_field(in.grid, window);
+  // HDOP at house-grid cell (a, b), in the window.
+  auto hdop_of = [&](int a, int b) {
+    return hdop[window.index(a - window.i0, b - window.j0)];
+  };
+  auto hdop_cell = [&](long c) {
+    const auto nx = static_cast<long>(cg.nx);
+    return hdop_of(static_cast<int>(c % nx), static_cast<int>(c / nx));
+  };
   // HDOP at a sample, bilinear between the four cell centres around it (a smooth HDOP = max
   // contour at any scale); the nearest known value where a neighbour is unknown.
   auto hdop_at = [&](int i, int j, long nearest) {
     const CellLine& x = col[static_cast<std::size_t>(i)];
     const CellLine& y = row[static_cast<std::size_t>(j)];
-    if (cg.nx < 2 || cg.ny < 2) return static_cast<double>(hdop[static_cast<std::size_t>(nearest)]);
-    const std::size_t c00 = cg.index(x.first, y.first);
-    const double h00 = hdop[c00], h10 = hdop[c00 + 1];
-    const double h01 = hdop[c00 + static_cast<std::size_t>(cg.nx)], h11 = hdop[c00 + static_cast<std::size_t>(cg.nx) + 1];
+    if (cg.nx < 2 || cg.ny < 2) return static_cast<double>(hdop_cell(nearest));
+    const double h00 = hdop_of(x.first, y.first), h10 = hdop_of(x.first + 1, y.first);
+    const double h01 = hdop_of(x.first, y.first + 1), h11 = hdop_of(x.first + 1, y.first + 1);
     if (!(std::isfinite(h00) && std::isfinite(h10) && std::isfinite(h01) && std::isfinite(h11))) {
-      return static_cast<double>(hdop[static_cast<std::size_t>(nearest)]);
+      return static_cast<double>(hdop_cell(nearest));
     }
     const double fu = x.fraction, fv = y.fraction;
     return (h00 * (1 - fu) + h10 * fu) * (1 - fv) + (h01 * (1 - fu) + h11 * fu) * fv;
@@ -151,7 +186,7 @@ void floor_texels(const MapInputs& in, Layer layer, const GridSpec& samples, int
       each(navigable, flat(palette::few_beacons));
       each(in.exact.room_levels[r][1], [&](Rgba& texel, int i, int j) {
         const long c = cell_at(i, j);
-        if (c < 0 || std::isnan(hdop[static_cast<std::size_t>(c)])) return;
+        if (c < 0 || std::isnan(hdop_cell(c))) return;
         if (in.grid.at(static_cast<std::size_t>(c)).ambiguous) {
           texel = palette::ambiguous_base;
           return;

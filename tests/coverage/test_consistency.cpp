@@ -72,13 +72,13 @@ TEST(Consistency, PointCoverageAgreesWithTheGridAtCellCentres) {
   int compared = 0, localizable = 0, mismatches = 0;
   for (int j = 0; j < grid.grid.ny; j += 5) {
     for (int i = 0; i < grid.grid.nx; i += 5) {
-      const std::size_t cell = grid.grid.index(i, j);
-      if (grid.room[cell] < 0) continue;
+      const auto cell = grid.at(grid.grid.index(i, j));
+      if (cell.room < 0) continue;
       const auto at = coverage::coverage_at(scene, beacons, grid.grid.centre(i, j));
-      const bool by_grid = grid.localizable[cell] && grid.navigable[cell];
+      const bool by_grid = cell.localizable && cell.navigable;
       ++compared;
       localizable += at.localizable;
-      mismatches += at.localizable != by_grid || at.count != grid.count[cell];
+      mismatches += at.localizable != by_grid || at.count != cell.count;
     }
   }
   EXPECT_GT(compared, 3000);

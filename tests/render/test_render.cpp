@@ -121,23 +121,23 @@ TEST(RenderTopView, ErrorLayerColoursLocalizablePointsByHdop) {
   for (int j = 2; j < g.grid.ny - 2; j += 7) {
     for (int i = 2; i < g.grid.nx - 2; i += 7) {
       // A cell whose 5 × 5 neighbourhood agrees, so that its pixel shows that cell's colour.
-      const std::size_t cell = g.grid.index(i, j);
-      bool uniform = g.navigable[cell];
+      const auto cell = g.at(g.grid.index(i, j));
+      bool uniform = cell.navigable;
       for (int dj = -2; dj <= 2 && uniform; ++dj) {
         for (int di = -2; di <= 2 && uniform; ++di) {
-          const std::size_t o = g.grid.index(i + di, j + dj);
-          uniform = g.navigable[o] && g.localizable[o] == g.localizable[cell] && g.count[o] == g.count[cell] &&
-                    (!g.localizable[cell] || render::hdop_colour(g.hdop[o], hdop_max) ==
-                                                  render::hdop_colour(g.hdop[cell], hdop_max));
+          const auto o = g.at(g.grid.index(i + di, j + dj));
+          uniform = o.navigable && o.localizable == cell.localizable && o.count == cell.count &&
+                    (!cell.localizable || render::hdop_colour(o.hdop, hdop_max) ==
+                                              render::hdop_colour(cell.hdop, hdop_max));
         }
       }
       const Vec2 p = g.grid.centre(i, j);
       if (!uniform || in_any_label(map, t.pixel(p), 3)) continue;
       const auto [col, row] = t.pixel(p);
-      if (g.localizable[cell]) {
-        EXPECT_EQ(pic.at(col, row), render::hdop_colour(g.hdop[cell], hdop_max)) << "cell " << i << ", " << j;
+      if (cell.localizable) {
+        EXPECT_EQ(pic.at(col, row), render::hdop_colour(cell.hdop, hdop_max)) << "cell " << i << ", " << j;
         ++localizable;
-      } else if (g.count[cell] < 2) {
+      } else if (cell.count < 2) {
         EXPECT_EQ(pic.at(col, row), render::map_palette().few_beacons) << "cell " << i << ", " << j;
         ++not_localizable;
       }
