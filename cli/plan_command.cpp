@@ -139,12 +139,24 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     out.expect_dir(out_dir).expect_file(in_out("plan.json")).expect_file(in_out("report.md"));
     out.expect_file(in_out("beacons.json")).expect_tree(in_out("maps")).expect_tree(in_out("firmware"));
     Progress bar(global, "planning");
+    // Without a terminal (a log, CI, a pipe) the bar is not drawn: a line per room instead, so
+    // that a long plan shows it is moving.
+    const bool lines = !global.quiet && !::isatty(STDERR_FILENO);
     const auto started = std::chrono::steady_clock::now();
     const auto result = planner::plan_house(
-        plan, options, [&](std::size_t done, std::size_t total, const std::string& room, int k) {
+        plan, options,
+        [&](std::size_t done, std::size_t total, const std::string& room, int k) {
           bar.update(total ? static_cast<double>(done) / static_cast<double>(total) : 0.0,
                      std::to_string(done) + "/" + std::to_string(total) + " rooms, " + room + ": " +
                          std::to_string(k) + " beacons");
+        },
+        [&](std::size_t done, std::size_t total, const planner::RoomPlan& rp) {
+          if (!lines) return;
+          const auto& room = plan.rooms[rp.room];
+          std::fprintf(stderr, "planned room %zu/%zu (%s): %zu beacons, %.1f %%\n", done, total,
+                       (room.name.empty() ? room.id : room.name).c_str(), rp.beacons.size(), rp.fraction * 100.0);
+          if (done == total) std::fprintf(stderr, "evaluating the whole house\n");
+          std::fflush(stderr);
         });
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -175,6 +187,7 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     std::string internal;              // a render backend failure: a bug, exit 1 after saving
     std::size_t map_count = 0;
     bar.update(1.0, "drawing the maps");
+    if (lines) std::fprintf(stderr, "drawing the maps and writing the firmware\n");
     const coverage::Scene scene(result.floorplan);
     const auto maps = render::render_plan_maps(scene, result.beacons, result.exact, result.grid);
     if (maps.ok()) {

@@ -38,6 +38,9 @@ class Region {
   // The same set by one non-zero union, without from_paths' strictly-simple pass (quadratic in
   // the vertices: 3 ms for a 1000-vertex star polygon): output as the booleans give it.
   static Region union_of_paths(std::vector<FixedPath> paths);
+  // The same for rings known to be simple (annular sectors), by a faster road to the same
+  // points: any other input may come out with other (equivalent) points.
+  static Region from_simple_paths(std::vector<FixedPath> paths);
 
   bool empty() const { return paths_.empty(); }
   double area() const;  // m²
