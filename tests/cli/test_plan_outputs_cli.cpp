@@ -43,23 +43,27 @@ TEST(PlanOutputs, PlanWithADirectoryInTheWayOfOneMapWritesNothing) {
                          in.dir + "/out/maps/house_3d.png: is a directory", in.dir, before);
 }
 
-TEST(PlanOutputs, APlanWhoseFirmwareIsRefusedIsStillSaved) {
-  // One beacon per room leaves the seed room without a localizable layout: the plan has no
-  // beacons, the firmware refuses it; plan.json, report.md, beacons.json and the maps are
-  // written, firmware/ is not, and the message says which and why.
+TEST(PlanOutputs, APlanWhoseMapsCannotBeDrawnIsStillSaved) {
+  // Two rooms a kilometre apart plan in a second each (the grid is kept room by room), but the
+  // house map at 50 px/m would be 50 000 pixels wide and is refused: plan.json, report.md,
+  // beacons.json and firmware/ are written, maps/ is not, and the message says which and why.
   Inputs in;
-  fs::create_directories(in.dir + "/out/firmware");
-  write_file(in.dir + "/out/firmware/beacon_B1.h", "from an earlier plan");
-  const RunResult r = run_sappo({"plan", in.floorplan, "-o", in.dir + "/out", "--max-per-room", "1"});
+  const std::string far = in.dir + "/far.json";
+  write_file(far, R"({"format": "sappo-floorplan", "version": 1, "name": "Far apart", "rooms": [
+    {"id": "here", "polygon": [[0, 0], [4, 0], [4, 3], [0, 3]]},
+    {"id": "there", "polygon": [[1000, 1000], [1004, 1000], [1004, 1003], [1000, 1003]]}]})");
+  fs::create_directories(in.dir + "/out/maps");
+  write_file(in.dir + "/out/maps/house_count.png", "from an earlier plan");
+  const RunResult r = run_sappo(plan_args(far, in.dir + "/out"));
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find(in.dir + "/out: wrote plan.json, report.md, beacons.json and maps/; not written: firmware/ ("),
+  EXPECT_NE(r.err.find(in.dir + "/out: wrote plan.json, report.md, beacons.json and firmware/; not written: maps/ ("),
             std::string::npos)
       << r.err;
-  for (const char* f : {"plan.json", "report.md", "beacons.json", "maps/house_count.png"}) {
+  for (const char* f : {"plan.json", "report.md", "beacons.json", "firmware/sappo_deployment.h"}) {
     EXPECT_TRUE(fs::is_regular_file(in.dir + "/out/" + f)) << f;
   }
-  // The earlier firmware is not touched, and the message says it is not this plan's.
-  EXPECT_EQ(read_file(in.dir + "/out/firmware/beacon_B1.h"), "from an earlier plan");
+  // The earlier map is not touched, and the message says it is not this plan's.
+  EXPECT_EQ(read_file(in.dir + "/out/maps/house_count.png"), "from an earlier plan");
   EXPECT_NE(r.err.find("the files already there are from an earlier run"), std::string::npos) << r.err;
   const auto plan = geometry::load_plan(in.dir + "/out/plan.json");
   EXPECT_TRUE(plan.ok()) << plan.error->str();
