@@ -71,8 +71,9 @@ inline sappo::core::LocalizerOptions<T> options() {
 // replies were all in `ready_s` after it: SAPPO_MIN_CYCLE_MS (the echo wait), or with
 // SAPPO_QUIET_CYCLE as soon as no wall bounce of the last bursts can beat a direct path, and
 // SAPPO_MIN_CYCLE_MS at the latest (Localizer::quiet_delay_s).
-template <class T>
-inline T next_burst_delay_s(Localizer<T>& localizer, T ready_s, T temperature_c) {
+// (Any capacities: a zoned house's ZoneLocalizer, robot_zones.hpp, uses it too.)
+template <class T, class L>
+inline T next_burst_delay_s(sappo::core::Localizer<T, L>& localizer, T ready_s, T temperature_c) {
   const T latest = T(SAPPO_MIN_CYCLE_MS) / T(1000);
 #if SAPPO_QUIET_CYCLE
   return localizer.quiet_delay_s(ready_s, latest, temperature_c);

@@ -124,19 +124,5 @@ class Zones {
   int lost_cycles_ = 0;
 };
 
-// As next_burst_delay_s() above, for a zone's localizer.
-template <class T>
-inline T next_burst_delay_s(ZoneLocalizer<T>& localizer, T ready_s, T temperature_c) {
-  const T latest = T(SAPPO_MIN_CYCLE_MS) / T(1000);
-#if SAPPO_QUIET_CYCLE
-  return localizer.quiet_delay_s(ready_s, latest, temperature_c);
-#else
-  (void)localizer;
-  (void)ready_s;
-  (void)temperature_c;
-  return latest;
-#endif
-}
-
 }  // namespace sappo_deployment
 #endif

@@ -69,13 +69,19 @@ struct Link {
   T r0_m = T(0);             // on-axis range
 };
 
+// What spreading and absorption leave of an on-axis link of slant length `s`, in dB:
+// 20·log10(R0/s) + α·(R0 − s).
+template <class T>
+T path_margin_db(const Link<T>& link, T s) {
+  if (!(s > T(0))) s = T(1e-6);
+  return T(20) * math::log(link.r0_m / s) / T(2.302585092994046) + link.absorption_db_m * (link.r0_m - s);
+}
+
 // The margin in dB of a link of slant length `s`, the emitter `sin_t` off axis and the best
 // receiver `sin_r` off axis: 20·log10(R0/s) + α·(R0 − s) + G(θ_t) + G(θ_r). Heard iff ≥ 0.
 template <class T>
 T margin_db(const Link<T>& link, T s, T sin_t, T sin_r) {
-  if (!(s > T(0))) s = T(1e-6);
-  return T(20) * math::log(link.r0_m / s) / T(2.302585092994046) + link.absorption_db_m * (link.r0_m - s) +
-         gain_db(sin_t, link.k_a, link.floor_db) + gain_db(sin_r, link.k_a, link.floor_db);
+  return path_margin_db(link, s) + gain_db(sin_t, link.k_a, link.floor_db) + gain_db(sin_r, link.k_a, link.floor_db);
 }
 
 // The gain by the cosine of the off-axis angle, as the geometry gives it. The piston radiates
@@ -91,9 +97,8 @@ T gain_db_cos(T cos_theta, T k_a, T floor_db) {
 // margin_db by the cosines of both ends' off-axis angles.
 template <class T>
 T margin_db_cos(const Link<T>& link, T s, T cos_t, T cos_r) {
-  if (!(s > T(0))) s = T(1e-6);
-  return T(20) * math::log(link.r0_m / s) / T(2.302585092994046) + link.absorption_db_m * (link.r0_m - s) +
-         gain_db_cos(cos_t, link.k_a, link.floor_db) + gain_db_cos(cos_r, link.k_a, link.floor_db);
+  return path_margin_db(link, s) + gain_db_cos(cos_t, link.k_a, link.floor_db) +
+         gain_db_cos(cos_r, link.k_a, link.floor_db);
 }
 
 // R0 such that a link losing `loss_db` off axis (−2·G(κ/2): both ends at the sector's cone edge) reaches
