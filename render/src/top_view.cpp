@@ -173,7 +173,10 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
     spec.floor_fade = overlay->floor_fade;
     spec.head = overlay->legend_head;
   }
-  // The legend gives a beacon's arc and blind radius when all beacons share them.
+  // The legend gives a beacon's arc and blind radius when all beacons share them, and no
+  // blind zone when none has one.
+  spec.blind_zones = std::any_of(in.beacons.begin(), in.beacons.end(),
+                                 [&](const auto& b) { return coverage::blind_radius(b, system) > 0.0; });
   for (const auto& b : in.beacons) {
     const double r = coverage::blind_radius(b, system);
     const double r0 = coverage::blind_radius(in.beacons.front(), system);

@@ -337,11 +337,13 @@ int legend(Painter* painter, Labeller* labeller, const Fonts& fonts, const Legen
     p->stroke(symbol, 1.2, palette::beacon_edge, true);
   });
   const std::string reach = spec.blind_radius_m > 0.0 ? " (" + format_number(spec.blind_radius_m, 2) + " m)" : "";
-  row("blind zone under a beacon" + reach, [&](double x0, double /*y0*/, double x1, double y1) {
-    const Vec2 c{(x0 + x1) / 2, y1 + 4};
-    const auto outline = arc_points(c, 15.0, -geometry::kPi * 0.8, geometry::kPi * 0.6);
-    for (const auto& d : dashes(outline, 4.0, 3.0)) p->stroke(d, 1.3, palette::beacon);
-  });
+  if (spec.blind_zones) {
+    row("blind zone under a beacon" + reach, [&](double x0, double /*y0*/, double x1, double y1) {
+      const Vec2 c{(x0 + x1) / 2, y1 + 4};
+      const auto outline = arc_points(c, 15.0, -geometry::kPi * 0.8, geometry::kPi * 0.6);
+      for (const auto& d : dashes(outline, 4.0, 3.0)) p->stroke(d, 1.3, palette::beacon);
+    });
+  }
   return rows.y() - y;
 }
 

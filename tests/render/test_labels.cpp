@@ -149,5 +149,22 @@ TEST(RenderLabels, CrowdedHousesKeepEveryLabelClear) {
   }
 }
 
+// The legend names the blind zone only when some beacon has one: under the beam model's
+// defaults none has.
+TEST(RenderLabels, TheLegendListsABlindZoneOnlyWhereThereIsOne) {
+  render::MapRenderer renderer;
+  auto legend_says = [&](const std::string& model) {
+    geometry::FloorPlan plan = two_beacon_room().scene.plan();
+    plan.system.hearing_model = model;
+    const Case c(plan, two_beacon_room().beacons);
+    const auto map = renderer.render(c.scene, c.beacons, c.exact, c.grid, {});
+    EXPECT_TRUE(map.ok()) << map.error;
+    return std::any_of(map.labels.begin(), map.labels.end(),
+                       [](const LabelBox& b) { return b.text.find("blind zone") != std::string::npos; });
+  };
+  EXPECT_TRUE(legend_says("sector"));
+  EXPECT_FALSE(legend_says("beam"));
+}
+
 }  // namespace
 }  // namespace sappo::test
