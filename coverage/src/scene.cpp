@@ -111,6 +111,13 @@ Region Scene::obstacle_shadows(const Beacon& beacon, const Box& within) const {
     const ShadowSpan span =
         shadow_span(beacon.z, system().emitter_height_m, ref.obstacle->base_m, ref.obstacle->height_m);
     if (!span.any) continue;
+    // A shadow lies at or beyond its footprint as seen from the beacon (s ≥ 1 below): an
+    // obstacle whose box is out of the beacon's reach shades nothing it hears. (Cheap, so that
+    // a furnished building's far rooms cost nothing; the culling by the shadow's own extent
+    // follows.)
+    const double dx = std::max({ref.box.min.x - b.x, 0.0, b.x - ref.box.max.x});
+    const double dy = std::max({ref.box.min.y - b.y, 0.0, b.y - ref.box.max.y});
+    if (std::hypot(dx, dy) > reach) continue;
     // Blocked set {b + s(q − b) : q ∈ F, s ∈ [s_lo, s_hi]} = s_lo-scaled copy of the sweep
     // for s ∈ [1, s_hi/s_lo]: the footprint itself plus, for each edge the rays leave the
     // footprint through (b on its inner side), the trapezoid that edge sweeps.
