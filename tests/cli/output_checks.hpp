@@ -49,11 +49,13 @@ inline std::string names(const Tree& tree) {
 // when given, and as user `uid` when given and the tests run as root (root ignores file
 // permissions). SIGXFSZ keeps its default action (death) in the child: the tool must ignore it
 // itself to report the failure.
+// `binary`: the tool to run (another user may not reach the build tree: a checkout under /root).
 inline RunResult run_sappo_limited(const std::vector<std::string>& args, rlim_t max_file_bytes,
-                                   const std::string& cwd = "", uid_t uid = 0) {
+                                   const std::string& cwd = "", uid_t uid = 0,
+                                   const std::string& binary = SAPPO_BINARY) {
   const std::string dir = temp_dir("run-limited");
   const std::string out_path = dir + "/out", err_path = dir + "/err";
-  std::vector<std::string> all{SAPPO_BINARY};
+  std::vector<std::string> all{binary};
   all.insert(all.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& a : all) argv.push_back(a.data());

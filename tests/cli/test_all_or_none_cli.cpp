@@ -127,12 +127,18 @@ TEST(AllOrNone, ReadOnlyFoldersAreRefusedWithTheSystemsReason) {
   fs::permissions(in.dir + "/out", fs::perms::all);
   fs::permissions(in.dir + "/out/sappo", fs::perms::all);
   const uid_t nobody = 65534;
+  // A copy of the tool nobody can run, beside the files (the build tree may be under /root).
+  const std::string tool = in.dir + "/bin/sappo";
+  fs::create_directories(in.dir + "/bin");
+  fs::copy_file(SAPPO_BINARY, tool);
+  fs::permissions(tool, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                            fs::perms::others_read | fs::perms::others_exec);
   const Tree before = snapshot(in.dir);
-  expect_nothing_written(run_sappo_limited({"firmware", plan, "-o", in.dir + "/ro/out"}, RLIM_INFINITY, "", nobody),
+  expect_nothing_written(run_sappo_limited({"firmware", plan, "-o", in.dir + "/ro/out"}, RLIM_INFINITY, "", nobody, tool),
                          in.dir + "/ro/out: cannot create the output directory: directory " + in.dir +
                              "/ro is not writable (Permission denied)",
                          in.dir, before);
-  expect_nothing_written(run_sappo_limited({"firmware", plan, "-o", in.dir + "/out"}, RLIM_INFINITY, "", nobody),
+  expect_nothing_written(run_sappo_limited({"firmware", plan, "-o", in.dir + "/out"}, RLIM_INFINITY, "", nobody, tool),
                          "/out/sappo/core is not writable (Permission denied)", in.dir, before);
 }
 
