@@ -227,11 +227,12 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
   }
   p.set_depth(true, true);
 
-  // Obstacles as prisms shaded by height.
+  // Obstacles as prisms shaded by height, from their base (a wall cabinet hangs) to their top.
   std::vector<Vertex> solid;
   for (const auto& room : plan.rooms) {
     for (const auto& ob : room.obstacles) {
       const double h = std::min(ob.height_m, ceiling);
+      const double z0 = std::min(ob.base_m, h);
       const Rgba c = palette::obstacle(ob.height_m, ceiling);
       const auto& ring = ob.polygon;  // counter-clockwise: the outward normal is on the right
       for (std::size_t i = 0; i < ring.size(); ++i) {
@@ -239,7 +240,7 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
         const double len = geometry::distance(a, b);
         if (len <= 0.0) continue;
         const Vec2 n{(b.y - a.y) / len, -(b.x - a.x) / len};
-        quad(solid, {a.x, a.y, 0.0}, {b.x, b.y, 0.0}, {b.x, b.y, h}, {a.x, a.y, h}, lit(c, n));
+        quad(solid, {a.x, a.y, z0}, {b.x, b.y, z0}, {b.x, b.y, h}, {a.x, a.y, h}, lit(c, n));
       }
     }
   }
