@@ -5,6 +5,16 @@
 
 namespace sappo::render::detail {
 
+Box mark_around(const std::vector<Vec2>& drawn) {
+  const Box b = geometry::bounds_of(drawn);
+  return {{std::floor(b.min.x - 1), std::floor(b.min.y - 1)}, {std::ceil(b.max.x + 1), std::ceil(b.max.y + 1)}};
+}
+
+MarkBox as_mark(const std::string& beacon, const Box& box) {
+  return {beacon, static_cast<int>(box.min.x), static_cast<int>(box.min.y), static_cast<int>(box.max.x),
+          static_cast<int>(box.max.y)};
+}
+
 bool boxes_overlap(const Box& a, const Box& b) {
   return a.min.x < b.max.x && b.min.x < a.max.x && a.min.y < b.max.y && b.min.y < a.max.y;
 }

@@ -8,11 +8,18 @@
 #include <vector>
 
 #include "sappo/geometry/types.hpp"
+#include "sappo/render/maps.hpp"
 
 namespace sappo::render::detail {
 
 using geometry::Box;
 using geometry::Vec2;
+
+// The box a beacon's symbol keeps clear: its drawn points' bounds, a pixel wider all round,
+// out to whole pixels. Both views use it, so that the maps' `marks` mean the same.
+Box mark_around(const std::vector<Vec2>& drawn);
+// The same as a RenderedMap records it.
+MarkBox as_mark(const std::string& beacon, const Box& box);
 
 // Whether two boxes share more than an edge.
 bool boxes_overlap(const Box& a, const Box& b);

@@ -341,9 +341,8 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
   // where they are preferred when free, else to the nearest free place, tied back by a leader.
   const geometry::Box picture{{0.0, 0.0}, {static_cast<double>(o.width), static_cast<double>(o.height)}};
   detail::LabelLayout layout(picture);
-  std::vector<MarkBox> marks;
-  std::vector<std::optional<Vec2>> beacon_px(in.beacons.size());
-  std::vector<geometry::Box> mark_boxes(in.beacons.size());
+  // Each beacon's box as the camera sees it; none behind the camera.
+  std::vector<std::optional<geometry::Box>> mark_of(in.beacons.size());
   for (std::size_t i = 0; i < in.beacons.size(); ++i) {
     const auto& b = in.beacons[i];
     const auto c = beacon_box_corners(b.position(), b.z, coverage::hearing_geometry(b, system).yaw_rad);
@@ -353,13 +352,8 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
       if (project(cam.clip_from_world, q, o.width, o.height, &px)) seen.push_back(px);
     }
     if (seen.size() != c.size()) continue;  // behind the camera: no mark, no id
-    geometry::Box mark = geometry::bounds_of(seen);
-    mark = {{std::floor(mark.min.x - 1), std::floor(mark.min.y - 1)}, {std::ceil(mark.max.x + 1), std::ceil(mark.max.y + 1)}};
-    layout.take(mark);
-    marks.push_back({b.id, static_cast<int>(mark.min.x), static_cast<int>(mark.min.y), static_cast<int>(mark.max.x),
-                     static_cast<int>(mark.max.y)});
-    beacon_px[i] = 0.5 * (mark.min + mark.max);
-    mark_boxes[i] = mark;
+    mark_of[i] = detail::mark_around(seen);
+    layout.take(*mark_of[i]);
   }
   // The legend goes in the first corner where it hides no beacon (the house fills the picture).
   LegendSpec spec;
@@ -374,11 +368,10 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
     return geometry::Box{{static_cast<double>(c.first), static_cast<double>(c.second)},
                          {static_cast<double>(c.first + kLegendWidth), static_cast<double>(c.second + legend_h)}};
   };
-  std::size_t corner = 0, fewest = marks.size() + 1;
+  std::size_t corner = 0, fewest = mark_of.size() + 1;
   for (std::size_t k = 0; k < corners.size() && fewest > 0; ++k) {
-    const auto hidden = static_cast<std::size_t>(std::count_if(marks.begin(), marks.end(), [&](const MarkBox& m) {
-      return detail::boxes_overlap(legend_box(corners[k]), {{static_cast<double>(m.x0), static_cast<double>(m.y0)},
-                                                            {static_cast<double>(m.x1), static_cast<double>(m.y1)}});
+    const auto hidden = static_cast<std::size_t>(std::count_if(mark_of.begin(), mark_of.end(), [&](const auto& m) {
+      return m && detail::boxes_overlap(legend_box(corners[k]), *m);
     }));
     if (hidden < fewest) fewest = hidden, corner = k;
   }
@@ -403,29 +396,32 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
     if (const auto tie = detail::leader(px, geometry::Box{px, px}, *box)) draw_leader(p, labels.boxes.back(), *tie, palette::faint_text);
   }
   for (std::size_t i = 0; i < in.beacons.size(); ++i) {
-    if (!beacon_px[i]) continue;
+    if (!mark_of[i]) continue;
     const auto& b = in.beacons[i];
+    const Vec2 centre = 0.5 * (mark_of[i]->min + mark_of[i]->max);
     // Preferred above a point a little into the room, so that beacons back to back on one
     // wall keep their ids apart.
     const double yaw = geometry::deg_to_rad(b.yaw_deg);
     const Vec3 at{b.x + 0.3 * std::cos(yaw), b.y + 0.3 * std::sin(yaw), b.z + 0.12};
     Vec2 want;
-    if (!project(cam.clip_from_world, at, o.width, o.height, &want)) want = *beacon_px[i];
+    if (!project(cam.clip_from_world, at, o.width, o.height, &want)) want = centre;
     const auto [w, h] = labels.size(b.id, 12, true);
     const Vec2 preferred = want - Vec2{0.0, 0.5 * h};
-    auto box = layout.place(preferred, *beacon_px[i], w, h, 0.5 * h, 4.0 * h + w);
-    if (!box) box = layout.place(preferred, *beacon_px[i], w, h, 4.0 * h + w, diagonal, 6.0);
+    auto box = layout.place(preferred, centre, w, h, 0.5 * h, 4.0 * h + w);
+    if (!box) box = layout.place(preferred, centre, w, h, 4.0 * h + w, diagonal, 6.0);
     if (!box) continue;  // a picture full of labels: the beacon keeps its box, not its id
     const Rgba ink = palette::shaded(palette::beacon, 0.72);
     labels.draw(b.id, 12, true, static_cast<int>(box->min.x), static_cast<int>(box->min.y), LabelBox::Kind::beacon, ink);
-    if (const auto tie = detail::leader(*beacon_px[i], mark_boxes[i], *box)) draw_leader(p, labels.boxes.back(), *tie, ink);
+    if (const auto tie = detail::leader(centre, *mark_of[i], *box)) draw_leader(p, labels.boxes.back(), *tie, ink);
   }
 
   labels.flush();
   RenderedMap out;
   out.image = p.finish();
   out.labels = std::move(labels.boxes);
-  out.marks = std::move(marks);
+  for (std::size_t i = 0; i < in.beacons.size(); ++i) {
+    if (mark_of[i]) out.marks.push_back(detail::as_mark(in.beacons[i].id, *mark_of[i]));
+  }
   nlohmann::ordered_json sidecar = sidecar_head(View::perspective, Layer::count, o.width, o.height);
   sidecar["eye"] = {cam.eye.x, cam.eye.y, cam.eye.z};
   sidecar["target"] = {cam.target.x, cam.target.y, cam.target.z};

@@ -289,8 +289,7 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
   const Box label_area{{2.0, static_cast<double>(L.map_y - 10)},
                        {static_cast<double>(L.legend_x - 8), static_cast<double>(L.map_y + L.map_h + 8)}};
   detail::LabelLayout layout(label_area);
-  std::vector<Box> mark_boxes;
-  std::vector<MarkBox> marks;
+  std::vector<Box> mark_boxes;  // each beacon's, in order
   for (const auto& beacon : in.beacons) {
     const auto g = coverage::hearing_geometry(beacon, system);
     const Vec2 at = to(beacon.position());
@@ -319,12 +318,9 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
     }
     p.fill({wedge}, palette::beacon);
     p.stroke(wedge, 1.3, palette::beacon_edge, true);
-    Box mark = geometry::bounds_of(wedge);
-    mark = {{std::floor(mark.min.x - 1), std::floor(mark.min.y - 1)}, {std::ceil(mark.max.x + 1), std::ceil(mark.max.y + 1)}};
+    const Box mark = detail::mark_around(wedge);
     layout.take(mark);
     mark_boxes.push_back(mark);
-    marks.push_back({beacon.id, static_cast<int>(mark.min.x), static_cast<int>(mark.min.y),
-                     static_cast<int>(mark.max.x), static_cast<int>(mark.max.y)});
   }
   if (overlay && overlay->draw) overlay->draw(p, to);
   p.unclip();
@@ -462,7 +458,7 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
   RenderedMap out;
   out.image = p.finish();
   out.labels = std::move(labels.boxes);
-  out.marks = std::move(marks);
+  for (std::size_t i = 0; i < in.beacons.size(); ++i) out.marks.push_back(detail::as_mark(in.beacons[i].id, mark_boxes[i]));
   nlohmann::ordered_json sidecar = sidecar_head(View::top, o.layer, out.image.width, out.image.height);
   // The origin is a whole pixel by construction; the scale is written as given.
   if (s == std::round(s)) sidecar["px_per_m"] = static_cast<long>(s);
