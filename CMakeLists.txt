@@ -12,6 +12,19 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
 option(SAPPO_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SAPPO_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# The libFuzzer programs (fuzz/): clang only, every target of ours under AddressSanitizer and
+# UndefinedBehaviorSanitizer. A separate build tree: `sh setup.sh test` makes one in build-fuzz.
+option(SAPPO_BUILD_FUZZERS "Build the libFuzzer harnesses with the sanitizers (clang)" OFF)
+
+if(SAPPO_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SAPPO_BUILD_FUZZERS needs clang (Debian: clang-14 libclang-rt-14-dev; -DCMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  # Every undefined behaviour stops the run, as a crash does, so that libFuzzer keeps the input.
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(GNUInstallDirs)
 include(SappoHelpers)
@@ -46,8 +59,11 @@ add_subdirectory(firmware_config)
 add_subdirectory(verification)
 add_subdirectory(cli)
 
-if(SAPPO_BUILD_TESTS)
+if(SAPPO_BUILD_TESTS OR SAPPO_BUILD_FUZZERS)
   enable_testing()
+  add_subdirectory(fuzz)
+endif()
+if(SAPPO_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 if(SAPPO_BUILD_BENCHMARKS)

@@ -13,9 +13,9 @@ packages="g++ cmake make libcgal-dev libboost-dev libeigen3-dev libnlopt-cxx-dev
   libzip-dev libpugixml-dev"
 if [ "$mode" = test ]; then
   # The tests also compile the generated firmware headers for the beacons' ATmega328 and a
-  # Cortex-M4 robot.
+  # Cortex-M4 robot, and fuzz the readers under clang's libFuzzer and sanitizers.
   packages="$packages libgtest-dev googletest libbenchmark-dev gcc-avr avr-libc binutils-avr
-    gcc-arm-none-eabi libnewlib-arm-none-eabi"
+    gcc-arm-none-eabi libnewlib-arm-none-eabi clang-14 libclang-rt-14-dev"
 fi
 missing=""
 for p in $packages; do
@@ -39,4 +39,10 @@ else
   cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSAPPO_BUILD_TESTS=ON -DSAPPO_BUILD_BENCHMARKS=ON
   cmake --build build -j"$jobs"
   ctest --test-dir build --output-on-failure -j"$jobs"
+  # The fuzzers (fuzz/): a second tree under clang with AddressSanitizer and
+  # UndefinedBehaviorSanitizer, each harness fuzzed for SAPPO_FUZZ_SECONDS (60) through CTest.
+  cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
+    -DSAPPO_BUILD_TESTS=OFF -DSAPPO_BUILD_BENCHMARKS=OFF -DSAPPO_BUILD_FUZZERS=ON
+  cmake --build build-fuzz -j"$jobs" --target sappo_fuzzers
+  ctest --test-dir build-fuzz --output-on-failure -j"$jobs"
 fi

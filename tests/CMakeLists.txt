@@ -18,6 +18,6 @@ set_tests_properties(InstalledPackage.ExampleProgram PROPERTIES TIMEOUT 600)
 
 # Each folder's tests in the folder of its name; tests that take seconds carry the label
 # `slow` (ctest -LE slow skips them, CI runs everything).
-foreach(area core geometry coverage planner render firmware_config verification cli sweethome)
+foreach(area core geometry coverage planner render firmware_config verification cli sweethome fuzz)
   add_subdirectory(${area})
 endforeach()

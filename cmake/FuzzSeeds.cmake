@@ -1,0 +1,33 @@
+# Writes the invalid-input corpus (tests/data/invalid_inputs.json) out as one file per record,
+# the floor plans under <OUT>/floorplan and the beacon files under <OUT>/beacons, so that the
+# fuzzers start from every rule the tests already know (the records without their own floor
+# plan or beacons use the corpus's `base`, as the CLI test does).
+# cmake -DCORPUS=... -DOUT=... -P FuzzSeeds.cmake
+file(READ "${CORPUS}" corpus)
+string(JSON base_floorplan GET "${corpus}" base floorplan)
+string(JSON base_beacons GET "${corpus}" base beacons)
+string(JSON count LENGTH "${corpus}" cases)
+file(MAKE_DIRECTORY "${OUT}/floorplan" "${OUT}/beacons")
+math(EXPR last "${count} - 1")
+foreach(i RANGE ${last})
+  string(JSON name GET "${corpus}" cases ${i} name)
+  set(floorplan "${base_floorplan}")
+  string(JSON text ERROR_VARIABLE missing GET "${corpus}" cases ${i} floorplan_text)
+  if(NOT missing)
+    set(floorplan "${text}")
+  else()
+    string(JSON text ERROR_VARIABLE missing GET "${corpus}" cases ${i} floorplan)
+    if(NOT missing)
+      set(floorplan "${text}")
+    endif()
+  endif()
+  file(WRITE "${OUT}/floorplan/${name}.json" "${floorplan}")
+  foreach(key beacons_text beacons)
+    string(JSON text ERROR_VARIABLE missing GET "${corpus}" cases ${i} ${key})
+    if(NOT missing)
+      file(WRITE "${OUT}/beacons/${name}.json" "${text}")
+      break()
+    endif()
+  endforeach()
+endforeach()
+file(WRITE "${OUT}/beacons/base.json" "${base_beacons}")
