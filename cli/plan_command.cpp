@@ -11,6 +11,7 @@
 #include "flags.hpp"
 #include "sappo/coverage/scene.hpp"
 #include "sappo/geometry/limits.hpp"
+#include "sappo/geometry/region.hpp"
 #include "sappo/geometry/text.hpp"
 #include "sappo/planner/planner.hpp"
 #include "sappo/planner/report.hpp"
@@ -71,6 +72,28 @@ void check_nothing_to_plan(const geometry::FloorPlan& floorplan, const planner::
   }
 }
 
+// --px-per-m and --room-px-per-m when given: every map they size must fit in a picture.
+void check_map_scales(const geometry::FloorPlan& plan, const render::PlanMapOptions& maps, bool house, bool rooms) {
+  auto check = [](const geometry::Box& world, double wanted, const std::string& flag, const std::string& what) {
+    const auto fits = render::fitting_px_per_m(world, wanted);
+    if (fits && *fits >= wanted) return;
+    const std::string size = geometry::fixed(world.max.x - world.min.x, 0) + " x " + geometry::fixed(world.max.y - world.min.y, 0) + " m";
+    throw UsageError(flag + " " + geometry::general(wanted) + ": " + what + " (" + size + ") does not fit in a picture at that scale; " +
+                     (fits ? "at most " + geometry::fixed(*fits, 1) + " px/m fits it, or leave the flag out to have it chosen"
+                           : "not even 5 px/m fits it; leave the flag out and the house maps are left out, the room maps drawn"));
+  };
+  if (house) {
+    geometry::Box world = geometry::Box::none();
+    for (const auto& room : plan.rooms) world.extend(geometry::bounds_of(room.polygon));
+    check(world, maps.px_per_m, "--px-per-m", "the house");
+  }
+  if (rooms) {
+    for (const auto& room : plan.rooms) {
+      check(geometry::bounds_of(room.polygon), maps.room_px_per_m, "--room-px-per-m", "room " + geometry::printable(room.id));
+    }
+  }
+}
+
 Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
   // The flags write straight into the planner's options and power model: their defaults are
   // the library's.
@@ -82,6 +105,7 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     std::string arcs = "90";
     bool compare_models = false;
     planner::PlannerOptions options;
+    render::PlanMapOptions maps;
     planner::PowerModel power;
   };
   auto args = std::make_shared<Args>();
@@ -106,6 +130,10 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
                   "the seed's simplified mode: beacon and emitter at one height, robot radius 0, "
                   "two-beacon coverage as the criterion");
   flags->add("--search-cell", args->options.search_cell_m, "search_cell_m", "grid the optimiser scores on, metres");
+  CLI::Option* house_scale = flags->add("--px-per-m", args->maps.px_per_m, "px_per_m",
+                                        "scale of the house maps, pixels per metre (default: 50, or the largest that fits)");
+  CLI::Option* room_scale = flags->add("--room-px-per-m", args->maps.room_px_per_m, "room_px_per_m",
+                                       "scale of the room maps, pixels per metre (default: 100, or the largest that fits)");
   flags->add_flag("--include-outdoor", args->options.include_outdoor, "include_outdoor",
                   "plan rooms marked outdoor (terraces, balconies) too");
   flags->add("--battery-mah", args->power.battery_mAh, "battery_mAh", "battery pack assumed for battery beacons");
@@ -116,7 +144,7 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
                 "also plan under the other hearing model and add the comparison to report.md "
                 "(beacons per room under each model, each plan judged by the other); about "
                 "doubles the planning time");
-  return [cmd, args, flags, &global]() -> int {
+  return [cmd, args, flags, house_scale, room_scale, &global]() -> int {
     if (!cmd->parsed()) return -1;
     auto plan = load_floorplan_or_builtin(args->floorplan);
     apply_model(plan.system, args->model);
@@ -126,6 +154,10 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     check_options(options, *flags);
     const planner::PowerModel& power = args->power;
     check_options(power, *flags);
+    const render::PlanMapOptions& map_options = args->maps;
+    check_options(map_options, *flags);
+    // A scale the user set is kept: the maps it cannot draw are said now, before the planning.
+    check_map_scales(plan, map_options, house_scale->count() > 0, room_scale->count() > 0);
 
     // The final grid is the finer of the planner's two.
     check_grid_cells(plan, std::min(options.final_cell_m, options.search_cell_m),
@@ -189,7 +221,14 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     bar.update(1.0, "drawing the maps");
     if (lines) std::fprintf(stderr, "drawing the maps and writing the firmware\n");
     const coverage::Scene scene(result.floorplan);
-    const auto maps = render::render_plan_maps(scene, result.beacons, result.exact, result.grid);
+    const auto maps = render::render_plan_maps(scene, result.beacons, result.exact, result.grid, map_options);
+    for (const auto& note : maps.notes) std::cerr << "sappo: note: " << in_out("maps") << "/" << note << "\n";
+    for (const auto& name : maps.left_out) {
+      std::error_code ec;
+      if (std::filesystem::exists(in_out("maps") + "/" + name, ec)) {
+        std::cerr << "sappo: note: " << in_out("maps") << "/" << name << " is from an earlier run, not this plan\n";
+      }
+    }
     if (maps.ok()) {
       for (auto& [name, bytes] : maps.named_bytes()) out.add(in_out("maps") + "/" + name, std::move(bytes));
       map_count = maps.files.size() / 2;

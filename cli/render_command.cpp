@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "commands.hpp"
+#include "sappo/geometry/region.hpp"
 #include "flags.hpp"
 #include "sappo/geometry/text.hpp"
 #include "sappo/coverage/coverage.hpp"
@@ -86,6 +87,26 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
 
     auto [plan, beacons] = load_house_and_beacons("render", args->floorplan, args->beacons);
     apply_model(plan.system, args->model);
+    if (options.view == render::View::top) {
+      // The scale the user set is kept, or refused now; the default shrinks to what fits.
+      geometry::Box world = geometry::Box::none();
+      for (const auto& room : plan.rooms) world.extend(geometry::bounds_of(room.polygon));
+      const auto fits = render::fitting_px_per_m(world, options.px_per_m, options.supersample);
+      const std::string size = geometry::fixed(world.max.x - world.min.x, 0) + " x " + geometry::fixed(world.max.y - world.min.y, 0) + " m";
+      if (!fits) {
+        throw UsageError(args->floorplan + ": the house (" + size + ") does not fit in a top view even at 5 px/m; "
+                         "the 3D view (--view 3d) draws it at any size");
+      }
+      if (*fits < options.px_per_m) {
+        if (scale->count() > 0) {
+          throw UsageError("--px-per-m " + geometry::general(options.px_per_m) + ": the house (" + size +
+                           ") does not fit in a picture at that scale; at most " + geometry::fixed(*fits, 1) + " px/m fits it");
+        }
+        std::cerr << "sappo: note: drawn at " << geometry::fixed(*fits, 1) << " px/m instead of "
+                  << geometry::general(options.px_per_m) << ", the largest scale at which the house (" << size << ") fits\n";
+        options.px_per_m = *fits;
+      }
+    }
     check_grid_cells(plan, args->coverage.cell_m, flags->flag_of("cell_m") + " " + geometry::general(args->coverage.cell_m));
     Progress progress(global, "render");
     progress.update(0.0, "coverage");

@@ -4,6 +4,8 @@
 #include <set>
 
 #include "limits.hpp"
+#include "sappo/geometry/region.hpp"
+#include "sappo/geometry/text.hpp"
 #include "sappo/render/maps.hpp"
 #include "views.hpp"
 
@@ -218,6 +220,28 @@ std::string file_safe(const std::string& id) {
 
 }  // namespace
 
+std::optional<double> fitting_px_per_m(const geometry::Box& world, double wanted, int supersample) {
+  const int ss = supersample > 0 ? supersample : 3;
+  const double w = std::max(0.0, world.max.x - world.min.x), h = std::max(0.0, world.max.y - world.min.y);
+  // The top view's layout (top_view.cpp): the map with its margins, the legend to its right,
+  // the title above and a footer below; 64 pixels more each way for what the estimate leaves out.
+  auto fits = [&](double s) {
+    const double margin = std::round(std::max(24.0, 0.5 * s));
+    const double width = 16.0 + w * s + 2.0 * margin + 2.0 + 28.0 + kLegendWidth + 16.0 + 64.0;
+    const double height = 80.0 + std::max(h * s + 2.0 * margin + 2.0 + 40.0, 700.0) + 16.0 + 64.0;
+    return std::max(width, height) * ss <= 16384.0;
+  };
+  if (!std::isfinite(wanted) || wanted < detail::kMinPxPerM) return std::nullopt;
+  if (fits(wanted)) return wanted;
+  if (!fits(detail::kMinPxPerM)) return std::nullopt;
+  double lo = detail::kMinPxPerM, hi = wanted;  // fits(lo), not fits(hi)
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (fits(mid) ? lo : hi) = mid;
+  }
+  return std::max(detail::kMinPxPerM, std::floor(lo * 10.0) / 10.0);
+}
+
 PlanMaps render_plan_maps(const coverage::Scene& scene, std::span<const geometry::Beacon> beacons,
                           const coverage::ExactCoverage& exact, const coverage::CoverageGrid& grid,
                           const PlanMapOptions& options) {
@@ -231,13 +255,35 @@ PlanMaps render_plan_maps(const coverage::Scene& scene, std::span<const geometry
   auto add = [&](const std::string& stem, const MapOptions& map_options) {
     return out.add(stem, renderer.render(scene, beacons, exact, grid, map_options));
   };
+  // A top view at the largest scale that fits, or left out when none does; true when it may
+  // be drawn (`o` adjusted).
+  auto fit = [&](const std::string& what, MapOptions& o, std::vector<std::string> stems) {
+    if (!options.fit) return true;
+    const geometry::Box world = o.room ? geometry::bounds_of(scene.plan().rooms[*o.room].polygon) : scene.bounds();
+    const auto s = fitting_px_per_m(world, o.px_per_m, o.supersample);
+    const std::string size = geometry::fixed(world.max.x - world.min.x, 0) + " x " + geometry::fixed(world.max.y - world.min.y, 0) + " m";
+    if (!s) {
+      out.notes.push_back(what + ": left out; " + size + " does not fit in a picture even at 5 px/m");
+      for (const auto& stem : stems) out.left_out.insert(out.left_out.end(), {stem + ".png", stem + ".json"});
+      return false;
+    }
+    if (*s < o.px_per_m) {
+      out.notes.push_back(what + ": drawn at " + geometry::fixed(*s, 1) + " px/m instead of " + geometry::general(o.px_per_m) +
+                          ", the largest scale at which " + size + " fits in a picture");
+      o.px_per_m = *s;
+    }
+    return true;
+  };
   MapOptions house;
   house.px_per_m = options.px_per_m;
   house.font_dir = options.font_dir;
-  house.layer = Layer::count;
-  if (!add("house_count", house)) return out;
-  house.layer = Layer::error;
-  if (!add("house_error", house)) return out;
+  MapOptions top = house;
+  if (fit("house_count.png, house_error.png", top, {"house_count", "house_error"})) {
+    top.layer = Layer::count;
+    if (!add("house_count", top)) return out;
+    top.layer = Layer::error;
+    if (!add("house_error", top)) return out;
+  }
   MapOptions view = house;
   view.layer = Layer::count;
   view.view = View::perspective;
@@ -254,6 +300,7 @@ PlanMaps render_plan_maps(const coverage::Scene& scene, std::span<const geometry
     room.layer = options.room_layer;
     room.px_per_m = options.room_px_per_m;
     room.room = r;
+    if (!fit(stem + ".png", room, {stem})) continue;
     if (!add(stem, room)) return out;
   }
   return out;

@@ -210,20 +210,25 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
   p.world_space(cam.clip_from_world.column_major());
 
   // The floor first, without depth (everything else stands on it), as a texture of 1 cm texels
-  // filtered bilinearly: a perspective view has no fixed scale to sample at.
+  // filtered bilinearly: a perspective view has no fixed scale to sample at. A house wider
+  // than 40.96 m gets coarser texels, at most 4096 a side: what llvmpipe takes as a texture,
+  // and a bounded memory for rooms kilometres apart.
   p.set_depth(false, false);
   {
-    constexpr double kCell = 0.01;
+    constexpr int kMaxTexels = 4096;
     const geometry::Box b = in.scene.bounds();
+    const double cell = std::max(0.01, std::max(b.max.x - b.min.x, b.max.y - b.min.y) / kMaxTexels);
     coverage::GridSpec samples;
-    samples.cell = kCell;
+    samples.cell = cell;
     samples.origin = b.min;
-    samples.nx = static_cast<int>(std::ceil((b.max.x - b.min.x) / kCell));
-    samples.ny = static_cast<int>(std::ceil((b.max.y - b.min.y) / kCell));
-    constexpr int kHatchPeriod = 14, kHatchWidth = 3;  // texels: lines 14 cm apart, 3 cm wide across x
-    floor_texels(in, Layer::count, samples, kHatchPeriod, kHatchWidth, Rgba{255, 255, 255, 0}, in.scratch.floor);
+    samples.nx = std::min(kMaxTexels, std::max(1, static_cast<int>(std::ceil((b.max.x - b.min.x) / cell))));
+    samples.ny = std::min(kMaxTexels, std::max(1, static_cast<int>(std::ceil((b.max.y - b.min.y) / cell))));
+    // Hatch lines 14 cm apart, 3 cm wide across x, in texels.
+    const int hatch_period = std::max(2, static_cast<int>(std::lround(0.14 / cell)));
+    const int hatch_width = std::max(1, static_cast<int>(std::lround(0.03 / cell)));
+    floor_texels(in, Layer::count, samples, hatch_period, hatch_width, Rgba{255, 255, 255, 0}, in.scratch.floor);
     const Texture floor = p.upload(samples.nx, samples.ny, in.scratch.floor, true);
-    p.image(floor, samples.origin, samples.origin + Vec2{samples.nx * kCell, samples.ny * kCell}, 0.0, true);
+    p.image(floor, samples.origin, samples.origin + Vec2{samples.nx * cell, samples.ny * cell}, 0.0, true);
   }
   p.set_depth(true, true);
 

@@ -143,10 +143,19 @@ RenderedMap render_map(const coverage::Scene& scene, std::span<const geometry::B
                        const coverage::ExactCoverage& exact, const coverage::CoverageGrid& grid,
                        const MapOptions& options);
 
+// The largest top-view scale at most `wanted` px/m at which a map of the box `world` can be
+// drawn (llvmpipe draws 16384 pixels a side, `supersample` times the picture's; 0: a top
+// view's automatic 3), to 0.1 px/m; none when even 5 px/m, the least scale, is too large.
+// An estimate of the picture's size with a margin to spare: a scale it returns always draws.
+std::optional<double> fitting_px_per_m(const geometry::Box& world, double wanted, int supersample = 0);
+
 // The maps `sappo plan` writes.
 struct PlanMapOptions {
   double px_per_m = 50.0;          // house maps
   double room_px_per_m = 100.0;    // one map per room
+  // A top view too large to draw at its scale is drawn at the largest that fits
+  // (fitting_px_per_m), and said in PlanMaps::notes; false: it fails, as an explicit scale must.
+  bool fit = true;
   Layer room_layer = Layer::error;
   int width_3d = 1280;
   int height_3d = 960;
@@ -163,6 +172,10 @@ struct PlanMaps {
   RenderedMap::Failure failure = RenderedMap::Failure::none;
   std::string error;  // empty on success; then `files` holds every file
   std::vector<RenderedFile> files;
+  // Maps drawn at a smaller scale than asked, or left out because not even 5 px/m fits
+  // (a house of rooms kilometres apart: its room maps are still drawn), each with why.
+  std::vector<std::string> notes;
+  std::vector<std::string> left_out;  // the files of the maps left out, e.g. "house_count.png"
   bool ok() const { return failure == RenderedMap::Failure::none; }
   // (name, bytes) pairs, as the CLI's atomic writer takes them.
   std::vector<std::pair<std::string, std::string>> named_bytes() const;
