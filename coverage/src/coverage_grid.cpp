@@ -206,11 +206,17 @@ CoverageGrid coverage_grid(const Scene& scene, std::span<const Beacon> beacons,
 
   // Hearing masks per (room part, beacon), made when first needed: a mirror image may fall in
   // a neighbour's part. A beacon whose region misses a part's box hears none of its cells.
+  // The regions' boxes once: a mirror image's check asks per cell, and a region of a room drawn
+  // with thousands of walls takes as many steps to bound.
   std::map<std::pair<std::size_t, std::size_t>, CellMask> masks;
+  std::vector<Box> region_boxes(beacon_regions.size());
+  for (std::size_t b = 0; b < beacon_regions.size(); ++b) {
+    if (!beacon_regions[b].empty()) region_boxes[b] = beacon_regions[b].bounds();
+  }
   auto mask_of = [&](std::size_t part, std::size_t b) -> const CellMask* {
     const GridSpec& pg = g.rooms[part].grid;
     const Region& region = beacon_regions[b];
-    if (region.empty() || pg.size() == 0 || !geometry::overlaps(region.bounds(), grid_box(pg))) return nullptr;
+    if (region.empty() || pg.size() == 0 || !geometry::overlaps(region_boxes[b], grid_box(pg))) return nullptr;
     auto [it, fresh] = masks.try_emplace({part, b});
     if (fresh) it->second = rasterize(region, pg);
     return &it->second;

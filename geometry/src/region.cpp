@@ -84,17 +84,15 @@ void collect(const cl::PolyNode& node, MultiPolygon& out) {
 }  // namespace
 
 Region Region::from_ring(const Ring& ring) {
-  Region r;
   FixedPath path = ring_to_fixed(ring);
-  if (path.size() < 3) return r;
-  // Normalise through a union so that either orientation gives the same filled region.
+  if (path.size() < 3) return {};
+  // Normalise through a union so that either orientation gives the same filled region; the
+  // strictly simple union only where a point repeats (from_simple_paths: the strict pass is
+  // quadratic in the ring's points, and rooms come with thousands).
   cl::Path cp;
   for (const auto& q : path) cp.emplace_back(q.x, q.y);
-  if (!cl::Orientation(cp)) std::reverse(cp.begin(), cp.end());
-  cl::Paths solution;
-  cl::SimplifyPolygon(cp, solution, cl::pftNonZero);
-  r.paths_ = from_clipper(solution);
-  return r;
+  if (!cl::Orientation(cp)) std::reverse(path.begin(), path.end());
+  return from_simple_paths({std::move(path)});
 }
 
 Region Region::from_polygon(const Polygon& polygon) {

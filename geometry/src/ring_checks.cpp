@@ -61,6 +61,44 @@ std::string point_text(Vec2 p) {
   return s;
 }
 
+namespace {
+
+// Whether two edges of the closed ring q fold back onto each other (adjacent) or meet
+// (not adjacent): edges taken in order of their least x, each against the edges still open
+// there.
+bool folds_or_crosses(const std::vector<FixedPoint>& q) {
+  const std::size_t n = q.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const FixedPoint a = q[i], b = q[(i + 1) % n], c = q[(i + 2) % n];
+    if (orient(a, b, c) == 0 &&
+        (static_cast<i128>(b.x - a.x) * (c.x - b.x) + static_cast<i128>(b.y - a.y) * (c.y - b.y)) < 0) {
+      return true;
+    }
+  }
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  auto lo = [&](std::size_t e) { return std::min(q[e].x, q[(e + 1) % n].x); };
+  auto hi = [&](std::size_t e) { return std::max(q[e].x, q[(e + 1) % n].x); };
+  std::sort(order.begin(), order.end(), [&](std::size_t u, std::size_t v) { return lo(u) < lo(v); });
+  std::vector<std::size_t> open;
+  for (const std::size_t e : order) {
+    const auto x = lo(e);
+    std::size_t kept = 0;
+    for (const std::size_t f : open) {
+      if (hi(f) < x) continue;
+      open[kept++] = f;
+      const std::size_t i = std::min(e, f), j = std::max(e, f);
+      if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // adjacent: the fold check above
+      if (segments_meet(q[i], q[(i + 1) % n], q[j], q[(j + 1) % n])) return true;
+    }
+    open.resize(kept);
+    open.push_back(e);
+  }
+  return false;
+}
+
+}  // namespace
+
 std::optional<std::string> ring_problem(const Ring& ring) {
   const std::size_t n = ring.size();
   std::vector<FixedPoint> q(n);
@@ -81,6 +119,13 @@ std::optional<std::string> ring_problem(const Ring& ring) {
   bool collinear = true;
   for (std::size_t i = 2; i < n && collinear; ++i) collinear = orient(q[0], q[1], q[i]) == 0;
   if (collinear) return "has zero area (all vertices lie on one line)";
+  // The message names the first fold or crossing in edge order, which only the search over
+  // every pair below finds; a sweep over the edges' x-extents says first whether there is one,
+  // so that a valid ring of thousands of walls is not checked pair by pair.
+  if (!folds_or_crosses(q)) {
+    if (std::abs(signed_area(ring)) < 1e-6) return "has zero area";
+    return std::nullopt;
+  }
   for (std::size_t i = 0; i < n; ++i) {
     const FixedPoint a = q[i], b = q[(i + 1) % n];
     // Adjacent edges share a vertex; they are wrong only when they fold back on each other.

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <unordered_map>
 #include <utility>
+#include <vector>
 
 namespace sappo::geometry {
 namespace {
@@ -29,6 +32,64 @@ std::pair<double, double> cut_interval(const Segment& edge, const Segment& cut) 
   if (t0 > t1) std::swap(t0, t1);
   return {std::max(t0, 0.0), std::min(t1, len)};
 }
+
+// The least distance between two segments: 0 where they cross, else from an end of one to the
+// other.
+double segment_distance(const Segment& p, const Segment& q) {
+  auto side = [](Vec2 a, Vec2 b, Vec2 c) { return cross(b - a, c - a); };
+  const double d1 = side(p.a, p.b, q.a), d2 = side(p.a, p.b, q.b), d3 = side(q.a, q.b, p.a), d4 = side(q.a, q.b, p.b);
+  if (((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))) return 0.0;
+  return std::min({distance_to_segment(q.a, p), distance_to_segment(q.b, p), distance_to_segment(p.a, q),
+                   distance_to_segment(p.b, q)});
+}
+
+// Vertices bucketed in square cells, for the vertices within kWeld_m of a point or a segment.
+// A cell of 0.25 m holds a handful of a room's corners; a wall visits its length's worth.
+class VertexGrid {
+ public:
+  void add(Vec2 p, std::size_t v) { cells_[key(cell(p.x), cell(p.y))].push_back(v); }
+
+  // Every vertex in the cells around p: a superset of those within kWeld_m (≪ the cell).
+  template <class F>
+  void near_point(Vec2 p, F&& f) const {
+    const std::int64_t i = cell(p.x), j = cell(p.y);
+    for (std::int64_t di = -1; di <= 1; ++di) {
+      for (std::int64_t dj = -1; dj <= 1; ++dj) visit(i + di, j + dj, f);
+    }
+  }
+
+  // Every vertex in the cells around the samples of s a cell apart: any point within a cell
+  // of s lies in one of them, so a superset of the vertices within kWeld_m of s (repeats
+  // possible).
+  template <class F>
+  void near_segment(const Segment& s, F&& f) const {
+    const double len = distance(s.a, s.b);
+    const auto steps = static_cast<std::int64_t>(std::ceil(len / kCell_m));
+    std::int64_t last_i = 0, last_j = 0;
+    for (std::int64_t k = 0; k <= steps; ++k) {
+      const double t = steps == 0 ? 0.0 : static_cast<double>(k) / static_cast<double>(steps);
+      const std::int64_t i = cell(s.a.x + t * (s.b.x - s.a.x)), j = cell(s.a.y + t * (s.b.y - s.a.y));
+      if (k > 0 && i == last_i && j == last_j) continue;
+      last_i = i, last_j = j;
+      for (std::int64_t di = -1; di <= 1; ++di) {
+        for (std::int64_t dj = -1; dj <= 1; ++dj) visit(i + di, j + dj, f);
+      }
+    }
+  }
+
+ private:
+  static constexpr double kCell_m = 0.25;
+  // Coordinates are within ±10 km (limits.hpp): cell indices within ±40 000, 32 bits each.
+  static std::int64_t cell(double x) { return static_cast<std::int64_t>(std::floor(x / kCell_m)); }
+  static std::int64_t key(std::int64_t i, std::int64_t j) { return (i << 32) ^ (j & 0xffffffff); }
+  template <class F>
+  void visit(std::int64_t i, std::int64_t j, F& f) const {
+    const auto it = cells_.find(key(i, j));
+    if (it == cells_.end()) return;
+    for (const std::size_t v : it->second) f(v);
+  }
+  std::unordered_map<std::int64_t, std::vector<std::size_t>> cells_;
+};
 
 }  // namespace
 
@@ -92,27 +153,37 @@ std::vector<Segment> house_walls(const FloorPlan& plan) {
     auto w = room_walls(plan, i);
     all.insert(all.end(), w.begin(), w.end());
   }
-  // Weld endpoints: each point joins the first vertex within kWeld_m (walls number in the
-  // hundreds, so the quadratic search costs nothing next to what follows).
+  // Weld endpoints: each point joins the first vertex within kWeld_m. Then split every wall at
+  // the vertices lying on it. Both look only at the vertices in the grid cells near the point or
+  // along the wall, so that a house of many walls (a round room drawn with 2 000, rooms by the
+  // hundred) costs time in proportion to its walls and their length, not to their square.
+  VertexGrid grid;
   std::vector<Vec2> vertices;
   auto vertex_of = [&](Vec2 p) {
-    for (std::size_t v = 0; v < vertices.size(); ++v) {
-      if (distance(vertices[v], p) <= kWeld_m) return v;
-    }
+    std::size_t first = vertices.size();
+    grid.near_point(p, [&](std::size_t v) {
+      if (v < first && distance(vertices[v], p) <= kWeld_m) first = v;
+    });
+    if (first < vertices.size()) return first;
     vertices.push_back(p);
+    grid.add(p, vertices.size() - 1);
     return vertices.size() - 1;
   };
   std::vector<std::pair<std::size_t, std::size_t>> ends;
   for (const auto& w : all) ends.emplace_back(vertex_of(w.a), vertex_of(w.b));
-  // Split every wall at the vertices lying on it, then keep each piece once.
   std::vector<std::pair<std::size_t, std::size_t>> pieces;
+  std::vector<std::size_t> candidates;
   for (const auto& [a, b] : ends) {
     if (a == b) continue;
     const Segment s{vertices[a], vertices[b]};
     const Vec2 d = s.b - s.a;
     const double len2 = dot(d, d);
     std::vector<std::pair<double, std::size_t>> cuts{{0.0, a}, {1.0, b}};
-    for (std::size_t v = 0; v < vertices.size(); ++v) {
+    candidates.clear();
+    grid.near_segment(s, [&](std::size_t v) { candidates.push_back(v); });
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    for (const std::size_t v : candidates) {
       if (v == a || v == b) continue;
       const double t = dot(vertices[v] - s.a, d) / len2;
       if (t <= 0.0 || t >= 1.0) continue;
@@ -138,14 +209,40 @@ Region navigable_region(const FloorPlan& plan, std::size_t index) {
   Region region = Region::from_ring(room.polygon);
   std::vector<Region> blocked;
   if (radius > 0.0) {
+    // The floor at least `radius` from every wall. Built as the room shrunk by the radius, with
+    // the strips along its open openings added back where no wall is near, rather than as the
+    // room less a rounded strip around each wall: those strips overlap their neighbours, and a
+    // room of n walls made Clipper find O(n²) crossings (2 000 walls: 8.5 s, against 0.3 s).
+    // The two agree: the shrunk room is the floor at least `radius` from the whole boundary; the
+    // rest is within `radius` of an opening, where only walls within twice the radius of that
+    // opening can come nearer than `radius` (tests/geometry: NavigableRegion.*).
     const auto walls = room_walls(plan, index);
-    blocked.push_back(Region::around_segments(walls, radius));
+    std::vector<Segment> gaps;
+    for (const auto& o : plan.openings) {
+      if (o.closed || (o.rooms[0] != room.id && o.rooms[1] != room.id)) continue;
+      gaps.push_back(o.rooms[0] == room.id ? o.segment : opening_far_side(o, room_of(plan, o.rooms[0])));
+    }
+    Region floor = region.offset(-radius);
+    if (!gaps.empty()) {
+      std::vector<Segment> near;
+      for (const auto& w : walls) {
+        const bool close = std::any_of(gaps.begin(), gaps.end(), [&](const Segment& g) {
+          return segment_distance(w, g) < 2.0 * radius + kWeld_m;
+        });
+        if (close) near.push_back(w);
+      }
+      const Region doorways = difference(intersection(region, Region::around_segments(gaps, radius)),
+                                         Region::around_segments(near, radius));
+      floor = union_of(floor, doorways);
+    }
+    region = std::move(floor);
   }
   for (const auto& o : room.obstacles) {
     if (!o.in_the_robots_way(plan.system.emitter_height_m)) continue;
     Region footprint = Region::from_ring(o.polygon);
     blocked.push_back(radius > 0.0 ? footprint.offset(radius) : footprint);
   }
+  if (blocked.empty()) return region;
   return difference(region, Region::union_all(blocked));
 }
 

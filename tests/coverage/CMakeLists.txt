@@ -23,3 +23,6 @@ sappo_target_defaults(differential_run)
 # The per-room grid against a dense grid over the whole house, and its limits.
 sappo_add_test(test_room_grid SOURCES test_room_grid.cpp LIBS sappo_test_support sappo_test_scenes)
 target_include_directories(test_room_grid PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+# The navigable floor against the strips around each wall it replaced (cost linear in walls).
+sappo_add_test(test_navigable SOURCES test_navigable.cpp LIBS sappo_test_support sappo_test_scenes)
