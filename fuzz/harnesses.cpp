@@ -4,6 +4,7 @@
 
 #include "house_from_bytes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -120,14 +121,18 @@ std::string check_path(std::string_view bytes) {
     if (!std::isfinite(p.t_s) || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.heading_deg)) return "a non-finite value was accepted";
     if (i > 0 && !(p.t_s > path[i - 1].t_s)) return "time does not increase, yet the path was accepted";
   }
-  // Between and beyond its rows the path must stay finite and within its rows' box.
+  // Between and beyond its rows the path must stay finite and within its rows' box, up to the
+  // rounding of a + f·(b − a) (found by the fuzzer: 1e-13 m past a row 530 m away).
   if (!path.empty()) {
     double lo_x = path[0].x, hi_x = lo_x, lo_y = path[0].y, hi_y = lo_y;
     for (const auto& p : path) lo_x = std::min(lo_x, p.x), hi_x = std::max(hi_x, p.x), lo_y = std::min(lo_y, p.y), hi_y = std::max(hi_y, p.y);
+    const double slack = 1e-12 * (1.0 + std::max({std::abs(lo_x), std::abs(hi_x), std::abs(lo_y), std::abs(hi_y)}));
     const double t0 = path.front().t_s, t1 = path.back().t_s;
     for (int k = -1; k <= 17; ++k) {
       const auto at = verification::path_at(path, t0 + (t1 - t0) * k / 16.0);
-      if (!std::isfinite(at.heading_deg) || !(at.x >= lo_x && at.x <= hi_x && at.y >= lo_y && at.y <= hi_y)) return "path_at leaves the path's rows";
+      if (!std::isfinite(at.heading_deg) || !(at.x >= lo_x - slack && at.x <= hi_x + slack && at.y >= lo_y - slack && at.y <= hi_y + slack)) {
+        return "path_at leaves the path's rows";
+      }
     }
   }
   return check_round_trip(verification::path_to_csv(path), parse, verification::path_to_csv);
