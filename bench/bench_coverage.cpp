@@ -145,7 +145,7 @@ void BM_CoverageVertices(benchmark::State& state) {
   }
   state.counters["vertices"] = static_cast<double>(state.range(0));
 }
-BENCHMARK(BM_CoverageVertices)->Arg(250)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_CoverageVertices)->Arg(250)->Arg(500)->Arg(1000)->Arg(2000)->Arg(4000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // A 1 m room at (1000, 1000) beside a 4 × 3 m one: the grid follows the rooms (peak memory
 // by command: /usr/bin/time -v ./build/sappo coverage far.json --beacons ...).
