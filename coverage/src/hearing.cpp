@@ -55,15 +55,18 @@ namespace {
 // given or calibrated so that both ends κ/2 off axis reach exactly the beacon's range.
 BeamLink beam_link(const Beacon& b, const SystemParams& s) {
   namespace beam = core::beam;
+  const double absorption = s.absorption_db_per_m ? *s.absorption_db_per_m
+                                                  : beam::air_absorption_db_per_m(s.beam_frequency_hz, s.temperature_c,
+                                                                                  s.humidity_pct.value_or(50.0));
+  // The robot header's tables take theirs from the same function (firmware_config/src/model.cpp).
+  const beam::Link<double> l = beam::plan_link(speed_of_sound(s.temperature_c), s.beam_frequency_hz,
+                                               s.beam_piston_radius_m, s.beam_floor_db, absorption,
+                                               s.beam_r0_m.value_or(0.0), b.range_m, deg_to_rad(b.cone_deg));
   BeamLink link;
-  link.k_a = 2.0 * kPi * s.beam_frequency_hz / speed_of_sound(s.temperature_c) * s.beam_piston_radius_m;
-  link.floor_db = s.beam_floor_db;
-  link.absorption_db_m = s.absorption_db_per_m
-                             ? *s.absorption_db_per_m
-                             : beam::air_absorption_db_per_m(s.beam_frequency_hz, s.temperature_c,
-                                                             s.humidity_pct.value_or(50.0));
-  const double edge = beam::gain_db(std::sin(deg_to_rad(b.cone_deg) / 2.0), link.k_a, link.floor_db);
-  link.r0_m = s.beam_r0_m ? *s.beam_r0_m : beam::calibrated_r0(b.range_m, link.absorption_db_m, -2.0 * edge);
+  link.k_a = l.k_a;
+  link.floor_db = l.floor_db;
+  link.absorption_db_m = l.absorption_db_m;
+  link.r0_m = l.r0_m;
   link.cos_emitter = s.ring_sides > 0 ? std::cos(kPi / s.ring_sides) : 1.0;
   link.cos_tilt = std::cos(deg_to_rad(b.tilt_deg));
   link.sin_tilt = std::sin(deg_to_rad(b.tilt_deg));

@@ -129,7 +129,8 @@ std::string transducer_macro(const std::string& name) {
 
 std::string tof_note(const Context& ctx, const BeaconModel& b) {
   char buf[160];
-  std::snprintf(buf, sizeof buf, "%.3f m at %.0f °C (%.1f m/s) + %.0f %%%s", b.range_mm / 1000.0,
+  std::snprintf(buf, sizeof buf, "%.3f m%s at %.0f °C (%.1f m/s) + %.0f %%%s", b.reach_m,
+                ctx.model.hearing_model == 1 ? " (beam R0)" : "",
                 ctx.model.coldest_c, ctx.model.coldest_speed_mps, ctx.model.timeout_margin * 100,
                 b.latency_us > 0 ? " + latency" : "");
   return buf;
@@ -388,6 +389,20 @@ std::string robot_header(const Context& ctx) {
   robot.add("SAPPO_WAKE_BURST_MS", c_uint16(kWakeBurstMs), "repeat wake requests this long");
   out += "\n/* Robot, air and timing */\n" + robot.str();
 
+  DefineBlock hearing;
+  const bool beam = m.hearing_model == 1;
+  hearing.add("SAPPO_HEARING_SECTOR", c_uint16(0), "sappo::core::HearingModel::kSector");
+  hearing.add("SAPPO_HEARING_BEAM", c_uint16(1), "sappo::core::HearingModel::kBeam");
+  hearing.add("SAPPO_HEARING_MODEL", beam ? "SAPPO_HEARING_BEAM" : "SAPPO_HEARING_SECTOR",
+              beam ? "the beam link margin (SPEC §14)" : "the sector: range, arc, cones (SPEC §3)");
+  hearing.add("SAPPO_BEAM_KA_MICRO", c_uint32(m.beam_ka_micro), beam ? "k·a, millionths" : "beam model only");
+  hearing.add("SAPPO_BEAM_FLOOR_MDB", c_int32(m.beam_floor_mdb), beam ? "gain floor, thousandths of a dB" : "beam model only");
+  hearing.add("SAPPO_BEAM_ABSORPTION_UDB_M", c_uint32(m.beam_absorption_udb_m),
+              beam ? "air absorption, millionths of a dB per metre" : "beam model only");
+  out += "\n/* Hearing model: how the core predicts which beacons hear the robot (gating, echoes,\n"
+         " * expected beacons); each beacon's on-axis range R0 is in sappo_beacons (beam_r0_um). */\n" +
+         hearing.str();
+
   DefineBlock radio;
   add_radio(radio, ctx);
   add_schedule(radio);
@@ -414,6 +429,7 @@ typedef struct {
   uint8_t pipe_address[5]; /* least significant byte first */
   uint16_t cone_cdeg;   /* full vertical cone of the receivers */
   int16_t tilt_cdeg;    /* down from horizontal */
+  uint32_t beam_r0_um;  /* beam model: on-axis range R0 (0 under the sector) */
 } sappo_beacon_t;
 
 )";
@@ -425,7 +441,7 @@ typedef struct {
            c_int16(b.z_mm) + ", " + c_uint16(b.yaw_cdeg) + ", " + c_uint16(b.arc_cdeg) + ", " +
            c_uint32(b.range_mm) + ", " + c_uint32(b.tof_timeout_us) + ", " +
            c_int32(b.latency_us) + ", " + address_bytes(b.address) + ", " + c_uint16(b.cone_cdeg) +
-           ", " + c_int16(b.tilt_cdeg) + "}, /* " + c_comment_text(b.name) + " */\n";
+           ", " + c_int16(b.tilt_cdeg) + ", " + c_uint32(b.beam_r0_um) + "}, /* " + c_comment_text(b.name) + " */\n";
   }
   out += "};\n";
   std::vector<std::string> names;
@@ -534,14 +550,6 @@ geometry::Result<FirmwareFiles> generate_firmware(const geometry::PlanFile& plan
   if (auto* error = std::get_if<geometry::Diagnostic>(&built)) {
     out.error = *error;
     return out;
-  }
-  // The robot's core knows only the sector rule (SPEC §3) so far: under the beam model it would
-  // expect fewer beacons near their feet and at wide bearings than will answer. Said, not hidden.
-  if (plan.floorplan.system.hearing_model == "beam") {
-    out.warnings.push_back({options.plan_label.empty() ? std::string("plan") : options.plan_label, "floorplan.system.hearing_model",
-                            "the robot's core hears by the sector model (SPEC §3); the beam model "
-                            "(SPEC §14) is used by the tool only, so the robot's hearing predictions "
-                            "(gating, expected beacons) follow the sector"});
   }
   FirmwareFiles files;
   const FirmwareModel& model = std::get<FirmwareModel>(built);

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <type_traits>
 
+#include "sappo/core/beam.hpp"
 #include "sappo/core/ranging.hpp"
 #include "sappo/geometry/text.hpp"
 
@@ -102,6 +103,18 @@ class Converter {
   bool warned_float_ = false;
 };
 
+// SPEC §14's link of beacon b, as the tool's coverage takes it (coverage::hearing_geometry):
+// α_air by ISO 9613-1 (humidity 50 % unless given) unless the plan gives it, R0 given or
+// calibrated from the beacon's range and cone.
+core::beam::Link<double> beam_link_of(const geometry::Beacon& b, const geometry::SystemParams& s) {
+  const double absorption = s.absorption_db_per_m ? *s.absorption_db_per_m
+                                                  : core::beam::air_absorption_db_per_m(s.beam_frequency_hz, s.temperature_c,
+                                                                                        s.humidity_pct.value_or(50.0));
+  return core::beam::plan_link(core::speed_of_sound(s.temperature_c), s.beam_frequency_hz, s.beam_piston_radius_m,
+                               s.beam_floor_db, absorption, s.beam_r0_m.value_or(0.0), b.range_m,
+                               b.cone_deg * 3.14159265358979323846 / 180.0);
+}
+
 std::uint16_t angle_cdeg(double deg) {
   double d = std::fmod(deg, 360.0);
   if (d < 0) d += 360.0;
@@ -176,6 +189,17 @@ FirmwareModel build(const geometry::PlanFile& plan, const FirmwareOptions& optio
       model.obstacles.push_back(std::move(om));
     }
   }
+  // The hearing model: under the beam, the link's constants for the robot's core (under the
+  // sector they stay 0, so that a sector plan's headers do not depend on unused numbers).
+  const bool beam = sys.hearing_model == "beam";
+  model.hearing_model = beam ? 1 : 0;
+  if (beam && !plan.beacons.empty()) {
+    const core::beam::Link<double> link = beam_link_of(plan.beacons.front(), sys);
+    model.beam_ka_micro = cv.integer<std::uint32_t>(link.k_a, 1e6, "floorplan.system.beam_piston_radius_m", "k·a", "");
+    model.beam_floor_mdb = cv.integer<std::int32_t>(link.floor_db, 1000.0, "floorplan.system.beam_floor_db", "beam_floor_db", "dB");
+    model.beam_absorption_udb_m = cv.integer<std::uint32_t>(link.absorption_db_m, 1e6, "floorplan.system.absorption_db_per_m",
+                                                            "the air absorption", "dB/m");
+  }
   model.robot_radius_mm = cv.integer<std::uint32_t>(sys.robot_radius_m, 1000.0, "floorplan.system.robot_radius_m", "robot_radius_m", "m");
   model.emitter_cone_cdeg = cv.integer<std::uint16_t>(sys.emitter_cone_deg, 100.0, "floorplan.system.emitter_cone_deg", "emitter_cone_deg", "°");
   model.emitter_tilt_cdeg = cv.integer<std::int16_t>(sys.emitter_tilt_deg, 100.0, "floorplan.system.emitter_tilt_deg", "emitter_tilt_deg", "°");
@@ -248,9 +272,17 @@ FirmwareModel build(const geometry::PlanFile& plan, const FirmwareOptions& optio
     }
     bm.transducer = b.transducer;
     bm.range_mm = cv.integer<std::uint32_t>(b.range_m, 1000.0, path + ".range_m", "range_m", "m");
-    // The longest flight: the whole range at the coldest temperature, plus the margin, plus a
+    if (beam) {
+      const double r0 = beam_link_of(b, sys).r0_m;
+      bm.beam_r0_um = cv.integer<std::uint32_t>(r0, 1e6, sys.beam_r0_m ? "floorplan.system.beam_r0_m" : path,
+                                                sys.beam_r0_m ? "beam_r0_m" : "the beam model's R0 (calibrated from "
+                                                "range_m, cone_deg and the system's beam_* numbers; "
+                                                "floorplan.system.beam_r0_m sets it)", "m");
+    }
+    // The longest flight: the whole reach at the coldest temperature, plus the margin, plus a
     // late sync detection.
-    const double flight_us = tof_timeout_us(b.range_m, static_cast<double>(latency_us), options);
+    bm.reach_m = hearing_reach_m(b, sys);
+    const double flight_us = tof_timeout_us(bm.reach_m, static_cast<double>(latency_us), options);
     bm.tof_timeout_us = cv.integer<std::uint32_t>(std::ceil(flight_us), 1.0, path + ".range_m",
                                                   "time-of-flight timeout", "us");
     bm.latency_us = latency_us;
@@ -311,6 +343,10 @@ std::variant<FirmwareModel, geometry::Diagnostic> build_model(
 }  // namespace sappo::firmware_config::detail
 
 namespace sappo::firmware_config {
+
+double hearing_reach_m(const geometry::Beacon& beacon, const geometry::SystemParams& system) {
+  return system.hearing_model == "beam" ? detail::beam_link_of(beacon, system).r0_m : beacon.range_m;
+}
 
 double tof_timeout_us(double range_m, double latency_us, const FirmwareOptions& options) {
   return range_m / core::speed_of_sound(options.coldest_c) * 1e6 * (1.0 + options.timeout_margin) +

@@ -32,6 +32,8 @@ struct BeaconModel {
   std::vector<std::uint16_t> axis_cdeg;  // each transducer's axis, floor plan frame
   std::string transducer;      // "hc-sr04", ...
   std::uint32_t range_mm = 0;
+  std::uint32_t beam_r0_um = 0;  // beam model: on-axis range R0 (given or calibrated, SPEC §14)
+  double reach_m = 0.0;          // the longest slant it hears by the plan's model (the timeout's)
   std::uint32_t tof_timeout_us = 0;
   std::int32_t latency_us = 0;
   bool battery = false;
@@ -84,6 +86,12 @@ struct FirmwareModel {
   std::uint32_t robot_radius_mm = 0;
   std::uint16_t emitter_cone_cdeg = 3000;
   std::int16_t emitter_tilt_cdeg = 0;
+  // The hearing model the robot's core judges by (core::HearingModel: 0 sector, 1 beam) and
+  // the beam link's constants (each beacon has its R0).
+  std::uint8_t hearing_model = 0;
+  std::uint32_t beam_ka_micro = 0;
+  std::int32_t beam_floor_mdb = 0;
+  std::uint32_t beam_absorption_udb_m = 0;
   RadioPlan radio;
   // One zone (all beacons, the house's channel) unless there are more beacons than
   // FirmwareOptions::zone_max_beacons; room_zone[r] is room r's zone.

@@ -4,8 +4,8 @@
 #include "sappo/core/deployment.hpp"
 #include "sappo/core/localizer.hpp"
 #include "sappo/core/tables.hpp"
-#if SAPPO_CORE_API_VERSION != 3
-#error "sappo_deployment.h was written for core API 3: use the sappo/core/ written beside it"
+#if SAPPO_CORE_API_VERSION != 4
+#error "sappo_deployment.h was written for core API 4: use the sappo/core/ written beside it"
 #endif
 
 namespace sappo_deployment {
@@ -24,7 +24,8 @@ struct Tables {
   sappo::core::TableRobot robot() const {
     return {SAPPO_EMITTER_Z_MM, SAPPO_RING_SIDES, SAPPO_RING_SIDE_UM, SAPPO_RING_GAP_UM,
             SAPPO_RECEIVER_FACES_PER_TURN, SAPPO_RECEIVER_SIDE_UM, SAPPO_ROBOT_RADIUS_MM,
-            SAPPO_EMITTER_CONE_CDEG, SAPPO_EMITTER_TILT_CDEG};
+            SAPPO_EMITTER_CONE_CDEG, SAPPO_EMITTER_TILT_CDEG, SAPPO_HEARING_MODEL, SAPPO_BEAM_KA_MICRO,
+            SAPPO_BEAM_FLOOR_MDB, SAPPO_BEAM_ABSORPTION_UDB_M};
   }
   int openings() const { return SAPPO_DEPLOYMENT_OPENINGS; }
   const int32_t* opening_mm(int i) const { return sappo_openings_mm[i]; }
@@ -41,7 +42,7 @@ struct Tables {
   sappo::core::TableBeacon beacon(int i) const {
     const sappo_beacon_t& b = sappo_beacons[i];
     return {b.id, b.room, b.transducers, b.x_mm, b.y_mm, b.z_mm, b.yaw_cdeg, b.arc_cdeg, b.range_mm,
-            b.latency_us, b.cone_cdeg, b.tilt_cdeg};
+            b.latency_us, b.cone_cdeg, b.tilt_cdeg, b.beam_r0_um};
   }
 };
 

@@ -6,5 +6,9 @@ target_include_directories(test_core_localizer PRIVATE ${PROJECT_SOURCE_DIR}/tes
 # The core's hearing rule against the host's on the random scenes of tests/coverage, through
 # the headers' own conversion of a plan.
 sappo_add_test(test_core_hearing SOURCES test_core_hearing.cpp LIBS sappo::firmware_config sappo_test_scenes GTest::gtest)
+# The same under the beam link model, default and random links: the hosts's polar profiles
+# take most of its 20 s.
+sappo_add_test(test_core_hearing_beam SOURCES test_core_hearing_beam.cpp
+               LIBS sappo::firmware_config sappo_test_scenes GTest::gtest LABELS slow)
 # The beam link model's formulas (SPEC §14).
 sappo_add_test(test_core_beam SOURCES test_core_beam.cpp LIBS sappo::core GTest::gtest)

@@ -23,7 +23,7 @@ foreach(tool SAPPO_AVR_GCC SAPPO_AVR_GXX SAPPO_AVR_SIZE SAPPO_ARM_GCC SAPPO_ARM_
     set(${tool} "")
   endif()
 endforeach()
-sappo_add_test(test_firmware_targets SOURCES test_firmware_targets.cpp LIBS sappo_test_support)
+sappo_add_test(test_firmware_targets SOURCES test_firmware_targets.cpp LIBS sappo::coverage sappo_test_support)
 sappo_add_test(test_firmware_zone_targets SOURCES test_firmware_zone_targets.cpp LIBS sappo_test_support LABELS slow)
 foreach(test test_firmware_targets test_firmware_zone_targets)
 target_compile_definitions(${test} PRIVATE

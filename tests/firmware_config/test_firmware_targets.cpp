@@ -6,14 +6,18 @@
 
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <regex>
+#include <sstream>
 
 #include "plans.hpp"
 #include "targets_support.hpp"
 #include "support.hpp"
+#include "sappo/coverage/hearing.hpp"
+#include "sappo/coverage/scene.hpp"
 #include "sappo/geometry/plan_file.hpp"
 
 namespace sappo::test {
@@ -133,6 +137,120 @@ TEST_F(FirmwareTargets, RobotProgramRunsTheQuietCycleWhenTheHeadersSaySo) {
   ASSERT_NE(read_file(work + "/fw/sappo_deployment.h").find("#define SAPPO_QUIET_CYCLE             1U"),
             std::string::npos);
   build_and_run_robot(work + "/fw", work);
+}
+
+// ---- The example house under the beam link model (SPEC §14) -------------------------------
+
+// The Cortex-M4 image of robot_main.cpp against the headers in `headers`: built as above
+// (no heap, no doubles), its flash (text + data) by arm-none-eabi-size.
+long cortex_m4_flash(const std::string& headers, const std::string& work) {
+  const std::string target = " -mcpu=cortex-m4 -mthumb -mfloat-abi=hard";
+  auto r = shell(std::string(kArmGxx.path) + target +
+                     " -std=c++17 -fno-exceptions -fno-rtti -Os -nostdinc++"
+                     " -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wdouble-promotion -Werror"
+                     " -ffunction-sections -fdata-sections -I" + q(headers) + " -c " +
+                     q(std::string(SAPPO_FIRMWARE_TARGETS) + "/robot_main.cpp") + " -o " + q(work + "/robot.o"),
+                 work);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  r = shell(std::string(kArmGcc.path) + target + " -Wl,--gc-sections --specs=nosys.specs " + q(work + "/robot.o") +
+                " -lm -o " + q(work + "/robot.elf"),
+            work);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  r = shell(std::string(kArmNm.path) + " " + q(work + "/robot.elf"), work);
+  static const std::regex forbidden(R"((malloc|calloc|realloc|_Znwj|_Znaj|__aeabi_d(add|sub|mul|div)))");
+  std::smatch m;
+  EXPECT_FALSE(std::regex_search(r.output, m, forbidden)) << "found " << m.str();
+  std::string size = kArmNm.path;  // arm-none-eabi-size beside arm-none-eabi-nm
+  size.replace(size.rfind("nm"), 2, "size");
+  r = shell(q(size) + " " + q(work + "/robot.elf"), work);
+  static const std::regex row(R"(\n\s*(\d+)\s+(\d+)\s+(\d+)\s)");
+  if (!std::regex_search(r.output, m, row)) {
+    ADD_FAILURE() << r.output;
+    return -1;
+  }
+  return std::stol(m[1]) + std::stol(m[2]);
+}
+
+class FirmwareTargetsBeam : public FirmwareTargets {
+ protected:
+  static void SetUpTestSuite() {
+    FirmwareTargets::SetUpTestSuite();
+    geometry::PlanFile plan = example_plan();
+    plan.floorplan.system.hearing_model = "beam";
+    write_file(*dir_ + "/beam.json", geometry::plan_to_json(plan));
+    const auto r = run_sappo({"firmware", *dir_ + "/beam.json", "-o", *dir_ + "/fw-beam"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    // The core hears by the plan's model now: nothing to warn of.
+    ASSERT_EQ(r.err.find("sector"), std::string::npos) << r.err;
+  }
+  static std::string fw_beam() { return *dir_ + "/fw-beam"; }
+};
+
+TEST_F(FirmwareTargetsBeam, TheRobotCoreHearsByTheBeamFromTheHeaderAsTheToolDoes) {
+  const std::string work = scratch("beam-hearing");
+  const auto built = shell(std::string(SAPPO_HOST_CXX) + " -std=c++17 -O1 -Wall -Wextra -Werror -I" + q(fw_beam()) +
+                               " " + q(std::string(SAPPO_FIRMWARE_TARGETS) + "/robot_hearing_main.cpp") + " -o " +
+                               q(work + "/hearing"),
+                           work);
+  ASSERT_EQ(built.exit_code, 0) << built.output;
+  const auto ran = shell(q(work + "/hearing"), work);
+  ASSERT_EQ(ran.exit_code, 0) << ran.output.substr(0, 2000);
+  std::istringstream lines(ran.output);
+  std::string word;
+  int model = -1;
+  lines >> word >> model;
+  ASSERT_EQ(word, "model");
+  EXPECT_EQ(model, 1) << "SAPPO_HEARING_MODEL of a beam plan";
+  // The tool's own hearing of the same plan: the example house is drawn in whole millimetres
+  // and hundredths of a degree, so the header's rounding moves nothing but the link constants.
+  geometry::PlanFile plan = example_plan();
+  plan.floorplan.system.hearing_model = "beam";
+  const coverage::Scene scene(plan.floorplan);
+  std::vector<coverage::HearingGeometry> geometries;
+  for (const auto& b : plan.beacons) geometries.push_back(coverage::hearing_geometry(b, plan.floorplan.system));
+  long points = 0, heard = 0, differ = 0;
+  double worst_db = 0.0;
+  double x, y, margin;
+  int b, robot;
+  while (lines >> x >> y >> b >> robot >> margin) {
+    ASSERT_TRUE(b >= 0 && static_cast<std::size_t>(b) < plan.beacons.size());
+    const auto& beacon = plan.beacons[static_cast<std::size_t>(b)];
+    const geometry::Vec2 p{x, y};
+    const bool host = scene.hears(beacon, p);
+    const geometry::Vec2 v = p - beacon.position();
+    const double bearing = std::remainder(std::atan2(v.y, v.x) - geometries[b].yaw_rad, 2.0 * geometry::kPi);
+    const double host_db = coverage::beam_margin_db(geometries[b], geometry::norm(v), bearing);
+    ++points;
+    heard += host;
+    // The header's constants carry the tool's link: the same margin but for float and the
+    // constants' rounding (under 0.002 dB), where it is not far down a null.
+    if (host_db > -100.0) worst_db = std::max(worst_db, std::abs(margin - host_db));
+    differ += host != (robot == 1) && std::abs(host_db) > 0.01;
+  }
+  EXPECT_GT(points, 50000);
+  EXPECT_GT(heard, points / 10);  // 13 beacons, two or three per room: most hear other rooms not
+  EXPECT_EQ(differ, 0) << "verdicts differing beyond 0.01 dB of margin, of " << points;
+  EXPECT_LE(worst_db, 0.01);
+  std::cout << points << " verdicts from the beam header, " << heard << " heard; margins within " << worst_db
+            << " dB of the tool's; verdicts differing beyond 0.01 dB: " << differ << "\n";
+}
+
+// The beam's margin in the robot's image: built for the Cortex-M4 like the sector's, without
+// heap or doubles; the flash it adds is measured against the sector plan's image.
+TEST_F(FirmwareTargetsBeam, RobotHeaderAndCoreBuildForCortexM4UnderTheBeamWithoutHeapOrDoubles) {
+  require(kArmGcc);
+  require(kArmGxx);
+  require(kArmNm);
+  const long sector = cortex_m4_flash(fw(), scratch("arm-sector"));
+  const long beam = cortex_m4_flash(fw_beam(), scratch("arm-beam"));
+  ASSERT_GT(sector, 0);
+  ASSERT_GT(beam, 0);
+  EXPECT_LT(beam, 256 * 1024) << "flash of the beam image";
+  std::cout << "Cortex-M4 robot image: " << sector << " B flash (sector plan), " << beam << " B (beam plan)\n";
+}
+
+TEST_F(FirmwareTargetsBeam, RobotProgramLocalizesInEveryRoomUnderTheBeamOnTheHost) {
+  build_and_run_robot(fw_beam(), scratch("host-beam"));
 }
 
 }  // namespace

@@ -186,7 +186,8 @@ TEST(FirmwareZones, EveryBeaconHeaderCarriesAUniqueZoneAndIdAndItsReports) {
 }
 
 // A house within one id space is one zone: no zone macros, and the bytes of before zones
-// (FNV-1a of each file, taken from the generator before radio zones existed).
+// (FNV-1a of each file, taken from the generator before radio zones existed; the robot
+// header's since it carries the hearing model, SAPPO_HEARING_MODEL and each beacon's R0).
 TEST(FirmwareZones, AHouseOfOneZoneIsWrittenAsBeforeZones) {
   const auto out = generate_firmware(example_plan());
   ASSERT_TRUE(out.ok());

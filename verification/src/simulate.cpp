@@ -171,7 +171,8 @@ geometry::Result<Simulation> simulate(const coverage::Scene& scene, const geomet
   for (std::size_t i = 0; i < plan.beacons.size(); ++i) {
     const auto& b = plan.beacons[i];
     // The beacons' own timeout, as their headers have it by default.
-    const double timeout = firmware_config::tof_timeout_us(b.range_m, sys.latency_us, firmware_config::FirmwareOptions{});
+    const double timeout = firmware_config::tof_timeout_us(firmware_config::hearing_reach_m(b, sys), sys.latency_us,
+                                                           firmware_config::FirmwareOptions{});
     beacons.push_back({&b, coverage::hearing_geometry(b, sys), deployment->beacon(static_cast<int>(i)), timeout});
   }
   // Under the quiet cycle the robot runs its core as it goes, to know where it is.

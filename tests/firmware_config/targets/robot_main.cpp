@@ -24,6 +24,22 @@ Real flight_us(int beacon, Vec2<Real> p, Real ring_apothem) {
                                                 sappo::core::speed_of_sound(Real(20)));
 }
 
+// SPEC §3's HDOP at p for the beacons heard[0..count): rows ((x − x_b)/s, (y − y_b)/s).
+Real hdop_at(Vec2<Real> p, const int* heard, int count) {
+  Real a = 0, b = 0, c = 0;
+  for (int k = 0; k < count; ++k) {
+    const sappo::core::BeaconSite<Real>& site = the_deployment.beacon(heard[k]);
+    const Vec2<Real> d = p - site.position_m;
+    const Real dz = site.z_m - the_deployment.emitter_z_m;
+    const Real s2 = d.x * d.x + d.y * d.y + dz * dz;
+    a += d.x * d.x / s2;
+    b += d.x * d.y / s2;
+    c += d.y * d.y / s2;
+  }
+  const Real det = a * c - b * b;
+  return det > Real(1e-6) * (a + c) * (a + c) ? sappo::core::math::sqrt((a + c) / det) : Real(1e30);
+}
+
 }  // namespace
 
 int main() {
@@ -49,14 +65,23 @@ int main() {
         const Vec2<Real> p{x, y};
         if (the_deployment.room_at(p) != r || !the_deployment.navigable(p, Real(0))) continue;
         sappo::core::Reading<Real> readings[SAPPO_DEPLOYMENT_BEACONS];
+        int heard[SAPPO_DEPLOYMENT_BEACONS];
         int count = 0;
         for (int b = 0; b < the_deployment.beacon_count(); ++b) {
-          if (the_deployment.hears(b, p)) readings[count++] = {b, flight_us(b, p, ring_apothem), Real(20)};
+          if (!the_deployment.hears(b, p)) continue;
+          heard[count] = b;
+          readings[count++] = {b, flight_us(b, p, ring_apothem), Real(20)};
         }
         if (count < 2) continue;
         localizer.reset();
         localizer.update(sappo::core::Cycle<Real>{Real(r), readings, count}, &fix);
         if (fix.status == sappo::core::FixStatus::kPoorGeometry) continue;  // HDOP above the limit
+        // Two circles that nearly touch (p almost on the line of its two beacons: under the
+        // beam model a beacon hears the robot at its foot) leave both roots centimetres from p
+        // for a fraction of a millimetre of the apothems' model; the core calls them ambiguous
+        // before it gets to their HDOP, which is far above the limit there.
+        if (fix.status == sappo::core::FixStatus::kAmbiguous &&
+            hdop_at(p, heard, count) > Real(SAPPO_HDOP_MAX_MILLI) / Real(1000)) continue;
         if (fix.status == sappo::core::FixStatus::kAmbiguous) {
           // Two beacons and both mirror roots in reach: the truth must be one of them.
           if (sappo::core::norm(fix.position - p) > Real(1e-3) &&

@@ -120,4 +120,20 @@ T calibrated_r0(T range_m, T absorption_db_m, T loss_db) {
   return (lo + hi) / T(2);
 }
 
+// SPEC §14's link of one beacon from the plan's numbers: k·a from the carrier and `speed_mps`
+// (the speed of sound at the plan's temperature), the floor, α_air, and R0: `r0_m` when > 0,
+// else calibrated so that a link with both ends cone/2 off axis reaches exactly `range_m`.
+// The tool's coverage and the robot header's tables both take their links from here.
+template <class T>
+Link<T> plan_link(T speed_mps, T frequency_hz, T piston_radius_m, T floor_db, T absorption_db_m, T r0_m, T range_m,
+                  T cone_rad) {
+  Link<T> link;
+  link.k_a = T(2) * T(3.14159265358979323846) * frequency_hz / speed_mps * piston_radius_m;
+  link.floor_db = floor_db;
+  link.absorption_db_m = absorption_db_m;
+  const T edge = gain_db(math::sin(cone_rad / T(2)), link.k_a, floor_db);
+  link.r0_m = r0_m > T(0) ? r0_m : calibrated_r0(range_m, absorption_db_m, T(-2) * edge);
+  return link;
+}
+
 }  // namespace sappo::core::beam

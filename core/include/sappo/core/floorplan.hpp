@@ -166,12 +166,13 @@ class FloorPlan {
 
   // The first-order wall bounces from p to a beacon at `beacon` (image sources): for every
   // room boundary that is not an open opening, with p and the beacon on its inner side, the
-  // image of p across it seen inside `arc`, within `range2` (horizontal, squared), the bounce
-  // on the wall and both legs clear of the other walls, fn(unfolded horizontal length).
+  // image of p across it that the beacon would hear, seen(image − beacon) (the hearing model
+  // before sight: within range and arc, or the beam's margin), the bounce on the wall and both
+  // legs clear of the other walls, fn(unfolded horizontal length).
   // Furniture is not looked at: a bounce it blocks counts as possible. A wall two rooms share
   // is visited once per room. Returns how many bounces fn was given.
-  template <class Fn>
-  int bounces(Vec2<T> beacon, T range2, const ArcTest<T>& arc, Vec2<T> p, Fn fn) const {
+  template <class Seen, class Fn>
+  int bounces(Vec2<T> beacon, Seen seen, Vec2<T> p, Fn fn) const {
     int count = 0;
     for (int r = 0; r < room_count_; ++r) {
       const Vec2<T>* v = vertices_ + rooms_[r].first;
@@ -184,7 +185,7 @@ class FloorPlan {
         const Vec2<T> image = p - (T(2) * sp / len2) * Vec2<T>{-s.y, s.x};
         const Vec2<T> d = image - beacon;
         const T h2 = squared_norm(d);
-        if (h2 > range2 || !arc.contains(d)) continue;
+        if (!seen(d)) continue;
         // The bounce: where beacon → image meets the wall, inside it (1 cm from its ends).
         const T t = sb / (sb - cross(s, image - a));
         const Vec2<T> q = beacon + t * d;

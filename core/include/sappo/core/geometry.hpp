@@ -8,7 +8,7 @@
 #include "sappo/core/scalar.hpp"
 
 // Bumped when a type or function of the core changes incompatibly; sappo_deployment.h checks it.
-#define SAPPO_CORE_API_VERSION 3
+#define SAPPO_CORE_API_VERSION 4
 
 namespace sappo::core {
 

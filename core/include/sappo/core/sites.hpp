@@ -20,7 +20,8 @@ class SiteModel {
  public:
   // The deployment must outlive the model and stay unchanged.
   SiteModel(const Deployment<T, L>& deployment, const LocalizerOptions<T>& options)
-      : deployment_(&deployment), slack_(options.hearing_slack) {
+      : deployment_(&deployment), slack_(options.hearing_slack), arc_margin_(options.arc_margin_rad),
+        beam_(deployment.hearing_model == HearingModel::kBeam) {
     receiver_apothem_ = deployment.receivers.apothem();
     ring_projected_apothem_ = deployment.ring.mean_projected_apothem();
     for (int r = 0; r < deployment.room_count() && r < L::kMaxRooms; ++r) room_open_[r] = deployment.room_is_open(r);
@@ -50,8 +51,13 @@ class SiteModel {
   const Deployment<T, L>& deployment() const { return *deployment_; }
   // Beacon b's height above the robot's ring (eq. 14's Δh).
   T dh_m(int b) const { return sites_[b].dh_m; }
-  // Whether the direction d from beacon b lies in its arc widened by the arc margin.
-  bool in_arc(int b, Vec2<T> d) const { return sites_[b].arc.contains(d); }
+  // Whether the direction d from beacon b lies in its arc widened by the arc margin: where a
+  // root may lie. Under the beam model a beacon hears beyond its arc (SPEC §14): there, where
+  // its link margin is not negative with the arc margin as the slack.
+  bool in_arc(int b, Vec2<T> d) const {
+    if (beam_) return deployment_->link_margin_db(b, deployment_->beacon(b).position_m + d, arc_margin_) >= T(0);
+    return sites_[b].arc.contains(d);
+  }
 
   // Both apothems with the robot's heading and bearing unknown: the ring's mean projection
   // and the receiver's full apothem.
@@ -76,18 +82,23 @@ class SiteModel {
     return math::sqrt((h > T(0) ? h * h : T(0)) + dh * dh);
   }
 
-  // Deployment::hears() with the limits cached and widened (a kept reading's beacon may hear
+  // Deployment::hears() with the limits cached (the sector's; the beam's margin is worked out
+  // each time) and widened (a kept reading's beacon may hear
   // the position) or narrowed (a dropped one must surely not, to call it an echo); a path
   // inside one open room needs no wall or obstacle test. room_of_p: the room p lies in, or -1.
   bool hears(int beacon, Vec2<T> p, int room_of_p, bool widened) const {
     const Site& s = sites_[beacon];
     const HearingLimits& h = s.hearing[widened ? 0 : 1];
     const BeaconSite<T>& b = deployment_->beacon(beacon);
-    const Vec2<T> d = p - b.position_m;
-    const T d2 = squared_norm(d);
-    if (d2 + s.dh_m * s.dh_m > h.range2) return false;
-    if (d2 < h.d_lo * h.d_lo || d2 > h.d_hi * h.d_hi) return false;
-    if (!h.arc.contains(d)) return false;
+    if (beam_) {
+      if (!(deployment_->link_margin_db(beacon, p, widened ? slack_ : -slack_) >= T(0))) return false;
+    } else {
+      const Vec2<T> d = p - b.position_m;
+      const T d2 = squared_norm(d);
+      if (d2 + s.dh_m * s.dh_m > h.range2) return false;
+      if (d2 < h.d_lo * h.d_lo || d2 > h.d_hi * h.d_hi) return false;
+      if (!h.arc.contains(d)) return false;
+    }
     if (room_of_p >= 0 && room_of_p == b.room && room_of_p < L::kMaxRooms && room_open_[room_of_p]) return true;
     // Line of sight has the slack too: a noisy position a few centimetres from the edge of a
     // shadow (a wall's end, a tall cabinet) may fall on either side of it. Widened, p is heard
@@ -119,6 +130,8 @@ class SiteModel {
 
   const Deployment<T, L>* deployment_;
   T slack_ = T(0);
+  T arc_margin_ = T(0);
+  bool beam_ = false;  // the deployment hears by the beam model
   T receiver_apothem_ = T(0);
   T ring_projected_apothem_ = T(0);  // the ring's, its mean over the emitters' sector
   Site sites_[L::kMaxBeacons];

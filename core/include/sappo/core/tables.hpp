@@ -1,5 +1,6 @@
 // SAPPO localization core: a Deployment, and the localizer's noise and limits, from the integer
-// tables the robot's header carries (millimetres, micrometres, hundredths of a degree).
+// tables the robot's header carries (millimetres, micrometres, hundredths of a degree; the
+// beam model's constants in millionths).
 //
 // `sappo firmware` writes a plan as those tables (sappo_deployment.h). The robot fills its
 // Deployment from them with load_tables(); the tool fills its own from the very same integers
@@ -29,6 +30,12 @@ struct TableRobot {
   uint32_t robot_radius_mm;
   uint16_t emitter_cone_cdeg;
   int16_t emitter_tilt_cdeg;
+  // The hearing model (HearingModel: 0 sector, 1 beam) and the beam link's constants, fine
+  // enough that their rounding moves a margin by less than 0.002 dB.
+  uint8_t hearing_model;
+  uint32_t beam_ka_micro;          // k·a, millionths
+  int32_t beam_floor_mdb;          // the gain floor, thousandths of a dB
+  uint32_t beam_absorption_udb_m;  // α_air, millionths of a dB per metre
 };
 
 // A polygon as x0, y0, x1, y1, ... in millimetres.
@@ -56,6 +63,7 @@ struct TableBeacon {
   int32_t latency_us;
   uint16_t cone_cdeg;
   int16_t tilt_cdeg;
+  uint32_t beam_r0_um;  // beam model: its on-axis range R0, micrometres
 };
 
 // The air and the plan's limits: what LocalizerOptions take from the plan.
@@ -110,6 +118,14 @@ bool load_tables(const Source& source, Deployment<T, L>* out, TableError* error 
   out->robot_radius_m = mm<T>(static_cast<int32_t>(robot.robot_radius_mm));
   out->emitter_cone_rad = cdeg_rad<T>(robot.emitter_cone_cdeg);
   out->emitter_tilt_rad = cdeg_rad<T>(robot.emitter_tilt_cdeg);
+  if (robot.hearing_model > 1) {
+    why = "hearing_model: must be 0 (sector) or 1 (beam)";
+    return fail("deployment", -1);
+  }
+  out->hearing_model = robot.hearing_model == 1 ? HearingModel::kBeam : HearingModel::kSector;
+  out->beam_constants.k_a = um<T>(robot.beam_ka_micro);
+  out->beam_constants.floor_db = T(robot.beam_floor_mdb) / T(1000);
+  out->beam_constants.absorption_db_m = um<T>(robot.beam_absorption_udb_m);
   for (int i = 0; i < source.openings(); ++i) {
     const int32_t* o = source.opening_mm(i);
     if (!out->add_opening({mm<T>(o[0]), mm<T>(o[1])}, {mm<T>(o[2]), mm<T>(o[3])}, &why)) return fail("openings", i);
@@ -140,6 +156,7 @@ bool load_tables(const Source& source, Deployment<T, L>* out, TableError* error 
     site.room = b.room;
     site.cone_rad = cdeg_rad<T>(b.cone_cdeg);
     site.tilt_rad = cdeg_rad<T>(b.tilt_cdeg);
+    site.beam_r0_m = um<T>(b.beam_r0_um);
     if (!out->add_beacon(site, &why)) return fail("beacons", i);
   }
   if (!out->IsValid(&why)) return fail("deployment", -1);

@@ -66,9 +66,14 @@ struct FirmwareOptions {
   bool IsValid(geometry::FieldError* error) const;
 };
 
+// The longest slant a beacon hears by the plan's hearing model: its range_m under the sector,
+// its R0 under the beam (SPEC §14: beyond the on-axis range no margin is left).
+double hearing_reach_m(const geometry::Beacon& beacon, const geometry::SystemParams& system);
+
 // How long a beacon listens for a burst after the sync pulse (SAPPO_TOF_TIMEOUT_US, µs): its
-// whole slant range at the coldest air the options allow for, plus their margin, plus a late
-// sync detection (latency_us, when positive). The simulator drops longer flights by it too.
+// whole reach (hearing_reach_m) at the coldest air the options allow for, plus their margin,
+// plus a late sync detection (latency_us, when positive). The simulator drops longer flights
+// by it too.
 double tof_timeout_us(double range_m, double latency_us, const FirmwareOptions& options);
 
 // (path relative to the output directory, text): beacon_<id>.h in plan order,
