@@ -5,3 +5,6 @@ sappo_add_test(test_verify SOURCES test_verify.cpp LIBS sappo::verification sapp
 sappo_add_test(test_noiseless_replay SOURCES test_noiseless_replay.cpp LIBS sappo::verification sappo_test_support)
 # Every reader on thousands of mutated example files: a value or a Diagnostic, never an exception.
 sappo_add_test(test_fuzz_loaders SOURCES test_fuzz_loaders.cpp LIBS sappo::verification sappo_test_support)
+# `sappo simulate --model beam` then `sappo verify --model beam`: a noiseless beam log of the
+# example house fixed wherever the tool localizes it, but where the core is knowingly cautious.
+sappo_add_test(test_beam_replay SOURCES test_beam_replay.cpp LIBS sappo::verification sappo_test_support LABELS slow)
