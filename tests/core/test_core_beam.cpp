@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "sappo/core/beam.hpp"
+#include "sappo/core/deployment.hpp"
+#include "sappo/core/sites.hpp"
 
 namespace sappo::core::beam {
 namespace {
@@ -83,6 +85,71 @@ TEST(BeamModel, MarginFallsWithDistanceAndOffAxis) {
   EXPECT_GT(margin_db(link, 1.0, 0.0, 0.0), margin_db(link, 2.0, 0.0, 0.0));
   EXPECT_GT(margin_db(link, 3.0, 0.1, 0.0), margin_db(link, 3.0, 0.3, 0.0));
   EXPECT_GT(margin_db(link, 3.0, 0.0, 0.1), margin_db(link, 3.0, 0.0, 0.3));
+}
+
+// The hearing slack under the beam (Deployment::link_margin_db's `slack`): widened, a beacon
+// hears p wherever it hears any point q near it (|q − p| at most the slack times min(1, s):
+// the slant changes by at most |q − p| and each end's axis angle by at most |q − p| / s);
+// narrowed, only where it hears all of them. Checked on random points against random q of a
+// beacon on a wall, tilted, with 5 receivers, in the default link.
+TEST(BeamModel, TheHearingSlackCoversEveryPointThatNearUnderTheBeam) {
+  Deployment<double> d;
+  d.hearing_model = HearingModel::kBeam;
+  BeaconSite<double> b;
+  b.id = 1;
+  b.position_m = {0.0, 0.0};
+  b.yaw_rad = 90.0 * kDeg;
+  b.arc_rad = 112.5 * kDeg;
+  b.transducers = 5;
+  b.tilt_rad = 10.0 * kDeg;
+  ASSERT_TRUE(d.add_beacon(b));
+  const double slack = 0.035;
+  unsigned state = 12345;
+  auto uniform = [&](double lo, double hi) {
+    state = state * 1103515245u + 12345u;
+    return lo + (hi - lo) * static_cast<double>((state >> 8) & 0xFFFFFF) / 16777216.0;
+  };
+  int widened_more = 0, narrowed_less = 0, heard = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Vec2<double> p{uniform(-11.0, 11.0), uniform(-3.0, 11.0)};
+    const double m = d.link_margin_db(0, p), wide = d.link_margin_db(0, p, slack), narrow = d.link_margin_db(0, p, -slack);
+    ASSERT_GE(wide, m) << p.x << ", " << p.y;
+    ASSERT_LE(narrow, m) << p.x << ", " << p.y;
+    heard += m >= 0.0;
+    const double s = std::hypot(std::hypot(p.x, p.y), d.beacon(0).z_m - d.emitter_z_m);
+    const double r = slack * std::min(1.0, s) * uniform(0.0, 1.0), a = uniform(-kPi, kPi);
+    const Vec2<double> q{p.x + r * std::cos(a), p.y + r * std::sin(a)};
+    const double mq = d.link_margin_db(0, q);
+    widened_more += wide >= mq - 1e-9;
+    narrowed_less += narrow <= mq + 1e-9;
+  }
+  EXPECT_EQ(widened_more, 20000);
+  EXPECT_EQ(narrowed_less, 20000);
+  EXPECT_GT(heard, 2000);
+  EXPECT_LT(heard, 18000);
+}
+
+// Under the beam a root may lie beyond the arc (where the beacon still hears), not behind
+// the beacon where nothing is heard; the sector's rule is the arc widened by its margin.
+TEST(BeamModel, ARootMayLieWhereTheBeamHearsBeyondTheArc) {
+  Deployment<double> d;
+  BeaconSite<double> b;
+  b.id = 1;
+  b.yaw_rad = 90.0 * kDeg;
+  ASSERT_TRUE(d.add_beacon(b));
+  const LocalizerOptions<double> options;
+  const Vec2<double> wide{3.0 * std::cos(30.0 * kDeg), 3.0 * std::sin(30.0 * kDeg)};  // 60° off the facing
+  const Vec2<double> behind{0.0, -6.0};
+  {
+    const SiteModel<double, DefaultLimits> sites(d, options);
+    EXPECT_FALSE(sites.in_arc(0, wide));
+  }
+  d.hearing_model = HearingModel::kBeam;
+  const SiteModel<double, DefaultLimits> sites(d, options);
+  EXPECT_TRUE(d.heard_ignoring_sight(0, wide));
+  EXPECT_TRUE(sites.in_arc(0, wide));
+  EXPECT_FALSE(d.heard_ignoring_sight(0, behind));
+  EXPECT_FALSE(sites.in_arc(0, behind));
 }
 
 }  // namespace

@@ -125,7 +125,7 @@ constexpr double kDeep_dB = 120.0;
 
 struct BoundaryTally {
   long crossings = 0, outside_band = 0;
-  long deep = 0;               // crossings in a null deeper than kDeep_dB / 2 (not judged)
+  long deep = 0;  // beyond the band in a null deeper than kDeep_dB / 2 (not judged)
   double worst_deep_m = 0.0;
   double worst_m = 0.0;   // between the core's crossing and the host's
   double worst_db = 0.0;  // |core's margin| on the host's boundary (roots only)
@@ -152,9 +152,13 @@ void probe_boundary(const GeneratedScene& s, const std::vector<geometry::Beacon>
       double d0 = 0.0, m0 = host(0.0);
       for (int j = 1; j <= 256; ++j) {
         const double d1 = reach * j / 256.0, m1 = host(d1);
-        if ((m0 >= 0.0) != (m1 >= 0.0)) {
-          double lo = d0, hi = d1;
-          const bool heard_lo = m0 >= 0.0;
+        const bool crossed = (m0 >= 0.0) != (m1 >= 0.0);
+        const double from = d0;
+        d0 = d1;
+        const bool heard_lo = m0 >= 0.0;
+        m0 = m1;
+        if (crossed) {
+          double lo = from, hi = d1;
           while (hi - lo > 1e-10) ((host(0.5 * (lo + hi)) >= 0.0) == heard_lo ? lo : hi) = 0.5 * (lo + hi);
           const double at = 0.5 * (lo + hi);
           ++t.crossings;
@@ -167,17 +171,18 @@ void probe_boundary(const GeneratedScene& s, const std::vector<geometry::Beacon>
             while (chi - clo > 1e-9) ((core_hears(0.5 * (clo + chi)) == heard_near) ? clo : chi) = 0.5 * (clo + chi);
             offset = std::abs(0.5 * (clo + chi) - at);
           }
-          // The gains must cancel more than kDeep_dB of spreading and absorption here: at
-          // least one end is 60 dB down a null's flank (or on a floor that deep), where the
-          // float series' 4e-7 no longer gives the gain to 0.01 dB and the boundary runs along
-          // the null, a micrometre of geometry moving it by millimetres along the ray.
+          // Beyond the band only where the gains must cancel more than kDeep_dB of spreading
+          // and absorption: at least one end 60 dB down a null's flank, where the float series'
+          // 4e-7 no longer gives the gain to 0.01 dB and the boundary runs along the null, a
+          // micrometre of geometry moving it by millimetres along the ray. Counted apart.
           const core::beam::Link<double> link{g.beam.k_a, g.beam.floor_db, g.beam.absorption_db_m, g.beam.r0_m};
-          if (core::beam::path_margin_db(link, std::hypot(at, g.beacon_z - g.emitter_z)) > kDeep_dB) {
+          if (offset > kBeamBand_m &&
+              core::beam::path_margin_db(link, std::hypot(at, g.beacon_z - g.emitter_z)) > kDeep_dB) {
             ++t.deep;
             t.worst_deep_m = std::max(t.worst_deep_m, offset < 1e300 ? offset : kWindow_m);
             continue;
           }
-          t.worst_m = std::max(t.worst_m, offset < 1e300 ? offset : 0.0);
+          if (offset <= kBeamBand_m) t.worst_m = std::max(t.worst_m, offset);
           if (offset > kBeamBand_m && ++t.outside_band <= 5) {
             std::cout << kind << ": scene " << s.seed << ", " << beacons[b].id << ", bearing " << bearing
                       << " rad: the core's boundary lies " << (offset < 1e300 ? offset * 1000 : kWindow_m * 1000)
@@ -193,8 +198,6 @@ void probe_boundary(const GeneratedScene& s, const std::vector<geometry::Beacon>
             t.worst_db = std::max(t.worst_db, std::abs(core_db));
           }
         }
-        d0 = d1;
-        m0 = m1;
       }
     }
   }
@@ -247,13 +250,14 @@ TEST(CoreHearing, BeamModelAgreesWithTheHostOnRandomScenesInFloatAndDouble) {
       EXPECT_LE(t->worst_db, kBeamBand_dB) << r;
     }
     EXPECT_GT(edge_dbl[r].crossings, 500) << r;
+    EXPECT_LE(edge_flt[r].deep * 200, edge_flt[r].crossings) << "crossings in deep nulls beyond the band";
     std::cout << (r ? "random links: " : "default link: ") << edge_dbl[r].crossings
               << " crossings of the host's boundary; the core's lies within " << edge_dbl[r].worst_m * 1000
               << " mm (double), " << edge_flt[r].worst_m * 1000 << " mm (float) of it, its margin there within "
               << edge_dbl[r].worst_db << " dB (double), " << edge_flt[r].worst_db << " dB (float); beyond "
               << kBeamBand_m * 1000 << " mm: " << edge_dbl[r].outside_band << " and " << edge_flt[r].outside_band
-              << "; in nulls deeper than " << kDeep_dB / 2 << " dB (not judged) " << edge_flt[r].deep << ", the float core's within "
-              << edge_flt[r].worst_deep_m * 1000 << " mm\n";
+              << "; in nulls deeper than " << kDeep_dB / 2 << " dB (not judged) " << edge_dbl[r].deep << " and "
+              << edge_flt[r].deep << ", within " << edge_flt[r].worst_deep_m * 1000 << " mm (float)\n";
     // Enough of both verdicts that the comparison means something.
     EXPECT_GT(dbl[r].heard, dbl[r].compared / 10) << r;
     EXPECT_LT(dbl[r].heard, dbl[r].compared * 9 / 10) << r;

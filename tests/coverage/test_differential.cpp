@@ -43,9 +43,13 @@ INSTANTIATE_TEST_SUITE_P(Blocks, RandomScenes, ::testing::Range(0, kBlocks));
 constexpr int kBeamBlocks = 2;
 // Known disagreement, not fixed: scene 24 has a beacon on a reflex corner of an L facing away
 // from the upper arm. The beam's floor hears 2.7 m behind a beacon, where the sector never
-// looks; there the visibility polygon and ray casting from the sight origin (nudged 0.1 mm
-// towards the facing) disagree on a wedge of rays that graze the corner. The test below fails
-// when that is fixed, so that this list is emptied then.
+// looks. The visibility polygon is computed from the corner vertex itself (VisibilityIndex::
+// at_vertex: it sees the whole 270° round the corner), the rays of Scene::hears (and of the
+// robot's core) from the sight origin 0.1 mm towards the facing (252.5° here), from where a
+// point of the arm behind the corner is hidden by the wall ending there whenever its direction
+// from the corner lies between the facing's reverse (72.5°) and that wall (90°): on that wedge
+// the region says heard, ray casting deaf. The test below fails when that is fixed, so that
+// this list is emptied then.
 const std::uint64_t kKnownBeamDisagreements[] = {24};
 
 GeneratedScene beam_scene(std::uint64_t seed) {
