@@ -174,7 +174,9 @@ std::vector<std::set<std::uint16_t>> hearing_by_room(const FirmwareModel& m, cor
     if (first > 0 && !load(first)) return heard;
     for (int k = 0; k < deployment->beacon_count(); ++k) {
       const auto& site = deployment->beacon(k);
-      const double reach = site.range_m + kHearingSlackM;
+      // The farthest it hears: its range, or under the beam its R0 (no margin is left beyond).
+      const bool beam = deployment->hearing_model == core::HearingModel::kBeam;
+      const double reach = (beam ? site.beam_r0_m : site.range_m) + kHearingSlackM;
       const auto home_room = static_cast<std::size_t>(site.room);
       for (std::size_t r = 0; r < rooms; ++r) {
         if (boxes[r].distance(site.position_m.x, site.position_m.y) > reach + kBorderMarginM) continue;
