@@ -2,6 +2,7 @@
 // the rules that make it refuse a plan.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -322,6 +323,54 @@ TEST(FirmwareGenerator, OptionsAreChecked) {
   o.coldest_c = -30;
   const auto out = generate_firmware(example_plan(), o);
   EXPECT_EQ(defines(files_of(out).at("beacon_L1.h")).at("SAPPO_TOF_TIMEOUT_US"), "31673");
+}
+
+// The hearing model in the robot header: the sector plan says so and leaves the beam's
+// constants 0; a beam plan carries k·a (2π·f/c(20 °C)·a, c = 331.3·sqrt(1 + T/273.15)), the
+// floor, α_air (ISO 9613-1 at 20 °C, 50 %: 1.318 dB/m, docs/beam.md) and each beacon's R0
+// (10.443 m for the defaults, docs/beam.md), and a beacon timeout covering R0.
+TEST(FirmwareGenerator, RobotHeaderCarriesTheHearingModelAndTheBeamsConstants) {
+  const auto sector = defines(files_of(generate_firmware(example_plan())).at("sappo_deployment.h"));
+  EXPECT_EQ(sector.at("SAPPO_HEARING_MODEL"), "SAPPO_HEARING_SECTOR");
+  EXPECT_EQ(sector.at("SAPPO_BEAM_KA_MICRO"), "0");
+  PlanFile plan = example_plan();
+  plan.floorplan.system.hearing_model = "beam";
+  const auto out = generate_firmware(plan);
+  ASSERT_TRUE(out.ok()) << out.error->str();
+  for (const auto& w : out.warnings) EXPECT_EQ(w.message.find("sector"), std::string::npos) << w.str();
+  const auto files = files_of(out);
+  const auto d = defines(files.at("sappo_deployment.h"));
+  EXPECT_EQ(d.at("SAPPO_HEARING_MODEL"), "SAPPO_HEARING_BEAM");
+  const double c = 331.3 * std::sqrt(1.0 + 20.0 / 273.15);
+  EXPECT_NEAR(std::stod(d.at("SAPPO_BEAM_KA_MICRO")), 2 * 3.14159265358979 * 40000.0 / c * 0.0063 * 1e6, 1.0);
+  EXPECT_EQ(d.at("SAPPO_BEAM_FLOOR_MDB"), "-20000");
+  EXPECT_NEAR(std::stod(d.at("SAPPO_BEAM_ABSORPTION_UDB_M")), 1.318e6, 1e3);
+  // Each beacon's row ends with its R0 in micrometres.
+  const std::string& robot = files.at("sappo_deployment.h");
+  static const std::regex r0(R"(, (\d+)UL\}, /\* L1 \*/)");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(robot, m, r0)) << "no R0 in L1's row";
+  EXPECT_NEAR(std::stod(m[1]) * 1e-6, 10.443, 1e-3);
+  // The beacon listens for R0 at −10 °C (325.2 m/s) plus 10 %.
+  EXPECT_NEAR(std::stod(defines(files.at("beacon_L1.h")).at("SAPPO_TOF_TIMEOUT_US")), 10.443 / 325.2 * 1.1e6, 5.0);
+}
+
+// A calibrated R0 the header cannot hold is refused, naming the beacon and what to give
+// instead: a 5 cm piston (its first null 6° off axis, so the cone's edge is on the floor),
+// a −200 dB floor and air that absorbs nothing would calibrate R0 to 10²⁰ m.
+TEST(FirmwareGenerator, ACalibratedR0BeyondTheHeaderIsRefusedWithWhatToGive) {
+  PlanFile plan = example_plan();
+  plan.floorplan.system.hearing_model = "beam";
+  plan.floorplan.system.beam_piston_radius_m = 0.05;
+  plan.floorplan.system.beam_floor_db = -200.0;
+  plan.floorplan.system.absorption_db_per_m = 0.0;
+  const auto out = generate_firmware(plan);
+  ASSERT_FALSE(out.ok());
+  EXPECT_EQ(out.error->path, "beacons[0]");
+  EXPECT_NE(out.error->message.find("beam_r0_m"), std::string::npos) << out.error->message;
+  EXPECT_NE(out.error->message.find("uint32"), std::string::npos) << out.error->message;
+  plan.floorplan.system.beam_r0_m = 12.0;
+  EXPECT_TRUE(generate_firmware(plan).ok());
 }
 
 }  // namespace
