@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
@@ -190,6 +191,74 @@ OutputSet& OutputSet::expect_tree(const std::string& dir) {
   return *this;
 }
 
+void OutputSet::Stream::flush() {
+  std::size_t done = 0;
+  while (done < buffer_.size()) {
+    const ssize_t n = ::write(fd, buffer_.data() + done, buffer_.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = n < 0 ? errno : EIO;
+      throw UsageError(shown + ": cannot be written (" + reason(err) + "); nothing was written");
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  buffer_.clear();
+}
+
+void OutputSet::Stream::finish() {
+  flush();
+  if (::fsync(fd) != 0) throw UsageError(shown + ": cannot be written (" + reason(errno) + "); nothing was written");
+  const int closed = ::close(fd);
+  fd = -1;
+  if (closed != 0) throw UsageError(shown + ": cannot be written (" + reason(errno) + "); nothing was written");
+}
+
+OutputSet::Stream& OutputSet::stream(const std::string& path) {
+  // Expected before the work, as a command does, or now.
+  const std::string r = resolved_path(path);
+  if (std::find(expected_.begin(), expected_.end(), r) == expected_.end()) {
+    expect_file(path);
+  } else {
+    check_writable_file(path);
+  }
+  // As in commit(): over a file-size limit the write fails with EFBIG, reported and removed.
+  std::signal(SIGXFSZ, SIG_IGN);
+  auto s = std::make_unique<Stream>();
+  s->shown = path;
+  // Beside the target (its deepest existing folder): commit() moves it without copying.
+  const fs::path dir = existing_ancestor(absolute_path(path), path, "cannot be written");
+  std::string name = (dir / ".sappo-staging-XXXXXX").string();
+  if (::mkdtemp(name.data()) == nullptr) {
+    throw UsageError(path + ": cannot be written: no temporary folder can be made in " + dir.string() + " (" +
+                     reason(errno) + "); nothing was written");
+  }
+  s->dir = name;
+  s->file = name + "/stream";
+  s->fd = ::open(s->file.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (s->fd < 0) {
+    const int err = errno;
+    std::error_code ec;
+    fs::remove_all(s->dir, ec);
+    throw UsageError(path + ": cannot be written (" + reason(err) + "); nothing was written");
+  }
+  streams_.push_back(std::move(s));
+  files_.push_back({path, {}, streams_.back().get()});
+  return *streams_.back();
+}
+
+void OutputSet::remove_streams() {
+  for (auto& s : streams_) {
+    if (s->fd >= 0) ::close(s->fd);
+    s->fd = -1;
+    std::error_code ec;
+    fs::remove_all(s->dir, ec);
+    if (ec) std::cerr << "sappo: warning: " << s->dir << ": temporary folder left behind (" << ec.message() << ")\n";
+  }
+  streams_.clear();
+}
+
+OutputSet::~OutputSet() { remove_streams(); }
+
 void OutputSet::add(const std::string& path, std::string bytes) { files_.push_back({path, std::move(bytes)}); }
 
 void OutputSet::add_in(const std::string& dir, std::vector<std::pair<std::string, std::string>> files) {
@@ -200,6 +269,11 @@ void OutputSet::commit() {
   std::vector<File> files = std::move(files_);
   files_.clear();
   expected_.clear();
+  // The streams' folders go whatever happens below: their files are moved into the stage.
+  struct Cleanup {
+    OutputSet* set;
+    ~Cleanup() { set->remove_streams(); }
+  } cleanup{this};
   // Over a file-size limit (ulimit -f) the kernel would kill the tool mid-way with SIGXFSZ; ignored,
   // the write fails with EFBIG, which is reported and rolled back like a full disk.
   std::signal(SIGXFSZ, SIG_IGN);
@@ -283,7 +357,18 @@ void OutputSet::commit() {
       const auto& [group, rel] = staged[i];
       const fs::path stage = groups[group].stage / "new";
       if (const int err = make_dirs(groups[group].stage, "new" / rel.parent_path())) fail(files[i].shown, "cannot be written", err);
-      if (const int err = write_new_file(stage / rel, files[i].bytes)) fail(files[i].shown, "cannot be written", err);
+      if (files[i].stream) {
+        // Written already: finished, then moved into the stage with the others.
+        try {
+          files[i].stream->finish();
+        } catch (const UsageError&) {
+          remove_stages();
+          throw;
+        }
+        if (::rename(files[i].stream->file.c_str(), (stage / rel).c_str()) != 0) fail(files[i].shown, "cannot be written", errno);
+      } else if (const int err = write_new_file(stage / rel, files[i].bytes)) {
+        fail(files[i].shown, "cannot be written", err);
+      }
     }
   } catch (const UsageError&) {
     throw;

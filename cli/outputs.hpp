@@ -14,7 +14,9 @@
 
 #include <sys/types.h>
 
+#include <memory>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -38,6 +40,33 @@ class OutputSet {
   // input may lie inside it.
   OutputSet& expect_tree(const std::string& dir);
 
+  // An output written as the work goes (a long log, positions.csv): its bytes go straight
+  // into a file staged beside the target, which commit() puts in place with the others; a
+  // failure, or an exception before commit(), leaves nothing. Checked as expect_file(). The
+  // stream lives until commit() or the set's end.
+  class Stream {
+   public:
+    void write(std::string_view bytes) {
+      buffer_.append(bytes.data(), bytes.size());
+      if (buffer_.size() >= kFlushBytes) flush();
+    }
+    std::string& buffer() { return buffer_; }  // append, then call written()
+    void written() {
+      if (buffer_.size() >= kFlushBytes) flush();
+    }
+
+   private:
+    friend class OutputSet;
+    static constexpr std::size_t kFlushBytes = 1u << 20;
+    void flush();   // throws UsageError naming the file and the reason
+    void finish();  // flush, fsync, close
+    std::string shown, dir, file;  // the target as shown; the staging folder and the file in it
+    int fd = -1;
+    std::string buffer_;
+  };
+  Stream& stream(const std::string& path);
+  ~OutputSet();
+
   // The bytes of one output; `path` as the user will see it in messages.
   void add(const std::string& path, std::string bytes);
   // dir/name for each (name, bytes): a command's output directory.
@@ -59,6 +88,7 @@ class OutputSet {
   struct File {
     std::string shown;
     std::string bytes;
+    Stream* stream = nullptr;  // written already, into stream->file
   };
   // Throws when `path` names an input, or an output already expected.
   void check_not_input(const std::string& shown) const;
@@ -67,6 +97,8 @@ class OutputSet {
   std::vector<Input> inputs_;
   std::vector<std::string> expected_;  // resolved paths of the outputs expected so far
   std::vector<File> files_;
+  std::vector<std::unique_ptr<Stream>> streams_;
+  void remove_streams();
 };
 
 }  // namespace sappo::cli

@@ -93,6 +93,9 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
                 "flights between the centres less the apothems as the core projects them on the line between the centres (the core's own model)");
   cmd->add_flag("--noiseless", args->noiseless, "every effect off");
   flags->add("--robot", args->options.robot, "robot", "robot name in the log");
+  flags->add("--zone-beacons", args->options.zone_max_beacons, "zone_max_beacons",
+             "a house of radio zones, --cycle quiet: the most beacons a zone's table holds, as sappo firmware "
+             "--zone-beacons made the robot's header (2..254)");
   add_model_flag(cmd, args->model);
   return [cmd, args, flags, dither, &global]() -> int {
     if (!cmd->parsed()) return -1;
@@ -102,6 +105,7 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
       o.seed = args->options.seed;
       o.robot = args->options.robot;
       o.dither_ms = args->options.dither_ms;
+      o.zone_max_beacons = args->options.zone_max_beacons;
     } else {
       o.reflections = !args->no_reflections;
       o.transducer_geometry = !args->no_geometry;
@@ -164,16 +168,31 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
                        geometry::general(trajectory.path.back().t_s - trajectory.path.front().t_s) + " s");
     }
     if (trajectory.path.empty()) throw UsageError("--path: the house has no navigable point for it");
-    const auto simulated = verification::simulate(scene, plan, trajectory, o);
+    // Written as they are made, into the staged files (OutputSet::stream): a failure part of
+    // the way, or a refusal, still leaves nothing.
+    struct Writer : verification::BurstSink {
+      const geometry::PlanFile* plan;
+      OutputSet::Stream* truth;
+      OutputSet::Stream* log;
+      void burst(const verification::PathPoint& at, const std::vector<verification::LogRow>& rows) override {
+        verification::append_path_row(at, &truth->buffer());
+        truth->written();
+        for (const auto& r : rows) verification::append_log_row(r, *plan, &log->buffer());
+        log->written();
+      }
+    } writer;
+    writer.plan = &plan;
+    writer.truth = &out.stream(truth_out);
+    writer.log = &out.stream(args->out);
+    writer.truth->write(std::string(verification::kPathHeader) + "\n");
+    writer.log->write(std::string(verification::kLogHeader) + "\n");
+    const auto simulated = verification::simulate(scene, plan, trajectory, o, writer);
     if (!simulated.ok()) throw UsageError(simulated.error->str());
     const auto& sim = *simulated.value;
-    out.add(truth_out, verification::path_to_csv(sim.truth));
-    out.add(args->out, verification::log_to_csv(sim.log, plan));
     out.commit();
     if (!global.quiet) {
       std::fprintf(stderr, "sappo simulate: %zu bursts, %zu readings over %.1f s; wrote %s and %s\n", sim.bursts,
-                   sim.log.size(), sim.truth.empty() ? 0.0 : sim.truth.back().t_s - sim.truth.front().t_s,
-                   args->out.c_str(), truth_out.c_str());
+                   sim.readings, sim.last_t_s - sim.first_t_s, args->out.c_str(), truth_out.c_str());
     }
     return 0;
   };

@@ -25,21 +25,23 @@ std::string default_out_dir(const std::string& log) {
   return (p.parent_path() / (p.stem().string() + ".verify")).string();
 }
 
-// A truth that covers only part of the log compares the rest with its first or last point:
-// not an error (a truth may be cut to a stretch on purpose), but worth saying.
-void warn_if_truth_short(const std::vector<verification::LogRow>& log, const std::vector<verification::PathPoint>& truth,
-                         const std::string& log_path, const std::string& truth_path, const GlobalOptions& global) {
-  if (log.empty() || truth.empty() || global.quiet) return;
-  constexpr double kSlack_s = 1e-6;  // the files' times are written to the microsecond
-  std::size_t outside = 0;
-  for (const auto& row : log) outside += row.t_s < truth.front().t_s - kSlack_s || row.t_s > truth.back().t_s + kSlack_s;
-  if (outside == 0) return;
-  std::cerr << "sappo verify: warning: " << truth_path << " covers " << geometry::general(truth.back().t_s - truth.front().t_s, 4)
-            << " s (" << geometry::general(truth.front().t_s, 8) << " to " << geometry::general(truth.back().t_s, 8)
-            << " s) of " << log_path << "'s " << geometry::general(log.back().t_s - log.front().t_s, 4) << " s; "
-            << outside << " of its " << log.size()
-            << " readings lie outside it and are compared with the truth's first or last point\n";
-}
+// Pictures of a long log are drawn from a sample of its cycles (every k-th, k doubling as the
+// log goes on): memory for the picture, not the log. The statistics count every cycle.
+constexpr std::size_t kMaxPictureCycles = std::size_t{1} << 18;
+
+struct TrackSample {
+  std::vector<render::TrackPoint> points;
+  std::size_t stride = 1, seen = 0;
+  void add(const render::TrackPoint& p) {
+    if (seen++ % stride != 0) return;
+    points.push_back(p);
+    if (points.size() < kMaxPictureCycles) return;
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < points.size(); i += 2) points[kept++] = points[i];
+    points.resize(kept);
+    stride *= 2;
+  }
+};
 
 Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
   struct Args {
@@ -70,6 +72,9 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "print the statistics as JSON");
   verification::VerifyOptions& o = args->options;
+  flags->add("--zone-beacons", o.zone_max_beacons, "zone_max_beacons",
+             "a house of radio zones: the most beacons a zone's table holds, as sappo firmware --zone-beacons made "
+             "the robot's header (2..254)");
   flags->add("--max-speed", o.max_speed_mps, "max_speed_mps", "the robot's top speed, m/s, for gating");
   flags->add("--window", o.window, "window", "moving-average window, readings");
   flags->add("--ema-alpha", o.ema_alpha, "ema_alpha", "EMA smoothing factor in (0, 1]");
@@ -102,26 +107,17 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
     }
     auto plan = load_plan_or_beacons(args->plan, args->beacons);
     apply_model(plan.floorplan.system, args->model);
-    auto log = verification::load_log(args->log, plan);
+    // Read, replayed and written cycle by cycle: memory follows the house and the robots,
+    // not the log. A bad row found late still leaves nothing (the outputs are staged).
+    auto log = verification::LogReader::open(args->log, plan);
     if (!log.ok()) throw UsageError(log.error->str());
-    std::optional<std::vector<verification::PathPoint>> truth;
+    std::optional<verification::TruthCursor> truth;
     if (!args->truth.empty()) {
-      auto loaded = verification::load_path(args->truth);
-      if (!loaded.ok()) throw UsageError(loaded.error->str());
-      truth = std::move(*loaded.value);
-      // One truth is one robot's path: a log of several robots cannot be compared with it.
-      std::set<std::string> robots;
-      for (const auto& row : *log.value) robots.insert(row.robot);
-      if (robots.size() > 1) {
-        std::string names;
-        std::size_t k = 0;
-        for (const auto& r : robots) names += (k++ == 0 ? "" : k == robots.size() ? " and " : ", ") + r;
-        throw UsageError(args->log + ": the log holds robots " + names + ", and --truth " + args->truth +
-                         " is one robot's path: verify each robot's rows in a log of its own with its truth");
-      }
-      warn_if_truth_short(*log.value, *truth, args->log, args->truth, global);
+      auto reader = verification::PathReader::open(args->truth, verification::PathReader::Kind::truth);
+      if (!reader.ok()) throw UsageError(reader.error->str());
+      truth.emplace(std::move(*reader.value));
+      check_grid_cells(plan.floorplan, 0.02, args->plan);  // the localizable map below
     }
-    if (truth) check_grid_cells(plan.floorplan, 0.02, args->plan);  // the localizable map below
     const coverage::Scene scene(plan.floorplan);
     // Where the plan localizes matters only against the truth: without it, no coverage grid.
     std::optional<coverage::ExactCoverage> exact;
@@ -130,21 +126,67 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
       exact = coverage::exact_coverage(scene, plan.beacons);
       grid = coverage::coverage_grid(scene, plan.beacons, exact->beacon_regions, 0.02);
     }
-    const auto replayed = verification::replay(plan, *log.value, options);
-    if (!replayed.ok()) throw UsageError(replayed.error->str());
-    const auto& fixes = *replayed.value;
-    const auto v = verification::evaluate_fixes(plan, scene, grid ? *grid : coverage::CoverageGrid{}, fixes,
-                                                   truth ? &*truth : nullptr);
-    std::vector<std::pair<std::string, std::string>> files{{"positions.csv", verification::positions_csv(fixes, v)}};
+    auto replayer = verification::Replayer::make(plan, options);
+    if (!replayer.ok()) throw UsageError(replayer.error->str());
+    const coverage::CoverageGrid no_grid;
+    verification::Evaluator evaluator(plan, scene, grid ? *grid : no_grid, truth.has_value());
+    OutputSet::Stream& positions = out.stream(out_dir + "/positions.csv");
+    positions.write(std::string(verification::kPositionsHeader) + "\n");
+    TrackSample sample;
+    verification::CycleReader cycles(**log.value);
+    std::vector<verification::LogRow> rows;
+    verification::FixRecord fix;
+    std::string first_robot;
+    constexpr double kSlack_s = 1e-6;  // the files' times are written to the microsecond
+    std::size_t readings = 0, outside = 0;
+    double log_first_t = 0.0, log_last_t = 0.0;
+    while (cycles.next(&rows)) {
+      const verification::LogRow& row = rows.front();
+      if (readings == 0) log_first_t = row.t_s;
+      log_last_t = row.t_s;
+      readings += rows.size();
+      verification::PathPoint at;
+      if (truth) {
+        // One truth is one robot's path: a log of several robots cannot be compared with it.
+        if (first_robot.empty()) first_robot = row.robot;
+        if (row.robot != first_robot) {
+          throw UsageError(args->log + ": the log holds robots " + first_robot + " and " + row.robot + " (at least), and --truth " +
+                           args->truth + " is one robot's path: verify each robot's rows in a log of its own with its truth");
+        }
+        if (!truth->at(row.t_s, &at)) throw UsageError(truth->error()->str());
+        const auto last = truth->last_t();
+        if (row.t_s < *truth->first_t() - kSlack_s || (last && row.t_s > *last + kSlack_s)) outside += rows.size();
+      }
+      (*replayer.value)->cycle(rows.data(), rows.size(), &fix);
+      const auto compared = evaluator.add(fix, truth ? &at : nullptr);
+      verification::append_position_row(fix, compared, &positions.buffer());
+      positions.written();
+      if (truth) {
+        sample.add({fix.t_s, fix.x, fix.y, fix.usable(), compared.error, compared.truth_x, compared.truth_y,
+                    compared.localizable != 0, fix.settled});
+      }
+    }
+    if ((*log.value)->error()) throw UsageError((*log.value)->error()->str());
+    // Every row of the truth is checked, and its end known, also past the log's last time.
+    if (truth && !truth->finish()) throw UsageError(truth->error()->str());
+    if (truth && readings > 0 && !global.quiet) {
+      const double first = *truth->first_t(), last = *truth->last_t();
+      if (outside > 0) {
+        // A truth that covers only part of the log compares the rest with its first or last
+        // point: not an error (a truth may be cut to a stretch on purpose), but worth saying.
+        std::cerr << "sappo verify: warning: " << args->truth << " covers " << geometry::general(last - first, 4) << " s ("
+                  << geometry::general(first, 8) << " to " << geometry::general(last, 8) << " s) of " << args->log
+                  << "'s " << geometry::general(log_last_t - log_first_t, 4)
+                  << " s; " << outside << " of its " << readings << " readings lie outside it and are compared with the truth's first or last point\n";
+      }
+    }
+    const auto v = evaluator.finish();
+    std::vector<std::pair<std::string, std::string>> files;
     // The pictures go in the same atomic write: a failure to draw leaves nothing behind.
     if (truth) {
-      std::vector<render::TrackPoint> track(fixes.size());
-      for (std::size_t i = 0; i < fixes.size(); ++i) {
-        const auto& f = fixes[i];
-        track[i] = {f.t_s, f.x, f.y, f.usable(), v.errors[i], v.truth_x[i], v.truth_y[i],
-                    v.truth_localizable[i] != 0, f.settled};
-      }
-      const auto maps = render::render_verify_maps(scene, plan.beacons, *exact, *grid, track, map_options);
+      render::VerifyMapOptions drawn = map_options;
+      drawn.log_cycles = sample.stride > 1 ? v.cycles : 0;
+      const auto maps = render::render_verify_maps(scene, plan.beacons, *exact, *grid, sample.points, drawn);
       if (!maps.ok()) {
         if (maps.failure == render::RenderedMap::Failure::backend) throw std::runtime_error(maps.error);
         throw UsageError(maps.error);
@@ -158,10 +200,10 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
     if (args->json && v.echo_overlap() && !global.quiet) std::cerr << "sappo verify: " << verification::echo_overlap_warning(v) << "\n";
     if (!global.quiet && !args->json) {
       // The pictures, not their sidecars, are what a person opens.
-      std::string names;
+      std::string names = out_dir + "/positions.csv";
       for (const auto& [name, bytes] : files) {
         if (name.size() > 5 && name.compare(name.size() - 5, 5, ".json") == 0) continue;
-        names += (names.empty() ? "" : ", ") + out_dir + "/" + name;
+        names += ", " + out_dir + "/" + name;
       }
       std::cerr << "sappo verify: wrote " << names << "\n";
     }

@@ -59,6 +59,29 @@ std::string mib(double bytes) { return general(bytes / (1024.0 * 1024.0), 4) + "
 
 }  // namespace
 
+Result<int> open_input_file(const std::string& path, std::size_t max_bytes) {
+  auto fail = [&](const std::string& why) { return Result<int>::failure({path, "(file)", why}); };
+  // O_NONBLOCK: opening a FIFO with no writer must not wait; fstat then says what it is.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return fail(std::string("cannot be read (") + std::strerror(errno) + ")");
+  struct stat st {};
+  std::string why;
+  if (::fstat(fd, &st) != 0) {
+    why = std::string("cannot be read (") + std::strerror(errno) + ")";
+  } else if (!S_ISREG(st.st_mode)) {
+    why = "not a regular file (" + file_kind(st.st_mode) + ")";
+  } else if (static_cast<std::size_t>(st.st_size) > max_bytes) {
+    why = "the file has " + mib(static_cast<double>(st.st_size)) + ", more than the limit of " +
+          mib(static_cast<double>(max_bytes)) + " for this kind of input";
+  }
+  if (!why.empty()) {
+    ::close(fd);
+    return fail(why);
+  }
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  return Result<int>::success(fd);
+}
+
 Result<std::string> read_input_file(const std::string& path, std::size_t max_bytes) {
   auto fail = [&](const std::string& why) { return Result<std::string>::failure({path, "(file)", why}); };
   // O_NONBLOCK: opening a FIFO with no writer must not wait; fstat then says what it is.

@@ -71,7 +71,7 @@ RenderedMap render_error_cdf(MapRenderer& renderer, std::span<const TrackPoint> 
       format_number(x_max_mm, x_max_mm == std::round(x_max_mm) ? 0 : 1) + " mm";  // "40 mm"
 
   const std::string title = options.title.empty() ? std::string("Error against the truth") : options.title;
-  const std::string cycles = std::to_string(points.size()) + (points.size() == 1 ? " cycle" : " cycles");
+  const std::string cycles = cycles_text(points.size(), options.log_cycles);
   std::string subtitle;
   if (errors.all.empty()) {
     subtitle = "No usable fixes in the " + cycles + ".";
@@ -268,6 +268,7 @@ RenderedMap render_error_cdf(MapRenderer& renderer, std::span<const TrackPoint> 
   for (const double m : markers) marks.push_back(sidecar_mm(m));
   j["markers_mm"] = std::move(marks);
   j["cycles"] = points.size();
+    if (options.log_cycles > points.size()) j["log_cycles"] = options.log_cycles;
   j["fixes"] = errors.all.size();
   j["curves"] = std::move(sidecar_curves);
   // Indented as the maps' sidecars, but a curve's hundreds of points one per line would bury

@@ -103,7 +103,7 @@ RenderedMap render_track_map(MapRenderer& renderer, const coverage::Scene& scene
   overlay.title = !options.title.empty() ? options.title
                                          : (name.empty() ? std::string("Floor plan") : name) +
                                                ": fixes coloured by error against the truth";
-  const std::string cycles = std::to_string(points.size()) + (points.size() == 1 ? " cycle" : " cycles");
+  const std::string cycles = cycles_text(points.size(), options.log_cycles);
   if (errors.all.empty()) {
     overlay.subtitle = "No usable fixes in the " + cycles + ": nothing to colour; the line is the true path.";
   } else {
@@ -197,6 +197,7 @@ RenderedMap render_track_map(MapRenderer& renderer, const coverage::Scene& scene
     j["floor_fade"] = kFloorFade;
     j["error_max_mm"] = sidecar_mm(error_max);
     j["cycles"] = points.size();
+    if (options.log_cycles > points.size()) j["log_cycles"] = options.log_cycles;
     j["fixes"] = errors.all.size();
     j["dots_drawn"] = shown.size();  // fewer than fixes where worse ones cover them
     // null without fixes: no statistic, rather than a number that means none.

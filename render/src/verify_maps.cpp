@@ -48,6 +48,12 @@ double share_within(const std::vector<double>& sorted, double limit) {
   return static_cast<double>(n) / static_cast<double>(sorted.size());
 }
 
+std::string cycles_text(std::size_t points, std::size_t log_cycles) {
+  std::string text = std::to_string(points) + (points == 1 ? " cycle" : " cycles");
+  if (log_cycles > points) text += " (a sample, evenly spread, of the log's " + std::to_string(log_cycles) + ")";
+  return text;
+}
+
 std::string mm_text(double metres) { return geometry::fixed(metres * 1000.0, 1) + " mm"; }
 
 double sidecar_mm(double metres) { return std::round(metres * 1e6) / 1e3; }
@@ -115,11 +121,13 @@ PlanMaps render_verify_maps(const coverage::Scene& scene, std::span<const geomet
   track.px_per_m = options.px_per_m;
   track.error_max_m = options.error_max_m;
   track.font_dir = options.font_dir;
+  track.log_cycles = options.log_cycles;
   if (!out.add("track", render_track_map(renderer, scene, beacons, exact, grid, points, track))) return out;
   CdfOptions cdf;
   cdf.width = options.cdf_width;
   cdf.height = options.cdf_height;
   cdf.font_dir = options.font_dir;
+  cdf.log_cycles = options.log_cycles;
   const std::string& name = scene.plan().name;
   cdf.title = (name.empty() ? std::string("Floor plan") : name) + ": share of fixes within an error of the truth";
   out.add("error_cdf", render_error_cdf(renderer, points, cdf));

@@ -26,6 +26,9 @@ double nearest_rank(const std::vector<double>& sorted, double p);
 // Share (0..1) of `sorted` at or below `limit`.
 double share_within(const std::vector<double>& sorted, double limit);
 
+// "1200 cycles", and when they are a sample of the log's `log_cycles`, says so.
+std::string cycles_text(std::size_t points, std::size_t log_cycles);
+
 // "5.7 mm" from metres, one decimal as `sappo verify` prints.
 std::string mm_text(double metres);
 

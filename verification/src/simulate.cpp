@@ -17,6 +17,7 @@
 #include "sappo/firmware_config/deployment.hpp"
 #include "sappo/firmware_config/firmware.hpp"
 #include "sappo/geometry/walls.hpp"
+#include "sappo/verification/verify.hpp"
 
 namespace sappo::verification {
 
@@ -72,6 +73,8 @@ struct SimulatedBeacon {
   coverage::HearingGeometry hearing;
   core::BeaconSite<double> site;
   double timeout_us;
+  const HostDeployment* table;  // its home zone's (the whole plan's in a house of one zone)
+  int index;                    // in that table
 };
 
 // The first-order reflections of the path from p to beacon b off every wall (image sources):
@@ -137,6 +140,7 @@ bool SimulationOptions::IsValid(geometry::FieldError* error) const {
   }
   if (!(reply_slot_ms >= 0.0 && reply_slot_ms <= 100.0)) return fail("reply_slot_ms", "must be in [0, 100], got " + geometry::general(reply_slot_ms));
   if (!(dither_ms >= 0.0 && dither_ms <= 100.0)) return fail("dither_ms", "must be in [0, 100], got " + geometry::general(dither_ms));
+  if (zone_max_beacons < 2 || zone_max_beacons > 254) return fail("zone_max_beacons", "must be 2..254, got " + std::to_string(zone_max_beacons));
   if (robot.empty() || robot.find(',') != std::string::npos) return fail("robot", "a name without commas");
   // It goes into every row of the log: a newline would start a row of its own.
   if (auto problem = geometry::name_problem(robot); !problem.empty()) return fail("robot", problem);
@@ -156,11 +160,33 @@ SimulationOptions SimulationOptions::noiseless() {
 
 geometry::Result<Simulation> simulate(const coverage::Scene& scene, const geometry::PlanFile& plan,
                                       const Trajectory& trajectory, const SimulationOptions& o) {
-  Simulation sim;
-  // The core's own view of the hardware, so that a noiseless log matches its model exactly.
-  auto deployment = std::make_unique<HostDeployment>();
-  if (auto error = build_deployment(plan, deployment.get())) return geometry::Result<Simulation>::failure(*error);
-  if (trajectory.path.empty()) return geometry::Result<Simulation>::success(std::move(sim));
+  struct Keep : BurstSink {
+    Simulation sim;
+    void burst(const PathPoint& truth, const std::vector<LogRow>& readings) override {
+      sim.log.insert(sim.log.end(), readings.begin(), readings.end());
+      sim.truth.push_back(truth);
+      ++sim.bursts;
+    }
+  } keep;
+  auto done = simulate(scene, plan, trajectory, o, keep);
+  if (!done.ok()) return geometry::Result<Simulation>::failure(*done.error);
+  return geometry::Result<Simulation>::success(std::move(keep.sim));
+}
+
+geometry::Result<SimulationSummary> simulate(const coverage::Scene& scene, const geometry::PlanFile& plan,
+                                             const Trajectory& trajectory, const SimulationOptions& o,
+                                             BurstSink& sink) {
+  using Out = geometry::Result<SimulationSummary>;
+  SimulationSummary sim;
+  // The core's own view of the hardware, so that a noiseless log matches its model exactly:
+  // in a house of radio zones each beacon as the table of its home zone has it (the ring and
+  // the receivers are the same in every table).
+  auto made = RadioHouse::make(plan, o.zone_max_beacons);
+  if (!made.ok()) return Out::failure(*made.error);
+  const std::shared_ptr<const RadioHouse> house = *made.value;
+  if (trajectory.path.empty()) return Out::success(sim);
+  int unused = 0;
+  const HostDeployment* deployment = &house->home_table(0, &unused);
   const auto& sys = scene.system();
   // A bounce's unfolded path less the apothems as the core takes them for one (its direction
   // at the beacon unknown: the receiver's whole apothem).
@@ -172,19 +198,23 @@ geometry::Result<Simulation> simulate(const coverage::Scene& scene, const geomet
     const auto& b = plan.beacons[i];
     // The beacons' own timeout, as their headers have it by default.
     const double timeout = firmware_config::tof_timeout_us(b.range_m, sys.latency_us, firmware_config::FirmwareOptions{});
-    beacons.push_back({&b, coverage::hearing_geometry(b, sys), deployment->beacon(static_cast<int>(i)), timeout});
+    int k = 0;
+    const HostDeployment& table = house->home_table(static_cast<int>(i), &k);
+    beacons.push_back({&b, coverage::hearing_geometry(b, sys), table.beacon(k), timeout, &table, k});
   }
   // Under the quiet cycle the robot runs its core as it goes, to know where it is.
-  std::unique_ptr<HostLocalizer> robot;
+  // (In a house of radio zones it hears only its zone's channel, as in verify's replay.)
+  std::unique_ptr<Robot> robot;
   std::unique_ptr<HostFix> robot_fix;
+  std::vector<int> robot_used;
   if (o.cycle == CycleAlgorithm::quiet) {
-    robot = std::make_unique<HostLocalizer>(*deployment, localizer_options(plan));
+    robot = std::make_unique<Robot>(house, localizer_options(plan));
     robot_fix = std::make_unique<HostFix>();
   }
-  std::vector<core::Reading<double>> heard;
   Random rng(o.seed);
   const double humidity = sys.humidity_pct.value_or(-1.0);
   std::vector<std::vector<double>> echoes(beacons.size());  // previous burst's reflections
+  std::vector<LogRow> rows;  // one burst's, handed to the sink
   double previous_t = -1e9;
   long long cycle = 0;
 
@@ -193,7 +223,7 @@ geometry::Result<Simulation> simulate(const coverage::Scene& scene, const geomet
     const double temperature = sys.temperature_c + o.drift_c_per_min * (t - trajectory.path.front().t_s) / 60.0;
     const double c = humidity >= 0.0 ? core::speed_of_sound(temperature, humidity) : core::speed_of_sound(temperature);
     const double heading = geometry::deg_to_rad(at.heading_deg);
-    std::vector<LogRow> rows;
+    rows.clear();
     double longest_us = 0.0;
     for (std::size_t i = 0; i < beacons.size(); ++i) {
       const SimulatedBeacon& m = beacons[i];
@@ -208,8 +238,8 @@ geometry::Result<Simulation> simulate(const coverage::Scene& scene, const geomet
                                           m.site.arc_rad, m.site.transducers);
         } else {
           // The core's own model: both apothems projected on the line between the centres.
-          const double floor_m = deployment->model_floor_distance_m(static_cast<int>(i), core::Vec2<double>{p.x, p.y},
-                                                                    ring_apothem, arc_margin);
+          const double floor_m = m.table->model_floor_distance_m(m.index, core::Vec2<double>{p.x, p.y},
+                                                                 ring_apothem, arc_margin);
           slant = std::hypot(std::max(floor_m, 0.0), dz);
         }
       }
@@ -240,28 +270,26 @@ geometry::Result<Simulation> simulate(const coverage::Scene& scene, const geomet
       rows.push_back({cycle, t, o.robot, static_cast<int>(i), tof, temperature});
     }
     previous_t = t;
-    sim.log.insert(sim.log.end(), rows.begin(), rows.end());
-    sim.truth.push_back({t, at.x, at.y, at.heading_deg});
+    sink.burst({t, at.x, at.y, at.heading_deg}, rows);
+    if (sim.bursts == 0) sim.first_t_s = t;
+    sim.last_t_s = t;
+    sim.readings += rows.size();
     ++sim.bursts;
     ++cycle;
     if (o.cycle == CycleAlgorithm::echo_wait) return sys.min_cycle_ms * 1e-3;
-    if (robot) {
-      heard.clear();
-      for (const auto& r : rows) heard.push_back({r.beacon, r.tof_us, r.temperature_c});
-      robot->update(core::Cycle<double>{t, heard.data(), static_cast<int>(heard.size())}, robot_fix.get());
-    }
+    if (robot) robot->update(t, rows.data(), rows.size(), robot_fix.get(), &robot_used);
     // Confirmation: the last reply ends the cycle; with no reply the robot waits the timeout.
     if (rows.empty()) return beacons.empty() ? sys.min_cycle_ms * 1e-3 : beacons[0].timeout_us * 1e-6;
     const double dither_s = o.dither_ms > 0.0 ? o.dither_ms * 1e-3 * rng.uniform() : 0.0;
     const double ready_s = longest_us * 1e-6 + static_cast<double>(rows.size()) * o.reply_slot_ms * 1e-3 + dither_s;
-    return robot ? robot->quiet_delay_s(ready_s, sys.min_cycle_ms * 1e-3, temperature) : ready_s;
+    return robot ? robot->localizer().quiet_delay_s(ready_s, sys.min_cycle_ms * 1e-3, temperature) : ready_s;
   };
 
   double t = trajectory.path.front().t_s;
   // The callers bound the bursts beforehand; confirmation cycles shorter than min_cycle_ms
-  // could still exceed that bound, and memory follows the bursts: stop at the limit.
+  // could still exceed that bound, and time follows the bursts: stop at the limit.
   auto too_many = [&] {
-    return geometry::Result<Simulation>::failure(
+    return Out::failure(
         {"(simulation)", "bursts", "the trajectory needs more than the limit of " +
                                        std::to_string(geometry::limits::kMaxBursts) + " bursts for one simulation"});
   };
@@ -279,7 +307,7 @@ geometry::Result<Simulation> simulate(const coverage::Scene& scene, const geomet
       t += burst(t, path_at(trajectory.path, t));
     }
   }
-  return geometry::Result<Simulation>::success(std::move(sim));
+  return Out::success(sim);
 }
 
 namespace {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <sstream>
@@ -28,39 +29,6 @@ using firmware_config::motion_max_sigma_in_range;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-struct Sample {
-  double error;
-  double crlb_variance;
-};
-
-ErrorStats stats_of(std::vector<Sample> samples) {
-  ErrorStats s;
-  s.fixes = samples.size();
-  if (samples.empty()) return s;
-  std::vector<double> e;
-  double sum = 0, sum2 = 0, var = 0;
-  std::size_t in1 = 0, in2 = 0;
-  for (const auto& x : samples) {
-    e.push_back(x.error);
-    sum += x.error;
-    sum2 += x.error * x.error;
-    var += x.crlb_variance;
-    in1 += x.error <= 0.01;
-    in2 += x.error <= 0.02;
-  }
-  const double n = static_cast<double>(samples.size());
-  s.mean = sum / n;
-  s.rmse = std::sqrt(sum2 / n);
-  s.crlb_rmse = std::sqrt(var / n);
-  s.within_1cm = static_cast<double>(in1) / n;
-  s.within_2cm = static_cast<double>(in2) / n;
-  s.max = *std::max_element(e.begin(), e.end());
-  s.p50 = coverage::percentile(e, 50.0);
-  s.p90 = coverage::percentile(e, 90.0);
-  s.p99 = coverage::percentile(e, 99.0);
-  return s;
-}
 
 double rounded(double v, double unit) {
   const double scale = std::round(1.0 / unit);
@@ -114,6 +82,9 @@ bool VerifyOptions::IsValid(geometry::FieldError* error) const {
     return false;
   };
   // 0 would gate every reading of a robot that moves at all: a top speed is above 0.
+  if (zone_max_beacons < 2 || zone_max_beacons > firmware_config::kMaxBeacons) {
+    return fail("zone_max_beacons", "must be 2.." + std::to_string(firmware_config::kMaxBeacons) + ", got " + std::to_string(zone_max_beacons));
+  }
   if (!(max_speed_mps > 0.0 && max_speed_mps <= 20.0)) return fail("max_speed_mps", "must be in (0, 20] m/s, got " + geometry::general(max_speed_mps));
   if (window < 1 || window > HostLimits::kMaxWindow) return fail("window", "must be in 1..16, got " + std::to_string(window));
   if (!(ema_alpha > 0.0 && ema_alpha <= 1.0)) return fail("ema_alpha", "must be in (0, 1], got " + geometry::general(ema_alpha));
@@ -132,83 +103,256 @@ namespace {
 constexpr double kQuietSlack_s = 3e-4;
 }  // namespace
 
-geometry::Result<std::vector<FixRecord>> replay(const geometry::PlanFile& plan, const std::vector<LogRow>& log,
-                                                const VerifyOptions& options) {
-  auto deployment = std::make_unique<HostDeployment>();
-  if (auto error = build_deployment(plan, deployment.get())) return geometry::Result<std::vector<FixRecord>>::failure(*error);
-  auto localizer_opts = localizer_options(plan);
-  localizer_opts.filter = options.filter;
-  localizer_opts.max_speed_mps = options.max_speed_mps;
-  localizer_opts.window = options.window;
-  localizer_opts.ema_alpha = options.ema_alpha;
-  localizer_opts.kalman_q_m2 = options.kalman_q_m2;
-  localizer_opts.track_alpha = options.track_alpha;
-  localizer_opts.track_beta = options.track_beta;
-  localizer_opts.motion_accel_psd = options.motion_accel_psd;
-  localizer_opts.set_motion_max_sigma(options.motion_max_sigma_m);
-  localizer_opts.motion_late_share = options.motion_late_share;
+// ---- RadioHouse, Robot: the robot's zones (firmware_config/templates/robot_zones.hpp)
+
+struct RadioHouse::Impl {
+  std::vector<std::unique_ptr<HostDeployment>> tables;  // zone z's table
+  std::vector<std::vector<int>> members;                 // zone z's members, plan indices
+  std::vector<std::vector<int>> index_in;                // [z][plan index]: index in z's table, -1
+  std::vector<int> room_zone;                            // floor plan room -> its zone
+  std::vector<std::pair<int, int>> home;                 // plan index -> (zone, index in its table)
+};
+
+RadioHouse::~RadioHouse() = default;
+std::size_t RadioHouse::zones() const { return impl->tables.size(); }
+
+const HostDeployment& RadioHouse::home_table(int beacon, int* index) const {
+  const auto [zone, k] = impl->home[static_cast<std::size_t>(beacon)];
+  *index = k;
+  return *impl->tables[static_cast<std::size_t>(zone)];
+}
+
+geometry::Result<std::shared_ptr<const RadioHouse>> RadioHouse::make(const geometry::PlanFile& plan, int zone_max_beacons) {
+  using Out = geometry::Result<std::shared_ptr<const RadioHouse>>;
+  auto house = std::make_shared<RadioHouse>();
+  house->impl = std::make_unique<Impl>();
+  Impl& m = *house->impl;
+  const std::size_t n = plan.beacons.size();
+  firmware_config::FirmwareOptions fw;
+  fw.zone_max_beacons = zone_max_beacons;
+  auto zones = firmware_config::radio_zones(plan, fw);
+  if (!zones.ok()) return Out::failure(*zones.error);
+  if (zones.value->size() <= 1) {
+    // One zone: the robot's header has no zones, its core the whole plan in plan order.
+    m.tables.push_back(std::make_unique<HostDeployment>());
+    if (auto error = build_deployment(plan, m.tables.back().get())) return Out::failure(*error);
+    m.members.emplace_back();
+    for (std::size_t i = 0; i < n; ++i) m.members[0].push_back(static_cast<int>(i));
+    m.room_zone.assign(plan.floorplan.rooms.size(), 0);
+  } else {
+    if (auto error = firmware_config::build_zone_deployments(plan, fw, &m.tables)) return Out::failure(*error);
+    m.room_zone.assign(plan.floorplan.rooms.size(), -1);
+    for (std::size_t z = 0; z < zones.value->size(); ++z) {
+      const auto& zone = (*zones.value)[z];
+      m.members.push_back(zone.members);
+      for (int r : zone.rooms) m.room_zone[static_cast<std::size_t>(r)] = static_cast<int>(z);
+    }
+  }
+  m.index_in.assign(m.members.size(), std::vector<int>(n, -1));
+  m.home.assign(n, {-1, -1});
+  for (std::size_t z = 0; z < m.members.size(); ++z) {
+    for (std::size_t k = 0; k < m.members[z].size(); ++k) {
+      const auto i = static_cast<std::size_t>(m.members[z][k]);
+      m.index_in[z][i] = static_cast<int>(k);
+    }
+  }
+  // A beacon's home zone is its room's; it is a member there (its home members come first).
+  for (std::size_t i = 0; i < n; ++i) {
+    const int room = plan.floorplan.room_index(plan.beacons[i].room);
+    const int z = room >= 0 ? m.room_zone[static_cast<std::size_t>(room)] : 0;
+    if (z >= 0 && m.index_in[static_cast<std::size_t>(z)][i] >= 0) {
+      m.home[i] = {z, m.index_in[static_cast<std::size_t>(z)][i]};
+      continue;
+    }
+    for (std::size_t zz = 0; zz < m.members.size() && m.home[i].first < 0; ++zz) {
+      if (m.index_in[zz][i] >= 0) m.home[i] = {static_cast<int>(zz), m.index_in[zz][i]};
+    }
+  }
+  return Out::success(std::move(house));
+}
+
+Robot::Robot(std::shared_ptr<const RadioHouse> house, const core::LocalizerOptions<double>& options)
+    : house_(std::move(house)), options_(options) {
+  enter(0);
+  switches_ = 0;
+}
+Robot::~Robot() = default;
+
+void Robot::enter(int zone) {
+  localizer_.reset();  // before its table may change: it points into it
+  localizer_ = std::make_unique<HostLocalizer>(*house_->impl->tables[static_cast<std::size_t>(zone)], options_);
+  zone_ = zone;
+  lost_ = 0;
+  ++switches_;
+}
+
+void Robot::update(double t_s, const LogRow* rows, std::size_t count, HostFix* fix, std::vector<int>* fix_beacons) {
+  const RadioHouse::Impl& m = *house_->impl;
+  const auto& index_in = m.index_in[static_cast<std::size_t>(zone_)];
+  readings_.clear();
+  plan_index_.clear();
+  for (std::size_t k = 0; k < count; ++k) {
+    // On this zone's channel only its table's beacons report (a guest under its id there).
+    const int index = index_in[static_cast<std::size_t>(rows[k].beacon)];
+    if (index < 0) {
+      ++unheard_;
+      continue;
+    }
+    readings_.push_back({index, rows[k].tof_us, rows[k].temperature_c});
+    plan_index_.push_back(rows[k].beacon);
+  }
+  localizer_->update(core::Cycle<double>{t_s, readings_.data(), static_cast<int>(readings_.size())}, fix);
+  fix_beacons->clear();
+  for (int k = 0; k < fix->reading_count; ++k) {
+    if (fix->reading_status[k] == core::ReadingStatus::kUsed) fix_beacons->push_back(plan_index_[static_cast<std::size_t>(k)]);
+  }
+  const int zones = static_cast<int>(m.tables.size());
+  if (zones <= 1) return;  // no zones: the core alone, as in a house of one zone
+  // Zones<T>::update: a usable fix in another zone's room moves the robot there; lost for
+  // kZoneSearchCycles bursts, it tries the next zone.
+  const int next = fix->usable() && fix->room >= 0 ? m.room_zone[static_cast<std::size_t>(fix->room)] : -1;
+  if (fix->usable()) {
+    lost_ = 0;
+  } else if (++lost_ >= kZoneSearchCycles) {
+    enter((zone_ + 1) % zones);
+    return;
+  }
+  if (next >= 0 && next != zone_) enter(next);
+}
+
+// ---- Replayer
+
+struct Replayer::State {
+  std::shared_ptr<const RadioHouse> house;
+  core::LocalizerOptions<double> options;
+  double min_cycle_s = 0.0;
+  double room_temperature_c = 20.0;
   struct RobotState {
-    std::unique_ptr<HostLocalizer> localizer;
+    std::unique_ptr<Robot> robot;
     std::unique_ptr<HostFix> fix;
     std::optional<double> last_t_s;  // its previous cycle's burst
   };
-  const double min_cycle_s = plan.floorplan.system.min_cycle_ms * 1e-3;
-  const double room_temperature_c = plan.floorplan.system.temperature_c;
-  std::map<std::string, RobotState> robots;
+  std::map<std::string, RobotState, std::less<>> robots;
+};
+
+Replayer::~Replayer() = default;
+
+geometry::Result<std::unique_ptr<Replayer>> Replayer::make(const geometry::PlanFile& plan, const VerifyOptions& options) {
+  using Out = geometry::Result<std::unique_ptr<Replayer>>;
+  auto house = RadioHouse::make(plan, options.zone_max_beacons);
+  if (!house.ok()) return Out::failure(*house.error);
+  std::unique_ptr<Replayer> r(new Replayer());
+  r->state_ = std::make_unique<State>();
+  State& st = *r->state_;
+  st.house = std::move(*house.value);
+  auto& o = st.options;
+  o = localizer_options(plan);
+  o.filter = options.filter;
+  o.max_speed_mps = options.max_speed_mps;
+  o.window = options.window;
+  o.ema_alpha = options.ema_alpha;
+  o.kalman_q_m2 = options.kalman_q_m2;
+  o.track_alpha = options.track_alpha;
+  o.track_beta = options.track_beta;
+  o.motion_accel_psd = options.motion_accel_psd;
+  o.set_motion_max_sigma(options.motion_max_sigma_m);
+  o.motion_late_share = options.motion_late_share;
+  st.min_cycle_s = plan.floorplan.system.min_cycle_ms * 1e-3;
+  st.room_temperature_c = plan.floorplan.system.temperature_c;
+  return Out::success(std::move(r));
+}
+
+std::size_t Replayer::zones() const { return state_->house->zones(); }
+
+std::size_t Replayer::zone_switches() const {
+  std::size_t n = 0;
+  for (const auto& [name, r] : state_->robots) n += r.robot->zone_switches();
+  return n;
+}
+
+std::size_t Replayer::unheard() const {
+  std::size_t n = 0;
+  for (const auto& [name, r] : state_->robots) n += r.robot->unheard();
+  return n;
+}
+
+void Replayer::cycle(const LogRow* rows, std::size_t count, FixRecord* out) {
+  State& st = *state_;
+  const LogRow& first = rows[0];
+  auto it = st.robots.find(first.robot);
+  if (it == st.robots.end()) {
+    State::RobotState fresh;
+    fresh.robot = std::make_unique<Robot>(st.house, st.options);
+    fresh.fix = std::make_unique<HostFix>();
+    it = st.robots.emplace(first.robot, std::move(fresh)).first;
+  }
+  State::RobotState& state = it->second;
+  HostFix& fix = *state.fix;
+  // Before this cycle, as the robot would have decided when to burst: whether a wall bounce
+  // of the previous burst could still beat a beacon's direct path (the quiet cycle's rule).
+  // (10 µs of slack: a log's times are written to the microsecond.) A quiet robot bursts
+  // right at the end of such a span; a replay whose fixes differ from the robot's (another
+  // filter, lagging a moving robot by centimetres) puts the end a little later, so a burst
+  // counts only if 300 µs (10 cm of flight) later it would still have been inside one.
+  bool into_echoes = false;
+  if (state.last_t_s && first.t_s - *state.last_t_s < st.min_cycle_s - 1e-5) {
+    const double spacing = first.t_s - *state.last_t_s;
+    const double temperature = first.temperature_c;
+    auto& localizer = state.robot->localizer();
+    auto inside = [&](double at) { return localizer.quiet_delay_s(at, st.min_cycle_s, temperature) > at + 1e-6; };
+    into_echoes = inside(spacing) && inside(spacing + kQuietSlack_s);
+  }
+  state.last_t_s = first.t_s;
+  FixRecord& r = *out;
+  state.robot->update(first.t_s, rows, count, &fix, &r.beacons);
+  r.into_echoes = into_echoes;
+  r.robot = first.robot;
+  r.cycle = first.cycle;
+  r.t_s = first.t_s;
+  r.status = fix.status;
+  r.x = fix.position.x;
+  r.y = fix.position.y;
+  r.hdop = fix.hdop;
+  r.used = fix.used;
+  r.settled = fix.settled;
+  r.room = fix.room;
+}
+
+bool CycleReader::next(std::vector<LogRow>* rows) {
+  rows->clear();
+  if (!started_) {
+    started_ = true;
+    LogRow row;
+    if (reader_.next(&row)) ahead_ = std::move(row);
+  }
+  if (!ahead_) return false;
+  rows->push_back(std::move(*ahead_));
+  ahead_.reset();
+  LogRow row;
+  while (reader_.next(&row)) {
+    if (row.cycle != rows->front().cycle || row.robot != rows->front().robot) {
+      ahead_ = std::move(row);
+      break;
+    }
+    rows->push_back(std::move(row));
+  }
+  return true;
+}
+
+geometry::Result<std::vector<FixRecord>> replay(const geometry::PlanFile& plan, const std::vector<LogRow>& log,
+                                                const VerifyOptions& options) {
+  auto replayer = Replayer::make(plan, options);
+  if (!replayer.ok()) return geometry::Result<std::vector<FixRecord>>::failure(*replayer.error);
   std::vector<FixRecord> out;
-  std::vector<core::Reading<double>> readings;
-  std::vector<int> indices;
   for (std::size_t i = 0; i < log.size();) {
     // One cycle: the consecutive rows of one robot and cycle number.
     std::size_t j = i;
-    readings.clear();
-    indices.clear();
-    while (j < log.size() && log[j].cycle == log[i].cycle && log[j].robot == log[i].robot) {
-      readings.push_back({log[j].beacon, log[j].tof_us, log[j].temperature_c});
-      indices.push_back(log[j].beacon);
-      ++j;
-    }
-    auto& state = robots[log[i].robot];
-    if (!state.localizer) {
-      state.localizer = std::make_unique<HostLocalizer>(*deployment, localizer_opts);
-      state.fix = std::make_unique<HostFix>();
-    }
-    HostFix& fix = *state.fix;
-    // Before this cycle, as the robot would have decided when to burst: whether a wall bounce
-    // of the previous burst could still beat a beacon's direct path (the quiet cycle's rule).
-    // (10 µs of slack: a log's times are written to the microsecond.) A quiet robot bursts
-    // right at the end of such a span; a replay whose fixes differ from the robot's (another
-    // filter, lagging a moving robot by centimetres) puts the end a little later, so a burst
-    // counts only if 300 µs (10 cm of flight) later it would still have been inside one.
-    bool into_echoes = false;
-    if (state.last_t_s && log[i].t_s - *state.last_t_s < min_cycle_s - 1e-5) {
-      const double spacing = log[i].t_s - *state.last_t_s;
-      const double temperature = readings.empty() ? room_temperature_c : readings.front().temperature_c;
-      auto inside = [&](double at) { return state.localizer->quiet_delay_s(at, min_cycle_s, temperature) > at + 1e-6; };
-      into_echoes = inside(spacing) && inside(spacing + kQuietSlack_s);
-    }
-    state.last_t_s = log[i].t_s;
-    state.localizer->update(core::Cycle<double>{log[i].t_s, readings.data(), static_cast<int>(readings.size())}, &fix);
+    while (j < log.size() && log[j].cycle == log[i].cycle && log[j].robot == log[i].robot) ++j;
     FixRecord r;
-    r.into_echoes = into_echoes;
-    r.robot = log[i].robot;
-    r.cycle = log[i].cycle;
-    r.t_s = log[i].t_s;
-    r.status = fix.status;
-    r.x = fix.position.x;
-    r.y = fix.position.y;
-    r.hdop = fix.hdop;
-    r.used = fix.used;
-    r.settled = fix.settled;
-    r.room = fix.room;
-    for (int k = 0; k < fix.reading_count; ++k) {
-      if (fix.reading_status[k] == core::ReadingStatus::kUsed) r.beacons.push_back(indices[static_cast<std::size_t>(k)]);
-    }
+    (*replayer.value)->cycle(&log[i], j - i, &r);
     out.push_back(std::move(r));
     i = j;
   }
-  // Keep the deployment alive as long as the localizers: they point into it.
-  robots.clear();
   return geometry::Result<std::vector<FixRecord>>::success(std::move(out));
 }
 
@@ -238,94 +382,182 @@ bool plan_localizes(const geometry::PlanFile& plan, const coverage::Scene& scene
 
 }  // namespace
 
-Verification evaluate_fixes(const geometry::PlanFile& plan, const coverage::Scene& scene,
-                            const coverage::CoverageGrid& grid, const std::vector<FixRecord>& fixes,
-                            const std::vector<PathPoint>* truth) {
-  Verification v;
-  v.cycles = fixes.size();
-  v.errors.assign(fixes.size(), kNaN);
-  v.truth_x.assign(fixes.size(), kNaN);
-  v.truth_y.assign(fixes.size(), kNaN);
-  v.truth_localizable.assign(fixes.size(), 0);
-  std::map<std::string, double> last_t;
-  std::vector<double> spacing_ms;
-  for (const auto& f : fixes) {
-    ++v.statuses[status_name(f.status)];
-    v.fixes += f.usable();
-    v.bursts_into_echoes += f.into_echoes;
-    const auto last = last_t.find(f.robot);
-    if (last != last_t.end()) spacing_ms.push_back((f.t_s - last->second) * 1e3);
-    last_t[f.robot] = f.t_s;
+// ---- ErrorAccumulator
+
+namespace {
+// The bin of a value >= 0: its exponent and the first kMantissaBits of its mantissa, in order.
+constexpr int kMantissaBits = 12;
+std::uint32_t bin_of(double v) {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &v, sizeof bits);
+  return static_cast<std::uint32_t>(bits >> (52 - kMantissaBits));
+}
+}  // namespace
+
+void ErrorAccumulator::add(double error, double crlb_variance) {
+  ++n_;
+  sum_ += error;
+  sum2_ += error * error;
+  var_ += crlb_variance;
+  in1_ += error <= 0.01;
+  in2_ += error <= 0.02;
+  max_ = n_ == 1 ? error : std::max(max_, error);
+  Bin& b = bins_[bin_of(std::max(error, 0.0))];
+  b.max = b.count == 0 ? error : std::max(b.max, error);
+  ++b.count;
+}
+
+double ErrorAccumulator::percentile(double p) const {
+  if (n_ == 0) return kNaN;
+  // coverage::percentile's nearest rank.
+  const double rank = std::ceil(p / 100.0 * static_cast<double>(n_));
+  return at_rank(static_cast<std::size_t>(std::clamp(rank, 1.0, static_cast<double>(n_))));
+}
+
+double ErrorAccumulator::at_rank(std::size_t k) const {
+  if (n_ == 0) return kNaN;
+  std::size_t seen = 0;
+  for (const auto& [key, bin] : bins_) {
+    seen += bin.count;
+    if (seen >= k) return bin.max;
   }
-  v.min_cycle_ms = plan.floorplan.system.min_cycle_ms;
-  if (!spacing_ms.empty()) {
-    auto mid = spacing_ms.begin() + static_cast<std::ptrdiff_t>(spacing_ms.size() / 2);
-    std::nth_element(spacing_ms.begin(), mid, spacing_ms.end());
-    v.median_cycle_ms = *mid;
+  return max_;
+}
+
+ErrorStats ErrorAccumulator::stats() const {
+  ErrorStats s;
+  s.fixes = n_;
+  if (n_ == 0) return s;
+  const double n = static_cast<double>(n_);
+  s.mean = sum_ / n;
+  s.rmse = std::sqrt(sum2_ / n);
+  s.crlb_rmse = std::sqrt(var_ / n);
+  s.within_1cm = static_cast<double>(in1_) / n;
+  s.within_2cm = static_cast<double>(in2_) / n;
+  s.max = max_;
+  s.p50 = percentile(50.0);
+  s.p90 = percentile(90.0);
+  s.p99 = percentile(99.0);
+  return s;
+}
+
+// ---- Evaluator
+
+Evaluator::Evaluator(const geometry::PlanFile& plan, const coverage::Scene& scene, const coverage::CoverageGrid& grid,
+                     bool with_truth)
+    : plan_(plan), scene_(scene), grid_(grid), with_truth_(with_truth),
+      sigma_(localizer_options(plan).sigma_range_m), ze_(plan.floorplan.system.emitter_height_m),
+      rooms_(scene.room_count()) {
+  v_.min_cycle_ms = plan.floorplan.system.min_cycle_ms;
+}
+
+Evaluator::Compared Evaluator::add(const FixRecord& f, const PathPoint* truth) {
+  ++v_.cycles;
+  ++v_.statuses[status_name(f.status)];
+  v_.fixes += f.usable();
+  v_.bursts_into_echoes += f.into_echoes;
+  const auto last = last_t_.find(f.robot);
+  if (last != last_t_.end()) {
+    spacing_ms_.add((f.t_s - last->second) * 1e3, 0.0);
+    last->second = f.t_s;
+  } else {
+    last_t_.emplace(f.robot, f.t_s);
   }
-  if (!truth || truth->empty()) return v;
-  const double sigma = localizer_options(plan).sigma_range_m;
-  const double ze = plan.floorplan.system.emitter_height_m;
-  std::vector<Sample> all, localizable, settled;
-  std::vector<std::vector<Sample>> per_room(scene.room_count());
-  for (std::size_t i = 0; i < fixes.size(); ++i) {
-    const FixRecord& f = fixes[i];
-    const PathPoint at = path_at(*truth, f.t_s);
-    v.truth_x[i] = at.x;
-    v.truth_y[i] = at.y;
-    const auto truth_cell = grid.grid.cell_of({at.x, at.y});
-    v.truth_localizable[i] = truth_cell && plan_localizes(plan, scene, grid, {at.x, at.y}, *truth_cell);
-    if (!f.usable()) continue;
-    const double error = std::hypot(f.x - at.x, f.y - at.y);
-    v.errors[i] = error;
-    // Cramér–Rao at the true position for the beacons this fix used: (σ·HDOP)², SPEC §3.
-    const double hdop = coverage::hdop_at({at.x, at.y}, plan.beacons, f.beacons.data(),
-                                          static_cast<int>(f.beacons.size()), ze);
-    const Sample sample{error, std::isfinite(hdop) ? sigma * sigma * hdop * hdop : 0.0};
-    all.push_back(sample);
-    if (v.truth_localizable[i]) localizable.push_back(sample);
-    if (v.truth_localizable[i] && f.settled) settled.push_back(sample);
-    const int truth_room = truth_cell ? grid.at(*truth_cell).room : -1;
-    if (truth_room >= 0) per_room[static_cast<std::size_t>(truth_room)].push_back(sample);
-  }
-  v.all = stats_of(all);
-  v.localizable = stats_of(localizable);
-  v.settled = stats_of(settled);
-  for (std::size_t r = 0; r < per_room.size(); ++r) {
-    v.rooms.push_back({plan.floorplan.rooms[r].id, stats_of(per_room[r])});
-  }
+  Compared c;
+  if (!with_truth_ || !truth) return c;
+  const PathPoint& at = *truth;
+  c.truth_x = at.x;
+  c.truth_y = at.y;
+  const auto truth_cell = grid_.grid.cell_of({at.x, at.y});
+  c.localizable = truth_cell && plan_localizes(plan_, scene_, grid_, {at.x, at.y}, *truth_cell);
+  if (!f.usable()) return c;
+  c.error = std::hypot(f.x - at.x, f.y - at.y);
+  // Cramér–Rao at the true position for the beacons this fix used: (σ·HDOP)², SPEC §3.
+  const double hdop = coverage::hdop_at({at.x, at.y}, plan_.beacons, f.beacons.data(),
+                                        static_cast<int>(f.beacons.size()), ze_);
+  const double var = std::isfinite(hdop) ? sigma_ * sigma_ * hdop * hdop : 0.0;
+  all_.add(c.error, var);
+  if (c.localizable) localizable_.add(c.error, var);
+  if (c.localizable && f.settled) settled_.add(c.error, var);
+  const int truth_room = truth_cell ? grid_.at(*truth_cell).room : -1;
+  if (truth_room >= 0) rooms_[static_cast<std::size_t>(truth_room)].add(c.error, var);
+  return c;
+}
+
+Verification Evaluator::finish() {
+  Verification v = v_;
+  // The median spacing: the percentile's bin maximum, within 0.025 % (under 8 µs at 30 ms).
+  // (The upper median, as std::nth_element at n / 2 gave it.)
+  if (spacing_ms_.count() > 0) v.median_cycle_ms = spacing_ms_.at_rank(spacing_ms_.count() / 2 + 1);
+  if (!with_truth_) return v;
+  v.all = all_.stats();
+  v.localizable = localizable_.stats();
+  v.settled = settled_.stats();
+  for (std::size_t r = 0; r < rooms_.size(); ++r) v.rooms.push_back({plan_.floorplan.rooms[r].id, rooms_[r].stats()});
   return v;
 }
 
-std::string positions_csv(const std::vector<FixRecord>& fixes, const Verification& v) {
-  std::string out = "robot,cycle,t_s,status,x,y,hdop,used,room,truth_x,truth_y,error_m,plan_localizable,settled\n";
-  char buf[256];
+Verification evaluate_fixes(const geometry::PlanFile& plan, const coverage::Scene& scene,
+                            const coverage::CoverageGrid& grid, const std::vector<FixRecord>& fixes,
+                            const std::vector<PathPoint>* truth) {
+  const bool with_truth = truth && !truth->empty();
+  Evaluator e(plan, scene, grid, with_truth);
+  std::vector<double> errors(fixes.size(), kNaN), truth_x(fixes.size(), kNaN), truth_y(fixes.size(), kNaN);
+  std::vector<int> truth_localizable(fixes.size(), 0);
   for (std::size_t i = 0; i < fixes.size(); ++i) {
-    const auto& f = fixes[i];
-    const bool has_position = f.usable() || f.status == core::FixStatus::kAmbiguous;
-    out += f.robot + ',' + std::to_string(f.cycle) + ',';
-    std::snprintf(buf, sizeof buf, "%.6f,%s,", f.t_s, status_name(f.status).c_str());
-    out += buf;
-    if (has_position) {
-      std::snprintf(buf, sizeof buf, "%.6f,%.6f,%.4f,", f.x, f.y, f.hdop);
-      out += buf;
-    } else {
-      out += ",,,";
+    PathPoint at;
+    if (with_truth) at = path_at(*truth, fixes[i].t_s);
+    const auto c = e.add(fixes[i], with_truth ? &at : nullptr);
+    errors[i] = c.error;
+    truth_x[i] = c.truth_x;
+    truth_y[i] = c.truth_y;
+    truth_localizable[i] = c.localizable;
+  }
+  Verification v = e.finish();
+  v.errors = std::move(errors);
+  v.truth_x = std::move(truth_x);
+  v.truth_y = std::move(truth_y);
+  v.truth_localizable = std::move(truth_localizable);
+  return v;
+}
+
+const char* const kPositionsHeader = "robot,cycle,t_s,status,x,y,hdop,used,room,truth_x,truth_y,error_m,plan_localizable,settled";
+
+void append_position_row(const FixRecord& f, const Evaluator::Compared& c, std::string* out) {
+  char buf[256];
+  const bool has_position = f.usable() || f.status == core::FixStatus::kAmbiguous;
+  *out += f.robot;
+  std::snprintf(buf, sizeof buf, ",%lld,%.6f,%s,", f.cycle, f.t_s, status_name(f.status).c_str());
+  *out += buf;
+  if (has_position) {
+    std::snprintf(buf, sizeof buf, "%.6f,%.6f,%.4f,", f.x, f.y, f.hdop);
+    *out += buf;
+  } else {
+    *out += ",,,";
+  }
+  std::snprintf(buf, sizeof buf, "%d,%d,", f.used, f.room);
+  *out += buf;
+  if (std::isfinite(c.truth_x)) {
+    std::snprintf(buf, sizeof buf, "%.6f,%.6f,", c.truth_x, c.truth_y);
+    *out += buf;
+    if (std::isfinite(c.error)) {
+      std::snprintf(buf, sizeof buf, "%.6f", c.error);
+      *out += buf;
     }
-    out += std::to_string(f.used) + ',' + std::to_string(f.room) + ',';
-    if (i < v.truth_x.size() && std::isfinite(v.truth_x[i])) {
-      std::snprintf(buf, sizeof buf, "%.6f,%.6f,", v.truth_x[i], v.truth_y[i]);
-      out += buf;
-      if (std::isfinite(v.errors[i])) {
-        std::snprintf(buf, sizeof buf, "%.6f", v.errors[i]);
-        out += buf;
-      }
-      out += ',' + std::to_string(v.truth_localizable[i]) + ',';
-    } else {
-      out += ",,,,";
-    }
-    out += f.usable() ? (f.settled ? "1" : "0") : "";
-    out += '\n';
+    *out += ',' + std::to_string(c.localizable) + ',';
+  } else {
+    *out += ",,,,";
+  }
+  *out += f.usable() ? (f.settled ? "1" : "0") : "";
+  *out += '\n';
+}
+
+std::string positions_csv(const std::vector<FixRecord>& fixes, const Verification& v) {
+  std::string out = std::string(kPositionsHeader) + "\n";
+  for (std::size_t i = 0; i < fixes.size(); ++i) {
+    Evaluator::Compared c;
+    if (i < v.truth_x.size()) c = {v.errors[i], v.truth_x[i], v.truth_y[i], v.truth_localizable[i]};
+    append_position_row(fixes[i], c, &out);
   }
   return out;
 }

@@ -44,5 +44,8 @@ std::optional<std::string> read_text_file(const std::string& path);
 // as /dev/zero, or a FIFO that would wait for a writer forever) of at most `max_bytes`, checked
 // before anything is read. The error's path is "(file)" and its message the reason.
 Result<std::string> read_input_file(const std::string& path, std::size_t max_bytes);
+// The same checks for a file read as a stream (a log of any length): an open descriptor the
+// caller closes, or the error.
+Result<int> open_input_file(const std::string& path, std::size_t max_bytes);
 
 }  // namespace sappo::geometry

@@ -45,8 +45,14 @@ inline constexpr double kMaxPathSpan_s = 86400.0;  // a day, as `simulate --dura
 inline constexpr double kMaxTime_s = 1e9;          // |t_s| of a path or log row (31 years)
 // Headings may wind up over a long walk (a truth file keeps them unwrapped), but not without end.
 inline constexpr double kMaxHeading_deg = 1e6;
-inline constexpr std::size_t kMaxLogRows = 10000000;  // twice a simulation's largest log
-inline constexpr std::size_t kMaxBursts = 1000000;  // one simulation: over 8 h at 30 ms a burst
+// `simulate` and `verify` stream: memory follows the house and the robots, not the bursts or
+// the rows; these bound the time a file or a flag can ask for (a simulation of kMaxBursts on
+// the example house takes about TODO).
+inline constexpr std::size_t kMaxBursts = 100000000;  // one simulation: over 34 days at 30 ms a burst
+inline constexpr std::size_t kMaxLogRows = 2000000000;  // a log or a truth: 20 readings a burst
+inline constexpr std::size_t kMaxLogFileBytes = std::size_t{64} << 30;  // 64 GiB: a log or a truth
+// Robots in one log: each is replayed by a localization core of its own (a few MB each).
+inline constexpr std::size_t kMaxLogRobots = 64;
 
 // Grids (coverage --cell, render --cell, simulate --path grid:S): cells over the rooms' extents.
 inline constexpr double kMaxGridCells = 5e7;

@@ -40,6 +40,9 @@ struct TrackMapOptions {
   double px_per_m = 50.0;
   double error_max_m = 0.05;  // the colour scale's end: "≥ 50 mm" in the legend
   std::string title;          // empty: "<floor plan name>: fixes coloured by error against the truth"
+  // When `points` are a sample of a longer log (every k-th cycle), the log's cycles: the
+  // pictures say so. 0: the points are every cycle.
+  std::size_t log_cycles = 0;
   std::string font_dir = kDefaultFontDir;
   bool IsValid(geometry::FieldError* error) const;
 };
@@ -51,6 +54,9 @@ struct CdfOptions {
   // the plan localizes (of all fixes when there are none), 25 mm to 1 m.
   double error_max_m = 0.0;
   std::string title;  // empty: "Error against the truth"
+  // When `points` are a sample of a longer log (every k-th cycle), the log's cycles: the
+  // pictures say so. 0: the points are every cycle.
+  std::size_t log_cycles = 0;
   std::string font_dir = kDefaultFontDir;
   bool IsValid(geometry::FieldError* error) const;
 };
@@ -77,6 +83,10 @@ struct VerifyMapOptions {
   int cdf_width = 900;
   int cdf_height = 540;
   std::string font_dir = kDefaultFontDir;
+  // When `points` are a sample of a longer log (every k-th cycle), the log's cycles: the
+  // pictures say so. 0: the points are every cycle.
+  std::size_t log_cycles = 0;
+
   bool IsValid(geometry::FieldError* error) const;
 };
 

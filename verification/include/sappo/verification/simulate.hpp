@@ -52,6 +52,9 @@ struct SimulationOptions {
   // that an echo of the previous burst does not land at the same range burst after burst.
   double dither_ms = 0.0;
   std::string robot = "R1";
+  // A house of radio zones (more beacons than this, sappo firmware --zone-beacons): the quiet
+  // cycle's robot hears only its zone's channel, as verify replays it (2..254).
+  int zone_max_beacons = 254;
 
   bool IsValid(geometry::FieldError* error) const;
   // Every effect off: jitter, outliers, reflections, losses, drift, transducer geometry.
@@ -73,8 +76,23 @@ struct Simulation {
   std::size_t bursts = 0;
 };
 
+// A simulation as it goes: each burst's truth and readings, handed on at once and not kept
+// (sappo simulate writes them out: memory does not follow the bursts).
+struct BurstSink {
+  virtual ~BurstSink() = default;
+  virtual void burst(const PathPoint& truth, const std::vector<LogRow>& readings) = 0;
+};
+struct SimulationSummary {
+  std::size_t bursts = 0;
+  std::size_t readings = 0;
+  double first_t_s = 0.0, last_t_s = 0.0;  // the first and last burst's times
+};
+geometry::Result<SimulationSummary> simulate(const coverage::Scene& scene, const geometry::PlanFile& plan,
+                                             const Trajectory& trajectory, const SimulationOptions& options,
+                                             BurstSink& sink);
+
 // The log, or why the plan does not fit the robot's header (then there is no log: the robot
-// could not run this plan).
+// could not run this plan). The same as above, kept in memory.
 geometry::Result<Simulation> simulate(const coverage::Scene& scene, const geometry::PlanFile& plan,
                                       const Trajectory& trajectory, const SimulationOptions& options);
 

@@ -6,12 +6,16 @@
 #include "sappo/geometry/result.hpp"
 
 #include <array>
+#include <cstdint>
+#include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "sappo/core/localizer.hpp"
+#include "sappo/firmware_config/deployment.hpp"
 #include "sappo/coverage/coverage.hpp"
 #include "sappo/verification/logs.hpp"
 
@@ -21,6 +25,8 @@ namespace sappo::verification {
 // default; the rest follow the plan (localizer_options: its noise, humidity and HDOP limit).
 struct VerifyOptions {
   core::RangeFilter filter = core::RangeFilter::kNone;
+  // The radio zones' size, as `sappo firmware --zone-beacons` made them (2..254).
+  int zone_max_beacons = firmware_config::kMaxBeacons;
   double max_speed_mps = kCore.max_speed_mps;  // the robot's top speed, for gating
   int window = kCore.window;                   // moving average
   double ema_alpha = kCore.ema_alpha;
@@ -55,6 +61,83 @@ struct FixRecord {
   bool usable() const {
     return status == core::FixStatus::kOk || status == core::FixStatus::kNotConverged;
   }
+};
+
+// The robot's localizer over the plan's radio zones, as its header has it: in a house of one
+// zone (at most FirmwareOptions::zone_max_beacons beacons) the core over the whole plan; in a
+// house of several, sappo_deployment::Zones<T> (firmware_config/templates/robot_zones.hpp):
+// it listens to one zone's channel, so it hears only that zone's table's beacons, localizes
+// with that table, moves to another zone when a usable fix lies in one of its rooms, and,
+// lost for kZoneSearchCycles bursts, tries the next zone. It starts in zone 0, as the robot
+// does at power-up.
+class Robot;
+class RadioHouse {
+ public:
+  // The plan's zones for `zone_max_beacons` (sappo firmware --zone-beacons), or why the plan
+  // does not fit the robot's header.
+  static geometry::Result<std::shared_ptr<const RadioHouse>> make(const geometry::PlanFile& plan, int zone_max_beacons);
+  ~RadioHouse();
+  std::size_t zones() const;
+  // The table (and so the sites) of the zone where plan beacon i is mounted, and its index in it.
+  const firmware_config::HostDeployment& home_table(int beacon, int* index) const;
+  struct Impl;
+  std::unique_ptr<Impl> impl;
+};
+inline constexpr int kZoneSearchCycles = 20;  // SAPPO_ZONE_SEARCH_CYCLES (firmware_config/src/generate.cpp)
+
+class Robot {
+ public:
+  Robot(std::shared_ptr<const RadioHouse> house, const core::LocalizerOptions<double>& options);
+  ~Robot();
+  // One burst's readings (plan indices); those the zone's channel does not carry are left out.
+  // *fix_beacons: the plan indices of the readings the fix used.
+  void update(double t_s, const LogRow* rows, std::size_t count, firmware_config::HostFix* fix,
+              std::vector<int>* fix_beacons);
+  firmware_config::HostLocalizer& localizer() { return *localizer_; }
+  int zone() const { return zone_; }
+  std::size_t zone_switches() const { return switches_; }
+  std::size_t unheard() const { return unheard_; }  // readings of beacons off the zone's channel
+
+ private:
+  void enter(int zone);
+  std::shared_ptr<const RadioHouse> house_;
+  core::LocalizerOptions<double> options_;
+  std::unique_ptr<firmware_config::HostLocalizer> localizer_;
+  std::vector<core::Reading<double>> readings_;
+  std::vector<int> plan_index_;
+  int zone_ = -1;
+  int lost_ = 0;
+  std::size_t switches_ = 0, unheard_ = 0;
+};
+
+// Replays cycles one at a time, each robot of the log with its own core.
+class Replayer {
+ public:
+  static geometry::Result<std::unique_ptr<Replayer>> make(const geometry::PlanFile& plan, const VerifyOptions& options);
+  ~Replayer();
+  // One cycle: the rows of one robot and cycle number (at least one).
+  void cycle(const LogRow* rows, std::size_t count, FixRecord* out);
+  std::size_t zones() const;
+  std::size_t zone_switches() const;  // over all robots
+  std::size_t unheard() const;        // readings off the channel the robot listened to
+
+ private:
+  Replayer() = default;
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// Groups a log's rows into cycles as it reads them: memory for one cycle.
+class CycleReader {
+ public:
+  explicit CycleReader(LogReader& reader) : reader_(reader) {}
+  // The next cycle's rows into *rows, false at the end or at a bad row (reader's error()).
+  bool next(std::vector<LogRow>* rows);
+
+ private:
+  LogReader& reader_;
+  std::optional<LogRow> ahead_;
+  bool started_ = false;
 };
 
 // Replays the log robot by robot, cycle by cycle, exactly as the robot would; or says why the
@@ -102,6 +185,61 @@ struct Verification {
   std::vector<double> truth_x, truth_y;
   std::vector<int> truth_localizable;  // 1 where the plan calls the true position localizable
 };
+
+// The error statistics in bounded memory: sums and counts exactly, and for the percentiles a
+// histogram of bins 1/4096 of their value wide (the floating-point exponent and the first 12
+// bits of the mantissa), each holding its count and its largest value. A percentile is the
+// largest value of the bin where the exact nearest rank falls: a value of the data, at most
+// 0.025 % above the exact one (5 µm at 2 cm), and exact when its bin holds one value.
+class ErrorAccumulator {
+ public:
+  void add(double error, double crlb_variance);
+  ErrorStats stats() const;
+  std::size_t count() const { return n_; }
+  // Nearest rank (coverage::percentile) as above; NaN when empty.
+  double percentile(double p) const;
+  double at_rank(std::size_t k) const;  // the k-th smallest (1-based), as above
+
+ private:
+  struct Bin {
+    std::size_t count = 0;
+    double max = 0.0;
+  };
+  std::map<std::uint32_t, Bin> bins_;
+  std::size_t n_ = 0, in1_ = 0, in2_ = 0;
+  double sum_ = 0.0, sum2_ = 0.0, var_ = 0.0, max_ = 0.0;
+};
+
+// evaluate_fixes() one record at a time: memory for the house and the bins, not the records.
+class Evaluator {
+ public:
+  Evaluator(const geometry::PlanFile& plan, const coverage::Scene& scene, const coverage::CoverageGrid& grid,
+            bool with_truth);
+  // A record compared with the truth at its time (NaN without one).
+  struct Compared {
+    double error = std::numeric_limits<double>::quiet_NaN();
+    double truth_x = std::numeric_limits<double>::quiet_NaN();
+    double truth_y = std::numeric_limits<double>::quiet_NaN();
+    int localizable = 0;
+  };
+  Compared add(const FixRecord& fix, const PathPoint* truth);
+  Verification finish();  // without the per-record vectors
+
+ private:
+  const geometry::PlanFile& plan_;
+  const coverage::Scene& scene_;
+  const coverage::CoverageGrid& grid_;
+  bool with_truth_;
+  double sigma_, ze_;
+  Verification v_;
+  std::map<std::string, double> last_t_;
+  ErrorAccumulator spacing_ms_, all_, localizable_, settled_;
+  std::vector<ErrorAccumulator> rooms_;
+};
+
+// positions.csv: its header, and one record's row appended to *out.
+extern const char* const kPositionsHeader;
+void append_position_row(const FixRecord& fix, const Evaluator::Compared& c, std::string* out);
 
 // Statistics against a truth path (interpolated at each fix's time). The coverage grid is the
 // plan's own (all beacons, final cell), which says where the plan calls a point localizable.
