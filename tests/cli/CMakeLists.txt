@@ -7,3 +7,5 @@ sappo_add_test(test_no_overwrite_cli SOURCES test_no_overwrite_cli.cpp LIBS sapp
 sappo_add_test(test_all_or_none_cli SOURCES test_all_or_none_cli.cpp LIBS sappo_test_support sappo::firmware_config)
 sappo_add_test(test_plan_outputs_cli SOURCES test_plan_outputs_cli.cpp LIBS sappo_test_support sappo::geometry LABELS slow)
 sappo_add_test(test_hostile_cli SOURCES test_hostile_cli.cpp LIBS sappo_test_support)
+sappo_add_test(test_stream_cli SOURCES test_stream_cli.cpp LIBS sappo_test_support)
+sappo_add_test(test_stream_memory_cli SOURCES test_stream_memory_cli.cpp LIBS sappo_test_support LABELS slow)

@@ -46,12 +46,11 @@ inline constexpr double kMaxTime_s = 1e9;          // |t_s| of a path or log row
 // Headings may wind up over a long walk (a truth file keeps them unwrapped), but not without end.
 inline constexpr double kMaxHeading_deg = 1e6;
 // `simulate` and `verify` stream: memory follows the house and the robots, not the bursts or
-// the rows; these bound the time a file or a flag can ask for (a simulation of kMaxBursts on
-// the example house takes about TODO).
-inline constexpr std::size_t kMaxBursts = 100000000;  // one simulation: over 34 days at 30 ms a burst
-inline constexpr std::size_t kMaxLogRows = 2000000000;  // a log or a truth: 20 readings a burst
-inline constexpr std::size_t kMaxLogFileBytes = std::size_t{64} << 30;  // 64 GiB: a log or a truth
-// Robots in one log: each is replayed by a localization core of its own (a few MB each).
+// the rows. These bound the time and the disk a file or a flag can ask for: kMaxBursts on the
+// example house is a simulation of about 8 minutes and a log of about 0.9 GB (README).
+inline constexpr std::size_t kMaxBursts = 10000000;  // one simulation: over 3 days at 30 ms a burst
+inline constexpr std::size_t kMaxLogRows = 200000000;  // a log or a truth: 20 readings a burst of the largest
+inline constexpr std::size_t kMaxLogFileBytes = std::size_t{16} << 30;  // 16 GiB: a log or a truth
 inline constexpr std::size_t kMaxLogRobots = 64;
 
 // Grids (coverage --cell, render --cell, simulate --path grid:S): cells over the rooms' extents.
