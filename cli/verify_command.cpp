@@ -180,7 +180,10 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
                   << " s; " << outside << " of its " << readings << " readings lie outside it and are compared with the truth's first or last point\n";
       }
     }
-    const auto v = evaluator.finish();
+    auto v = evaluator.finish();
+    v.zones = (*replayer.value)->zones();
+    v.zone_switches = (*replayer.value)->zone_switches();
+    v.unheard_readings = (*replayer.value)->unheard();
     std::vector<std::pair<std::string, std::string>> files;
     // The pictures go in the same atomic write: a failure to draw leaves nothing behind.
     if (truth) {

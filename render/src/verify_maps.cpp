@@ -49,9 +49,9 @@ double share_within(const std::vector<double>& sorted, double limit) {
 }
 
 std::string cycles_text(std::size_t points, std::size_t log_cycles) {
-  std::string text = std::to_string(points) + (points == 1 ? " cycle" : " cycles");
-  if (log_cycles > points) text += " (a sample, evenly spread, of the log's " + std::to_string(log_cycles) + ")";
-  return text;
+  // A sample, evenly spread (sappo verify keeps every k-th cycle of a long log for them).
+  if (log_cycles > points) return std::to_string(points) + " of the log's " + std::to_string(log_cycles) + " cycles";
+  return std::to_string(points) + (points == 1 ? " cycle" : " cycles");
 }
 
 std::string mm_text(double metres) { return geometry::fixed(metres * 1000.0, 1) + " mm"; }

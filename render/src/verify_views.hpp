@@ -26,7 +26,7 @@ double nearest_rank(const std::vector<double>& sorted, double p);
 // Share (0..1) of `sorted` at or below `limit`.
 double share_within(const std::vector<double>& sorted, double limit);
 
-// "1200 cycles", and when they are a sample of the log's `log_cycles`, says so.
+// "1200 cycles", or for a sample of a longer log "1200 of the log's 9851060 cycles".
 std::string cycles_text(std::size_t points, std::size_t log_cycles);
 
 // "5.7 mm" from metres, one decimal as `sappo verify` prints.

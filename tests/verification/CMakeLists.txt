@@ -5,3 +5,4 @@ sappo_add_test(test_verify SOURCES test_verify.cpp LIBS sappo::verification sapp
 sappo_add_test(test_noiseless_replay SOURCES test_noiseless_replay.cpp LIBS sappo::verification sappo_test_support)
 # Every reader on thousands of mutated example files: a value or a Diagnostic, never an exception.
 sappo_add_test(test_fuzz_loaders SOURCES test_fuzz_loaders.cpp LIBS sappo::verification sappo_test_support)
+sappo_add_test(test_zones_replay SOURCES test_zones_replay.cpp LIBS sappo::verification sappo_test_support LABELS slow)

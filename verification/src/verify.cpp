@@ -606,6 +606,9 @@ std::string verification_json(const Verification& v) {
   j["min_cycle_ms"] = v.min_cycle_ms;
   j["bursts_into_echoes"] = std::round(v.into_echoes_share() * 1e6) / 1e6;
   j["echo_overlap"] = v.echo_overlap();
+  if (v.zones > 1) {
+    j["radio_zones"] = {{"zones", v.zones}, {"switches", v.zone_switches}, {"unheard_readings", v.unheard_readings}};
+  }
   return j.dump(2) + "\n";
 }
 
@@ -617,6 +620,10 @@ std::string verification_text(const Verification& v, const std::string& filter) 
   for (const auto& [name, n] : v.statuses) os << " " << name << " " << n << ";";
   if (v.echo_overlap()) os << "\n" << echo_overlap_warning(v);
   os << "\n";
+  if (v.zones > 1) {
+    os << "Radio zones: " << v.zones << "; the robot moved to another zone " << v.zone_switches << " times; "
+       << v.unheard_readings << " readings were left out, their beacons not on the channel it listened to.\n";
+  }
   if (!v.all) {
     os << "No truth given (--truth PATH.csv): no errors to report.\n";
     return os.str();

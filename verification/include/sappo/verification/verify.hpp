@@ -167,6 +167,10 @@ struct Verification {
   // (the plain confirmation cycle sends 45-99 % so; a quiet robot's log, replayed with another
   // filter than the robot's, up to 1.3 %).
   std::size_t bursts_into_echoes = 0;
+  // A house of radio zones (Robot): their number, how often the robots moved to another zone,
+  // and the readings left out because their beacon does not report on the zone's channel the
+  // robot listened to then. One zone: 1, 0, 0 (and the JSON and text say nothing of zones).
+  std::size_t zones = 1, zone_switches = 0, unheard_readings = 0;
   double into_echoes_share() const { return cycles ? static_cast<double>(bursts_into_echoes) / static_cast<double>(cycles) : 0.0; }
   bool echo_overlap() const { return into_echoes_share() > 0.05; }
   // With truth: every usable fix, and those whose true position the plan calls localizable.
