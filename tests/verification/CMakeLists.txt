@@ -6,3 +6,4 @@ sappo_add_test(test_noiseless_replay SOURCES test_noiseless_replay.cpp LIBS sapp
 # Every reader on thousands of mutated example files: a value or a Diagnostic, never an exception.
 sappo_add_test(test_fuzz_loaders SOURCES test_fuzz_loaders.cpp LIBS sappo::verification sappo_test_support)
 sappo_add_test(test_zones_replay SOURCES test_zones_replay.cpp LIBS sappo::verification sappo_test_support LABELS slow)
+sappo_add_test(test_streaming SOURCES test_streaming.cpp LIBS sappo::verification sappo_test_support)
