@@ -47,7 +47,7 @@ inline constexpr double kMaxTime_s = 1e9;          // |t_s| of a path or log row
 inline constexpr double kMaxHeading_deg = 1e6;
 // `simulate` and `verify` stream: memory follows the house and the robots, not the bursts or
 // the rows. These bound the time and the disk a file or a flag can ask for: kMaxBursts on the
-// example house is a simulation of about 8 minutes and a log of about 0.9 GB (README).
+// example house is a simulation of 2.3 min of CPU and a log of 1 GB (README).
 inline constexpr std::size_t kMaxBursts = 10000000;  // one simulation: over 3 days at 30 ms a burst
 inline constexpr std::size_t kMaxLogRows = 200000000;  // a log or a truth: 20 readings a burst of the largest
 inline constexpr std::size_t kMaxLogFileBytes = std::size_t{16} << 30;  // 16 GiB: a log or a truth
