@@ -87,13 +87,14 @@ TEST(FirmwareCli, SplitsAHouseIntoRadioZonesBeyondTheCap) {
   EXPECT_NE(read_file(dir + "/out/sappo_deployment.h").find("#define SAPPO_ZONES "), std::string::npos);
   expect_refused({"firmware", plan, "-o", dir + "/bad", "--zone-beacons", "1"}, dir + "/bad", "--zone-beacons: must be 2..254, got 1");
   expect_refused({"firmware", plan, "-o", dir + "/bad", "--zone-beacons", "255"}, dir + "/bad", "must be 2..254");
-  // 300 beacons: written in zones, but not simulated (exit 2, saying why).
+  // 300 beacons: written in zones, and simulated as one house (test_zones_replay replays it).
   const std::string big = write_plan(dir, grid_plan(10, 10), "big.json");
   r = run_sappo({"firmware", big, "-o", dir + "/big"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("wrote 300 beacon headers in "), std::string::npos) << r.out;
-  expect_refused({"simulate", big, "--path", "grid:1", "-o", dir + "/sim/log.csv"}, dir + "/sim",
-                 "radio zones of their own ids");
+  r = run_sappo({"simulate", big, "--path", "grid:3", "--bursts", "1", "-o", dir + "/sim/log.csv"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("sappo simulate: 100 bursts, "), std::string::npos) << r.err;
   fs::remove_all(dir);
 }
 
