@@ -8,3 +8,5 @@ sappo_add_test(test_fuzz_loaders SOURCES test_fuzz_loaders.cpp LIBS sappo::verif
 # `sappo simulate --model beam` then `sappo verify --model beam`: a noiseless beam log of the
 # example house fixed wherever the tool localizes it, but where the core is knowingly cautious.
 sappo_add_test(test_beam_replay SOURCES test_beam_replay.cpp LIBS sappo::verification sappo_test_support LABELS slow)
+sappo_add_test(test_zones_replay SOURCES test_zones_replay.cpp LIBS sappo::verification sappo_test_support LABELS slow)
+sappo_add_test(test_streaming SOURCES test_streaming.cpp LIBS sappo::verification sappo_test_support)

@@ -45,8 +45,13 @@ inline constexpr double kMaxPathSpan_s = 86400.0;  // a day, as `simulate --dura
 inline constexpr double kMaxTime_s = 1e9;          // |t_s| of a path or log row (31 years)
 // Headings may wind up over a long walk (a truth file keeps them unwrapped), but not without end.
 inline constexpr double kMaxHeading_deg = 1e6;
-inline constexpr std::size_t kMaxLogRows = 10000000;  // twice a simulation's largest log
-inline constexpr std::size_t kMaxBursts = 1000000;  // one simulation: over 8 h at 30 ms a burst
+// `simulate` and `verify` stream: memory follows the house and the robots, not the bursts or
+// the rows. These bound the time and the disk a file or a flag can ask for: kMaxBursts on the
+// example house is a simulation of 2.3 min of CPU and a log of 1 GB (README).
+inline constexpr std::size_t kMaxBursts = 10000000;  // one simulation: over 3 days at 30 ms a burst
+inline constexpr std::size_t kMaxLogRows = 200000000;  // a log or a truth: 20 readings a burst of the largest
+inline constexpr std::size_t kMaxLogFileBytes = std::size_t{16} << 30;  // 16 GiB: a log or a truth
+inline constexpr std::size_t kMaxLogRobots = 64;
 
 // Grids (coverage --cell, render --cell, simulate --path grid:S): cells over the rooms' extents.
 inline constexpr double kMaxGridCells = 5e7;
