@@ -43,9 +43,9 @@ std::optional<geometry::Diagnostic> build_deployment(const geometry::PlanFile& p
   if (m.zones.size() > 1) {
     return geometry::Diagnostic{plan_file_name(plan), "beacons",
                                 "the plan has " + std::to_string(m.beacons.size()) + " beacons, in " +
-                                    std::to_string(m.zones.size()) + " radio zones of their own ids; the robot "
-                                    "localizes in one zone at a time, and so far only houses of one zone (at most " +
-                                    std::to_string(kMaxBeacons) + " beacons) can be simulated or verified"};
+                                    std::to_string(m.zones.size()) + " radio zones of their own ids (more than " +
+                                    std::to_string(kMaxBeacons) + "): one table holds one zone; build each zone's "
+                                    "(build_zone_deployment), as simulate and verify do"};
   }
   core::TableError error;
   if (core::load_tables(ModelTables{m}, out, &error)) return std::nullopt;
