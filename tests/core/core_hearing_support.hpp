@@ -8,7 +8,14 @@
 #include <cstddef>
 #include <vector>
 
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <string>
+
+#include "sappo/firmware_config/deployment.hpp"
 #include "sappo/geometry/floorplan.hpp"
+#include "sappo/geometry/plan_file.hpp"
 #include "sappo/geometry/region.hpp"
 
 namespace sappo::test {
@@ -70,6 +77,27 @@ double edge_distance(const geometry::Region& region, geometry::Vec2 p) {
     }
   }
   return region.empty() ? 1e300 : best;
+}
+
+// The scene's tables as the tool (double) and the robot (float) build them from its header.
+struct Deployments {
+  std::unique_ptr<firmware_config::HostDeployment> host = std::make_unique<firmware_config::HostDeployment>();
+  std::unique_ptr<firmware_config::RobotDeployment> robot = std::make_unique<firmware_config::RobotDeployment>();
+};
+// Fails the test (and returns false) when either is refused.
+bool build_deployments(const geometry::FloorPlan& floorplan, const std::vector<geometry::Beacon>& beacons,
+                       const std::string& what, Deployments* out) {
+  geometry::PlanFile plan;
+  plan.floorplan = floorplan;
+  plan.beacons = beacons;
+  for (auto error : {firmware_config::build_deployment(plan, out->host.get()),
+                     firmware_config::build_deployment(plan, out->robot.get())}) {
+    if (error) {
+      ADD_FAILURE() << what << ": " << error->str();
+      return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace

@@ -80,15 +80,10 @@ TEST(CoreHearing, AgreesWithTheDefinitionOnRandomScenesInFloatAndDouble) {
   const std::uint64_t count = count_env ? std::strtoull(count_env, nullptr, 10) : 200;
   for (std::uint64_t seed = first; seed < first + count; ++seed) {
     const GeneratedScene s = generate_scene(seed);
-    geometry::PlanFile plan;
-    plan.floorplan = s.plan;
-    plan.beacons = s.loaded_beacons;
-    auto host = std::make_unique<firmware_config::HostDeployment>();
-    auto robot = std::make_unique<firmware_config::RobotDeployment>();
-    auto error = firmware_config::build_deployment(plan, host.get());
-    ASSERT_FALSE(error) << "scene " << seed << ": " << error->str();
-    error = firmware_config::build_deployment(plan, robot.get());
-    ASSERT_FALSE(error) << "scene " << seed << ": " << error->str();
+    Deployments tables;
+    ASSERT_TRUE(build_deployments(s.plan, s.loaded_beacons, "scene " + std::to_string(seed), &tables));
+    const auto& host = tables.host;
+    const auto& robot = tables.robot;
     const coverage::Scene rounded(as_headers(s.plan));
     const auto rounded_beacons = as_headers(s.loaded_beacons);
     std::vector<geometry::Region> regions;

@@ -371,8 +371,11 @@ bool PathReader::next(PathPoint* out) {
                 bounded(f[1], "x", line, kMaxCoordinate_m, "m", "the coordinate range"),
                 bounded(f[2], "y", line, kMaxCoordinate_m, "m", "the coordinate range"),
                 bounded(f[3], "heading_deg", line, kMaxHeading_deg, "°", "the heading range")};
-    if (last_ && !(p.t_s > last_->t_s)) {
-      throw LineError{line, "t_s must increase (" + fixed(p.t_s, 6) + " after " + fixed(last_->t_s, 6) + ")"};
+    // By a microsecond at least: the tool writes times to the microsecond (a truth file), and
+    // two rows closer than that would be written as one time and refused when read back.
+    if (last_ && !(std::llround(p.t_s * 1e6) > std::llround(last_->t_s * 1e6))) {
+      throw LineError{line, "t_s must increase by at least 0.000001 s, the resolution the tool writes times to (" +
+                                geometry::general(p.t_s) + " after " + geometry::general(last_->t_s) + ")"};
     }
     // Simulating the span costs a burst every few milliseconds: a limit, checked as read.
     // (A truth is what a simulation made, burst by burst: its length is the log's.)
