@@ -21,8 +21,9 @@ if(SAPPO_BUILD_FUZZERS)
     message(FATAL_ERROR "SAPPO_BUILD_FUZZERS needs clang (Debian: clang-14 libclang-rt-14-dev; -DCMAKE_CXX_COMPILER=clang++-14)")
   endif()
   # Every undefined behaviour stops the run, as a crash does, so that libFuzzer keeps the input.
+  # -O1, as libFuzzer's documentation advises with the sanitizers (and quicker to build in CI).
   add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer -g)
+                      -fno-omit-frame-pointer -g -O1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
