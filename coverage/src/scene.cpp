@@ -97,7 +97,7 @@ const Box& Scene::bounds() const { return impl_->bounds; }
 Region Scene::visibility(const Beacon& beacon) const {
   const double yaw = geometry::deg_to_rad(beacon.yaw_deg);
   auto ring = impl_->visibility.visible_polygon(beacon.position(), {std::cos(yaw), std::sin(yaw)},
-                                                kOnWall_m);
+                                                kOnWall_m, kSightNudge_m);
   return ring ? Region::from_ring(*ring) : Region();
 }
 

@@ -120,7 +120,21 @@ struct VisibilityIndex::Impl {
     return output(v->point(), *he);
   }
 
-  std::optional<Ring> query(Vec2 from, Vec2 facing, double on_wall_m) {
+  // A beacon in a corner: its rays start `nudge` from the corner towards its facing (Scene::
+  // sight_origin, and the robot's core), so its region is what that point sees. From the corner
+  // itself a reflex corner sees round both walls, also the wedge behind the beacon that the wall
+  // ending there hides from the rays (under the sector outside every arc; the beam's floor hears
+  // it: differential scene 24 before this).
+  std::optional<Ring> from_corner(Vertex v, Vec2 facing, double nudge) {
+    const Vec2 at = to_vec(v->point()) + nudge * facing;
+    const Point o(at.x, at.y);
+    CGAL::Arr_naive_point_location<Arrangement> locator(arrangement);
+    const auto where = locator.locate(o);
+    if (const Face* f = boost::get<Face>(&where); f && !(*f)->is_unbounded()) return output(o, *f);
+    return at_vertex(v, facing);
+  }
+
+  std::optional<Ring> query(Vec2 from, Vec2 facing, double on_wall_m, double corner_nudge_m) {
     std::lock_guard<std::mutex> lock(mutex);
     // Nearest wall, in doubles (only the choice is made in doubles; the projection is exact).
     std::size_t best = edges.size();
@@ -143,10 +157,10 @@ struct VisibilityIndex::Impl {
       // loaders judge its arc by the corner too). Projected on one of the walls instead, a
       // millimetre from a reflex corner, it would not see round the corner at all.
       if (lambda <= 0 || geometry::distance(from, edges[best].second.a) <= on_wall_m) {
-        return at_vertex(e->source(), facing);
+        return from_corner(e->source(), facing, corner_nudge_m);
       }
       if (lambda >= 1 || geometry::distance(from, edges[best].second.b) <= on_wall_m) {
-        return at_vertex(e->target(), facing);
+        return from_corner(e->target(), facing, corner_nudge_m);
       }
       return on_wall(s + lambda * v, e, facing);
     }
@@ -167,9 +181,9 @@ VisibilityIndex::VisibilityIndex(const std::vector<Segment>& walls)
 
 VisibilityIndex::~VisibilityIndex() = default;
 
-std::optional<Ring> VisibilityIndex::visible_polygon(Vec2 from, Vec2 facing,
-                                                     double on_wall_m) const {
-  return impl_->query(from, facing, on_wall_m);
+std::optional<Ring> VisibilityIndex::visible_polygon(Vec2 from, Vec2 facing, double on_wall_m,
+                                                     double corner_nudge_m) const {
+  return impl_->query(from, facing, on_wall_m, corner_nudge_m);
 }
 
 }  // namespace sappo::coverage::detail

@@ -27,7 +27,9 @@ class VisibilityIndex {
   // it: it is projected exactly onto the wall and the side it faces (`facing`, a direction) picks
   // the room it sees; at a corner, the wedge containing `facing`. Nullopt outside every room.
   // Safe to call from several threads.
-  std::optional<Ring> visible_polygon(Vec2 from, Vec2 facing, double on_wall_m) const;
+  // In a corner (within on_wall_m of a wall's end) the polygon is what the point corner_nudge_m
+  // from the corner towards `facing` sees: where the beacon's rays start (Scene::sight_origin).
+  std::optional<Ring> visible_polygon(Vec2 from, Vec2 facing, double on_wall_m, double corner_nudge_m) const;
 
  private:
   struct Impl;

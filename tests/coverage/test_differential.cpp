@@ -41,16 +41,11 @@ INSTANTIATE_TEST_SUITE_P(Blocks, RandomScenes, ::testing::Range(0, kBlocks));
 // against an integration in test_beam; here what is tested is the plumbing under every
 // layout, opening and obstacle (shadows culled by the beam's reach, several beacons, k-levels).
 constexpr int kBeamBlocks = 2;
-// Known disagreement, not fixed: scene 24 has a beacon on a reflex corner of an L facing away
-// from the upper arm. The beam's floor hears 2.7 m behind a beacon, where the sector never
-// looks. The visibility polygon is computed from the corner vertex itself (VisibilityIndex::
-// at_vertex: it sees the whole 270° round the corner), the rays of Scene::hears (and of the
-// robot's core) from the sight origin 0.1 mm towards the facing (252.5° here), from where a
-// point of the arm behind the corner is hidden by the wall ending there whenever its direction
-// from the corner lies between the facing's reverse (72.5°) and that wall (90°): on that wedge
-// the region says heard, ray casting deaf. The test below fails when that is fixed, so that
-// this list is emptied then.
-const std::uint64_t kKnownBeamDisagreements[] = {24};
+// Scene 24 has a beacon on a reflex corner of an L facing away from the upper arm, where the
+// beam's floor hears 2.7 m behind it. Its region was once computed from the corner itself (all
+// 270° round it), its rays from 0.1 mm towards the facing, which the wall ending there hides
+// from the wedge behind the beacon; the region is now what the rays' origin sees
+// (VisibilityIndex::from_corner), and the scene is tested with the others.
 
 GeneratedScene beam_scene(std::uint64_t seed) {
   GeneratedScene scene = generate_scene(seed);
@@ -65,19 +60,10 @@ class RandomScenesBeam : public ::testing::TestWithParam<int> {};
 TEST_P(RandomScenesBeam, ExactAreasAndSharesAgreeWithTheBeamModelPointByPoint) {
   for (int k = 0; k < kPerBlock; ++k) {
     const auto seed = static_cast<std::uint64_t>(GetParam() * kPerBlock + k + 1);
-    if (std::find(std::begin(kKnownBeamDisagreements), std::end(kKnownBeamDisagreements), seed) !=
-        std::end(kKnownBeamDisagreements)) {
-      continue;
-    }
     expect_agrees(beam_scene(seed));
   }
 }
 
-TEST(RandomScenesBeamKnown, CornerBeaconsBackwardSightStillDisagrees) {
-  for (const auto seed : kKnownBeamDisagreements) {
-    EXPECT_FALSE(compare_with_definition(beam_scene(seed)).ok()) << "scene " << seed << " now agrees: drop it from the list";
-  }
-}
 INSTANTIATE_TEST_SUITE_P(Blocks, RandomScenesBeam, ::testing::Range(0, kBeamBlocks));
 
 class Regressions : public ::testing::TestWithParam<Record> {};

@@ -564,7 +564,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadLog{"time_backwards", "1,1.0,R1,L1,5000,20\n2,0.5,R1,L1,5000,20\n", "t_s of robot 'R1' goes backwards", 3},
         BadLog{"not_finite", "1,0.0,R1,L1,nan,20\n", "tof_us: must be finite", 2},
         BadLog{"not_a_number", "1,0.0,R1,L1,5 ms,20\n", "tof_us: '5 ms' is not a number", 2},
-        BadLog{"negative_flight", "1,0.0,R1,L1,-3,20\n", "tof_us: must be in (0, 1e+06] µs, got -3", 2},
+        BadLog{"negative_flight", "1,0.0,R1,L1,-3,20\n", "tof_us: must be in [0.001, 1e+06] µs, got -3", 2},
         BadLog{"cold", "1,0.0,R1,L1,5000,-80\n", "temperature_c: must be in [-40, 60]", 2}),
     [](const ::testing::TestParamInfo<BadLog>& p) { return std::string(p.param.name); });
 

@@ -85,6 +85,7 @@ std::vector<std::string_view> row_fields(std::size_t line, std::string_view cont
 std::string fixed(double v, int decimals) { return geometry::fixed_unsigned_zero(v, decimals); }
 
 constexpr double kMaxFlight_us = 1e6;
+constexpr double kMinFlight_us = 0.001;  // 1 ns: append_log_row writes three decimals
 
 // A CsvLines failure: the reason, at a line.
 struct ReadError : std::runtime_error {
@@ -243,8 +244,10 @@ bool LogReader::next(LogRow* out) {
     r.beacon = it->second;
     r.tof_us = number(f[4], "tof_us", line);
     // A flight of a second is 343 m: no beacon times that far (range_m is at most 100 m).
-    if (!(r.tof_us > 0.0 && r.tof_us <= kMaxFlight_us)) {
-      throw LineError{line, "tof_us: must be in (0, " + geometry::general(kMaxFlight_us) + "] µs, got " +
+    // From a nanosecond, the resolution the tool writes flights to: a smaller one would be
+    // written as 0 and refused when read back (found by fuzz_log).
+    if (!(r.tof_us >= kMinFlight_us && r.tof_us <= kMaxFlight_us)) {
+      throw LineError{line, "tof_us: must be in [0.001, " + geometry::general(kMaxFlight_us) + "] µs, got " +
                                 geometry::general(r.tof_us)};
     }
     r.temperature_c = number(f[5], "temperature_c", line);
