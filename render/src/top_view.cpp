@@ -319,7 +319,9 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
     p.fill({wedge}, palette::beacon);
     p.stroke(wedge, 1.3, palette::beacon_edge, true);
     const Box mark = detail::mark_around(wedge);
-    layout.take(mark);
+    // A mark off the labels' area can never be under a label; leaving it out keeps a room map
+    // of a large building from testing every label against the whole house's beacons.
+    if (detail::boxes_overlap(mark, label_area)) layout.take(mark);
     mark_boxes.push_back(mark);
   }
   if (overlay && overlay->draw) overlay->draw(p, to);
@@ -376,8 +378,13 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
     std::optional<std::pair<Vec2, Vec2>> leader;
   };
   std::vector<BeaconLabel> beacon_labels;
+  // A room map is a crop: a beacon whose symbol lies off it keeps no id on it, which would be
+  // tied by a leader to something the picture does not show.
+  const Box map_box{{static_cast<double>(L.map_x), static_cast<double>(L.map_y)},
+                    {static_cast<double>(L.map_x + L.map_w), static_cast<double>(L.map_y + L.map_h)}};
   for (std::size_t i = 0; i < in.beacons.size(); ++i) {
     const auto& beacon = in.beacons[i];
+    if (!detail::boxes_overlap(mark_boxes[i], map_box)) continue;
     const auto [w, h] = labels.size(beacon.id, kBeaconPx, true);
     const Vec2 at = to(beacon.position());
     const Vec2 d = pixel_direction(geometry::deg_to_rad(beacon.yaw_deg));

@@ -2,11 +2,14 @@
 // engine says it is, the same bytes every run, and the CLI's refusals.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <set>
 
+#include "buildings/buildings.hpp"
 #include "pictures.hpp"
 #include "sappo/render/maps.hpp"
 #include "support.hpp"
@@ -230,6 +233,40 @@ TEST(RenderTopView, RoomMapShowsOneRoom) {
   const Transform t(map.sidecar_json);
   EXPECT_LT(t.pixel({0.0, 1.0}).first, 0);
   EXPECT_EQ(decode(map.png).at(t.pixel({7.0, 1.5}).first, t.pixel({7.0, 1.5}).second), render::map_palette().wall);
+}
+
+// A room map of a building is a crop: the ids it shows are those of the beacons whose symbol
+// it shows, every one of them, and no leader runs off the picture to a beacon it does not show.
+TEST(RenderTopView, RoomMapOfABuildingLabelsTheBeaconsItShowsAndNoOthers) {
+  const auto plan = plan_from_json(buildings::grid_building(9, 3));
+  nlohmann::json list = nlohmann::json::array();
+  for (int k = 0; k < 9; ++k) {
+    const double x = 3.0 * (k % 3), y = 3.0 * (k / 3);
+    const std::string room = "r" + std::to_string(k), id = "B" + std::to_string(k);
+    list.push_back({{"id", id + "s"}, {"room", room}, {"x", x + 0.5}, {"y", y}, {"yaw_deg", 90}});
+    list.push_back({{"id", id + "e"}, {"room", room}, {"x", x + 3.0}, {"y", y + 0.5}, {"yaw_deg", 180}});
+    list.push_back({{"id", id + "n"}, {"room", room}, {"x", x + 0.8}, {"y", y + 3.0}, {"yaw_deg", 270}});
+  }
+  const Case c(plan, beacons_from_json(list, plan));
+  render::MapOptions options;
+  options.room = 4;  // the middle one
+  options.px_per_m = 100;
+  const auto map = draw(c, options);
+  const Transform t(map.sidecar_json);
+  const auto image = decode(map.png);
+  std::set<std::string> labelled;
+  for (const auto& b : map.labels) {
+    if (b.kind != render::LabelBox::Kind::beacon) continue;
+    labelled.insert(b.text);
+    const auto beacon = std::find_if(c.beacons.begin(), c.beacons.end(), [&](const auto& x) { return x.id == b.text; });
+    ASSERT_NE(beacon, c.beacons.end()) << b.text;
+    const auto [col, row] = t.pixel(beacon->position());
+    EXPECT_TRUE(col >= 0 && col < image.width && row >= 0 && row < image.height)
+        << b.text << " is labelled, but its symbol at (" << col << ", " << row << ") is off the picture";
+  }
+  // The room's own beacons and the neighbours' whose symbols lie on the crop.
+  for (const std::string id : {"B4s", "B4e", "B4n", "B3e", "B1n"}) EXPECT_TRUE(labelled.count(id)) << id;
+  EXPECT_LT(labelled.size(), c.beacons.size() / 2);
 }
 
 TEST(RenderPerspective, ImageOfTheRequestedSizeWithContent) {
