@@ -143,12 +143,15 @@ void floor_texels(const MapInputs& in, Layer layer, const GridSpec& samples, int
     const double fu = x.fraction, fv = y.fraction;
     return (h00 * (1 - fu) + h10 * fu) * (1 - fv) + (h01 * (1 - fu) + h11 * fu) * fv;
   };
-  std::vector<std::uint8_t> ambiguous_rooms(in.scene.room_count(), 0);
-  for (const auto& rc : in.grid.rooms) {
+  // Asked only of the rooms under the samples (grid.rooms is in room order): a room map of a
+  // large building must not read every room's cells.
+  auto has_ambiguity = [&](std::size_t r) {
+    const coverage::RoomCells& rc = in.grid.rooms[r];
     for (std::size_t c = 0; c < rc.ambiguous.size(); ++c) {
-      if (rc.ambiguous[c] && rc.mine.test(c)) ambiguous_rooms[rc.room] = 1;
+      if (rc.ambiguous[c] && rc.mine.test(c)) return true;
     }
-  }
+    return false;
+  };
 
   for (std::size_t r = 0; r < in.scene.room_count(); ++r) {
     // Only the samples under the room's box: a sub-grid of the same lattice.
@@ -198,7 +201,7 @@ void floor_texels(const MapInputs& in, Layer layer, const GridSpec& samples, int
                                                                        : palette::poor_geometry;
       });
     }
-    if (hatch_period > 0 && ambiguous_rooms[r]) {
+    if (hatch_period > 0 && has_ambiguity(r)) {
       // Lines along i − j = const run "/" on the page (j counts up the page).
       each(navigable, [&](Rgba& texel, int i, int j) {
         if (((i - j) % hatch_period + hatch_period) % hatch_period >= hatch_width) return;

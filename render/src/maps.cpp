@@ -1,6 +1,7 @@
 // The public entry points: option checks, the renderer that keeps a context, the plan's maps.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include "limits.hpp"
@@ -136,7 +137,7 @@ MapRenderer& MapRenderer::operator=(MapRenderer&&) noexcept = default;
 RenderedMap RendererAccess::render(MapRenderer& renderer, const coverage::Scene& scene,
                                    std::span<const geometry::Beacon> beacons, const coverage::ExactCoverage& exact,
                                    const coverage::CoverageGrid& grid, const MapOptions& options,
-                                   const TopOverlay* overlay) {
+                                   const TopOverlay* overlay, const coverage::CoverageReport* report) {
   MapRenderer::Impl& impl = *renderer.impl_;
   using Failure = RenderedMap::Failure;
   RenderedMap out;
@@ -160,8 +161,8 @@ RenderedMap RendererAccess::render(MapRenderer& renderer, const coverage::Scene&
     return fail(Failure::options);
   }
   if (const Failure why = impl.ready(options.font_dir, &out.error); why != Failure::none) return fail(why);
-  const coverage::CoverageReport report = coverage::summarize(scene, exact, grid, beacons.size());
-  const MapInputs in{scene, beacons, exact, grid, report, impl.scratch};
+  const coverage::CoverageReport own = report ? coverage::CoverageReport{} : coverage::summarize(scene, exact, grid, beacons.size());
+  const MapInputs in{scene, beacons, exact, grid, report ? *report : own, impl.scratch};
   out = options.view == View::top
             ? draw_top_view(*impl.target, *impl.fonts, in, options, samples_for(options), overlay)
             : draw_perspective_view(*impl.target, *impl.fonts, in, options, samples_for(options));
@@ -252,8 +253,13 @@ PlanMaps render_plan_maps(const coverage::Scene& scene, std::span<const geometry
     return out;
   }
   MapRenderer renderer;
+  // The coverage was checked against the scene by the first map; a plan's maps share its report.
+  std::optional<coverage::CoverageReport> report;
   auto add = [&](const std::string& stem, const MapOptions& map_options) {
-    return out.add(stem, renderer.render(scene, beacons, exact, grid, map_options));
+    RenderedMap map = RendererAccess::render(renderer, scene, beacons, exact, grid, map_options, nullptr,
+                                             report ? &*report : nullptr);
+    if (map.ok() && !report) report = coverage::summarize(scene, exact, grid, beacons.size());
+    return out.add(stem, std::move(map));
   };
   // A top view at the largest scale that fits, or left out when none does; true when it may
   // be drawn (`o` adjusted).

@@ -201,10 +201,13 @@ struct RendererAccess {
   // are null and `failure` says why.
   static Parts ready(MapRenderer& renderer, const std::string& font_dir, RenderedMap::Failure* failure,
                      std::string* error);
-  // MapRenderer::render, with `overlay` (if any) drawn into a top view.
+  // MapRenderer::render, with `overlay` (if any) drawn into a top view. `report` is
+  // summarize(scene, exact, grid, beacons.size()) when the caller has it (a plan's many maps
+  // share one), else null and computed here.
   static RenderedMap render(MapRenderer& renderer, const coverage::Scene& scene,
                             std::span<const geometry::Beacon> beacons, const coverage::ExactCoverage& exact,
-                            const coverage::CoverageGrid& grid, const MapOptions& options, const TopOverlay* overlay);
+                            const coverage::CoverageGrid& grid, const MapOptions& options, const TopOverlay* overlay,
+                            const coverage::CoverageReport* report = nullptr);
 };
 
 // Area centroid of a ring (its first vertex when degenerate).
