@@ -100,7 +100,8 @@ BENCHMARK(BM_Algorithms)
 
 // Plan time against the number of rooms (tests/buildings: rooms of 3 × 3 m in rows of 20,
 // doors to the east and north neighbours), two threads. Linear in rooms is the target: the
-// time per room (counter) should stay flat. The 200-room figure is measured by command:
+// time per room (counter) should stay flat, and the 200-room building (the 20 × 10)
+// plan in under 5 minutes. The whole run, maps and firmware included, is measured by command:
 //   ./build/bench/make_building grid 200 > b200.json && time ./build/sappo plan b200.json --threads 2 -o out
 void BM_PlanGridBuilding(benchmark::State& state) {
   const int rooms = static_cast<int>(state.range(0));
@@ -119,7 +120,7 @@ void BM_PlanGridBuilding(benchmark::State& state) {
                                                     benchmark::Counter::kIsIterationInvariantRate |
                                                         benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_PlanGridBuilding)->Arg(1)->Arg(5)->Arg(10)->Arg(20)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_PlanGridBuilding)->Arg(1)->Arg(10)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 }  // namespace
 

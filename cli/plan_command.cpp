@@ -77,15 +77,13 @@ void check_map_scales(const geometry::FloorPlan& plan, const render::PlanMapOpti
   auto check = [](const geometry::Box& world, double wanted, const std::string& flag, const std::string& what) {
     const auto fits = render::fitting_px_per_m(world, wanted);
     if (fits && *fits >= wanted) return;
-    const std::string size = geometry::fixed(world.max.x - world.min.x, 0) + " x " + geometry::fixed(world.max.y - world.min.y, 0) + " m";
+    const std::string size = render::map_size_text(world);
     throw UsageError(flag + " " + geometry::general(wanted) + ": " + what + " (" + size + ") does not fit in a picture at that scale; " +
                      (fits ? "at most " + geometry::fixed(*fits, 1) + " px/m fits it, or leave the flag out to have it chosen"
                            : "not even 5 px/m fits it; leave the flag out and the house maps are left out, the room maps drawn"));
   };
   if (house) {
-    geometry::Box world = geometry::Box::none();
-    for (const auto& room : plan.rooms) world.extend(geometry::bounds_of(room.polygon));
-    check(world, maps.px_per_m, "--px-per-m", "the house");
+    check(render::house_box(plan), maps.px_per_m, "--px-per-m", "the house");
   }
   if (rooms) {
     for (const auto& room : plan.rooms) {

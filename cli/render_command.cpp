@@ -89,10 +89,9 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
     apply_model(plan.system, args->model);
     if (options.view == render::View::top) {
       // The scale the user set is kept, or refused now; the default shrinks to what fits.
-      geometry::Box world = geometry::Box::none();
-      for (const auto& room : plan.rooms) world.extend(geometry::bounds_of(room.polygon));
+      const geometry::Box world = render::house_box(plan);
       const auto fits = render::fitting_px_per_m(world, options.px_per_m, options.supersample);
-      const std::string size = geometry::fixed(world.max.x - world.min.x, 0) + " x " + geometry::fixed(world.max.y - world.min.y, 0) + " m";
+      const std::string size = render::map_size_text(world);
       if (!fits) {
         throw UsageError(args->floorplan + ": the house (" + size + ") does not fit in a top view even at 5 px/m; "
                          "the 3D view (--view 3d) draws it at any size");

@@ -243,6 +243,16 @@ std::optional<double> fitting_px_per_m(const geometry::Box& world, double wanted
   return std::max(detail::kMinPxPerM, std::floor(lo * 10.0) / 10.0);
 }
 
+geometry::Box house_box(const geometry::FloorPlan& plan) {
+  geometry::Box world = geometry::Box::none();
+  for (const auto& room : plan.rooms) world.extend(geometry::bounds_of(room.polygon));
+  return world;
+}
+
+std::string map_size_text(const geometry::Box& world) {
+  return geometry::fixed(world.max.x - world.min.x, 0) + " x " + geometry::fixed(world.max.y - world.min.y, 0) + " m";
+}
+
 PlanMaps render_plan_maps(const coverage::Scene& scene, std::span<const geometry::Beacon> beacons,
                           const coverage::ExactCoverage& exact, const coverage::CoverageGrid& grid,
                           const PlanMapOptions& options) {
@@ -265,9 +275,9 @@ PlanMaps render_plan_maps(const coverage::Scene& scene, std::span<const geometry
   // be drawn (`o` adjusted).
   auto fit = [&](const std::string& what, MapOptions& o, std::vector<std::string> stems) {
     if (!options.fit) return true;
-    const geometry::Box world = o.room ? geometry::bounds_of(scene.plan().rooms[*o.room].polygon) : scene.bounds();
+    const geometry::Box world = o.room ? geometry::bounds_of(scene.plan().rooms[*o.room].polygon) : house_box(scene.plan());
     const auto s = fitting_px_per_m(world, o.px_per_m, o.supersample);
-    const std::string size = geometry::fixed(world.max.x - world.min.x, 0) + " x " + geometry::fixed(world.max.y - world.min.y, 0) + " m";
+    const std::string size = map_size_text(world);
     if (!s) {
       out.notes.push_back(what + ": left out; " + size + " does not fit in a picture even at 5 px/m");
       for (const auto& stem : stems) out.left_out.insert(out.left_out.end(), {stem + ".png", stem + ".json"});

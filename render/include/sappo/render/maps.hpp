@@ -148,6 +148,11 @@ RenderedMap render_map(const coverage::Scene& scene, std::span<const geometry::B
 // view's automatic 3), to 0.1 px/m; none when even 5 px/m, the least scale, is too large.
 // An estimate of the picture's size with a margin to spare: a scale it returns always draws.
 std::optional<double> fitting_px_per_m(const geometry::Box& world, double wanted, int supersample = 0);
+// The box of all the rooms: what a house top view draws (the scene's bounds, from the plan).
+geometry::Box house_box(const geometry::FloorPlan& plan);
+// How the notes and refusals about a map's scale name the size of what it draws: "W x H m",
+// to the metre.
+std::string map_size_text(const geometry::Box& world);
 
 // The maps `sappo plan` writes.
 struct PlanMapOptions {
