@@ -247,8 +247,8 @@ bool LogReader::next(LogRow* out) {
     // From a nanosecond, the resolution the tool writes flights to: a smaller one would be
     // written as 0 and refused when read back (found by fuzz_log).
     if (!(r.tof_us >= kMinFlight_us && r.tof_us <= kMaxFlight_us)) {
-      throw LineError{line, "tof_us: must be in [0.001, " + geometry::general(kMaxFlight_us) + "] µs, got " +
-                                geometry::general(r.tof_us)};
+      throw LineError{line, "tof_us: must be in [" + geometry::general(kMinFlight_us) + ", " +
+                                geometry::general(kMaxFlight_us) + "] µs, got " + geometry::general(r.tof_us)};
     }
     r.temperature_c = number(f[5], "temperature_c", line);
     if (r.temperature_c < -40.0 || r.temperature_c > 60.0) {
