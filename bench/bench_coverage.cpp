@@ -71,7 +71,7 @@ void BM_GridMetrics2cm(benchmark::State& state) {
   const auto exact = coverage::exact_coverage(h.scene, h.beacons);
   for (auto _ : state) {
     auto grid = coverage::coverage_grid(h.scene, h.beacons, exact.beacon_regions, 0.02);
-    auto report = coverage::summarize(h.scene, exact, grid, h.beacons.size());
+    auto report = coverage::summarize(h.scene, exact, grid, h.beacons);
     benchmark::DoNotOptimize(report);
   }
 }

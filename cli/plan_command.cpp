@@ -152,7 +152,8 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     check_options(options, *flags);
     const planner::PowerModel& power = args->power;
     check_options(power, *flags);
-    const render::PlanMapOptions& map_options = args->maps;
+    render::PlanMapOptions map_options = args->maps;
+    map_options.include_outdoor = options.include_outdoor;
     check_options(map_options, *flags);
     // A scale the user set is kept: the maps it cannot draw are said now, before the planning.
     check_map_scales(plan, map_options, house_scale->count() > 0, room_scale->count() > 0);
@@ -258,7 +259,7 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
         std::fprintf(stderr, "%-12s %8zu %9.1f%% %12zu %9.2f%s\n", geometry::printable(rp.id).c_str(), rp.beacons.size(),
                      rp.fraction * 100.0, rp.evaluations, rp.seconds, rp.target_met ? "" : "  target missed");
       }
-      if (result.left_out.empty()) {
+      if (result.house.left_out.empty()) {
         std::fprintf(stderr, "house: %zu beacons, %.1f%% localizable (%s model); %zu evaluations in %.1f s\n",
                      result.beacons.size(), result.house.house.localizable_fraction * 100.0,
                      result.floorplan.system.hearing_model.c_str(), evaluations, seconds);
@@ -266,8 +267,8 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
         std::fprintf(stderr,
                      "house: %zu beacons, %.1f%% localizable in the rooms planned (%.1f%% counting the %zu outdoor "
                      "room(s) left out; %s model); %zu evaluations in %.1f s\n",
-                     result.beacons.size(), result.planned.localizable_fraction * 100.0,
-                     result.house.house.localizable_fraction * 100.0, result.left_out.size(),
+                     result.beacons.size(), result.house.house.localizable_fraction * 100.0,
+                     result.house.every_room.localizable_fraction * 100.0, result.house.left_out.size(),
                      result.floorplan.system.hearing_model.c_str(), evaluations, seconds);
       }
       if (comparison) {

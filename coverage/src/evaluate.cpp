@@ -70,12 +70,39 @@ double percentile(std::vector<double>& values, double p) {
   return values[k];
 }
 
+std::vector<std::uint8_t> counted_rooms(const geometry::FloorPlan& plan, std::span<const Beacon> beacons,
+                                        bool include_outdoor) {
+  std::vector<std::uint8_t> counted(plan.rooms.size(), 1);
+  if (include_outdoor) return counted;
+  for (std::size_t r = 0; r < plan.rooms.size(); ++r) {
+    const auto& room = plan.rooms[r];
+    counted[r] = !room.outdoor || std::any_of(beacons.begin(), beacons.end(),
+                                              [&](const Beacon& b) { return b.room == room.id; });
+  }
+  return counted;
+}
+
+HouseCoverage house_totals(std::span<const RoomCoverage> rooms, const std::vector<std::uint8_t>& counted) {
+  HouseCoverage h;
+  for (std::size_t r = 0; r < rooms.size(); ++r) {
+    if (r < counted.size() && !counted[r]) continue;
+    const RoomCoverage& rc = rooms[r];
+    h.area_m2 += rc.area_m2;
+    h.navigable_m2 += rc.navigable_m2;
+    for (std::size_t k = 0; k < 3; ++k) h.covered_m2[k] += rc.covered_m2[k];
+    h.ambiguous_m2 += rc.ambiguous_m2;
+    h.localizable_m2 += rc.localizable_m2;
+  }
+  if (h.navigable_m2 > 0) h.localizable_fraction = h.localizable_m2 / h.navigable_m2;
+  return h;
+}
+
 CoverageReport summarize(const Scene& scene, const ExactCoverage& exact, const CoverageGrid& g,
-                         std::size_t beacon_count) {
+                         std::span<const Beacon> beacons, bool include_outdoor) {
   CoverageReport report;
   report.name = scene.plan().name;
   report.hearing_model = scene.system().hearing_model;
-  report.beacons = beacon_count;
+  report.beacons = beacons.size();
   report.cell_m = g.grid.cell;
   const double sigma = range_sigma_m(scene.system());
   std::vector<std::size_t> nav_cells(scene.room_count(), 0), amb_cells(scene.room_count(), 0),
@@ -118,17 +145,14 @@ CoverageReport summarize(const Scene& scene, const ExactCoverage& exact, const C
       rc.expected_error_m.p95 = rc.hdop.p95 * sigma;
       rc.expected_error_m.max = rc.hdop.max * sigma;
     }
-    HouseCoverage& h = report.house;
-    h.area_m2 += rc.area_m2;
-    h.navigable_m2 += rc.navigable_m2;
-    for (std::size_t k = 0; k < 3; ++k) h.covered_m2[k] += rc.covered_m2[k];
-    h.ambiguous_m2 += rc.ambiguous_m2;
-    h.localizable_m2 += rc.localizable_m2;
     report.rooms.push_back(std::move(rc));
   }
-  if (report.house.navigable_m2 > 0) {
-    report.house.localizable_fraction = report.house.localizable_m2 / report.house.navigable_m2;
+  const auto counted = counted_rooms(scene.plan(), beacons, include_outdoor);
+  for (std::size_t r = 0; r < counted.size(); ++r) {
+    if (!counted[r]) report.left_out.push_back(report.rooms[r].id);
   }
+  report.house = house_totals(report.rooms, counted);
+  report.every_room = house_totals(report.rooms, {});
   return report;
 }
 
@@ -136,7 +160,7 @@ CoverageReport evaluate(const Scene& scene, std::span<const Beacon> beacons,
                         const CoverageOptions& options) {
   const ExactCoverage exact = exact_coverage(scene, beacons);
   const CoverageGrid grid = coverage_grid(scene, beacons, exact.beacon_regions, options.cell_m);
-  return summarize(scene, exact, grid, beacons.size());
+  return summarize(scene, exact, grid, beacons, options.include_outdoor);
 }
 
 }  // namespace sappo::coverage

@@ -69,6 +69,7 @@ std::string to_json(const CoverageReport& report) {
   house["ambiguous_m2"] = round_to(h.ambiguous_m2, 1e-6);
   house["localizable_m2"] = round_to(h.localizable_m2, 1e-6);
   house["localizable_fraction"] = round_to(h.localizable_fraction, 1e-6);
+  house["left_out"] = report.left_out;
   doc["house"] = std::move(house);
   return doc.dump(2) + "\n";
 }
@@ -117,6 +118,13 @@ std::string to_text(const CoverageReport& report) {
   const HouseCoverage& h = report.house;
   row("house", h.area_m2, h.navigable_m2, h.covered_m2, h.ambiguous_m2, h.localizable_m2,
       h.localizable_fraction, nullptr, nullptr);
+  if (!report.left_out.empty()) {
+    os << "\nhouse: the rooms counted; left out, outdoor without a beacon of their own:";
+    for (const auto& id : report.left_out) os << " " << id;
+    os << " (with them: " << fixed(report.every_room.localizable_m2, 2) << " of "
+       << fixed(report.every_room.navigable_m2, 2) << " m², "
+       << fixed(report.every_room.localizable_fraction * 100.0, 1) << "%).\n";
+  }
   os << "\nk≥n: navigable area heard by at least n beacons. localizable: k ≥ 2, no mirror "
         "ambiguity, HDOP ≤ hdop_max.\n";
   return os.str();

@@ -99,25 +99,7 @@ PlanResult plan_house(const FloorPlan& input, const PlannerOptions& options,
   result.exact = coverage::exact_coverage(scene, result.beacons);
   result.grid = coverage::coverage_grid(scene, result.beacons, result.exact.beacon_regions,
                                         options.final_cell_m);
-  result.house = coverage::summarize(scene, result.exact, result.grid, result.beacons.size());
-  result.planned = result.house.house;
-  for (std::size_t r = 0; r < result.floorplan.rooms.size(); ++r) {
-    if (result.floorplan.rooms[r].outdoor && !options.include_outdoor) result.left_out.push_back(result.floorplan.rooms[r].id);
-  }
-  if (!result.left_out.empty()) {
-    coverage::HouseCoverage sum;
-    for (std::size_t r = 0; r < result.floorplan.rooms.size(); ++r) {
-      if (result.floorplan.rooms[r].outdoor && !options.include_outdoor) continue;
-      const auto& rc = result.house.rooms[r];
-      sum.area_m2 += rc.area_m2;
-      sum.navigable_m2 += rc.navigable_m2;
-      for (std::size_t k = 0; k < sum.covered_m2.size(); ++k) sum.covered_m2[k] += rc.covered_m2[k];
-      sum.ambiguous_m2 += rc.ambiguous_m2;
-      sum.localizable_m2 += rc.localizable_m2;
-    }
-    sum.localizable_fraction = sum.navigable_m2 > 0.0 ? sum.localizable_m2 / sum.navigable_m2 : 0.0;
-    result.planned = sum;
-  }
+  result.house = coverage::summarize(scene, result.exact, result.grid, result.beacons, options.include_outdoor);
 
   result.doorways = doorway_crossings(result.floorplan, result.grid);
   return result;

@@ -52,8 +52,10 @@ ModelComparison compare_models(const PlanResult& a, const PlanResult& b) {
     for (int judge = 0; judge < 2; ++judge) {
       FloorPlan fp = by_model[made]->floorplan;
       fp.system.hearing_model = judge == 0 ? "sector" : "beam";
+      coverage::CoverageOptions same_rooms;
+      same_rooms.include_outdoor = by_model[made]->options.include_outdoor;
       judged[made][judge] = made == judge ? by_model[made]->house
-                                          : coverage::evaluate(coverage::Scene(fp), by_model[made]->beacons);
+                                          : coverage::evaluate(coverage::Scene(fp), by_model[made]->beacons, same_rooms);
       c.house_share[made][judge] = judged[made][judge].house.localizable_fraction;
     }
   }
@@ -113,16 +115,16 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
   md << plan.beacons.size() << " beacons (" << mains_total << " mains, "
      << plan.beacons.size() - static_cast<std::size_t>(mains_total) << " battery). With every beacon "
      << "working together, ";
-  if (plan.left_out.empty()) {
+  if (plan.house.left_out.empty()) {
     md << pct(plan.house.house.localizable_fraction) << " of the house's " << fixed(plan.house.house.navigable_m2, 1)
        << " m² of navigable floor is localizable.\n\n";
   } else {
-    md << pct(plan.planned.localizable_fraction) << " of the " << fixed(plan.planned.navigable_m2, 1)
+    md << pct(plan.house.house.localizable_fraction) << " of the " << fixed(plan.house.house.navigable_m2, 1)
        << " m² of navigable floor in the rooms planned is localizable. Outdoor rooms left out (`sappo plan "
           "--include-outdoor` plans them):";
-    for (const auto& id : plan.left_out) md << " " << md_text(id);
-    md << "; with them the house's " << fixed(plan.house.house.navigable_m2, 1) << " m² are "
-       << pct(plan.house.house.localizable_fraction) << " localizable.\n\n";
+    for (const auto& id : plan.house.left_out) md << " " << md_text(id);
+    md << "; with them the house's " << fixed(plan.house.every_room.navigable_m2, 1) << " m² are "
+       << pct(plan.house.every_room.localizable_fraction) << " localizable.\n\n";
   }
   std::vector<std::string> missed;
   for (const auto& rp : plan.rooms) {

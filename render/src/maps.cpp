@@ -161,7 +161,7 @@ RenderedMap RendererAccess::render(MapRenderer& renderer, const coverage::Scene&
     return fail(Failure::options);
   }
   if (const Failure why = impl.ready(options.font_dir, &out.error); why != Failure::none) return fail(why);
-  const coverage::CoverageReport own = report ? coverage::CoverageReport{} : coverage::summarize(scene, exact, grid, beacons.size());
+  const coverage::CoverageReport own = report ? coverage::CoverageReport{} : coverage::summarize(scene, exact, grid, beacons, options.include_outdoor);
   const MapInputs in{scene, beacons, exact, grid, report ? *report : own, impl.scratch};
   out = options.view == View::top
             ? draw_top_view(*impl.target, *impl.fonts, in, options, samples_for(options), overlay)
@@ -268,7 +268,7 @@ PlanMaps render_plan_maps(const coverage::Scene& scene, std::span<const geometry
   auto add = [&](const std::string& stem, const MapOptions& map_options) {
     RenderedMap map = RendererAccess::render(renderer, scene, beacons, exact, grid, map_options, nullptr,
                                              report ? &*report : nullptr);
-    if (map.ok() && !report) report = coverage::summarize(scene, exact, grid, beacons.size());
+    if (map.ok() && !report) report = coverage::summarize(scene, exact, grid, beacons, options.include_outdoor);
     return out.add(stem, std::move(map));
   };
   // A top view at the largest scale that fits, or left out when none does; true when it may
@@ -293,6 +293,7 @@ PlanMaps render_plan_maps(const coverage::Scene& scene, std::span<const geometry
   MapOptions house;
   house.px_per_m = options.px_per_m;
   house.font_dir = options.font_dir;
+  house.include_outdoor = options.include_outdoor;
   MapOptions top = house;
   if (fit("house_count.png, house_error.png", top, {"house_count", "house_error"})) {
     top.layer = Layer::count;

@@ -36,9 +36,8 @@ Ring mapped(const Ring& ring, const ToPixels& to) {
   return out;
 }
 
-bool outdoor_without_beacons(const geometry::Room& room, std::span<const geometry::Beacon> beacons) {
-  return room.outdoor &&
-         std::none_of(beacons.begin(), beacons.end(), [&](const geometry::Beacon& b) { return b.room == room.id; });
+bool left_out(const coverage::CoverageReport& report, const geometry::Room& room) {
+  return std::find(report.left_out.begin(), report.left_out.end(), room.id) != report.left_out.end();
 }
 
 // Centre for a w × h label inside the room: clear of walls, obstacles and `blockers`, and
@@ -131,25 +130,12 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
         return b.room == plan.rooms[*o.room].id;
       }));
     }
-    // An outdoor room none of the beacons is in was left out of the plan (sappo plan without
-    // --include-outdoor): the house's share is over the other rooms, as the report's.
-    std::size_t left_out = 0;
-    if (!o.room) {
-      double l = 0.0, n = 0.0;
-      for (std::size_t r = 0; r < plan.rooms.size(); ++r) {
-        if (outdoor_without_beacons(plan.rooms[r], in.beacons)) {
-          ++left_out;
-          continue;
-        }
-        l += in.report.rooms[r].localizable_m2;
-        n += in.report.rooms[r].navigable_m2;
-      }
-      if (left_out > 0) loc = l, nav = n, fraction = n > 0.0 ? l / n : 0.0;
-    }
+    // The house's share by the one rule of SPEC §18: outdoor rooms without beacons left out.
+    const bool left_out = !o.room && !in.report.left_out.empty();
     subtitle = std::to_string(beacons) + (beacons == 1 ? " beacon" : " beacons") +
                (o.room ? " in the room" : "") + ". The robot is localizable on " + percent(fraction) +
                " of the floor it can reach (" + geometry::fixed(loc, 1) + " of " + geometry::fixed(nav, 1) + " m\u00b2" +
-               (left_out > 0 ? ", outdoor rooms without beacons left out" : "") + ").";
+               (left_out ? ", outdoor rooms without beacons left out" : "") + ").";
   }
 
   Layout L;
@@ -351,7 +337,7 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
     const auto& room = plan.rooms[r];
     const auto& rc = in.report.rooms[r];
     RoomLabel label{r, room.name.empty() ? room.id : room.name,
-                    outdoor_without_beacons(room, in.beacons) ? "outdoor, no beacons"
+                    left_out(in.report, room) ? "outdoor, no beacons"
                     : rc.navigable_m2 > 0.0                  ? "localizable " + percent(rc.localizable_fraction)
                                                              : "out of the robot's reach",
                     0, 0, 0, 0, {}, {}, {}};

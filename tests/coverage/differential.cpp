@@ -161,7 +161,7 @@ DifferentialResult compare_with_definition(const GeneratedScene& scene, const Di
   const coverage::Scene engine(plan);
   const auto exact = coverage::exact_coverage(engine, beacons);
   const auto report = coverage::summarize(
-      engine, exact, coverage::coverage_grid(engine, beacons, exact.beacon_regions, 0.02), beacons.size());
+      engine, exact, coverage::coverage_grid(engine, beacons, exact.beacon_regions, 0.02), beacons);
   const Reference ref(plan);
   const double ze = plan.system.emitter_height_m, cell = options.cell_m;
   Draw jitter(scene.seed ^ 0xD1B54A32D192ED03ull);

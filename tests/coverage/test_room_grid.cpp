@@ -137,7 +137,7 @@ TEST(RoomGrid, FarApartRoomsCostTheirOwnCells) {
   for (const auto& rc : g.rooms) stored += rc.grid.size();
   EXPECT_LT(stored, 40000u);
   EXPECT_GT(g.grid.size(), 2'000'000'000u);  // addressed, not stored
-  const auto report = coverage::summarize(scene, coverage::exact_coverage(scene, {}), g, 0);
+  const auto report = coverage::summarize(scene, coverage::exact_coverage(scene, {}), g, {});
   ASSERT_EQ(report.rooms.size(), 2u);
   // The far room's navigable square (1 m less the robot's radius each side) at 2 cm.
   EXPECT_NEAR(static_cast<double>(report.rooms[1].cells), report.rooms[1].navigable_m2 / (0.02 * 0.02), 1.0);

@@ -229,18 +229,18 @@ TEST(Planner, AnOutdoorRoomIsPlannedOnlyWhenAsked) {
   EXPECT_GE(skipped.rooms[0].beacons.size(), 2u);
   EXPECT_TRUE(skipped.rooms[1].beacons.empty());
   EXPECT_NE(skipped.rooms[1].note.find("outdoor"), std::string::npos);
-  // The plan's share is over the room it plans; the house's still counts the terrace.
-  ASSERT_EQ(skipped.left_out, std::vector<std::string>{"terrace"});
+  // The plan's share is over the room it plans (SPEC §18); every_room still counts the terrace.
+  ASSERT_EQ(skipped.house.left_out, std::vector<std::string>{"terrace"});
   const auto& room = skipped.house.rooms[0];
-  EXPECT_DOUBLE_EQ(skipped.planned.navigable_m2, room.navigable_m2);
-  EXPECT_DOUBLE_EQ(skipped.planned.localizable_fraction, room.localizable_m2 / room.navigable_m2);
-  EXPECT_GT(skipped.planned.localizable_fraction, skipped.house.house.localizable_fraction);
+  EXPECT_DOUBLE_EQ(skipped.house.house.navigable_m2, room.navigable_m2);
+  EXPECT_DOUBLE_EQ(skipped.house.house.localizable_fraction, room.localizable_m2 / room.navigable_m2);
+  EXPECT_GT(skipped.house.house.localizable_fraction, skipped.house.every_room.localizable_fraction);
   PlannerOptions with;
   with.include_outdoor = true;
   const auto planned = planner::plan_house(plan, with);
   EXPECT_GE(planned.rooms[1].beacons.size(), 2u);
-  EXPECT_TRUE(planned.left_out.empty());
-  EXPECT_DOUBLE_EQ(planned.planned.localizable_fraction, planned.house.house.localizable_fraction);
+  EXPECT_TRUE(planned.house.left_out.empty());
+  EXPECT_DOUBLE_EQ(planned.house.house.localizable_fraction, planned.house.every_room.localizable_fraction);
 }
 
 }  // namespace

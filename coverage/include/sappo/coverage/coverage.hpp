@@ -22,6 +22,8 @@ namespace sappo::coverage {
 
 struct CoverageOptions {
   double cell_m = 0.02;  // grid for HDOP, ambiguity and the localizable share
+  // Count outdoor rooms without beacons of their own in the house's share (SPEC §18).
+  bool include_outdoor = false;
   bool IsValid(geometry::FieldError* error) const;
 };
 
@@ -133,12 +135,22 @@ struct CoverageReport {
   std::string hearing_model = "sector";  // which rule heard: SPEC §3's sector or §14's beam
   double cell_m = 0.0;
   std::vector<RoomCoverage> rooms;
-  HouseCoverage house;
+  HouseCoverage house;                 // over the rooms the house's share counts (SPEC §18)
+  std::vector<std::string> left_out;   // ids of the rooms it does not: outdoor, no beacon of their own
+  HouseCoverage every_room;            // the same totals over every room
 };
 
-// Room figures from an exact coverage and a grid over it.
+// SPEC §18's one rule for the house's share, used by every report, plan and map: every room
+// counts but an outdoor one (a terrace, a balcony) with no beacon of its own, unless outdoor
+// rooms are included. One flag per room, in floor plan order.
+std::vector<std::uint8_t> counted_rooms(const geometry::FloorPlan& plan, std::span<const Beacon> beacons,
+                                        bool include_outdoor);
+// The house's totals over the rooms flagged.
+HouseCoverage house_totals(std::span<const RoomCoverage> rooms, const std::vector<std::uint8_t>& counted);
+
+// Room figures from an exact coverage and a grid over it; the house's share by counted_rooms.
 CoverageReport summarize(const Scene& scene, const ExactCoverage& exact, const CoverageGrid& grid,
-                         std::size_t beacon_count);
+                         std::span<const Beacon> beacons, bool include_outdoor = false);
 
 CoverageReport evaluate(const Scene& scene, std::span<const Beacon> beacons,
                         const CoverageOptions& options = {});

@@ -70,12 +70,9 @@ struct PlanResult {
   std::vector<coverage::Beacon> beacons;  // every room's, ids B1, B2, … in room order
   coverage::ExactCoverage exact;          // of the whole house with every beacon
   coverage::CoverageGrid grid;            // on the final grid
+  // Every beacon of the house at every point; its house share is over the rooms planned
+  // (SPEC §18: an unplanned terrace would otherwise pull it down), house.left_out the others.
   coverage::CoverageReport house;
-  // The same totals over the rooms the plan is for: every room but the outdoor ones left out
-  // (a terrace nobody planned would otherwise pull the house's share down). Equal to
-  // house.house when none is left out.
-  coverage::HouseCoverage planned;
-  std::vector<std::string> left_out;  // ids of the outdoor rooms not planned
   std::vector<DoorwayCrossing> doorways;
 };
 

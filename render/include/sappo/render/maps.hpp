@@ -78,6 +78,8 @@ struct MapOptions {
   std::optional<std::size_t> room;   // top view of this room only (index into the floor plan)
   std::string title;                 // empty: "<floor plan name>: <what the layer shows>"
   std::string font_dir = kDefaultFontDir;  // DejaVuSans.ttf and DejaVuSans-Bold.ttf
+  // The house's share in the subtitle counts outdoor rooms without beacons (SPEC §18).
+  bool include_outdoor = false;
 
   // Names the field and the rule on failure.
   bool IsValid(geometry::FieldError* error) const;
@@ -162,6 +164,7 @@ struct PlanMapOptions {
   // (fitting_px_per_m), and said in PlanMaps::notes; false: it fails, as an explicit scale must.
   bool fit = true;
   Layer room_layer = Layer::error;
+  bool include_outdoor = false;  // as the plan: its house share counts outdoor rooms
   int width_3d = 1280;
   int height_3d = 960;
   std::string font_dir = kDefaultFontDir;
