@@ -2,6 +2,7 @@
 // read from a file or placed by the planner.
 #include "sappo/geometry/io.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "formats.hpp"
@@ -42,7 +43,7 @@ bool arc_within(double start, double sweep, double lo, double width) {
 
 Beacon read_beacon(const Node& node, const FloorPlan& plan) {
   node.expect_object({"id", "room", "x", "y", "z", "yaw_deg", "arc_deg", "tilt_deg", "cone_deg",
-                      "range_m", "transducer", "power"});
+                      "range_m", "transducer", "power", "serves", "status"});
   const SystemParams& sys = plan.system;
   Beacon b;
   b.id = node.at("id").string();
@@ -101,6 +102,25 @@ Beacon read_beacon(const Node& node, const FloorPlan& plan) {
     }
   } else {
     b.power = power_for(plan, b.position());
+  }
+  if (auto serves = node.find("serves")) {
+    for (std::size_t i = 0; i < serves->size(); ++i) {
+      const Node room = (*serves)[i];
+      std::string id = room.string();
+      if (plan.room_index(id) < 0) room.fail("unknown room '" + printable(id) + "'");
+      if (std::find(b.serves.begin(), b.serves.end(), id) != b.serves.end()) room.fail("room '" + printable(id) + "' is listed twice");
+      b.serves.push_back(std::move(id));
+    }
+  }
+  if (auto status = node.find("status")) {
+    const std::string s = status->string();
+    if (s == "kept") {
+      b.status = BeaconStatus::kept;
+    } else if (s == "new") {
+      b.status = BeaconStatus::added;
+    } else {
+      status->fail("must be \"kept\" or \"new\", got \"" + printable(s) + "\"");
+    }
   }
   if (auto problem = check_beacon_placement(plan, b)) node.fail(*problem);
   return b;

@@ -47,6 +47,7 @@ bool SystemParams::IsValid(geometry::FieldError* error) const {
       {"hdop_max", hdop_max, 0.0, 1e6, true},
       {"target_fraction", target_fraction, 0.0, 1.0, true},
       {"cable_reach_m", cable_reach_m, 0.0, 1e3, false},
+      {"route_half_width_m", route_half_width_m, 0.0, 5.0, true},
       // Ultrasonic carriers; pistons from a pinhead to a 20 cm horn; a floor between "no side
       // lobes at all" (−200 dB) and "as loud off axis as on it" (0 dB).
       {"beam_frequency_hz", beam_frequency_hz, 1000.0, 500000.0, false},
@@ -106,6 +107,10 @@ int FloorPlan::room_index(std::string_view id) const {
 }
 
 std::string_view to_string(Power power) { return power == Power::mains ? "mains" : "battery"; }
+
+std::string_view to_string(BeaconStatus status) {
+  return status == BeaconStatus::kept ? "kept" : status == BeaconStatus::added ? "new" : "";
+}
 
 std::optional<double> transducer_range_m(std::string_view transducer) {
   if (transducer == "hc-sr04") return 9.0;   // seed §9.1: 4.5 m echo range, 9 m one way

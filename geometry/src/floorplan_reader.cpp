@@ -79,7 +79,7 @@ SystemParams read_system(const Node& node) {
                       "ring_sides", "ring_side_m", "ring_gap_m", "beacon_side_m", "latency_us",
                       "sigma_tof_us", "outlier_share", "temperature_c", "humidity_pct",
                       "min_cycle_ms", "robot_radius_m", "ceiling_height_m", "hdop_max",
-                      "target_fraction", "cable_reach_m", "hearing_model",
+                      "target_fraction", "cable_reach_m", "route_half_width_m", "hearing_model",
                       "beam_frequency_hz", "beam_piston_radius_m", "beam_floor_db",
                       "absorption_db_per_m", "beam_r0_m"});
   for (const auto& f : kSystemNumbers) {
@@ -232,12 +232,78 @@ void check_opening_overlaps(const Node& node, const FloorPlan& plan) {
   }
 }
 
+// A point of room `room_id` (inside its polygon or on its boundary), for stations and routes.
+std::size_t room_of_point(const Node& room_node, const FloorPlan& plan) {
+  const std::string id = room_node.string();
+  const int r = plan.room_index(id);
+  if (r < 0) room_node.fail("unknown room '" + printable(id) + "'");
+  return static_cast<std::size_t>(r);
+}
+
+void check_in_room(const Node& point_node, Vec2 p, const Room& room) {
+  if (point_in_ring(room.polygon, p) || distance_to_ring_boundary(room.polygon, p) <= kOnWall_m) return;
+  point_node.fail("point " + point_text(p) + " is not in room '" + room.id + "'");
+}
+
+// Stations name the ends of routes beside the openings and "centre": none may take those names.
+void read_stations(const Node& array, FloorPlan& plan) {
+  const std::size_t n = bounded_size(array, limits::kMaxOutlets, "stations");
+  for (std::size_t i = 0; i < n; ++i) {
+    const Node node = array[i];
+    node.expect_object({"id", "room", "point"});
+    Station s;
+    s.id = checked_name(node.at("id"));
+    if (s.id.empty()) node.at("id").fail("must not be empty");
+    if (s.id == "centre") node.at("id").fail("\"centre\" names a room's centre among the ends of its routes");
+    for (const auto& o : plan.openings) {
+      if (o.id == s.id) node.at("id").fail("opening '" + printable(o.id) + "' has this id: a route's end names one or the other");
+    }
+    const std::size_t r = room_of_point(node.at("room"), plan);
+    s.room = plan.rooms[r].id;
+    s.point = node.at("point").point();
+    check_in_room(node.at("point"), s.point, plan.rooms[r]);
+    plan.stations.push_back(std::move(s));
+  }
+  check_unique_ids(array, plan.stations, [](const Station& s) { return s.id; }, "station");
+}
+
+void read_routes(const Node& array, FloorPlan& plan) {
+  const std::size_t n = bounded_size(array, limits::kMaxOpenings, "routes");
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Node node = array[i];
+    node.expect_object({"id", "room", "points"});
+    Route route;
+    route.id = checked_name(node.at("id"));
+    if (route.id.empty()) node.at("id").fail("must not be empty");
+    const std::size_t r = room_of_point(node.at("room"), plan);
+    route.room = plan.rooms[r].id;
+    const Node points = node.at("points");
+    const std::size_t m = bounded_size(points, limits::kMaxRingVertices, "points");
+    if (m < 2) points.fail("a route needs at least two points, got " + std::to_string(m));
+    total += m;
+    if (total > limits::kMaxTotalVertices) {
+      points.fail("the routes' points " + limits::over_limit("points", static_cast<double>(total),
+                                                             static_cast<double>(limits::kMaxTotalVertices)) + " in all");
+    }
+    for (std::size_t k = 0; k < m; ++k) {
+      const Vec2 p = points[k].point();
+      check_in_room(points[k], p, plan.rooms[r]);
+      if (k > 0 && distance(p, route.points.back()) <= 0.0) points[k].fail("repeats the point before it");
+      route.points.push_back(p);
+    }
+    plan.routes.push_back(std::move(route));
+  }
+  check_unique_ids(array, plan.routes, [](const Route& r) { return r.id; }, "route");
+}
+
 }  // namespace
 
 FloorPlan detail::read_floorplan(const Node& root) {
   // The format first: a file of another kind gets that one message, not its keys' warnings.
   check_format(root, "sappo-floorplan");
-  root.expect_object({"format", "version", "name", "north_deg", "rooms", "openings", "outlets", "system"});
+  root.expect_object({"format", "version", "name", "north_deg", "rooms", "openings", "outlets", "stations", "routes",
+                      "system"});
   FloorPlan plan;
   plan.name = root.find("name") ? checked_name(root.at("name")) : std::string("Floor plan");
   if (auto north = root.find("north_deg")) {
@@ -275,6 +341,8 @@ FloorPlan detail::read_floorplan(const Node& root) {
       plan.outlets.push_back(p);
     }
   }
+  if (auto stations = root.find("stations")) read_stations(*stations, plan);
+  if (auto routes = root.find("routes")) read_routes(*routes, plan);
   return plan;
 }
 

@@ -53,6 +53,7 @@ inline constexpr SystemNumber kSystemNumbers[] = {
     {"hdop_max", &SystemParams::hdop_max},
     {"target_fraction", &SystemParams::target_fraction},
     {"cable_reach_m", &SystemParams::cable_reach_m},
+    {"route_half_width_m", &SystemParams::route_half_width_m},
     {"beam_frequency_hz", &SystemParams::beam_frequency_hz},
     {"beam_piston_radius_m", &SystemParams::beam_piston_radius_m},
     {"beam_floor_db", &SystemParams::beam_floor_db},

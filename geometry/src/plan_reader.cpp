@@ -19,7 +19,7 @@ Result<PlanFile> parse_plan(std::string_view text, const std::string& source) {
   auto out = run_loader<PlanFile>(text, source, [&](const Node& root) {
     check_format(root, "sappo-plan");
     root.expect_object({"format", "version", "tool_version", "floorplan_file", "floorplan",
-                        "settings", "beacons", "coverage", "rooms", "doorways"});
+                        "settings", "beacons", "coverage", "rooms", "doorways", "house", "house_curve"});
     PlanFile plan;
     plan.floorplan = read_floorplan(root.at("floorplan"));
     plan.floorplan.source = source;
@@ -31,6 +31,8 @@ Result<PlanFile> parse_plan(std::string_view text, const std::string& source) {
     if (auto v = root.find("coverage")) plan.coverage_json = v->json().dump();
     if (auto v = root.find("rooms")) plan.rooms_json = v->json().dump();
     if (auto v = root.find("doorways")) plan.doorways_json = v->json().dump();
+    if (auto v = root.find("house")) plan.house_json = v->json().dump();
+    if (auto v = root.find("house_curve")) plan.house_curve_json = v->json().dump();
     return plan;
   });
   return out;

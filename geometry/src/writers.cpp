@@ -66,6 +66,16 @@ std::string floorplan_to_json(const FloorPlan& plan) {
   }
   doc["outlets"] = oj::array();
   for (const auto& p : plan.outlets) doc["outlets"].push_back(point_json(p));
+  if (!plan.stations.empty()) {
+    doc["stations"] = oj::array();
+    for (const auto& st : plan.stations) {
+      doc["stations"].push_back({{"id", st.id}, {"room", st.room}, {"point", point_json(st.point)}});
+    }
+  }
+  if (!plan.routes.empty()) {
+    doc["routes"] = oj::array();
+    for (const auto& r : plan.routes) doc["routes"].push_back({{"id", r.id}, {"room", r.room}, {"points", ring_json(r.points)}});
+  }
   const SystemParams& s = plan.system;
   oj sys;
   for (const auto& f : kSystemNumbers) sys[f.name] = s.*f.member;
@@ -96,6 +106,8 @@ std::string beacons_to_json(const std::vector<Beacon>& beacons) {
     j["range_m"] = b.range_m;
     j["transducer"] = b.transducer;
     j["power"] = std::string(to_string(b.power));
+    if (!b.serves.empty()) j["serves"] = b.serves;
+    if (b.status != BeaconStatus::none) j["status"] = std::string(to_string(b.status));
     doc["beacons"].push_back(std::move(j));
   }
   return doc.dump(2) + "\n";
@@ -112,6 +124,8 @@ std::string plan_to_json(const PlanFile& plan) {
   doc["coverage"] = oj::parse(plan.coverage_json);
   doc["rooms"] = oj::parse(plan.rooms_json);
   doc["doorways"] = oj::parse(plan.doorways_json);
+  if (!plan.house_json.empty()) doc["house"] = oj::parse(plan.house_json);
+  if (!plan.house_curve_json.empty()) doc["house_curve"] = oj::parse(plan.house_curve_json);
   return doc.dump(2) + "\n";
 }
 

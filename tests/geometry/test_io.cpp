@@ -71,6 +71,39 @@ TEST(Loading, WrittenPlansReadBackTheSame) {
   EXPECT_EQ(geometry::beacons_to_json(*loaded.value), geometry::beacons_to_json(beacons));
 }
 
+// SPEC §18's additions: stations, routes and the corridor's width in the floor plan, each
+// beacon's served rooms and kept/new status, all read back as written.
+TEST(Loading, StationsRoutesAndServedRoomsReadBackTheSame) {
+  json doc = nlohmann::json::parse(geometry::floorplan_to_json(example_house()));
+  doc["stations"] = json::array({{{"id", "dock"}, {"room", "living"}, {"point", {6.5, 4.5}}}});
+  doc["routes"] = json::array({{{"id", "hall-walk"}, {"room", "hall"}, {"points", {{0.5, 5.75}, {11.0, 5.75}}}}});
+  doc["system"]["route_half_width_m"] = 0.4;
+  const FloorPlan house = plan_from_json(doc);
+  ASSERT_EQ(house.stations.size(), 1u);
+  EXPECT_EQ(house.stations[0].room, "living");
+  EXPECT_EQ(house.stations[0].point, (geometry::Vec2{6.5, 4.5}));
+  ASSERT_EQ(house.routes.size(), 1u);
+  EXPECT_EQ(house.routes[0].points.size(), 2u);
+  EXPECT_DOUBLE_EQ(house.system.route_half_width_m, 0.4);
+  EXPECT_EQ(geometry::floorplan_to_json(plan_from_text(geometry::floorplan_to_json(house))),
+            geometry::floorplan_to_json(house));
+
+  auto beacons = example_beacons(house);
+  beacons[0].serves = {beacons[0].room, "hall"};
+  beacons[0].status = geometry::BeaconStatus::kept;
+  beacons[1].status = geometry::BeaconStatus::added;
+  const std::string text = geometry::beacons_to_json(beacons);
+  EXPECT_NE(text.find("\"status\": \"new\""), std::string::npos);
+  auto loaded = geometry::parse_beacons(text, "b.json", house);
+  ASSERT_TRUE(loaded.ok()) << loaded.error->str();
+  EXPECT_TRUE(loaded.warnings.empty());
+  EXPECT_EQ((*loaded.value)[0].serves, beacons[0].serves);
+  EXPECT_EQ((*loaded.value)[0].status, geometry::BeaconStatus::kept);
+  EXPECT_EQ((*loaded.value)[1].status, geometry::BeaconStatus::added);
+  EXPECT_EQ((*loaded.value)[2].status, geometry::BeaconStatus::none);
+  EXPECT_EQ(geometry::beacons_to_json(*loaded.value), text);
+}
+
 }  // namespace
 }  // namespace sappo::test
 

@@ -42,6 +42,8 @@ struct SystemParams {
   double hdop_max = 2.5;
   double target_fraction = 0.95;
   double cable_reach_m = 1.5;
+  // Half the width of the corridor a circulation route sweeps (SPEC §18, plan --cover routes).
+  double route_half_width_m = 0.30;
   // Which rule says a beacon hears the robot (SPEC §3 conditions 1-3, or the link margin of
   // SPEC §14); line of sight applies to both. The beam_* numbers only matter for "beam".
   std::string hearing_model = "sector";
@@ -86,12 +88,28 @@ struct Opening {
   bool closed = false;
 };
 
+// A place the robot must reach in a room (a charging dock): an end of its circulation routes.
+struct Station {
+  std::string id;
+  std::string room;
+  Vec2 point;
+};
+
+// A circulation route the user drew: it replaces its room's automatic ones (SPEC §18).
+struct Route {
+  std::string id;
+  std::string room;
+  std::vector<Vec2> points;
+};
+
 struct FloorPlan {
   std::string name;
   std::string source;  // file it was read from, for messages
   std::vector<Room> rooms;
   std::vector<Opening> openings;
   std::vector<Vec2> outlets;
+  std::vector<Station> stations;
+  std::vector<Route> routes;
   SystemParams system;
   // Where north is, counter-clockwise from the plan's +x axis, when the plan says (a Sweet Home
   // 3D compass); otherwise 90: +y is north. Names the walls and facings in the report.
@@ -104,6 +122,11 @@ struct FloorPlan {
 
 enum class Power { mains, battery };
 std::string_view to_string(Power power);
+
+// Whether a beacon of a plan was on the wall before it (`plan --keep`) or added by it; `none`
+// in a plan that kept nothing.
+enum class BeaconStatus { none, kept, added };
+std::string_view to_string(BeaconStatus status);  // "", "kept", "new"
 
 // Slant range of a named transducer (SPEC §2), or nullopt for an unknown name.
 std::optional<double> transducer_range_m(std::string_view transducer);
@@ -121,6 +144,10 @@ struct Beacon {
   double range_m = 9.0;
   std::string transducer = "hc-sr04";
   Power power = Power::mains;
+  // The rooms where it helps localize, with the plan's other beacons (SPEC §18): a plan fills
+  // it, the firmware wakes a battery beacon for each. Empty: not known (its own room).
+  std::vector<std::string> serves;
+  BeaconStatus status = BeaconStatus::none;
 
   Vec2 position() const { return {x, y}; }
   // Transducers in the receiver array: one per 22.5° of arc (seed §6.1).

@@ -22,6 +22,10 @@ struct PlanFile {
   std::string coverage_json = "{}";
   std::string rooms_json = "[]";
   std::string doorways_json = "[]";
+  // A whole-house plan's record (SPEC §18: its mode, the evidence, the routes' settings) and its
+  // curve of the best share per beacon count; empty when the plan has none.
+  std::string house_json;
+  std::string house_curve_json;
 };
 
 // Reads and validates a plan: the embedded floor plan by every floor plan rule (paths start
