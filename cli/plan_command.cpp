@@ -132,6 +132,11 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
                                         "scale of the house maps, pixels per metre (default: 50, or the largest that fits)");
   CLI::Option* room_scale = flags->add("--room-px-per-m", args->maps.room_px_per_m, "room_px_per_m",
                                        "scale of the room maps, pixels per metre (default: 100, or the largest that fits)");
+  flags->add_flag("--house", args->options.house, "house",
+                  "plan the whole house at once: a beacon serves every room it helps localize, and the "
+                  "fewest beacons bring every room to the target counting all of them");
+  flags->add("--budget", args->options.budget, "budget",
+             "at most N beacons, placed for the most localizable floor (implies --house)");
   flags->add_flag("--include-outdoor", args->options.include_outdoor, "include_outdoor",
                   "plan rooms marked outdoor (terraces, balconies) too");
   flags->add("--battery-mah", args->power.battery_mAh, "battery_mAh", "battery pack assumed for battery beacons");

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "beacon_ids.hpp"
+#include "sappo/geometry/limits.hpp"
 #include "sappo/geometry/text.hpp"
 #include "room_search.hpp"
 #include "sappo/planner/doorways.hpp"
@@ -43,6 +44,26 @@ bool PlannerOptions::IsValid(geometry::FieldError* error) const {
   if (global_evals_per_dim < 10 || local_evals_per_dim < 0 || seed_combinations < 0) {
     return fail("evaluation budgets", "global ≥ 10, local and seed ≥ 0");
   }
+  if (budget != 0 && (budget < 2 || budget > static_cast<int>(geometry::limits::kMaxBeacons))) {
+    return fail("budget", "must be in 2.." + std::to_string(geometry::limits::kMaxBeacons) +
+                              " (a fix needs two beacons), got " + std::to_string(budget));
+  }
+  if (budget != 0 && static_cast<std::size_t>(budget) < keep.size()) {
+    return fail("budget", std::to_string(budget) + " is fewer than the " + std::to_string(keep.size()) +
+                              " beacons kept: the budget counts them too");
+  }
+  if (!(house_spacing_m >= 0.05 && house_spacing_m <= 5.0)) {
+    return fail("house_spacing_m", "must be in [0.05, 5] m, got " + geometry::general(house_spacing_m));
+  }
+  if (!(house_yaw_step_deg >= 1.0 && house_yaw_step_deg <= 90.0)) {
+    return fail("house_yaw_step_deg", "must be in [1, 90]°, got " + geometry::general(house_yaw_step_deg));
+  }
+  if (house_rounds_per_room < 0 || house_rounds_per_room > 10000) {
+    return fail("house_rounds_per_room", "must be in 0..10000, got " + std::to_string(house_rounds_per_room));
+  }
+  if (house_refine_evals < 0 || house_refine_evals > 10000) {
+    return fail("house_refine_evals", "must be in 0..10000, got " + std::to_string(house_refine_evals));
+  }
   return true;
 }
 
@@ -57,6 +78,7 @@ FloorPlan planning_floorplan(const FloorPlan& plan, const PlannerOptions& option
 
 PlanResult plan_house(const FloorPlan& input, const PlannerOptions& options,
                       const PlanProgress& progress, const RoomDone& room_done) {
+  if (options.whole_house()) return plan_whole_house(input, options, progress);
   PlanResult result;
   result.floorplan = planning_floorplan(input, options);
   result.options = options;
@@ -100,6 +122,13 @@ PlanResult plan_house(const FloorPlan& input, const PlannerOptions& options,
   result.grid = coverage::coverage_grid(scene, result.beacons, result.exact.beacon_regions,
                                         options.final_cell_m);
   result.house = coverage::summarize(scene, result.exact, result.grid, result.beacons, options.include_outdoor);
+  const auto serves = coverage::served_rooms(scene, result.exact, result.grid);
+  for (std::size_t b = 0; b < result.beacons.size(); ++b) result.beacons[b].serves = serves[b];
+  for (auto& rp : result.rooms) {
+    for (const auto& b : result.beacons) {
+      if (std::find(b.serves.begin(), b.serves.end(), rp.id) != b.serves.end()) rp.served_by.push_back(b.id);
+    }
+  }
 
   result.doorways = doorway_crossings(result.floorplan, result.grid);
   return result;

@@ -17,21 +17,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using detail::round_to;
+using detail::rounded;
 using detail::RoomSearch;
 using detail::TopPoints;
 using geometry::Region;
-
-// What the installer is given: millimetres and tenths of a degree. The rounded beacon is
-// kept only if it still passes every placement rule.
-coverage::Beacon rounded(const FloorPlan& plan, coverage::Beacon b) {
-  coverage::Beacon r = b;
-  r.x = round_to(b.x, 0.001);
-  r.y = round_to(b.y, 0.001);
-  r.yaw_deg = round_to(b.yaw_deg, 0.1);
-  if (r.yaw_deg >= 360.0) r.yaw_deg -= 360.0;
-  r.power = geometry::power_for(plan, r.position());
-  return geometry::check_beacon_placement(plan, r) ? b : r;
-}
 
 int mains_count(const std::vector<coverage::Beacon>& beacons) {
   return static_cast<int>(std::count_if(beacons.begin(), beacons.end(),
@@ -56,6 +45,16 @@ bool better(const Candidate& a, const Candidate& b, double target) {
 }
 
 }  // namespace
+
+coverage::Beacon detail::rounded(const FloorPlan& plan, coverage::Beacon b) {
+  coverage::Beacon r = b;
+  r.x = round_to(b.x, 0.001);
+  r.y = round_to(b.y, 0.001);
+  r.yaw_deg = round_to(b.yaw_deg, 0.1);
+  if (r.yaw_deg >= 360.0) r.yaw_deg -= 360.0;
+  r.power = geometry::power_for(plan, r.position());
+  return geometry::check_beacon_placement(plan, r) ? b : r;
+}
 
 RoomCheck check_room(const coverage::Scene& scene, std::size_t room,
                      std::span<const coverage::Beacon> beacons, const PlannerOptions& options) {

@@ -102,6 +102,10 @@ class RoomSearch {
   std::size_t per_beacon_;
 };
 
+// What the installer is given: millimetres and tenths of a degree. The rounded beacon is kept
+// only if it still passes every placement rule.
+coverage::Beacon rounded(const FloorPlan& plan, coverage::Beacon b);
+
 // Whether NLopt knows an algorithm by this name (as nlopt::algorithm_from_string reads it).
 bool known_algorithm(const std::string& name);
 

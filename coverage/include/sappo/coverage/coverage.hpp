@@ -99,6 +99,11 @@ CoverageGrid coverage_grid(const Scene& scene, std::span<const Beacon> beacons,
                            std::span<const Region> beacon_regions, double cell_m,
                            std::optional<std::size_t> only_room = std::nullopt);
 
+// SPEC §18's serving: beacon b serves room r when some cell of r localizable on `grid` is one
+// that b hears. Per beacon, the ids of the rooms it serves, in floor plan order.
+std::vector<std::vector<std::string>> served_rooms(const Scene& scene, const ExactCoverage& exact,
+                                                   const CoverageGrid& grid);
+
 struct Percentiles {
   bool valid = false;  // false when no cell qualifies
   double p50 = 0.0;

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,21 @@ struct PlannerOptions {
   std::string global_algorithm = "GN_DIRECT_L";
   std::string local_algorithm = "LN_SBPLX";
 
+  // SPEC §18: the whole house at once (plan --house). A beacon serves every room it helps
+  // localize; every planned room reaches the target counting every beacon of the house.
+  bool house = false;
+  int budget = 0;  // plan --budget N (implies house): at most N beacons, the most localizable m²; 0: none
+  // Whose share the target applies to: each room's navigable floor, or its circulation
+  // corridor (plan --cover routes).
+  enum class Cover { area, routes } cover = Cover::area;
+  // Beacons already on the wall (plan --keep, implies house): kept as they are, ids and all.
+  std::vector<coverage::Beacon> keep;
+  double house_spacing_m = 0.5;      // candidate poses along a wall, about this far apart
+  double house_yaw_step_deg = 22.5;  // and turned this far apart (one receiver's share)
+  int house_rounds_per_room = 60;    // destroy-and-repair rounds of the house search
+  int house_refine_evals = 30;       // Sbplx evaluations refining each beacon's pose
+  bool whole_house() const { return house || budget > 0 || !keep.empty(); }
+
   bool IsValid(geometry::FieldError* error) const;
 };
 
@@ -61,6 +77,33 @@ struct RoomPlan {
   std::size_t evaluations = 0;      // objective evaluations on the search grid
   double seconds = 0.0;             // wall time (reported on stderr, never in files)
   std::string note;                 // why a room has no plan, if it has none
+  std::vector<std::string> served_by;  // every beacon of the house that serves it (SPEC §18)
+  // Per-room plans: the room's share with the other rooms' beacons alone, when it has beacons
+  // of its own (the report names the rooms the neighbours already bring to the target).
+  std::optional<double> neighbours_share;
+};
+
+// The best house share found with n beacons (SPEC §18's curve).
+struct HouseCurvePoint {
+  std::size_t beacons = 0;
+  double localizable_fraction = 0.0;
+  double localizable_m2 = 0.0;
+};
+
+// What a whole-house plan (plan --house, --budget, --keep) found beside its beacons.
+struct HousePlan {
+  bool enabled = false;
+  int budget = 0;
+  std::size_t kept = 0;
+  std::size_t candidates = 0;  // wall poses the search chose from
+  std::size_t rounds = 0;      // destroy-and-repair rounds run
+  std::size_t evaluations = 0; // gains, losses and refined poses scored on the search grid
+  // The evidence that the count is minimal: the best house share found with one beacon fewer,
+  // on the final grid, and the rooms that set leaves short of the target.
+  double best_with_one_fewer = 0.0;
+  std::vector<std::string> one_fewer_short;
+  // For n = 2 … the plan's count: the plan's own beacons added in the order that gains most.
+  std::vector<HouseCurvePoint> curve;
 };
 
 struct PlanResult {
@@ -74,6 +117,7 @@ struct PlanResult {
   // (SPEC §18: an unplanned terrace would otherwise pull it down), house.left_out the others.
   coverage::CoverageReport house;
   std::vector<DoorwayCrossing> doorways;
+  HousePlan house_plan;
 };
 
 // Called as rooms and beacon counts progress (from the planning threads, serialised).
@@ -87,8 +131,12 @@ using RoomDone = std::function<void(std::size_t rooms_done, std::size_t rooms_to
 // The floor plan the planner works on: unchanged, or in the seed's simplified mode.
 FloorPlan planning_floorplan(const FloorPlan& plan, const PlannerOptions& options);
 
+// Plans room by room (SPEC §8), or the whole house at once when options.whole_house().
 PlanResult plan_house(const FloorPlan& plan, const PlannerOptions& options,
                       const PlanProgress& progress = {}, const RoomDone& room_done = {});
+
+// The whole-house planner (SPEC §18): plan_house calls it for options.whole_house().
+PlanResult plan_whole_house(const FloorPlan& plan, const PlannerOptions& options, const PlanProgress& progress = {});
 
 // Plans one room of a prepared scene (plan_house does this for every room).
 RoomPlan plan_room(const coverage::Scene& scene, std::size_t room, const PlannerOptions& options,

@@ -1,0 +1,309 @@
+#include "house_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+namespace sappo::planner::detail {
+namespace {
+
+constexpr double kNone = -std::numeric_limits<double>::infinity();
+// Greedy picks that only widen the floor heard once (no cell localizable yet) before the
+// search gives a room up: two are enough to make a pair.
+constexpr int kGuideOnlyPicks = 2;
+// What a localizable cell beyond a room's need is worth to the cover search, in cells.
+constexpr double kBeyond = 1e-3;
+
+}  // namespace
+
+void parallel_for(std::size_t n, int threads, const std::function<void(std::size_t)>& f) {
+  const std::size_t workers = std::min<std::size_t>(static_cast<std::size_t>(std::max(1, threads)), n);
+  if (workers <= 1) {
+    for (std::size_t i = 0; i < n; ++i) f(i);
+    return;
+  }
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  std::vector<std::thread> pool;
+  for (std::size_t w = 0; w < workers; ++w) {
+    pool.emplace_back([&, w] {
+      try {
+        for (std::size_t i = w; i < n; i += workers) f(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+      }
+    });
+  }
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+HouseSearch::HouseSearch(HouseState& state, SearchSettings settings)
+    : state_(state),
+      settings_(settings),
+      gain_(state.pool().size(), kNone),
+      stale_(state.pool().size(), 1) {
+  for (std::uint32_t c = 0; c < state.pool().size(); ++c) stale_list_.push_back(c);
+}
+
+Rank HouseSearch::rank() const {
+  Rank r;
+  r.beacons = state_.chosen().size();
+  r.mains = state_.mains();
+  r.m2 = state_.localizable_m2();
+  for (std::size_t room = 0; room < state_.room_count(); ++room) r.deficit += state_.deficit(room);
+  return r;
+}
+
+bool HouseSearch::better(const Rank& a, const Rank& b) const {
+  if (settings_.budget_mode) return a.m2 > b.m2 + 1e-9;
+  if (a.deficit != b.deficit) return a.deficit < b.deficit;
+  if (a.beacons != b.beacons) return a.beacons < b.beacons;
+  if (a.mains != b.mains) return a.mains > b.mains;
+  return a.m2 > b.m2 + 1e-9;
+}
+
+double HouseSearch::score(std::uint32_t, const std::vector<RoomDelta>& delta) const {
+  double s = 0.0;
+  for (const RoomDelta& d : delta) {
+    const RoomGoal& goal = state_.goal(d.room);
+    if (settings_.budget_mode) {
+      s += goal.weight_m2 * (d.localizable + settings_.guide * d.first_heard);
+    } else {
+      // Up to the room's deficit, then a little for the share beyond it (ties between beacons
+      // that both complete a room go to the one that localizes more).
+      const std::uint32_t useful = std::min(d.localizable, state_.deficit(d.room));
+      s += useful + settings_.guide * d.first_heard + kBeyond * (d.localizable - useful);
+    }
+  }
+  return s;
+}
+
+bool HouseSearch::eligible(std::uint32_t candidate) const {
+  if (state_.has(candidate)) return false;
+  const PoolBeacon& c = state_.pool()[candidate];
+  if (state_.mounted_in(c.room) >= settings_.max_per_room) return false;
+  for (const std::uint32_t other : state_.chosen()) {
+    const PoolBeacon& o = state_.pool()[other];
+    if (o.room == c.room && geometry::distance(o.beacon.position(), c.beacon.position()) < settings_.min_separation_m) {
+      return false;
+    }
+  }
+  return true;
+}
+
+void HouseSearch::refresh(std::vector<std::uint32_t>& stale) {
+  parallel_for(stale.size(), settings_.threads, [&](std::size_t i) {
+    const std::uint32_t c = stale[i];
+    gain_[c] = state_.has(c) ? kNone : score(c, state_.gain(c, !settings_.budget_mode));
+  });
+  for (const std::uint32_t c : stale) stale_[c] = 0;
+  stale.clear();
+}
+
+void HouseSearch::touch(std::uint32_t candidate) {
+  for (const std::uint32_t room : state_.pool()[candidate].rooms) {
+    for (const std::uint32_t c : state_.pool().touching(room)) {
+      if (!stale_[c]) {
+        stale_[c] = 1;
+        stale_list_.push_back(c);
+      }
+    }
+  }
+  if (!stale_[candidate]) {
+    stale_[candidate] = 1;
+    stale_list_.push_back(candidate);
+  }
+}
+
+void HouseSearch::adopt_new_candidates() {
+  for (auto c = static_cast<std::uint32_t>(gain_.size()); c < state_.pool().size(); ++c) {
+    gain_.push_back(kNone);
+    stale_.push_back(1);
+    stale_list_.push_back(c);
+  }
+}
+
+void HouseSearch::observe() {
+  const std::size_t n = state_.chosen().size();
+  if (best_m2_.size() <= n) {
+    best_m2_.resize(n + 1, -1.0);
+    best_sets_.resize(n + 1);
+  }
+  const double m2 = state_.localizable_m2();
+  if (m2 > best_m2_[n]) {
+    best_m2_[n] = m2;
+    best_sets_[n] = state_.chosen();
+    std::sort(best_sets_[n].begin(), best_sets_[n].end());
+  }
+}
+
+void HouseSearch::add(std::uint32_t candidate) {
+  state_.add(candidate);
+  touch(candidate);
+  observe();
+}
+
+void HouseSearch::remove(std::uint32_t candidate) {
+  state_.remove(candidate);
+  touch(candidate);
+  observe();
+}
+
+bool HouseSearch::fill(const std::vector<std::uint32_t>* tabu) {
+  int guide_only = 0;
+  while (true) {
+    if (settings_.budget_mode) {
+      if (state_.chosen().size() >= static_cast<std::size_t>(settings_.budget)) return true;
+    } else if (state_.all_satisfied()) {
+      return true;
+    }
+    refresh(stale_list_);
+    // The best eligible candidate: the largest gain, then mains, then the lower index.
+    std::uint32_t best = 0;
+    double best_gain = kNone;
+    bool best_mains = false;
+    for (std::uint32_t c = 0; c < gain_.size(); ++c) {
+      const double g = gain_[c];
+      if (g < best_gain) continue;
+      const bool mains = state_.pool()[c].mains;
+      if (g == best_gain && (!mains || best_mains)) continue;
+      if (!eligible(c)) continue;
+      if (tabu && std::find(tabu->begin(), tabu->end(), c) != tabu->end()) continue;
+      best = c;
+      best_gain = g;
+      best_mains = mains;
+    }
+    if (!(best_gain > 0.0)) return false;
+    // Whether it makes any cell localizable, or only widens the floor heard once.
+    bool localizes = false;
+    for (const RoomDelta& d : state_.gain(best, !settings_.budget_mode)) {
+      localizes = localizes || (settings_.budget_mode ? d.localizable > 0 : std::min(d.localizable, state_.deficit(d.room)) > 0);
+    }
+    guide_only = localizes ? 0 : guide_only + 1;
+    if (guide_only > kGuideOnlyPicks) return false;
+    add(best);
+  }
+}
+
+void HouseSearch::prune(const std::vector<std::uint8_t>* rooms) {
+  if (settings_.budget_mode) return;
+  while (true) {
+    std::vector<std::uint32_t> options;
+    for (const std::uint32_t c : state_.chosen()) {
+      const PoolBeacon& p = state_.pool()[c];
+      if (p.kept) continue;
+      if (rooms && std::none_of(p.rooms.begin(), p.rooms.end(), [&](std::uint32_t r) { return (*rooms)[r] != 0; }) &&
+          !p.rooms.empty()) {
+        continue;
+      }
+      options.push_back(c);
+    }
+    std::vector<double> cost(options.size(), kNone);
+    parallel_for(options.size(), settings_.threads, [&](std::size_t i) {
+      const auto delta = state_.loss(options[i]);
+      double m2 = 0.0;
+      for (const RoomDelta& d : delta) {
+        if (state_.localizable(d.room) - d.localizable < state_.goal(d.room).need) return;  // needed
+        m2 += d.localizable * state_.goal(d.room).weight_m2;
+      }
+      cost[i] = m2;
+    });
+    // Battery beacons go first, then the one whose loss costs least.
+    std::size_t pick = options.size();
+    for (std::size_t i = 0; i < options.size(); ++i) {
+      if (cost[i] == kNone) continue;
+      if (pick == options.size()) {
+        pick = i;
+        continue;
+      }
+      const bool mi = state_.pool()[options[i]].mains, mp = state_.pool()[options[pick]].mains;
+      if (mi != mp ? !mi : cost[i] < cost[pick]) pick = i;
+    }
+    if (pick == options.size()) return;
+    remove(options[pick]);
+  }
+}
+
+void HouseSearch::improve(int rounds, std::mt19937_64& rng) {
+  std::vector<std::size_t> rooms;
+  for (std::size_t r = 0; r < state_.room_count(); ++r) {
+    if (state_.goal(r).cells > 0) rooms.push_back(r);
+  }
+  if (rooms.empty()) return;
+  for (int round = 0; round < rounds; ++round) {
+    const std::size_t room = rooms[std::uniform_int_distribution<std::size_t>(0, rooms.size() - 1)(rng)];
+    std::vector<std::uint32_t> around;
+    for (const std::uint32_t c : state_.chosen()) {
+      const PoolBeacon& p = state_.pool()[c];
+      if (!p.kept && std::binary_search(p.rooms.begin(), p.rooms.end(), static_cast<std::uint32_t>(room))) around.push_back(c);
+    }
+    if (around.empty()) continue;
+    const std::size_t out = std::uniform_int_distribution<std::size_t>(1, std::min<std::size_t>(3, around.size()))(rng);
+    std::shuffle(around.begin(), around.end(), rng);
+    around.resize(out);
+    const Rank before = rank();
+    std::vector<std::uint32_t> old = state_.chosen();
+    std::vector<std::uint8_t> scope(state_.room_count(), 0);
+    for (const std::uint32_t c : around) {
+      for (const std::uint32_t r : state_.pool()[c].rooms) scope[r] = 1;
+      remove(c);
+    }
+    fill(&around);
+    for (const std::uint32_t c : state_.chosen()) {
+      if (std::find(old.begin(), old.end(), c) != old.end()) continue;
+      for (const std::uint32_t r : state_.pool()[c].rooms) scope[r] = 1;
+    }
+    prune(&scope);
+    if (!better(before, rank())) continue;  // as good or better: kept
+    // Worse: back to the set before the round.
+    const std::vector<std::uint32_t> now = state_.chosen();
+    for (const std::uint32_t c : now) {
+      if (std::find(old.begin(), old.end(), c) == old.end()) remove(c);
+    }
+    for (const std::uint32_t c : old) {
+      if (!state_.has(c)) add(c);
+    }
+  }
+}
+
+void HouseSearch::prefer_mains() {
+  if (settings_.budget_mode) return;
+  const std::vector<std::uint32_t> start = state_.chosen();
+  for (const std::uint32_t c : start) {
+    const PoolBeacon& battery = state_.pool()[c];
+    if (battery.kept || battery.mains || !state_.has(c)) continue;
+    remove(c);
+    std::vector<std::uint32_t> options;
+    for (const std::uint32_t r : battery.rooms) {
+      for (const std::uint32_t m : state_.pool().touching(r)) {
+        if (m != c && state_.pool()[m].mains && eligible(m)) options.push_back(m);
+      }
+    }
+    std::sort(options.begin(), options.end());
+    options.erase(std::unique(options.begin(), options.end()), options.end());
+    std::uint32_t deficit = 0;
+    for (std::size_t r = 0; r < state_.room_count(); ++r) deficit += state_.deficit(r);
+    std::vector<double> value(options.size(), kNone);
+    parallel_for(options.size(), settings_.threads, [&](std::size_t i) {
+      std::uint32_t restored = 0;
+      double m2 = 0.0;
+      for (const RoomDelta& d : state_.gain(options[i], false)) {
+        restored += std::min(d.localizable, state_.deficit(d.room));
+        m2 += d.localizable * state_.goal(d.room).weight_m2;
+      }
+      if (restored == deficit) value[i] = m2;
+    });
+    std::size_t pick = options.size();
+    for (std::size_t i = 0; i < options.size(); ++i) {
+      if (value[i] != kNone && (pick == options.size() || value[i] > value[pick])) pick = i;
+    }
+    add(pick == options.size() ? c : options[pick]);
+  }
+}
+
+}  // namespace sappo::planner::detail
