@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <map>
 #include <system_error>
 
@@ -154,6 +155,42 @@ std::pair<geometry::FloorPlan, std::vector<geometry::Beacon>> load_house_and_bea
   auto plan = load_floorplan_or_builtin(floorplan_path);
   auto beacons = load_beacons_or_builtin(beacons_path, plan);
   return {std::move(plan), std::move(beacons)};
+}
+
+PlanInputs load_plan_inputs(const std::string& floorplan_path, const std::string& keep_path) {
+  PlanInputs in;
+  std::optional<sweethome::ImportedHome> home;
+  if (!floorplan_path.empty() && sweethome::is_home_file(floorplan_path)) {
+    home = import_home_file(floorplan_path);
+    in.floorplan = home->plan;
+  } else {
+    in.floorplan = load_floorplan_or_builtin(floorplan_path);
+  }
+  const std::string source = floorplan_path.empty() ? std::string(kBuiltinHouse) : floorplan_path;
+  if (keep_path.empty()) {
+    if (home && !home->beacons.empty() && !globals().quiet) {
+      std::cerr << "sappo: note: " << floorplan_path << " holds " << home->beacons.size()
+                << " sappo beacons of an earlier plan; they are not kept: --keep " << floorplan_path
+                << " plans around them\n";
+    }
+    return in;
+  }
+  if (sweethome::is_home_file(keep_path)) {
+    std::error_code ec;
+    const bool same = home && std::filesystem::equivalent(keep_path, floorplan_path, ec);
+    const sweethome::ImportedHome kept_home = same ? *home : import_home_file(keep_path);
+    if (kept_home.beacons.empty()) {
+      throw UsageError("--keep " + keep_path + ": holds no sappo beacons (pieces named \"... sappo beacon\"): "
+                       "give the home an earlier plan was exported into, or a sappo-beacons file");
+    }
+    // Placed by the rules in the floor plan being planned, not the one they came with.
+    in.keep = take(geometry::parse_beacons(geometry::beacons_to_json(kept_home.beacons),
+                                           keep_path + " (its sappo beacons, in " + source + ")", in.floorplan));
+  } else {
+    in.keep = take(geometry::load_beacons(keep_path, in.floorplan));
+  }
+  if (in.keep.empty()) throw UsageError("--keep " + keep_path + ": holds no beacons; leave --keep out to plan from nothing");
+  return in;
 }
 
 geometry::PlanFile load_plan_file(const std::string& path) { return take(geometry::load_plan(path)); }

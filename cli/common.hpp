@@ -39,6 +39,15 @@ std::vector<geometry::Beacon> load_beacons_or_builtin(const std::string& path,
 // except for a home holding sappo beacons (an exported plan), whose beacons are used.
 std::pair<geometry::FloorPlan, std::vector<geometry::Beacon>> load_house_and_beacons(
     const std::string& command, const std::string& floorplan_path, const std::string& beacons_path);
+// What `plan` works on: the floor plan (or the built-in house) and the beacons already on the
+// wall that --keep names: a sappo-beacons file placed in that floor plan, or a home holding
+// sappo beacons (an earlier plan exported into it; FLOORPLAN itself may be it). A home given as
+// FLOORPLAN whose sappo beacons --keep does not name gets a note on stderr that they are not kept.
+struct PlanInputs {
+  geometry::FloorPlan floorplan;
+  std::vector<geometry::Beacon> keep;
+};
+PlanInputs load_plan_inputs(const std::string& floorplan_path, const std::string& keep_path);
 // Loads a sappo-plan file the same way.
 geometry::PlanFile load_plan_file(const std::string& path);
 // What the firmware, simulate and verify commands work on: a sappo-plan file, or (when

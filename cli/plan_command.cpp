@@ -55,6 +55,15 @@ void check_nothing_to_plan(const geometry::FloorPlan& floorplan, const planner::
     throw UsageError(source + ": every room is marked outdoor and --include-outdoor is not given: no room to plan");
   }
   const coverage::Scene scene(planned);
+  // --cover routes: a station off the robot's floor is the floor plan's error, said now.
+  if (options.cover == planner::PlannerOptions::Cover::routes) {
+    const auto routes = coverage::circulation_routes(scene);
+    if (!routes.ok()) {
+      geometry::Diagnostic d = *routes.error;
+      d.file = source;
+      throw UsageError(d.str());
+    }
+  }
   std::string without_floor;
   std::size_t empty = 0;
   for (const std::size_t r : rooms) {
@@ -92,6 +101,45 @@ void check_map_scales(const geometry::FloorPlan& plan, const render::PlanMapOpti
   }
 }
 
+// The table and the line `plan` prints on stderr: per room, then the house.
+void print_summary(const planner::PlanResult& result, double seconds) {
+  const auto& house = result.house;
+  const std::string model = result.floorplan.system.hearing_model;
+  std::string share = geometry::fixed(house.house.localizable_fraction * 100.0, 1) + "% localizable";
+  if (!house.left_out.empty()) {
+    share += " in the rooms planned (" + geometry::fixed(house.every_room.localizable_fraction * 100.0, 1) +
+             "% counting the " + std::to_string(house.left_out.size()) + " outdoor room(s) left out; " + model + " model)";
+  } else {
+    share += " (" + model + " model)";
+  }
+  if (result.house_plan.enabled) {
+    const auto& h = result.house_plan;
+    std::fprintf(stderr, "%-12s %8s %10s %12s\n", "room", "beacons", "served by", "localizable");
+    for (const auto& rp : result.rooms) {
+      std::fprintf(stderr, "%-12s %8zu %10zu %11.1f%%%s\n", geometry::printable(rp.id).c_str(), rp.beacons.size(),
+                   rp.served_by.size(), rp.fraction * 100.0, rp.target_met ? "" : "  target missed");
+    }
+    int mains = 0;
+    for (const auto& b : result.beacons) mains += b.power == geometry::Power::mains;
+    std::string what = std::to_string(result.beacons.size()) + " beacons for the whole house (" + std::to_string(mains) + " mains";
+    if (h.kept > 0) what += ", " + std::to_string(h.kept) + " kept, " + std::to_string(result.beacons.size() - h.kept) + " new";
+    if (h.budget > 0) what += ", budget " + std::to_string(h.budget);
+    what += ")";
+    std::fprintf(stderr, "house: %s, %s; %zu candidate poses, %zu evaluations in %.1f s\n", what.c_str(), share.c_str(),
+                 h.candidates, h.evaluations, seconds);
+    return;
+  }
+  std::fprintf(stderr, "%-12s %8s %10s %12s %9s\n", "room", "beacons", "localizable", "evaluations", "seconds");
+  std::size_t evaluations = 0;
+  for (const auto& rp : result.rooms) {
+    evaluations += rp.evaluations;
+    std::fprintf(stderr, "%-12s %8zu %9.1f%% %12zu %9.2f%s\n", geometry::printable(rp.id).c_str(), rp.beacons.size(),
+                 rp.fraction * 100.0, rp.evaluations, rp.seconds, rp.target_met ? "" : "  target missed");
+  }
+  std::fprintf(stderr, "house: %zu beacons, %s; %zu evaluations in %.1f s\n", result.beacons.size(), share.c_str(),
+               evaluations, seconds);
+}
+
 Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
   // The flags write straight into the planner's options and power model: their defaults are
   // the library's.
@@ -99,6 +147,8 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     std::string model;  // --model: empty keeps the floor plan's
     std::string floorplan;
     std::string out;
+    std::string keep;   // --keep: beacons already on the wall
+    std::string cover = "area";
     std::optional<double> target;  // unset: the floor plan's target_fraction
     std::string arcs = "90";
     bool compare_models = false;
@@ -137,6 +187,14 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
                   "fewest beacons bring every room to the target counting all of them");
   flags->add("--budget", args->options.budget, "budget",
              "at most N beacons, placed for the most localizable floor (implies --house)");
+  cmd->add_option("--keep", args->keep,
+                  "beacons already on the wall, kept as they are: a sappo-beacons file, or a home an earlier "
+                  "plan was exported into; the fewest new ones are added (implies --house)");
+  cmd->add_option("--cover", args->cover,
+                  "what the target applies to: each room's navigable floor (area), or its circulation "
+                  "corridor between doorways, stations and its centre (routes)")
+      ->capture_default_str();
+  flags->name("cover", "--cover");
   flags->add_flag("--include-outdoor", args->options.include_outdoor, "include_outdoor",
                   "plan rooms marked outdoor (terraces, balconies) too");
   flags->add("--battery-mah", args->power.battery_mAh, "battery_mAh", "battery pack assumed for battery beacons");
@@ -149,9 +207,16 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
                 "doubles the planning time");
   return [cmd, args, flags, house_scale, room_scale, &global]() -> int {
     if (!cmd->parsed()) return -1;
-    auto plan = load_floorplan_or_builtin(args->floorplan);
+    auto inputs = load_plan_inputs(args->floorplan, args->keep);
+    auto& plan = inputs.floorplan;
     apply_model(plan.system, args->model);
     planner::PlannerOptions options = args->options;
+    options.keep = std::move(inputs.keep);
+    if (args->cover == "routes") {
+      options.cover = planner::PlannerOptions::Cover::routes;
+    } else if (args->cover != "area") {
+      throw UsageError("--cover: must be area or routes, got '" + geometry::printable(args->cover) + "'");
+    }
     options.target = args->target.value_or(plan.system.target_fraction);
     options.arcs = parse_arcs(args->arcs);
     check_options(options, *flags);
@@ -171,7 +236,7 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     // the rooms and beacons, so no input may lie in them.
     const std::string out_dir = args->out;
     auto in_out = [&](const char* name) { return (std::filesystem::path(out_dir) / name).string(); };
-    OutputSet out({args->floorplan});
+    OutputSet out({args->floorplan, args->keep});
     out.expect_dir(out_dir).expect_file(in_out("plan.json")).expect_file(in_out("report.md"));
     out.expect_file(in_out("beacons.json")).expect_tree(in_out("maps")).expect_tree(in_out("firmware"));
     Progress bar(global, "planning");
@@ -225,6 +290,13 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     bar.update(1.0, "drawing the maps");
     if (lines) std::fprintf(stderr, "drawing the maps and writing the firmware\n");
     const coverage::Scene scene(result.floorplan);
+    for (const auto& room : result.routes) {
+      for (const auto& route : room.routes) map_options.routes.push_back(route.points);
+    }
+    for (const auto& point : result.house_plan.curve) {
+      map_options.curve.push_back({point.beacons, point.localizable_fraction, point.localizable_m2});
+    }
+    map_options.target = options.target;
     const auto maps = render::render_plan_maps(scene, result.beacons, result.exact, result.grid, map_options);
     for (const auto& note : maps.notes) std::cerr << "sappo: note: " << in_out("maps") << "/" << note << "\n";
     for (const auto& name : maps.left_out) {
@@ -255,27 +327,8 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     bar.done();
     // The summary comes before the files are written: if they cannot be, the user still sees
     // what the plan was.
+    if (!global.quiet) print_summary(result, seconds);
     if (!global.quiet) {
-      std::fprintf(stderr, "%-12s %8s %10s %12s %9s\n", "room", "beacons", "localizable", "evaluations",
-                   "seconds");
-      std::size_t evaluations = 0;
-      for (const auto& rp : result.rooms) {
-        evaluations += rp.evaluations;
-        std::fprintf(stderr, "%-12s %8zu %9.1f%% %12zu %9.2f%s\n", geometry::printable(rp.id).c_str(), rp.beacons.size(),
-                     rp.fraction * 100.0, rp.evaluations, rp.seconds, rp.target_met ? "" : "  target missed");
-      }
-      if (result.house.left_out.empty()) {
-        std::fprintf(stderr, "house: %zu beacons, %.1f%% localizable (%s model); %zu evaluations in %.1f s\n",
-                     result.beacons.size(), result.house.house.localizable_fraction * 100.0,
-                     result.floorplan.system.hearing_model.c_str(), evaluations, seconds);
-      } else {
-        std::fprintf(stderr,
-                     "house: %zu beacons, %.1f%% localizable in the rooms planned (%.1f%% counting the %zu outdoor "
-                     "room(s) left out; %s model); %zu evaluations in %.1f s\n",
-                     result.beacons.size(), result.house.house.localizable_fraction * 100.0,
-                     result.house.every_room.localizable_fraction * 100.0, result.house.left_out.size(),
-                     result.floorplan.system.hearing_model.c_str(), evaluations, seconds);
-      }
       if (comparison) {
         std::size_t other_count = 0;
         for (const auto& r : comparison->rooms) other_count += r.beacons[result.floorplan.system.hearing_model == "beam" ? 0 : 1];

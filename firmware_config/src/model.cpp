@@ -300,9 +300,25 @@ FirmwareModel build(const geometry::PlanFile& plan, const FirmwareOptions& optio
   }
   // Beyond one id space: radio zones, each beacon's id in its own (zones.cpp).
   if (auto failed = assign_zones(&model, options)) cv.fail(failed->first, failed->second);
-  // Wake lists name radio ids: a room's battery beacons are all of the room's zone.
-  for (const auto& b : model.beacons) {
-    if (b.battery) model.rooms[b.room].wake_ids.push_back(b.id);
+  // Wake lists (seed §10.5): a battery beacon wakes for every room it serves (SPEC §18: the
+  // plan says which; a beacon file that does not, for its own room), under its radio id in
+  // that room's zone: its own id at home, its guest id where it reports as a guest. A zone's
+  // guests are every beacon that hears its floor, so a served room's zone always has it.
+  for (std::size_t i = 0; i < model.beacons.size(); ++i) {
+    const auto& b = model.beacons[i];
+    if (!b.battery) continue;
+    std::vector<std::size_t> rooms;
+    for (const auto& id : plan.beacons[i].serves) rooms.push_back(static_cast<std::size_t>(fp.room_index(id)));
+    if (rooms.empty()) rooms.push_back(b.room);
+    for (const std::size_t r : rooms) {
+      const std::uint8_t zone = model.room_zone.empty() ? b.zone : model.room_zone[r];
+      std::optional<std::uint8_t> id;
+      if (zone == b.zone) id = b.id;
+      for (const auto& [z, guest] : b.guest_of) {
+        if (!id && z == zone) id = guest;
+      }
+      if (id) model.rooms[r].wake_ids.push_back(*id);
+    }
   }
   if (options.nrf_channel) {
     const int ch = *options.nrf_channel;

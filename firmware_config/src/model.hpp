@@ -47,7 +47,7 @@ struct RoomModel {
   std::string id;
   std::string name;
   std::vector<std::int32_t> vertices_mm;  // x0, y0, x1, y1, ...
-  std::vector<std::uint8_t> wake_ids;     // battery beacons mounted in the room
+  std::vector<std::uint8_t> wake_ids;     // battery beacons serving the room (radio ids in its zone)
   std::vector<std::uint8_t> neighbours;   // rooms reached through an open opening
 };
 

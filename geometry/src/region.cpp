@@ -203,8 +203,10 @@ MultiPolygon Region::polygons() const {
   return out;
 }
 
-Region Region::offset(double delta_m) const {
-  cl::ClipperOffset offsetter(2.0, kOffsetArcTolerance_m * kFixedPerMetre);
+Region Region::offset(double delta_m) const { return offset(delta_m, kOffsetArcTolerance_m); }
+
+Region Region::offset(double delta_m, double arc_tolerance_m) const {
+  cl::ClipperOffset offsetter(2.0, arc_tolerance_m * kFixedPerMetre);
   offsetter.AddPaths(to_clipper(paths_), cl::jtRound, cl::etClosedPolygon);
   cl::Paths solution;
   offsetter.Execute(solution, delta_m * kFixedPerMetre);

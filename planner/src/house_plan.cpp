@@ -13,6 +13,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <stdexcept>
 #include <tuple>
 
 #include "house_pool.hpp"
@@ -316,7 +317,15 @@ PlanResult plan_whole_house(const FloorPlan& input, const PlannerOptions& option
   const coverage::Scene scene(result.floorplan);
   const FloorPlan& plan = result.floorplan;
   const std::size_t rooms = scene.room_count();
-  const std::vector<geometry::Region>* corridors = nullptr;
+  // The corridors (--cover routes): the command line checked the floor plan's stations first.
+  std::vector<geometry::Region> corridor_regions;
+  if (options.cover == PlannerOptions::Cover::routes) {
+    auto routes = coverage::circulation_routes(scene);
+    if (!routes.ok()) throw std::invalid_argument("plan_whole_house: " + routes.error->str());
+    result.routes = std::move(*routes.value);
+    for (const auto& r : result.routes) corridor_regions.push_back(r.corridor);
+  }
+  const std::vector<geometry::Region>* corridors = corridor_regions.empty() ? nullptr : &corridor_regions;
   const bool budget_mode = options.budget > 0;
   std::size_t beacons_now = 0;
   auto say = [&](const std::string& what) {
@@ -405,6 +414,10 @@ PlanResult plan_whole_house(const FloorPlan& input, const PlannerOptions& option
     }
   }
   fine.evaluate(final_set);
+  if (corridors) {
+    house.corridor_m2 = fine.total_m2();
+    house.corridor_share = fine.house_share();
+  }
   house.evaluations = evaluations + state.evaluations() + fine.state().evaluations();
 
   // What every command reports: the house on the final grid, by the coverage engine.
@@ -432,7 +445,8 @@ PlanResult plan_whole_house(const FloorPlan& input, const PlannerOptions& option
       rp.note = "outdoor: not planned (sappo plan --include-outdoor plans it)";
     } else if (fine.setup().goals[r].cells == 0) {
       rp.target_met = true;
-      rp.note = "no navigable area: nothing to localize";
+      rp.note = corridors ? "no circulation route (no open doorway the robot fits through, no station): no target with --cover routes"
+                          : "no navigable area: nothing to localize";
     } else {
       // The room's share on the final grid: its floor's (the engine's own figure), or its
       // corridor's with --cover routes.

@@ -35,6 +35,16 @@ geometry::PlanFile plan_file(const PlanResult& plan, const std::string& floorpla
   settings["global_evals_per_dim"] = o.global_evals_per_dim;
   settings["local_evals_per_dim"] = o.local_evals_per_dim;
   settings["seed_combinations"] = o.seed_combinations;
+  if (plan.house_plan.enabled) {
+    settings["house"] = true;
+    if (o.budget > 0) settings["budget"] = o.budget;
+    settings["house_spacing_m"] = o.house_spacing_m;
+    settings["house_yaw_step_deg"] = o.house_yaw_step_deg;
+    settings["house_rounds_per_room"] = o.house_rounds_per_room;
+    settings["house_refine_evals"] = o.house_refine_evals;
+  }
+  settings["cover"] = o.cover == PlannerOptions::Cover::routes ? "routes" : "area";
+  if (!o.keep.empty()) settings["kept"] = o.keep.size();
   file.settings_json = settings.dump();
   file.coverage_json = coverage::to_json(plan.house);
   ordered_json rooms = ordered_json::array();
@@ -52,13 +62,34 @@ geometry::PlanFile plan_file(const PlanResult& plan, const std::string& floorpla
     j["beacon_ids"] = ids;
     j["mains"] = mains;
     j["battery"] = static_cast<int>(rp.beacons.size()) - mains;
+    j["served_by"] = rp.served_by;
     j["target_met"] = rp.target_met;
     j["localizable_fraction"] = round_to(rp.fraction, 1e-6);
     j["localizable_fraction_house"] = round_to(plan.house.rooms[r].localizable_fraction, 1e-6);
-    j["best_with_one_fewer"] = round_to(rp.best_with_one_fewer, 1e-6);
-    ordered_json by_count = ordered_json::array();
-    for (double f : rp.best_by_count) by_count.push_back(round_to(f, 1e-6));
-    j["best_by_count"] = by_count;
+    if (!plan.house_plan.enabled) {
+      j["best_with_one_fewer"] = round_to(rp.best_with_one_fewer, 1e-6);
+      ordered_json by_count = ordered_json::array();
+      for (double f : rp.best_by_count) by_count.push_back(round_to(f, 1e-6));
+      j["best_by_count"] = by_count;
+      if (rp.neighbours_share) j["localizable_fraction_neighbours"] = round_to(*rp.neighbours_share, 1e-6);
+    }
+    if (!plan.routes.empty()) {
+      const auto& routes = plan.routes[r];
+      j["corridor_m2"] = round_to(routes.corridor_m2, 1e-6);
+      ordered_json list = ordered_json::array();
+      for (const auto& route : routes.routes) {
+        ordered_json rj;
+        if (!route.id.empty()) rj["id"] = route.id;
+        rj["from"] = route.from;
+        rj["to"] = route.to;
+        rj["length_m"] = round_to(route.length_m, 1e-6);
+        ordered_json points = ordered_json::array();
+        for (const auto& p : route.points) points.push_back({round_to(p.x, 1e-6), round_to(p.y, 1e-6)});
+        rj["points"] = std::move(points);
+        list.push_back(std::move(rj));
+      }
+      j["routes"] = std::move(list);
+    }
     j["p95_hdop"] = round_to(rp.p95_hdop, 1e-4);
     j["evaluations"] = rp.evaluations;
     if (!rp.note.empty()) j["note"] = rp.note;
@@ -77,6 +108,34 @@ geometry::PlanFile plan_file(const PlanResult& plan, const std::string& floorpla
     doors.push_back(std::move(j));
   }
   file.doorways_json = doors.dump();
+  if (plan.house_plan.enabled) {
+    const HousePlan& h = plan.house_plan;
+    ordered_json house;
+    house["mode"] = h.budget > 0 ? "budget" : "house";
+    if (h.budget > 0) house["budget"] = h.budget;
+    house["beacons"] = plan.beacons.size();
+    house["kept"] = h.kept;
+    house["candidates"] = h.candidates;
+    house["rounds"] = h.rounds;
+    house["evaluations"] = h.evaluations;
+    if (!plan.routes.empty()) {
+      house["corridor_m2"] = round_to(h.corridor_m2, 1e-6);
+      house["corridor_localizable_fraction"] = round_to(h.corridor_share, 1e-6);
+    }
+    if (h.budget == 0 && plan.beacons.size() >= 2) {
+      house["best_with_one_fewer"] = {{"beacons", plan.beacons.size() - 1},
+                                      {"localizable_fraction", round_to(h.best_with_one_fewer, 1e-6)},
+                                      {"rooms_short", h.one_fewer_short}};
+    }
+    file.house_json = house.dump();
+    ordered_json curve = ordered_json::array();
+    for (const auto& point : h.curve) {
+      curve.push_back({{"beacons", point.beacons},
+                       {"localizable_fraction", round_to(point.localizable_fraction, 1e-6)},
+                       {"localizable_m2", round_to(point.localizable_m2, 1e-6)}});
+    }
+    file.house_curve_json = curve.dump();
+  }
   return file;
 }
 

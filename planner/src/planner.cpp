@@ -17,6 +17,8 @@
 
 namespace sappo::planner {
 
+using geometry::Region;
+
 bool PlannerOptions::IsValid(geometry::FieldError* error) const {
   auto fail = [&](const std::string& field, const std::string& rule) {
     if (error) *error = {field, rule};
@@ -130,6 +132,20 @@ PlanResult plan_house(const FloorPlan& input, const PlannerOptions& options,
     }
   }
 
+  // Which rooms the neighbours' beacons alone bring to the target: only a room that reaches it
+  // with every beacon can (a beacon more never loses a cell).
+  for (auto& rp : result.rooms) {
+    if (rp.beacons.empty() || result.house.rooms[rp.room].localizable_fraction < options.target) continue;
+    std::vector<coverage::Beacon> others;
+    std::vector<Region> regions;
+    for (std::size_t b = 0; b < result.beacons.size(); ++b) {
+      if (result.beacons[b].room == rp.id) continue;
+      others.push_back(result.beacons[b]);
+      regions.push_back(result.exact.beacon_regions[b]);
+    }
+    const auto grid = coverage::coverage_grid(scene, others, regions, options.final_cell_m, rp.room);
+    rp.neighbours_share = detail::localizable_share(grid.rooms[rp.room]);
+  }
   result.doorways = doorway_crossings(result.floorplan, result.grid);
   return result;
 }

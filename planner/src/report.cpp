@@ -16,29 +16,136 @@ namespace sappo::planner {
 namespace {
 
 using detail::fixed;
+using detail::md_text;
 using detail::metres;
 using detail::pct;
-
-// A name as the user wrote it, safe in a Markdown line or table cell: control characters
-// escaped (the readers refuse them, but a plan made in memory is not read), '|' kept literal.
-std::string md_text(const std::string& name) {
-  std::string out;
-  for (const char c : geometry::printable(name)) {
-    if (c == '|') out += '\\';
-    out += c;
-  }
-  return out;
-}
-
-std::string room_name(const FloorPlan& plan, const std::string& id) {
-  const int i = plan.room_index(id);
-  return md_text(i >= 0 ? plan.rooms[static_cast<std::size_t>(i)].name : id);
-}
+using detail::room_name;
 
 double nearest_outlet(const FloorPlan& plan, Vec2 p) {
   double best = std::numeric_limits<double>::infinity();
   for (const auto& o : plan.outlets) best = std::min(best, geometry::distance(o, p));
   return best;
+}
+
+void write_room_summary(std::ostream& md, const PlanResult& plan) {
+  const auto& o = plan.options;
+  std::vector<std::string> missed;
+  for (const auto& rp : plan.rooms) {
+    if (!rp.target_met) missed.push_back(md_text(rp.id));
+  }
+  if (missed.empty()) {
+    md << "Every room reaches the target with its own beacons.\n";
+  } else {
+    md << "**Rooms that do not reach the target** with up to " << o.max_per_room
+       << " beacons of their own:";
+    for (const auto& id : missed) md << " " << id;
+    md << ". Their best layout is listed; see the table for how far it gets.\n";
+  }
+}
+
+void write_rooms(std::ostream& md, const PlanResult& plan) {
+  const FloorPlan& fp = plan.floorplan;
+  md << "\n## Rooms\n\n";
+  md << "`own`: the room's beacons alone (what the planner optimised); `house`: with the "
+        "neighbours' beacons heard through open doors.\n\n";
+  md << "| room | beacons | localizable (own) | localizable (house) | p95 error | best with one fewer |\n";
+  md << "|---|---|---|---|---|---|\n";
+  for (std::size_t r = 0; r < plan.rooms.size(); ++r) {
+    const RoomPlan& rp = plan.rooms[r];
+    const auto& hr = plan.house.rooms[r];
+    const std::string err = hr.expected_error_m.valid ? fixed(hr.expected_error_m.p95 * 1000.0, 1) + " mm" : "-";
+    md << "| " << md_text(fp.rooms[r].name) << " (" << md_text(rp.id) << ") | " << rp.beacons.size()
+       << (rp.target_met ? "" : " (target missed)") << " | " << pct(rp.fraction) << " | "
+       << pct(hr.localizable_fraction) << " | " << err << " | ";
+    if (rp.beacons.size() >= 2) {
+      md << pct(rp.best_with_one_fewer) << " with " << rp.beacons.size() - 1;
+    } else {
+      md << "-";
+    }
+    md << " |";
+    if (!rp.note.empty()) md << " " << rp.note;
+    md << "\n";
+  }
+  md << "\n`best with one fewer` is the best share the search found with one beacon less: "
+        "the evidence that the count is the smallest that reaches the target. One beacon "
+        "never localizes anything: two ranges are needed.\n";
+
+}
+
+void write_two_beacons(std::ostream& md, const PlanResult& plan) {
+  const FloorPlan& fp = plan.floorplan;
+  const auto& sys = fp.system;
+  const auto& o = plan.options;
+  md << "\n## Two beacons per room?\n\n";
+  coverage::Beacon typical;
+  typical.z = sys.beacon_height_m;
+  typical.cone_deg = sys.cone_deg;
+  typical.tilt_deg = sys.tilt_deg;
+  typical.range_m = sys.range_m;
+  const double blind = coverage::blind_radius(typical, sys);
+  md << "The seed expects two wall beacons to cover most rooms (§6.1-6.2), counting the area "
+        "heard by two beacons in a model without the height difference between beacons and "
+        "robot. This plan counts what the robot can actually be localized on";
+  if (o.simplified) {
+    md << " in that same simplified model.\n\n";
+  } else {
+    md << ": " << (blind > 0.0 ? "the " + fixed(blind, 2) + " m blind zone under each beacon, " : std::string())
+       << "the robot's size, mirror ambiguity and HDOP all take their share.\n\n";
+  }
+  md << "| room | best share with 2 beacons | beacons planned |\n|---|---|---|\n";
+  std::size_t two_enough = 0;
+  for (std::size_t r = 0; r < plan.rooms.size(); ++r) {
+    const RoomPlan& rp = plan.rooms[r];
+    const double two = rp.best_by_count.size() >= 2 ? rp.best_by_count[1] : 0.0;
+    if (rp.target_met && rp.beacons.size() <= 2) ++two_enough;
+    md << "| " << md_text(fp.rooms[r].name) << " | " << (rp.best_by_count.size() >= 2 ? pct(two) : std::string("-"))
+       << " | " << rp.beacons.size() << " |\n";
+  }
+  md << "\n" << two_enough << " of " << plan.rooms.size() << " rooms reach the target with two beacons.\n";
+
+}
+
+void write_comparison(std::ostream& md, const PlanResult& plan, const ModelComparison& comparison) {
+  const FloorPlan& fp = plan.floorplan;
+  const auto& sys = fp.system;
+    auto name = [&](const std::string& id) { return room_name(fp, id); };
+  md << "\n## Sector and beam models\n\n";
+  md << "The same house planned under both hearing models (the seed's sector, SPEC §3, and "
+        "the beam link model, SPEC §14), and each plan judged by the other model: the "
+        "localizable share of the room with every beacon of the house working.\n\n";
+  md << "| room | beacons (sector) | beacons (beam) | sector plan, judged by sector | by beam | "
+        "beam plan, judged by beam | by sector |\n|---|---|---|---|---|---|---|\n";
+  std::size_t totals[2] = {0, 0};
+  for (const auto& r : comparison.rooms) {
+    totals[0] += r.beacons[0];
+    totals[1] += r.beacons[1];
+    md << "| " << name(r.id) << " | " << r.beacons[0] << (r.target_met[0] ? "" : " (target missed)") << " | "
+       << r.beacons[1] << (r.target_met[1] ? "" : " (target missed)") << " | " << pct(r.share[0][0]) << " | "
+       << pct(r.share[0][1]) << " | " << pct(r.share[1][1]) << " | " << pct(r.share[1][0]) << " |\n";
+  }
+  const auto& h = comparison.house_share;
+  md << "| house | " << totals[0] << " | " << totals[1] << " | " << pct(h[0][0]) << " | " << pct(h[0][1])
+     << " | " << pct(h[1][1]) << " | " << pct(h[1][0]) << " |\n";
+  md << "\nThis plan was made under the **" << sys.hearing_model << "** model. The beam model's "
+        "parameters are a model, not a measurement (docs/beam.md says how to measure them).\n";
+}
+
+void write_mounting_list(std::ostream& md, const PlanResult& plan) {
+  const FloorPlan& fp = plan.floorplan;
+  md << "\n## Mounting list\n\n";
+  md << "Heights are from the floor to the receivers. Facing is the middle of the arc, in "
+        "degrees counter-clockwise from east (x), with the compass point.\n\n";
+  for (const auto& b : plan.beacons) {
+    const auto room = static_cast<std::size_t>(fp.room_index(b.room));
+    const std::string status = b.status == geometry::BeaconStatus::kept    ? " (kept: already on the wall)"
+                               : b.status == geometry::BeaconStatus::added ? " (new)"
+                                                                           : "";
+    md << "- **" << md_text(b.id) << "**" << status << ", " << md_text(fp.rooms[room].name) << ", "
+       << describe_wall_position(fp, room, b.position()) << ", " << metres(b.z) << " high, facing "
+       << fixed(b.yaw_deg, 1) << "° (" << compass_point(b.yaw_deg, fp.north()) << "), "
+       << fixed(b.arc_deg, 0) << "° arc, " << (b.power == geometry::Power::mains ? "mains" : "battery")
+       << ". At (" << fixed(b.x, 3) << ", " << fixed(b.y, 3) << ").\n";
+  }
 }
 
 }  // namespace
@@ -126,106 +233,22 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
     md << "; with them the house's " << fixed(plan.house.every_room.navigable_m2, 1) << " m² are "
        << pct(plan.house.every_room.localizable_fraction) << " localizable.\n\n";
   }
-  std::vector<std::string> missed;
-  for (const auto& rp : plan.rooms) {
-    if (!rp.target_met) missed.push_back(md_text(rp.id));
-  }
-  if (missed.empty()) {
-    md << "Every room reaches the target with its own beacons.\n";
+  if (plan.house_plan.enabled) {
+    detail::write_house_summary(md, plan);
   } else {
-    md << "**Rooms that do not reach the target** with up to " << o.max_per_room
-       << " beacons of their own:";
-    for (const auto& id : missed) md << " " << id;
-    md << ". Their best layout is listed; see the table for how far it gets.\n";
+    write_room_summary(md, plan);
   }
-
-  md << "\n## Rooms\n\n";
-  md << "`own`: the room's beacons alone (what the planner optimised); `house`: with the "
-        "neighbours' beacons heard through open doors.\n\n";
-  md << "| room | beacons | localizable (own) | localizable (house) | p95 error | best with one fewer |\n";
-  md << "|---|---|---|---|---|---|\n";
-  for (std::size_t r = 0; r < plan.rooms.size(); ++r) {
-    const RoomPlan& rp = plan.rooms[r];
-    const auto& hr = plan.house.rooms[r];
-    const std::string err = hr.expected_error_m.valid ? fixed(hr.expected_error_m.p95 * 1000.0, 1) + " mm" : "-";
-    md << "| " << md_text(fp.rooms[r].name) << " (" << md_text(rp.id) << ") | " << rp.beacons.size()
-       << (rp.target_met ? "" : " (target missed)") << " | " << pct(rp.fraction) << " | "
-       << pct(hr.localizable_fraction) << " | " << err << " | ";
-    if (rp.beacons.size() >= 2) {
-      md << pct(rp.best_with_one_fewer) << " with " << rp.beacons.size() - 1;
-    } else {
-      md << "-";
-    }
-    md << " |";
-    if (!rp.note.empty()) md << " " << rp.note;
-    md << "\n";
-  }
-  md << "\n`best with one fewer` is the best share the search found with one beacon less: "
-        "the evidence that the count is the smallest that reaches the target. One beacon "
-        "never localizes anything: two ranges are needed.\n";
-
-  md << "\n## Two beacons per room?\n\n";
-  coverage::Beacon typical;
-  typical.z = sys.beacon_height_m;
-  typical.cone_deg = sys.cone_deg;
-  typical.tilt_deg = sys.tilt_deg;
-  typical.range_m = sys.range_m;
-  const double blind = coverage::blind_radius(typical, sys);
-  md << "The seed expects two wall beacons to cover most rooms (§6.1-6.2), counting the area "
-        "heard by two beacons in a model without the height difference between beacons and "
-        "robot. This plan counts what the robot can actually be localized on";
-  if (o.simplified) {
-    md << " in that same simplified model.\n\n";
+  if (plan.house_plan.enabled) {
+    detail::write_house_rooms(md, plan);
+    detail::write_serving(md, plan);
+    detail::write_house_curve(md, plan);
   } else {
-    md << ": " << (blind > 0.0 ? "the " + fixed(blind, 2) + " m blind zone under each beacon, " : std::string())
-       << "the robot's size, mirror ambiguity and HDOP all take their share.\n\n";
+    write_rooms(md, plan);
+    detail::write_neighbours_hint(md, plan);
+    write_two_beacons(md, plan);
   }
-  md << "| room | best share with 2 beacons | beacons planned |\n|---|---|---|\n";
-  std::size_t two_enough = 0;
-  for (std::size_t r = 0; r < plan.rooms.size(); ++r) {
-    const RoomPlan& rp = plan.rooms[r];
-    const double two = rp.best_by_count.size() >= 2 ? rp.best_by_count[1] : 0.0;
-    if (rp.target_met && rp.beacons.size() <= 2) ++two_enough;
-    md << "| " << md_text(fp.rooms[r].name) << " | " << (rp.best_by_count.size() >= 2 ? pct(two) : std::string("-"))
-       << " | " << rp.beacons.size() << " |\n";
-  }
-  md << "\n" << two_enough << " of " << plan.rooms.size() << " rooms reach the target with two beacons.\n";
-
-  if (comparison) {
-    auto name = [&](const std::string& id) { return room_name(fp, id); };
-    md << "\n## Sector and beam models\n\n";
-    md << "The same house planned under both hearing models (the seed's sector, SPEC §3, and "
-          "the beam link model, SPEC §14), and each plan judged by the other model: the "
-          "localizable share of the room with every beacon of the house working.\n\n";
-    md << "| room | beacons (sector) | beacons (beam) | sector plan, judged by sector | by beam | "
-          "beam plan, judged by beam | by sector |\n|---|---|---|---|---|---|---|\n";
-    std::size_t totals[2] = {0, 0};
-    for (const auto& r : comparison->rooms) {
-      totals[0] += r.beacons[0];
-      totals[1] += r.beacons[1];
-      md << "| " << name(r.id) << " | " << r.beacons[0] << (r.target_met[0] ? "" : " (target missed)") << " | "
-         << r.beacons[1] << (r.target_met[1] ? "" : " (target missed)") << " | " << pct(r.share[0][0]) << " | "
-         << pct(r.share[0][1]) << " | " << pct(r.share[1][1]) << " | " << pct(r.share[1][0]) << " |\n";
-    }
-    const auto& h = comparison->house_share;
-    md << "| house | " << totals[0] << " | " << totals[1] << " | " << pct(h[0][0]) << " | " << pct(h[0][1])
-       << " | " << pct(h[1][1]) << " | " << pct(h[1][0]) << " |\n";
-    md << "\nThis plan was made under the **" << sys.hearing_model << "** model. The beam model's "
-          "parameters are a model, not a measurement (docs/beam.md says how to measure them).\n";
-  }
-
-  md << "\n## Mounting list\n\n";
-  md << "Heights are from the floor to the receivers. Facing is the middle of the arc, in "
-        "degrees counter-clockwise from east (x), with the compass point.\n\n";
-  for (const auto& b : plan.beacons) {
-    const auto room = static_cast<std::size_t>(fp.room_index(b.room));
-    md << "- **" << md_text(b.id) << "**, " << md_text(fp.rooms[room].name) << ", "
-       << describe_wall_position(fp, room, b.position()) << ", " << metres(b.z) << " high, facing "
-       << fixed(b.yaw_deg, 1) << "° (" << compass_point(b.yaw_deg, fp.north()) << "), "
-       << fixed(b.arc_deg, 0) << "° arc, " << (b.power == geometry::Power::mains ? "mains" : "battery")
-       << ". At (" << fixed(b.x, 3) << ", " << fixed(b.y, 3) << ").\n";
-  }
-
+  if (comparison) write_comparison(md, plan, *comparison);
+  write_mounting_list(md, plan);
   if (!plan.doorways.empty()) {
     md << "\n## Crossing the doorways\n\n";
     md << "Along the line through each open doorway, from 0.6 m inside one room to 0.6 m "

@@ -46,6 +46,16 @@ bool better(const Candidate& a, const Candidate& b, double target) {
 
 }  // namespace
 
+double detail::localizable_share(const coverage::RoomCells& rc) {
+  std::size_t cells = 0, good = 0;
+  for (std::size_t c = 0; c < rc.grid.size(); ++c) {
+    if (!rc.mine.test(c) || !rc.navigable.test(c)) continue;
+    ++cells;
+    good += rc.localizable[c] != 0;
+  }
+  return cells ? static_cast<double>(good) / static_cast<double>(cells) : 0.0;
+}
+
 coverage::Beacon detail::rounded(const FloorPlan& plan, coverage::Beacon b) {
   coverage::Beacon r = b;
   r.x = round_to(b.x, 0.001);
@@ -72,18 +82,12 @@ RoomCheck check_room(const coverage::Scene& scene, std::size_t room,
     out.fraction = area > 0 ? Region::at_least(inside, 2).area() / area : 0.0;
   }
   const auto grid = coverage::coverage_grid(scene, beacons, regions, options.final_cell_m, room);
-  std::size_t cells = 0, good = 0;
   std::vector<double> hdops;
   const coverage::RoomCells& rc = grid.rooms[room];
   for (std::size_t c = 0; c < rc.grid.size(); ++c) {
-    if (!rc.mine.test(c) || !rc.navigable.test(c)) continue;
-    ++cells;
-    if (rc.localizable[c]) {
-      ++good;
-      hdops.push_back(static_cast<double>(rc.hdop[c]));
-    }
+    if (rc.mine.test(c) && rc.navigable.test(c) && rc.localizable[c]) hdops.push_back(static_cast<double>(rc.hdop[c]));
   }
-  if (!options.simplified) out.fraction = cells ? static_cast<double>(good) / static_cast<double>(cells) : 0.0;
+  if (!options.simplified) out.fraction = detail::localizable_share(rc);
   out.p95_hdop = hdops.empty() ? 0.0 : coverage::percentile(hdops, 95.0);
   return out;
 }

@@ -106,6 +106,9 @@ class RoomSearch {
 // only if it still passes every placement rule.
 coverage::Beacon rounded(const FloorPlan& plan, coverage::Beacon b);
 
+// The share of a room's navigable cells that are localizable, on a grid filled for the room.
+double localizable_share(const coverage::RoomCells& rc);
+
 // Whether NLopt knows an algorithm by this name (as nlopt::algorithm_from_string reads it).
 bool known_algorithm(const std::string& name);
 

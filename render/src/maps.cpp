@@ -294,6 +294,7 @@ PlanMaps render_plan_maps(const coverage::Scene& scene, std::span<const geometry
   house.px_per_m = options.px_per_m;
   house.font_dir = options.font_dir;
   house.include_outdoor = options.include_outdoor;
+  house.routes = options.routes;
   MapOptions top = house;
   if (fit("house_count.png, house_error.png", top, {"house_count", "house_error"})) {
     top.layer = Layer::count;
@@ -307,6 +308,12 @@ PlanMaps render_plan_maps(const coverage::Scene& scene, std::span<const geometry
   view.width = options.width_3d;
   view.height = options.height_3d;
   if (!add("house_3d", view)) return out;
+  if (!options.curve.empty()) {
+    HouseCurveOptions curve;
+    curve.target = options.target;
+    curve.font_dir = options.font_dir;
+    if (!out.add("house_curve", render_house_curve(renderer, options.curve, curve))) return out;
+  }
   std::set<std::string> taken;
   for (std::size_t r = 0; r < scene.room_count(); ++r) {
     std::string stem = "room_" + file_safe(scene.plan().rooms[r].id);

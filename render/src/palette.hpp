@@ -26,6 +26,7 @@ inline constexpr Rgba door_mark{0x55, 0x55, 0x55};
 inline constexpr Rgba closed_door{0xA0, 0x67, 0x3A};    // a wooden leaf across the opening
 inline constexpr Rgba beacon{0xD6, 0x27, 0x28};
 inline constexpr Rgba beacon_edge{255, 255, 255};
+inline constexpr Rgba route{160, 32, 140};  // circulation routes: magenta, apart from every layer
 inline constexpr Rgba text{0x1A, 0x1A, 0x1A};
 inline constexpr Rgba halo{255, 255, 255};
 inline constexpr Rgba faint_text{0x55, 0x55, 0x55};

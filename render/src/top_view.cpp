@@ -23,6 +23,7 @@ using detail::boxes_overlap;
 constexpr int kPad = 16;
 constexpr int kTitlePx = 18, kSubtitlePx = 12, kRoomPx = 13, kRoomNotePx = 11, kBeaconPx = 11;
 constexpr double kSymbolPx = 14.0;  // beacon wedge radius: a symbol, the same at every scale
+constexpr double kRoutePx = 2.0;    // a circulation route's line
 
 // A world direction (radians, counter-clockwise) in pixel space, where y points down.
 Vec2 pixel_direction(double theta) { return {std::cos(theta), -std::sin(theta)}; }
@@ -161,6 +162,7 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
   }
   // The legend gives a beacon's arc and blind radius when all beacons share them, and no
   // blind zone when none has one.
+  spec.routes = !o.routes.empty();
   spec.blind_zones = std::any_of(in.beacons.begin(), in.beacons.end(),
                                  [&](const auto& b) { return coverage::blind_radius(b, system) > 0.0; });
   for (const auto& b : in.beacons) {
@@ -309,6 +311,12 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
     // of a large building from testing every label against the whole house's beacons.
     if (detail::boxes_overlap(mark, label_area)) layout.take(mark);
     mark_boxes.push_back(mark);
+  }
+  // Circulation routes: the robot's ways through each room, under the labels.
+  for (const auto& route : o.routes) {
+    std::vector<Vec2> line;
+    for (const Vec2 q : route) line.push_back(to(q));
+    if (line.size() >= 2) p.stroke(line, kRoutePx, palette::route);
   }
   if (overlay && overlay->draw) overlay->draw(p, to);
   p.unclip();

@@ -344,6 +344,12 @@ int legend(Painter* painter, Labeller* labeller, const Fonts& fonts, const Legen
       for (const auto& d : dashes(outline, 4.0, 3.0)) p->stroke(d, 1.3, palette::beacon);
     });
   }
+  if (spec.routes) {
+    row("circulation route", [&](double x0, double y0, double x1, double y1) {
+      const std::vector<Vec2> line{{x0 + 2, y1 - 2}, {(x0 + x1) / 2, y0 + 3}, {x1 - 2, y1 - 4}};
+      p->stroke(line, 2.0, palette::route);
+    });
+  }
   return rows.y() - y;
 }
 

@@ -134,6 +134,7 @@ struct LegendSpec {
   double sigma_mm = 8.6;       // expected error per unit HDOP
   double blind_radius_m = 0.93;  // 0 when the beacons' differ
   bool blind_zones = true;       // false when no beacon has one (the beam model's defaults)
+  bool routes = false;           // circulation routes are drawn
   double ceiling_m = 2.5;
   double arc_deg = 90.0;         // 0 when the beacons' differ
   bool plan_items = true;      // walls, doors, obstacles, beacons

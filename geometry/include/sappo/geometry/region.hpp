@@ -52,6 +52,9 @@ class Region {
 
   // Minkowski offset with round joins (delta < 0 erodes).
   Region offset(double delta_m) const;
+  // The same with arcs in chords that stray at most `arc_tolerance_m` from them (coarser arcs
+  // mean fewer vertices: the routes' visibility graph).
+  Region offset(double delta_m, double arc_tolerance_m) const;
   // Union of discs of `radius` swept along each segment (capsules).
   static Region around_segments(std::span<const Segment> segments, double radius_m);
 

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "sappo/coverage/coverage.hpp"
+#include "sappo/coverage/routes.hpp"
 #include "sappo/planner/doorways.hpp"
 #include "sappo/planner/evaluator.hpp"
 
@@ -59,7 +60,8 @@ struct PlannerOptions {
   double house_yaw_step_deg = 22.5;  // and turned this far apart (one receiver's share)
   int house_rounds_per_room = 60;    // destroy-and-repair rounds of the house search
   int house_refine_evals = 30;       // Sbplx evaluations refining each beacon's pose
-  bool whole_house() const { return house || budget > 0 || !keep.empty(); }
+  // --cover routes plans the whole house too: a corridor crosses rooms' doorways.
+  bool whole_house() const { return house || budget > 0 || !keep.empty() || cover == Cover::routes; }
 
   bool IsValid(geometry::FieldError* error) const;
 };
@@ -98,6 +100,9 @@ struct HousePlan {
   std::size_t candidates = 0;  // wall poses the search chose from
   std::size_t rounds = 0;      // destroy-and-repair rounds run
   std::size_t evaluations = 0; // gains, losses and refined poses scored on the search grid
+  // With --cover routes: the corridors' area and localizable share over the rooms planned.
+  double corridor_m2 = 0.0;
+  double corridor_share = 0.0;
   // The evidence that the count is minimal: the best house share found with one beacon fewer,
   // on the final grid, and the rooms that set leaves short of the target.
   double best_with_one_fewer = 0.0;
@@ -118,6 +123,8 @@ struct PlanResult {
   coverage::CoverageReport house;
   std::vector<DoorwayCrossing> doorways;
   HousePlan house_plan;
+  // With --cover routes: every room's circulation routes and corridor (SPEC §18).
+  std::vector<coverage::RoomRoutes> routes;
 };
 
 // Called as rooms and beacon counts progress (from the planning threads, serialised).

@@ -80,6 +80,8 @@ struct MapOptions {
   std::string font_dir = kDefaultFontDir;  // DejaVuSans.ttf and DejaVuSans-Bold.ttf
   // The house's share in the subtitle counts outdoor rooms without beacons (SPEC §18).
   bool include_outdoor = false;
+  // Circulation routes to draw over the floor (plan --cover routes), each a polyline in metres.
+  std::vector<std::vector<geometry::Vec2>> routes;
 
   // Names the field and the rule on failure.
   bool IsValid(geometry::FieldError* error) const;
@@ -156,6 +158,25 @@ geometry::Box house_box(const geometry::FloorPlan& plan);
 // to the metre.
 std::string map_size_text(const geometry::Box& world);
 
+// The house curve (SPEC §18): the localizable share of the planned rooms with n beacons.
+struct HouseCurvePoint {
+  std::size_t beacons = 0;
+  double localizable_fraction = 0.0;
+  double localizable_m2 = 0.0;
+};
+struct HouseCurveOptions {
+  int width = 900;
+  int height = 540;
+  double target = 0.95;  // the line drawn across
+  std::string title;     // empty: "Beacons against localizable floor"
+  std::string font_dir = kDefaultFontDir;
+  bool IsValid(geometry::FieldError* error) const;
+};
+// Beacons against localizable share, the last point being the plan's own, with its sidecar
+// (`sappo-plot`, the points and the plot's pixel box).
+RenderedMap render_house_curve(MapRenderer& renderer, std::span<const HouseCurvePoint> curve,
+                               const HouseCurveOptions& options = {});
+
 // The maps `sappo plan` writes.
 struct PlanMapOptions {
   double px_per_m = 50.0;          // house maps
@@ -165,6 +186,9 @@ struct PlanMapOptions {
   bool fit = true;
   Layer room_layer = Layer::error;
   bool include_outdoor = false;  // as the plan: its house share counts outdoor rooms
+  std::vector<std::vector<geometry::Vec2>> routes;  // drawn on the top views (MapOptions::routes)
+  std::vector<HouseCurvePoint> curve;  // a whole-house plan's curve: house_curve.png when given
+  double target = 0.95;
   int width_3d = 1280;
   int height_3d = 960;
   std::string font_dir = kDefaultFontDir;
@@ -192,7 +216,8 @@ struct PlanMaps {
   bool add(const std::string& stem, RenderedMap map);
 };
 
-// house_count.png, house_error.png, house_3d.png and room_<id>.png for every room (ids with
+// house_count.png, house_error.png, house_3d.png, house_curve.png (a curve given) and
+// room_<id>.png for every room (ids with
 // characters other than letters, digits, '-' and '_' have them replaced by '_'), each followed
 // by its sidecar (same name, .json). Nothing is written to disk: the caller writes the files
 // (atomically) where it wants them.
