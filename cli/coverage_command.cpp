@@ -2,6 +2,8 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "sappo/coverage/routes.hpp"
+#include "sappo/geometry/limits.hpp"
 #include "flags.hpp"
 #include "sappo/geometry/text.hpp"
 #include "sappo/coverage/coverage.hpp"
@@ -16,6 +18,7 @@ Runner add_coverage_command(CLI::App& app, const GlobalOptions& /*global*/) {
     std::string beacons;
     bool json = false;
     std::string model;
+    std::string cover = "area";
     coverage::CoverageOptions options;
   };
   auto args = std::make_shared<Args>();
@@ -28,6 +31,9 @@ Runner add_coverage_command(CLI::App& app, const GlobalOptions& /*global*/) {
   cmd->add_option("--beacons", args->beacons, "sappo-beacons v1 JSON file");
   cmd->add_flag("--json", args->json, "print the JSON report instead of a table");
   add_model_flag(cmd, args->model);
+  cmd->add_option("--cover", args->cover,
+                  "routes: also each room's circulation corridor and the share of it localizable (SPEC §18)")
+      ->capture_default_str();
   auto flags = std::make_shared<BoundFlags>(cmd);
   flags->add("--cell", args->options.cell_m, "cell_m", "grid cell for HDOP-derived figures, metres");
   return [cmd, args, flags]() -> int {
@@ -37,8 +43,25 @@ Runner add_coverage_command(CLI::App& app, const GlobalOptions& /*global*/) {
     auto [plan, beacons] = load_house_and_beacons("coverage", args->floorplan, args->beacons);
     apply_model(plan.system, args->model);
     check_grid_cells(plan, options.cell_m, flags->flag_of("cell_m") + " " + geometry::general(options.cell_m));
+    if (args->cover != "area" && args->cover != "routes") {
+      throw UsageError("--cover: must be area or routes, got '" + geometry::printable(args->cover) + "'");
+    }
+    const std::string source = args->floorplan.empty() ? std::string(kBuiltinHouse) : args->floorplan;
     const coverage::Scene scene(std::move(plan));
-    const auto report = coverage::evaluate(scene, beacons, options);
+    const auto exact = coverage::exact_coverage(scene, beacons);
+    const auto grid = coverage::coverage_grid(scene, beacons, exact.beacon_regions, options.cell_m);
+    auto report = coverage::summarize(scene, exact, grid, beacons, options.include_outdoor);
+    if (args->cover == "routes") {
+      auto routes = coverage::circulation_routes(scene);
+      if (!routes.ok()) {
+        geometry::Diagnostic d = *routes.error;
+        d.file = source;
+        throw UsageError(d.str());
+      }
+      std::vector<geometry::Region> corridors;
+      for (const auto& r : *routes.value) corridors.push_back(r.corridor);
+      coverage::add_corridors(report, grid, corridors);
+    }
     std::cout << (args->json ? coverage::to_json(report) : coverage::to_text(report));
     return 0;
   };

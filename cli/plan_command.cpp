@@ -125,6 +125,10 @@ void print_summary(const planner::PlanResult& result, double seconds) {
     if (h.kept > 0) what += ", " + std::to_string(h.kept) + " kept, " + std::to_string(result.beacons.size() - h.kept) + " new";
     if (h.budget > 0) what += ", budget " + std::to_string(h.budget);
     what += ")";
+    if (!house.corridors.empty()) {
+      share = geometry::fixed(house.house_corridor.localizable_fraction * 100.0, 1) + "% of the " +
+              geometry::fixed(house.house_corridor.area_m2, 1) + " m² of circulation corridors localizable, " + share;
+    }
     std::fprintf(stderr, "house: %s, %s; %zu candidate poses, %zu evaluations in %.1f s\n", what.c_str(), share.c_str(),
                  h.candidates, h.evaluations, seconds);
     return;

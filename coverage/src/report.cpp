@@ -59,6 +59,11 @@ std::string to_json(const CoverageReport& report) {
     j["localizable_fraction"] = round_to(r.localizable_fraction, 1e-6);
     j["hdop"] = spread_json(r.hdop, 1e-4, true);
     j["expected_error_m"] = spread_json(r.expected_error_m, 1e-6, true);
+    if (!report.corridors.empty()) {
+      const auto& c = report.corridors[doc["rooms"].size()];
+      j["corridor"] = {{"area_m2", round_to(c.area_m2, 1e-6)}, {"localizable_m2", round_to(c.localizable_m2, 1e-6)},
+                       {"localizable_fraction", round_to(c.localizable_fraction, 1e-6)}};
+    }
     doc["rooms"].push_back(std::move(j));
   }
   const HouseCoverage& h = report.house;
@@ -70,6 +75,11 @@ std::string to_json(const CoverageReport& report) {
   house["localizable_m2"] = round_to(h.localizable_m2, 1e-6);
   house["localizable_fraction"] = round_to(h.localizable_fraction, 1e-6);
   house["left_out"] = report.left_out;
+  if (!report.corridors.empty()) {
+    const auto& c = report.house_corridor;
+    house["corridor"] = {{"area_m2", round_to(c.area_m2, 1e-6)}, {"localizable_m2", round_to(c.localizable_m2, 1e-6)},
+                         {"localizable_fraction", round_to(c.localizable_fraction, 1e-6)}};
+  }
   doc["house"] = std::move(house);
   return doc.dump(2) + "\n";
 }
@@ -124,6 +134,19 @@ std::string to_text(const CoverageReport& report) {
     os << " (with them: " << fixed(report.every_room.localizable_m2, 2) << " of "
        << fixed(report.every_room.navigable_m2, 2) << " m², "
        << fixed(report.every_room.localizable_fraction * 100.0, 1) << "%).\n";
+  }
+  if (!report.corridors.empty()) {
+    os << "\ncirculation corridors (--cover routes; each room's routes swept " << "by route_half_width_m):\n";
+    os << cell("room", 14, true) << "  " << cell("corridor m²", 12, false) << "  " << cell("localizable", 18, false) << "\n";
+    for (std::size_t r = 0; r < report.rooms.size(); ++r) {
+      const auto& c = report.corridors[r];
+      os << cell(report.rooms[r].id, 14, true) << "  " << cell(fixed(c.area_m2, 2), 12, false) << "  "
+         << cell(c.area_m2 > 0 ? fixed(c.localizable_m2, 2) + " (" + fixed(c.localizable_fraction * 100.0, 1) + "%)" : "-", 18, false)
+         << "\n";
+    }
+    const auto& corridor = report.house_corridor;
+    os << cell("house", 14, true) << "  " << cell(fixed(corridor.area_m2, 2), 12, false) << "  "
+       << cell(fixed(corridor.localizable_m2, 2) + " (" + fixed(corridor.localizable_fraction * 100.0, 1) + "%)", 18, false) << "\n";
   }
   os << "\nk≥n: navigable area heard by at least n beacons. localizable: k ≥ 2, no mirror "
         "ambiguity, HDOP ≤ hdop_max.\n";

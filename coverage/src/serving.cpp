@@ -2,6 +2,8 @@
 // and the plan's `serves` come from here.
 #include "sappo/coverage/coverage.hpp"
 
+#include <algorithm>
+
 namespace sappo::coverage {
 
 std::vector<std::vector<std::string>> served_rooms(const Scene& scene, const ExactCoverage& exact,
@@ -29,6 +31,37 @@ std::vector<std::vector<std::string>> served_rooms(const Scene& scene, const Exa
     }
   }
   return out;
+}
+
+void add_corridors(CoverageReport& report, const CoverageGrid& grid, std::span<const Region> corridors) {
+  report.corridors.assign(report.rooms.size(), {});
+  report.house_corridor = {};
+  std::vector<std::uint8_t> left_out(report.rooms.size(), 0);
+  for (std::size_t r = 0; r < report.rooms.size(); ++r) {
+    left_out[r] = std::find(report.left_out.begin(), report.left_out.end(), report.rooms[r].id) != report.left_out.end();
+  }
+  for (const RoomCells& rc : grid.rooms) {
+    const std::size_t r = rc.room;
+    if (r >= corridors.size() || corridors[r].empty() || rc.localizable.empty()) continue;
+    CorridorCoverage& c = report.corridors[r];
+    c.area_m2 = corridors[r].area();
+    const CellMask in = rasterize(corridors[r], rc.grid);
+    std::size_t good = 0;
+    for (std::size_t cell = 0; cell < rc.grid.size(); ++cell) {
+      if (!in.test(cell) || !rc.mine.test(cell) || !rc.navigable.test(cell)) continue;
+      ++c.cells;
+      good += rc.localizable[cell] != 0;
+    }
+    if (c.cells) c.localizable_fraction = static_cast<double>(good) / static_cast<double>(c.cells);
+    c.localizable_m2 = c.localizable_fraction * c.area_m2;
+    if (left_out[r]) continue;
+    report.house_corridor.area_m2 += c.area_m2;
+    report.house_corridor.localizable_m2 += c.localizable_m2;
+    report.house_corridor.cells += c.cells;
+  }
+  if (report.house_corridor.area_m2 > 0) {
+    report.house_corridor.localizable_fraction = report.house_corridor.localizable_m2 / report.house_corridor.area_m2;
+  }
 }
 
 }  // namespace sappo::coverage

@@ -424,6 +424,7 @@ PlanResult plan_whole_house(const FloorPlan& input, const PlannerOptions& option
   result.exact = coverage::exact_coverage(scene, result.beacons);
   result.grid = coverage::coverage_grid(scene, result.beacons, result.exact.beacon_regions, options.final_cell_m);
   result.house = coverage::summarize(scene, result.exact, result.grid, result.beacons, options.include_outdoor);
+  if (corridors) coverage::add_corridors(result.house, result.grid, *corridors);
   const auto serves = coverage::served_rooms(scene, result.exact, result.grid);
   for (std::size_t b = 0; b < result.beacons.size(); ++b) result.beacons[b].serves = serves[b];
   result.rooms.resize(rooms);
@@ -450,7 +451,7 @@ PlanResult plan_whole_house(const FloorPlan& input, const PlannerOptions& option
     } else {
       // The room's share on the final grid: its floor's (the engine's own figure), or its
       // corridor's with --cover routes.
-      if (corridors) rp.fraction = fine.share(r);
+      if (corridors) rp.fraction = result.house.corridors[r].localizable_fraction;
       rp.target_met = rp.fraction >= options.target;
     }
   }

@@ -240,6 +240,7 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
   }
   if (plan.house_plan.enabled) {
     detail::write_house_rooms(md, plan);
+    detail::write_routes(md, plan);
     detail::write_serving(md, plan);
     detail::write_house_curve(md, plan);
   } else {

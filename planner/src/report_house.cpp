@@ -87,6 +87,33 @@ void write_house_rooms(std::ostream& md, const PlanResult& plan) {
   }
 }
 
+void write_routes(std::ostream& md, const PlanResult& plan) {
+  if (plan.routes.empty()) return;
+  const auto& fp = plan.floorplan;
+  md << "\n## Circulation routes\n\n";
+  md << "`--cover routes`: the target applies to each room's corridor, its routes swept "
+     << metres(fp.system.route_half_width_m) << " either side on the navigable floor. A room's routes join its open "
+        "doorways the robot fits through, its stations and its centre (the point farthest from walls and furniture), "
+        "each the shortest way on its floor; a floor plan's own `routes` replace them. ";
+  md << fixed(plan.house.house_corridor.area_m2, 1) << " m² of corridors, "
+     << pct(plan.house.house_corridor.localizable_fraction) << " localizable (the floor as a whole: "
+     << pct(plan.house.house.localizable_fraction) << ").\n\n";
+  md << "| room | corridor | localizable | routes |\n|---|---|---|---|\n";
+  for (std::size_t r = 0; r < plan.rooms.size(); ++r) {
+    const auto& routes = plan.routes[r];
+    const auto& c = plan.house.corridors[r];
+    std::string list;
+    for (const auto& route : routes.routes) {
+      if (!list.empty()) list += "; ";
+      list += (route.id.empty() ? md_text(route.from) + " – " + md_text(route.to) : md_text(route.id)) + " " +
+              fixed(route.length_m, 2) + " m";
+    }
+    md << "| " << md_text(fp.rooms[r].name) << " | " << fixed(routes.corridor_m2, 2) << " m² | "
+       << (c.area_m2 > 0 ? pct(c.localizable_fraction) : std::string("-")) << " | "
+       << (list.empty() ? std::string("none: no open doorway the robot fits through, no station") : list) << " |\n";
+  }
+}
+
 void write_serving(std::ostream& md, const PlanResult& plan) {
   md << "\n## Which beacons serve which rooms\n\n";
   md << "A beacon serves a room when some point of it is localizable with that beacon among those "

@@ -43,6 +43,7 @@ namespace sappo::planner::detail {
 void write_house_summary(std::ostream& md, const PlanResult& plan);
 void write_house_rooms(std::ostream& md, const PlanResult& plan);
 void write_serving(std::ostream& md, const PlanResult& plan);
+void write_routes(std::ostream& md, const PlanResult& plan);
 void write_house_curve(std::ostream& md, const PlanResult& plan);
 void write_neighbours_hint(std::ostream& md, const PlanResult& plan);
 

@@ -125,6 +125,15 @@ struct RoomCoverage {
   std::size_t cells = 0;               // navigable grid cells behind the grid figures
 };
 
+// A room's circulation corridor (SPEC §18, --cover routes): its area and the share of it that
+// is localizable, on the report's grid.
+struct CorridorCoverage {
+  double area_m2 = 0.0;
+  double localizable_m2 = 0.0;
+  double localizable_fraction = 0.0;
+  std::size_t cells = 0;
+};
+
 struct HouseCoverage {
   double area_m2 = 0.0;
   double navigable_m2 = 0.0;
@@ -143,7 +152,14 @@ struct CoverageReport {
   HouseCoverage house;                 // over the rooms the house's share counts (SPEC §18)
   std::vector<std::string> left_out;   // ids of the rooms it does not: outdoor, no beacon of their own
   HouseCoverage every_room;            // the same totals over every room
+  // With --cover routes: per room (in room order) and over the rooms counted.
+  std::vector<CorridorCoverage> corridors;
+  CorridorCoverage house_corridor;
 };
+
+// Fills report.corridors and report.house_corridor: each room's corridor region (one per
+// room, in room order), its cells on `grid` (centre inside), and how many are localizable.
+void add_corridors(CoverageReport& report, const CoverageGrid& grid, std::span<const Region> corridors);
 
 // SPEC §18's one rule for the house's share, used by every report, plan and map: every room
 // counts but an outdoor one (a terrace, a balcony) with no beacon of its own, unless outdoor
