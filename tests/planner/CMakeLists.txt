@@ -6,3 +6,5 @@ sappo_add_test(test_planner_metamorphic SOURCES test_planner_metamorphic.cpp
 sappo_add_test(test_house_planner SOURCES test_house_cells.cpp
                LIBS sappo_test_support sappo_test_scenes sappo::planner)
 target_include_directories(test_house_planner PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
+sappo_add_test(test_house_plan SOURCES test_house_plan.cpp
+               LIBS sappo_test_support sappo::planner sappo::sweethome LABELS slow)
