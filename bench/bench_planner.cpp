@@ -122,6 +122,45 @@ void BM_PlanGridBuilding(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanGridBuilding)->Arg(1)->Arg(10)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
+// plan --house against the per-room plan on the same run (SPEC §18: at most 3x its time), two
+// threads: Arg 0 the example house, N > 0 the grid building of N rooms (10: a 10-room home;
+// 200: the 20 x 10 building, under 10 minutes). Counters: both counts and times, and the ratio.
+//   ./build/bench/bench_planner --benchmark_filter=WholeHouse
+void BM_WholeHouseAgainstRooms(benchmark::State& state) {
+  const int rooms = static_cast<int>(state.range(0));
+  geometry::FloorPlan plan;
+  if (rooms == 0) {
+    plan = load("house.json");
+  } else {
+    const auto parsed = geometry::parse_floorplan(buildings::grid_building(rooms).dump(), "grid.json");
+    if (!parsed.ok()) throw std::runtime_error(parsed.error->str());
+    plan = *parsed.value;
+  }
+  planner::PlannerOptions per_room;
+  per_room.threads = 2;
+  planner::PlannerOptions house = per_room;
+  house.house = true;
+  double room_s = 0.0, house_s = 0.0;
+  std::size_t room_beacons = 0, house_beacons = 0;
+  for (auto _ : state) {
+    auto t0 = std::chrono::steady_clock::now();
+    const auto a = planner::plan_house(plan, per_room);
+    auto t1 = std::chrono::steady_clock::now();
+    const auto b = planner::plan_house(plan, house);
+    auto t2 = std::chrono::steady_clock::now();
+    room_s = std::chrono::duration<double>(t1 - t0).count();
+    house_s = std::chrono::duration<double>(t2 - t1).count();
+    room_beacons = a.beacons.size();
+    house_beacons = b.beacons.size();
+  }
+  state.counters["rooms_beacons"] = static_cast<double>(room_beacons);
+  state.counters["house_beacons"] = static_cast<double>(house_beacons);
+  state.counters["rooms_s"] = room_s;
+  state.counters["house_s"] = house_s;
+  state.counters["time_ratio"] = room_s > 0 ? house_s / room_s : 0.0;
+}
+BENCHMARK(BM_WholeHouseAgainstRooms)->Arg(0)->Arg(10)->Arg(200)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -266,6 +266,13 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const std::string source = args->floorplan.empty() ? kBuiltinHouse : args->floorplan;
+    const bool no_route = std::none_of(result.routes.begin(), result.routes.end(),
+                                       [](const coverage::RoomRoutes& r) { return !r.routes.empty(); });
+    if (result.beacons.empty() && options.cover == planner::PlannerOptions::Cover::routes && no_route) {
+      throw UsageError(source + ": no room has a circulation route (an open doorway the robot fits through, or a "
+                                "station): nothing to cover with --cover routes; add `stations` or `routes`, or plan "
+                                "the floor (--cover area)");
+    }
     if (result.beacons.empty()) {
       throw UsageError(source + ": no room has a wall stretch where a beacon may hang and localize "
                                 "(openings, no_mount stretches and tall obstacles cover the walls): nothing planned");

@@ -6,6 +6,7 @@ target_link_libraries(sappo_test_support PUBLIC sappo::coverage nlohmann_json::n
 target_compile_definitions(sappo_test_support PUBLIC
   SAPPO_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
   SAPPO_EXAMPLES="${PROJECT_SOURCE_DIR}/examples"
+  SAPPO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SAPPO_BINARY="$<TARGET_FILE:sappo>")
 add_dependencies(sappo_test_support sappo)
 target_include_directories(sappo_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -6,8 +6,6 @@
 #include <chrono>
 #include <functional>
 #include <limits>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <random>
 #include <map>
@@ -130,7 +128,6 @@ std::vector<const PoolBeacon*> members(const HouseState& state, const std::vecto
 void settle_unreachable(HouseState& state, std::vector<std::uint8_t>& unreachable) {
   for (std::size_t r = 0; r < state.room_count(); ++r) {
     if (state.satisfied(r)) continue;
-    if (std::getenv("SAPPO_HOUSE_DEBUG")) std::fprintf(stderr, "unreachable room %zu: %u of %u (need %u)\n", r, state.localizable(r), state.goal(r).cells, state.goal(r).need);
     state.set_need(r, state.localizable(r));
     unreachable[r] = 1;
   }
@@ -213,8 +210,7 @@ std::size_t search_house(HouseSearch& search, HouseState& state, CandidatePool& 
   std::mt19937_64 rng(options.seed * 0x9E3779B97F4A7C15ull + 0x5A9904u);
   std::size_t planned = 0;
   for (const auto p : setup.planned) planned += p;
-  int rounds = options.house_rounds_per_room * static_cast<int>(planned);
-  if (const char* r = std::getenv("SAPPO_HOUSE_ROUNDS")) rounds = std::atoi(r);
+  const int rounds = options.house_rounds_per_room * static_cast<int>(planned);
   say("improving");
   search.improve(rounds, rng);
   say("refining the poses");
@@ -293,7 +289,6 @@ void fall_back_on_room_plans(FinalGrid& fine, const HouseState& coarse, const co
     HouseSearch search(state, search_settings(options));
     const bool repaired = search.fill();
     search.prune();
-    if (std::getenv("SAPPO_HOUSE_DEBUG")) std::fprintf(stderr, "fallback room %zu: own %.4f before %.4f after %.4f repaired %d\n", r, own.fraction, before, fine.share(r), repaired);
     if (repaired && fine.share(r) > before) continue;
     // Worse for the others or no better for the room: back to what it was.
     const std::vector<std::uint32_t> now = state.chosen();
@@ -304,6 +299,65 @@ void fall_back_on_room_plans(FinalGrid& fine, const HouseState& coarse, const co
       if (!state.has(c)) state.add(c);
     }
     state.set_need(r, std::min(need, state.localizable(r)));
+  }
+}
+
+// The evidence that the count is minimal: the best house share found with one beacon fewer (the
+// curve's set of that size, or the search's best), on the final grid, and the rooms it leaves short.
+void one_fewer_evidence(FinalGrid& fine, const std::vector<const PoolBeacon*>& plan_set, const std::vector<std::uint32_t>& order,
+                        const std::vector<const PoolBeacon*>& searched, const HouseSetup& setup, const FloorPlan& plan,
+                        double target, HousePlan& house) {
+  if (plan_set.size() < 2) return;
+  std::vector<std::vector<const PoolBeacon*>> fewer(1);
+  for (std::size_t i = 0; i + 1 < order.size(); ++i) fewer[0].push_back(plan_set[order[i]]);
+  if (!searched.empty()) fewer.push_back(searched);
+  house.best_with_one_fewer = -1.0;
+  for (const auto& set : fewer) {
+    fine.evaluate(set);
+    if (fine.house_share() <= house.best_with_one_fewer) continue;
+    house.best_with_one_fewer = fine.house_share();
+    house.one_fewer_short.clear();
+    for (std::size_t r = 0; r < plan.rooms.size(); ++r) {
+      if (setup.planned[r] && fine.setup().goals[r].cells > 0 && fine.share(r) < target) {
+        house.one_fewer_short.push_back(plan.rooms[r].id);
+      }
+    }
+  }
+}
+
+// Per room: its beacons, those serving it, its share (its corridor's with --cover routes) and
+// whether it reaches the target, from the engine's report on the final grid.
+void room_results(PlanResult& result, const FinalGrid& fine, const HouseSetup& setup, bool routes, double seconds) {
+  const FloorPlan& plan = result.floorplan;
+  const std::size_t rooms = plan.rooms.size();
+  const double target = result.options.target;
+  result.rooms.resize(rooms);
+  for (std::size_t r = 0; r < rooms; ++r) {
+    RoomPlan& rp = result.rooms[r];
+    rp.room = r;
+    rp.id = plan.rooms[r].id;
+    for (const auto& b : result.beacons) {
+      if (b.room == rp.id) rp.beacons.push_back(b);
+      if (std::find(b.serves.begin(), b.serves.end(), rp.id) != b.serves.end()) rp.served_by.push_back(b.id);
+    }
+    const auto& rc = result.house.rooms[r];
+    rp.fraction = rc.localizable_fraction;
+    rp.p95_hdop = rc.hdop.valid ? rc.hdop.p95 : 0.0;
+    rp.seconds = seconds;
+    if (!setup.planned[r]) {
+      rp.target_met = true;
+      rp.note = "outdoor: not planned (sappo plan --include-outdoor plans it)";
+    } else if (fine.setup().goals[r].cells == 0) {
+      rp.target_met = true;
+      rp.note = routes ? "no circulation route (no open doorway the robot fits through, no station): "
+                         "no target with --cover routes"
+                       : "no navigable area: nothing to localize";
+    } else {
+      // The room's share on the final grid: its floor's (the engine's own figure), or its
+      // corridor's with --cover routes.
+      if (routes) rp.fraction = result.house.corridors[r].localizable_fraction;
+      rp.target_met = rp.fraction >= target;
+    }
   }
 }
 
@@ -330,10 +384,6 @@ PlanResult plan_whole_house(const FloorPlan& input, const PlannerOptions& option
   std::size_t beacons_now = 0;
   auto say = [&](const std::string& what) {
     if (progress) progress(0, 1, "house: " + what, static_cast<int>(beacons_now));
-    if (std::getenv("SAPPO_HOUSE_DEBUG")) {
-      std::fprintf(stderr, "[%.2f s] %s: %zu beacons\n", std::chrono::duration<double>(Clock::now() - started).count(),
-                   what.c_str(), beacons_now);
-    }
   };
 
   // The search grid: the goals, the pool (kept beacons first), the state.
@@ -379,10 +429,7 @@ PlanResult plan_whole_house(const FloorPlan& input, const PlannerOptions& option
     PoolBeacon copy;
     copy.beacon = p.beacon;
     copy.room = p.room;
-    copy.kept = p.kept;
-    copy.space = p.space;
-    copy.u = p.u;
-    copy.v = p.v;
+    FinalGrid::carry(p, copy);
     plan_beacons.push_back(std::move(copy));
   }
   std::vector<const PoolBeacon*> final_set;
@@ -394,24 +441,9 @@ PlanResult plan_whole_house(const FloorPlan& input, const PlannerOptions& option
   house.candidates = pool.size();
   std::vector<std::uint32_t> order;
   house.curve = house_curve(fine, final_set, options.threads, order);
-  const std::size_t n = final_set.size();
-  if (!budget_mode && n >= 2) {
-    // The best set of one beacon fewer found: the search's own, or the curve's, on the final grid.
-    std::vector<std::vector<const PoolBeacon*>> fewer(1);
-    for (std::size_t i = 0; i + 1 < order.size(); ++i) fewer[0].push_back(final_set[order[i]]);
-    if (n - 1 < search.best_m2_by_count().size()) fewer.push_back(members(state, search.best_set(n - 1)));
-    house.best_with_one_fewer = -1.0;
-    for (const auto& set : fewer) {
-      fine.evaluate(set);
-      if (fine.house_share() <= house.best_with_one_fewer) continue;
-      house.best_with_one_fewer = fine.house_share();
-      house.one_fewer_short.clear();
-      for (std::size_t r = 0; r < rooms; ++r) {
-        if (setup.planned[r] && fine.setup().goals[r].cells > 0 && fine.share(r) < options.target) {
-          house.one_fewer_short.push_back(plan.rooms[r].id);
-        }
-      }
-    }
+  if (!budget_mode) {
+    const auto searched = members(state, search.best_set_or_none(final_set.size() - 1));
+    one_fewer_evidence(fine, final_set, order, searched, setup, plan, options.target, house);
   }
   fine.evaluate(final_set);
   if (corridors) {
@@ -427,34 +459,7 @@ PlanResult plan_whole_house(const FloorPlan& input, const PlannerOptions& option
   if (corridors) coverage::add_corridors(result.house, result.grid, *corridors);
   const auto serves = coverage::served_rooms(scene, result.exact, result.grid);
   for (std::size_t b = 0; b < result.beacons.size(); ++b) result.beacons[b].serves = serves[b];
-  result.rooms.resize(rooms);
-  const double seconds = std::chrono::duration<double>(Clock::now() - started).count();
-  for (std::size_t r = 0; r < rooms; ++r) {
-    RoomPlan& rp = result.rooms[r];
-    rp.room = r;
-    rp.id = plan.rooms[r].id;
-    for (const auto& b : result.beacons) {
-      if (b.room == rp.id) rp.beacons.push_back(b);
-      if (std::find(b.serves.begin(), b.serves.end(), rp.id) != b.serves.end()) rp.served_by.push_back(b.id);
-    }
-    const auto& rc = result.house.rooms[r];
-    rp.fraction = rc.localizable_fraction;
-    rp.p95_hdop = rc.hdop.valid ? rc.hdop.p95 : 0.0;
-    rp.seconds = seconds;
-    if (!setup.planned[r]) {
-      rp.target_met = true;
-      rp.note = "outdoor: not planned (sappo plan --include-outdoor plans it)";
-    } else if (fine.setup().goals[r].cells == 0) {
-      rp.target_met = true;
-      rp.note = corridors ? "no circulation route (no open doorway the robot fits through, no station): no target with --cover routes"
-                          : "no navigable area: nothing to localize";
-    } else {
-      // The room's share on the final grid: its floor's (the engine's own figure), or its
-      // corridor's with --cover routes.
-      if (corridors) rp.fraction = result.house.corridors[r].localizable_fraction;
-      rp.target_met = rp.fraction >= options.target;
-    }
-  }
+  room_results(result, fine, setup, corridors != nullptr, std::chrono::duration<double>(Clock::now() - started).count());
   result.doorways = doorway_crossings(result.floorplan, result.grid);
   return result;
 }

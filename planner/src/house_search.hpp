@@ -65,19 +65,20 @@ class HouseSearch {
   // The largest localizable area seen with n beacons chosen, and that set (search grid).
   const std::vector<double>& best_m2_by_count() const { return best_m2_; }
   const std::vector<std::uint32_t>& best_set(std::size_t n) const { return best_sets_[n]; }
+  // The same, or nothing when no set of n beacons was seen.
+  std::vector<std::uint32_t> best_set_or_none(std::size_t n) const { return n < best_sets_.size() ? best_sets_[n] : std::vector<std::uint32_t>{}; }
 
  private:
   double score(std::uint32_t candidate, const std::vector<RoomDelta>& delta) const;
   bool eligible(std::uint32_t candidate) const;
-  void refresh(std::vector<std::uint32_t>& stale);
+  void refresh(std::vector<std::uint32_t>& stale);  // recomputes their gains, clears the list
   void touch(std::uint32_t candidate);  // marks the gains its rooms feed stale
   void observe();
 
   HouseState& state_;
   SearchSettings settings_;
   std::vector<double> gain_;
-  std::vector<std::uint8_t> stale_;
-  std::vector<std::uint32_t> stale_list_;
+  std::vector<std::uint8_t> stale_;  // gain_ to be recomputed before it is read
   std::vector<double> best_m2_;
   std::vector<std::vector<std::uint32_t>> best_sets_;
 };

@@ -28,7 +28,7 @@ HouseState::HouseState(const coverage::Scene& scene, const HouseCells& cells, co
       counted_(std::move(counted)),
       goals_(std::move(goals)),
       localizable_(goals_.size(), 0),
-      mounted_(goals_.size(), 0),
+      mounted_(goals_.size()),
       count_(cells.size(), 0),
       slots_(cells.size() * kInline, 0),
       localizable_cell_(cells.size(), 0) {}
@@ -135,7 +135,7 @@ void HouseState::add(std::uint32_t candidate) {
   }
   slot_of_[candidate] = slot;
   chosen_.push_back(candidate);
-  ++mounted_[pool_[candidate].room];
+  mounted_[pool_[candidate].room].push_back(candidate);
   std::vector<int> heard(64);
   for (const std::uint32_t cell : pool_[candidate].cells) {
     relist(cell, slot, true);
@@ -156,7 +156,8 @@ void HouseState::remove(std::uint32_t candidate) {
   slot_of_.erase(it);
   free_slots_.push_back(slot);
   chosen_.erase(std::find(chosen_.begin(), chosen_.end(), candidate));
-  --mounted_[pool_[candidate].room];
+  auto& here = mounted_[pool_[candidate].room];
+  here.erase(std::find(here.begin(), here.end(), candidate));
   std::vector<int> heard(64);
   for (const std::uint32_t cell : pool_[candidate].cells) {
     relist(cell, slot, false);
@@ -187,10 +188,16 @@ std::vector<RoomDelta> HouseState::gain(std::uint32_t candidate, bool skip_satis
   ++evaluations_;
   Tally tally;
   std::vector<int> heard(64);
-  for (const std::uint32_t cell : pool_[candidate].cells) {
+  const auto& cells = pool_[candidate].cells;
+  for (auto it = cells.begin(); it != cells.end(); ++it) {
+    const std::uint32_t cell = *it;
     if (!counted_[cell] || localizable_cell_[cell]) continue;
     const auto room = static_cast<std::uint32_t>(cells_.room(cell));
-    if (skip_satisfied && satisfied(room)) continue;
+    if (skip_satisfied && satisfied(room)) {
+      // The rest of this room's cells count no more: on to the next room's.
+      it = std::lower_bound(it, cells.end(), cells_.room_end(room)) - 1;
+      continue;
+    }
     const int n = count_[cell];
     if (n == 0) {
       ++tally.at(room).first_heard;

@@ -88,7 +88,8 @@ class HouseState {
   double localizable_m2() const;
   int mains() const;
   // Chosen beacons mounted in room r.
-  int mounted_in(std::size_t r) const { return mounted_[r]; }
+  int mounted_in(std::size_t r) const { return static_cast<int>(mounted_[r].size()); }
+  const std::vector<std::uint32_t>& mounted(std::size_t r) const { return mounted_[r]; }
 
   void add(std::uint32_t candidate);
   void remove(std::uint32_t candidate);
@@ -113,7 +114,7 @@ class HouseState {
   std::vector<std::uint8_t> counted_;
   std::vector<RoomGoal> goals_;
   std::vector<std::uint32_t> localizable_;
-  std::vector<int> mounted_;
+  std::vector<std::vector<std::uint32_t>> mounted_;
   std::vector<std::uint32_t> chosen_;
   std::unordered_map<std::uint32_t, std::uint16_t> slot_of_;
   std::vector<std::uint32_t> candidate_of_slot_;

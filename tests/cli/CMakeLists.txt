@@ -9,3 +9,4 @@ sappo_add_test(test_plan_outputs_cli SOURCES test_plan_outputs_cli.cpp LIBS sapp
 sappo_add_test(test_hostile_cli SOURCES test_hostile_cli.cpp LIBS sappo_test_support)
 sappo_add_test(test_stream_cli SOURCES test_stream_cli.cpp LIBS sappo_test_support)
 sappo_add_test(test_stream_memory_cli SOURCES test_stream_memory_cli.cpp LIBS sappo_test_support LABELS slow)
+sappo_add_test(test_readme_cli SOURCES test_readme_cli.cpp LIBS sappo_test_support LABELS slow)
