@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "plot.hpp"
 #include "verify_views.hpp"
 #include "views.hpp"
 #include "sappo/geometry/text.hpp"
@@ -12,13 +13,12 @@
 namespace sappo::render {
 namespace {
 
-constexpr int kPad = 16;
-constexpr int kTitlePx = 18, kSubtitlePx = 12, kAxisPx = 12, kTickPx = 11, kNotePx = 11;
+using detail::kPlotPad;
+constexpr int kPad = kPlotPad;
+constexpr int kNotePx = 11;
 constexpr int kLegendW = 300;
 constexpr int kSupersample = 3;
 constexpr double kCurvePx = 2.0;
-constexpr Rgba kGrid{0xE4, 0xE4, 0xE4};
-constexpr Rgba kFrame{0xBD, 0xBD, 0xBD};
 constexpr Rgba kMarker{0x55, 0x55, 0x55};
 constexpr double kMarkersM[] = {0.010, 0.020};
 
@@ -84,68 +84,32 @@ RenderedMap render_error_cdf(MapRenderer& renderer, std::span<const TrackPoint> 
 
   // Layout, in whole output pixels; CdfOptions' smallest size leaves a plot of 230 x 200.
   const int W = options.width, H = options.height;
-  const int title_h = kPad + fonts.height(kTitlePx, true) + 2 + fonts.height(kSubtitlePx, false) + 14;
-  const int plot_top = title_h + fonts.height(kNotePx, false) + 4;  // the marks' names above it
-  const int plot_left = kPad + fonts.height(kAxisPx, false) + 6 + fonts.width("100", kTickPx, false) + 10;
+  const detail::PlotFrame frame =
+      detail::plot_frame(fonts, W, H, kLegendW, fonts.height(kNotePx, false) + 4, 0.0, x_max_mm);  // the marks' names above it
+  const int plot_top = frame.top, plot_left = frame.left, plot_right = frame.right, plot_bottom = frame.bottom;
   const int legend_x = W - kPad - kLegendW;
-  const int plot_right = legend_x - 28;
-  const int plot_bottom = H - kPad - fonts.height(kAxisPx, false) - 6 - fonts.height(kTickPx, false) - 8;
   const int plot_w = plot_right - plot_left, plot_h = plot_bottom - plot_top;
-  auto px = [&](double error_mm, double percent) {
-    return Vec2{plot_left + error_mm / x_max_mm * plot_w, plot_bottom - percent / 100.0 * plot_h};
-  };
-  const double L = plot_left, T = plot_top, R = plot_right, B = plot_bottom;
+  auto px = [&](double error_mm, double percent) { return frame.at(error_mm, percent); };
+  const double T = plot_top, B = plot_bottom;
 
   Painter p(*parts.target, W, H, kSupersample);
   if (!p.ok()) return failed(Failure::backend, p.error());
   Labeller labels(p, fonts, parts.scratch->labels);
   p.clear(palette::background);
 
-  // Grid, marks, axes.
-  for (int y = 0; y <= 100; y += 10) {
-    const double r = px(0.0, y).y;
-    p.stroke(std::vector<Vec2>{{L, r}, {R, r}}, 1.0, kGrid);
-  }
+  // Grid, the 1 cm and 2 cm marks, axes.
   int decimals = 0;
   const std::vector<double> x_ticks = ticks(0.0, x_max_mm, &decimals, 10.0);
-  for (const double t : x_ticks) {
-    const double c = px(t, 0.0).x;
-    p.stroke(std::vector<Vec2>{{c, T}, {c, B}}, 1.0, kGrid);
-  }
-  p.stroke(rect(L, T, R, B), 1.0, kFrame, true);
   std::vector<double> markers;
-  for (const double m : kMarkersM) {
-    if (m > x_max) continue;
-    markers.push_back(m);
-    const double c = px(m * 1000.0, 0.0).x;
-    for (const auto& d : dashes(std::vector<Vec2>{{c, B}, {c, T}}, 6.0, 4.0)) p.stroke(d, 1.2, kMarker);
-  }
-  p.stroke(std::vector<Vec2>{{L, T}, {L, B}, {R, B}}, 1.2, palette::text);
-  for (int y = 0; y <= 100; y += 10) {
-    const Vec2 at = px(0.0, y);
-    p.stroke(std::vector<Vec2>{{L - 4, at.y}, {L, at.y}}, 1.0, palette::text);
-    const std::string text = std::to_string(y);
-    const auto [w, h] = labels.size(text, kTickPx, false, 0);
-    labels.draw(text, kTickPx, false, plot_left - 7 - w, static_cast<int>(std::lround(at.y)) - h / 2,
-                LabelBox::Kind::legend, palette::text, 0);
-  }
-  for (const double t : x_ticks) {
-    const Vec2 at = px(t, 0.0);
-    p.stroke(std::vector<Vec2>{{at.x, B}, {at.x, B + 4}}, 1.0, palette::text);
-    const std::string text = format_number(t, decimals);
-    const int w = labels.size(text, kTickPx, false, 0).first;
-    labels.draw(text, kTickPx, false, static_cast<int>(std::lround(at.x)) - w / 2, plot_bottom + 6,
-                LabelBox::Kind::legend, palette::text, 0);
-  }
-  {
-    const std::string x_caption = "error against the truth (mm)";
-    const int w = labels.size(x_caption, kAxisPx, false, 0).first;
-    labels.draw(x_caption, kAxisPx, false, plot_left + (plot_w - w) / 2, H - kPad - fonts.height(kAxisPx, false),
-                LabelBox::Kind::legend, palette::text, 0);
-    const std::string y_caption = "share of fixes (%)";
-    const int h = labels.size(y_caption, kAxisPx, false, 0).first;  // its length, once turned upright
-    labels.draw_up(y_caption, kAxisPx, false, kPad, plot_top + (plot_h - h) / 2, LabelBox::Kind::legend, palette::text, 0);
-  }
+  detail::draw_plot_axes(p, labels, fonts, frame, H, x_ticks, decimals, "error against the truth (mm)",
+                         "share of fixes (%)", [&] {
+                           for (const double m : kMarkersM) {
+                             if (m > x_max) continue;
+                             markers.push_back(m);
+                             const double c = px(m * 1000.0, 0.0).x;
+                             for (const auto& d : dashes(std::vector<Vec2>{{c, B}, {c, T}}, 6.0, 4.0)) p.stroke(d, 1.2, kMarker);
+                           }
+                         });
   // The marks' names above the plot, where no curve runs under them; centred on their lines
   // when there is room, else 1 cm's left of its line and 2 cm's right of its own.
   if (!markers.empty()) {
@@ -247,23 +211,14 @@ RenderedMap render_error_cdf(MapRenderer& renderer, std::span<const TrackPoint> 
       for (const auto& d : dashes(std::vector<Vec2>{{c, y1 + 2}, {c, y0 - 2}}, 6.0, 4.0)) p.stroke(d, 1.2, kMarker);
     });
   }
-  labels.draw(title, kTitlePx, true, kPad, kPad, LabelBox::Kind::title, palette::text, 0);
-  labels.draw(subtitle, kSubtitlePx, false, kPad, kPad + fonts.height(kTitlePx, true) + 2, LabelBox::Kind::title,
-              palette::faint_text, 0);
+  detail::draw_plot_titles(labels, fonts, title, subtitle);
 
   labels.flush();
   RenderedMap out;
   out.image = p.finish();
   out.labels = std::move(labels.boxes);
-  nlohmann::ordered_json j;
-  j["format"] = "sappo-plot";
-  j["version"] = 1;
-  j["plot"] = "error_cdf";
-  j["width"] = out.image.width;
-  j["height"] = out.image.height;
+  nlohmann::ordered_json j = detail::plot_sidecar("error_cdf", out.image, frame);
   j["x_range_mm"] = {0.0, sidecar_mm(x_max)};
-  j["y_range_percent"] = {0.0, 100.0};
-  j["plot_px"] = {{"left", plot_left}, {"top", plot_top}, {"right", plot_right}, {"bottom", plot_bottom}};
   nlohmann::ordered_json marks = nlohmann::ordered_json::array();
   for (const double m : markers) marks.push_back(sidecar_mm(m));
   j["markers_mm"] = std::move(marks);

@@ -4,19 +4,16 @@
 #include <cmath>
 
 #include "sappo/geometry/text.hpp"
+#include "plot.hpp"
 #include "views.hpp"
 
 namespace sappo::render {
 namespace {
 
-constexpr int kPad = 16;
-constexpr int kTitlePx = 18, kSubtitlePx = 12, kAxisPx = 12, kTickPx = 11;
 constexpr int kLegendW = 250;
 constexpr int kSupersample = 3;
 constexpr double kCurvePx = 2.0;
 constexpr double kDotPx = 3.0;
-constexpr Rgba kGrid{0xE4, 0xE4, 0xE4};
-constexpr Rgba kFrame{0xBD, 0xBD, 0xBD};
 constexpr Rgba kCurve{0x2C, 0x6E, 0xB5};
 constexpr Rgba kTarget{0xC0, 0x39, 0x2B};
 constexpr Rgba kPlan{0x1B, 0x1B, 0x1B};
@@ -60,17 +57,10 @@ RenderedMap render_house_curve(MapRenderer& renderer, std::span<const HouseCurve
                                geometry::percent(options.target, 0) + ".";
 
   const int W = options.width, H = options.height;
-  const int title_h = kPad + fonts.height(kTitlePx, true) + 2 + fonts.height(kSubtitlePx, false) + 14;
-  const int plot_top = title_h;
-  const int plot_left = kPad + fonts.height(kAxisPx, false) + 6 + fonts.width("100", kTickPx, false) + 10;
-  const int legend_x = W - kPad - kLegendW;
-  const int plot_right = legend_x - 28;
-  const int plot_bottom = H - kPad - fonts.height(kAxisPx, false) - 6 - fonts.height(kTickPx, false) - 8;
-  const int plot_w = plot_right - plot_left, plot_h = plot_bottom - plot_top;
-  auto px = [&](double beacons, double percent) {
-    return Vec2{plot_left + (beacons - x_lo) / (x_hi - x_lo) * plot_w, plot_bottom - percent / 100.0 * plot_h};
-  };
-  const double L = plot_left, T = plot_top, R = plot_right, B = plot_bottom;
+  const detail::PlotFrame frame = detail::plot_frame(fonts, W, H, kLegendW, 0, x_lo, x_hi);
+  const int legend_x = W - detail::kPlotPad - kLegendW;
+  auto px = [&](double beacons, double percent) { return frame.at(beacons, percent); };
+  const double L = frame.left, R = frame.right;
 
   Painter p(*parts.target, W, H, kSupersample);
   if (!p.ok()) return failed(Failure::backend, p.error());
@@ -79,32 +69,7 @@ RenderedMap render_house_curve(MapRenderer& renderer, std::span<const HouseCurve
   int decimals = 0;
   std::vector<double> x_ticks = ticks(x_lo, x_hi, &decimals, 12.0);
   x_ticks.erase(std::remove_if(x_ticks.begin(), x_ticks.end(), [](double t) { return t != std::round(t); }), x_ticks.end());
-  for (int y = 0; y <= 100; y += 10) p.stroke(std::vector<Vec2>{{L, px(0, y).y}, {R, px(0, y).y}}, 1.0, kGrid);
-  for (const double t : x_ticks) p.stroke(std::vector<Vec2>{{px(t, 0).x, T}, {px(t, 0).x, B}}, 1.0, kGrid);
-  p.stroke(rect(L, T, R, B), 1.0, kFrame, true);
-  p.stroke(std::vector<Vec2>{{L, T}, {L, B}, {R, B}}, 1.2, palette::text);
-  for (int y = 0; y <= 100; y += 10) {
-    const Vec2 at = px(0, y);
-    p.stroke(std::vector<Vec2>{{L - 4, at.y}, {L, at.y}}, 1.0, palette::text);
-    const std::string text = std::to_string(y);
-    const auto [w, h] = labels.size(text, kTickPx, false, 0);
-    labels.draw(text, kTickPx, false, plot_left - 7 - w, static_cast<int>(std::lround(at.y)) - h / 2, LabelBox::Kind::legend,
-                palette::text, 0);
-  }
-  for (const double t : x_ticks) {
-    const Vec2 at = px(t, 0);
-    p.stroke(std::vector<Vec2>{{at.x, B}, {at.x, B + 4}}, 1.0, palette::text);
-    const std::string text = format_number(t, 0);
-    const int w = labels.size(text, kTickPx, false, 0).first;
-    labels.draw(text, kTickPx, false, static_cast<int>(std::lround(at.x)) - w / 2, plot_bottom + 6, LabelBox::Kind::legend,
-                palette::text, 0);
-  }
-  const std::string x_caption = "beacons";
-  labels.draw(x_caption, kAxisPx, false, plot_left + (plot_w - labels.size(x_caption, kAxisPx, false, 0).first) / 2,
-              H - kPad - fonts.height(kAxisPx, false), LabelBox::Kind::legend, palette::text, 0);
-  const std::string y_caption = "floor localizable (%)";
-  labels.draw_up(y_caption, kAxisPx, false, kPad, plot_top + (plot_h - labels.size(y_caption, kAxisPx, false, 0).first) / 2,
-                 LabelBox::Kind::legend, palette::text, 0);
+  detail::draw_plot_axes(p, labels, fonts, frame, H, x_ticks, 0, "beacons", "floor localizable (%)");
 
   const double target_y = px(0, options.target * 100.0).y;
   for (const auto& d : dashes(std::vector<Vec2>{{L, target_y}, {R, target_y}}, 7.0, 4.0)) p.stroke(d, 1.4, kTarget);
@@ -115,7 +80,7 @@ RenderedMap render_house_curve(MapRenderer& renderer, std::span<const HouseCurve
   const Vec2 at = line.back();
   p.fill({disc(at, 2 * kDotPx)}, kPlan);
 
-  LegendRows rows(&p, &labels, fonts, legend_x, plot_top);
+  LegendRows rows(&p, &labels, fonts, legend_x, frame.top);
   rows.header("Planned rooms");
   rows.row("n of the plan's beacons, best first", [&](double x0, double y0, double x1, double y1) {
     const double m = (y0 + y1) / 2;
@@ -129,23 +94,14 @@ RenderedMap render_house_curve(MapRenderer& renderer, std::span<const HouseCurve
   rows.row("the plan (" + std::to_string(plan.beacons) + " beacons)", [&](double x0, double y0, double x1, double y1) {
     p.fill({disc({(x0 + x1) / 2, (y0 + y1) / 2}, 2 * kDotPx)}, kPlan);
   });
-  labels.draw(title, kTitlePx, true, kPad, kPad, LabelBox::Kind::title, palette::text, 0);
-  labels.draw(subtitle, kSubtitlePx, false, kPad, kPad + fonts.height(kTitlePx, true) + 2, LabelBox::Kind::title,
-              palette::faint_text, 0);
+  detail::draw_plot_titles(labels, fonts, title, subtitle);
   labels.flush();
 
   RenderedMap out;
   out.image = p.finish();
   out.labels = std::move(labels.boxes);
-  nlohmann::ordered_json j;
-  j["format"] = "sappo-plot";
-  j["version"] = 1;
-  j["plot"] = "house_curve";
-  j["width"] = out.image.width;
-  j["height"] = out.image.height;
+  nlohmann::ordered_json j = detail::plot_sidecar("house_curve", out.image, frame);
   j["x_range_beacons"] = {x_lo, x_hi};
-  j["y_range_percent"] = {0.0, 100.0};
-  j["plot_px"] = {{"left", plot_left}, {"top", plot_top}, {"right", plot_right}, {"bottom", plot_bottom}};
   j["target"] = options.target;
   nlohmann::ordered_json points = nlohmann::ordered_json::array();
   for (const auto& point : curve) {
