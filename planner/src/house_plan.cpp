@@ -106,6 +106,15 @@ class FinalGrid {
   const HouseCells& cells() const { return cells_; }
   CandidatePool& pool() { return pool_; }
   HouseState& state() { return *state_; }
+  const HouseState& state() const { return *state_; }
+  // A candidate's place without its cells (the final grid's pool keeps those).
+  static PoolBeacon place_of(const PoolBeacon& c) {
+    PoolBeacon p;
+    p.beacon = c.beacon;
+    p.room = c.room;
+    carry(c, p);
+    return p;
+  }
 
  private:
   const coverage::Scene& scene_;
@@ -205,12 +214,15 @@ std::size_t search_house(HouseSearch& search, HouseState& state, CandidatePool& 
                          const std::function<void(const std::string&)>& say) {
   const bool budget_mode = options.budget > 0;
   say("greedy placement of " + std::to_string(pool.size()) + " candidate poses");
-  if (!search.fill() && !budget_mode) settle_unreachable(state, unreachable);
+  if (!search.fill() && !budget_mode) {
+    settle_unreachable(state, unreachable);
+    search.needs_changed();
+  }
   search.prune();
   std::mt19937_64 rng(options.seed * 0x9E3779B97F4A7C15ull + 0x5A9904u);
   std::size_t planned = 0;
   for (const auto p : setup.planned) planned += p;
-  const int rounds = options.house_rounds_per_room * static_cast<int>(planned);
+  const int rounds = std::min(options.house_rounds_per_room * static_cast<int>(planned), options.house_max_rounds);
   say("improving");
   search.improve(rounds, rng);
   say("refining the poses");
@@ -250,19 +262,75 @@ void finish_on_final_grid(FinalGrid& fine, const HouseState& coarse, const Plann
   search.adopt_new_candidates();
   offer_candidates_for_short_rooms(fine, coarse);
   search.adopt_new_candidates();
-  if (!search.fill()) settle_unreachable(state, unreachable);
+  if (!search.fill()) {
+    settle_unreachable(state, unreachable);
+    search.needs_changed();
+  }
   search.prune();
+}
+
+// How a finished plan on the final grid ranks (SPEC §18): more rooms at the target first, then
+// fewer beacons, more mains ones, more localizable floor.
+std::tuple<long, std::size_t, int, double> final_rank(const FinalGrid& fine, double target) {
+  const HouseState& state = fine.state();
+  long at_target = 0;
+  for (std::size_t r = 0; r < state.room_count(); ++r) {
+    const auto cells = fine.setup().goals[r].cells;
+    if (cells > 0 && state.localizable(r) >= static_cast<std::uint32_t>(std::ceil(target * cells - 1e-9))) ++at_target;
+  }
+  return {-at_target, state.chosen().size(), -state.mains(), -state.localizable_m2()};
+}
+
+// The per-room plans' beacons together (and the kept ones), pruned on the final grid for the
+// whole house: a plan the house search must beat, so that planning the house never needs more
+// beacons than planning it room by room. The better of the two stays in the final grid's state.
+void keep_the_better_of_room_plans(FinalGrid& fine, const PlannerOptions& options, const std::vector<RoomPlan>& room_plans) {
+  if (room_plans.empty()) return;
+  HouseState& state = fine.state();
+  const auto searched_rank = final_rank(fine, options.target);
+  std::vector<PoolBeacon> searched, made;
+  for (const std::uint32_t c : state.chosen()) {
+    searched.push_back(FinalGrid::place_of(state.pool()[c]));
+    if (state.pool()[c].kept) made.push_back(searched.back());
+  }
+  for (const auto& rp : room_plans) {
+    for (const Beacon& b : rp.beacons) {
+      PoolBeacon p;
+      p.beacon = b;
+      p.room = rp.room;
+      made.push_back(std::move(p));
+    }
+  }
+  std::vector<const PoolBeacon*> baseline;
+  for (const auto& p : made) baseline.push_back(&p);
+  fine.evaluate(baseline);
+  // Each room keeps the target, or what the room plans give it where they miss it.
+  std::vector<std::uint32_t> needs;
+  for (std::size_t r = 0; r < state.room_count(); ++r) {
+    const auto cells = fine.setup().goals[r].cells;
+    needs.push_back(state.goal(r).need);
+    state.set_need(r, std::min(state.localizable(r), static_cast<std::uint32_t>(std::ceil(options.target * cells - 1e-9))));
+  }
+  HouseSearch search(state, search_settings(options));
+  search.prune();
+  search.prefer_mains();
+  if (final_rank(fine, options.target) < searched_rank) return;
+  std::vector<const PoolBeacon*> back;
+  for (const auto& p : searched) back.push_back(&p);
+  fine.evaluate(back);
+  for (std::size_t r = 0; r < state.room_count(); ++r) state.set_need(r, needs[r]);
 }
 
 // A room no candidate brings to the target keeps at least what the room's own search gives it
 // (SPEC §8's per-room plan): that layout in place of the beacons on the room's walls is tried on
 // the final grid, the other rooms repaired around it, and kept when the room gains.
 void fall_back_on_room_plans(FinalGrid& fine, const HouseState& coarse, const coverage::Scene& scene,
-                             const PlannerOptions& options, std::vector<std::uint8_t>& unreachable) {
+                             const PlannerOptions& options, const std::vector<RoomPlan>& room_plans,
+                             std::vector<std::uint8_t>& unreachable) {
   HouseState& state = fine.state();
   for (std::size_t r = 0; r < state.room_count(); ++r) {
     if (!unreachable[r] || state.goal(r).cells == 0) continue;
-    const RoomPlan own = plan_room(scene, r, options);
+    const RoomPlan own = r < room_plans.size() ? room_plans[r] : plan_room(scene, r, options);
     const double before = fine.share(r);
     if (!(own.fraction > before)) continue;
     const std::vector<std::uint32_t> old = state.chosen();
@@ -403,6 +471,13 @@ PlanResult plan_whole_house(const FloorPlan& input, const PlannerOptions& option
   for (std::uint32_t c = 0; c < options.keep.size(); ++c) search.add(c);
   std::vector<std::uint8_t> unreachable(rooms, 0);
   std::size_t evaluations = 0;
+  // The per-room plan, the baseline the house must beat (area cover; a budget has none).
+  std::vector<RoomPlan> room_plans;
+  if (!budget_mode && !corridors) {
+    say("planning room by room, the baseline");
+    room_plans = plan_rooms(scene, options);
+    for (const auto& rp : room_plans) evaluations += rp.evaluations;
+  }
   HousePlan& house = result.house_plan;
   house.rounds = search_house(search, state, pool, setup, scene, cells, options, unreachable, evaluations,
                               [&](const std::string& what) {
@@ -416,7 +491,8 @@ PlanResult plan_whole_house(const FloorPlan& input, const PlannerOptions& option
   fine.evaluate(members(state, state.chosen()));
   if (!budget_mode) {
     finish_on_final_grid(fine, state, options, unreachable);
-    fall_back_on_room_plans(fine, state, scene, options, unreachable);
+    fall_back_on_room_plans(fine, state, scene, options, room_plans, unreachable);
+    keep_the_better_of_room_plans(fine, options, room_plans);
   }
   beacons_now = fine.state().chosen().size();
   say("done");
@@ -426,11 +502,7 @@ PlanResult plan_whole_house(const FloorPlan& input, const PlannerOptions& option
   std::vector<PoolBeacon> plan_beacons;
   for (const std::uint32_t c : fine.state().chosen()) {
     const PoolBeacon& p = fine.pool()[c];
-    PoolBeacon copy;
-    copy.beacon = p.beacon;
-    copy.room = p.room;
-    FinalGrid::carry(p, copy);
-    plan_beacons.push_back(std::move(copy));
+    plan_beacons.push_back(FinalGrid::place_of(p));
   }
   std::vector<const PoolBeacon*> final_set;
   for (const auto& p : plan_beacons) final_set.push_back(&p);

@@ -6,6 +6,7 @@
 #include <limits>
 #include <tuple>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 namespace sappo::planner::detail {
@@ -50,7 +51,9 @@ HouseSearch::HouseSearch(HouseState& state, SearchSettings settings)
     : state_(state),
       settings_(settings),
       gain_(state.pool().size(), kNone),
-      stale_(state.pool().size(), 1) {}
+      stale_(state.pool().size(), 1),
+      loss_(state.pool().size(), kNone),
+      loss_stale_(state.pool().size(), 1) {}
 
 Rank HouseSearch::rank() const {
   Rank r;
@@ -108,16 +111,23 @@ void HouseSearch::refresh(std::vector<std::uint32_t>& stale) {
 
 void HouseSearch::touch(std::uint32_t candidate) {
   for (const std::uint32_t room : state_.pool()[candidate].rooms) {
-    for (const std::uint32_t c : state_.pool().touching(room)) stale_[c] = 1;
+    for (const std::uint32_t c : state_.pool().touching(room)) stale_[c] = loss_stale_[c] = 1;
   }
-  stale_[candidate] = 1;
+  stale_[candidate] = loss_stale_[candidate] = 1;
 }
 
 void HouseSearch::adopt_new_candidates() {
   for (auto c = static_cast<std::uint32_t>(gain_.size()); c < state_.pool().size(); ++c) {
     gain_.push_back(kNone);
     stale_.push_back(1);
+    loss_.push_back(kNone);
+    loss_stale_.push_back(1);
   }
+}
+
+void HouseSearch::needs_changed() {
+  std::fill(stale_.begin(), stale_.end(), 1);
+  std::fill(loss_stale_.begin(), loss_stale_.end(), 1);
 }
 
 void HouseSearch::observe() {
@@ -146,58 +156,84 @@ void HouseSearch::remove(std::uint32_t candidate) {
   observe();
 }
 
+std::vector<std::uint32_t> HouseSearch::options() const {
+  std::vector<std::uint32_t> out;
+  if (settings_.budget_mode) {
+    out.resize(gain_.size());
+    for (std::uint32_t c = 0; c < gain_.size(); ++c) out[c] = c;
+    return out;
+  }
+  for (std::size_t r = 0; r < state_.room_count(); ++r) {
+    if (state_.satisfied(r)) continue;
+    const auto& touching = state_.pool().touching(r);
+    out.insert(out.end(), touching.begin(), touching.end());
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 bool HouseSearch::fill(const std::vector<std::uint32_t>* tabu) {
   int guide_only = 0;
+  bool first = true;
+  // Which of two candidates goes first: the larger gain, then mains, then the lower index.
+  auto ahead = [&](std::uint32_t a, std::uint32_t b) {
+    if (gain_[a] != gain_[b]) return gain_[a] > gain_[b];
+    const bool ma = state_.pool()[a].mains, mb = state_.pool()[b].mains;
+    if (ma != mb) return ma;
+    return a < b;
+  };
   while (true) {
     if (settings_.budget_mode) {
       if (state_.chosen().size() >= static_cast<std::size_t>(settings_.budget)) return true;
     } else if (state_.all_satisfied()) {
       return true;
     }
-    // The candidates that can gain (in cover mode only those reaching a room still short), their
-    // stale gains brought up to date; then the best eligible one: the largest gain, then mains,
-    // then the lower index.
-    std::vector<std::uint32_t> options;
-    if (settings_.budget_mode) {
-      options.resize(gain_.size());
-      for (std::uint32_t c = 0; c < gain_.size(); ++c) options[c] = c;
-    } else {
-      for (std::size_t r = 0; r < state_.room_count(); ++r) {
-        if (state_.satisfied(r)) continue;
-        const auto& touching = state_.pool().touching(r);
-        options.insert(options.end(), touching.begin(), touching.end());
+    // The candidates that can gain (in cover mode only those reaching a room still short). The
+    // first pick brings every stale gain up to date (beacons taken out raise gains); after it,
+    // the pick is lazy: a gain only falls as beacons are added, but for the rare pair that
+    // completes a fix, so a stale gain bounds the fresh one, and only the leaders are redone.
+    std::vector<std::uint32_t> candidates = options();
+    if (first) {
+      std::vector<std::uint32_t> stale;
+      for (const std::uint32_t c : candidates) {
+        if (stale_[c]) stale.push_back(c);
       }
-      std::sort(options.begin(), options.end());
-      options.erase(std::unique(options.begin(), options.end()), options.end());
+      refresh(stale);
+      first = false;
     }
-    std::vector<std::uint32_t> stale;
-    for (const std::uint32_t c : options) {
-      if (stale_[c]) stale.push_back(c);
-    }
-    refresh(stale);
-    std::uint32_t best = 0;
-    double best_gain = kNone;
-    bool best_mains = false;
-    for (const std::uint32_t c : options) {
-      const double g = gain_[c];
-      if (!(g > 0.0) || g < best_gain) continue;
-      const bool mains = state_.pool()[c].mains;
-      if (g == best_gain && (mains == best_mains || !mains)) continue;  // ascending: the lower index stays
+    candidates.erase(std::remove_if(candidates.begin(), candidates.end(), [&](std::uint32_t c) { return !(gain_[c] > 0.0); }),
+                     candidates.end());
+    auto later = [&](std::uint32_t a, std::uint32_t b) { return ahead(b, a); };
+    std::make_heap(candidates.begin(), candidates.end(), later);
+    std::optional<std::uint32_t> best;
+    while (!candidates.empty()) {
+      std::pop_heap(candidates.begin(), candidates.end(), later);
+      const std::uint32_t c = candidates.back();
+      candidates.pop_back();
+      if (stale_[c]) {
+        std::vector<std::uint32_t> one{c};
+        refresh(one);
+        if (gain_[c] > 0.0) {
+          candidates.push_back(c);
+          std::push_heap(candidates.begin(), candidates.end(), later);
+        }
+        continue;
+      }
       if (!eligible(c)) continue;
       if (tabu && std::find(tabu->begin(), tabu->end(), c) != tabu->end()) continue;
       best = c;
-      best_gain = g;
-      best_mains = mains;
+      break;
     }
-    if (!(best_gain > 0.0)) return false;
+    if (!best) return false;
     // Whether it makes any cell localizable, or only widens the floor heard once.
     bool localizes = false;
-    for (const RoomDelta& d : state_.gain(best, !settings_.budget_mode)) {
+    for (const RoomDelta& d : state_.gain(*best, !settings_.budget_mode)) {
       localizes = localizes || (settings_.budget_mode ? d.localizable > 0 : std::min(d.localizable, state_.deficit(d.room)) > 0);
     }
     guide_only = localizes ? 0 : guide_only + 1;
     if (guide_only > kGuideOnlyPicks) return false;
-    add(best);
+    add(*best);
   }
 }
 
@@ -214,16 +250,26 @@ void HouseSearch::prune(const std::vector<std::uint8_t>* rooms) {
       }
       options.push_back(c);
     }
-    std::vector<double> cost(options.size(), kNone);
-    parallel_for(options.size(), settings_.threads, [&](std::size_t i) {
-      const auto delta = state_.loss(options[i]);
-      double m2 = 0.0;
-      for (const RoomDelta& d : delta) {
-        if (state_.localizable(d.room) - d.localizable < state_.goal(d.room).need) return;  // needed
-        m2 += d.localizable * state_.goal(d.room).weight_m2;
+    // What each would cost to remove (kNone: a room needs it), redone only where the last
+    // removal changed a room it reaches.
+    std::vector<std::uint32_t> stale;
+    for (const std::uint32_t c : options) {
+      if (loss_stale_[c]) stale.push_back(c);
+    }
+    parallel_for(stale.size(), settings_.threads, [&](std::size_t i) {
+      const std::uint32_t c = stale[i];
+      loss_[c] = 0.0;
+      for (const RoomDelta& d : state_.loss(c)) {
+        if (state_.localizable(d.room) - d.localizable < state_.goal(d.room).need) {
+          loss_[c] = kNone;  // needed
+          return;
+        }
+        loss_[c] += d.localizable * state_.goal(d.room).weight_m2;
       }
-      cost[i] = m2;
     });
+    for (const std::uint32_t c : stale) loss_stale_[c] = 0;
+    std::vector<double> cost(options.size());
+    for (std::size_t i = 0; i < options.size(); ++i) cost[i] = loss_[options[i]];
     // Battery beacons go first, then the one whose loss costs least.
     std::size_t pick = options.size();
     for (std::size_t i = 0; i < options.size(); ++i) {

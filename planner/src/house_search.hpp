@@ -57,6 +57,8 @@ class HouseSearch {
 
   // After the pool grew (the refinement's new poses): their gains are computed when next asked.
   void adopt_new_candidates();
+  // After the rooms' needs changed (HouseState::set_need): every gain and cost is redone.
+  void needs_changed();
   void add(std::uint32_t candidate);
   void remove(std::uint32_t candidate);
 
@@ -70,6 +72,7 @@ class HouseSearch {
 
  private:
   double score(std::uint32_t candidate, const std::vector<RoomDelta>& delta) const;
+  std::vector<std::uint32_t> options() const;  // the candidates a fill may pick from
   bool eligible(std::uint32_t candidate) const;
   void refresh(std::vector<std::uint32_t>& stale);  // recomputes their gains, clears the list
   void touch(std::uint32_t candidate);  // marks the gains its rooms feed stale
@@ -79,6 +82,8 @@ class HouseSearch {
   SearchSettings settings_;
   std::vector<double> gain_;
   std::vector<std::uint8_t> stale_;  // gain_ to be recomputed before it is read
+  std::vector<double> loss_;         // a chosen beacon's removal cost in m² (-inf: a room needs it)
+  std::vector<std::uint8_t> loss_stale_;
   std::vector<double> best_m2_;
   std::vector<std::vector<std::uint32_t>> best_sets_;
 };

@@ -41,6 +41,7 @@ geometry::PlanFile plan_file(const PlanResult& plan, const std::string& floorpla
     settings["house_spacing_m"] = o.house_spacing_m;
     settings["house_yaw_step_deg"] = o.house_yaw_step_deg;
     settings["house_rounds_per_room"] = o.house_rounds_per_room;
+    settings["house_max_rounds"] = o.house_max_rounds;
     settings["house_refine_evals"] = o.house_refine_evals;
   }
   settings["cover"] = o.cover == PlannerOptions::Cover::routes ? "routes" : "area";

@@ -63,6 +63,9 @@ bool PlannerOptions::IsValid(geometry::FieldError* error) const {
   if (house_rounds_per_room < 0 || house_rounds_per_room > 10000) {
     return fail("house_rounds_per_room", "must be in 0..10000, got " + std::to_string(house_rounds_per_room));
   }
+  if (house_max_rounds < 0 || house_max_rounds > 10000000) {
+    return fail("house_max_rounds", "must be in 0..10000000, got " + std::to_string(house_max_rounds));
+  }
   if (house_refine_evals < 0 || house_refine_evals > 10000) {
     return fail("house_refine_evals", "must be in 0..10000, got " + std::to_string(house_refine_evals));
   }
@@ -78,16 +81,10 @@ FloorPlan planning_floorplan(const FloorPlan& plan, const PlannerOptions& option
   return fp;
 }
 
-PlanResult plan_house(const FloorPlan& input, const PlannerOptions& options,
-                      const PlanProgress& progress, const RoomDone& room_done) {
-  if (options.whole_house()) return plan_whole_house(input, options, progress);
-  PlanResult result;
-  result.floorplan = planning_floorplan(input, options);
-  result.options = options;
-  const coverage::Scene scene(result.floorplan);
+std::vector<RoomPlan> plan_rooms(const coverage::Scene& scene, const PlannerOptions& options,
+                                 const PlanProgress& progress, const RoomDone& room_done) {
   const std::size_t rooms = scene.room_count();
-  result.rooms.resize(rooms);
-
+  std::vector<RoomPlan> out(rooms);
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> done{0};
   std::mutex report_mutex;
@@ -99,11 +96,11 @@ PlanResult plan_house(const FloorPlan& input, const PlannerOptions& options,
           std::lock_guard<std::mutex> lock(report_mutex);
           if (progress) progress(done.load(), rooms, room, k);
         };
-        result.rooms[r] = plan_room(scene, r, options, room_progress);
+        out[r] = plan_room(scene, r, options, room_progress);
         ++done;
         std::lock_guard<std::mutex> lock(report_mutex);
-        if (progress) progress(done.load(), rooms, result.rooms[r].id, static_cast<int>(result.rooms[r].beacons.size()));
-        if (room_done) room_done(done.load(), rooms, result.rooms[r]);
+        if (progress) progress(done.load(), rooms, out[r].id, static_cast<int>(out[r].beacons.size()));
+        if (room_done) room_done(done.load(), rooms, out[r]);
       }
     } catch (...) {
       std::lock_guard<std::mutex> lock(report_mutex);
@@ -117,6 +114,17 @@ PlanResult plan_house(const FloorPlan& input, const PlannerOptions& options,
   worker();
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
+  return out;
+}
+
+PlanResult plan_house(const FloorPlan& input, const PlannerOptions& options,
+                      const PlanProgress& progress, const RoomDone& room_done) {
+  if (options.whole_house()) return plan_whole_house(input, options, progress);
+  PlanResult result;
+  result.floorplan = planning_floorplan(input, options);
+  result.options = options;
+  const coverage::Scene scene(result.floorplan);
+  result.rooms = plan_rooms(scene, options, progress, room_done);
 
   result.beacons = detail::assign_beacon_ids(result.rooms);
   // The whole house with every beacon: sound through open doors helps the neighbours.

@@ -7,6 +7,7 @@
 
 #include "house_state.hpp"
 #include "house_pool.hpp"
+#include "sappo/planner/planner.hpp"
 #include "scene_generator.hpp"
 #include "support.hpp"
 
@@ -62,6 +63,36 @@ TEST(HouseCells, RandomHousesCountAsTheEngineDoes) {
     ++houses;
   }
   EXPECT_EQ(houses, 30);
+}
+
+}  // namespace
+}  // namespace sappo::test
+
+namespace sappo::test {
+namespace {
+
+// Random houses (L-shaped rooms, doors open, closed and thick, furniture of every height): the
+// whole-house plan never needs more beacons than room by room, and no room the per-room plan
+// brings to the target falls short. Seeds no tuning has seen.
+TEST(HouseVsRooms, RandomHousesNeverNeedMoreBeaconsThanRoomByRoom) {
+  int houses = 0;
+  for (std::uint64_t seed = 91000; seed < 91012; ++seed) {
+    const auto scene = generate_scene(seed);
+    planner::PlannerOptions rooms;
+    rooms.threads = 2;
+    planner::PlannerOptions house = rooms;
+    house.house = true;
+    const auto a = planner::plan_house(scene.plan, rooms);
+    const auto b = planner::plan_house(scene.plan, house);
+    EXPECT_LE(b.beacons.size(), a.beacons.size()) << "seed " << seed << " (" << scene.layout << ")";
+    for (std::size_t r = 0; r < a.rooms.size(); ++r) {
+      if (a.rooms[r].target_met && a.rooms[r].note.empty()) {
+        EXPECT_TRUE(b.rooms[r].target_met) << "seed " << seed << " room " << a.rooms[r].id;
+      }
+    }
+    ++houses;
+  }
+  EXPECT_EQ(houses, 12);
 }
 
 }  // namespace

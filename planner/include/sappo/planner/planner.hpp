@@ -58,7 +58,10 @@ struct PlannerOptions {
   std::vector<coverage::Beacon> keep;
   double house_spacing_m = 0.5;      // candidate poses along a wall, about this far apart
   double house_yaw_step_deg = 22.5;  // and turned this far apart (one receiver's share)
-  int house_rounds_per_room = 60;    // destroy-and-repair rounds of the house search
+  int house_rounds_per_room = 60;    // destroy-and-repair rounds of the house search, per planned room
+  // ... and at most this many in all: a large building's rounds each reach a few rooms of many,
+  // and past some thousands they find little (the 200-room building: docs/spec.md §8b).
+  int house_max_rounds = 3000;
   int house_refine_evals = 30;       // Sbplx evaluations refining each beacon's pose
   // --cover routes plans the whole house too: a corridor crosses rooms' doorways.
   bool whole_house() const { return house || budget > 0 || !keep.empty() || cover == Cover::routes; }
@@ -145,7 +148,12 @@ PlanResult plan_house(const FloorPlan& plan, const PlannerOptions& options,
 // The whole-house planner (SPEC §18): plan_house calls it for options.whole_house().
 PlanResult plan_whole_house(const FloorPlan& plan, const PlannerOptions& options, const PlanProgress& progress = {});
 
-// Plans one room of a prepared scene (plan_house does this for every room).
+// Every room of a prepared scene planned on its own (SPEC §8), rooms on `options.threads`
+// threads; plan_house's per-room plan, and the whole-house planner's baseline.
+std::vector<RoomPlan> plan_rooms(const coverage::Scene& scene, const PlannerOptions& options,
+                                 const PlanProgress& progress = {}, const RoomDone& room_done = {});
+
+// Plans one room of a prepared scene (plan_rooms does this for every room).
 RoomPlan plan_room(const coverage::Scene& scene, std::size_t room, const PlannerOptions& options,
                    const PlanProgress& progress = {});
 
