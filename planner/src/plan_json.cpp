@@ -12,6 +12,55 @@ namespace {
 using detail::round_to;
 using ordered_json = nlohmann::ordered_json;
 
+// A whole-house plan's record (SPEC §18): its mode, the search's size and the evidence.
+ordered_json house_json(const PlanResult& plan) {
+  const HousePlan& h = plan.house_plan;
+  ordered_json house;
+  house["mode"] = h.budget > 0 ? "budget" : "house";
+  if (h.budget > 0) house["budget"] = h.budget;
+  house["beacons"] = plan.beacons.size();
+  house["kept"] = h.kept;
+  house["candidates"] = h.candidates;
+  house["rounds"] = h.rounds;
+  house["evaluations"] = h.evaluations;
+  if (!plan.routes.empty()) {
+    house["corridor_m2"] = round_to(h.corridor_m2, 1e-6);
+    house["corridor_localizable_fraction"] = round_to(h.corridor_share, 1e-6);
+  }
+  if (h.budget == 0 && plan.beacons.size() >= 2) {
+    house["best_with_one_fewer"] = {{"beacons", plan.beacons.size() - 1},
+                                    {"localizable_fraction", round_to(h.best_with_one_fewer, 1e-6)},
+                                    {"rooms_short", h.one_fewer_short}};
+  }
+  return house;
+}
+
+ordered_json curve_json(const std::vector<HouseCurvePoint>& curve) {
+  ordered_json out = ordered_json::array();
+  for (const auto& point : curve) {
+    out.push_back({{"beacons", point.beacons},
+                   {"localizable_fraction", round_to(point.localizable_fraction, 1e-6)},
+                   {"localizable_m2", round_to(point.localizable_m2, 1e-6)}});
+  }
+  return out;
+}
+
+ordered_json routes_json(const coverage::RoomRoutes& routes) {
+  ordered_json list = ordered_json::array();
+  for (const auto& route : routes.routes) {
+    ordered_json rj;
+    if (!route.id.empty()) rj["id"] = route.id;
+    rj["from"] = route.from;
+    rj["to"] = route.to;
+    rj["length_m"] = round_to(route.length_m, 1e-6);
+    ordered_json points = ordered_json::array();
+    for (const auto& p : route.points) points.push_back({round_to(p.x, 1e-6), round_to(p.y, 1e-6)});
+    rj["points"] = std::move(points);
+    list.push_back(std::move(rj));
+  }
+  return list;
+}
+
 }  // namespace
 
 geometry::PlanFile plan_file(const PlanResult& plan, const std::string& floorplan_file,
@@ -75,21 +124,8 @@ geometry::PlanFile plan_file(const PlanResult& plan, const std::string& floorpla
       if (rp.neighbours_share) j["localizable_fraction_neighbours"] = round_to(*rp.neighbours_share, 1e-6);
     }
     if (!plan.routes.empty()) {
-      const auto& routes = plan.routes[r];
-      j["corridor_m2"] = round_to(routes.corridor_m2, 1e-6);
-      ordered_json list = ordered_json::array();
-      for (const auto& route : routes.routes) {
-        ordered_json rj;
-        if (!route.id.empty()) rj["id"] = route.id;
-        rj["from"] = route.from;
-        rj["to"] = route.to;
-        rj["length_m"] = round_to(route.length_m, 1e-6);
-        ordered_json points = ordered_json::array();
-        for (const auto& p : route.points) points.push_back({round_to(p.x, 1e-6), round_to(p.y, 1e-6)});
-        rj["points"] = std::move(points);
-        list.push_back(std::move(rj));
-      }
-      j["routes"] = std::move(list);
+      j["corridor_m2"] = round_to(plan.routes[r].corridor_m2, 1e-6);
+      j["routes"] = routes_json(plan.routes[r]);
     }
     j["p95_hdop"] = round_to(rp.p95_hdop, 1e-4);
     j["evaluations"] = rp.evaluations;
@@ -110,32 +146,8 @@ geometry::PlanFile plan_file(const PlanResult& plan, const std::string& floorpla
   }
   file.doorways_json = doors.dump();
   if (plan.house_plan.enabled) {
-    const HousePlan& h = plan.house_plan;
-    ordered_json house;
-    house["mode"] = h.budget > 0 ? "budget" : "house";
-    if (h.budget > 0) house["budget"] = h.budget;
-    house["beacons"] = plan.beacons.size();
-    house["kept"] = h.kept;
-    house["candidates"] = h.candidates;
-    house["rounds"] = h.rounds;
-    house["evaluations"] = h.evaluations;
-    if (!plan.routes.empty()) {
-      house["corridor_m2"] = round_to(h.corridor_m2, 1e-6);
-      house["corridor_localizable_fraction"] = round_to(h.corridor_share, 1e-6);
-    }
-    if (h.budget == 0 && plan.beacons.size() >= 2) {
-      house["best_with_one_fewer"] = {{"beacons", plan.beacons.size() - 1},
-                                      {"localizable_fraction", round_to(h.best_with_one_fewer, 1e-6)},
-                                      {"rooms_short", h.one_fewer_short}};
-    }
-    file.house_json = house.dump();
-    ordered_json curve = ordered_json::array();
-    for (const auto& point : h.curve) {
-      curve.push_back({{"beacons", point.beacons},
-                       {"localizable_fraction", round_to(point.localizable_fraction, 1e-6)},
-                       {"localizable_m2", round_to(point.localizable_m2, 1e-6)}});
-    }
-    file.house_curve_json = curve.dump();
+    file.house_json = house_json(plan).dump();
+    file.house_curve_json = curve_json(plan.house_plan.curve).dump();
   }
   return file;
 }

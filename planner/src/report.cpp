@@ -148,6 +148,38 @@ void write_mounting_list(std::ostream& md, const PlanResult& plan) {
   }
 }
 
+void write_header(std::ostream& md, const PlanResult& plan, const std::string& floorplan_file,
+                  const std::string& tool_version) {
+  const FloorPlan& fp = plan.floorplan;
+  const auto& sys = fp.system;
+  const auto& o = plan.options;
+  const double sigma_mm = coverage::range_sigma_m(sys) * 1000.0;
+  md << "# SAPPO deployment plan: " << md_text(fp.name) << "\n\n";
+  md << "Made by sappo " << tool_version << " from `" << floorplan_file << "` (seed " << o.seed
+     << "). Target: " << pct(o.target) << " of each room's navigable area "
+     << (o.simplified ? "heard by two or more beacons" : "localizable") << ", at most "
+     << o.max_per_room << " beacons per room, arcs";
+  for (double a : o.arcs) md << " " << fixed(a, 0) << "°";
+  md << ".\n\n";
+  md << "Model: beacons at " << metres(sys.beacon_height_m) << ", robot emitters at "
+     << metres(sys.emitter_height_m) << ", " << metres(sys.range_m) << " range ("
+     << sys.transducer << "), robot radius " << metres(sys.robot_radius_m) << ". Localizable: "
+     << "two or more beacons hear the robot, no mirror ambiguity, HDOP ≤ " << fixed(sys.hdop_max, 1)
+     << " (expected error ≤ " << fixed(sys.hdop_max * sigma_mm, 1) << " mm with "
+     << fixed(sys.sigma_tof_us, 0) << " µs of timing jitter).\n";
+  const bool beam = coverage::hearing_model(sys) == coverage::HearingModel::beam;
+  md << "\nHearing model: **" << sys.hearing_model << "** "
+     << (beam ? "(SPEC §14: a link margin from the transducers' piston directivity, spreading and air "
+                "absorption; line of sight as in §3)"
+              : "(SPEC §3: range, the beacon's arc and both ends' vertical cones; line of sight)")
+     << ".\n";
+  if (o.simplified) {
+    md << "\n**The seed's simplified mode**: beacon and emitter at the same height (no blind "
+          "zone), a robot of no size, and two-beacon coverage as the criterion, as in the "
+          "thesis's own figures. Plan with the default model before mounting anything.\n";
+  }
+}
+
 }  // namespace
 
 ModelComparison compare_models(const PlanResult& a, const PlanResult& b) {
@@ -189,33 +221,8 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
 
   const FloorPlan& fp = plan.floorplan;
   const auto& sys = fp.system;
-  const auto& o = plan.options;
-  const double sigma_mm = coverage::range_sigma_m(sys) * 1000.0;
   std::ostringstream md;
-  md << "# SAPPO deployment plan: " << md_text(fp.name) << "\n\n";
-  md << "Made by sappo " << tool_version << " from `" << floorplan_file << "` (seed " << o.seed
-     << "). Target: " << pct(o.target) << " of each room's navigable area "
-     << (o.simplified ? "heard by two or more beacons" : "localizable") << ", at most "
-     << o.max_per_room << " beacons per room, arcs";
-  for (double a : o.arcs) md << " " << fixed(a, 0) << "°";
-  md << ".\n\n";
-  md << "Model: beacons at " << metres(sys.beacon_height_m) << ", robot emitters at "
-     << metres(sys.emitter_height_m) << ", " << metres(sys.range_m) << " range ("
-     << sys.transducer << "), robot radius " << metres(sys.robot_radius_m) << ". Localizable: "
-     << "two or more beacons hear the robot, no mirror ambiguity, HDOP ≤ " << fixed(sys.hdop_max, 1)
-     << " (expected error ≤ " << fixed(sys.hdop_max * sigma_mm, 1) << " mm with "
-     << fixed(sys.sigma_tof_us, 0) << " µs of timing jitter).\n";
-  const bool beam = coverage::hearing_model(sys) == coverage::HearingModel::beam;
-  md << "\nHearing model: **" << sys.hearing_model << "** "
-     << (beam ? "(SPEC §14: a link margin from the transducers' piston directivity, spreading and air "
-                "absorption; line of sight as in §3)"
-              : "(SPEC §3: range, the beacon's arc and both ends' vertical cones; line of sight)")
-     << ".\n";
-  if (o.simplified) {
-    md << "\n**The seed's simplified mode**: beacon and emitter at the same height (no blind "
-          "zone), a robot of no size, and two-beacon coverage as the criterion, as in the "
-          "thesis's own figures. Plan with the default model before mounting anything.\n";
-  }
+  write_header(md, plan, floorplan_file, tool_version);
   int mains_total = 0;
   for (const auto& b : plan.beacons) mains_total += b.power == geometry::Power::mains;
   md << "\n## Summary\n\n";
