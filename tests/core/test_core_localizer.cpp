@@ -230,6 +230,61 @@ TEST(Localizer, BothRootsInTheRoomAreAmbiguousUntilALastFixDecides) {
   EXPECT_NEAR(fix.alternative.y, 0.4, 1e-6);
 }
 
+TEST(Localizer, AfterCrossingTheBeaconsLineTheSideIsUnknownUntilEvidenceSaysIt) {
+  // The mirror lock (docs/firmware.md §5.4). Three beacons settle the side; the third then falls
+  // silent and the robot drives at 0.3 m/s from (4, 1.6) down across the posts' line (y = 1) to
+  // (4, 0.4). North of the line the last fix's chain knows the side: kOk, on the robot. Near the
+  // line the roots meet and the side is lost; beyond it every fix is kAmbiguous, never the
+  // mirror root given as kOk, in every filter. Back with the third beacon, kOk again.
+  Bench<double> s = posts();
+  s.add({4, 4.5, 270, 180});
+  for (const RangeFilter filter : {RangeFilter::kNone, RangeFilter::kMedian, RangeFilter::kMotion}) {
+    LocalizerOptions<double> o = at_once<double>();
+    o.filter = filter;
+    o.silent_beacon_cycles = 0;  // beacon 2 falls silent on purpose
+    Localizer<double> loc(s.deployment, o);
+    double t = 0.0;
+    for (int k = 0; k < 20; ++k, t += 0.03) {
+      const auto f = run(loc, s.readings({0, 1, 2}, 4.0, 1.6), t);
+      if (k >= 5) {  // the motion filter confirms its first fixes
+        ASSERT_TRUE(f.usable()) << k << " status " << int(f.status);
+      }
+    }
+    int ok_north = 0, ambiguous_south = 0;
+    for (double y = 1.6; y >= 0.4; y -= 0.009, t += 0.03) {
+      const auto f = run(loc, s.readings({0, 1}, 4.0, y), t);
+      if (f.usable()) {
+        EXPECT_LT(norm(f.position - Vec2<double>{4.0, y}), 0.03) << "y " << y << ", filter " << int(filter);  // the median lags
+        ok_north += y > 1.2;
+      }
+      if (y < 0.8) {
+        EXPECT_FALSE(f.usable()) << "y " << y << ", filter " << int(filter);
+        ambiguous_south += f.status == FixStatus::kAmbiguous;
+      }
+    }
+    // (The motion filter holds back fixes while it catches up with the start: uncertain.)
+    EXPECT_GT(ok_north, filter == RangeFilter::kMotion ? 0 : 30) << int(filter);
+    EXPECT_GT(ambiguous_south, 30) << int(filter);
+    bool back = false;
+    for (int k = 0; k < 20; ++k, t += 0.03) back = run(loc, s.readings({0, 1, 2}, 4.0, 0.4), t).usable();
+    EXPECT_TRUE(back) << int(filter);
+  }
+  // The options that hold the rule are checked.
+  LocalizerOptions<double> bad = at_once<double>();
+  bad.mirror_lock_m = -1;
+  const char* why = nullptr;
+  EXPECT_FALSE(bad.IsValid(&why));
+  EXPECT_NE(std::string(why ? why : "").find("mirror_lock_m"), std::string::npos);
+  bad = at_once<double>();
+  bad.doubt_s = -1;
+  EXPECT_FALSE(bad.IsValid(&why));
+  EXPECT_NE(std::string(why ? why : "").find("doubt_s"), std::string::npos);
+  bad = at_once<double>();
+  bad.filter_gap_s = -1;
+  EXPECT_FALSE(bad.IsValid(&why));
+  EXPECT_NE(std::string(why ? why : "").find("filter_gap_s"), std::string::npos);
+}
+
 TEST(Localizer, ALastFixDoesNotVouchForARootItsBeaconsCannotHear) {
   // Two posts; a tall cabinet hides (4, 0.4) from post 0. The last fix is there (from post 1
   // and two wall beacons). Then posts 0 and 1 time the robot at (4, 1.6): the root near the last fix is the

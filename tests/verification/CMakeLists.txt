@@ -10,3 +10,8 @@ sappo_add_test(test_fuzz_loaders SOURCES test_fuzz_loaders.cpp LIBS sappo::verif
 sappo_add_test(test_beam_replay SOURCES test_beam_replay.cpp LIBS sappo::verification sappo_test_support LABELS slow)
 sappo_add_test(test_zones_replay SOURCES test_zones_replay.cpp LIBS sappo::verification sappo_test_support LABELS slow)
 sappo_add_test(test_streaming SOURCES test_streaming.cpp LIBS sappo::verification sappo_test_support)
+# No usable fix more than 0.25 m off (issue 34): random walks on four layouts under every
+# filter (SAPPO_LONG_RUN=1: the long run), and a log the test writes itself across the
+# baselines of every two-beacon room.
+sappo_add_test(test_gross_walks SOURCES test_gross_walks.cpp LIBS sappo::verification sappo_test_support LABELS slow)
+sappo_add_test(test_mirror_lock SOURCES test_mirror_lock.cpp LIBS sappo::verification sappo_test_support)

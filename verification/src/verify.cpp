@@ -38,6 +38,7 @@ double rounded(double v, double unit) {
 nlohmann::ordered_json stats_json(const ErrorStats& s) {
   nlohmann::ordered_json j;
   j["fixes"] = s.fixes;
+  j["gross_errors"] = s.gross;
   if (s.fixes == 0) {
     // No fixes, no figures: null rather than a misleading zero error.
     for (const char* key : {"error_m", "within_1cm", "within_2cm", "rmse_m", "crlb_rmse_m"}) j[key] = nullptr;
@@ -142,6 +143,7 @@ void ErrorAccumulator::add(double error, double crlb_variance) {
   var_ += crlb_variance;
   in1_ += error <= 0.01;
   in2_ += error <= 0.02;
+  gross_ += error > kGrossError_m;
   max_ = n_ == 1 ? error : std::max(max_, error);
   Bin& b = bins_[bin_of(std::max(error, 0.0))];
   b.max = b.count == 0 ? error : std::max(b.max, error);
@@ -168,6 +170,7 @@ double ErrorAccumulator::at_rank(std::size_t k) const {
 ErrorStats ErrorAccumulator::stats() const {
   ErrorStats s;
   s.fixes = n_;
+  s.gross = gross_;
   if (n_ == 0) return s;
   const double n = static_cast<double>(n_);
   s.mean = sum_ / n;
@@ -328,6 +331,10 @@ std::string verification_json(const Verification& v) {
     j["within_2cm"] = s["within_2cm"];
     j["rmse_m"] = s["rmse_m"];
     j["crlb_rmse_m"] = s["crlb_rmse_m"];
+    // The fixes more than gross_error_m.over off, and the worst of them (null: none).
+    j["gross_errors"] = v.all->gross;
+    j["gross_error_m"] = {{"over", kGrossError_m},
+                          {"worst", v.all->gross ? nlohmann::ordered_json(rounded(v.all->max, 1e-6)) : nlohmann::ordered_json()}};
     j["localizable"] = stats_json(*v.localizable);
     j["settled"] = stats_json(*v.settled);
     j["rooms"] = nlohmann::ordered_json::array();
@@ -386,7 +393,10 @@ std::string verification_text(const Verification& v, const std::string& filter) 
   row("where the plan localizes", *v.localizable);
   row("  of those, settled", *v.settled);
   for (const auto& r : v.rooms) row(("room " + geometry::printable(r.id)).c_str(), r.stats);
-  os << "\nCRLB: the Cramér–Rao bound at the true positions for the beacons each fix used, as an RMSE.\n";
+  os << "\nGross errors (usable fixes more than " << mm(kGrossError_m) << " mm off): " << v.all->gross;
+  if (v.all->gross) os << ", the worst " << mm(v.all->max) << " mm; " << v.localizable->gross << " of them where the plan localizes";
+  os << ".\n";
+  os << "CRLB: the Cramér–Rao bound at the true positions for the beacons each fix used, as an RMSE.\n";
   if (filter == "motion") {
     core::LocalizerOptions<double> motion;
     motion.filter = core::RangeFilter::kMotion;

@@ -45,14 +45,45 @@ inline int bit_count(unsigned mask) {
 // the plain solution stands).
 constexpr int kMaxConsistencyReadings = 8;
 
+// A two-reading layout of a cycle that a third reading rules out: its beacon hears the
+// layout's position and the reading is shorter, or longer than a late detection. Two echoes
+// make such layouts where the robot cannot be; ContradictedPair keeps them from coming back
+// as a fix when that third reading is lost.
+template <class T>
+struct ContradictedLayout {
+  bool has = false;
+  int b0 = -1, b1 = -1;  // the pair's beacons
+  Vec2<T> position;
+};
+
+// keep_consistent() found no subset that fits: a solution outside the rooms or the arcs is no
+// fix at all; nor one where a beacon whose reading it fits cannot hear it (that reading is an
+// echo whose path only happens to match), nor one that leaves a reading further off than noise
+// and a late detection explain: the readings contradict each other (echoes of all of them, as
+// where no beacon hears the robot directly), and the least squares' compromise between them
+// can be metres off.
+template <class T, class L>
+void judge_unfitted(const RootChoice<T, L>& roots, const RangeObservation<T>* obs, int m, Fix<T, L>* fix) {
+  const LocalizerOptions<T>& options = roots.options();
+  if (fix->usable() && !roots.feasible(fix->position, m)) fix->status = FixStatus::kNoFeasibleRoot;
+  if (fix->usable() && !roots.hearable(fix->position, m)) fix->status = FixStatus::kContradicted;
+  for (int j = 0; j < m && fix->usable(); ++j) {
+    T beyond = T(0);
+    if (consistency(obs[j], fix->position, options, &beyond) == 1) continue;
+    const T shorter = norm(fix->position - obs[j].beacon) - obs[j].range_m;
+    if (beyond > options.late_detection_m || shorter > options.late_detection_m) fix->status = FixStatus::kContradicted;
+  }
+}
+
 // With three or more observations: if one does not fit the fix, or the fix lies outside every
 // room or outside a hearing beacon's arc (a mirror image that an echo made look consistent),
 // keep the largest subset that fits (smallest cost among equals), dropping only readings
 // longer than the distance the subset's fix gives them: those are kInconsistent. n: the
-// cycle's readings in the fix. Returns the observations kept, compacted, and solved again.
+// cycle's readings in the fix. Returns the observations kept, compacted, and solved again;
+// *contradicted: the first two-reading layout a third reading ruled out, if any.
 template <class T, class L>
 int keep_consistent(CycleSolver<T, L>& solver, const RootChoice<T, L>& roots, Observations<T, L>& observations,
-                    int n, Fix<T, L>* fix) {
+                    int n, Fix<T, L>* fix, ContradictedLayout<T>* contradicted) {
   const int m = observations.count;
   const RangeObservation<T>* obs = observations.obs;
   const LocalizerOptions<T>& options = roots.options();
@@ -100,7 +131,7 @@ int keep_consistent(CycleSolver<T, L>& solver, const RootChoice<T, L>& roots, Ob
         const int room = deployment.room_count() > 0 ? roots.room_at(p) : -1;
         if (deployment.room_count() > 0 && room < 0) continue;
         if (!roots.within_reach(p)) continue;
-        bool fits = true;
+        bool fits = true, ruled_out = false;
         T cost = T(0);
         T excess = T(0);
         for (int j = 0; j < m && fits; ++j) {
@@ -113,11 +144,20 @@ int keep_consistent(CycleSolver<T, L>& solver, const RootChoice<T, L>& roots, Ob
             cost += obs[j].weight * r * r;
           } else {
             // A dropped one is longer: a late detection if its beacon hears the position,
-            // else an echo.
+            // else an echo, when its beacon surely does not hear it (with the slack: by a hair
+            // is no evidence, and calling a direct reading an echo puts the robot at the echoes').
             fits = verdict == 0 &&
-                   (beyond <= options.late_detection_m || !roots.sites().hears(observations.index[j], p, room, false));
+                   (beyond <= options.late_detection_m || !roots.sites().hears(observations.index[j], p, room, true));
+            ruled_out = !fits && (verdict == -1 || roots.sites().hears(observations.index[j], p, room, false));
             excess += beyond;
           }
+        }
+        if (!fits && ruled_out && size == 2 && !contradicted->has) {
+          int pair[2], k2 = 0;
+          for (int j = 0; j < m; ++j) {
+            if (mask & (1u << j)) pair[k2++] = observations.index[j];
+          }
+          *contradicted = {true, pair[0], pair[1], p};
         }
         if (!fits) continue;
         ++fitting;
@@ -139,9 +179,7 @@ int keep_consistent(CycleSolver<T, L>& solver, const RootChoice<T, L>& roots, Ob
     }
   }
   if (best_mask == 0) {
-    // Nothing fits: with no consistent subset, a solution outside the rooms or the arcs is
-    // no fix at all.
-    if (fix->usable() && !roots.feasible(fix->position, m)) fix->status = FixStatus::kNoFeasibleRoot;
+    judge_unfitted(roots, obs, m, fix);
     return m;
   }
   // Keep the subset, mark the others, and solve again with the kept ones.
@@ -152,6 +190,7 @@ int keep_consistent(CycleSolver<T, L>& solver, const RootChoice<T, L>& roots, Ob
     solver.solve_two(fix);
     // When the dropped readings rule out one root, the other is the fix.
     if (!best_both_roots && fix->has_alternative) {
+      fix->mirror = MirrorBasis::kRanges;
       if (squared_norm(fix->alternative - best_position) < squared_norm(fix->position - best_position)) {
         const Vec2<T> t = fix->position;
         fix->position = fix->alternative;
@@ -162,6 +201,14 @@ int keep_consistent(CycleSolver<T, L>& solver, const RootChoice<T, L>& roots, Ob
     }
   } else {
     solver.least_squares(k, fix);
+    // Three readings or more that fit, their beacons off one line: no mirror choice left.
+    bool in_line = true;
+    const Vec2<T> a = observations.obs[0].beacon, d = observations.obs[1].beacon - a;
+    for (int j = 2; j < k && in_line; ++j) {
+      const T c = cross(d, observations.obs[j].beacon - a);
+      in_line = c < T(1e-6) && c > T(-1e-6);
+    }
+    if (!in_line) fix->mirror = MirrorBasis::kRanges;
   }
   if (rival && fix->usable()) {
     fix->status = FixStatus::kAmbiguous;
@@ -183,18 +230,28 @@ class LeftOut {
   }
 
   // Whether one of them is shorter than the usable fix allows and no bounce of the previous
-  // burst from the fix (EchoRules::echo_by_bounce) explains it: the fix is contradicted.
-  bool contradict(const Fix<T, L>& fix, const SiteModel<T, L>& sites, const CycleClock<T>& clock,
+  // burst from the fix (EchoRules::echo_by_bounce) explains it: the fix is contradicted. So is
+  // a fix from two readings that no recent last fix vouches for (`guided`: one within the
+  // robot's reach) when one left out is longer than a late detection explains and its beacon
+  // surely hears the fix's position directly: such a beacon times the direct path first. (Two
+  // readings fit any position they make: two echoes, with the direct readings set aside off
+  // their tracks, put the robot metres away; the beacons that timed it say it is not there.
+  // Guided, the long one is more likely an echo past someone standing in its way.)
+  bool contradict(const Fix<T, L>& fix, bool guided, const SiteModel<T, L>& sites, const CycleClock<T>& clock,
                   const LocalizerOptions<T>& o) const {
+    const T trace = fix.covariance.trace();
+    const T sigma3 = T(3) * math::sqrt(trace > T(0) ? trace : T(0));
     for (int k = 0; k < count_; ++k) {
       const Item& u = items_[k];
-      if (u.range_m + o.gate_margin_m < norm(fix.position - sites.deployment().beacon(u.beacon).position_m)) {
-        const T trace = fix.covariance.trace();
-        const T within = o.top_speed() * (clock.t_s - clock.previous_t_s) + o.gate_margin_m +
-                         T(3) * math::sqrt(trace > T(0) ? trace : T(0));
+      const T distance = norm(fix.position - sites.deployment().beacon(u.beacon).position_m);
+      if (u.range_m + o.gate_margin_m < distance) {
+        const T within = o.top_speed() * (clock.t_s - clock.previous_t_s) + o.gate_margin_m + sigma3;
         if (!EchoRules<T, L>::echo_by_bounce(u.beacon, u.slant_m, u.speed_mps, fix.position, within, clock, sites, o)) {
           return true;
         }
+      } else if (!guided && fix.used == 2 && u.range_m > distance + o.late_detection_m + o.gate_margin_m + sigma3 &&
+                 sites.hears(u.beacon, fix.position, fix.room, false)) {
+        return true;
       }
     }
     return false;
@@ -250,6 +307,15 @@ class ContradictedPair {
   void reset() { has_ = false; }
   // A two-reading fix from beacons b0 and b1 at t_s: remembered when contradicted, else
   // contradicted when it lies where the remembered one was (within the robot's reach).
+  // A two-reading layout that a third reading ruled out at t_s (keep_consistent).
+  void remember(const ContradictedLayout<T>& layout, T t_s) {
+    if (!layout.has) return;
+    has_ = true;
+    position_ = layout.position;
+    t_s_ = t_s;
+    pair_[0] = layout.b0 < layout.b1 ? layout.b0 : layout.b1;
+    pair_[1] = layout.b0 ^ layout.b1 ^ pair_[0];
+  }
   template <class L>
   void judge(int b0, int b1, T t_s, const GateOptions<T>& o, Fix<T, L>* fix) {
     const int lo = b0 < b1 ? b0 : b1, hi = b0 ^ b1 ^ lo;
@@ -260,7 +326,9 @@ class ContradictedPair {
       pair_[0] = lo;
       pair_[1] = hi;
     } else if (fix->usable() && has_ && lo == pair_[0] && hi == pair_[1] && t_s - t_s_ <= o.fix_expiry_s) {
-      const T reach = o.max_speed_mps * (t_s - t_s_) + o.gate_margin_m;
+      // Give or take three σ of the fix: two circles' crossing moves by centimetres with the noise.
+      const T trace = fix->covariance.trace();
+      const T reach = o.max_speed_mps * (t_s - t_s_) + o.gate_margin_m + T(3) * math::sqrt(trace > T(0) ? trace : T(0));
       if (squared_norm(fix->position - position_) <= reach * reach) fix->status = FixStatus::kContradicted;
     }
   }

@@ -58,6 +58,7 @@ class Localizer {
   // the first (its readings count at once).
   void reset() {
     forget();
+    has_doubt_ = false;
     clock_.reset();
     contradicted_.reset();
     silence_.reset();
@@ -123,13 +124,16 @@ class Localizer {
       }
     }
     // What the readings left out of it, and the beacons that stayed silent, say of it.
-    if (fix->usable() && left_out_.contradict(*fix, sites_, clock_, options_)) fix->status = FixStatus::kContradicted;
+    const bool guided = last_.recent(cycle.t_s, options_) && last_.within_reach(fix->position, cycle.t_s, options_);
+    if (fix->usable() && left_out_.contradict(*fix, guided, sites_, clock_, options_)) fix->status = FixStatus::kContradicted;
     if (fix->usable() && silenced(fix->position, fix->room)) fix->status = FixStatus::kContradicted;
     if (m == 2) contradicted_.judge(observations_.index[0], observations_.index[1], cycle.t_s, options_, fix);
+    mirror_lock(fix);
+    doubt(m, fix);
     // Gated readings outvote the used ones, or one is shorter than the last fix allows, cycle
     // after cycle: the last fix is wrong (it locked onto a bad solution, such as an echo's).
     if (last_.outvoted(gated, fix->used, short_gated, options_)) {
-      forget();
+      let_go();
       return;
     }
     if (fix->usable()) {
@@ -139,7 +143,7 @@ class Localizer {
       }
       last_.remember(snapshot, fix->covariance, fix->room, cycle.t_s);
     } else if (last_.rejected(gated, short_gated, options_)) {
-      forget();
+      let_go();
     } else if (options_.filter == RangeFilter::kMotion && m >= 1 && motion_.active(cycle.t_s, options_) &&
                (fix->status == FixStatus::kTooFewReadings || fix->status == FixStatus::kPoorGeometry)) {
       // One reading, or two nearly in line with the robot: no fix, but ranges the range gate
@@ -154,6 +158,7 @@ class Localizer {
   struct BeaconState {
     uint32_t seen_cycle = 0;  // the last cycle with a reading of it
     T last_reading_s = T(0);
+    T last_filtered_s = T(0);  // the last reading its range filter took
     bool has_reading = false;
     RangeGate<T> gate;
     RangeSmoother<T, L::kMaxWindow> smoother;
@@ -164,6 +169,7 @@ class Localizer {
     fix->status = FixStatus::kTooFewReadings;
     fix->t_s = cycle.t_s;
     fix->has_alternative = false;
+    fix->mirror = MirrorBasis::kNone;
     fix->covariance = {};
     fix->hdop = T(0);
     fix->used = 0;
@@ -193,9 +199,68 @@ class Localizer {
     }
   }
 
+  // The mirror lock (docs/firmware.md §5.3): a choice between a position and its mirror image
+  // that only the last fix made is usable only while the side is known. It is lost where the
+  // two roots come close (the robot near the beacons' line, where they meet and swap: HDOP
+  // beyond the limit, or roots within mirror_lock_m), where the last fix cannot tell them
+  // apart, and whenever the last fix is forgotten; it is found again by evidence alone: three
+  // readings off one line, or the mirror root where the robot cannot be or the beacons cannot
+  // hear it. Until then such a fix is kAmbiguous, whatever the filter.
+  void mirror_lock(Fix<T, L>* fix) {
+    switch (fix->mirror) {
+      case MirrorBasis::kNone:  // three readings or more off one line: no mirror at all
+      case MirrorBasis::kRanges:
+      case MirrorBasis::kFeasibility:
+        if (fix->usable()) side_known_ = true;
+        return;
+      case MirrorBasis::kUndecided:
+        side_known_ = false;
+        return;
+      case MirrorBasis::kLastFix:
+        // The side is known only through a chain of recent fixes: after a gap the last fix
+        // no longer says where the robot is, nor which side it is on.
+        if (!last_.recent(fix->t_s, options_) || fix->status == FixStatus::kPoorGeometry ||
+            (fix->has_alternative && squared_norm(fix->alternative - fix->position) <
+                                         options_.mirror_lock_m * options_.mirror_lock_m)) {
+          side_known_ = false;
+        }
+        if (!side_known_ && fix->usable()) fix->status = FixStatus::kAmbiguous;
+        return;
+    }
+  }
+
+  // The Localizer's second thoughts: the last fix is forgotten, but doubted (GateOptions::
+  // doubt_s) rather than disproved.
+  void let_go() {
+    has_doubt_ = last_.has();
+    doubted_ = last_.position();
+    doubted_t_s_ = last_.t_s();
+    forget();
+  }
+
+  // A two-reading fix beyond the robot's reach of a doubted last fix is no evidence against
+  // it (echoes fit two circles anywhere): kContradicted while the doubt lasts. Three readings
+  // or more that fit, or a fix within reach, settle it.
+  void doubt(int m, Fix<T, L>* fix) {
+    if (!has_doubt_) return;
+    const T dt = fix->t_s > doubted_t_s_ ? fix->t_s - doubted_t_s_ : T(0);
+    if (!(dt <= options_.doubt_s)) {
+      has_doubt_ = false;
+      return;
+    }
+    if (!fix->usable()) return;
+    const T reach = options_.top_speed() * dt + options_.gate_margin_m;
+    if (squared_norm(fix->position - doubted_) <= reach * reach || m >= 3) {
+      has_doubt_ = false;
+    } else {
+      fix->status = FixStatus::kContradicted;
+    }
+  }
+
   // What reset() forgets, short of the cycle history: the Localizer's own second thoughts
   // (a wrong last fix) keep the cycles frequent, and the trackers restart from held readings.
   void forget() {
+    side_known_ = false;
     last_.forget();
     motion_.reset();
     for (int i = 0; i < L::kMaxBeacons; ++i) reset_beacon(i);
@@ -266,6 +331,9 @@ class Localizer {
       horizontal = s.gate.tracker().value();
       s.smoother.count(settle_);
     } else if (options_.filter != RangeFilter::kNone && options_.filter != RangeFilter::kMotion) {
+      // Ranges from before a gap are of a robot that has moved since: no average spans it.
+      if (t_s - s.last_filtered_s > options_.filter_gap_s) s.smoother.restart();
+      s.last_filtered_s = t_s;
       horizontal = s.smoother.update(options_.filter, horizontal);
       s.smoother.count(settle_);
     }
@@ -291,7 +359,9 @@ class Localizer {
     CycleSolver<T, L> solver(roots, observations_);
     solver.solve(observations_.count, fix);
     if (observations_.count >= 3 && options_.consistency_sigmas > T(0)) {
-      keep_consistent(solver, roots, observations_, n, fix);
+      ContradictedLayout<T> ruled_out;
+      keep_consistent(solver, roots, observations_, n, fix, &ruled_out);
+      contradicted_.remember(ruled_out, cycle.t_s);
     }
     const int m = observations_.count;
     fix->used = m;
@@ -318,6 +388,10 @@ class Localizer {
   T inverse_variance_ = T(1);  // of a range, 1/sigma_range_m²
   CycleClock<T> clock_;
   LastFix<T> last_;
+  bool side_known_ = false;     // the mirror lock: which side of a pair's line the robot is on
+  bool has_doubt_ = false;      // a last fix let go of on second thoughts (let_go), where and when
+  Vec2<T> doubted_;
+  T doubted_t_s_ = T(0);
   bool has_reference_ = false;  // this cycle's: where the apothems are projected towards
   Vec2<T> reference_;
   BeaconState beacons_[L::kMaxBeacons];

@@ -58,6 +58,12 @@ struct GateOptions {
   // after this many in a row it is the last fix that is wrong, and it is forgotten. A single
   // reading gated for being too long is more likely an echo, no evidence against the fix.
   int reset_after_outvoted_cycles = 3;
+  // The last fix let go of on those second thoughts is doubted, not disproved: the readings
+  // that outvoted it may be echoes (a robot close under two beacons' cones hears only their
+  // echoes, which fit a two-beacon solution metres away). For this long after it, a fix from
+  // two readings that lies beyond the robot's reach of it is kContradicted; three readings
+  // that fit, or a fix within reach, settle the doubt.
+  T doubt_s = T(3);
 
   // The top speed for the echo checks and the quiet cycle: no gating counts as standing still.
   T top_speed() const { return max_speed_mps > T(0) ? max_speed_mps : T(0); }
@@ -69,6 +75,7 @@ struct GateOptions {
     else if (!(gate_margin_m >= T(0))) why = "gate_margin_m: must be >= 0";
     else if (reset_after_rejected_cycles < 1) why = "reset_after_rejected_cycles: must be >= 1";
     else if (reset_after_outvoted_cycles < 1) why = "reset_after_outvoted_cycles: must be >= 1";
+    else if (!(doubt_s >= T(0))) why = "doubt_s: must be >= 0";
     if (error) *error = why;
     return why == nullptr;
   }
@@ -143,6 +150,11 @@ struct RootOptions {
   // every later two-beacon fix stays nearest to. Closer, the pair is ambiguous (or the last
   // fix picks). At least navigable_tolerance_m.
   T mirror_navigable_tolerance_m = T(0.10);
+  // The mirror lock (localizer.hpp): a position and its mirror image closer than this (the
+  // robot within 15 cm of the beacons' line) are too close for the last fix to say which the
+  // robot is at: a late detection (8.6 mm), the gate's margin and a few cycles' drive swap
+  // them. The side is then unknown until evidence says it.
+  T mirror_lock_m = T(0.30);
 
   bool IsValid(const char** error) const {
     const char* why = nullptr;
@@ -151,6 +163,7 @@ struct RootOptions {
     else if (!(arc_margin_rad >= T(0))) why = "arc_margin_rad: must be >= 0";
     else if (!(hearing_slack >= T(0))) why = "hearing_slack: must be >= 0";
     else if (!(mirror_navigable_tolerance_m >= navigable_tolerance_m)) why = "mirror_navigable_tolerance_m: must be >= navigable_tolerance_m";
+    else if (!(mirror_lock_m >= T(0))) why = "mirror_lock_m: must be >= 0";
     if (error) *error = why;
     return why == nullptr;
   }
@@ -314,6 +327,11 @@ struct FilterOptions {
   T ema_alpha = T(0.5);       // EMA, (0, 1]
   T kalman_q_m2 = T(1e-4);    // Kalman process variance per reading; r is sigma_range_m²
   T filter_reset_s = T(1);    // a beacon silent for longer restarts its filter
+  // A moving average, median, EMA or Kalman filter whose last reading is older than this
+  // starts again: averaged across a gap in its readings (lost replies, late detections set
+  // aside), stale ranges of a robot that has moved since put the fix decimetres off where
+  // the geometry magnifies them. Five 30 ms cycles.
+  T filter_gap_s = T(0.15);
   // A fix is settled (Fix::settled) when every reading in it has been through its beacon's
   // filter at least this many times since the filter (re)started: before that the filter has
   // averaged nothing yet (after a start, a kidnap, a silence). 0: the filter's own length
@@ -327,6 +345,7 @@ struct FilterOptions {
     else if (!(ema_alpha > T(0) && ema_alpha <= T(1))) why = "ema_alpha: must be in (0, 1]";
     else if (!(kalman_q_m2 >= T(0))) why = "kalman_q_m2: must be >= 0";
     else if (!(filter_reset_s >= T(0))) why = "filter_reset_s: must be >= 0";
+    else if (!(filter_gap_s >= T(0))) why = "filter_gap_s: must be >= 0";
     else if (settle_readings < 0) why = "settle_readings: must be >= 0";
     if (error) *error = why;
     return why == nullptr;

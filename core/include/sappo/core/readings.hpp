@@ -40,12 +40,29 @@ enum class FixStatus : uint8_t {
   kInvalidSetup,     // the Deployment or the options fail IsValid
   kPoorGeometry,     // a position, but HDOP above max_hdop: too uncertain to use or to gate by
   kContradicted,     // a position, but a reading left out of it is shorter than it allows
-                     // (nothing arrives before the direct path), or the same two beacons
-                     // gave it so contradicted within fix_expiry_s: an echo's; not usable
+                     // (nothing arrives before the direct path) or, for two readings, longer
+                     // than a late detection from a beacon that hears it; or the same two
+                     // beacons gave it so contradicted (or ruled out) within fix_expiry_s; or
+                     // the readings contradict each other; or it lies beyond the reach of a
+                     // doubted last fix (doubt_s): an echo's; not usable
   kTentative,        // kMotion: the motion filter's position, but the filter (re)started
                      // fewer than motion_confirm_fixes fixes ago; not usable yet
   kUncertain,        // kMotion: the motion filter's position, but its own 1σ exceeds
                      // motion_max_sigma_m; not usable
+};
+
+// What chose between a position and its mirror image across the line of the beacons (two
+// beacons, or beacons on one line), for the mirror lock (docs/firmware.md §5.3): evidence (the
+// ranges themselves, or the mirror root where the robot cannot be or the beacons cannot hear
+// it), or only the last fix's nearness, or nothing.
+enum class MirrorBasis : uint8_t {
+  kNone,         // no mirror choice: three or more beacons off one line, or no position
+  kRanges,       // the readings rule the mirror root out (a third range, or the consistency check)
+  kFeasibility,  // the mirror root lies off the navigable floor, out of the rooms or the arcs,
+                 // or where the beacons cannot hear it
+  kLastFix,      // both roots possible: the one nearer the last fix
+  kUndecided,    // both possible and the last fix cannot tell (the roots close together), or
+                 // the circles only touch (the robot on the beacons' line)
 };
 
 enum class ReadingStatus : uint8_t {
@@ -69,6 +86,7 @@ struct Fix {
   Vec2<T> position;      // floor plan frame, metres; meaningful when usable() or kAmbiguous
   Vec2<T> alternative;   // the other root (two beacons or collinear ones), when has_alternative
   bool has_alternative = false;
+  MirrorBasis mirror = MirrorBasis::kNone;  // what chose between position and alternative
   Sym2<T> covariance;    // m², Cramér-Rao for independent ranges of sigma_range_m
   T hdop = T(0);         // sqrt(trace(covariance)) / sigma_range_m
   int room = -1;         // room containing the position, -1 when none

@@ -57,12 +57,28 @@ class RootChoice {
     return true;
   }
 
+  // Whether the robot could be at p: p within mirror_navigable_tolerance_m of the navigable
+  // region, in the arcs, and heard there or that far from there. A root moves with the ranges'
+  // noise (HDOP times a late detection is centimetres), and hearing ends at a line (a wall's
+  // end, a cone's edge), so a root unheard by a hair is no evidence for its mirror.
+  bool possible_near(Vec2<T> p, int m) const {
+    if (!feasible(p, m, options_.mirror_navigable_tolerance_m)) return false;
+    if (hearable(p, m)) return true;
+    const T r = options_.mirror_navigable_tolerance_m, d = r * T(0.70710678);
+    const Vec2<T> ring[8] = {{r, T(0)}, {d, d}, {T(0), r}, {-d, d}, {-r, T(0)}, {-d, -d}, {T(0), -r}, {d, -d}};
+    for (const Vec2<T>& step : ring) {
+      if (hearable(p + step, m)) return true;
+    }
+    return false;
+  }
+
   // Picks one of two candidate roots: the one in a room, on its navigable region (but not for
   // lying off it by less than mirror_navigable_tolerance_m), in the hearing beacons' arcs and
   // within the robot's reach of a recent last fix; if both are, the one both beacons can hear
   // (line of sight); if still both, the one near the last fix when the other is out of the
   // robot's reach since. Returns 0 or 1, and the status the choice leaves.
-  int choose(const Vec2<T> roots[2], int m, FixStatus* status) const {
+  // *basis: what decided (MirrorBasis).
+  int choose(const Vec2<T> roots[2], int m, FixStatus* status, MirrorBasis* basis) const {
     bool f0 = feasible(roots[0], m) && within_reach(roots[0]);
     bool f1 = feasible(roots[1], m) && within_reach(roots[1]);
     // A lone survivor must be where its beacons hear it: an echo can put one root in a room
@@ -87,10 +103,14 @@ class RootChoice {
       }
     }
     if (f0 != f1) {
+      // Evidence, unless the robot could be at the loser or near it: then what dismissed it is
+      // the last fix's reach, or a rule missed by a hair.
+      *basis = possible_near(roots[f0 ? 1 : 0], m) ? MirrorBasis::kLastFix : MirrorBasis::kFeasibility;
       *status = FixStatus::kOk;
       return f0 ? 0 : 1;
     }
     const int picked = last_.picks(roots[0], roots[1], now_s_, options_);
+    *basis = picked < 0 || !f0 ? MirrorBasis::kUndecided : MirrorBasis::kLastFix;
     if (!f0) {
       *status = FixStatus::kNoFeasibleRoot;
       return picked < 0 ? 0 : picked;

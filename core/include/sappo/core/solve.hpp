@@ -24,6 +24,8 @@ class CycleSolver {
   // Each pass takes the projections' error down a hundredfold: a few passes bring the
   // position to rest within a micrometre.
   static constexpr int kMaxRefinePasses = 6;
+  // Two least-squares solutions this close are one: the readings left no mirror choice.
+  static constexpr double kSameRoot_m = 0.05;
 
   CycleSolver(const RootChoice<T, L>& roots, Observations<T, L>& observations)
       : roots_(roots), o_(observations), options_(roots.options()) {}
@@ -52,11 +54,13 @@ class CycleSolver {
     int chosen = 0;
     FixStatus status = FixStatus::kOk;
     if (ci.kind == CircleCase::kTwoPoints) {
-      chosen = roots_.choose(ci.roots, 2, &status);
+      chosen = roots_.choose(ci.roots, 2, &status, &fix->mirror);
       fix->has_alternative = true;
       fix->alternative = ci.roots[1 - chosen];
-    } else if (!roots_.feasible(ci.roots[0], 2)) {
-      status = FixStatus::kNoFeasibleRoot;
+    } else {
+      // Touching (or missing by noise): the robot on the beacons' line, where the two roots meet.
+      fix->mirror = MirrorBasis::kUndecided;
+      if (!roots_.feasible(ci.roots[0], 2)) status = FixStatus::kNoFeasibleRoot;
     }
     fix->status = status;
     fix->position = ci.roots[chosen];
@@ -203,7 +207,8 @@ class CycleSolver {
       return;
     }
     FixStatus choice = FixStatus::kOk;
-    const int chosen = roots_.choose(ci.roots, m, &choice);
+    MirrorBasis basis = MirrorBasis::kNone;
+    const int chosen = roots_.choose(ci.roots, m, &choice, &basis);
     Vec2<T> other = ci.roots[1 - chosen];
     solve_ranges(o_.obs, m, &other, options_.solver);
     fix->has_alternative = true;
@@ -211,6 +216,8 @@ class CycleSolver {
     fix->position = ci.roots[chosen];
     least_squares(m, fix);
     if (fix->usable() && choice != FixStatus::kOk) fix->status = choice;
+    // Both starts solved to one position: the other ranges decided, not the choice.
+    fix->mirror = squared_norm(fix->alternative - fix->position) < T(kSameRoot_m * kSameRoot_m) ? MirrorBasis::kRanges : basis;
   }
 
   // Which of two roots lies nearer p, and the root of the first two circles nearer p.

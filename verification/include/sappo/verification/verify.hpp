@@ -145,8 +145,13 @@ class CycleReader {
 geometry::Result<std::vector<FixRecord>> replay(const geometry::PlanFile& plan, const std::vector<LogRow>& log,
                                                 const VerifyOptions& options);
 
+// A usable fix further than this from the truth is a gross error: not noise (centimetres at
+// the worst) but a wrong solution, such as the mirror root or an echo's, that a robot would act on.
+inline constexpr double kGrossError_m = 0.25;
+
 struct ErrorStats {
   std::size_t fixes = 0;
+  std::size_t gross = 0;  // fixes more than kGrossError_m off (the worst of them is max)
   double mean = 0.0, p50 = 0.0, p90 = 0.0, p99 = 0.0, max = 0.0;
   double within_1cm = 0.0, within_2cm = 0.0;
   double rmse = 0.0;
@@ -210,7 +215,7 @@ class ErrorAccumulator {
     double max = 0.0;
   };
   std::map<std::uint32_t, Bin> bins_;
-  std::size_t n_ = 0, in1_ = 0, in2_ = 0;
+  std::size_t n_ = 0, in1_ = 0, in2_ = 0, gross_ = 0;
   double sum_ = 0.0, sum2_ = 0.0, var_ = 0.0, max_ = 0.0;
 };
 
