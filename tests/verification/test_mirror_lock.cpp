@@ -286,7 +286,7 @@ TEST_P(MirrorLock, DrivesAcrossTheLineOfEveryPairOfARoomsBeaconsGiveNoFixOnTheMi
               const std::string stem = std::string(dir) + "/" + GetParam() + "-" + room.id + "-" + a.id + "-" + b.id +
                                        (along_x ? "-x" : "-y");
               write_file(stem + ".plan.json", geometry::plan_to_json(duo));
-              write_file(stem + ".csv", log_csv(plan, log));
+              write_file(stem + ".csv", log_csv(duo, log));
               write_file(stem + ".truth.csv", truth_csv(log));
             }
             usable += replay_drive(duo, log, localizable, what);

@@ -2,6 +2,7 @@
 // test makes itself: the bounded percentiles against sorting, the file reader (a megabyte at a
 // time) against the same text parsed whole, the truth cursor against path_at().
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -32,7 +33,7 @@ TEST(StreamingStats, BinnedPercentilesAreWithinOnePartIn4096OfTheExactOnes) {
     std::vector<double> values;
     vf::ErrorAccumulator acc;
     double sum = 0.0;
-    std::size_t in1 = 0;
+    std::size_t in1 = 0, gross = 0;
     for (int i = 0; i < 200000; ++i) {
       double e = 0.0;
       switch (shape) {
@@ -45,12 +46,17 @@ TEST(StreamingStats, BinnedPercentilesAreWithinOnePartIn4096OfTheExactOnes) {
       acc.add(e, 0.0);
       sum += e;
       in1 += e <= 0.01;
+      gross += e > 0.25;
     }
     const auto s = acc.stats();
     EXPECT_EQ(s.fixes, values.size());
     EXPECT_NEAR(s.mean, sum / static_cast<double>(values.size()), 1e-15);
     EXPECT_EQ(s.max, *std::max_element(values.begin(), values.end()));
     EXPECT_DOUBLE_EQ(s.within_1cm, static_cast<double>(in1) / static_cast<double>(values.size()));
+    EXPECT_EQ(s.gross, gross) << "shape " << shape;
+    if (shape == 1) {
+      EXPECT_GT(gross, 500u);  // the long tail has some
+    }
     std::vector<double> sorted = values;
     std::sort(sorted.begin(), sorted.end());
     for (const double p : {1.0, 50.0, 90.0, 99.0, 99.9, 100.0}) {
@@ -67,6 +73,40 @@ TEST(StreamingStats, BinnedPercentilesAreWithinOnePartIn4096OfTheExactOnes) {
   vf::ErrorAccumulator empty;
   EXPECT_TRUE(std::isnan(empty.percentile(50.0)));
   EXPECT_EQ(empty.stats().fixes, 0u);
+}
+
+// verify's gross errors (issue 34), in its JSON and its text: the count of usable fixes more
+// than 0.25 m off, and the worst; null and no worst when there is none.
+TEST(StreamingStats, GrossErrorsAreCountedInTheJsonAndTheText) {
+  for (const bool any : {true, false}) {
+    vf::ErrorAccumulator all, localizable;
+    for (const double e : {0.004, 0.012, 0.251, 1.87, 0.249}) {
+      if (!any && e > 0.25) continue;
+      all.add(e, 0.0);
+      if (e != 1.87) localizable.add(e, 0.0);
+    }
+    vf::Verification v;
+    v.cycles = 5;
+    v.fixes = all.count();
+    v.all = all.stats();
+    v.localizable = localizable.stats();
+    v.settled = localizable.stats();
+    const auto j = nlohmann::json::parse(vf::verification_json(v));
+    EXPECT_EQ(j["gross_errors"].get<int>(), any ? 2 : 0);
+    EXPECT_EQ(j["gross_error_m"]["over"].get<double>(), 0.25);
+    EXPECT_EQ(j["localizable"]["gross_errors"].get<int>(), any ? 1 : 0);
+    const std::string text = vf::verification_text(v, "none");
+    if (any) {
+      EXPECT_DOUBLE_EQ(j["gross_error_m"]["worst"].get<double>(), 1.87);
+      EXPECT_NE(text.find("Gross errors (usable fixes more than 0.25 m off): 2, the worst 1.87 m; 1 of them where the plan "
+                          "localizes."),
+                std::string::npos)
+          << text;
+    } else {
+      EXPECT_TRUE(j["gross_error_m"]["worst"].is_null());
+      EXPECT_NE(text.find("Gross errors (usable fixes more than 0.25 m off): 0.\n"), std::string::npos) << text;
+    }
+  }
 }
 
 // A log of lines long and short, CRLF and LF, with a BOM and without a last newline, read from a

@@ -393,8 +393,10 @@ std::string verification_text(const Verification& v, const std::string& filter) 
   row("where the plan localizes", *v.localizable);
   row("  of those, settled", *v.settled);
   for (const auto& r : v.rooms) row(("room " + geometry::printable(r.id)).c_str(), r.stats);
-  os << "\nGross errors (usable fixes more than " << mm(kGrossError_m) << " mm off): " << v.all->gross;
-  if (v.all->gross) os << ", the worst " << mm(v.all->max) << " mm; " << v.localizable->gross << " of them where the plan localizes";
+  os << "\nGross errors (usable fixes more than " << geometry::fixed(kGrossError_m, 2) << " m off): " << v.all->gross;
+  if (v.all->gross) {
+    os << ", the worst " << geometry::fixed(v.all->max, 2) << " m; " << v.localizable->gross << " of them where the plan localizes";
+  }
   os << ".\n";
   os << "CRLB: the Cramér–Rao bound at the true positions for the beacons each fix used, as an RMSE.\n";
   if (filter == "motion") {

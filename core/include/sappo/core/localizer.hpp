@@ -238,9 +238,9 @@ class Localizer {
     forget();
   }
 
-  // A two-reading fix beyond the robot's reach of a doubted last fix is no evidence against
-  // it (echoes fit two circles anywhere): kContradicted while the doubt lasts. Three readings
-  // or more that fit, or a fix within reach, settle it.
+  // A two-reading fix is no evidence for or against a doubted last fix (echoes fit two circles
+  // anywhere): kContradicted while the doubt lasts. Three readings or more that fit, or a fix
+  // where the doubted one was (give or take the margin and 3σ), settle it.
   void doubt(int m, Fix<T, L>* fix) {
     if (!has_doubt_) return;
     const T dt = fix->t_s > doubted_t_s_ ? fix->t_s - doubted_t_s_ : T(0);
@@ -249,8 +249,9 @@ class Localizer {
       return;
     }
     if (!fix->usable()) return;
-    const T reach = options_.top_speed() * dt + options_.gate_margin_m;
-    if (squared_norm(fix->position - doubted_) <= reach * reach || m >= 3) {
+    // Within the robot's reach is no proof: two echoes cross anywhere, near it too.
+    const T margin = options_.gate_margin_m + T(3) * math::sqrt(fix->covariance.trace() > T(0) ? fix->covariance.trace() : T(0));
+    if (m >= 3 || squared_norm(fix->position - doubted_) <= margin * margin) {
       has_doubt_ = false;
     } else {
       fix->status = FixStatus::kContradicted;

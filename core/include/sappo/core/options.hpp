@@ -61,8 +61,8 @@ struct GateOptions {
   // The last fix let go of on those second thoughts is doubted, not disproved: the readings
   // that outvoted it may be echoes (a robot close under two beacons' cones hears only their
   // echoes, which fit a two-beacon solution metres away). For this long after it, a fix from
-  // two readings that lies beyond the robot's reach of it is kContradicted; three readings
-  // that fit, or a fix within reach, settle the doubt.
+  // two readings is kContradicted; three readings that fit, or a fix where it was, settle the
+  // doubt.
   T doubt_s = T(3);
 
   // The top speed for the echo checks and the quiet cycle: no gating counts as standing still.
