@@ -57,19 +57,21 @@ class RootChoice {
     return true;
   }
 
-  // Whether the robot could be at p: p within mirror_navigable_tolerance_m of the navigable
-  // region, in the arcs, and heard there or that far from there. A root moves with the ranges'
-  // noise (HDOP times a late detection is centimetres), and hearing ends at a line (a wall's
-  // end, a cone's edge), so a root unheard by a hair is no evidence for its mirror.
+  // Whether the robot could be at p: within mirror_navigable_tolerance_m of where it can be
+  // (p off the navigable region by no more, or a point that far from p in a room, on the
+  // navigable region and in the arcs: a doorway's passage through a thick wall is in no room),
+  // and heard at p or that far from it. A root moves with the ranges' noise (HDOP times a late
+  // detection is centimetres), and rooms and hearing end at a line (a wall's end, a cone's
+  // edge), so a root dismissed by a hair is no evidence for its mirror.
   bool possible_near(Vec2<T> p, int m) const {
-    if (!feasible(p, m, options_.mirror_navigable_tolerance_m)) return false;
-    if (hearable(p, m)) return true;
     const T r = options_.mirror_navigable_tolerance_m, d = r * T(0.70710678);
     const Vec2<T> ring[8] = {{r, T(0)}, {d, d}, {T(0), r}, {-d, d}, {-r, T(0)}, {-d, -d}, {T(0), -r}, {d, -d}};
+    bool near_feasible = feasible(p, m, r), near_heard = hearable(p, m);
     for (const Vec2<T>& step : ring) {
-      if (hearable(p + step, m)) return true;
+      if (!near_feasible) near_feasible = feasible(p + step, m, T(0));
+      if (!near_heard) near_heard = hearable(p + step, m);
     }
-    return false;
+    return near_feasible && near_heard;
   }
 
   // Picks one of two candidate roots: the one in a room, on its navigable region (but not for
