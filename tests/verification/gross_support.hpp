@@ -54,6 +54,32 @@ struct CycleFix {
   double x = 0.0, y = 0.0;
 };
 
+// SPEC §3's "b hears p" but for line of sight: the slant within range, the bearing within the
+// arc (inclusive), both vertical cones. From the definition, for logs the tests write.
+inline bool hears_in_the_open(const geometry::Beacon& b, const geometry::SystemParams& sys, double x, double y) {
+  constexpr double kDeg = 3.14159265358979323846 / 180.0;
+  const double d = std::hypot(x - b.x, y - b.y);
+  const double dh = b.z - sys.emitter_height_m;
+  if (std::hypot(d, dh) > b.range_m) return false;
+  const double off = std::remainder(std::atan2(y - b.y, x - b.x) - b.yaw_deg * kDeg, 2.0 * 180.0 * kDeg);
+  if (std::abs(off) > b.arc_deg * kDeg / 2) return false;
+  const double elevation = std::atan2(dh, d);
+  return std::abs(elevation - b.tilt_deg * kDeg) <= b.cone_deg * kDeg / 2 &&
+         std::abs(elevation - sys.emitter_tilt_deg * kDeg) <= sys.emitter_cone_deg * kDeg / 2;
+}
+
+// The robot's options in float: the plan's noise, humidity and HDOP limit (as its header has
+// them), the rest the core's defaults.
+inline core::LocalizerOptions<float> robot_options(const geometry::PlanFile& plan, core::RangeFilter filter) {
+  const core::LocalizerOptions<double> host = firmware_config::localizer_options(plan);
+  core::LocalizerOptions<float> options;
+  options.sigma_range_m = static_cast<float>(host.sigma_range_m);
+  options.humidity_pct = static_cast<float>(host.humidity_pct);
+  options.max_hdop = static_cast<float>(host.max_hdop);
+  options.filter = filter;
+  return options;
+}
+
 // The tool's replay (double), as `sappo verify` runs it.
 inline std::vector<CycleFix> replay_double(const geometry::PlanFile& plan, const std::vector<verification::LogRow>& rows,
                                            core::RangeFilter filter) {
@@ -79,13 +105,7 @@ inline std::vector<CycleFix> replay_float(const geometry::PlanFile& plan, const 
     ADD_FAILURE() << error->str();
     return out;
   }
-  const core::LocalizerOptions<double> host = firmware_config::localizer_options(plan);
-  core::LocalizerOptions<float> options;
-  options.sigma_range_m = static_cast<float>(host.sigma_range_m);
-  options.humidity_pct = static_cast<float>(host.humidity_pct);
-  options.max_hdop = static_cast<float>(host.max_hdop);
-  options.filter = filter;
-  auto localizer = std::make_unique<core::Localizer<float, Limits>>(*deployment, options);
+  auto localizer = std::make_unique<core::Localizer<float, Limits>>(*deployment, robot_options(plan, filter));
   auto fix = std::make_unique<core::Fix<float, Limits>>();
   std::vector<core::Reading<float>> readings;
   for (std::size_t i = 0; i < rows.size();) {

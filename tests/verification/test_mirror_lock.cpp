@@ -138,14 +138,8 @@ std::vector<vf::PathPoint> lawn_mower(const Rect& r, const geometry::Room& room,
 // bearing within the arc, both cones, and the straight path inside the room's polygon and
 // clear of its furniture (the ray's height going from the beacon's to the emitter's).
 bool hears(const geometry::Beacon& b, const geometry::SystemParams& sys, const geometry::Room& room, double x, double y) {
+  if (!hears_in_the_open(b, sys, x, y)) return false;
   const double d = std::hypot(x - b.x, y - b.y);
-  const double dh = b.z - sys.emitter_height_m;
-  if (std::hypot(d, dh) > b.range_m) return false;
-  const double off = std::remainder(std::atan2(y - b.y, x - b.x) - b.yaw_deg * kDeg, 2.0 * kPi);
-  if (std::abs(off) > b.arc_deg * kDeg / 2) return false;
-  const double elevation = std::atan2(dh, d);
-  if (std::abs(elevation - b.tilt_deg * kDeg) > b.cone_deg * kDeg / 2) return false;
-  if (std::abs(elevation - sys.emitter_tilt_deg * kDeg) > sys.emitter_cone_deg * kDeg / 2) return false;
   for (double s = 0.01; s < d; s += 0.01) {
     const double px = b.x + (x - b.x) * s / d, py = b.y + (y - b.y) * s / d;
     if (!inside(room.polygon, px, py)) return false;

@@ -26,6 +26,7 @@
 #include "sappo/verification/logs.hpp"
 #include "sappo/verification/verify.hpp"
 #include "sappo/geometry/plan_file.hpp"
+#include "gross_support.hpp"
 #include "random.hpp"
 #include "support.hpp"
 
@@ -136,14 +137,7 @@ std::vector<Pose> smooth_walk(std::uint64_t seed, double seconds) {
 // vertical cones. Line of sight is always clear here: one empty convex room, every beacon on
 // its boundary.
 bool hears(const geometry::Beacon& b, const geometry::SystemParams& sys, double x, double y) {
-  const double d = std::hypot(x - b.x, y - b.y);
-  const double dh = b.z - sys.emitter_height_m;
-  if (std::hypot(d, dh) > b.range_m) return false;
-  const double off = std::remainder(std::atan2(y - b.y, x - b.x) - b.yaw_deg * kDeg, 2.0 * kPi);
-  if (std::abs(off) > b.arc_deg * kDeg / 2) return false;
-  const double elevation = std::atan2(dh, d);
-  return std::abs(elevation - b.tilt_deg * kDeg) <= b.cone_deg * kDeg / 2 &&
-         std::abs(elevation - sys.emitter_tilt_deg * kDeg) <= sys.emitter_cone_deg * kDeg / 2;
+  return hears_in_the_open(b, sys, x, y);
 }
 
 struct NoiselessLog {
@@ -263,13 +257,7 @@ Outcome replay_float(const geometry::PlanFile& plan, const NoiselessLog& log, co
     site.room = 0;
     EXPECT_TRUE(deployment->add_beacon(site));
   }
-  const core::LocalizerOptions<double> host = fc::localizer_options(plan);
-  core::LocalizerOptions<float> options;
-  options.sigma_range_m = static_cast<float>(host.sigma_range_m);
-  options.humidity_pct = static_cast<float>(host.humidity_pct);
-  options.max_hdop = static_cast<float>(host.max_hdop);
-  options.filter = filter;
-  auto localizer = std::make_unique<core::Localizer<float, Limits>>(*deployment, options);
+  auto localizer = std::make_unique<core::Localizer<float, Limits>>(*deployment, robot_options(plan, filter));
   core::Fix<float, Limits> fix;
   Judge judge{log, settle_s, {}};
   std::vector<core::Reading<float>> readings;
