@@ -284,6 +284,18 @@ TEST_P(MirrorLock, DrivesAcrossTheLineOfEveryPairOfARoomsBeaconsGiveNoFixOnTheMi
               write_file(stem + ".truth.csv", truth_csv(log));
             }
             usable += replay_drive(duo, log, localizable, what);
+            // The same drive heard by the pair alone in the whole house, its other beacons
+            // switched off, as the issue found it: the robot's tables hold every beacon.
+            DriveLog in_house = log;
+            for (vf::LogRow& r : in_house.rows) r.beacon = r.beacon == 0 ? mounted[i] : mounted[j];
+            replay_drive(plan, in_house, std::vector<bool>(poses.size(), false), what + ", the house's other beacons off");
+            if (const char* dir = std::getenv("SAPPO_MIRROR_LOGS")) {
+              const std::string stem = std::string(dir) + "/" + GetParam() + "-house-" + room.id + "-" + a.id + "-" + b.id +
+                                       (along_x ? "-x" : "-y");
+              write_file(stem + ".plan.json", geometry::plan_to_json(plan));
+              write_file(stem + ".csv", log_csv(plan, in_house));
+              write_file(stem + ".truth.csv", truth_csv(in_house));
+            }
           }
         }
       }
