@@ -5,7 +5,8 @@
 // core is knowingly more cautious than SPEC §3's definition, each checked here at the point:
 //
 // - ambiguous: the mirror root lies off the house's navigable region by less than the core's
-//   mirror_navigable_tolerance_m (a noisy true root near a wall lies there too), so the core
+//   mirror_navigable_tolerance_m (a noisy true root near a wall lies there too), or is unheard
+//   but heard that far from it (the mirror lock's margin, docs/firmware.md §5.4), so the core
 //   keeps both where the definition dismisses the mirror;
 // - poor_geometry: SPEC §3's HDOP at the truth within 2 % of hdop_max (the core's HDOP counts
 //   the transducers' apothems, the definition the centres).
@@ -121,9 +122,21 @@ TEST_F(BeamReplay, EveryBurstTheToolLocalizesIsFixedExactlyButWhereTheCoreIsKnow
     if (r.status == "ambiguous") {
       const auto mirror = coverage::mirror_image(p, plan.beacons, hearing.data(), n);
       ASSERT_TRUE(mirror) << "ambiguous at (" << p.x << ", " << p.y << ") with beacons off one line";
-      bool heard = true;
-      for (int b : hearing) heard = heard && scene.hears(plan.beacons[static_cast<std::size_t>(b)], *mirror);
-      const bool near_navigable = core->navigable({mirror->x, mirror->y}, options.mirror_navigable_tolerance_m);
+      // The core's margin (roots.hpp possible_near): the mirror, or a point 10 cm from it, heard
+      // by every hearing beacon; and it, or such a point, on the navigable region.
+      const double r0 = options.mirror_navigable_tolerance_m;
+      auto heard_at = [&](geometry::Vec2 q) {
+        bool all = true;
+        for (int b : hearing) all = all && scene.hears(plan.beacons[static_cast<std::size_t>(b)], q);
+        return all;
+      };
+      bool heard = heard_at(*mirror);
+      bool near_navigable = core->navigable({mirror->x, mirror->y}, r0);
+      for (int k = 0; k < 8; ++k) {
+        const geometry::Vec2 q{mirror->x + r0 * std::cos(k * 0.7853981633974483), mirror->y + r0 * std::sin(k * 0.7853981633974483)};
+        heard = heard || heard_at(q);
+        near_navigable = near_navigable || core->navigable({q.x, q.y}, 0.0);
+      }
       EXPECT_TRUE(heard && near_navigable) << "ambiguous at (" << p.x << ", " << p.y << "): mirror (" << mirror->x
                                            << ", " << mirror->y << ") heard " << heard << ", within the tolerance "
                                            << near_navigable;

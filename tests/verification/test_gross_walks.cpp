@@ -32,7 +32,7 @@ constexpr int kCiWalks = 12;
 constexpr double kCiDuration_s = 300.0;
 constexpr std::uint64_t kCiFirstSeed = 8001;
 constexpr int kLongWalks = 100;
-constexpr std::uint64_t kLongFirstSeed = 9201;
+constexpr std::uint64_t kLongFirstSeed = 9301;
 
 bool long_run() {
   const char* v = std::getenv("SAPPO_LONG_RUN");

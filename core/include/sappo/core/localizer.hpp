@@ -312,7 +312,7 @@ class Localizer {
     if (s.has_reading && t_s - s.last_reading_s > options_.filter_reset_s) reset_beacon(b);
     s.has_reading = true;
     s.last_reading_s = t_s;
-    s.gate.remember(horizontal, t_s);
+    s.gate.remember(horizontal, t_s, options_.filter_gap_s);
     const T raw = horizontal;
     bool restarted = false;
     ReadingStatus judged = s.gate.judge(&horizontal, t_s, clock_.frequent, options_, &restarted);

@@ -29,8 +29,14 @@ class RangeGate {
   }
 
   // Every reading that reaches the gate, before it is judged: the last three are what a
-  // track (re)starts from.
-  void remember(T horizontal, T t_s) {
+  // track (re)starts from. A reading more than max_gap_s after the one before starts a new
+  // run: a median across the gap would take a range of a robot that has moved since (after a
+  // second of gated echoes, 0.3 m stale: a fix 0.4 m off).
+  void remember(T horizontal, T t_s, T max_gap_s) {
+    if (raw_count_ > 0 && t_s - raw_t_[(raw_next_ + 2) % 3] > max_gap_s) {
+      raw_count_ = 0;
+      raw_next_ = 0;
+    }
     raw_[raw_next_] = horizontal;
     raw_t_[raw_next_] = t_s;
     raw_next_ = (raw_next_ + 1) % 3;
