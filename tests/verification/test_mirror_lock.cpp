@@ -203,6 +203,17 @@ std::string truth_csv(const DriveLog& log) {
   return out;
 }
 
+// With SAPPO_MIRROR_LOGS=DIR, the plan, the log and the truth as DIR/NAME.*, for a replay
+// through `sappo verify` (docs/verify.md gives the figures so measured).
+void keep_log(const std::string& name, const geometry::PlanFile& plan, const DriveLog& log) {
+  const char* dir = std::getenv("SAPPO_MIRROR_LOGS");
+  if (!dir) return;
+  const std::string stem = std::string(dir) + "/" + name;
+  write_file(stem + ".plan.json", geometry::plan_to_json(plan));
+  write_file(stem + ".csv", log_csv(plan, log));
+  write_file(stem + ".truth.csv", truth_csv(log));
+}
+
 // The layout with point transducers, so that a flight is centre to centre, as the log has it.
 geometry::PlanFile point_transducers(geometry::PlanFile plan) {
   plan.floorplan.system.ring_side_m = 0.0;
@@ -275,27 +286,15 @@ TEST_P(MirrorLock, DrivesAcrossTheLineOfEveryPairOfARoomsBeaconsGiveNoFixOnTheMi
               localizable[k] = coverage::coverage_at(scene, duo.beacons, {poses[k].x, poses[k].y}).localizable;
               two_localizable += localizable[k];
             }
-            if (const char* dir = std::getenv("SAPPO_MIRROR_LOGS")) {
-              // For a replay through `sappo verify` (docs/verify.md gives the figures so measured).
-              const std::string stem = std::string(dir) + "/" + GetParam() + "-" + room.id + "-" + a.id + "-" + b.id +
-                                       (along_x ? "-x" : "-y");
-              write_file(stem + ".plan.json", geometry::plan_to_json(duo));
-              write_file(stem + ".csv", log_csv(duo, log));
-              write_file(stem + ".truth.csv", truth_csv(log));
-            }
+            const std::string name = room.id + "-" + a.id + "-" + b.id + (along_x ? "-x" : "-y");
+            keep_log(GetParam() + std::string("-") + name, duo, log);
             usable += replay_drive(duo, log, localizable, what);
             // The same drive heard by the pair alone in the whole house, its other beacons
             // switched off, as the issue found it: the robot's tables hold every beacon.
             DriveLog in_house = log;
             for (vf::LogRow& r : in_house.rows) r.beacon = r.beacon == 0 ? mounted[i] : mounted[j];
             replay_drive(plan, in_house, std::vector<bool>(poses.size(), false), what + ", the house's other beacons off");
-            if (const char* dir = std::getenv("SAPPO_MIRROR_LOGS")) {
-              const std::string stem = std::string(dir) + "/" + GetParam() + "-house-" + room.id + "-" + a.id + "-" + b.id +
-                                       (along_x ? "-x" : "-y");
-              write_file(stem + ".plan.json", geometry::plan_to_json(plan));
-              write_file(stem + ".csv", log_csv(plan, in_house));
-              write_file(stem + ".truth.csv", truth_csv(in_house));
-            }
+            keep_log(GetParam() + std::string("-house-") + name, plan, in_house);
           }
         }
       }
