@@ -6,10 +6,10 @@
 // core learnt to withhold such fixes, so that nothing is "fixed" by refusing fixes.
 //
 // The seeds were picked before any of them was run, and no tuning has seen them (the rules were
-// worked out on seeds 5021, 6001-6040 and 7101, then on the two long runs before this one,
-// 9001-9100 and 9101-9200, which found a fault each; docs/verify.md). CI runs kCiWalks walks
-// of kCiDuration_s per layout; SAPPO_LONG_RUN=1 runs the long run (kLongWalks of 600 s each),
-// which on the budget plan still finds 7 fixes 0.30-0.41 m off (docs/verify.md: open).
+// worked out on seeds 5021, 6001-6040 and 7101, then on the three long runs before this one,
+// 9001-9100, 9101-9200 and 9201-9300, which found a fault each; docs/verify.md). CI runs
+// kCiWalks walks of kCiDuration_s per layout; SAPPO_LONG_RUN=1 runs the long run (kLongWalks
+// of 600 s each, seeds 9301-9400: no gross fix on any of its 400 walks).
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -124,8 +124,8 @@ TEST_P(GrossWalks, NoUsableFixIsMoreThanAQuarterMetreOffAndNoneIsWithheldToGetTh
 }
 
 INSTANTIATE_TEST_SUITE_P(Layouts, GrossWalks,
-                         ::testing::Values(WalkLayout{"example", 0.8889, 0.8765}, WalkLayout{"rooms", 0.8908, 0.8846},
-                                           WalkLayout{"house", 0.8817, 0.8793}, WalkLayout{"budget", 0.8760, 0.8674}),
+                         ::testing::Values(WalkLayout{"example", 0.8889, 0.8798}, WalkLayout{"rooms", 0.8908, 0.8879},
+                                           WalkLayout{"house", 0.8817, 0.8827}, WalkLayout{"budget", 0.8760, 0.8684}),
                          [](const ::testing::TestParamInfo<WalkLayout>& p) { return std::string(p.param.name); });
 
 }  // namespace
