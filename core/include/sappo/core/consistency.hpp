@@ -239,8 +239,7 @@ class LeftOut {
   // Guided, the long one is more likely an echo past someone standing in its way.)
   bool contradict(const Fix<T, L>& fix, bool guided, const SiteModel<T, L>& sites, const CycleClock<T>& clock,
                   const LocalizerOptions<T>& o) const {
-    const T trace = fix.covariance.trace();
-    const T sigma3 = T(3) * math::sqrt(trace > T(0) ? trace : T(0));
+    const T sigma3 = fix.covariance.three_sigma();
     for (int k = 0; k < count_; ++k) {
       const Item& u = items_[k];
       const T distance = norm(fix.position - sites.deployment().beacon(u.beacon).position_m);
@@ -305,8 +304,6 @@ template <class T>
 class ContradictedPair {
  public:
   void reset() { has_ = false; }
-  // A two-reading fix from beacons b0 and b1 at t_s: remembered when contradicted, else
-  // contradicted when it lies where the remembered one was (within the robot's reach).
   // A two-reading layout that a third reading ruled out at t_s (keep_consistent).
   void remember(const ContradictedLayout<T>& layout, T t_s) {
     if (!layout.has) return;
@@ -316,6 +313,8 @@ class ContradictedPair {
     pair_[0] = layout.b0 < layout.b1 ? layout.b0 : layout.b1;
     pair_[1] = layout.b0 ^ layout.b1 ^ pair_[0];
   }
+  // A two-reading fix from beacons b0 and b1 at t_s: remembered when contradicted, else
+  // contradicted when it lies where the remembered one was (within the robot's reach).
   template <class L>
   void judge(int b0, int b1, T t_s, const GateOptions<T>& o, Fix<T, L>* fix) {
     const int lo = b0 < b1 ? b0 : b1, hi = b0 ^ b1 ^ lo;
@@ -327,8 +326,7 @@ class ContradictedPair {
       pair_[1] = hi;
     } else if (fix->usable() && has_ && lo == pair_[0] && hi == pair_[1] && t_s - t_s_ <= o.fix_expiry_s) {
       // Give or take three σ of the fix: two circles' crossing moves by centimetres with the noise.
-      const T trace = fix->covariance.trace();
-      const T reach = o.max_speed_mps * (t_s - t_s_) + o.gate_margin_m + T(3) * math::sqrt(trace > T(0) ? trace : T(0));
+      const T reach = o.max_speed_mps * (t_s - t_s_) + o.gate_margin_m + fix->covariance.three_sigma();
       if (squared_norm(fix->position - position_) <= reach * reach) fix->status = FixStatus::kContradicted;
     }
   }

@@ -83,7 +83,7 @@ class LastFix {
   void remember(Vec2<T> p, const Sym2<T>& covariance, int room, T t_s) {
     has_ = true;
     position_ = p;
-    uncertainty_m_ = T(3) * math::sqrt(covariance.trace() > T(0) ? covariance.trace() : T(0));
+    uncertainty_m_ = covariance.three_sigma();
     t_s_ = t_s;
     room_ = room;
     rejected_cycles_ = 0;

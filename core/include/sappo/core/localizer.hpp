@@ -199,7 +199,7 @@ class Localizer {
     }
   }
 
-  // The mirror lock (docs/firmware.md §5.3): a choice between a position and its mirror image
+  // The mirror lock (docs/firmware.md §5.4): a choice between a position and its mirror image
   // that only the last fix made is usable only while the side is known. It is lost where the
   // two roots come close (the robot near the beacons' line, where they meet and swap: HDOP
   // beyond the limit, or roots within mirror_lock_m), where the last fix cannot tell them
@@ -250,7 +250,7 @@ class Localizer {
     }
     if (!fix->usable()) return;
     // Within the robot's reach is no proof: two echoes cross anywhere, near it too.
-    const T margin = options_.gate_margin_m + T(3) * math::sqrt(fix->covariance.trace() > T(0) ? fix->covariance.trace() : T(0));
+    const T margin = options_.gate_margin_m + fix->covariance.three_sigma();
     if (m >= 3 || squared_norm(fix->position - doubted_) <= margin * margin) {
       has_doubt_ = false;
     } else {

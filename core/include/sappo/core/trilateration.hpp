@@ -103,6 +103,8 @@ struct Sym2 {
   T yy = T(0);
   T det() const { return xx * yy - xy * xy; }
   T trace() const { return xx + yy; }
+  // Three σ of the position it is the covariance of: 3·sqrt(trace), 0 when that is not positive.
+  T three_sigma() const { return trace() > T(0) ? T(3) * math::sqrt(trace()) : T(0); }
   // Inverse; false (and infinities) when singular relative to its scale.
   bool invert(Sym2* out) const {
     const T d = det();
