@@ -35,9 +35,11 @@ Runner add_export_command(CLI::App& app, const GlobalOptions& global) {
     const geometry::PlanFile plan = load_plan_file(args->plan);
     sweethome::ImportOptions options;
     options.level = global.level;
-    auto bytes = sweethome::export_home(args->home, plan.beacons, options);
-    if (!bytes.ok()) throw UsageError(bytes.error->str());
-    out.add(args->out, *bytes.value);
+    // libzip writes the new home straight into the staged file: the entries it copies from
+    // the home (models, textures) never pass through memory.
+    OutputSet::Stream& staged = out.stream(args->out);
+    auto written = sweethome::export_home(args->home, plan, options, staged.writer_path());
+    if (!written.ok()) throw UsageError(written.error->str());
     out.commit();
     std::cout << "wrote " << args->out << ": " << plan.beacons.size() << " beacons added to " << args->home << "\n";
     return 0;

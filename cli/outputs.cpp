@@ -205,7 +205,22 @@ void OutputSet::Stream::flush() {
   buffer_.clear();
 }
 
+const std::string& OutputSet::Stream::writer_path() {
+  flush();
+  if (fd >= 0) ::close(fd);
+  fd = -1;
+  ::unlink(file.c_str());
+  handed_over = true;
+  return file;
+}
+
 void OutputSet::Stream::finish() {
+  if (handed_over) {
+    // The writer closed the file; it is flushed to disk here as a stream is.
+    fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw UsageError(shown + ": cannot be written (" + reason(errno) + "); nothing was written");
+    handed_over = false;
+  }
   flush();
   if (::fsync(fd) != 0) throw UsageError(shown + ": cannot be written (" + reason(errno) + "); nothing was written");
   const int closed = ::close(fd);

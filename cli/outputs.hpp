@@ -54,6 +54,10 @@ class OutputSet {
     void written() {
       if (buffer_.size() >= kFlushBytes) flush();
     }
+    // For a library that writes a whole file itself (libzip, writing the exported home): the
+    // path of the staged file, which that writer creates or replaces; commit() puts it in place
+    // like any stream. Nothing may be written through the stream afterwards.
+    const std::string& writer_path();
 
    private:
     friend class OutputSet;
@@ -62,6 +66,7 @@ class OutputSet {
     void finish();  // flush, fsync, close
     std::string shown, dir, file;  // the target as shown; the staging folder and the file in it
     int fd = -1;
+    bool handed_over = false;
     std::string buffer_;
   };
   Stream& stream(const std::string& path);

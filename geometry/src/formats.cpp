@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -127,7 +128,38 @@ std::string over_limit(std::string_view what, double value, double limit) {
 
 }  // namespace limits
 
+namespace {
+
+// The length of the valid UTF-8 sequence starting at text[i] (overlong forms, surrogates and
+// code points past U+10FFFF refused), or 0 when none starts there.
+std::size_t utf8_sequence(std::string_view text, std::size_t i) {
+  const auto c = static_cast<unsigned char>(text[i]);
+  if (c < 0x80) return 1;
+  std::size_t n = 0;
+  std::uint32_t cp = 0;
+  if ((c & 0xE0) == 0xC0) n = 2, cp = c & 0x1F;
+  else if ((c & 0xF0) == 0xE0) n = 3, cp = c & 0x0F;
+  else if ((c & 0xF8) == 0xF0) n = 4, cp = c & 0x07;
+  else return 0;
+  if (i + n > text.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k) {
+    const auto d = static_cast<unsigned char>(text[i + k]);
+    if ((d & 0xC0) != 0x80) return 0;
+    cp = (cp << 6) | (d & 0x3F);
+  }
+  const std::uint32_t least[] = {0, 0, 0x80, 0x800, 0x10000};
+  if (cp < least[n] || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return 0;
+  return n;
+}
+
+}  // namespace
+
 std::string name_problem(std::string_view name) {
+  for (std::size_t i = 0; i < name.size();) {
+    const std::size_t n = utf8_sequence(name, i);
+    if (n == 0) return "must be valid UTF-8 text: byte " + std::to_string(i) + " is " + printable(name.substr(i, 1));
+    i += n;
+  }
   if (name.size() > limits::kMaxNameBytes) {
     return "a name of at most " + std::to_string(limits::kMaxNameBytes) + " bytes, got " +
            std::to_string(name.size());
@@ -158,6 +190,17 @@ std::string printable(std::string_view text) {
       out += hex[next >> 4];
       out += hex[next & 15];
       ++i;
+    } else if (c >= 0x80) {
+      // A byte of no valid UTF-8 sequence is shown as \xNN: a lone 0x9b is a CSI to some terminals.
+      const std::size_t n = utf8_sequence(text, i);
+      if (n == 0) {
+        out += "\\x";
+        out += hex[c >> 4];
+        out += hex[c & 15];
+      } else {
+        out.append(text.substr(i, n));
+        i += n - 1;
+      }
     } else if (c >= 0x20 && c != 0x7f) {
       out += ch;
     } else if (c == '\n') {

@@ -1,113 +1,217 @@
 #include "archive.hpp"
 
-#include <zip.h>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
-#include <memory>
-#include <stdexcept>
+#include <cerrno>
+#include <cstring>
 
 #include "model.hpp"
-#include "sappo/geometry/io.hpp"
+#include "sappo/geometry/limits.hpp"
+#include "sappo/geometry/text.hpp"
+#include "sappo/sweethome/home.hpp"
 
 namespace sappo::sweethome::detail {
-std::string read_bytes(const std::string& path) {
-  auto text = geometry::read_text_file(path);
-  if (!text) throw HomeError({path, "file", "cannot be read"});
-  return *text;
+namespace {
+
+std::string mib(std::uint64_t bytes) { return geometry::general(static_cast<double>(bytes) / (1024.0 * 1024.0), 4) + " MiB"; }
+
+[[noreturn]] void corrupt(const std::string& source, const std::string& where, const std::string& why) {
+  throw HomeError({source, where, "corrupt zip archive (" + why + ")"});
 }
 
-std::vector<ZipEntry> read_zip(const std::string& bytes, const std::string& source) {
+std::string entry_where(const Archive::Entry& e) { return "zip entry '" + e.name + "'"; }
+
+// A file descriptor that closes itself.
+struct Fd {
+  int fd = -1;
+  ~Fd() {
+    if (fd >= 0) ::close(fd);
+  }
+};
+
+// Opens `path` for reading as a regular file no larger than `max_bytes`; the reason otherwise.
+Fd open_regular(const std::string& path, std::uint64_t max_bytes, std::uint64_t* size) {
+  Fd f;
+  // O_NONBLOCK: a FIFO with no writer must not hang the open; fstat then says what it is.
+  f.fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (f.fd < 0) throw HomeError({path, "(file)", std::string("cannot be read (") + std::strerror(errno) + ")"});
+  struct stat st {};
+  if (::fstat(f.fd, &st) != 0) throw HomeError({path, "(file)", std::string("cannot be read (") + std::strerror(errno) + ")"});
+  if (S_ISDIR(st.st_mode)) throw HomeError({path, "(file)", "not a regular file (a directory)"});
+  if (S_ISFIFO(st.st_mode)) throw HomeError({path, "(file)", "not a regular file (a FIFO)"});
+  if (S_ISCHR(st.st_mode)) throw HomeError({path, "(file)", "not a regular file (a character device)"});
+  if (!S_ISREG(st.st_mode)) throw HomeError({path, "(file)", "not a regular file"});
+  if (static_cast<std::uint64_t>(st.st_size) > max_bytes) {
+    throw HomeError({path, "(file)", "the file has " + mib(static_cast<std::uint64_t>(st.st_size)) +
+                                         ", more than the limit of " + mib(max_bytes) + " for a home"});
+  }
+  ::fcntl(f.fd, F_SETFL, ::fcntl(f.fd, F_GETFL) & ~O_NONBLOCK);
+  *size = static_cast<std::uint64_t>(st.st_size);
+  return f;
+}
+
+std::string read_fd(const Fd& f, const std::string& path, std::uint64_t n) {
+  std::string out(static_cast<std::size_t>(n), '\0');
+  std::size_t got = 0;
+  while (got < out.size()) {
+    const ssize_t r = ::read(f.fd, out.data() + got, out.size() - got);
+    if (r < 0 && errno == EINTR) continue;
+    if (r < 0) throw HomeError({path, "(file)", std::string("cannot be read (") + std::strerror(errno) + ")"});
+    if (r == 0) break;
+    got += static_cast<std::size_t>(r);
+  }
+  out.resize(got);
+  return out;
+}
+
+}  // namespace
+
+Archive::Archive(zip_t* zip, std::string source) : zip_(zip, &zip_discard), source_(std::move(source)) {}
+
+Archive Archive::open_file(const std::string& path) {
+  std::uint64_t size = 0;
+  { Fd check = open_regular(path, limits::kMaxHomeFileBytes, &size); }
+  int code = 0;
+  // ZIP_CHECKCONS: a truncated or damaged archive is refused here, not half read.
+  zip_t* za = zip_open(path.c_str(), ZIP_RDONLY | ZIP_CHECKCONS, &code);
+  if (!za) {
+    zip_error_t error;
+    zip_error_init_with_code(&error, code);
+    const std::string why = zip_error_strerror(&error);
+    zip_error_fini(&error);
+    corrupt(path, "zip", why);
+  }
+  Archive a(za, path);
+  a.file_bytes_ = size;
+  a.list();
+  return a;
+}
+
+Archive Archive::open_bytes(std::string_view bytes, const std::string& source) {
+  if (bytes.size() > limits::kMaxHomeFileBytes) {
+    throw HomeError({source, "(file)", "more than the limit of " + mib(limits::kMaxHomeFileBytes) + " for a home"});
+  }
   zip_error_t error;
   zip_error_init(&error);
   zip_source_t* src = zip_source_buffer_create(bytes.data(), bytes.size(), 0, &error);
-  if (!src) throw HomeError({source, "zip", "cannot be opened: " + std::string(zip_error_strerror(&error))});
-  // ZIP_CHECKCONS: a truncated or damaged archive is refused here, not half read.
+  if (!src) corrupt(source, "zip", zip_error_strerror(&error));
   zip_t* za = zip_open_from_source(src, ZIP_RDONLY | ZIP_CHECKCONS, &error);
   if (!za) {
     const std::string why = zip_error_strerror(&error);
     zip_source_free(src);
     zip_error_fini(&error);
-    throw HomeError({source, "zip", "corrupt zip archive (" + why + ")"});
+    corrupt(source, "zip", why);
   }
-  std::unique_ptr<zip_t, decltype(&zip_discard)> archive(za, &zip_discard);
-  std::vector<ZipEntry> out;
+  Archive a(za, source);
+  a.file_bytes_ = bytes.size();
+  a.list();
+  return a;
+}
+
+void Archive::list() {
+  zip_t* za = zip_.get();
   const zip_int64_t count = zip_get_num_entries(za, 0);
+  if (count < 0) corrupt(source_, "zip", zip_strerror(za));
+  if (static_cast<std::uint64_t>(count) > limits::kMaxZipEntries) {
+    throw HomeError({source_, "zip", geometry::limits::over_limit("entries", static_cast<double>(count),
+                                                                  static_cast<double>(limits::kMaxZipEntries))});
+  }
+  entries_.reserve(static_cast<std::size_t>(count));
   for (zip_int64_t i = 0; i < count; ++i) {
     zip_stat_t st;
     zip_stat_init(&st);
     if (zip_stat_index(za, static_cast<zip_uint64_t>(i), 0, &st) != 0) {
-      throw HomeError({source, "zip entry " + std::to_string(i), "corrupt zip archive (" + std::string(zip_strerror(za)) + ")"});
+      corrupt(source_, "zip entry " + std::to_string(i + 1), zip_strerror(za));
     }
-    ZipEntry e;
-    e.name = st.name;
-    e.compressed = (st.valid & ZIP_STAT_COMP_METHOD) ? st.comp_method != ZIP_CM_STORE : true;
+    Entry e;
+    e.name = (st.valid & ZIP_STAT_NAME) && st.name ? st.name : "";
+    e.size = (st.valid & ZIP_STAT_SIZE) ? st.size : 0;
+    e.compressed_size = (st.valid & ZIP_STAT_COMP_SIZE) ? st.comp_size : 0;
+    e.stored = (st.valid & ZIP_STAT_COMP_METHOD) && st.comp_method == ZIP_CM_STORE;
     e.mtime = (st.valid & ZIP_STAT_MTIME) ? st.mtime : 0;
-    zip_file_t* f = zip_fopen_index(za, static_cast<zip_uint64_t>(i), 0);
-    if (!f) throw HomeError({source, "zip entry '" + e.name + "'", "corrupt zip archive (" + std::string(zip_strerror(za)) + ")"});
-    e.data.resize(static_cast<std::size_t>(st.size));
-    const zip_int64_t got = zip_fread(f, e.data.data(), st.size);
-    const std::string why = got < 0 ? zip_file_strerror(f) : "";
-    zip_fclose(f);
-    if (got < 0 || static_cast<zip_uint64_t>(got) != st.size) {
-      throw HomeError({source, "zip entry '" + e.name + "'", "corrupt zip archive (" + (why.empty() ? "short read" : why) + ")"});
+    // What the directory claims is checked against what the file can hold before anything is
+    // read: a stored entry holds what it declares, and no entry is larger than the archive.
+    if (e.compressed_size > file_bytes_) {
+      corrupt(source_, entry_where(e), "it declares " + mib(e.compressed_size) + " of compressed data in a file of " +
+                                           mib(file_bytes_));
     }
-    out.push_back(std::move(e));
+    if (e.stored && e.size != e.compressed_size) {
+      corrupt(source_, entry_where(e), "a stored entry that declares " + std::to_string(e.size) + " bytes but holds " +
+                                           std::to_string(e.compressed_size));
+    }
+    if (e.size > limits::kMaxZipEntryBytes) {
+      throw HomeError({source_, entry_where(e), "declares " + mib(e.size) + " uncompressed, more than the limit of " +
+                                                    mib(limits::kMaxZipEntryBytes) + " for an entry"});
+    }
+    entries_.push_back(std::move(e));
   }
-  return out;
 }
 
-std::string write_zip(const std::vector<ZipEntry>& entries) {
-  zip_error_t error;
-  zip_error_init(&error);
-  zip_source_t* buffer = zip_source_buffer_create(nullptr, 0, 0, &error);
-  if (!buffer) throw std::runtime_error("libzip: " + std::string(zip_error_strerror(&error)));
-  zip_source_keep(buffer);  // the archive's bytes are read back from it after zip_close
-  std::unique_ptr<zip_source_t, decltype(&zip_source_free)> keep(buffer, &zip_source_free);
-  zip_t* za = zip_open_from_source(buffer, ZIP_TRUNCATE, &error);
-  if (!za) throw std::runtime_error("libzip: " + std::string(zip_error_strerror(&error)));
-  for (const auto& e : entries) {
-    zip_source_t* data = zip_source_buffer(za, e.data.data(), e.data.size(), 0);
-    const zip_int64_t index = data ? zip_file_add(za, e.name.c_str(), data, ZIP_FL_ENC_UTF_8) : -1;
-    if (index < 0) {
-      if (data) zip_source_free(data);
-      const std::string why = zip_strerror(za);
-      zip_discard(za);
-      throw std::runtime_error("libzip: cannot add " + e.name + ": " + why);
-    }
-    const auto i = static_cast<zip_uint64_t>(index);
-    zip_set_file_compression(za, i, e.compressed ? ZIP_CM_DEFLATE : ZIP_CM_STORE, 0);
-    if (e.mtime != 0) zip_file_set_mtime(za, i, e.mtime, 0);
+std::optional<std::size_t> Archive::find(std::string_view name) const {
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    if (entries_[i].name == name) return i;
   }
-  if (zip_close(za) != 0) {
-    const std::string why = zip_strerror(za);
-    zip_discard(za);
-    throw std::runtime_error("libzip: " + why);
+  return std::nullopt;
+}
+
+std::string Archive::read(std::size_t index, std::uint64_t cap, std::string_view cap_rule) const {
+  const Entry& e = entries_.at(index);
+  if (e.size > cap) {
+    throw HomeError({source_, entry_where(e), "declares " + mib(e.size) + ", " + std::string(cap_rule)});
   }
+  zip_file_t* f = zip_fopen_index(zip_.get(), index, 0);
+  if (!f) corrupt(source_, entry_where(e), zip_strerror(zip_.get()));
+  std::unique_ptr<zip_file_t, decltype(&zip_fclose)> file(f, &zip_fclose);
   std::string out;
-  if (zip_source_open(buffer) != 0) throw std::runtime_error("libzip: cannot read the archive back");
-  zip_source_seek(buffer, 0, SEEK_END);
-  const zip_int64_t size = zip_source_tell(buffer);
-  zip_source_seek(buffer, 0, SEEK_SET);
-  out.resize(static_cast<std::size_t>(size));
-  const zip_int64_t got = zip_source_read(buffer, out.data(), static_cast<zip_uint64_t>(size));
-  zip_source_close(buffer);
-  if (got != size) throw std::runtime_error("libzip: short read of the archive");
+  out.reserve(static_cast<std::size_t>(e.size));
+  // One byte beyond what it declares is enough to know that it lies; libzip checks the CRC
+  // when a read reaches the end of the data.
+  char chunk[1 << 16];
+  while (true) {
+    const zip_int64_t got = zip_fread(f, chunk, sizeof chunk);
+    if (got < 0) corrupt(source_, entry_where(e), zip_file_strerror(f));
+    if (got == 0) break;
+    out.append(chunk, static_cast<std::size_t>(got));
+    if (out.size() > e.size) {
+      corrupt(source_, entry_where(e), "it holds more than the " + std::to_string(e.size) + " bytes it declares");
+    }
+  }
+  if (out.size() != e.size) {
+    corrupt(source_, entry_where(e), "it holds " + std::to_string(out.size()) + " bytes, not the " + std::to_string(e.size) +
+                                         " it declares");
+  }
   return out;
 }
 
-std::string read_home_xml(const std::string& path) {
-  std::string bytes = read_bytes(path);
-  if (!is_zip(bytes)) return bytes;
-  const auto entries = read_zip(bytes, path);
-  bool serialized = false;
-  for (const auto& e : entries) {
-    if (e.name == "Home.xml") return e.data;
-    serialized = serialized || e.name == "Home";
+std::string home_xml_of(const Archive& archive) {
+  if (auto i = archive.find("Home.xml")) {
+    return archive.read(*i, limits::kMaxHomeXmlBytes,
+                        "more than the limit of " + mib(limits::kMaxHomeXmlBytes) + " for a Home.xml");
   }
-  if (serialized) {
-    throw HomeError({path, "zip", "holds no Home.xml, only a serialized 'Home' entry (saved by Sweet Home 3D "
-                                  "before version 5.3): open it and save it again with Sweet Home 3D 5.3 or later"});
+  if (archive.find("Home")) {
+    throw HomeError({archive.source(), "zip",
+                     "holds no Home.xml, only a serialized 'Home' entry (saved by Sweet Home 3D before version 5.3): "
+                     "open it and save it again with Sweet Home 3D 5.3 or later"});
   }
-  throw HomeError({path, "zip", "holds no Home.xml entry: not a Sweet Home 3D home"});
+  throw HomeError({archive.source(), "zip", "holds no Home.xml entry: not a Sweet Home 3D home"});
+}
+
+std::string read_head(const std::string& path, std::size_t n) {
+  std::uint64_t size = 0;
+  const Fd f = open_regular(path, limits::kMaxHomeFileBytes, &size);
+  return read_fd(f, path, std::min<std::uint64_t>(n, size));
+}
+
+std::string read_xml_file(const std::string& path) {
+  std::uint64_t size = 0;
+  const Fd f = open_regular(path, limits::kMaxHomeFileBytes, &size);
+  if (size > limits::kMaxHomeXmlBytes) {
+    throw HomeError({path, "(file)", "the file has " + mib(size) + ", more than the limit of " +
+                                         mib(limits::kMaxHomeXmlBytes) + " for a Home.xml"});
+  }
+  return read_fd(f, path, size);
 }
 
 }  // namespace sappo::sweethome::detail

@@ -5,11 +5,15 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include "archive.hpp"
 #include "mapping.hpp"
+#include "sappo/geometry/io.hpp"
 #include "sappo/geometry/text.hpp"
 
 namespace sappo::sweethome {
@@ -61,27 +65,59 @@ void remove_with_indent(pugi::xml_node parent, pugi::xml_node node) {
   parent.remove_child(node);
 }
 
+bool has_elements(const pugi::xml_node& node) {
+  for (const auto& c : node.children()) {
+    if (c.type() == pugi::node_element) return true;
+  }
+  return false;
+}
+
+// Removes an earlier export's beacons and labels wherever they sit: at the top, or inside
+// furniture groups (the user may have grouped a beacon with a shelf), found with an explicit
+// stack. A group left empty goes too: Sweet Home 3D has no empty groups.
+void remove_ours(pugi::xml_node root) {
+  std::vector<pugi::xml_node> ours, stack{root};
+  while (!stack.empty()) {
+    const pugi::xml_node n = stack.back();
+    stack.pop_back();
+    for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) {
+      if (c.type() != pugi::node_element) continue;
+      if (is_ours(c)) {
+        ours.push_back(c);
+      } else if (std::string_view(c.name()) == "furnitureGroup") {
+        stack.push_back(c);
+      }
+    }
+  }
+  for (const pugi::xml_node n : ours) {
+    pugi::xml_node parent = n.parent();
+    remove_with_indent(parent, n);
+    while (parent != root && std::string_view(parent.name()) == "furnitureGroup" && !has_elements(parent)) {
+      const pugi::xml_node up = parent.parent();
+      remove_with_indent(up, parent);
+      parent = up;
+    }
+  }
+}
+
 void add_property(pugi::xml_node node, const std::string& name, const std::string& value) {
   pugi::xml_node p = node.append_child("property");
   p.append_attribute("name") = name.c_str();
   p.append_attribute("value") = value.c_str();
 }
 
+// `xml` is the home's Home.xml in UTF-8 (utf8_home_xml), already read by the importer.
 std::string export_xml(const std::string& xml, const std::string& source, const std::vector<geometry::Beacon>& beacons,
                        const ImportOptions& options) {
   const detail::Home home = detail::parse_home_xml(xml, source);
   const detail::Level* level = detail::choose_level(home, options);
   pugi::xml_document doc;
   // Whitespace, comments and the declaration are kept so that the copy reads as the original.
-  if (!doc.load_buffer(xml.data(), xml.size(), pugi::parse_full | pugi::parse_ws_pcdata, pugi::encoding_auto)) {
+  if (!doc.load_buffer(xml.data(), xml.size(), pugi::parse_full | pugi::parse_ws_pcdata, pugi::encoding_utf8)) {
     throw HomeError({source, "Home.xml", "malformed XML"});
   }
   pugi::xml_node root = doc.document_element();
-  for (pugi::xml_node n = root.first_child(); n;) {
-    const pugi::xml_node next = n.next_sibling();
-    if (is_ours(n)) remove_with_indent(root, n);
-    n = next;
-  }
+  remove_ours(root);
   // Furniture goes before the walls (the DTD's order: furniture, walls, rooms, polylines,
   // dimension lines, labels); labels go last.
   pugi::xml_node before;
@@ -163,29 +199,175 @@ std::string export_xml(const std::string& xml, const std::string& source, const 
   return out.str();
 }
 
+// The plan must be one made from this home's level: the same rooms (ids), with the same
+// outlines within a centimetre. Else its beacons would land in rooms the home does not have.
+void check_plan_belongs(const ImportedHome& home, const geometry::PlanFile& plan, const std::string& source) {
+  const std::string where = home.summary.level.empty() ? "home" : "level '" + detail::shown(home.summary.level) + "'";
+  const std::string advice = ": the plan was made for another home or level (plan this home, or export into the home "
+                             "and level the plan was made from)";
+  auto room_list = [&] {
+    std::string list;
+    for (std::size_t i = 0; i < home.plan.rooms.size() && i < 10; ++i) list += (i ? ", " : "") + home.plan.rooms[i].id;
+    if (home.plan.rooms.size() > 10) list += ", ...";
+    return list;
+  };
+  for (const auto& room : plan.floorplan.rooms) {
+    const int k = home.plan.room_index(room.id);
+    if (k < 0) {
+      throw HomeError({source, where, "the plan's room '" + detail::shown(room.id) + "' is not one of its rooms (" +
+                                          room_list() + ")" + advice});
+    }
+    const geometry::Ring& ours = home.plan.rooms[static_cast<std::size_t>(k)].polygon;
+    bool same = ours.size() == room.polygon.size();
+    for (std::size_t i = 0; same && i < ours.size(); ++i) same = geometry::distance(ours[i], room.polygon[i]) <= 0.01;
+    if (!same) throw HomeError({source, where, "the plan's room '" + detail::shown(room.id) + "' has another outline here" + advice});
+  }
+  if (home.plan.rooms.size() != plan.floorplan.rooms.size()) {
+    for (const auto& room : home.plan.rooms) {
+      if (plan.floorplan.room_index(room.id) < 0) {
+        throw HomeError({source, where, "its room '" + detail::shown(room.id) + "' is not in the plan" + advice});
+      }
+    }
+  }
+}
+
+// The new Home.xml: the plan checked against the home first, and the result read back as every
+// command will read it, its beacons through the beacon rules.
+std::string exported_xml(const std::string& xml_utf8, const std::string& source, const geometry::PlanFile& plan,
+                         const ImportOptions& options) {
+  auto imported = import_home_xml(xml_utf8, source, options);
+  if (!imported.ok()) throw HomeError(*imported.error);
+  check_plan_belongs(*imported.value, plan, source);
+  std::string out = export_xml(xml_utf8, source, plan.beacons, options);
+  auto again = import_home_xml(out, source, options);
+  std::string why = again.ok() ? "" : again.error->str();
+  if (again.ok()) {
+    auto beacons = geometry::parse_beacons(geometry::beacons_to_json(again.value->beacons), source, again.value->plan);
+    if (!beacons.ok()) why = beacons.error->str();
+    else if (beacons.value->size() != plan.beacons.size()) why = "the beacons read back are not the plan's";
+  }
+  if (!why.empty()) throw HomeError({source, "export", "the exported home would not read back (" + why + "); please report this home"});
+  return out;
+}
+
+// Entries of the home go into the new archive as they are (raw compressed bytes), but for
+// Home.xml (replaced), a serialized Home and its digests (which would win over Home.xml in
+// Sweet Home 3D, and no longer match) and an earlier export's model (written again).
+void fill_archive(zip_t* dst, const detail::Archive* src, const std::string& xml) {
+  auto fail = [&](const std::string& what) {
+    throw HomeError({src ? src->source() : "", "export", what + ": " + zip_strerror(dst)});
+  };
+  auto add = [&](const std::string& name, zip_source_t* data, bool compress, std::time_t mtime, bool raw) {
+    if (!data) fail("cannot read the entry '" + name + "'");
+    const zip_int64_t index = zip_file_add(dst, name.c_str(), data, ZIP_FL_ENC_UTF_8);
+    if (index < 0) {
+      zip_source_free(data);
+      fail("cannot add the entry '" + name + "'");
+    }
+    const auto i = static_cast<zip_uint64_t>(index);
+    if (!raw) zip_set_file_compression(dst, i, compress ? ZIP_CM_DEFLATE : ZIP_CM_STORE, 0);
+    if (mtime != 0) zip_file_set_mtime(dst, i, mtime, 0);
+  };
+  bool xml_added = false;
+  if (src) {
+    for (std::size_t i = 0; i < src->entries().size(); ++i) {
+      const auto& e = src->entries()[i];
+      if (e.name == "Home" || e.name == "ContentDigests" || e.name == kModelEntry) continue;
+      if (e.name == "Home.xml") {
+        add(e.name, zip_source_buffer(dst, xml.data(), xml.size(), 0), !e.stored, e.mtime, false);
+        xml_added = true;
+        continue;
+      }
+      // start 0, length -1: the whole entry, copied without decompressing it.
+      add(e.name, zip_source_zip(dst, src->handle(), i, 0, 0, -1), !e.stored, e.mtime, true);
+    }
+  }
+  if (!xml_added) add("Home.xml", zip_source_buffer(dst, xml.data(), xml.size(), 0), true, 0, false);
+  add(kModelEntry, zip_source_buffer(dst, kBoxObj, std::strlen(kBoxObj), 0), true, 0, false);
+}
+
+void close_archive(zip_t* dst, const std::string& source) {
+  if (zip_close(dst) != 0) {
+    const std::string why = zip_strerror(dst);
+    zip_discard(dst);
+    throw HomeError({source, "export", "the new home cannot be written (" + why + ")"});
+  }
+}
+
 }  // namespace
 
-geometry::Result<std::string> export_home(const std::string& home_path, const std::vector<geometry::Beacon>& beacons,
-                                          const ImportOptions& options) {
+geometry::Result<int> export_home(const std::string& home_path, const geometry::PlanFile& plan,
+                                  const ImportOptions& options, const std::string& out_path) {
   try {
-    const std::string bytes = detail::read_bytes(home_path);
-    std::vector<detail::ZipEntry> entries;
-    if (detail::is_zip(bytes)) {
-      entries = detail::read_zip(bytes, home_path);
+    std::optional<detail::Archive> archive;
+    std::string xml;
+    if (detail::is_zip(detail::read_head(home_path, 4))) {
+      archive.emplace(detail::Archive::open_file(home_path));
+      xml = detail::home_xml_of(*archive);
     } else {
-      entries.push_back({"Home.xml", bytes, true, 0});
+      xml = detail::read_xml_file(home_path);
     }
-    const std::string xml = detail::read_home_xml(home_path);  // the same checks as an import
-    std::vector<detail::ZipEntry> out;
-    for (auto& e : entries) {
-      // A serialized Home would win over Home.xml in Sweet Home 3D, and its digests would no
-      // longer match: both go.
-      if (e.name == "Home" || e.name == "ContentDigests" || e.name == kModelEntry) continue;
-      if (e.name == "Home.xml") e.data = export_xml(xml, home_path, beacons, options);
-      out.push_back(std::move(e));
+    const std::string out = exported_xml(detail::utf8_home_xml(xml, home_path), home_path, plan, options);
+    int code = 0;
+    zip_t* dst = zip_open(out_path.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &code);
+    if (!dst) {
+      zip_error_t error;
+      zip_error_init_with_code(&error, code);
+      const std::string why = zip_error_strerror(&error);
+      zip_error_fini(&error);
+      throw HomeError({out_path, "(file)", "cannot be written (" + why + ")"});
     }
-    out.push_back({kModelEntry, kBoxObj, true, 0});
-    return geometry::Result<std::string>::success(detail::write_zip(out));
+    try {
+      fill_archive(dst, archive ? &*archive : nullptr, out);
+    } catch (...) {
+      zip_discard(dst);
+      throw;
+    }
+    close_archive(dst, out_path);
+    return geometry::Result<int>::success(static_cast<int>(plan.beacons.size()));
+  } catch (const HomeError& e) {
+    return geometry::Result<int>::failure(e.diagnostic);
+  }
+}
+
+geometry::Result<std::string> export_home_bytes(std::string_view home_bytes, const std::string& source,
+                                                const geometry::PlanFile& plan, const ImportOptions& options) {
+  try {
+    std::optional<detail::Archive> archive;
+    std::string xml;
+    if (detail::is_zip(home_bytes)) {
+      archive.emplace(detail::Archive::open_bytes(home_bytes, source));
+      xml = detail::home_xml_of(*archive);
+    } else {
+      if (home_bytes.size() > limits::kMaxHomeXmlBytes) throw HomeError({source, "(file)", "more than 64 MiB for a Home.xml"});
+      xml = std::string(home_bytes);
+    }
+    const std::string out = exported_xml(detail::utf8_home_xml(xml, source), source, plan, options);
+    zip_error_t error;
+    zip_error_init(&error);
+    zip_source_t* buffer = zip_source_buffer_create(nullptr, 0, 0, &error);
+    if (!buffer) throw HomeError({source, "export", zip_error_strerror(&error)});
+    zip_source_keep(buffer);  // the archive's bytes are read back from it after zip_close
+    std::unique_ptr<zip_source_t, decltype(&zip_source_free)> keep(buffer, &zip_source_free);
+    zip_t* dst = zip_open_from_source(buffer, ZIP_TRUNCATE, &error);
+    if (!dst) throw HomeError({source, "export", zip_error_strerror(&error)});
+    try {
+      fill_archive(dst, archive ? &*archive : nullptr, out);
+    } catch (...) {
+      zip_discard(dst);
+      throw;
+    }
+    close_archive(dst, source);
+    std::string bytes;
+    if (zip_source_open(buffer) != 0) throw HomeError({source, "export", "the new archive cannot be read back"});
+    zip_source_seek(buffer, 0, SEEK_END);
+    const zip_int64_t size = zip_source_tell(buffer);
+    zip_source_seek(buffer, 0, SEEK_SET);
+    bytes.resize(static_cast<std::size_t>(std::max<zip_int64_t>(size, 0)));
+    const zip_int64_t got = zip_source_read(buffer, bytes.data(), bytes.size());
+    zip_source_close(buffer);
+    if (got != size) throw HomeError({source, "export", "the new archive cannot be read back"});
+    return geometry::Result<std::string>::success(std::move(bytes));
   } catch (const HomeError& e) {
     return geometry::Result<std::string>::failure(e.diagnostic);
   }

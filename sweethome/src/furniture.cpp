@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 
 #include "mapping.hpp"
+#include "sappo/geometry/limits.hpp"
 #include "sappo/geometry/text.hpp"
 
 namespace sappo::sweethome::detail {
@@ -33,14 +35,19 @@ bool ends_with(const std::string& s, std::string_view tail) {
   return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
-double property(const Piece& p, const std::string& name, double fallback) {
+// A beacon's number as an export wrote it: absent is the system's value; anything but a whole
+// finite number ("1.5abc", "nan", "") is refused, naming the piece and the property.
+double property(const Context& ctx, const Piece& p, const std::string& name, double fallback) {
   const auto it = p.properties.find("sappo." + name);
   if (it == p.properties.end()) return fallback;
-  try {
-    return std::stod(it->second);
-  } catch (const std::exception&) {
-    return fallback;
+  const char* text = it->second.c_str();
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !std::isfinite(v) || std::abs(v) > 1e6) {
+    throw HomeError({ctx.home.source, p.where.text(), "the property sappo." + name + "='" + shown(it->second) +
+                                                          "' is not a number"});
   }
+  return v;
 }
 
 // A beacon piece from an export (export.cpp writes it): its box stands in front of the wall,
@@ -61,10 +68,10 @@ geometry::Beacon beacon_of(const Context& ctx, const Piece& p) {
   b.y = std::round(at.y * 1e5) / 1e5;
   b.z = std::round((p.elevation + p.height / 2) * 1e3) / 1e5;
   const geometry::SystemParams& s = ctx.plan.system;
-  b.arc_deg = property(p, "arc_deg", s.arc_deg);
-  b.tilt_deg = property(p, "tilt_deg", s.tilt_deg);
-  b.cone_deg = property(p, "cone_deg", s.cone_deg);
-  b.range_m = property(p, "range_m", s.range_m);
+  b.arc_deg = property(ctx, p, "arc_deg", s.arc_deg);
+  b.tilt_deg = property(ctx, p, "tilt_deg", s.tilt_deg);
+  b.cone_deg = property(ctx, p, "cone_deg", s.cone_deg);
+  b.range_m = property(ctx, p, "range_m", s.range_m);
   if (auto t = p.properties.find("sappo.transducer"); t != p.properties.end()) b.transducer = t->second;
   // The room: as recorded when it is still one of the plan's, else where the beacon stands.
   if (auto r = p.properties.find("sappo.room"); r != p.properties.end() && ctx.plan.room_index(r->second) >= 0) {
@@ -84,7 +91,8 @@ geometry::Beacon beacon_of(const Context& ctx, const Piece& p) {
 }
 
 // Adds the parts of `footprint` inside each room as obstacles; false when none is inside.
-bool add_obstacle(Context& ctx, const Region& footprint, const std::string& name, double base_m, double top_m) {
+bool add_obstacle(Context& ctx, const Where& where, const Region& footprint, const std::string& name, double base_m,
+                  double top_m) {
   bool any = false;
   for (std::size_t i = 0; i < ctx.plan.rooms.size(); ++i) {
     const geometry::Box a = footprint.bounds(), b = ctx.regions[i].bounds();
@@ -97,6 +105,9 @@ bool add_obstacle(Context& ctx, const Region& footprint, const std::string& name
       o.polygon = part.outer;
       o.base_m = base_m;
       o.height_m = top_m;
+      ctx.check_count(where, ctx.plan.rooms[i].obstacles.size() + 1, geometry::limits::kMaxObstaclesPerRoom,
+                      "obstacles in room '" + shown(ctx.plan.rooms[i].name) + "'");
+      ctx.add_polygon(where, o.polygon.size());
       ctx.plan.rooms[i].obstacles.push_back(std::move(o));
       ++ctx.summary.obstacles;
       any = true;
@@ -142,6 +153,7 @@ void map_furniture(Context& ctx) {
         ctx.leave_out(p.where, "an outlet more than 30 cm from every room");
         continue;
       }
+      ctx.check_count(p.where, ctx.plan.outlets.size() + 1, geometry::limits::kMaxOutlets, "outlets");
       ctx.plan.outlets.push_back(at);
       ++ctx.summary.outlets;
       continue;
@@ -156,16 +168,28 @@ void map_furniture(Context& ctx) {
       ctx.leave_out(p.where, "lower than 3 cm (a rug or mat the robot drives over)");
       continue;
     }
+    // Above the level's ceiling a piece hides nothing the beacons and the robot send across it
+    // (it stands on the level above, in Sweet Home 3D's view); nor can a floor plan hold it.
+    if (base >= ctx.plan.system.ceiling_height_m) {
+      ctx.leave_out(p.where, "its base, " + geometry::general(base, 4) + " m up, is above this level's ceiling (" +
+                                 geometry::general(ctx.plan.system.ceiling_height_m, 4) + " m)");
+      continue;
+    }
+    if (top > geometry::limits::kMaxObstacleHeight_m) {
+      ctx.leave_out(p.where, "reaches " + geometry::general(top, 4) + " m up, higher than a floor plan's obstacles may (" +
+                                 geometry::general(geometry::limits::kMaxObstacleHeight_m, 4) + " m)");
+      continue;
+    }
     Ring footprint;
     for (const Vec2 c : p.corners()) footprint.push_back(plan_point(c));
-    if (!add_obstacle(ctx, Region::from_ring(footprint), p.name, base, top)) {
+    if (!add_obstacle(ctx, p.where, Region::from_ring(footprint), p.name, base, top)) {
       ctx.leave_out(p.where, "outside every room of this level");
     }
   }
   // Walls standing inside a room (a partial partition, a free-standing wall) hide like furniture.
   for (const auto& w : ctx.home.walls) {
     if (!ctx.on_level(w.level)) continue;
-    const Ring ring = wall_footprint(w);
+    const Ring ring = wall_footprint(w, ctx.home.source);
     if (ring.size() < 3) continue;
     const Region footprint = Region::from_ring(ring);
     const double area = footprint.area();
@@ -179,6 +203,14 @@ void map_furniture(Context& ctx) {
         o.name = "wall " + w.id;
         o.polygon = part.outer;
         o.height_m = w.height / 100.0;
+        if (o.height_m > geometry::limits::kMaxObstacleHeight_m || o.height_m <= 0) {
+          ctx.leave_out(w.where, "a partition wall " + geometry::general(o.height_m, 4) + " m high (not in (0, " +
+                                     geometry::general(geometry::limits::kMaxObstacleHeight_m, 4) + "] m)");
+          break;
+        }
+        ctx.check_count(w.where, ctx.plan.rooms[i].obstacles.size() + 1, geometry::limits::kMaxObstaclesPerRoom,
+                        "obstacles in room '" + shown(ctx.plan.rooms[i].name) + "'");
+        ctx.add_polygon(w.where, o.polygon.size());
         ctx.plan.rooms[i].obstacles.push_back(std::move(o));
         ++ctx.summary.obstacles;
       }

@@ -1,12 +1,16 @@
 // The importer's entry points: read the home, choose the level, map it (rooms, doors and
 // windows, furniture), then pass the result through the floor plan reader, so that an imported
 // floor plan obeys every rule a hand-written one does.
+#include <pugixml.hpp>
+
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "archive.hpp"
 #include "mapping.hpp"
 #include "sappo/geometry/io.hpp"
+#include "sappo/geometry/limits.hpp"
 #include "sappo/geometry/text.hpp"
 
 namespace sappo::sweethome {
@@ -14,13 +18,29 @@ namespace {
 
 using detail::HomeError;
 
+// `name` within the floor plan's name rules: control characters and invalid UTF-8 (a file
+// name) shown as escapes, then cut to 200 bytes at a character boundary.
+std::string fitted_name(const std::string& name) {
+  std::string s = geometry::name_problem(name).empty() ? name : geometry::printable(name);
+  if (s.size() <= geometry::limits::kMaxNameBytes) return s;
+  std::size_t cut = geometry::limits::kMaxNameBytes;
+  while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;
+  return s.substr(0, cut);
+}
+
+// A printed name: control characters escaped, cut to a few dozen bytes.
+std::string show(const std::string& name) { return geometry::printable(detail::shown(name)); }
+
 geometry::Result<ImportedHome> map_home(const detail::Home& home, const ImportOptions& options) {
   detail::Context ctx{home};
   for (const auto& l : home.levels) ctx.summary.levels.push_back("'" + l.name + "' (id " + l.id + ")");
   ctx.level = detail::choose_level(home, options);
   if (ctx.level) ctx.summary.level = ctx.level->name;
-  ctx.plan.name = !home.name.empty() ? home.name : home.source;
-  if (ctx.level && home.levels.size() > 1) ctx.plan.name += " - " + ctx.level->name;
+  // The plan's name is made here, from names each within the rules; joined, it may grow past
+  // the floor plan's 200 bytes, and is then cut (at a character) rather than refused.
+  std::string name = !home.name.empty() ? home.name : home.source;
+  if (ctx.level && home.levels.size() > 1) name += " - " + ctx.level->name;
+  ctx.plan.name = fitted_name(name);
   if (home.north_direction) {
     // The compass turns north clockwise on Sweet Home 3D's screen (y down) by northDirection
     // from straight up; with y flipped to point north-up, that is 90° - northDirection
@@ -62,12 +82,16 @@ std::string ImportSummary::text() const {
   auto count = [](int n, const std::string& one, const std::string& many) {
     return std::to_string(n) + " " + (n == 1 ? one : many);
   };
+  // Every name from the home is shown escaped and cut: a level called "\e]0;…\a" must not
+  // retitle the terminal, nor a 1 MB name fill it.
   std::string s = "imported";
-  if (!level.empty()) s += " level '" + level + "' (of " + std::to_string(levels.size()) + ")";
+  if (!level.empty()) s += " level '" + show(level) + "' (of " + std::to_string(levels.size()) + ")";
   s += ": " + count(rooms, "room", "rooms") + (rooms_from_walls ? " found between the walls" : "");
   if (!outdoor_rooms.empty()) {
     s += " (" + std::to_string(outdoor_rooms.size()) + " outdoor, planned only with --include-outdoor:";
-    for (std::size_t i = 0; i < outdoor_rooms.size(); ++i) s += (i ? ", " : " ") + outdoor_rooms[i];
+    const std::size_t shown_rooms = std::min<std::size_t>(outdoor_rooms.size(), limits::kMaxLeftOutLines);
+    for (std::size_t i = 0; i < shown_rooms; ++i) s += (i ? ", " : " ") + show(outdoor_rooms[i]);
+    if (shown_rooms < outdoor_rooms.size()) s += " and " + std::to_string(outdoor_rooms.size() - shown_rooms) + " more";
     s += ")";
   }
   s += ", " + count(openings, "door", "doors") + " between rooms, " + count(doors_outside, "door", "doors") +
@@ -77,31 +101,65 @@ std::string ImportSummary::text() const {
   s += "\n";
   if (!left_out.empty()) {
     s += "left out (" + std::to_string(left_out.size()) + "):\n";
-    for (const auto& l : left_out) s += "  " + l + "\n";
+    const std::size_t lines = std::min<std::size_t>(left_out.size(), limits::kMaxLeftOutLines);
+    for (std::size_t i = 0; i < lines; ++i) s += "  " + geometry::printable(left_out[i]) + "\n";
+    if (lines < left_out.size()) s += "  ... and " + std::to_string(left_out.size() - lines) + " more\n";
   }
   return s;
 }
 
 std::string beacon_piece_name(const std::string& beacon_id) { return beacon_id + std::string(kBeaconSuffix); }
 
-bool is_home_file(const std::string& path) {
-  auto ends = [&](const char* tail) {
-    const std::string p = detail::lower(path), t = tail;
-    return p.size() >= t.size() && p.compare(p.size() - t.size(), t.size(), t) == 0;
-  };
-  if (ends(".sh3d") || ends(".sh3x")) return true;
-  if (ends(".json")) return false;
-  // Any other name: by content (a zip, or XML whose root element is <home>).
-  auto text = geometry::read_text_file(path);
-  if (!text) return ends(".xml");
-  if (detail::is_zip(*text)) return true;
-  const std::size_t head = std::min<std::size_t>(text->size(), 4096);
-  std::string_view start(text->data(), head);
-  for (std::size_t at = start.find('<'); at != std::string_view::npos; at = start.find('<', at + 1)) {
-    if (at + 1 < start.size() && (start[at + 1] == '?' || start[at + 1] == '!')) continue;
-    return start.substr(at + 1, 4) == "home";
+namespace {
+
+bool named_as_home(const std::string& path) {
+  const std::string p = detail::lower(path);
+  for (const std::string tail : {".sh3d", ".sh3x", ".xml"}) {
+    if (p.size() >= tail.size() && p.compare(p.size() - tail.size(), tail.size(), tail) == 0) return true;
   }
   return false;
+}
+
+// What the first bytes say: a zip, JSON ({ or [ after a UTF-8 BOM and whitespace), or perhaps
+// XML (a <, or the zero bytes of UTF-16 and UTF-32 text).
+enum class Looks { zip, json, xml, other };
+Looks looks(std::string_view head) {
+  if (detail::is_zip(head)) return Looks::zip;
+  std::string_view rest = head;
+  if (rest.substr(0, 3) == "\xEF\xBB\xBF") rest.remove_prefix(3);
+  while (!rest.empty() && (rest[0] == ' ' || rest[0] == '\t' || rest[0] == '\n' || rest[0] == '\r')) rest.remove_prefix(1);
+  if (!rest.empty() && (rest[0] == '{' || rest[0] == '[')) return Looks::json;
+  if (!rest.empty() && rest[0] == '<') return Looks::xml;
+  if (head.find('\0') != std::string_view::npos && head.find('<') != std::string_view::npos) return Looks::xml;
+  if (head.substr(0, 2) == "\xFF\xFE" || head.substr(0, 2) == "\xFE\xFF") return Looks::xml;
+  return Looks::other;
+}
+
+}  // namespace
+
+bool is_home_file(const std::string& path) {
+  std::string head;
+  try {
+    head = detail::read_head(path, 4096);
+  } catch (const HomeError&) {
+    return named_as_home(path);  // unreadable: the reader the name points to says why
+  }
+  switch (looks(head)) {
+    case Looks::zip: return true;
+    case Looks::json: return false;
+    case Looks::other: return named_as_home(path);
+    case Looks::xml: break;
+  }
+  // XML: its root element decides, however long the prolog and whatever the encoding.
+  try {
+    const std::string xml = detail::utf8_home_xml(detail::read_xml_file(path), path);
+    pugi::xml_document doc;
+    doc.load_buffer(xml.data(), xml.size(), pugi::parse_minimal, pugi::encoding_utf8);  // a partial tree is enough
+    const pugi::xml_node root = doc.document_element();
+    if (root) return std::string_view(root.name()) == "home";
+  } catch (const HomeError&) {
+  }
+  return named_as_home(path);
 }
 
 geometry::Result<ImportedHome> import_home_xml(std::string_view xml, const std::string& source,
@@ -113,9 +171,29 @@ geometry::Result<ImportedHome> import_home_xml(std::string_view xml, const std::
   }
 }
 
+geometry::Result<ImportedHome> import_home_bytes(std::string_view bytes, const std::string& source,
+                                                 const ImportOptions& options) {
+  try {
+    if (!detail::is_zip(bytes)) {
+      if (bytes.size() > limits::kMaxHomeXmlBytes) {
+        throw HomeError({source, "(file)", "more than the limit of 64 MiB for a Home.xml"});
+      }
+      return import_home_xml(bytes, source, options);
+    }
+    const detail::Archive archive = detail::Archive::open_bytes(bytes, source);
+    return import_home_xml(detail::home_xml_of(archive), source, options);
+  } catch (const HomeError& e) {
+    return geometry::Result<ImportedHome>::failure(e.diagnostic);
+  }
+}
+
 geometry::Result<ImportedHome> import_home(const std::string& path, const ImportOptions& options) {
   try {
-    return import_home_xml(detail::read_home_xml(path), path, options);
+    if (detail::is_zip(detail::read_head(path, 4))) {
+      const detail::Archive archive = detail::Archive::open_file(path);
+      return import_home_xml(detail::home_xml_of(archive), path, options);
+    }
+    return import_home_xml(detail::read_xml_file(path), path, options);
   } catch (const HomeError& e) {
     return geometry::Result<ImportedHome>::failure(e.diagnostic);
   }

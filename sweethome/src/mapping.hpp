@@ -32,6 +32,11 @@ struct Context {
   // without one, in a home with levels, is on the lowest level (Sweet Home 3D's reading).
   bool on_level(const std::string& element_level) const;
   void leave_out(const Where& where, const std::string& why) { summary.left_out.push_back(where.text() + ": " + why); }
+  // The floor plan's own limits (geometry/limits.hpp), checked as the mapping grows the plan, so
+  // that going over names the element of the home that did it rather than a floor plan path.
+  std::size_t vertices = 0;  // of every polygon so far
+  void add_polygon(const Where& where, std::size_t n);
+  void check_count(const Where& where, std::size_t n, std::size_t limit, const std::string& what) const;
   // Index of the plan room containing p (boundary included), or -1.
   int room_at(geometry::Vec2 p) const;
 };
@@ -40,7 +45,7 @@ struct Context {
 const Level* choose_level(const Home& home, const ImportOptions& options);
 
 // The footprint of a wall in floor plan coordinates (arcs as chords a few centimetres long).
-Ring wall_footprint(const Wall& wall);
+Ring wall_footprint(const Wall& wall, const std::string& source);
 
 void map_rooms(Context& ctx);
 void map_doors_and_windows(Context& ctx);

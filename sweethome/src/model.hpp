@@ -80,14 +80,18 @@ struct Home {
   std::vector<Piece> pieces;  // groups flattened, in file order
 };
 
-// Parses a Home.xml; malformed XML or a missing required attribute throws HomeError.
+// Parses a Home.xml; malformed XML, a missing required attribute or anything over the limits
+// (sappo/sweethome/home.hpp) throws HomeError naming the element and its line.
 Home parse_home_xml(std::string_view xml, const std::string& source);
+// A Home.xml in UTF-8: as it is when it is UTF-8 already, else converted (UTF-16, UTF-32,
+// Latin-1) with every node kept, so that line numbers and the export's copy stay right.
+std::string utf8_home_xml(std::string_view xml, const std::string& source);
+// A name as messages and the summary show it: cut to a few dozen bytes, with its length.
+std::string shown(std::string_view text);
 
 // Sweet Home 3D's plan point (cm, y down) as a floor plan point (m, y north).
 inline Vec2 plan_point(Vec2 p) { return {p.x / 100.0, -p.y / 100.0}; }
 
-// The Home.xml of a home file (zip or bare XML); throws HomeError naming the file.
-std::string read_home_xml(const std::string& path);
 
 // Lower-case ASCII copy, for matching names and catalog ids.
 std::string lower(std::string_view s);

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "mapping.hpp"
+#include "sappo/geometry/limits.hpp"
 #include "sappo/geometry/text.hpp"
 
 namespace sappo::sweethome::detail {
@@ -124,6 +125,8 @@ void add_floor(Context& ctx, const Floor& floor, int unnamed_number, std::set<st
     room.name = kept.size() > 1 ? base_name + " (part " + std::to_string(k + 1) + ")" : base_name;
     room.polygon = kept[k];
     room.outdoor = floor.outdoor;
+    ctx.check_count(floor.where, ctx.plan.rooms.size() + 1, geometry::limits::kMaxRooms, "rooms");
+    ctx.add_polygon(floor.where, room.polygon.size());
     if (floor.outdoor) ctx.summary.outdoor_rooms.push_back(room.name);
     ctx.regions.push_back(Region::from_ring(room.polygon));
     ctx.plan.rooms.push_back(std::move(room));
@@ -169,6 +172,19 @@ Ring checked_room_ring(const Home& home, const Room& room) {
 }
 
 }  // namespace
+
+void Context::add_polygon(const Where& where, std::size_t n) {
+  check_count(where, n, geometry::limits::kMaxRingVertices, "vertices in one polygon");
+  vertices += n;
+  check_count(where, vertices, geometry::limits::kMaxTotalVertices, "polygon vertices in the floor plan");
+}
+
+void Context::check_count(const Where& where, std::size_t n, std::size_t limit, const std::string& what) const {
+  if (n > limit) {
+    throw HomeError({home.source, where.text(), "the floor plan would have " + std::to_string(n) + " " + what +
+                                                    ", more than the limit of " + std::to_string(limit)});
+  }
+}
 
 bool Context::on_level(const std::string& element_level) const {
   if (!level) return true;
@@ -221,7 +237,7 @@ const Level* choose_level(const Home& home, const ImportOptions& options) {
   return best;
 }
 
-Ring wall_footprint(const Wall& wall) {
+Ring wall_footprint(const Wall& wall, const std::string& source) {
   const double t = wall.thickness / 2;
   Ring ring;
   if (wall.arc_extent && std::abs(*wall.arc_extent) > 1e-6 && geometry::distance(wall.start, wall.end) > 1e-3) {
@@ -234,12 +250,24 @@ Ring wall_footprint(const Wall& wall) {
     const double angle = std::atan2(wall.start.x - wall.end.x, wall.end.y - wall.start.y);
     const Vec2 c{mid.x + centre_distance * std::cos(angle), mid.y + centre_distance * std::sin(angle)};
     const double r = geometry::distance(c, wall.start);
+    // An extent a hair short of a full turn puts the centre of a short chord's arc thousands of
+    // kilometres away: a wall no floor plan can hold, refused before any point is made.
+    if (!(r + t <= limits::kMaxCoordinate_cm) || std::abs(c.x) + r + t > limits::kMaxCoordinate_cm ||
+        std::abs(c.y) + r + t > limits::kMaxCoordinate_cm) {
+      throw HomeError({source, wall.where.text(),
+                       "its arc (arcExtent " + geometry::general(extent, 8) + " rad over a " + geometry::general(chord, 6) +
+                           " cm chord) has a radius of " + geometry::general(r / 1e5, 4) +
+                           " km and leaves the ±10 km a floor plan may span"});
+    }
     const double a0 = std::atan2(wall.start.y - c.y, wall.start.x - c.x);
     const double a1 = std::atan2(wall.end.y - c.y, wall.end.x - c.x);
     // The sweep from start to end whose size is the arc extent (either way round).
     double ccw = std::fmod(a1 - a0 + 4 * geometry::kPi, 2 * geometry::kPi);
     double sweep = std::abs(ccw - std::abs(extent)) < std::abs((2 * geometry::kPi - ccw) - std::abs(extent)) ? ccw : ccw - 2 * geometry::kPi;
-    const int steps = std::max(4, static_cast<int>(std::ceil(std::abs(sweep) * (r + t) / 5.0)));  // chords of ≤ 5 cm
+    // Chords of at most 5 cm, and never more than kMaxArcChords of them: the cost is bounded
+    // whatever the radius (at the limit, a 30 m quarter circle has 6.5 cm chords).
+    const int steps = static_cast<int>(std::clamp(std::ceil(std::abs(sweep) * (r + t) / 5.0), 4.0,
+                                                  static_cast<double>(limits::kMaxArcChords)));
     std::vector<Vec2> outer, inner;
     for (int k = 0; k <= steps; ++k) {
       const double a = a0 + sweep * k / steps;
@@ -307,7 +335,7 @@ void map_rooms(Context& ctx) {
     std::vector<Region> walls;
     for (const auto& w : home.walls) {
       if (!ctx.on_level(w.level)) continue;
-      Ring f = wall_footprint(w);
+      Ring f = wall_footprint(w, home.source);
       if (f.size() >= 3) walls.push_back(Region::from_ring(f));
     }
     const Region all_walls = Region::union_all(walls);
