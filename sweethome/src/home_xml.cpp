@@ -77,8 +77,10 @@ struct Reader {
     const pugi::xml_attribute a = node.attribute(name);
     return a ? std::string_view(a.value()) == "true" : fallback;
   }
-  // A name or id that reaches the floor plan, the terminal or a message: the floor plan's name
-  // rules (valid UTF-8, no control character, at most 200 bytes), checked here where the line is known.
+  // A name that becomes a name in the floor plan (a room's, an obstacle's): the floor plan's
+  // name rules (valid UTF-8, no control character, at most 200 bytes), checked here where the
+  // line is known. Other names and ids (levels, pieces' ids) only reach messages and the import
+  // summary, which show them escaped and cut.
   std::string name(const pugi::xml_node& node, const char* attribute) const {
     const std::string value = node.attribute(attribute).as_string();
     if (const std::string why = geometry::name_problem(value); !why.empty()) fail(node, std::string(attribute) + ": " + why);
@@ -104,7 +106,7 @@ void read_pieces(Reader& r, const pugi::xml_node& top, Home& home) {
       if (static_cast<int>(stack.size()) >= limits::kMaxGroupDepth) {
         r.fail(node, "furniture groups nested deeper than the limit of " + std::to_string(limits::kMaxGroupDepth));
       }
-      const std::string level = node.attribute("level") ? r.name(node, "level") : group_level;
+      const std::string level = node.attribute("level") ? node.attribute("level").as_string() : group_level;
       stack.push_back({node.first_child(), level, group_visible && r.flag(node, "visible", true)});
       return;
     }
@@ -114,11 +116,11 @@ void read_pieces(Reader& r, const pugi::xml_node& top, Home& home) {
     p.kind = kind == "doorOrWindow" ? Piece::Kind::door_or_window
              : kind == "light"      ? Piece::Kind::light
                                     : Piece::Kind::furniture;
-    p.id = r.name(node, "id");
+    p.id = node.attribute("id").as_string();
     p.name = r.name(node, "name");
     p.catalog_id = node.attribute("catalogId").as_string();
     p.description = node.attribute("description").as_string();
-    p.level = node.attribute("level") ? r.name(node, "level") : group_level;
+    p.level = node.attribute("level") ? node.attribute("level").as_string() : group_level;
     p.centre = {r.coordinate(node, "x"), r.coordinate(node, "y")};
     p.elevation = r.number(node, "elevation", 0.0);
     p.width = r.number(node, "width", std::nullopt);
@@ -216,7 +218,7 @@ Home parse_home_xml(std::string_view original, const std::string& source) {
   }
   Home home;
   home.source = source;
-  home.name = r.name(root, "name");
+  home.name = root.attribute("name").as_string();
   home.wall_height = r.number(root, "wallHeight", 250.0);
   for (const auto& node : root.children()) {
     const std::string_view kind = node.name();
@@ -225,8 +227,8 @@ Home parse_home_xml(std::string_view original, const std::string& source) {
     } else if (kind == "level") {
       r.count(node, home.levels.size() + 1, limits::kMaxLevels, "levels");
       Level l;
-      l.id = r.name(node, "id");
-      l.name = r.name(node, "name");
+      l.id = node.attribute("id").as_string();
+      l.name = node.attribute("name").as_string();
       l.elevation = r.number(node, "elevation", 0.0);
       l.height = r.number(node, "height", home.wall_height);
       l.elevation_index = static_cast<int>(r.number(node, "elevationIndex", -1.0));
@@ -236,7 +238,7 @@ Home parse_home_xml(std::string_view original, const std::string& source) {
       r.count(node, home.walls.size() + 1, limits::kMaxWalls, "walls");
       Wall w;
       w.id = r.name(node, "id");
-      w.level = r.name(node, "level");
+      w.level = node.attribute("level").as_string();
       w.start = {r.coordinate(node, "xStart"), r.coordinate(node, "yStart")};
       w.end = {r.coordinate(node, "xEnd"), r.coordinate(node, "yEnd")};
       w.thickness = r.number(node, "thickness", std::nullopt);
@@ -251,9 +253,9 @@ Home parse_home_xml(std::string_view original, const std::string& source) {
     } else if (kind == "room") {
       r.count(node, home.rooms.size() + 1, limits::kMaxRooms, "rooms");
       Room room;
-      room.id = r.name(node, "id");
+      room.id = node.attribute("id").as_string();
       room.name = r.name(node, "name");
-      room.level = r.name(node, "level");
+      room.level = node.attribute("level").as_string();
       room.floor_visible = r.flag(node, "floorVisible", true);
       room.ceiling_visible = r.flag(node, "ceilingVisible", true);
       for (const auto& p : node.children("point")) {

@@ -33,7 +33,7 @@ std::string show(const std::string& name) { return geometry::printable(detail::s
 
 geometry::Result<ImportedHome> map_home(const detail::Home& home, const ImportOptions& options) {
   detail::Context ctx{home};
-  for (const auto& l : home.levels) ctx.summary.levels.push_back("'" + l.name + "' (id " + l.id + ")");
+  for (const auto& l : home.levels) ctx.summary.levels.push_back("'" + detail::shown(l.name) + "' (id " + detail::shown(l.id) + ")");
   ctx.level = detail::choose_level(home, options);
   if (ctx.level) ctx.summary.level = ctx.level->name;
   // The plan's name is made here, from names each within the rules; joined, it may grow past
@@ -64,7 +64,7 @@ geometry::Result<ImportedHome> map_home(const detail::Home& home, const ImportOp
   if (!checked.ok()) {
     geometry::Diagnostic d = *checked.error;
     d.message = "the imported floor plan breaks a rule (" + d.path + ": " + d.message + "); please report this home";
-    d.path = ctx.level ? "level '" + ctx.level->name + "'" : "home";
+    d.path = ctx.level ? "level '" + detail::shown(ctx.level->name) + "'" : "home";
     return geometry::Result<ImportedHome>::failure(d);
   }
   ImportedHome out;

@@ -74,6 +74,10 @@ std::string slug(const std::string& name) {
   return s;
 }
 
+// The bound on the overlap cut's work (cut_overlaps): a thousand times what Debian's largest
+// example home asks.
+constexpr double kMaxOutlineCrossings = 5e6;
+
 // One floor before it goes into the plan: its region and what it came from.
 struct Floor {
   Region region;
@@ -151,6 +155,55 @@ void add_floor(Context& ctx, const Floor& floor, int unnamed_number, std::set<st
   }
 }
 
+std::size_t vertex_count(const Region& region) {
+  std::size_t n = 0;
+  for (const auto& path : region.paths()) n += path.size();
+  return n;
+}
+
+// Overlaps: the room drawn later (on top) keeps the common area. Each floor loses the union of
+// the later floors whose boxes meet its own (a sweep over the boxes sorted by their left edge),
+// in one boolean: no growing union of everything drawn so far. The booleans' cost follows the
+// crossings of the outlines, at most the product of two outlines' vertices per meeting pair;
+// that sum is bounded before any boolean runs (star-shaped rooms piled on each other ask for
+// hundreds of millions), so the cut takes bounded time whatever the home.
+void cut_overlaps(const Home& home, std::vector<Floor>& floors) {
+  const std::size_t n = floors.size();
+  std::vector<Box> boxes(n);
+  std::vector<std::size_t> vertices(n), by_left(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    boxes[k] = floors[k].region.bounds();
+    vertices[k] = vertex_count(floors[k].region);
+    by_left[k] = k;
+  }
+  std::sort(by_left.begin(), by_left.end(), [&](std::size_t a, std::size_t b) { return boxes[a].min.x < boxes[b].min.x; });
+  std::vector<std::vector<std::size_t>> later(n);  // the later floors whose boxes meet floor k's
+  double crossings = 0;
+  for (std::size_t a = 0; a < n; ++a) {
+    const std::size_t i = by_left[a];
+    for (std::size_t b = a + 1; b < n && boxes[by_left[b]].min.x <= boxes[i].max.x; ++b) {
+      const std::size_t j = by_left[b];
+      if (!geometry::overlaps(boxes[i], boxes[j])) continue;
+      later[std::min(i, j)].push_back(std::max(i, j));
+      crossings += static_cast<double>(vertices[i]) * static_cast<double>(vertices[j]);
+      if (crossings > kMaxOutlineCrossings) {
+        const Floor& f = floors[std::max(i, j)];
+        throw HomeError({home.source, f.where.text(),
+                         "rooms drawn over each other: their outlines may cross up to " + geometry::general(crossings, 4) +
+                             " times, more than the limit of " + geometry::general(kMaxOutlineCrossings, 4) +
+                             " (a home's rooms lie side by side; draw these apart, or delete the copies)"});
+      }
+    }
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    if (later[k].empty()) continue;
+    std::vector<Region> above;
+    above.reserve(later[k].size());
+    for (const std::size_t j : later[k]) above.push_back(floors[j].region);
+    floors[k].region = difference(floors[k].region, Region::union_all(above));
+  }
+}
+
 Ring checked_room_ring(const Home& home, const Room& room) {
   Ring ring;
   for (const auto& p : room.points) {
@@ -211,8 +264,15 @@ const Level* choose_level(const Home& home, const ImportOptions& options) {
       if (l.name == options.level || l.id == options.level) return &l;
     }
     std::string list;
-    for (const auto& l : home.levels) list += (list.empty() ? "" : ", ") + ("'" + l.name + "' (id " + l.id + ")");
-    throw HomeError({home.source, "--level", "no level named or with id '" + options.level + "'; the levels are " + list});
+    std::size_t listed = 0;
+    for (const auto& l : home.levels) {
+      if (++listed > 20) {
+        list += ", and " + std::to_string(home.levels.size() - 20) + " more";
+        break;
+      }
+      list += (list.empty() ? "" : ", ") + ("'" + shown(l.name) + "' (id " + shown(l.id) + ")");
+    }
+    throw HomeError({home.source, "--level", "no level named or with id '" + shown(options.level) + "'; the levels are " + list});
   }
   // Default: the level with the most room floor area; ties go to the lower level.
   const Level* low = lowest(home);
@@ -351,7 +411,7 @@ void map_rooms(Context& ctx) {
       }
     }
     if (floors.empty()) {
-      throw HomeError({home.source, ctx.level ? "level '" + ctx.level->name + "'" : "home",
+      throw HomeError({home.source, ctx.level ? "level '" + shown(ctx.level->name) + "'" : "home",
                        "has no rooms and no walls that close an area: nothing to plan (draw the rooms, or "
                        "close the walls, in Sweet Home 3D)"});
     }
@@ -363,17 +423,11 @@ void map_rooms(Context& ctx) {
       return ba.max.y != bb.max.y ? ba.max.y > bb.max.y : ba.min.x < bb.min.x;
     });
   }
-  // Overlaps: the room drawn later (on top) keeps the common area.
-  Region taken;
-  for (std::size_t k = floors.size(); k-- > 0;) {
-    Region own = difference(floors[k].region, taken);
-    taken = union_of(taken, floors[k].region);
-    floors[k].region = std::move(own);
-  }
+  cut_overlaps(home, floors);
   std::set<std::string> ids;
   for (std::size_t k = 0; k < floors.size(); ++k) add_floor(ctx, floors[k], static_cast<int>(k) + 1, ids);
   if (ctx.plan.rooms.empty()) {
-    throw HomeError({home.source, ctx.level ? "level '" + ctx.level->name + "'" : "home",
+    throw HomeError({home.source, ctx.level ? "level '" + shown(ctx.level->name) + "'" : "home",
                      "no room is left with a floor of 0.25 m² or more: nothing to plan"});
   }
 }
