@@ -72,7 +72,12 @@ geometry::Beacon beacon_of(const Context& ctx, const Piece& p) {
   b.tilt_deg = property(ctx, p, "tilt_deg", s.tilt_deg);
   b.cone_deg = property(ctx, p, "cone_deg", s.cone_deg);
   b.range_m = property(ctx, p, "range_m", s.range_m);
-  if (auto t = p.properties.find("sappo.transducer"); t != p.properties.end()) b.transducer = t->second;
+  if (auto t = p.properties.find("sappo.transducer"); t != p.properties.end()) {
+    if (const std::string why = geometry::name_problem(t->second); !why.empty()) {
+      throw HomeError({ctx.home.source, p.where.text(), "the property sappo.transducer " + why});
+    }
+    b.transducer = t->second;
+  }
   // The room: as recorded when it is still one of the plan's, else where the beacon stands.
   if (auto r = p.properties.find("sappo.room"); r != p.properties.end() && ctx.plan.room_index(r->second) >= 0) {
     b.room = r->second;
@@ -168,13 +173,9 @@ void map_furniture(Context& ctx) {
       ctx.leave_out(p.where, "lower than 3 cm (a rug or mat the robot drives over)");
       continue;
     }
-    // Above the level's ceiling a piece hides nothing the beacons and the robot send across it
-    // (it stands on the level above, in Sweet Home 3D's view); nor can a floor plan hold it.
-    if (base >= ctx.plan.system.ceiling_height_m) {
-      ctx.leave_out(p.where, "its base, " + geometry::general(base, 4) + " m up, is above this level's ceiling (" +
-                                 geometry::general(ctx.plan.system.ceiling_height_m, 4) + " m)");
-      continue;
-    }
+    // A floor plan's obstacles reach at most 100 m up: a piece beyond is no furniture of a
+    // home (Sweet Home 3D draws it anyway), so it is listed rather than refusing the home. Pieces
+    // above the level's height stay: a double-height room's uplight hides what it hides.
     if (top > geometry::limits::kMaxObstacleHeight_m) {
       ctx.leave_out(p.where, "reaches " + geometry::general(top, 4) + " m up, higher than a floor plan's obstacles may (" +
                                  geometry::general(geometry::limits::kMaxObstacleHeight_m, 4) + " m)");

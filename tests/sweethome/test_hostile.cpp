@@ -115,6 +115,13 @@ std::vector<Refused> refused_homes() {
                      "<property name='sappo.arc_deg' value='1.5abc'/></pieceOfFurniture>\n");
        },
        "pieceOfFurniture 'B1 sappo beacon' (line 4)", "the property sappo.arc_deg='1.5abc' is not a number"},
+      {"BeaconTransducerNotUtf8", "Home.xml",
+       [] {
+         return home(room("Den", rect(0, 0, 300, 300)) +
+                     "  <pieceOfFurniture name='B1 sappo beacon' x='2' y='150' width='8' depth='4' height='6' elevation='167'>"
+                     "<property name='sappo.transducer' value='hc\xfe'/></pieceOfFurniture>\n");
+       },
+       "pieceOfFurniture 'B1 sappo beacon' (line 4)", "the property sappo.transducer must be valid UTF-8 text: byte 2 is \\xfe"},
   };
 }
 

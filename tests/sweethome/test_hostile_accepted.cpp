@@ -34,12 +34,12 @@ void expect_no_raw_escape(const Outcome& r) {
   for (const char raw : {'\x1b', '\x07'}) EXPECT_EQ((r.out + r.err).find(raw), std::string::npos) << r.err.substr(0, 500);
 }
 
-TEST(HostileAccepted, APieceAboveTheCeilingIsLeftOutAndListed) {
+TEST(HostileAccepted, APieceHigherThanAFloorPlanHoldsIsLeftOutAndListed) {
   const std::string dir = temp_dir("hostile-high");
   write_file(dir + "/Home.xml", home(room("Den", rect(0, 0, 300, 300)) + piece("Kite", 150, 150, 50, 50, 50, "elevation='20000'")));
   const Outcome r = run({"import", dir + "/Home.xml", "-o", dir + "/plan.json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("pieceOfFurniture 'Kite' (line 4): its base, 200 m up, is above this level's ceiling (2.5 m)"),
+  EXPECT_NE(r.err.find("pieceOfFurniture 'Kite' (line 4): reaches 200.5 m up, higher than a floor plan's obstacles may (100 m)"),
             std::string::npos) << r.err;
   EXPECT_TRUE(plan_from_text(read_file(dir + "/plan.json")).rooms.at(0).obstacles.empty());
   fs::remove_all(dir);
