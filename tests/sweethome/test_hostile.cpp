@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <iostream>
 
 #include "hostile_homes.hpp"
 #include "sappo/geometry/io.hpp"
@@ -152,6 +153,7 @@ TEST_P(RefusedHome, EveryCommandExitsTwoNamingTheElementInBoundedMemoryWritingNo
     EXPECT_LT(r.err.size(), 2000u);
     for (const char raw : {'\x1b', '\x07'}) EXPECT_EQ((r.out + r.err).find(raw), std::string::npos);
     EXPECT_FALSE(fs::exists(dir + "/out")) << "something was written";
+    std::cout << "  " << c.name << ", " << args[0] << ": " << r.seconds << " s, " << r.peak_mib << " MiB peak\n";
   }
   fs::remove_all(dir);
 }

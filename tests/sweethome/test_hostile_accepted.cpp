@@ -70,6 +70,13 @@ TEST(HostileAccepted, EveryCommandTellsAHomeByItsContent) {
     EXPECT_EQ(r.exit_code, 0) << r.err;
     r = run({"coverage", dir + "/" + name, "--beacons", dir + "/" + name + "-plan/beacons.json", "--json"});
     EXPECT_EQ(r.exit_code, 0) << r.err;
+    // Exported as UTF-8, its declaration saying so, and read back with the plan's beacons.
+    r = run({"export", dir + "/" + name + "-plan/plan.json", "--into", dir + "/" + name, "-o", dir + "/" + name + ".sh3d"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    r = run({"coverage", dir + "/" + name + ".sh3d", "--json"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["beacons"],
+              geometry::parse_plan(read_file(dir + "/" + name + "-plan/plan.json"), "plan.json").value->beacons.size());
   }
   fs::remove_all(dir);
 }
@@ -78,6 +85,8 @@ TEST(HostileAccepted, NamesAreShownEscapedAndCutAndWhatIsLeftOutIsCounted) {
   const std::string dir = temp_dir("hostile-names");
   std::string rugs;
   for (int k = 0; k < 100; ++k) rugs += piece("Rug " + std::to_string(k), 50 + 2 * k, 150, 40, 40, 1, "level='l0'");
+  // A piece's id only reaches messages: an escape in it is shown, not refused.
+  rugs = piece("Ghost", 100, 100, 40, 40, 90, "level='l0' id='\x1b[2Jghost' visible='false'") + rugs;
   write_file(dir + "/Home.xml",
              home("  <level id='l0' name='\x1b]0;pwned\x07' elevation='0' height='250'/>\n"
                   "  <level id='l1' name='" + std::string(1 << 20, 'L') + "' elevation='300' height='250'/>\n" +
@@ -86,8 +95,9 @@ TEST(HostileAccepted, NamesAreShownEscapedAndCutAndWhatIsLeftOutIsCounted) {
   ASSERT_EQ(r.exit_code, 0) << r.err.substr(0, 500);
   expect_no_raw_escape(r);
   EXPECT_NE(r.err.find("imported level '\\x1b]0;pwned\\x07' (of 2)"), std::string::npos) << r.err.substr(0, 500);
-  EXPECT_NE(r.err.find("left out (100):"), std::string::npos) << r.err.substr(0, 500);
-  EXPECT_NE(r.err.find("  ... and 70 more\n"), std::string::npos) << r.err.substr(0, 3000);
+  EXPECT_NE(r.err.find("left out (101):"), std::string::npos) << r.err.substr(0, 500);
+  EXPECT_NE(r.err.find("  pieceOfFurniture '\\x1b[2Jghost' (line 6): invisible\n"), std::string::npos) << r.err.substr(0, 500);
+  EXPECT_NE(r.err.find("  ... and 71 more\n"), std::string::npos) << r.err.substr(0, 3000);
   EXPECT_LT(r.err.size(), 6000u);
   // The long level, chosen: its name is cut in the summary and in the floor plan's name.
   r = run({"import", dir + "/Home.xml", "--level", "l1", "-o", dir + "/upper.json"});
