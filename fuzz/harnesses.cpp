@@ -9,11 +9,14 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "sappo/coverage/coverage.hpp"
 #include "sappo/coverage/scene.hpp"
 #include "sappo/geometry/io.hpp"
 #include "sappo/geometry/plan_file.hpp"
+#include "sappo/sweethome/home.hpp"
 #include "sappo/verification/logs.hpp"
 
 #ifndef SAPPO_FUZZ_DATA_DIR
@@ -74,6 +77,28 @@ std::string check_round_trip(const std::string& written, Parse parse, Write writ
 }
 
 bool finite_nonnegative(double v) { return std::isfinite(v) && v >= 0.0; }
+
+// What the CLI prints to stderr after an import: printable lines (a name from the home shown
+// with its control characters escaped), none of them unbounded.
+std::string check_summary_text(const std::string& text) {
+  std::size_t line = 0;
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      line = 0;
+      continue;
+    }
+    if (u < 0x20 || u == 0x7f) return "the import summary holds the control byte " + std::to_string(u);
+    if (++line > 2000) return "the import summary has a line longer than 2000 bytes";
+  }
+  return "";
+}
+
+std::vector<std::string> room_ids(const geometry::FloorPlan& plan) {
+  std::vector<std::string> ids;
+  for (const auto& r : plan.rooms) ids.push_back(r.id);
+  return ids;
+}
 
 }  // namespace
 
@@ -169,6 +194,49 @@ std::string check_coverage(std::string_view bytes) {
   return "";
 }
 
+std::string check_home(std::string_view bytes) {
+  const std::string source = "fuzz.sh3d";
+  const auto r = sweethome::import_home_bytes(bytes, source, {});
+  if (auto fault = check_outcome(r, source); !fault.empty() || !r.ok()) return fault;
+  const sweethome::ImportedHome& home = *r.value;
+  // The imported floor plan is what its JSON gives, and round-trips as a floor plan file does.
+  auto parse = [&source](std::string_view t) { return geometry::parse_floorplan(t, source); };
+  const std::string json = geometry::floorplan_to_json(home.plan);
+  if (auto fault = check_round_trip(json, parse, geometry::floorplan_to_json); !fault.empty()) return "the imported floor plan: " + fault;
+  if (auto fault = check_summary_text(home.summary.text()); !fault.empty()) return fault;
+  // The beacons found in the home go through the beacon reader as the CLI passes them: a beacon
+  // the user moved out of every room is a refusal, which must be a legal one.
+  const auto beacons = geometry::parse_beacons(geometry::beacons_to_json(home.beacons), source, home.plan);
+  if (auto fault = check_outcome(beacons, source); !fault.empty()) return "the imported beacons: " + fault;
+  if (home.plan.rooms.empty()) return "";
+
+  // A home we read, we can write: its plan (with the beacons that parsed) goes back into it,
+  // and the written home reads back with the same rooms and those beacons. Only an entry the
+  // import never opens may still stop it: a damaged stored model, which the copy must check
+  // (docs/spec.md §13), refused naming the entry.
+  geometry::PlanFile plan;
+  plan.floorplan = home.plan;
+  if (beacons.ok()) plan.beacons = *beacons.value;
+  const auto exported = sweethome::export_home_bytes(bytes, source, plan, {});
+  if (auto fault = check_outcome(exported, source); !fault.empty()) return "the export: " + fault;
+  if (!exported.ok()) {
+    const bool damaged_entry = exported.error->path.rfind("zip entry '", 0) == 0 &&
+                               exported.error->path != "zip entry 'Home.xml'" &&
+                               exported.error->message.rfind("corrupt zip archive (", 0) == 0;
+    if (damaged_entry) return "";
+    return "a home that was read cannot be written back with its own plan: " + exported.error->str();
+  }
+  const auto again = sweethome::import_home_bytes(*exported.value, source, {});
+  if (auto fault = check_outcome(again, source); !fault.empty()) return "the exported home: " + fault;
+  if (!again.ok()) return "the exported home is refused: " + again.error->str();
+  if (room_ids(again.value->plan) != room_ids(home.plan)) return "the exported home has other rooms than the home it was made from";
+  if (again.value->beacons.size() != plan.beacons.size()) {
+    return "the exported home has " + std::to_string(again.value->beacons.size()) + " beacons, the plan " +
+           std::to_string(plan.beacons.size());
+  }
+  return "";
+}
+
 Harness harness(std::string_view name) {
   if (name == "floorplan") return check_floorplan;
   if (name == "beacons") return check_beacons;
@@ -176,6 +244,7 @@ Harness harness(std::string_view name) {
   if (name == "log") return check_log;
   if (name == "path") return check_path;
   if (name == "coverage") return check_coverage;
+  if (name == "home") return check_home;
   return nullptr;
 }
 

@@ -22,9 +22,12 @@ std::string check_plan(std::string_view bytes);
 std::string check_log(std::string_view bytes);
 std::string check_path(std::string_view bytes);
 std::string check_coverage(std::string_view bytes);
+// A Sweet Home 3D home (a .sh3d zip or a bare Home.xml): imported, its floor plan and beacons
+// through their readers, then, with a room or more, exported with its own plan and read again.
+std::string check_home(std::string_view bytes);
 
 using Harness = std::string (*)(std::string_view);
-// By name ("floorplan", "beacons", "plan", "log", "path", "coverage"); null when unknown.
+// By name ("floorplan", "beacons", "plan", "log", "path", "coverage", "home"); null when unknown.
 Harness harness(std::string_view name);
 
 }  // namespace sappo::fuzz

@@ -156,33 +156,45 @@ std::optional<std::size_t> Archive::find(std::string_view name) const {
   return std::nullopt;
 }
 
+template <class Sink>
+void Archive::stream(std::size_t index, Sink&& sink) const {
+  const Entry& e = entries_.at(index);
+  zip_file_t* f = zip_fopen_index(zip_.get(), index, 0);
+  if (!f) corrupt(source_, entry_where(e), zip_strerror(zip_.get()));
+  std::unique_ptr<zip_file_t, decltype(&zip_fclose)> file(f, &zip_fclose);
+  // One byte beyond what it declares is enough to know that it lies; libzip checks the CRC
+  // when a read reaches the end of the data.
+  std::vector<char> chunk(std::size_t{1} << 16);
+  std::uint64_t total = 0;
+  while (true) {
+    const zip_int64_t got = zip_fread(f, chunk.data(), chunk.size());
+    if (got < 0) corrupt(source_, entry_where(e), zip_file_strerror(f));
+    if (got == 0) break;
+    total += static_cast<std::uint64_t>(got);
+    if (total > e.size) {
+      corrupt(source_, entry_where(e), "it holds more than the " + std::to_string(e.size) + " bytes it declares");
+    }
+    sink(std::string_view(chunk.data(), static_cast<std::size_t>(got)));
+  }
+  if (total != e.size) {
+    corrupt(source_, entry_where(e), "it holds " + std::to_string(total) + " bytes, not the " + std::to_string(e.size) +
+                                         " it declares");
+  }
+}
+
 std::string Archive::read(std::size_t index, std::uint64_t cap, std::string_view cap_rule) const {
   const Entry& e = entries_.at(index);
   if (e.size > cap) {
     throw HomeError({source_, entry_where(e), "declares " + mib(e.size) + ", " + std::string(cap_rule)});
   }
-  zip_file_t* f = zip_fopen_index(zip_.get(), index, 0);
-  if (!f) corrupt(source_, entry_where(e), zip_strerror(zip_.get()));
-  std::unique_ptr<zip_file_t, decltype(&zip_fclose)> file(f, &zip_fclose);
   std::string out;
   out.reserve(static_cast<std::size_t>(e.size));
-  // One byte beyond what it declares is enough to know that it lies; libzip checks the CRC
-  // when a read reaches the end of the data.
-  char chunk[1 << 16];
-  while (true) {
-    const zip_int64_t got = zip_fread(f, chunk, sizeof chunk);
-    if (got < 0) corrupt(source_, entry_where(e), zip_file_strerror(f));
-    if (got == 0) break;
-    out.append(chunk, static_cast<std::size_t>(got));
-    if (out.size() > e.size) {
-      corrupt(source_, entry_where(e), "it holds more than the " + std::to_string(e.size) + " bytes it declares");
-    }
-  }
-  if (out.size() != e.size) {
-    corrupt(source_, entry_where(e), "it holds " + std::to_string(out.size()) + " bytes, not the " + std::to_string(e.size) +
-                                         " it declares");
-  }
+  stream(index, [&](std::string_view bytes) { out.append(bytes); });
   return out;
+}
+
+void Archive::verify(std::size_t index) const {
+  stream(index, [](std::string_view) {});
 }
 
 std::string home_xml_of(const Archive& archive) {

@@ -40,12 +40,18 @@ class Archive {
   // An entry's bytes, at most `cap` of them: streamed in chunks, refused as soon as it holds
   // more than `cap` or than it declares, and its CRC checked at the end.
   std::string read(std::size_t index, std::uint64_t cap, std::string_view cap_rule) const;
+  // Reads an entry through to its end without keeping it, for its size and CRC: what libzip
+  // checks when it copies a stored entry, checked first so that a failure names the entry.
+  void verify(std::size_t index) const;
   zip_t* handle() const { return zip_.get(); }
   const std::string& source() const { return source_; }
 
  private:
   Archive(zip_t* zip, std::string source);
   void list();
+  // Streams an entry's bytes to `sink` in chunks, with the checks read() describes.
+  template <class Sink>
+  void stream(std::size_t index, Sink&& sink) const;
   std::unique_ptr<zip_t, decltype(&zip_discard)> zip_;
   std::string source_;
   std::uint64_t file_bytes_ = 0;

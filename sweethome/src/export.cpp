@@ -278,7 +278,10 @@ void fill_archive(zip_t* dst, const detail::Archive* src, const std::string& xml
         xml_added = true;
         continue;
       }
-      // start 0, length -1: the whole entry, copied without decompressing it.
+      // start 0, length -1: the whole entry, copied without decompressing it. libzip checks a
+      // stored entry's CRC as it copies it (its bytes are the data): checked first, so that a
+      // damaged one is refused naming it. A deflated one goes as it is, damage and all.
+      if (e.stored) src->verify(i);
       add(e.name, zip_source_zip(dst, src->handle(), i, 0, 0, -1), !e.stored, e.mtime, true);
     }
   }

@@ -205,7 +205,9 @@ std::string utf8_home_xml(std::string_view xml, const std::string& source) {
 Home parse_home_xml(std::string_view original, const std::string& source) {
   const std::string xml = utf8_home_xml(original, source);
   pugi::xml_document doc;
-  const pugi::xml_parse_result parsed = doc.load_buffer(xml.data(), xml.size(), pugi::parse_default, pugi::encoding_utf8);
+  // parse_full, as the export parses: a declaration or a processing instruction that only the
+  // export would look at is malformed for every command alike.
+  const pugi::xml_parse_result parsed = doc.load_buffer(xml.data(), xml.size(), pugi::parse_full, pugi::encoding_utf8);
   Reader r{source, Lines(xml)};
   if (!parsed) {
     const int line = r.lines.at(parsed.offset);

@@ -13,6 +13,7 @@
 #include "house_from_bytes.hpp"
 #include "random.hpp"
 #include "sappo/geometry/io.hpp"
+#include "sappo/sweethome/home.hpp"
 #include "support.hpp"
 
 namespace sappo::test {
@@ -31,10 +32,10 @@ std::vector<fs::path> files_in(const fs::path& dir) {
 }
 
 const fs::path kFuzz = SAPPO_FUZZ_DIR;
-const char* const kHarnesses[] = {"floorplan", "beacons", "plan", "log", "path", "coverage"};
+const char* const kHarnesses[] = {"floorplan", "beacons", "plan", "log", "path", "coverage", "home"};
 
 TEST(FuzzCorpus, SeedsAreLegalInputsTheirHarnessAccepts) {
-  for (const char* h : {"plan", "log", "path"}) {
+  for (const char* h : {"plan", "log", "path", "home"}) {
     const auto seeds = files_in(kFuzz / "seeds" / h);
     ASSERT_FALSE(seeds.empty()) << h;
     for (const auto& f : seeds) {
@@ -45,6 +46,17 @@ TEST(FuzzCorpus, SeedsAreLegalInputsTheirHarnessAccepts) {
   EXPECT_EQ(fuzz::check_floorplan(read_file(example_path("house.json"))), "");
   EXPECT_EQ(fuzz::check_floorplan(read_file(example_path("seed_room.json"))), "");
   EXPECT_EQ(fuzz::check_beacons(read_file(example_path("house.beacons.json"))), "");
+  // The home seeds are homes the whole harness runs through: imported with rooms, their beacons
+  // read, then exported and read again (a refusal would pass the harness but test nothing).
+  int beacons = 0;
+  for (const auto& f : files_in(kFuzz / "seeds" / "home")) {
+    const auto home = sweethome::import_home_bytes(read_file(f.string()), "seed", {});
+    ASSERT_TRUE(home.ok()) << f << ": " << home.error->str();
+    EXPECT_FALSE(home.value->plan.rooms.empty()) << f;
+    EXPECT_TRUE(geometry::parse_beacons(geometry::beacons_to_json(home.value->beacons), "seed", home.value->plan).ok()) << f;
+    beacons += static_cast<int>(home.value->beacons.size());
+  }
+  EXPECT_GT(beacons, 0);
 }
 
 TEST(FuzzCorpus, EveryInputOnceFoundFaultyNowGivesALegalOutcome) {
@@ -70,6 +82,9 @@ TEST(FuzzCorpus, MalformedInputsAreLegalRefusals) {
   EXPECT_EQ(fuzz::check_floorplan("{"), "");
   EXPECT_EQ(fuzz::check_log("cycle,t_s\n1,"), "");
   EXPECT_EQ(fuzz::check_path("t_s,x,y,heading_deg\n0,1,1,nan\n"), "");
+  EXPECT_EQ(fuzz::check_home(""), "");
+  EXPECT_EQ(fuzz::check_home("PK\x03\x04"), "");
+  EXPECT_EQ(fuzz::check_home("<home><room><point x='0' y='0'/></room>"), "");
 }
 
 // The coverage fuzzer reaches the evaluation only with houses the readers accept: most drawn

@@ -156,6 +156,23 @@ TEST(HostileAccepted, AnUnusedGigabyteIsNeverLoaded) {
   fs::remove_all(dir);
 }
 
+// A damaged model is the model's business until the export copies it: a stored one (whose
+// CRC the copy checks) is then refused naming it, and nothing is written.
+TEST(HostileAccepted, ADamagedStoredModelStopsOnlyTheExportNamingIt) {
+  const std::string dir = temp_dir("hostile-damaged");
+  auto model = craft::stored("models/chair.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  model.crc ^= 1u;
+  write_file(dir + "/home.sh3d", craft::zip({craft::deflated("Home.xml", two_rooms_home()), model}));
+  Outcome r = run({"plan", dir + "/home.sh3d", "-o", dir + "/plan", "--threads", "1"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run({"export", dir + "/plan/plan.json", "--into", dir + "/home.sh3d", "-o", dir + "/out.sh3d"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(dir + "/home.sh3d: zip entry 'models/chair.obj': corrupt zip archive (CRC error)"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/out.sh3d"));
+  fs::remove_all(dir);
+}
+
 // Home.xml of a zip, with one entry replaced.
 std::string rezip_with(const std::string& sh3d, const std::string& xml) {
   auto entries = unzip(sh3d);
