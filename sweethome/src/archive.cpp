@@ -68,6 +68,14 @@ std::string read_fd(const Fd& f, const std::string& path, std::uint64_t n) {
 
 }  // namespace
 
+std::string zip_code_text(int code) {
+  zip_error_t error;
+  zip_error_init_with_code(&error, code);
+  std::string why = zip_error_strerror(&error);
+  zip_error_fini(&error);
+  return why;
+}
+
 Archive::Archive(zip_t* zip, std::string source) : zip_(zip, &zip_discard), source_(std::move(source)) {}
 
 Archive Archive::open_file(const std::string& path) {
@@ -76,13 +84,7 @@ Archive Archive::open_file(const std::string& path) {
   int code = 0;
   // ZIP_CHECKCONS: a truncated or damaged archive is refused here, not half read.
   zip_t* za = zip_open(path.c_str(), ZIP_RDONLY | ZIP_CHECKCONS, &code);
-  if (!za) {
-    zip_error_t error;
-    zip_error_init_with_code(&error, code);
-    const std::string why = zip_error_strerror(&error);
-    zip_error_fini(&error);
-    corrupt(path, "zip", why);
-  }
+  if (!za) corrupt(path, "zip", zip_code_text(code));
   Archive a(za, path);
   a.file_bytes_ = size;
   a.list();
@@ -140,6 +142,10 @@ void Archive::list() {
     if (e.stored && e.size != e.compressed_size) {
       corrupt(source_, entry_where(e), "a stored entry that declares " + std::to_string(e.size) + " bytes but holds " +
                                            std::to_string(e.compressed_size));
+    }
+    // Sweet Home 3D never encrypts; an encrypted entry could be neither read nor copied.
+    if ((st.valid & ZIP_STAT_ENCRYPTION_METHOD) && st.encryption_method != ZIP_EM_NONE) {
+      throw HomeError({source_, entry_where(e), "an encrypted entry: a Sweet Home 3D home holds none"});
     }
     if (e.size > limits::kMaxZipEntryBytes) {
       throw HomeError({source_, entry_where(e), "declares " + mib(e.size) + " uncompressed, more than the limit of " +

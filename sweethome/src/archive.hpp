@@ -17,6 +17,9 @@
 
 namespace sappo::sweethome::detail {
 
+// libzip's text for an error code that zip_open returns.
+std::string zip_code_text(int code);
+
 inline bool is_zip(std::string_view bytes) { return bytes.size() >= 4 && bytes.substr(0, 4) == "PK\x03\x04"; }
 
 // An open zip archive, read-only; every failure throws HomeError naming the source.

@@ -254,15 +254,19 @@ std::string exported_xml(const std::string& xml_utf8, const std::string& source,
 // Home.xml (replaced), a serialized Home and its digests (which would win over Home.xml in
 // Sweet Home 3D, and no longer match) and an earlier export's model (written again).
 void fill_archive(zip_t* dst, const detail::Archive* src, const std::string& xml) {
-  auto fail = [&](const std::string& what) {
-    throw HomeError({src ? src->source() : "", "export", what + ": " + zip_strerror(dst)});
+  // A copied entry that libzip cannot take is the home's damage, named; our own entries failing
+  // would be a bug.
+  auto fail = [&](const std::string& name, bool copied) {
+    const std::string source = src ? src->source() : "";
+    if (copied) throw HomeError({source, "zip entry '" + name + "'", "corrupt zip archive (" + std::string(zip_strerror(dst)) + ")"});
+    throw HomeError({source, "export", "cannot add the entry '" + name + "' (" + zip_strerror(dst) + "); please report this home"});
   };
   auto add = [&](const std::string& name, zip_source_t* data, bool compress, std::time_t mtime, bool raw) {
-    if (!data) fail("cannot read the entry '" + name + "'");
+    if (!data) fail(name, raw);
     const zip_int64_t index = zip_file_add(dst, name.c_str(), data, ZIP_FL_ENC_UTF_8);
     if (index < 0) {
       zip_source_free(data);
-      fail("cannot add the entry '" + name + "'");
+      fail(name, raw);
     }
     const auto i = static_cast<zip_uint64_t>(index);
     if (!raw) zip_set_file_compression(dst, i, compress ? ZIP_CM_DEFLATE : ZIP_CM_STORE, 0);
@@ -289,44 +293,46 @@ void fill_archive(zip_t* dst, const detail::Archive* src, const std::string& xml
   add(kModelEntry, zip_source_buffer(dst, kBoxObj, std::strlen(kBoxObj), 0), true, 0, false);
 }
 
-void close_archive(zip_t* dst, const std::string& source) {
+// Fills `dst` from the home and closes it (writing the archive); on any failure the archive is
+// discarded, so nothing is left half written.
+void write_archive(zip_t* dst, const detail::Archive* src, const std::string& xml, const std::string& shown) {
+  try {
+    fill_archive(dst, src, xml);
+  } catch (...) {
+    zip_discard(dst);
+    throw;
+  }
   if (zip_close(dst) != 0) {
     const std::string why = zip_strerror(dst);
     zip_discard(dst);
-    throw HomeError({source, "export", "the new home cannot be written (" + why + ")"});
+    throw HomeError({shown, "export", "the new home cannot be written (" + why + ")"});
   }
 }
+
+// The home to export from: its archive (none for a bare Home.xml) and its Home.xml, under the
+// same checks as an import.
+struct HomeSource {
+  std::optional<detail::Archive> archive;
+  std::string xml;
+};
 
 }  // namespace
 
 geometry::Result<int> export_home(const std::string& home_path, const geometry::PlanFile& plan,
                                   const ImportOptions& options, const std::string& out_path) {
   try {
-    std::optional<detail::Archive> archive;
-    std::string xml;
+    HomeSource home;
     if (detail::is_zip(detail::read_head(home_path, 4))) {
-      archive.emplace(detail::Archive::open_file(home_path));
-      xml = detail::home_xml_of(*archive);
+      home.archive.emplace(detail::Archive::open_file(home_path));
+      home.xml = detail::home_xml_of(*home.archive);
     } else {
-      xml = detail::read_xml_file(home_path);
+      home.xml = detail::read_xml_file(home_path);
     }
-    const std::string out = exported_xml(detail::utf8_home_xml(xml, home_path), home_path, plan, options);
+    const std::string out = exported_xml(detail::utf8_home_xml(home.xml, home_path), home_path, plan, options);
     int code = 0;
     zip_t* dst = zip_open(out_path.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &code);
-    if (!dst) {
-      zip_error_t error;
-      zip_error_init_with_code(&error, code);
-      const std::string why = zip_error_strerror(&error);
-      zip_error_fini(&error);
-      throw HomeError({out_path, "(file)", "cannot be written (" + why + ")"});
-    }
-    try {
-      fill_archive(dst, archive ? &*archive : nullptr, out);
-    } catch (...) {
-      zip_discard(dst);
-      throw;
-    }
-    close_archive(dst, out_path);
+    if (!dst) throw HomeError({out_path, "(file)", "cannot be written (" + detail::zip_code_text(code) + ")"});
+    write_archive(dst, home.archive ? &*home.archive : nullptr, out, out_path);
     return geometry::Result<int>::success(static_cast<int>(plan.beacons.size()));
   } catch (const HomeError& e) {
     return geometry::Result<int>::failure(e.diagnostic);
@@ -336,16 +342,15 @@ geometry::Result<int> export_home(const std::string& home_path, const geometry::
 geometry::Result<std::string> export_home_bytes(std::string_view home_bytes, const std::string& source,
                                                 const geometry::PlanFile& plan, const ImportOptions& options) {
   try {
-    std::optional<detail::Archive> archive;
-    std::string xml;
+    HomeSource home;
     if (detail::is_zip(home_bytes)) {
-      archive.emplace(detail::Archive::open_bytes(home_bytes, source));
-      xml = detail::home_xml_of(*archive);
+      home.archive.emplace(detail::Archive::open_bytes(home_bytes, source));
+      home.xml = detail::home_xml_of(*home.archive);
     } else {
       if (home_bytes.size() > limits::kMaxHomeXmlBytes) throw HomeError({source, "(file)", "more than 64 MiB for a Home.xml"});
-      xml = std::string(home_bytes);
+      home.xml = std::string(home_bytes);
     }
-    const std::string out = exported_xml(detail::utf8_home_xml(xml, source), source, plan, options);
+    const std::string out = exported_xml(detail::utf8_home_xml(home.xml, source), source, plan, options);
     zip_error_t error;
     zip_error_init(&error);
     zip_source_t* buffer = zip_source_buffer_create(nullptr, 0, 0, &error);
@@ -354,13 +359,7 @@ geometry::Result<std::string> export_home_bytes(std::string_view home_bytes, con
     std::unique_ptr<zip_source_t, decltype(&zip_source_free)> keep(buffer, &zip_source_free);
     zip_t* dst = zip_open_from_source(buffer, ZIP_TRUNCATE, &error);
     if (!dst) throw HomeError({source, "export", zip_error_strerror(&error)});
-    try {
-      fill_archive(dst, archive ? &*archive : nullptr, out);
-    } catch (...) {
-      zip_discard(dst);
-      throw;
-    }
-    close_archive(dst, source);
+    write_archive(dst, home.archive ? &*home.archive : nullptr, out, source);
     std::string bytes;
     if (zip_source_open(buffer) != 0) throw HomeError({source, "export", "the new archive cannot be read back"});
     zip_source_seek(buffer, 0, SEEK_END);
