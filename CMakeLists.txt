@@ -15,6 +15,9 @@ option(SAPPO_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 # The libFuzzer programs (fuzz/): clang only, every target of ours under AddressSanitizer and
 # UndefinedBehaviorSanitizer. A separate build tree: `sh setup.sh test` makes one in build-fuzz.
 option(SAPPO_BUILD_FUZZERS "Build the libFuzzer harnesses with the sanitizers (clang)" OFF)
+# On in CI (sh setup.sh test) so that a warning fails the build; off for users, whose compiler
+# may be newer and warn about more.
+option(SAPPO_WERROR "Treat compiler warnings as errors" OFF)
 
 if(SAPPO_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

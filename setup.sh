@@ -15,7 +15,7 @@ if [ "$mode" = test ]; then
   # The tests also compile the generated firmware headers for the beacons' ATmega328 and a
   # Cortex-M4 robot, and fuzz the readers under clang's libFuzzer and sanitizers.
   packages="$packages libgtest-dev googletest libbenchmark-dev gcc-avr avr-libc binutils-avr
-    gcc-arm-none-eabi libnewlib-arm-none-eabi clang-14 libclang-rt-14-dev"
+    gcc-arm-none-eabi libnewlib-arm-none-eabi clang-14 libclang-rt-14-dev clang-format-14"
 fi
 missing=""
 for p in $packages; do
@@ -36,7 +36,10 @@ if [ "$mode" = run ]; then
   ./build/sappo plan -o out --threads "$jobs"
   echo "== the plan is in out/: report.md for the installer, plan.json, beacons.json, the maps in maps/, the firmware headers in firmware/"
 else
-  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSAPPO_BUILD_TESTS=ON -DSAPPO_BUILD_BENCHMARKS=ON
+  # The code is formatted (.clang-format), and a warning fails the build: both are CI's rules.
+  find . -path ./build -prune -o -path ./build-fuzz -prune -o -path ./.git -prune -o \
+    \( -name '*.cpp' -o -name '*.hpp' -o -name '*.h' \) -print | xargs clang-format-14 --dry-run --Werror
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSAPPO_BUILD_TESTS=ON -DSAPPO_BUILD_BENCHMARKS=ON -DSAPPO_WERROR=ON
   cmake --build build -j"$jobs"
   ctest --test-dir build --output-on-failure -j"$jobs"
   # The fuzzers (fuzz/): a second tree under clang with AddressSanitizer and

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <thread>
 
 #include "commands.hpp"
 #include "flags.hpp"
@@ -161,6 +162,9 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     planner::PowerModel power;
   };
   auto args = std::make_shared<Args>();
+  // Every core by default: users run `sappo plan` without the flag, and the plan does not
+  // depend on the threads (docs/spec.md §8), only its time does.
+  args->options.threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 256u));
   CLI::App* cmd = app.add_subcommand(
       "plan",
       "Place the fewest wall beacons per room that make the target share of it localizable; "
@@ -175,7 +179,7 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
   flags->name("target", "--target");
   flags->add("--max-per-room", args->options.max_per_room, "max_per_room", "most beacons per room");
   flags->add("--seed", args->options.seed, "seed", "seed of the search; a seed always gives the same plan");
-  flags->add("--threads", args->options.threads, "threads", "rooms planned in parallel");
+  flags->add("--threads", args->options.threads, "threads", "rooms planned in parallel (default: the machine's cores)");
   cmd->add_option("--arcs", args->arcs, "arc variants allowed, degrees, e.g. 90 or 90,180")->capture_default_str();
   flags->name("arcs", "--arcs");
   flags->add_flag("--simplified", args->options.simplified, "simplified",

@@ -84,22 +84,31 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
   CLI::Option* dither = flags->add("--dither-ms", args->options.dither_ms, "dither_ms",
                                    "confirm, quiet: after the last reply wait a random 0..MS ms more, so that an echo "
                                    "of the previous burst does not land at the same range burst after burst (0: off)");
-  flags->add("--jitter-us", args->options.jitter_us, "jitter_us", "1σ timing jitter (0: off)");
-  flags->add("--outliers", args->options.outlier_share, "outlier_share", "share of late detections (0: off)");
-  flags->add("--losses", args->options.loss_share, "loss_share", "share of lost reply packets (0: off)");
-  flags->add("--drift", args->options.drift_c_per_min, "drift_c_per_min", "temperature drift, °C per minute (0: off)");
-  cmd->add_flag("--no-reflections", args->no_reflections, "no wall reflections");
-  cmd->add_flag("--no-transducer-geometry", args->no_geometry,
-                "flights between the centres less the apothems as the core projects them on the line between the centres (the core's own model)");
-  cmd->add_flag("--noiseless", args->noiseless, "every effect off");
+  // The effects --noiseless turns off: given beside it, one of them would be silently dropped.
+  const std::vector<CLI::Option*> effects = {
+      flags->add("--jitter-us", args->options.jitter_us, "jitter_us", "1σ timing jitter (0: off)"),
+      flags->add("--outliers", args->options.outlier_share, "outlier_share", "share of late detections (0: off)"),
+      flags->add("--losses", args->options.loss_share, "loss_share", "share of lost reply packets (0: off)"),
+      flags->add("--drift", args->options.drift_c_per_min, "drift_c_per_min", "temperature drift, °C per minute (0: off)"),
+      cmd->add_flag("--no-reflections", args->no_reflections, "no wall reflections"),
+      cmd->add_flag("--no-transducer-geometry", args->no_geometry,
+                    "flights between the centres less the apothems as the core projects them on the line between "
+                    "the centres (the core's own model)")};
+  cmd->add_flag("--noiseless", args->noiseless, "every effect off (refused beside a flag for one of them)");
   flags->add("--robot", args->options.robot, "robot", "robot name in the log");
   flags->add("--zone-beacons", args->options.zone_max_beacons, "zone_max_beacons",
              "a house of radio zones, --cycle quiet: the most beacons a zone's table holds, as sappo firmware "
              "--zone-beacons made the robot's header (2..254)");
   add_model_flag(cmd, args->model);
-  return [cmd, args, flags, dither, &global]() -> int {
+  return [cmd, args, flags, dither, effects, &global]() -> int {
     if (!cmd->parsed()) return -1;
     verification::SimulationOptions o = args->options;
+    for (const CLI::Option* effect : effects) {
+      if (args->noiseless && effect->count() > 0) {
+        throw UsageError("--noiseless: turns every effect off, so " + effect->get_name() +
+                         " would be ignored; give one or the other");
+      }
+    }
     if (args->noiseless) {
       o = verification::SimulationOptions::noiseless();
       o.seed = args->options.seed;

@@ -133,6 +133,20 @@ TEST(Simulate, APlanWithoutBeaconsIsBadInput) {
   fs::remove_all(dir);
 }
 
+// --noiseless turns every effect off: a flag for one of them beside it would be dropped unsaid.
+TEST(Simulate, NoiselessBesideAnEffectFlagIsRefused) {
+  const std::string dir = temp_dir("hostile-noiseless");
+  for (const std::vector<std::string> effect :
+       {std::vector<std::string>{"--jitter-us", "40"}, {"--outliers", "0.1"}, {"--no-reflections"}}) {
+    std::vector<std::string> args{"simulate", kHouse, "--beacons", kBeacons, "--path", "grid:1", "--noiseless", "-o",
+                                  dir + "/l.csv"};
+    args.insert(args.end(), effect.begin(), effect.end());
+    expect_refused(run_sappo(args), "--noiseless: turns every effect off, so " + effect[0] + " would be ignored");
+    EXPECT_FALSE(fs::exists(dir + "/l.csv"));
+  }
+  fs::remove_all(dir);
+}
+
 TEST(Simulate, PathsPastTheirRangesAreRefusedWithTheLine) {
   const std::string dir = temp_dir("hostile-path");
   struct Case {

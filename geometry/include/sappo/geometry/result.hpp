@@ -19,7 +19,7 @@ struct Diagnostic {
 };
 
 template <class T>
-struct Result {
+struct [[nodiscard]] Result {
   std::optional<T> value;
   std::optional<Diagnostic> error;
   std::vector<Diagnostic> warnings;
