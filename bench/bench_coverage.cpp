@@ -126,7 +126,8 @@ BENCHMARK(BM_BruteForceRayCasting2cm)->Unit(benchmark::kMillisecond);
 // Coverage of one room against its number of vertices (tests/buildings: a zigzag south wall),
 // three beacons on the plain walls: the time should grow no faster than the vertices.
 void BM_CoverageVertices(benchmark::State& state) {
-  const auto plan = geometry::parse_floorplan(buildings::many_vertices(static_cast<int>(state.range(0))).dump(), "v.json");
+  const auto plan =
+      geometry::parse_floorplan(buildings::many_vertices(static_cast<int>(state.range(0))).dump(), "v.json");
   if (!plan.ok()) throw std::runtime_error(plan.error->str());
   std::vector<geometry::Beacon> beacons;
   for (const auto& [x, yaw] : {std::pair{0.0, 315.0}, {10.0, 225.0}, {5.0, 270.0}}) {
@@ -145,7 +146,14 @@ void BM_CoverageVertices(benchmark::State& state) {
   }
   state.counters["vertices"] = static_cast<double>(state.range(0));
 }
-BENCHMARK(BM_CoverageVertices)->Arg(250)->Arg(500)->Arg(1000)->Arg(2000)->Arg(4000)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_CoverageVertices)
+    ->Arg(250)
+    ->Arg(500)
+    ->Arg(1000)
+    ->Arg(2000)
+    ->Arg(4000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 // A 1 m room at (1000, 1000) beside a 4 × 3 m one: the grid follows the rooms (peak memory
 // by command: /usr/bin/time -v ./build/sappo coverage far.json --beacons ...).

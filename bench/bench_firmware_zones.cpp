@@ -35,9 +35,9 @@ geometry::PlanFile grid(int cols, int rows) {
       if (r + 1 < rows) door(c, r + 1, x + 1.05, y + 3, x + 1.95, y + 3);
       const double at[3][3] = {{x + 0.6, y, 90}, {x + 3, y + 2.4, 180}, {x + 2.4, y + 3, 270}};
       for (const auto& b : at) {
-        beacons += std::string(beacons.empty() ? "" : ",") + "{\"id\":\"B" + std::to_string(++n) + "\",\"room\":" +
-                   name(c, r) + ",\"x\":" + num(b[0]) + ",\"y\":" + num(b[1]) + ",\"yaw_deg\":" + num(b[2]) +
-                   ",\"arc_deg\":180,\"power\":\"battery\"}";
+        beacons += std::string(beacons.empty() ? "" : ",") + "{\"id\":\"B" + std::to_string(++n) +
+                   "\",\"room\":" + name(c, r) + ",\"x\":" + num(b[0]) + ",\"y\":" + num(b[1]) +
+                   ",\"yaw_deg\":" + num(b[2]) + ",\"arc_deg\":180,\"power\":\"battery\"}";
       }
     }
   }

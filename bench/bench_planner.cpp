@@ -35,8 +35,8 @@ void BM_PlanHouse2Threads(benchmark::State& state) {
   std::size_t evaluations = 0;
   for (const auto& rp : result.rooms) {
     evaluations += rp.evaluations;
-    std::cerr << "  " << rp.id << ": " << rp.beacons.size() << " beacons, " << rp.fraction * 100.0
-              << " % localizable, " << rp.evaluations << " evaluations, " << rp.seconds << " s\n";
+    std::cerr << "  " << rp.id << ": " << rp.beacons.size() << " beacons, " << rp.fraction * 100.0 << " % localizable, "
+              << rp.evaluations << " evaluations, " << rp.seconds << " s\n";
   }
   state.counters["evaluations"] = static_cast<double>(evaluations);
   state.counters["beacons"] = static_cast<double>(result.beacons.size());
@@ -116,11 +116,18 @@ void BM_PlanGridBuilding(benchmark::State& state) {
   }
   state.counters["rooms"] = rooms;
   state.counters["beacons"] = static_cast<double>(result.beacons.size());
-  state.counters["s_per_room"] = benchmark::Counter(static_cast<double>(rooms),
-                                                    benchmark::Counter::kIsIterationInvariantRate |
-                                                        benchmark::Counter::kInvert);
+  state.counters["s_per_room"] = benchmark::Counter(
+      static_cast<double>(rooms), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_PlanGridBuilding)->Arg(1)->Arg(10)->Arg(50)->Arg(100)->Arg(200)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+BENCHMARK(BM_PlanGridBuilding)
+    ->Arg(1)
+    ->Arg(10)
+    ->Arg(50)
+    ->Arg(100)
+    ->Arg(200)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();
 
 // plan --house against the per-room plan on the same run (SPEC §18: at most 3x its time), two
 // threads: Arg 0 the example house, N > 0 the grid building of N rooms (10: a 10-room home;

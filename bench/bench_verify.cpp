@@ -43,7 +43,8 @@ const Workload& workload() {
     // About 2.5 readings per burst: walk long enough for a million, then cut at a cycle.
     double duration = 1.2e4;
     for (;;) {
-      const auto sim = *simulate(*out.scene, out.plan, random_walk(*out.scene, 0.3, duration, 1), SimulationOptions{}).value;
+      const auto sim =
+          *simulate(*out.scene, out.plan, random_walk(*out.scene, 0.3, duration, 1), SimulationOptions{}).value;
       if (sim.log.size() >= kReadings) {
         std::size_t n = kReadings;
         while (n < sim.log.size() && sim.log[n].cycle == sim.log[n - 1].cycle) ++n;

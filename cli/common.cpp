@@ -50,10 +50,12 @@ sweethome::ImportedHome import_home_file(const std::string& path) {
 // A home's own beacons, checked by the beacon rules against the floor plan imported with them.
 std::vector<geometry::Beacon> home_beacons(const std::string& path, const sweethome::ImportedHome& home) {
   if (home.beacons.empty()) {
-    throw UsageError(path + ": holds no sappo beacons (pieces named \"... sappo beacon\"): give --beacons BEACONS, "
+    throw UsageError(path +
+                     ": holds no sappo beacons (pieces named \"... sappo beacon\"): give --beacons BEACONS, "
                      "or export a plan into it with sappo export");
   }
-  return take(geometry::parse_beacons(geometry::beacons_to_json(home.beacons), path + " (its sappo beacons)", home.plan));
+  return take(
+      geometry::parse_beacons(geometry::beacons_to_json(home.beacons), path + " (its sappo beacons)", home.plan));
 }
 
 }  // namespace
@@ -130,16 +132,16 @@ geometry::FloorPlan load_floorplan_or_builtin(const std::string& path) {
   return take(geometry::load_floorplan(path));
 }
 
-std::vector<geometry::Beacon> load_beacons_or_builtin(const std::string& path,
-                                                      const geometry::FloorPlan& plan) {
+std::vector<geometry::Beacon> load_beacons_or_builtin(const std::string& path, const geometry::FloorPlan& plan) {
   if (path.empty()) {
     return take(geometry::parse_beacons(embedded::example_house_beacons(), kBuiltinBeacons, plan));
   }
   return take(geometry::load_beacons(path, plan));
 }
 
-std::pair<geometry::FloorPlan, std::vector<geometry::Beacon>> load_house_and_beacons(
-    const std::string& command, const std::string& floorplan_path, const std::string& beacons_path) {
+std::pair<geometry::FloorPlan, std::vector<geometry::Beacon>> load_house_and_beacons(const std::string& command,
+                                                                                     const std::string& floorplan_path,
+                                                                                     const std::string& beacons_path) {
   if (!floorplan_path.empty() && sweethome::is_home_file(floorplan_path)) {
     auto home = import_home_file(floorplan_path);
     auto beacons = beacons_path.empty() ? home_beacons(floorplan_path, home)
@@ -180,7 +182,8 @@ PlanInputs load_plan_inputs(const std::string& floorplan_path, const std::string
     const bool same = home && std::filesystem::equivalent(keep_path, floorplan_path, ec);
     const sweethome::ImportedHome kept_home = same ? *home : import_home_file(keep_path);
     if (kept_home.beacons.empty()) {
-      throw UsageError("--keep " + keep_path + ": holds no sappo beacons (pieces named \"... sappo beacon\"): "
+      throw UsageError("--keep " + keep_path +
+                       ": holds no sappo beacons (pieces named \"... sappo beacon\"): "
                        "give the home an earlier plan was exported into, or a sappo-beacons file");
     }
     // Placed by the rules in the floor plan being planned, not the one they came with.
@@ -189,7 +192,8 @@ PlanInputs load_plan_inputs(const std::string& floorplan_path, const std::string
   } else {
     in.keep = take(geometry::load_beacons(keep_path, in.floorplan));
   }
-  if (in.keep.empty()) throw UsageError("--keep " + keep_path + ": holds no beacons; leave --keep out to plan from nothing");
+  if (in.keep.empty())
+    throw UsageError("--keep " + keep_path + ": holds no beacons; leave --keep out to plan from nothing");
   return in;
 }
 
@@ -199,7 +203,8 @@ geometry::PlanFile load_plan_or_beacons(const std::string& path, const std::stri
   if (sweethome::is_home_file(path)) {
     auto home = import_home_file(path);
     geometry::PlanFile plan;
-    plan.beacons = beacons_path.empty() ? home_beacons(path, home) : take(geometry::load_beacons(beacons_path, home.plan));
+    plan.beacons =
+        beacons_path.empty() ? home_beacons(path, home) : take(geometry::load_beacons(beacons_path, home.plan));
     plan.floorplan = std::move(home.plan);
     plan.floorplan_file = path;
     return plan;

@@ -32,13 +32,13 @@ void set_global_options(const GlobalOptions& global);
 // (.sh3d, .sh3x, Home.xml) is imported on the fly (--level chooses its level), with the import's
 // summary on stderr: every command taking a FLOORPLAN takes a home through here.
 geometry::FloorPlan load_floorplan_or_builtin(const std::string& path);
-std::vector<geometry::Beacon> load_beacons_or_builtin(const std::string& path,
-                                                      const geometry::FloorPlan& plan);
+std::vector<geometry::Beacon> load_beacons_or_builtin(const std::string& path, const geometry::FloorPlan& plan);
 // FLOORPLAN and --beacons together, or neither (the built-in house with its example beacons):
 // the pair `command` (coverage, render) works on. One without the other is a usage error,
 // except for a home holding sappo beacons (an exported plan), whose beacons are used.
-std::pair<geometry::FloorPlan, std::vector<geometry::Beacon>> load_house_and_beacons(
-    const std::string& command, const std::string& floorplan_path, const std::string& beacons_path);
+std::pair<geometry::FloorPlan, std::vector<geometry::Beacon>> load_house_and_beacons(const std::string& command,
+                                                                                     const std::string& floorplan_path,
+                                                                                     const std::string& beacons_path);
 // What `plan` works on: the floor plan (or the built-in house) and the beacons already on the
 // wall that --keep names: a sappo-beacons file placed in that floor plan, or a home holding
 // sappo beacons (an earlier plan exported into it; FLOORPLAN itself may be it). A home given as

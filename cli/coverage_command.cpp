@@ -22,11 +22,11 @@ Runner add_coverage_command(CLI::App& app, const GlobalOptions& /*global*/) {
     coverage::CoverageOptions options;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand(
-      "coverage",
-      "Where the robot can be localized with a given beacon set: exact areas heard by 1, 2, 3 "
-      "beacons per room, HDOP, mirror ambiguity, localizable share. Without FLOORPLAN: the "
-      "built-in example house with its example beacons.");
+  CLI::App* cmd =
+      app.add_subcommand("coverage",
+                         "Where the robot can be localized with a given beacon set: exact areas heard by 1, 2, 3 "
+                         "beacons per room, HDOP, mirror ambiguity, localizable share. Without FLOORPLAN: the "
+                         "built-in example house with its example beacons.");
   cmd->add_option("FLOORPLAN", args->floorplan, "sappo-floorplan v1 JSON file");
   cmd->add_option("--beacons", args->beacons, "sappo-beacons v1 JSON file");
   cmd->add_flag("--json", args->json, "print the JSON report instead of a table");

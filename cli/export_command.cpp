@@ -17,12 +17,12 @@ Runner add_export_command(CLI::App& app, const GlobalOptions& global) {
     std::string out;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand(
-      "export",
-      "Put a plan's beacons into a copy of the Sweet Home 3D home it was made from: one small box "
-      "per beacon (\"B3 sappo beacon\") at its place and height, turned to face its arc, with a "
-      "label. Everything else in the home is kept. The copy is a .sh3d that every command reads "
-      "back (its beacons too).");
+  CLI::App* cmd =
+      app.add_subcommand("export",
+                         "Put a plan's beacons into a copy of the Sweet Home 3D home it was made from: one small box "
+                         "per beacon (\"B3 sappo beacon\") at its place and height, turned to face its arc, with a "
+                         "label. Everything else in the home is kept. The copy is a .sh3d that every command reads "
+                         "back (its beacons too).");
   cmd->add_option("PLAN", args->plan, "sappo-plan v1 file (plan.json)")->required();
   cmd->add_option("--into", args->home, "the Sweet Home 3D home the plan was made from")->required();
   cmd->add_option("-o,--output", args->out, "the home to write (PLANNED.sh3d)")->required();

@@ -26,10 +26,10 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
     firmware_config::FirmwareOptions options;  // the flags below write into it
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand(
-      "firmware",
-      "Configuration headers for every beacon (beacon_<id>.h, ATmega328) and for the robot "
-      "(sappo_deployment.h), plus the localization core (sappo/core/*.hpp) they run with.");
+  CLI::App* cmd =
+      app.add_subcommand("firmware",
+                         "Configuration headers for every beacon (beacon_<id>.h, ATmega328) and for the robot "
+                         "(sappo_deployment.h), plus the localization core (sappo/core/*.hpp) they run with.");
   add_plan_or_beacons(cmd, &args->plan, &args->beacons);
   auto flags = std::make_shared<BoundFlags>(cmd);
   cmd->add_option("-o,--out", args->out_dir, "output directory (created if missing)")->required();
@@ -48,11 +48,12 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
                   std::string("the filter the robot's localizer runs: ") + firmware_config::kFilterNames +
                       " (as sappo verify --filter)")
       ->capture_default_str();
-  flags->add("--motion-max-sigma", args->options.motion_max_sigma_m, "motion_max_sigma_m",
-             "with --filter motion: " + firmware_config::motion_max_sigma_rule() + ", as sappo verify --motion-max-sigma");
-  flags->add("--motion-late-share", args->options.motion_late_share, "motion_late_share",
-             "with --filter motion: " + firmware_config::motion_late_share_rule() +
-                 ", as sappo verify --motion-late-share");
+  flags->add(
+      "--motion-max-sigma", args->options.motion_max_sigma_m, "motion_max_sigma_m",
+      "with --filter motion: " + firmware_config::motion_max_sigma_rule() + ", as sappo verify --motion-max-sigma");
+  flags->add(
+      "--motion-late-share", args->options.motion_late_share, "motion_late_share",
+      "with --filter motion: " + firmware_config::motion_late_share_rule() + ", as sappo verify --motion-late-share");
   cmd->add_option("--cycle", args->cycle,
                   "when the robot bursts next (sappo_deployment::next_burst_delay_s): echo, "
                   "SAPPO_MIN_CYCLE_MS after each burst (the seed's echo wait); quiet, as soon as no "
@@ -64,7 +65,8 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
     firmware_config::FirmwareOptions options = args->options;
     const auto filter = firmware_config::filter_from_name(args->filter);
     if (!filter) {
-      throw UsageError(std::string("--filter: must be ") + firmware_config::kFilterNames + ", got '" + args->filter + "'");
+      throw UsageError(std::string("--filter: must be ") + firmware_config::kFilterNames + ", got '" + args->filter +
+                       "'");
     }
     options.filter = *filter;
     if (args->cycle == "echo") {
@@ -108,8 +110,8 @@ Runner add_firmware_command(CLI::App& app, const GlobalOptions& global) {
           zones += ")";
         }
       }
-      std::cout << "sappo firmware: wrote " << plan.beacons.size()
-                << " beacon headers" << zones << ", sappo_deployment.h and " << firmware_config::core_header_files().size()
+      std::cout << "sappo firmware: wrote " << plan.beacons.size() << " beacon headers" << zones
+                << ", sappo_deployment.h and " << firmware_config::core_header_files().size()
                 << " core headers (sappo/core/) to " << args->out_dir << "\n";
     }
     return 0;

@@ -29,7 +29,8 @@ int main(int argc, char** argv) {
       names += (names.empty() ? "" : ", ") + sub->get_name();
     }
     if (!known) {
-      std::cerr << "sappo: unknown command '" << sappo::geometry::printable(argv[1]) << "' (commands: " << names << ")\n";
+      std::cerr << "sappo: unknown command '" << sappo::geometry::printable(argv[1]) << "' (commands: " << names
+                << ")\n";
       return 2;
     }
   }
@@ -42,7 +43,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "sappo: " << sappo::geometry::printable(e.what()) << "\n(run 'sappo --help' or 'sappo COMMAND --help')\n";
+    std::cerr << "sappo: " << sappo::geometry::printable(e.what())
+              << "\n(run 'sappo --help' or 'sappo COMMAND --help')\n";
     return 2;
   }
   set_global_options(global);

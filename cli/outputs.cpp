@@ -299,12 +299,14 @@ void OutputSet::commit() {
   for (std::size_t i = 0; i < files.size(); ++i) {
     check_writable_file(files[i].shown);
     abs[i] = absolute_path(files[i].shown);
-    if (!targets.insert(abs[i].string()).second) throw UsageError(files[i].shown + ": would be written twice by this command");
+    if (!targets.insert(abs[i].string()).second)
+      throw UsageError(files[i].shown + ": would be written twice by this command");
   }
   for (std::size_t i = 0; i < files.size(); ++i) {
     for (fs::path up = abs[i].parent_path(); up != up.parent_path(); up = up.parent_path()) {
       if (targets.count(up.string())) {
-        throw UsageError(up.string() + ": this command would write it both as a file and as a folder of " + files[i].shown);
+        throw UsageError(up.string() + ": this command would write it both as a file and as a folder of " +
+                         files[i].shown);
       }
     }
   }
@@ -350,7 +352,9 @@ void OutputSet::commit() {
     for (const auto& g : groups) {
       std::error_code ec;
       if (!g.stage.empty()) fs::remove_all(g.stage, ec);
-      if (ec) std::cerr << "sappo: warning: " << g.stage.string() << ": temporary folder left behind (" << ec.message() << ")\n";
+      if (ec)
+        std::cerr << "sappo: warning: " << g.stage.string() << ": temporary folder left behind (" << ec.message()
+                  << ")\n";
     }
   };
   auto fail = [&](const std::string& shown, const std::string& what, int err) {
@@ -371,7 +375,8 @@ void OutputSet::commit() {
     for (std::size_t i = 0; i < files.size(); ++i) {
       const auto& [group, rel] = staged[i];
       const fs::path stage = groups[group].stage / "new";
-      if (const int err = make_dirs(groups[group].stage, "new" / rel.parent_path())) fail(files[i].shown, "cannot be written", err);
+      if (const int err = make_dirs(groups[group].stage, "new" / rel.parent_path()))
+        fail(files[i].shown, "cannot be written", err);
       if (files[i].stream) {
         // Written already: finished, then moved into the stage with the others.
         try {
@@ -380,7 +385,8 @@ void OutputSet::commit() {
           remove_stages();
           throw;
         }
-        if (::rename(files[i].stream->file.c_str(), (stage / rel).c_str()) != 0) fail(files[i].shown, "cannot be written", errno);
+        if (::rename(files[i].stream->file.c_str(), (stage / rel).c_str()) != 0)
+          fail(files[i].shown, "cannot be written", errno);
       } else if (const int err = write_new_file(stage / rel, files[i].bytes)) {
         fail(files[i].shown, "cannot be written", err);
       }
@@ -401,7 +407,8 @@ void OutputSet::commit() {
       int bad = 0;
       if (m.is_dir) {
         std::error_code ec;
-        if (::rename(m.to.c_str(), m.from.c_str()) != 0 && fs::remove_all(m.to, ec) == static_cast<std::uintmax_t>(-1)) bad = ec.value();
+        if (::rename(m.to.c_str(), m.from.c_str()) != 0 && fs::remove_all(m.to, ec) == static_cast<std::uintmax_t>(-1))
+          bad = ec.value();
       } else if (m.replaced) {
         if (::rename(m.backup.c_str(), m.to.c_str()) != 0) bad = errno;
       } else if (::unlink(m.to.c_str()) != 0) {
@@ -443,7 +450,8 @@ void OutputSet::commit() {
     if (err == 0 && ::rename(m.from.c_str(), m.to.c_str()) != 0) {
       err = errno;
       if (m.replaced && !m.backup_by_link && ::rename(m.backup.c_str(), m.to.c_str()) != 0) {
-        const std::string note = "; " + m.shown + " could not be restored, its previous content is in " + m.backup.string();
+        const std::string note =
+            "; " + m.shown + " could not be restored, its previous content is in " + m.backup.string();
         const std::string rest = roll_back(k);
         throw UsageError(m.shown + ": cannot be put in place (" + reason(err) + ")" + note + rest);
       }

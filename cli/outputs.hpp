@@ -62,8 +62,8 @@ class OutputSet {
    private:
     friend class OutputSet;
     static constexpr std::size_t kFlushBytes = 1u << 20;
-    void flush();   // throws UsageError naming the file and the reason
-    void finish();  // flush, fsync, close
+    void flush();                  // throws UsageError naming the file and the reason
+    void finish();                 // flush, fsync, close
     std::string shown, dir, file;  // the target as shown; the staging folder and the file in it
     int fd = -1;
     bool handed_over = false;
@@ -84,8 +84,8 @@ class OutputSet {
 
  private:
   struct Input {
-    std::string shown;      // as the user gave it
-    std::string resolved;   // absolute, symbolic links resolved
+    std::string shown;     // as the user gave it
+    std::string resolved;  // absolute, symbolic links resolved
     bool exists = false;
     dev_t dev = 0;
     ino_t ino = 0;

@@ -88,16 +88,19 @@ void check_map_scales(const geometry::FloorPlan& plan, const render::PlanMapOpti
     const auto fits = render::fitting_px_per_m(world, wanted);
     if (fits && *fits >= wanted) return;
     const std::string size = render::map_size_text(world);
-    throw UsageError(flag + " " + geometry::general(wanted) + ": " + what + " (" + size + ") does not fit in a picture at that scale; " +
-                     (fits ? "at most " + geometry::fixed(*fits, 1) + " px/m fits it, or leave the flag out to have it chosen"
-                           : "not even 5 px/m fits it; leave the flag out and the house maps are left out, the room maps drawn"));
+    throw UsageError(
+        flag + " " + geometry::general(wanted) + ": " + what + " (" + size +
+        ") does not fit in a picture at that scale; " +
+        (fits ? "at most " + geometry::fixed(*fits, 1) + " px/m fits it, or leave the flag out to have it chosen"
+              : "not even 5 px/m fits it; leave the flag out and the house maps are left out, the room maps drawn"));
   };
   if (house) {
     check(render::house_box(plan), maps.px_per_m, "--px-per-m", "the house");
   }
   if (rooms) {
     for (const auto& room : plan.rooms) {
-      check(geometry::bounds_of(room.polygon), maps.room_px_per_m, "--room-px-per-m", "room " + geometry::printable(room.id));
+      check(geometry::bounds_of(room.polygon), maps.room_px_per_m, "--room-px-per-m",
+            "room " + geometry::printable(room.id));
     }
   }
 }
@@ -109,7 +112,8 @@ void print_summary(const planner::PlanResult& result, double seconds) {
   std::string share = geometry::fixed(house.house.localizable_fraction * 100.0, 1) + "% localizable";
   if (!house.left_out.empty()) {
     share += " in the rooms planned (" + geometry::fixed(house.every_room.localizable_fraction * 100.0, 1) +
-             "% counting the " + std::to_string(house.left_out.size()) + " outdoor room(s) left out; " + model + " model)";
+             "% counting the " + std::to_string(house.left_out.size()) + " outdoor room(s) left out; " + model +
+             " model)";
   } else {
     share += " (" + model + " model)";
   }
@@ -122,8 +126,10 @@ void print_summary(const planner::PlanResult& result, double seconds) {
     }
     int mains = 0;
     for (const auto& b : result.beacons) mains += b.power == geometry::Power::mains;
-    std::string what = std::to_string(result.beacons.size()) + " beacons for the whole house (" + std::to_string(mains) + " mains";
-    if (h.kept > 0) what += ", " + std::to_string(h.kept) + " kept, " + std::to_string(result.beacons.size() - h.kept) + " new";
+    std::string what =
+        std::to_string(result.beacons.size()) + " beacons for the whole house (" + std::to_string(mains) + " mains";
+    if (h.kept > 0)
+      what += ", " + std::to_string(h.kept) + " kept, " + std::to_string(result.beacons.size() - h.kept) + " new";
     if (h.budget > 0) what += ", budget " + std::to_string(h.budget);
     what += ")";
     if (!house.corridors.empty()) {
@@ -152,7 +158,7 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     std::string model;  // --model: empty keeps the floor plan's
     std::string floorplan;
     std::string out;
-    std::string keep;   // --keep: beacons already on the wall
+    std::string keep;  // --keep: beacons already on the wall
     std::string cover = "area";
     std::optional<double> target;  // unset: the floor plan's target_fraction
     std::string arcs = "90";
@@ -165,11 +171,11 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
   // Every core by default: users run `sappo plan` without the flag, and the plan does not
   // depend on the threads (docs/spec.md §8), only its time does.
   args->options.threads = static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 256u));
-  CLI::App* cmd = app.add_subcommand(
-      "plan",
-      "Place the fewest wall beacons per room that make the target share of it localizable; "
-      "writes plan.json, report.md, beacons.json, coverage maps (maps/) and the firmware "
-      "headers (firmware/) into DIR. Without FLOORPLAN: the built-in example house.");
+  CLI::App* cmd =
+      app.add_subcommand("plan",
+                         "Place the fewest wall beacons per room that make the target share of it localizable; "
+                         "writes plan.json, report.md, beacons.json, coverage maps (maps/) and the firmware "
+                         "headers (firmware/) into DIR. Without FLOORPLAN: the built-in example house.");
   auto flags = std::make_shared<BoundFlags>(cmd);
   cmd->add_option("FLOORPLAN", args->floorplan, "sappo-floorplan v1 JSON file");
   cmd->add_option("-o,--out", args->out, "output directory (created if missing)")->required();
@@ -186,10 +192,12 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
                   "the seed's simplified mode: beacon and emitter at one height, robot radius 0, "
                   "two-beacon coverage as the criterion");
   flags->add("--search-cell", args->options.search_cell_m, "search_cell_m", "grid the optimiser scores on, metres");
-  CLI::Option* house_scale = flags->add("--px-per-m", args->maps.px_per_m, "px_per_m",
-                                        "scale of the house maps, pixels per metre (default: 50, or the largest that fits)");
-  CLI::Option* room_scale = flags->add("--room-px-per-m", args->maps.room_px_per_m, "room_px_per_m",
-                                       "scale of the room maps, pixels per metre (default: 100, or the largest that fits)");
+  CLI::Option* house_scale =
+      flags->add("--px-per-m", args->maps.px_per_m, "px_per_m",
+                 "scale of the house maps, pixels per metre (default: 50, or the largest that fits)");
+  CLI::Option* room_scale =
+      flags->add("--room-px-per-m", args->maps.room_px_per_m, "room_px_per_m",
+                 "scale of the room maps, pixels per metre (default: 100, or the largest that fits)");
   flags->add_flag("--house", args->options.house, "house",
                   "plan the whole house at once: a beacon serves every room it helps localize, and the "
                   "fewest beacons bring every room to the target counting all of them");
@@ -256,8 +264,8 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
         plan, options,
         [&](std::size_t done, std::size_t total, const std::string& room, int k) {
           bar.update(total ? static_cast<double>(done) / static_cast<double>(total) : 0.0,
-                     std::to_string(done) + "/" + std::to_string(total) + " rooms, " + room + ": " +
-                         std::to_string(k) + " beacons");
+                     std::to_string(done) + "/" + std::to_string(total) + " rooms, " + room + ": " + std::to_string(k) +
+                         " beacons");
         },
         [&](std::size_t done, std::size_t total, const planner::RoomPlan& rp) {
           if (!lines) return;
@@ -267,19 +275,20 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
           if (done == total) std::fprintf(stderr, "evaluating the whole house\n");
           std::fflush(stderr);
         });
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     const std::string source = args->floorplan.empty() ? kBuiltinHouse : args->floorplan;
     const bool no_route = std::none_of(result.routes.begin(), result.routes.end(),
                                        [](const coverage::RoomRoutes& r) { return !r.routes.empty(); });
     if (result.beacons.empty() && options.cover == planner::PlannerOptions::Cover::routes && no_route) {
-      throw UsageError(source + ": no room has a circulation route (an open doorway the robot fits through, or a "
-                                "station): nothing to cover with --cover routes; add `stations` or `routes`, or plan "
-                                "the floor (--cover area)");
+      throw UsageError(source +
+                       ": no room has a circulation route (an open doorway the robot fits through, or a "
+                       "station): nothing to cover with --cover routes; add `stations` or `routes`, or plan "
+                       "the floor (--cover area)");
     }
     if (result.beacons.empty()) {
-      throw UsageError(source + ": no room has a wall stretch where a beacon may hang and localize "
-                                "(openings, no_mount stretches and tall obstacles cover the walls): nothing planned");
+      throw UsageError(source +
+                       ": no room has a wall stretch where a beacon may hang and localize "
+                       "(openings, no_mount stretches and tall obstacles cover the walls): nothing planned");
     }
     std::optional<planner::ModelComparison> comparison;
     double other_seconds = 0.0;
@@ -292,10 +301,11 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
       other_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - other_started).count();
       comparison = planner::compare_models(result, other);
     }
-    const auto outputs = planner::plan_outputs(result, source, SAPPO_VERSION, power, comparison ? &*comparison : nullptr);
-    out.add_in(out_dir, {{"plan.json", outputs.plan_json},
-                         {"report.md", outputs.report_md},
-                         {"beacons.json", outputs.beacons_json}});
+    const auto outputs =
+        planner::plan_outputs(result, source, SAPPO_VERSION, power, comparison ? &*comparison : nullptr);
+    out.add_in(
+        out_dir,
+        {{"plan.json", outputs.plan_json}, {"report.md", outputs.report_md}, {"beacons.json", outputs.beacons_json}});
     // The maps and the firmware follow from the plan. One that cannot be made (the firmware's
     // refusal of more beacons than radio ids, a map that cannot be drawn) must not cost the
     // plan: the rest is written without it, and the message says what is missing and why.
@@ -331,7 +341,8 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     firmware_config::FirmwareOptions firmware;
     firmware.tool_version = SAPPO_VERSION;
     firmware.plan_label = args->out + "/plan.json";
-    const auto headers = firmware_config::generate_firmware(planner::plan_file(result, source, SAPPO_VERSION), firmware);
+    const auto headers =
+        firmware_config::generate_firmware(planner::plan_file(result, source, SAPPO_VERSION), firmware);
     for (const auto& w : headers.warnings) std::cerr << "sappo: warning: " << w.str() << "\n";
     if (headers.ok()) {
       for (const auto& [name, text] : *headers.value) out.add(in_out("firmware") + "/" + name, text);
@@ -346,7 +357,8 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
     if (!global.quiet) {
       if (comparison) {
         std::size_t other_count = 0;
-        for (const auto& r : comparison->rooms) other_count += r.beacons[result.floorplan.system.hearing_model == "beam" ? 0 : 1];
+        for (const auto& r : comparison->rooms)
+          other_count += r.beacons[result.floorplan.system.hearing_model == "beam" ? 0 : 1];
         std::fprintf(stderr, "other model: %zu beacons, planned in %.1f s (comparison in report.md)\n", other_count,
                      other_seconds);
       }
@@ -362,7 +374,8 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
       for (const auto& m : missing) {
         what += (what.empty() ? "" : "; ") + m;
         std::error_code ec;
-        if (std::filesystem::exists(in_out(m.substr(0, m.find('/')).c_str()), ec)) what += ", the files already there are from an earlier run";
+        if (std::filesystem::exists(in_out(m.substr(0, m.find('/')).c_str()), ec))
+          what += ", the files already there are from an earlier run";
       }
       const std::string message = out_dir + ": wrote plan.json, report.md, beacons.json" +
                                   (map_count ? std::string(" and maps/") : std::string()) +
@@ -372,8 +385,9 @@ Runner add_plan_command(CLI::App& app, const GlobalOptions& global) {
       throw UsageError(message);
     }
     if (!global.quiet) {
-      std::fprintf(stderr, "wrote %s/: plan.json, report.md, beacons.json, %zu maps in maps/, %zu firmware files in firmware/\n",
-                   out_dir.c_str(), map_count, firmware_count);
+      std::fprintf(
+          stderr, "wrote %s/: plan.json, report.md, beacons.json, %zu maps in maps/, %zu firmware files in firmware/\n",
+          out_dir.c_str(), map_count, firmware_count);
     }
     return 0;
   };

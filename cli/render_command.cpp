@@ -27,16 +27,15 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
     coverage::CoverageOptions coverage;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand(
-      "render",
-      "Draw a coverage map: the floor coloured by the beacons that hear the robot (count), by "
-      "HDOP or by the expected error, with walls, doors, furniture, beacons, labels, legend and "
-      "scale; or the house in 3D. Writes FILE.png and FILE.json (the world-to-pixel transform). "
-      "Without FLOORPLAN: the built-in example house with its example beacons.");
+  CLI::App* cmd =
+      app.add_subcommand("render",
+                         "Draw a coverage map: the floor coloured by the beacons that hear the robot (count), by "
+                         "HDOP or by the expected error, with walls, doors, furniture, beacons, labels, legend and "
+                         "scale; or the house in 3D. Writes FILE.png and FILE.json (the world-to-pixel transform). "
+                         "Without FLOORPLAN: the built-in example house with its example beacons.");
   cmd->add_option("FLOORPLAN", args->floorplan, "sappo-floorplan v1 JSON file");
   cmd->add_option("--beacons", args->beacons, "sappo-beacons v1 JSON file");
-  cmd->add_option("-o,--output", args->output, "the PNG to write (FILE.png; FILE.json goes beside it)")
-      ->required();
+  cmd->add_option("-o,--output", args->output, "the PNG to write (FILE.png; FILE.json goes beside it)")->required();
   CLI::Option* layer = cmd->add_option("--layer", args->layer, "count, hdop or error")->capture_default_str();
   cmd->add_option("--view", args->view, "top (a plan) or 3d")->capture_default_str();
   auto flags = std::make_shared<BoundFlags>(cmd);
@@ -62,7 +61,8 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
       if (layer->count() > 0 && options.layer != render::Layer::count) {
         throw UsageError("--layer: the 3D view shows the count layer only");
       }
-      if (scale->count() > 0) throw UsageError("--px-per-m: applies to --view top; the 3D view takes --width and --height");
+      if (scale->count() > 0)
+        throw UsageError("--px-per-m: applies to --view top; the 3D view takes --width and --height");
     } else if (width->count() > 0 || height->count() > 0) {
       throw UsageError("--width, --height: apply to --view 3d; a top view is sized by --px-per-m");
     }
@@ -93,20 +93,24 @@ Runner add_render_command(CLI::App& app, const GlobalOptions& global) {
       const auto fits = render::fitting_px_per_m(world, options.px_per_m, options.supersample);
       const std::string size = render::map_size_text(world);
       if (!fits) {
-        throw UsageError(args->floorplan + ": the house (" + size + ") does not fit in a top view even at 5 px/m; "
+        throw UsageError(args->floorplan + ": the house (" + size +
+                         ") does not fit in a top view even at 5 px/m; "
                          "the 3D view (--view 3d) draws it at any size");
       }
       if (*fits < options.px_per_m) {
         if (scale->count() > 0) {
           throw UsageError("--px-per-m " + geometry::general(options.px_per_m) + ": the house (" + size +
-                           ") does not fit in a picture at that scale; at most " + geometry::fixed(*fits, 1) + " px/m fits it");
+                           ") does not fit in a picture at that scale; at most " + geometry::fixed(*fits, 1) +
+                           " px/m fits it");
         }
         std::cerr << "sappo: note: drawn at " << geometry::fixed(*fits, 1) << " px/m instead of "
-                  << geometry::general(options.px_per_m) << ", the largest scale at which the house (" << size << ") fits\n";
+                  << geometry::general(options.px_per_m) << ", the largest scale at which the house (" << size
+                  << ") fits\n";
         options.px_per_m = *fits;
       }
     }
-    check_grid_cells(plan, args->coverage.cell_m, flags->flag_of("cell_m") + " " + geometry::general(args->coverage.cell_m));
+    check_grid_cells(plan, args->coverage.cell_m,
+                     flags->flag_of("cell_m") + " " + geometry::general(args->coverage.cell_m));
     Progress progress(global, "render");
     progress.update(0.0, "coverage");
     const coverage::Scene scene(std::move(plan));

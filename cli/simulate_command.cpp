@@ -50,7 +50,7 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
     std::string path;
     std::string out;
     std::string truth_out;
-    int bursts = 20;           // the trajectories' own: the library takes them as given
+    int bursts = 20;  // the trajectories' own: the library takes them as given
     double duration_s = 120.0;
     std::string cycle = "echo";
     bool no_reflections = false;
@@ -59,10 +59,10 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
     verification::SimulationOptions options;  // the flags below write into it
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand(
-      "simulate",
-      "A synthetic time-of-flight log of the plan's beacons for a robot on a path: the real "
-      "transducer geometry, jitter, late detections, wall reflections, lost replies.");
+  CLI::App* cmd =
+      app.add_subcommand("simulate",
+                         "A synthetic time-of-flight log of the plan's beacons for a robot on a path: the real "
+                         "transducer geometry, jitter, late detections, wall reflections, lost replies.");
   add_plan_or_beacons(cmd, &args->plan, &args->beacons);
   cmd->add_option("--path", args->path,
                   "PATH.csv (t_s,x,y,heading_deg), grid:SPACING (stations on a grid, --bursts "
@@ -89,7 +89,8 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
       flags->add("--jitter-us", args->options.jitter_us, "jitter_us", "1σ timing jitter (0: off)"),
       flags->add("--outliers", args->options.outlier_share, "outlier_share", "share of late detections (0: off)"),
       flags->add("--losses", args->options.loss_share, "loss_share", "share of lost reply packets (0: off)"),
-      flags->add("--drift", args->options.drift_c_per_min, "drift_c_per_min", "temperature drift, °C per minute (0: off)"),
+      flags->add("--drift", args->options.drift_c_per_min, "drift_c_per_min",
+                 "temperature drift, °C per minute (0: off)"),
       cmd->add_flag("--no-reflections", args->no_reflections, "no wall reflections"),
       cmd->add_flag("--no-transducer-geometry", args->no_geometry,
                     "flights between the centres less the apothems as the core projects them on the line between "
@@ -133,9 +134,11 @@ Runner add_simulate_command(CLI::App& app, const GlobalOptions& global) {
     }
     check_options(o, *flags);
     if (args->bursts < 1 || args->bursts > 100000) throw UsageError("--bursts: must be in 1..100000");
-    if (!(args->duration_s > 0.0 && args->duration_s <= 86400.0)) throw UsageError("--duration: must be in (0, 86400] s");
-    const std::string truth_out = !args->truth_out.empty() ? args->truth_out
-                                  : std::filesystem::path(args->out).replace_extension("").string() + ".truth.csv";
+    if (!(args->duration_s > 0.0 && args->duration_s <= 86400.0))
+      throw UsageError("--duration: must be in (0, 86400] s");
+    const std::string truth_out = !args->truth_out.empty()
+                                      ? args->truth_out
+                                      : std::filesystem::path(args->out).replace_extension("").string() + ".truth.csv";
     if (std::filesystem::absolute(truth_out) == std::filesystem::absolute(args->out)) {
       throw UsageError("--truth-out: must differ from the log file");
     }

@@ -57,10 +57,10 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
     render::VerifyMapOptions maps;
   };
   auto args = std::make_shared<Args>();
-  CLI::App* cmd = app.add_subcommand(
-      "verify",
-      "Replay a time-of-flight log through the robot's localization core; write positions.csv "
-      "and, with the truth, print the error statistics.");
+  CLI::App* cmd =
+      app.add_subcommand("verify",
+                         "Replay a time-of-flight log through the robot's localization core; write positions.csv "
+                         "and, with the truth, print the error statistics.");
   add_plan_or_beacons(cmd, &args->plan, &args->beacons);
   auto flags = std::make_shared<BoundFlags>(cmd);
   cmd->add_option("--log", args->log, "LOG.csv (cycle,t_s,robot,beacon,tof_us,temperature_c)")->required();
@@ -68,7 +68,9 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("-o,--out", args->out,
                   "directory for positions.csv and, with --truth, track.png and error_cdf.png "
                   "(default: LOG.verify/ beside the log)");
-  cmd->add_option("--filter", args->filter, "a range filter per beacon, none, ma (moving average), median, ema, kalman (seed §13) or track (the gate's alpha-beta tracker), or motion (a constant-velocity Kalman filter of the robot's position)")
+  cmd->add_option("--filter", args->filter,
+                  "a range filter per beacon, none, ma (moving average), median, ema, kalman (seed §13) or track (the "
+                  "gate's alpha-beta tracker), or motion (a constant-velocity Kalman filter of the robot's position)")
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "print the statistics as JSON");
   verification::VerifyOptions& o = args->options;
@@ -81,18 +83,22 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
   flags->add("--kalman-q", o.kalman_q_m2, "kalman_q_m2", "Kalman process variance per reading, m²");
   flags->add("--track-alpha", o.track_alpha, "track_alpha", "range tracker's gain on the range, (0, 1]");
   flags->add("--track-beta", o.track_beta, "track_beta", "range tracker's gain on the rate, [0, 1]");
-  flags->add("--motion-q", o.motion_accel_psd, "motion_accel_psd", "motion filter: the robot's acceleration noise density, m²/s³");
+  flags->add("--motion-q", o.motion_accel_psd, "motion_accel_psd",
+             "motion filter: the robot's acceleration noise density, m²/s³");
   flags->add("--motion-max-sigma", o.motion_max_sigma_m, "motion_max_sigma_m",
              "motion filter: " + firmware_config::motion_max_sigma_rule());
   flags->add("--motion-late-share", o.motion_late_share, "motion_late_share",
              "motion filter: " + firmware_config::motion_late_share_rule());
-  flags->add("--font-dir", args->maps.font_dir, "font_dir", "directory with DejaVuSans.ttf and DejaVuSans-Bold.ttf, for the pictures");
+  flags->add("--font-dir", args->maps.font_dir, "font_dir",
+             "directory with DejaVuSans.ttf and DejaVuSans-Bold.ttf, for the pictures");
   add_model_flag(cmd, args->model);
   return [cmd, args, flags, &global]() -> int {
     if (!cmd->parsed()) return -1;
     verification::VerifyOptions options = args->options;
     const auto filter = firmware_config::filter_from_name(args->filter);
-    if (!filter) throw UsageError(std::string("--filter: must be ") + firmware_config::kFilterNames + ", got '" + args->filter + "'");
+    if (!filter)
+      throw UsageError(std::string("--filter: must be ") + firmware_config::kFilterNames + ", got '" + args->filter +
+                       "'");
     options.filter = *filter;
     check_options(options, *flags);
     const render::VerifyMapOptions& map_options = args->maps;
@@ -103,7 +109,8 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
     OutputSet out({args->plan, args->beacons, args->log, args->truth});
     out.expect_dir(out_dir).expect_file(out_dir + "/positions.csv");
     if (!args->truth.empty()) {
-      for (const char* name : {"track.png", "track.json", "error_cdf.png", "error_cdf.json"}) out.expect_file(out_dir + "/" + name);
+      for (const char* name : {"track.png", "track.json", "error_cdf.png", "error_cdf.json"})
+        out.expect_file(out_dir + "/" + name);
     }
     auto plan = load_plan_or_beacons(args->plan, args->beacons);
     apply_model(plan.floorplan.system, args->model);
@@ -150,8 +157,9 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
         // One truth is one robot's path: a log of several robots cannot be compared with it.
         if (first_robot.empty()) first_robot = row.robot;
         if (row.robot != first_robot) {
-          throw UsageError(args->log + ": the log holds robots " + first_robot + " and " + row.robot + " (at least), and --truth " +
-                           args->truth + " is one robot's path: verify each robot's rows in a log of its own with its truth");
+          throw UsageError(args->log + ": the log holds robots " + first_robot + " and " + row.robot +
+                           " (at least), and --truth " + args->truth +
+                           " is one robot's path: verify each robot's rows in a log of its own with its truth");
         }
         if (!truth->at(row.t_s, &at)) throw UsageError(truth->error()->str());
         const auto last = truth->last_t();
@@ -174,10 +182,11 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
       if (outside > 0) {
         // A truth that covers only part of the log compares the rest with its first or last
         // point: not an error (a truth may be cut to a stretch on purpose), but worth saying.
-        std::cerr << "sappo verify: warning: " << args->truth << " covers " << geometry::general(last - first, 4) << " s ("
-                  << geometry::general(first, 8) << " to " << geometry::general(last, 8) << " s) of " << args->log
-                  << "'s " << geometry::general(log_last_t - log_first_t, 4)
-                  << " s; " << outside << " of its " << readings << " readings lie outside it and are compared with the truth's first or last point\n";
+        std::cerr << "sappo verify: warning: " << args->truth << " covers " << geometry::general(last - first, 4)
+                  << " s (" << geometry::general(first, 8) << " to " << geometry::general(last, 8) << " s) of "
+                  << args->log << "'s " << geometry::general(log_last_t - log_first_t, 4) << " s; " << outside
+                  << " of its " << readings
+                  << " readings lie outside it and are compared with the truth's first or last point\n";
       }
     }
     auto v = evaluator.finish();
@@ -198,9 +207,9 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
     }
     out.add_in(out_dir, files);
     out.commit();
-    std::cout << (args->json ? verification::verification_json(v)
-                             : verification::verification_text(v, args->filter));
-    if (args->json && v.echo_overlap() && !global.quiet) std::cerr << "sappo verify: " << verification::echo_overlap_warning(v) << "\n";
+    std::cout << (args->json ? verification::verification_json(v) : verification::verification_text(v, args->filter));
+    if (args->json && v.echo_overlap() && !global.quiet)
+      std::cerr << "sappo verify: " << verification::echo_overlap_warning(v) << "\n";
     if (!global.quiet && !args->json) {
       // The pictures, not their sidecars, are what a person opens.
       std::string names = out_dir + "/positions.csv";

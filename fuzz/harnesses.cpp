@@ -60,7 +60,8 @@ template <class T>
 std::string check_outcome(const geometry::Result<T>& r, const std::string& source) {
   if (r.ok()) return r.error ? "a value and an error at once: " + r.error->str() : "";
   if (!r.error) return "neither a value nor an error";
-  if (r.error->file != source) return "the error names \"" + r.error->file + "\", not \"" + source + "\": " + r.error->str();
+  if (r.error->file != source)
+    return "the error names \"" + r.error->file + "\", not \"" + source + "\": " + r.error->str();
   if (r.error->path.empty()) return "the error names no place: " + r.error->str();
   if (r.error->message.empty()) return "the error states no rule: " + r.error->str();
   return "";
@@ -129,8 +130,10 @@ std::string check_log(std::string_view bytes) {
   const auto r = parse(bytes);
   if (auto fault = check_outcome(r, "fuzz.csv"); !fault.empty() || !r.ok()) return fault;
   for (const auto& row : *r.value) {
-    if (row.beacon < 0 || static_cast<std::size_t>(row.beacon) >= plan.beacons.size()) return "a row names no beacon of the plan";
-    if (!std::isfinite(row.t_s) || !std::isfinite(row.tof_us) || !std::isfinite(row.temperature_c)) return "a non-finite value was accepted";
+    if (row.beacon < 0 || static_cast<std::size_t>(row.beacon) >= plan.beacons.size())
+      return "a row names no beacon of the plan";
+    if (!std::isfinite(row.t_s) || !std::isfinite(row.tof_us) || !std::isfinite(row.temperature_c))
+      return "a non-finite value was accepted";
   }
   auto write = [&plan](const std::vector<verification::LogRow>& rows) { return verification::log_to_csv(rows, plan); };
   return check_round_trip(write(*r.value), parse, write);
@@ -143,19 +146,22 @@ std::string check_path(std::string_view bytes) {
   const auto& path = *r.value;
   for (std::size_t i = 0; i < path.size(); ++i) {
     const auto& p = path[i];
-    if (!std::isfinite(p.t_s) || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.heading_deg)) return "a non-finite value was accepted";
+    if (!std::isfinite(p.t_s) || !std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.heading_deg))
+      return "a non-finite value was accepted";
     if (i > 0 && !(p.t_s > path[i - 1].t_s)) return "time does not increase, yet the path was accepted";
   }
   // Between and beyond its rows the path must stay finite and within its rows' box, up to the
   // rounding of a + f·(b − a) (found by the fuzzer: 1e-13 m past a row 530 m away).
   if (!path.empty()) {
     double lo_x = path[0].x, hi_x = lo_x, lo_y = path[0].y, hi_y = lo_y;
-    for (const auto& p : path) lo_x = std::min(lo_x, p.x), hi_x = std::max(hi_x, p.x), lo_y = std::min(lo_y, p.y), hi_y = std::max(hi_y, p.y);
+    for (const auto& p : path)
+      lo_x = std::min(lo_x, p.x), hi_x = std::max(hi_x, p.x), lo_y = std::min(lo_y, p.y), hi_y = std::max(hi_y, p.y);
     const double slack = 1e-12 * (1.0 + std::max({std::abs(lo_x), std::abs(hi_x), std::abs(lo_y), std::abs(hi_y)}));
     const double t0 = path.front().t_s, t1 = path.back().t_s;
     for (int k = -1; k <= 17; ++k) {
       const auto at = verification::path_at(path, t0 + (t1 - t0) * k / 16.0);
-      if (!std::isfinite(at.heading_deg) || !(at.x >= lo_x - slack && at.x <= hi_x + slack && at.y >= lo_y - slack && at.y <= hi_y + slack)) {
+      if (!std::isfinite(at.heading_deg) ||
+          !(at.x >= lo_x - slack && at.x <= hi_x + slack && at.y >= lo_y - slack && at.y <= hi_y + slack)) {
         return "path_at leaves the path's rows";
       }
     }
@@ -170,7 +176,8 @@ std::string check_coverage(std::string_view bytes) {
   const auto drawn = house_from_bytes(bytes);
   const auto floorplan = geometry::parse_floorplan(geometry::floorplan_to_json(drawn.floorplan), "fuzz.json");
   if (auto fault = check_outcome(floorplan, "fuzz.json"); !fault.empty() || !floorplan.ok()) return fault;
-  const auto beacons = geometry::parse_beacons(geometry::beacons_to_json(drawn.beacons), "fuzz.beacons.json", *floorplan.value);
+  const auto beacons =
+      geometry::parse_beacons(geometry::beacons_to_json(drawn.beacons), "fuzz.beacons.json", *floorplan.value);
   if (auto fault = check_outcome(beacons, "fuzz.beacons.json"); !fault.empty() || !beacons.ok()) return fault;
   const double cell_m = 0.25;
   if (coverage::check_grid_cells(*floorplan.value, cell_m, 4000)) return "";
@@ -182,15 +189,21 @@ std::string check_coverage(std::string_view bytes) {
   // Each figure must lie within the one that bounds it, up to the exact regions' chords.
   for (const auto& room : report.rooms) {
     const double slack = 1e-6 * std::max(1.0, room.area_m2);
-    const double values[] = {room.area_m2, room.navigable_m2, room.covered_m2[0], room.covered_m2[1], room.covered_m2[2], room.ambiguous_m2, room.localizable_m2};
-    for (double v : values) if (!finite_nonnegative(v)) return "room " + room.id + ": a negative or non-finite area";
+    const double values[] = {room.area_m2,       room.navigable_m2, room.covered_m2[0], room.covered_m2[1],
+                             room.covered_m2[2], room.ambiguous_m2, room.localizable_m2};
+    for (double v : values)
+      if (!finite_nonnegative(v)) return "room " + room.id + ": a negative or non-finite area";
     if (room.navigable_m2 > room.area_m2 + slack) return "room " + room.id + ": more navigable floor than floor";
     if (room.covered_m2[0] > room.navigable_m2 + slack) return "room " + room.id + ": more floor heard than navigable";
-    if (room.covered_m2[1] > room.covered_m2[0] + slack || room.covered_m2[2] > room.covered_m2[1] + slack) return "room " + room.id + ": heard by 2 or 3 exceeds heard by 1 or 2";
-    if (!(room.localizable_fraction >= 0.0 && room.localizable_fraction <= 1.0)) return "room " + room.id + ": a localizable share outside [0, 1]";
-    if (room.hdop.valid && !(room.hdop.p50 > 0.0 && room.hdop.p50 <= room.hdop.p95 && room.hdop.p95 <= room.hdop.max)) return "room " + room.id + ": HDOP percentiles out of order or not positive";
+    if (room.covered_m2[1] > room.covered_m2[0] + slack || room.covered_m2[2] > room.covered_m2[1] + slack)
+      return "room " + room.id + ": heard by 2 or 3 exceeds heard by 1 or 2";
+    if (!(room.localizable_fraction >= 0.0 && room.localizable_fraction <= 1.0))
+      return "room " + room.id + ": a localizable share outside [0, 1]";
+    if (room.hdop.valid && !(room.hdop.p50 > 0.0 && room.hdop.p50 <= room.hdop.p95 && room.hdop.p95 <= room.hdop.max))
+      return "room " + room.id + ": HDOP percentiles out of order or not positive";
   }
-  if (!(report.house.localizable_fraction >= 0.0 && report.house.localizable_fraction <= 1.0)) return "the house's localizable share lies outside [0, 1]";
+  if (!(report.house.localizable_fraction >= 0.0 && report.house.localizable_fraction <= 1.0))
+    return "the house's localizable share lies outside [0, 1]";
   return "";
 }
 
@@ -202,7 +215,8 @@ std::string check_home(std::string_view bytes) {
   // The imported floor plan is what its JSON gives, and round-trips as a floor plan file does.
   auto parse = [&source](std::string_view t) { return geometry::parse_floorplan(t, source); };
   const std::string json = geometry::floorplan_to_json(home.plan);
-  if (auto fault = check_round_trip(json, parse, geometry::floorplan_to_json); !fault.empty()) return "the imported floor plan: " + fault;
+  if (auto fault = check_round_trip(json, parse, geometry::floorplan_to_json); !fault.empty())
+    return "the imported floor plan: " + fault;
   if (auto fault = check_summary_text(home.summary.text()); !fault.empty()) return fault;
   // The beacons found in the home go through the beacon reader as the CLI passes them: a beacon
   // the user moved out of every room is a refusal, which must be a legal one.
@@ -229,7 +243,8 @@ std::string check_home(std::string_view bytes) {
   const auto again = sweethome::import_home_bytes(*exported.value, source, {});
   if (auto fault = check_outcome(again, source); !fault.empty()) return "the exported home: " + fault;
   if (!again.ok()) return "the exported home is refused: " + again.error->str();
-  if (room_ids(again.value->plan) != room_ids(home.plan)) return "the exported home has other rooms than the home it was made from";
+  if (room_ids(again.value->plan) != room_ids(home.plan))
+    return "the exported home has other rooms than the home it was made from";
   if (again.value->beacons.size() != plan.beacons.size()) {
     return "the exported home has " + std::to_string(again.value->beacons.size()) + " beacons, the plan " +
            std::to_string(plan.beacons.size());

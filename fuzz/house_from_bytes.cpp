@@ -78,7 +78,8 @@ void split_rooms(Bytes& in, bool centimetres, geometry::FloorPlan& plan) {
 
 geometry::Vec2 centroid(const geometry::Ring& ring) {
   geometry::Vec2 c{0.0, 0.0};
-  for (const auto& v : ring) c = {c.x + v.x / static_cast<double>(ring.size()), c.y + v.y / static_cast<double>(ring.size())};
+  for (const auto& v : ring)
+    c = {c.x + v.x / static_cast<double>(ring.size()), c.y + v.y / static_cast<double>(ring.size())};
   return c;
 }
 
@@ -100,7 +101,8 @@ DrawnHouse house_from_bytes(std::string_view bytes) {
   for (int k = in.pick(4); k > 0; --k) {
     auto& room = plan.rooms[static_cast<std::size_t>(in.pick(static_cast<int>(plan.rooms.size())))];
     const geometry::Vec2 c = centroid(room.polygon);
-    const geometry::Vec2 corner = room.polygon[static_cast<std::size_t>(in.pick(static_cast<int>(room.polygon.size())))];
+    const geometry::Vec2 corner =
+        room.polygon[static_cast<std::size_t>(in.pick(static_cast<int>(room.polygon.size())))];
     const double t = in.range(0.0, 0.9);
     const geometry::Vec2 at{c.x + t * (corner.x - c.x), c.y + t * (corner.y - c.y)};
     const double hx = in.range(0.02, 0.6), hy = in.range(0.02, 0.6), turn = in.range(0.0, kPi);
@@ -108,7 +110,9 @@ DrawnHouse house_from_bytes(std::string_view bytes) {
     o.name = "o" + std::to_string(room.obstacles.size());
     for (auto [sx, sy] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
       const double dx = sx * hx, dy = sy * hy;
-      o.polygon.push_back(snap({at.x + dx * std::cos(turn) - dy * std::sin(turn), at.y + dx * std::sin(turn) + dy * std::cos(turn)}, centimetres));
+      o.polygon.push_back(
+          snap({at.x + dx * std::cos(turn) - dy * std::sin(turn), at.y + dx * std::sin(turn) + dy * std::cos(turn)},
+               centimetres));
     }
     o.height_m = in.range(0.1, 3.0);
     if (in.pick(3) == 0) o.base_m = in.range(0.0, o.height_m - 0.05);

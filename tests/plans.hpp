@@ -21,13 +21,20 @@ inline geometry::PlanFile example_plan() {
 // A 17 × 17 m hall with `beacons` 360° beacons on a 1 m grid, through the real loaders.
 inline geometry::PlanFile crowded_plan(int beacons) {
   geometry::PlanFile plan;
-  plan.floorplan = plan_from_json({{"format", "sappo-floorplan"}, {"version", 1}, {"name", "hall"},
+  plan.floorplan = plan_from_json({{"format", "sappo-floorplan"},
+                                   {"version", 1},
+                                   {"name", "hall"},
                                    {"rooms", {{{"id", "hall"}, {"polygon", {{0, 0}, {17, 0}, {17, 17}, {0, 17}}}}}}},
                                   "crowded.json");
   nlohmann::json list = nlohmann::json::array();
   for (int i = 0; i < beacons; ++i) {
-    list.push_back({{"id", "B" + std::to_string(i)}, {"room", "hall"}, {"x", 1 + i % 16},
-                    {"y", 1 + i / 16}, {"yaw_deg", 0}, {"arc_deg", 360}, {"power", "battery"}});
+    list.push_back({{"id", "B" + std::to_string(i)},
+                    {"room", "hall"},
+                    {"x", 1 + i % 16},
+                    {"y", 1 + i / 16},
+                    {"yaw_deg", 0},
+                    {"arc_deg", 360},
+                    {"power", "battery"}});
   }
   plan.beacons = beacons_from_json(list, plan.floorplan);
   return plan;
@@ -38,11 +45,12 @@ inline geometry::PlanFile crowded_plan(int beacons) {
 // §13), so only a plan made in memory reaches the firmware's own checks of its integers.
 inline geometry::PlanFile far_plan(double x0) {
   geometry::PlanFile plan;
-  plan.floorplan = plan_from_json({{"format", "sappo-floorplan"}, {"version", 1}, {"name", "far"},
+  plan.floorplan = plan_from_json({{"format", "sappo-floorplan"},
+                                   {"version", 1},
+                                   {"name", "far"},
                                    {"rooms", {{{"id", "r"}, {"polygon", {{0, 0}, {5, 0}, {5, 4}, {0, 4}}}}}}},
                                   "far.json");
-  plan.beacons = beacons_from_json({{{"id", "A"}, {"room", "r"}, {"x", 0}, {"y", 0}, {"yaw_deg", 45}}},
-                                   plan.floorplan);
+  plan.beacons = beacons_from_json({{{"id", "A"}, {"room", "r"}, {"x", 0}, {"y", 0}, {"yaw_deg", 45}}}, plan.floorplan);
   for (auto& v : plan.floorplan.rooms[0].polygon) v.x += x0;
   plan.beacons[0].x += x0;
   return plan;
@@ -62,24 +70,31 @@ inline geometry::PlanFile grid_plan(int cols, int rows) {
       const double x = 3.0 * c, y = 3.0 * r;
       rooms.push_back({{"id", name(c, r)}, {"polygon", {{x, y}, {x + 3, y}, {x + 3, y + 3}, {x, y + 3}}}});
       if (c + 1 < cols) {
-        openings.push_back({{"id", "e" + name(c, r)}, {"rooms", {name(c, r), name(c + 1, r)}},
+        openings.push_back({{"id", "e" + name(c, r)},
+                            {"rooms", {name(c, r), name(c + 1, r)}},
                             {"segment", {{x + 3, y + 1.05}, {x + 3, y + 1.95}}}});
       }
       if (r + 1 < rows) {
-        openings.push_back({{"id", "n" + name(c, r)}, {"rooms", {name(c, r), name(c, r + 1)}},
+        openings.push_back({{"id", "n" + name(c, r)},
+                            {"rooms", {name(c, r), name(c, r + 1)}},
                             {"segment", {{x + 1.05, y + 3}, {x + 1.95, y + 3}}}});
       }
       const double at[3][3] = {{x + 0.6, y, 90}, {x + 3, y + 2.4, 180}, {x + 2.4, y + 3, 270}};
       for (const auto& b : at) {
-        beacons.push_back({{"id", "B" + std::to_string(++n)}, {"room", name(c, r)}, {"x", b[0]}, {"y", b[1]},
-                           {"yaw_deg", b[2]}, {"arc_deg", 180}, {"power", "battery"}});
+        beacons.push_back({{"id", "B" + std::to_string(++n)},
+                           {"room", name(c, r)},
+                           {"x", b[0]},
+                           {"y", b[1]},
+                           {"yaw_deg", b[2]},
+                           {"arc_deg", 180},
+                           {"power", "battery"}});
       }
     }
   }
   geometry::PlanFile plan;
-  plan.floorplan = plan_from_json({{"format", "sappo-floorplan"}, {"version", 1}, {"name", "grid"},
-                                   {"rooms", rooms}, {"openings", openings}},
-                                  "grid.json");
+  plan.floorplan = plan_from_json(
+      {{"format", "sappo-floorplan"}, {"version", 1}, {"name", "grid"}, {"rooms", rooms}, {"openings", openings}},
+      "grid.json");
   plan.beacons = beacons_from_json(beacons, plan.floorplan);
   plan.floorplan.source = "grid.json";
   return plan;

@@ -17,9 +17,7 @@ class PortableRandom {
   double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   // lo..hi inclusive (the modulo bias is below 2^-40 for any range a test uses).
-  int integer(int lo, int hi) {
-    return lo + static_cast<int>(engine_() % static_cast<std::uint64_t>(hi - lo + 1));
-  }
+  int integer(int lo, int hi) { return lo + static_cast<int>(engine_() % static_cast<std::uint64_t>(hi - lo + 1)); }
   // Standard normal by Box-Muller, the second value of each pair kept for the next call.
   double normal() {
     if (has_spare_) {

@@ -52,8 +52,7 @@ std::vector<Beacon> beacons_from_json(const nlohmann::json& beacons_array, const
 FloorPlan example_house() { return plan_from_text(read_file(example_path("house.json")), "house.json"); }
 
 std::vector<Beacon> example_beacons(const FloorPlan& house) {
-  auto loaded = geometry::parse_beacons(read_file(example_path("house.beacons.json")),
-                                        "house.beacons.json", house);
+  auto loaded = geometry::parse_beacons(read_file(example_path("house.beacons.json")), "house.beacons.json", house);
   if (!loaded.ok()) throw std::runtime_error("beacons rejected: " + loaded.error->str());
   return *loaded.value;
 }
@@ -82,8 +81,7 @@ FloorPlan moved(const FloorPlan& plan, const Motion& m) {
   return plan_from_text(geometry::floorplan_to_json(out), "moved.json");
 }
 
-std::vector<Beacon> moved(const std::vector<Beacon>& beacons, const Motion& m,
-                          const FloorPlan& moved_plan) {
+std::vector<Beacon> moved(const std::vector<Beacon>& beacons, const Motion& m, const FloorPlan& moved_plan) {
   std::vector<Beacon> out = beacons;
   for (auto& b : out) {
     const Vec2 p = m.apply(b.position());
@@ -99,8 +97,7 @@ std::vector<Beacon> moved(const std::vector<Beacon>& beacons, const Motion& m,
 std::string temp_dir(const std::string& tag) {
   static std::atomic<int> counter{0};
   const auto dir = std::filesystem::temp_directory_path() /
-                   ("sappo-test-" + tag + "-" + std::to_string(::getpid()) + "-" +
-                    std::to_string(counter++));
+                   ("sappo-test-" + tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
@@ -116,8 +113,10 @@ namespace {
 std::string quote(const std::string& s) {
   std::string q = "'";
   for (char c : s) {
-    if (c == '\'') q += "'\\''";
-    else q += c;
+    if (c == '\'')
+      q += "'\\''";
+    else
+      q += c;
   }
   return q + "'";
 }

@@ -38,8 +38,8 @@ struct Motion {
   double apply_yaw_deg(double yaw) const;
 };
 inline void PrintTo(const Motion& m, std::ostream* os) {
-  *os << "rotate " << m.angle_deg << " deg" << (m.mirror ? ", mirrored" : "") << ", shift ("
-      << m.shift.x << ", " << m.shift.y << ")";
+  *os << "rotate " << m.angle_deg << " deg" << (m.mirror ? ", mirrored" : "") << ", shift (" << m.shift.x << ", "
+      << m.shift.y << ")";
 }
 FloorPlan moved(const FloorPlan& plan, const Motion& m);
 std::vector<Beacon> moved(const std::vector<Beacon>& beacons, const Motion& m, const FloorPlan& moved_plan);

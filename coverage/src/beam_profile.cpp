@@ -88,8 +88,10 @@ std::vector<Interval> heard_along(const MarginFn& margin, double d_cap, double b
       const double mid = 0.5 * (a + b);
       ((m(mid) >= 0.0) == in ? a : b) = mid;
     }
-    if (in) out.push_back({start, a});  // the last heard distance
-    else start = b;                     // the first heard one
+    if (in)
+      out.push_back({start, a});  // the last heard distance
+    else
+      start = b;  // the first heard one
     in = now;
   }
   if (in) out.push_back({start, d_cap});
@@ -98,8 +100,8 @@ std::vector<Interval> heard_along(const MarginFn& margin, double d_cap, double b
 
 // Whether the wedge from a to b needs its middle bearing `mid`: the number of intervals changes,
 // or an end at the middle lies farther than kChord_m from the chord between its ends.
-bool needs_middle(const std::vector<Interval>& a, const std::vector<Interval>& mid,
-                  const std::vector<Interval>& b, double half_angle) {
+bool needs_middle(const std::vector<Interval>& a, const std::vector<Interval>& mid, const std::vector<Interval>& b,
+                  double half_angle) {
   if (a.size() != b.size() || a.size() != mid.size()) return true;
   auto off_chord = [&](double r1, double r, double r2) {
     const double chord = r1 + r2 > 0.0 ? 2.0 * r1 * r2 * std::cos(half_angle) / (r1 + r2) : 0.0;
@@ -195,8 +197,15 @@ namespace detail {
 std::shared_ptr<const PolarProfile> shared_beam_profile(const HearingGeometry& g) {
   const BeamLink& l = g.beam;
   const double dz = g.beacon_z - g.emitter_z;
-  const std::array<double, 9> key{l.k_a, l.floor_db, l.absorption_db_m, l.r0_m, l.cos_emitter,
-                                  l.cos_tilt, l.sin_tilt, static_cast<double>(l.receivers), dz};
+  const std::array<double, 9> key{l.k_a,
+                                  l.floor_db,
+                                  l.absorption_db_m,
+                                  l.r0_m,
+                                  l.cos_emitter,
+                                  l.cos_tilt,
+                                  l.sin_tilt,
+                                  static_cast<double>(l.receivers),
+                                  dz};
   static std::mutex mutex;
   static std::map<std::array<double, 9>, std::shared_ptr<const PolarProfile>> cache;
   const std::lock_guard<std::mutex> lock(mutex);
@@ -207,8 +216,7 @@ std::shared_ptr<const PolarProfile> shared_beam_profile(const HearingGeometry& g
     HearingGeometry local = g;
     local.profile.reset();
     slot = std::make_shared<const PolarProfile>(polar_profile(
-        [local](double d, double bearing) { return beam_margin_db(local, d, bearing); }, d_cap,
-        kBeamProfileStep_rad));
+        [local](double d, double bearing) { return beam_margin_db(local, d, bearing); }, d_cap, kBeamProfileStep_rad));
   }
   return slot;
 }

@@ -77,7 +77,8 @@ std::optional<GridLimitError> check_cells(std::size_t rooms, BoxOf box_of, AreaO
   for (std::size_t r = 0; r < rooms; ++r) {
     const Box b = box_of(r);
     if (b.empty()) continue;
-    const double here = (std::floor((b.max.x - b.min.x) / cell_m) + 2.0) * (std::floor((b.max.y - b.min.y) / cell_m) + 2.0);
+    const double here =
+        (std::floor((b.max.x - b.min.x) / cell_m) + 2.0) * (std::floor((b.max.y - b.min.y) / cell_m) + 2.0);
     total += here;
     if (total > static_cast<double>(limit)) return GridLimitError{r, area_of(r), here, total, limit};
   }
@@ -142,9 +143,8 @@ CoverageGrid::Cell CoverageGrid::at(std::size_t cell) const {
   return out;
 }
 
-CoverageGrid coverage_grid(const Scene& scene, std::span<const Beacon> beacons,
-                           std::span<const Region> beacon_regions, double cell_m,
-                           std::optional<std::size_t> only_room) {
+CoverageGrid coverage_grid(const Scene& scene, std::span<const Beacon> beacons, std::span<const Region> beacon_regions,
+                           double cell_m, std::optional<std::size_t> only_room) {
   if (const auto too_big = check_grid_cells(scene, cell_m)) {
     // The commands check first and say so (exit 2); reaching this is a caller's bug.
     throw std::length_error("coverage grid: " + std::to_string(too_big->total_cells) + " cells exceed the limit");
@@ -182,7 +182,8 @@ CoverageGrid coverage_grid(const Scene& scene, std::span<const Beacon> beacons,
     for (std::size_t q = 0; q < rooms; ++q) {
       // Any centre of this part inside room q lies in both boxes.
       if (!geometry::overlaps(boxes[q], part)) continue;
-      if (wanted(r) && q < r && !scene.room_region(q).empty()) rc.mine.subtract(rasterize(scene.room_region(q), rc.grid));
+      if (wanted(r) && q < r && !scene.room_region(q).empty())
+        rc.mine.subtract(rasterize(scene.room_region(q), rc.grid));
       if (!scene.navigable(q).empty()) rc.navigable.unite(rasterize(scene.navigable(q), rc.grid));
     }
   };
@@ -247,8 +248,7 @@ CoverageGrid coverage_grid(const Scene& scene, std::span<const Beacon> beacons,
         rc.count[cell] = static_cast<std::uint8_t>(std::min(n, 255));
         if (n < 2) continue;
         const auto verdict = judge_point(
-            rc.grid.centre(i, j), rc.navigable.test(cell), beacons, hearing.data(), n, ze, hdop_max,
-            [&](Vec2 mirror) {
+            rc.grid.centre(i, j), rc.navigable.test(cell), beacons, hearing.data(), n, ze, hdop_max, [&](Vec2 mirror) {
               // The mirror's cell on the house lattice, in whichever room's part holds it.
               const auto m = g.grid.cell_of(mirror);
               if (!m) return false;

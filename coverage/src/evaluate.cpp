@@ -76,8 +76,8 @@ std::vector<std::uint8_t> counted_rooms(const geometry::FloorPlan& plan, std::sp
   if (include_outdoor) return counted;
   for (std::size_t r = 0; r < plan.rooms.size(); ++r) {
     const auto& room = plan.rooms[r];
-    counted[r] = !room.outdoor || std::any_of(beacons.begin(), beacons.end(),
-                                              [&](const Beacon& b) { return b.room == room.id; });
+    counted[r] = !room.outdoor ||
+                 std::any_of(beacons.begin(), beacons.end(), [&](const Beacon& b) { return b.room == room.id; });
   }
   return counted;
 }
@@ -156,8 +156,7 @@ CoverageReport summarize(const Scene& scene, const ExactCoverage& exact, const C
   return report;
 }
 
-CoverageReport evaluate(const Scene& scene, std::span<const Beacon> beacons,
-                        const CoverageOptions& options) {
+CoverageReport evaluate(const Scene& scene, std::span<const Beacon> beacons, const CoverageOptions& options) {
   const ExactCoverage exact = exact_coverage(scene, beacons);
   const CoverageGrid grid = coverage_grid(scene, beacons, exact.beacon_regions, options.cell_m);
   return summarize(scene, exact, grid, beacons, options.include_outdoor);

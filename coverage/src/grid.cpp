@@ -70,9 +70,8 @@ CellMask rasterize(const geometry::Region& region, const GridSpec& grid) {
       }
     }
   }
-  std::sort(crossings.begin(), crossings.end(), [](const Crossing& p, const Crossing& q) {
-    return p.row != q.row ? p.row < q.row : p.x < q.x;
-  });
+  std::sort(crossings.begin(), crossings.end(),
+            [](const Crossing& p, const Crossing& q) { return p.row != q.row ? p.row < q.row : p.x < q.x; });
   for (std::size_t s = 0; s < crossings.size();) {
     std::size_t e = s;
     while (e < crossings.size() && crossings[e].row == crossings[s].row) ++e;

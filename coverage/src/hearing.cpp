@@ -59,9 +59,9 @@ BeamLink beam_link(const Beacon& b, const SystemParams& s) {
                                                   : beam::air_absorption_db_per_m(s.beam_frequency_hz, s.temperature_c,
                                                                                   s.humidity_pct.value_or(50.0));
   // The robot header's tables take theirs from the same function (firmware_config/src/model.cpp).
-  const beam::Link<double> l = beam::plan_link(speed_of_sound(s.temperature_c), s.beam_frequency_hz,
-                                               s.beam_piston_radius_m, s.beam_floor_db, absorption,
-                                               s.beam_r0_m.value_or(0.0), b.range_m, deg_to_rad(b.cone_deg));
+  const beam::Link<double> l =
+      beam::plan_link(speed_of_sound(s.temperature_c), s.beam_frequency_hz, s.beam_piston_radius_m, s.beam_floor_db,
+                      absorption, s.beam_r0_m.value_or(0.0), b.range_m, deg_to_rad(b.cone_deg));
   BeamLink link;
   link.k_a = l.k_a;
   link.floor_db = l.floor_db;
@@ -86,8 +86,7 @@ HearingGeometry hearing_geometry(const Beacon& b, const SystemParams& s) {
   g.arc_rad = deg_to_rad(b.arc_deg);
   const double dz = b.z - s.emitter_height_m;
   // Condition 1: slant range.
-  const double horizontal_range =
-      b.range_m > std::abs(dz) ? std::sqrt(b.range_m * b.range_m - dz * dz) : 0.0;
+  const double horizontal_range = b.range_m > std::abs(dz) ? std::sqrt(b.range_m * b.range_m - dz * dz) : 0.0;
   // Condition 3: elevation inside the beacon's cone (axis tilted down by tilt) and inside the
   // robot ring's cone (axis at emitter_tilt above horizontal, seen from the robot the beacon
   // is at elevation +ε when it is higher).
@@ -109,9 +108,7 @@ HearingGeometry hearing_geometry(const Beacon& b, const SystemParams& s) {
   return g;
 }
 
-double blind_radius(const Beacon& beacon, const SystemParams& system) {
-  return hearing_geometry(beacon, system).d_min;
-}
+double blind_radius(const Beacon& beacon, const SystemParams& system) { return hearing_geometry(beacon, system).d_min; }
 
 double beam_margin_db(const HearingGeometry& g, double d, double bearing_rad) {
   const BeamLink& l = g.beam;
@@ -136,8 +133,7 @@ double beam_margin_db(const HearingGeometry& g, double d, double bearing_rad) {
 Region heard_region(const HearingGeometry& g, double max_step_rad) {
   if (g.hears_nothing()) return {};
   if (g.model == HearingModel::beam) return profile_region(*g.profile, g.position, g.yaw_rad);
-  return geometry::annular_sector(g.position, g.d_min, g.d_max, g.yaw_rad - g.arc_rad / 2.0, g.arc_rad,
-                                  max_step_rad);
+  return geometry::annular_sector(g.position, g.d_min, g.d_max, g.yaw_rad - g.arc_rad / 2.0, g.arc_rad, max_step_rad);
 }
 
 bool heard_ignoring_sight(const HearingGeometry& g, Vec2 p) {
@@ -155,9 +151,7 @@ bool heard_ignoring_sight(const HearingGeometry& g, Vec2 p) {
   return std::abs(off) <= g.arc_rad / 2.0 + 1e-12;
 }
 
-double speed_of_sound(double temperature_c) {
-  return 331.3 * std::sqrt(1.0 + temperature_c / 273.15);
-}
+double speed_of_sound(double temperature_c) { return 331.3 * std::sqrt(1.0 + temperature_c / 273.15); }
 
 double range_sigma_m(const SystemParams& system) {
   return speed_of_sound(system.temperature_c) * system.sigma_tof_us * 1e-6;

@@ -61,7 +61,8 @@ std::string to_json(const CoverageReport& report) {
     j["expected_error_m"] = spread_json(r.expected_error_m, 1e-6, true);
     if (!report.corridors.empty()) {
       const auto& c = report.corridors[doc["rooms"].size()];
-      j["corridor"] = {{"area_m2", round_to(c.area_m2, 1e-6)}, {"localizable_m2", round_to(c.localizable_m2, 1e-6)},
+      j["corridor"] = {{"area_m2", round_to(c.area_m2, 1e-6)},
+                       {"localizable_m2", round_to(c.localizable_m2, 1e-6)},
                        {"localizable_fraction", round_to(c.localizable_fraction, 1e-6)}};
     }
     doc["rooms"].push_back(std::move(j));
@@ -77,7 +78,8 @@ std::string to_json(const CoverageReport& report) {
   house["left_out"] = report.left_out;
   if (!report.corridors.empty()) {
     const auto& c = report.house_corridor;
-    house["corridor"] = {{"area_m2", round_to(c.area_m2, 1e-6)}, {"localizable_m2", round_to(c.localizable_m2, 1e-6)},
+    house["corridor"] = {{"area_m2", round_to(c.area_m2, 1e-6)},
+                         {"localizable_m2", round_to(c.localizable_m2, 1e-6)},
                          {"localizable_fraction", round_to(c.localizable_fraction, 1e-6)}};
   }
   doc["house"] = std::move(house);
@@ -86,13 +88,12 @@ std::string to_json(const CoverageReport& report) {
 
 std::string to_text(const CoverageReport& report) {
   std::ostringstream os;
-  os << "Coverage of \"" << report.name << "\" by " << report.beacons << " beacon"
-     << (report.beacons == 1 ? "" : "s") << ", " << report.hearing_model << " model (areas exact; HDOP, ambiguity and localizable on a "
+  os << "Coverage of \"" << report.name << "\" by " << report.beacons << " beacon" << (report.beacons == 1 ? "" : "s")
+     << ", " << report.hearing_model << " model (areas exact; HDOP, ambiguity and localizable on a "
      << fixed(report.cell_m * 100.0, 1) << " cm grid)\n\n";
   const std::vector<std::pair<std::string, std::size_t>> columns = {
-      {"room", 14},      {"area m²", 9},     {"navig. m²", 10}, {"k≥1 m²", 9},
-      {"k≥2 m²", 9},     {"k≥3 m²", 9},      {"ambig. m²", 10}, {"localizable", 18},
-      {"HDOP p50/p95", 14}, {"error p50/p95 mm", 18}};
+      {"room", 14},  {"area m²", 9},    {"navig. m²", 10},   {"k≥1 m²", 9},        {"k≥2 m²", 9},
+      {"k≥3 m²", 9}, {"ambig. m²", 10}, {"localizable", 18}, {"HDOP p50/p95", 14}, {"error p50/p95 mm", 18}};
   auto width_of = [](const std::string& s) {
     // Display width: count UTF-8 code points, not bytes.
     std::size_t n = 0;
@@ -108,12 +109,17 @@ std::string to_text(const CoverageReport& report) {
     os << (c ? "  " : "") << cell(columns[c].first, columns[c].second, c == 0);
   }
   os << "\n";
-  auto row = [&](const std::string& name, double area, double nav, const std::array<double, 3>& k,
-                 double amb, double loc_m2, double frac, const Percentiles* hdop,
-                 const Percentiles* err) {
+  auto row = [&](const std::string& name, double area, double nav, const std::array<double, 3>& k, double amb,
+                 double loc_m2, double frac, const Percentiles* hdop, const Percentiles* err) {
     std::vector<std::string> v = {
-        name, fixed(area, 2), fixed(nav, 2), fixed(k[0], 2), fixed(k[1], 2), fixed(k[2], 2),
-        fixed(amb, 2), fixed(loc_m2, 2) + " (" + fixed(frac * 100.0, 1) + "%)",
+        name,
+        fixed(area, 2),
+        fixed(nav, 2),
+        fixed(k[0], 2),
+        fixed(k[1], 2),
+        fixed(k[2], 2),
+        fixed(amb, 2),
+        fixed(loc_m2, 2) + " (" + fixed(frac * 100.0, 1) + "%)",
         hdop && hdop->valid ? fixed(hdop->p50, 2) + "/" + fixed(hdop->p95, 2) : "-",
         err && err->valid ? fixed(err->p50 * 1000.0, 1) + "/" + fixed(err->p95 * 1000.0, 1) : "-"};
     for (std::size_t c = 0; c < v.size(); ++c) {
@@ -122,12 +128,12 @@ std::string to_text(const CoverageReport& report) {
     os << "\n";
   };
   for (const auto& r : report.rooms) {
-    row(r.id, r.area_m2, r.navigable_m2, r.covered_m2, r.ambiguous_m2, r.localizable_m2,
-        r.localizable_fraction, &r.hdop, &r.expected_error_m);
+    row(r.id, r.area_m2, r.navigable_m2, r.covered_m2, r.ambiguous_m2, r.localizable_m2, r.localizable_fraction,
+        &r.hdop, &r.expected_error_m);
   }
   const HouseCoverage& h = report.house;
-  row("house", h.area_m2, h.navigable_m2, h.covered_m2, h.ambiguous_m2, h.localizable_m2,
-      h.localizable_fraction, nullptr, nullptr);
+  row("house", h.area_m2, h.navigable_m2, h.covered_m2, h.ambiguous_m2, h.localizable_m2, h.localizable_fraction,
+      nullptr, nullptr);
   if (!report.left_out.empty()) {
     os << "\nhouse: the rooms counted; left out, outdoor without a beacon of their own:";
     for (const auto& id : report.left_out) os << " " << id;
@@ -136,17 +142,23 @@ std::string to_text(const CoverageReport& report) {
        << fixed(report.every_room.localizable_fraction * 100.0, 1) << "%).\n";
   }
   if (!report.corridors.empty()) {
-    os << "\ncirculation corridors (--cover routes; each room's routes swept " << "by route_half_width_m):\n";
-    os << cell("room", 14, true) << "  " << cell("corridor m²", 12, false) << "  " << cell("localizable", 18, false) << "\n";
+    os << "\ncirculation corridors (--cover routes; each room's routes swept "
+       << "by route_half_width_m):\n";
+    os << cell("room", 14, true) << "  " << cell("corridor m²", 12, false) << "  " << cell("localizable", 18, false)
+       << "\n";
     for (std::size_t r = 0; r < report.rooms.size(); ++r) {
       const auto& c = report.corridors[r];
       os << cell(report.rooms[r].id, 14, true) << "  " << cell(fixed(c.area_m2, 2), 12, false) << "  "
-         << cell(c.area_m2 > 0 ? fixed(c.localizable_m2, 2) + " (" + fixed(c.localizable_fraction * 100.0, 1) + "%)" : "-", 18, false)
+         << cell(c.area_m2 > 0 ? fixed(c.localizable_m2, 2) + " (" + fixed(c.localizable_fraction * 100.0, 1) + "%)"
+                               : "-",
+                 18, false)
          << "\n";
     }
     const auto& corridor = report.house_corridor;
     os << cell("house", 14, true) << "  " << cell(fixed(corridor.area_m2, 2), 12, false) << "  "
-       << cell(fixed(corridor.localizable_m2, 2) + " (" + fixed(corridor.localizable_fraction * 100.0, 1) + "%)", 18, false) << "\n";
+       << cell(fixed(corridor.localizable_m2, 2) + " (" + fixed(corridor.localizable_fraction * 100.0, 1) + "%)", 18,
+               false)
+       << "\n";
   }
   os << "\nk≥n: navigable area heard by at least n beacons. localizable: k ≥ 2, no mirror "
         "ambiguity, HDOP ≤ hdop_max.\n";

@@ -71,10 +71,7 @@ struct Scene::Impl {
   detail::WallIndex wall_index;
 
   explicit Impl(FloorPlan p)
-      : plan(std::move(p)),
-        walls(geometry::house_walls(plan)),
-        visibility(walls),
-        wall_index(walls) {
+      : plan(std::move(p)), walls(geometry::house_walls(plan)), visibility(walls), wall_index(walls) {
     for (std::size_t i = 0; i < plan.rooms.size(); ++i) {
       rooms.push_back(Region::from_ring(plan.rooms[i].polygon));
       bounds.extend(rooms.back().bounds());
@@ -96,8 +93,8 @@ const Box& Scene::bounds() const { return impl_->bounds; }
 
 Region Scene::visibility(const Beacon& beacon) const {
   const double yaw = geometry::deg_to_rad(beacon.yaw_deg);
-  auto ring = impl_->visibility.visible_polygon(beacon.position(), {std::cos(yaw), std::sin(yaw)},
-                                                kOnWall_m, kSightNudge_m);
+  auto ring =
+      impl_->visibility.visible_polygon(beacon.position(), {std::cos(yaw), std::sin(yaw)}, kOnWall_m, kSightNudge_m);
   return ring ? Region::from_ring(*ring) : Region();
 }
 
@@ -194,8 +191,10 @@ Vec2 Scene::sight_origin(const Beacon& beacon) const {
   const Vec2 d = wall->b - wall->a;
   const double t = std::clamp(geometry::dot(b - wall->a, d) / geometry::dot(d, d), 0.0, 1.0);
   Vec2 on = wall->a + t * d;
-  if (geometry::distance(b, wall->a) <= kOnWall_m) on = wall->a;
-  else if (geometry::distance(b, wall->b) <= kOnWall_m) on = wall->b;
+  if (geometry::distance(b, wall->a) <= kOnWall_m)
+    on = wall->a;
+  else if (geometry::distance(b, wall->b) <= kOnWall_m)
+    on = wall->b;
   const double yaw = geometry::deg_to_rad(beacon.yaw_deg);
   return on + kSightNudge_m * Vec2{std::cos(yaw), std::sin(yaw)};
 }

@@ -38,7 +38,8 @@ void add_corridors(CoverageReport& report, const CoverageGrid& grid, std::span<c
   report.house_corridor = {};
   std::vector<std::uint8_t> left_out(report.rooms.size(), 0);
   for (std::size_t r = 0; r < report.rooms.size(); ++r) {
-    left_out[r] = std::find(report.left_out.begin(), report.left_out.end(), report.rooms[r].id) != report.left_out.end();
+    left_out[r] =
+        std::find(report.left_out.begin(), report.left_out.end(), report.rooms[r].id) != report.left_out.end();
   }
   for (const RoomCells& rc : grid.rooms) {
     const std::size_t r = rc.room;

@@ -44,7 +44,7 @@ struct VisibilityIndex::Impl {
   Arrangement arrangement;
   Visibility visibility;
   std::vector<std::pair<Halfedge, Segment>> edges;  // one halfedge per edge, in doubles
-  std::mutex mutex;  // the visibility object keeps scratch state between calls
+  std::mutex mutex;                                 // the visibility object keeps scratch state between calls
 
   explicit Impl(const std::vector<Segment>& walls) {
     std::vector<Traits::X_monotone_curve_2> curves;
@@ -176,8 +176,7 @@ struct VisibilityIndex::Impl {
   }
 };
 
-VisibilityIndex::VisibilityIndex(const std::vector<Segment>& walls)
-    : impl_(std::make_unique<Impl>(walls)) {}
+VisibilityIndex::VisibilityIndex(const std::vector<Segment>& walls) : impl_(std::make_unique<Impl>(walls)) {}
 
 VisibilityIndex::~VisibilityIndex() = default;
 

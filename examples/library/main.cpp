@@ -51,9 +51,8 @@ int main(int argc, char** argv) {
   const coverage::Scene scene(plan);
   const coverage::CoverageReport report = coverage::evaluate(scene, beacons);
   for (const auto& room : report.rooms) {
-    std::cout << room.id << ": covered by two or more beacons " << room.covered_m2[1]
-              << " m² of " << room.area_m2 << " m², localizable "
-              << room.localizable_fraction * 100.0 << " %\n";
+    std::cout << room.id << ": covered by two or more beacons " << room.covered_m2[1] << " m² of " << room.area_m2
+              << " m², localizable " << room.localizable_fraction * 100.0 << " %\n";
   }
   return 0;
 }

@@ -82,8 +82,7 @@ std::string DefineBlock::str() const {
   return out;
 }
 
-std::string c_initializer(const std::vector<std::string>& items, std::size_t indent,
-                          std::size_t width) {
+std::string c_initializer(const std::vector<std::string>& items, std::size_t indent, std::size_t width) {
   std::string out = "{";
   std::size_t column = indent + 1;
   for (std::size_t i = 0; i < items.size(); ++i) {

@@ -6,7 +6,7 @@
 namespace sappo::firmware_config::detail {
 
 struct CoreHeader {
-  const char* path;           // "sappo/core/localizer.hpp"
+  const char* path;  // "sappo/core/localizer.hpp"
   const char* (*text)();
 };
 

@@ -44,12 +44,14 @@ std::optional<geometry::Diagnostic> build_deployment(const geometry::PlanFile& p
     return geometry::Diagnostic{plan_file_name(plan), "beacons",
                                 "the plan has " + std::to_string(m.beacons.size()) + " beacons, in " +
                                     std::to_string(m.zones.size()) + " radio zones of their own ids (more than " +
-                                    std::to_string(kMaxBeacons) + "): one table holds one zone; build each zone's "
+                                    std::to_string(kMaxBeacons) +
+                                    "): one table holds one zone; build each zone's "
                                     "(build_zone_deployment), as simulate and verify do"};
   }
   core::TableError error;
   if (core::load_tables(ModelTables{m}, out, &error)) return std::nullopt;
-  return geometry::Diagnostic{plan_file_name(plan), plan_path(m, error), error.why ? error.why : "rejected by the core"};
+  return geometry::Diagnostic{plan_file_name(plan), plan_path(m, error),
+                              error.why ? error.why : "rejected by the core"};
 }
 
 template std::optional<geometry::Diagnostic> build_deployment(const geometry::PlanFile&, HostDeployment*);
@@ -86,22 +88,26 @@ std::optional<geometry::Diagnostic> load_zone(const geometry::PlanFile& plan, co
   core::TableError error;
   const auto& members = m.zones[static_cast<std::size_t>(zone)].members;
   if (core::load_tables(ModelTables{m, &members}, out, &error)) return std::nullopt;
-  if (error.table && std::string(error.table) == "beacons") error.index = members[static_cast<std::size_t>(error.index)];
-  return geometry::Diagnostic{plan_file_name(plan), plan_path(m, error), error.why ? error.why : "rejected by the core"};
+  if (error.table && std::string(error.table) == "beacons")
+    error.index = members[static_cast<std::size_t>(error.index)];
+  return geometry::Diagnostic{plan_file_name(plan), plan_path(m, error),
+                              error.why ? error.why : "rejected by the core"};
 }
 
 }  // namespace
 
 template <class T>
-std::optional<geometry::Diagnostic> build_zone_deployment(const geometry::PlanFile& plan, const FirmwareOptions& options,
-                                                          int zone, core::Deployment<T, HostLimits>* out) {
+std::optional<geometry::Diagnostic> build_zone_deployment(const geometry::PlanFile& plan,
+                                                          const FirmwareOptions& options, int zone,
+                                                          core::Deployment<T, HostLimits>* out) {
   std::vector<geometry::Diagnostic> warnings;
   auto built = detail::build_model(plan, options, &warnings);
   if (auto* error = std::get_if<geometry::Diagnostic>(&built)) return *error;
   return load_zone(plan, std::get<detail::FirmwareModel>(built), zone, out);
 }
 
-std::optional<geometry::Diagnostic> build_zone_deployments(const geometry::PlanFile& plan, const FirmwareOptions& options,
+std::optional<geometry::Diagnostic> build_zone_deployments(const geometry::PlanFile& plan,
+                                                           const FirmwareOptions& options,
                                                            std::vector<std::unique_ptr<HostDeployment>>* out) {
   std::vector<geometry::Diagnostic> warnings;
   auto built = detail::build_model(plan, options, &warnings);
@@ -115,10 +121,10 @@ std::optional<geometry::Diagnostic> build_zone_deployments(const geometry::PlanF
   return std::nullopt;
 }
 
-template std::optional<geometry::Diagnostic> build_zone_deployment(const geometry::PlanFile&, const FirmwareOptions&, int,
-                                                                   HostDeployment*);
-template std::optional<geometry::Diagnostic> build_zone_deployment(const geometry::PlanFile&, const FirmwareOptions&, int,
-                                                                   RobotDeployment*);
+template std::optional<geometry::Diagnostic> build_zone_deployment(const geometry::PlanFile&, const FirmwareOptions&,
+                                                                   int, HostDeployment*);
+template std::optional<geometry::Diagnostic> build_zone_deployment(const geometry::PlanFile&, const FirmwareOptions&,
+                                                                   int, RobotDeployment*);
 
 core::LocalizerOptions<double> localizer_options(const geometry::PlanFile& plan) {
   std::vector<geometry::Diagnostic> warnings;

@@ -32,8 +32,7 @@ struct Failure {
 
 class Converter {
  public:
-  Converter(std::string file, std::vector<Diagnostic>* warnings)
-      : file_(std::move(file)), warnings_(warnings) {}
+  Converter(std::string file, std::vector<Diagnostic>* warnings) : file_(std::move(file)), warnings_(warnings) {}
 
   [[noreturn]] void fail(const std::string& path, const std::string& message) const {
     throw Failure{Diagnostic{file_, path, message}};
@@ -44,16 +43,15 @@ class Converter {
 
   // Rounds value·scale to the nearest integer of type I, or fails naming the header's range.
   template <class I>
-  I integer(double value, double scale, const std::string& path, const char* what,
-            const char* unit) const {
+  I integer(double value, double scale, const std::string& path, const char* what, const char* unit) const {
     const double scaled = value * scale;
     constexpr auto lo = static_cast<double>(std::numeric_limits<I>::min());
     constexpr auto hi = static_cast<double>(std::numeric_limits<I>::max());
     const double rounded = std::isfinite(scaled) ? std::nearbyint(scaled) : scaled;
     if (!(rounded >= lo && rounded <= hi)) {
-      fail(path, std::string(what) + " " + num(value) + " is beyond the headers' " +
-                     type_name<I>() + " range of " + num(lo / scale) + ".." + num(hi / scale) +
-                     " " + unit + " (stored in units of " + num(1.0 / scale) + " " + unit + ")");
+      fail(path, std::string(what) + " " + num(value) + " is beyond the headers' " + type_name<I>() + " range of " +
+                     num(lo / scale) + ".." + num(hi / scale) + " " + unit + " (stored in units of " +
+                     num(1.0 / scale) + " " + unit + ")");
     }
     return static_cast<I>(rounded);
   }
@@ -91,11 +89,16 @@ class Converter {
  private:
   template <class I>
   static const char* type_name() {
-    if constexpr (std::is_same_v<I, std::int16_t>) return "int16";
-    else if constexpr (std::is_same_v<I, std::uint16_t>) return "uint16";
-    else if constexpr (std::is_same_v<I, std::int32_t>) return "int32";
-    else if constexpr (std::is_same_v<I, std::uint32_t>) return "uint32";
-    else return "integer";
+    if constexpr (std::is_same_v<I, std::int16_t>)
+      return "int16";
+    else if constexpr (std::is_same_v<I, std::uint16_t>)
+      return "uint16";
+    else if constexpr (std::is_same_v<I, std::int32_t>)
+      return "int32";
+    else if constexpr (std::is_same_v<I, std::uint32_t>)
+      return "uint32";
+    else
+      return "integer";
   }
 
   std::string file_;
@@ -107,9 +110,10 @@ class Converter {
 // α_air by ISO 9613-1 (humidity 50 % unless given) unless the plan gives it, R0 given or
 // calibrated from the beacon's range and cone.
 core::beam::Link<double> beam_link_of(const geometry::Beacon& b, const geometry::SystemParams& s) {
-  const double absorption = s.absorption_db_per_m ? *s.absorption_db_per_m
-                                                  : core::beam::air_absorption_db_per_m(s.beam_frequency_hz, s.temperature_c,
-                                                                                        s.humidity_pct.value_or(50.0));
+  const double absorption =
+      s.absorption_db_per_m
+          ? *s.absorption_db_per_m
+          : core::beam::air_absorption_db_per_m(s.beam_frequency_hz, s.temperature_c, s.humidity_pct.value_or(50.0));
   return core::beam::plan_link(core::speed_of_sound(s.temperature_c), s.beam_frequency_hz, s.beam_piston_radius_m,
                                s.beam_floor_db, absorption, s.beam_r0_m.value_or(0.0), b.range_m,
                                b.cone_deg * 3.14159265358979323846 / 180.0);
@@ -131,16 +135,15 @@ std::string header_name(const std::string& id) {
   return out + ".h";
 }
 
-FirmwareModel build(const geometry::PlanFile& plan, const FirmwareOptions& options,
-                    Converter& cv) {
+FirmwareModel build(const geometry::PlanFile& plan, const FirmwareOptions& options, Converter& cv) {
   const geometry::FloorPlan& fp = plan.floorplan;
   const geometry::SystemParams& sys = fp.system;
   FirmwareModel model;
   if (fp.rooms.size() > static_cast<std::size_t>(kMaxRooms)) {
     cv.fail("floorplan.rooms[" + std::to_string(kMaxRooms) + "]",
             "room " + std::to_string(kMaxRooms + 1) + " of " + std::to_string(fp.rooms.size()) +
-                ": the headers' room index is one byte, so a house holds at most " +
-                std::to_string(kMaxRooms) + " rooms");
+                ": the headers' room index is one byte, so a house holds at most " + std::to_string(kMaxRooms) +
+                " rooms");
   }
   if (plan.beacons.empty()) cv.fail("beacons", "the plan has no beacons: nothing to configure");
 
@@ -196,13 +199,17 @@ FirmwareModel build(const geometry::PlanFile& plan, const FirmwareOptions& optio
   if (beam && !plan.beacons.empty()) {
     const core::beam::Link<double> link = beam_link_of(plan.beacons.front(), sys);
     model.beam_ka_micro = cv.integer<std::uint32_t>(link.k_a, 1e6, "floorplan.system.beam_piston_radius_m", "k·a", "");
-    model.beam_floor_mdb = cv.integer<std::int32_t>(link.floor_db, 1000.0, "floorplan.system.beam_floor_db", "beam_floor_db", "dB");
-    model.beam_absorption_udb_m = cv.integer<std::uint32_t>(link.absorption_db_m, 1e6, "floorplan.system.absorption_db_per_m",
-                                                            "the air absorption", "dB/m");
+    model.beam_floor_mdb =
+        cv.integer<std::int32_t>(link.floor_db, 1000.0, "floorplan.system.beam_floor_db", "beam_floor_db", "dB");
+    model.beam_absorption_udb_m = cv.integer<std::uint32_t>(
+        link.absorption_db_m, 1e6, "floorplan.system.absorption_db_per_m", "the air absorption", "dB/m");
   }
-  model.robot_radius_mm = cv.integer<std::uint32_t>(sys.robot_radius_m, 1000.0, "floorplan.system.robot_radius_m", "robot_radius_m", "m");
-  model.emitter_cone_cdeg = cv.integer<std::uint16_t>(sys.emitter_cone_deg, 100.0, "floorplan.system.emitter_cone_deg", "emitter_cone_deg", "°");
-  model.emitter_tilt_cdeg = cv.integer<std::int16_t>(sys.emitter_tilt_deg, 100.0, "floorplan.system.emitter_tilt_deg", "emitter_tilt_deg", "°");
+  model.robot_radius_mm =
+      cv.integer<std::uint32_t>(sys.robot_radius_m, 1000.0, "floorplan.system.robot_radius_m", "robot_radius_m", "m");
+  model.emitter_cone_cdeg = cv.integer<std::uint16_t>(sys.emitter_cone_deg, 100.0, "floorplan.system.emitter_cone_deg",
+                                                      "emitter_cone_deg", "°");
+  model.emitter_tilt_cdeg = cv.integer<std::int16_t>(sys.emitter_tilt_deg, 100.0, "floorplan.system.emitter_tilt_deg",
+                                                     "emitter_tilt_deg", "°");
 
   for (const auto& opening : fp.openings) {
     if (opening.closed) continue;
@@ -223,18 +230,26 @@ FirmwareModel build(const geometry::PlanFile& plan, const FirmwareOptions& optio
   model.coldest_speed_mps = core::speed_of_sound(options.coldest_c);
   model.timeout_margin = options.timeout_margin;
   model.ring_sides = static_cast<std::uint8_t>(sys.ring_sides);
-  model.ring_side_um = cv.integer<std::uint32_t>(sys.ring_side_m, 1e6, "floorplan.system.ring_side_m", "ring_side_m", "m");
+  model.ring_side_um =
+      cv.integer<std::uint32_t>(sys.ring_side_m, 1e6, "floorplan.system.ring_side_m", "ring_side_m", "m");
   model.ring_gap_um = cv.integer<std::uint32_t>(sys.ring_gap_m, 1e6, "floorplan.system.ring_gap_m", "ring_gap_m", "m");
-  model.receiver_side_um = cv.integer<std::uint32_t>(sys.beacon_side_m, 1e6, "floorplan.system.beacon_side_m", "beacon_side_m", "m");
-  model.emitter_z_mm = cv.integer<std::int16_t>(sys.emitter_height_m, 1000.0, "floorplan.system.emitter_height_m", "emitter_height_m", "m");
-  model.sigma_tof_ns = cv.integer<std::uint32_t>(sys.sigma_tof_us, 1000.0, "floorplan.system.sigma_tof_us", "sigma_tof_us", "us");
+  model.receiver_side_um =
+      cv.integer<std::uint32_t>(sys.beacon_side_m, 1e6, "floorplan.system.beacon_side_m", "beacon_side_m", "m");
+  model.emitter_z_mm = cv.integer<std::int16_t>(sys.emitter_height_m, 1000.0, "floorplan.system.emitter_height_m",
+                                                "emitter_height_m", "m");
+  model.sigma_tof_ns =
+      cv.integer<std::uint32_t>(sys.sigma_tof_us, 1000.0, "floorplan.system.sigma_tof_us", "sigma_tof_us", "us");
   model.hdop_max_milli = cv.integer<std::uint32_t>(sys.hdop_max, 1000.0, "floorplan.system.hdop_max", "hdop_max", "");
-  model.temperature_cdegc = cv.integer<std::int16_t>(sys.temperature_c, 100.0, "floorplan.system.temperature_c", "temperature_c", "°C");
+  model.temperature_cdegc =
+      cv.integer<std::int16_t>(sys.temperature_c, 100.0, "floorplan.system.temperature_c", "temperature_c", "°C");
   if (sys.humidity_pct) {
-    model.humidity_permille = cv.integer<std::int16_t>(*sys.humidity_pct, 10.0, "floorplan.system.humidity_pct", "humidity_pct", "%");
+    model.humidity_permille =
+        cv.integer<std::int16_t>(*sys.humidity_pct, 10.0, "floorplan.system.humidity_pct", "humidity_pct", "%");
   }
-  model.min_cycle_ms = cv.integer<std::uint16_t>(sys.min_cycle_ms, 1.0, "floorplan.system.min_cycle_ms", "min_cycle_ms", "ms");
-  const auto latency_us = cv.integer<std::int32_t>(sys.latency_us, 1.0, "floorplan.system.latency_us", "latency_us", "us");
+  model.min_cycle_ms =
+      cv.integer<std::uint16_t>(sys.min_cycle_ms, 1.0, "floorplan.system.min_cycle_ms", "min_cycle_ms", "ms");
+  const auto latency_us =
+      cv.integer<std::int32_t>(sys.latency_us, 1.0, "floorplan.system.latency_us", "latency_us", "us");
 
   // Beacons.
   std::map<std::string, std::size_t> files;
@@ -247,8 +262,7 @@ FirmwareModel build(const geometry::PlanFile& plan, const FirmwareOptions& optio
     bm.file = header_name(b.id);
     if (auto [it, fresh] = files.emplace(bm.file, i); !fresh) {
       cv.fail(path + ".id", "'" + b.id + "' and beacons[" + std::to_string(it->second) + "] '" +
-                                plan.beacons[it->second].id + "' would both be written to " +
-                                bm.file + "; rename one");
+                                plan.beacons[it->second].id + "' would both be written to " + bm.file + "; rename one");
     }
     const int room = fp.room_index(b.room);
     if (room < 0) cv.fail(path + ".room", "unknown room '" + b.room + "'");
@@ -262,29 +276,30 @@ FirmwareModel build(const geometry::PlanFile& plan, const FirmwareOptions& optio
     bm.cone_cdeg = cv.integer<std::uint16_t>(b.cone_deg, 100.0, path + ".cone_deg", "cone_deg", "°");
     const int transducers = b.transducer_count();
     if (transducers < 1 || transducers > 16) {
-      cv.fail(path + ".arc_deg", "gives " + std::to_string(transducers) +
-                                     " transducers; a beacon has 1..16 (one per 22.5°)");
+      cv.fail(path + ".arc_deg",
+              "gives " + std::to_string(transducers) + " transducers; a beacon has 1..16 (one per 22.5°)");
     }
     bm.transducers = static_cast<std::uint8_t>(transducers);
     for (int j = 0; j < transducers; ++j) {
-      bm.axis_cdeg.push_back(
-          angle_cdeg(b.yaw_deg - b.arc_deg / 2.0 + (j + 0.5) * b.arc_deg / transducers));
+      bm.axis_cdeg.push_back(angle_cdeg(b.yaw_deg - b.arc_deg / 2.0 + (j + 0.5) * b.arc_deg / transducers));
     }
     bm.transducer = b.transducer;
     bm.range_mm = cv.integer<std::uint32_t>(b.range_m, 1000.0, path + ".range_m", "range_m", "m");
     if (beam) {
       const double r0 = beam_link_of(b, sys).r0_m;
       bm.beam_r0_um = cv.integer<std::uint32_t>(r0, 1e6, sys.beam_r0_m ? "floorplan.system.beam_r0_m" : path,
-                                                sys.beam_r0_m ? "beam_r0_m" : "the beam model's R0 (calibrated from "
-                                                "range_m, cone_deg and the system's beam_* numbers; "
-                                                "floorplan.system.beam_r0_m sets it)", "m");
+                                                sys.beam_r0_m ? "beam_r0_m"
+                                                              : "the beam model's R0 (calibrated from "
+                                                                "range_m, cone_deg and the system's beam_* numbers; "
+                                                                "floorplan.system.beam_r0_m sets it)",
+                                                "m");
     }
     // The longest flight: the whole reach at the coldest temperature, plus the margin, plus a
     // late sync detection.
     bm.reach_m = hearing_reach_m(b, sys);
     const double flight_us = tof_timeout_us(bm.reach_m, static_cast<double>(latency_us), options);
-    bm.tof_timeout_us = cv.integer<std::uint32_t>(std::ceil(flight_us), 1.0, path + ".range_m",
-                                                  "time-of-flight timeout", "us");
+    bm.tof_timeout_us =
+        cv.integer<std::uint32_t>(std::ceil(flight_us), 1.0, path + ".range_m", "time-of-flight timeout", "us");
     bm.latency_us = latency_us;
     bm.battery = b.power == geometry::Power::battery;
     model.beacons.push_back(std::move(bm));
@@ -292,8 +307,8 @@ FirmwareModel build(const geometry::PlanFile& plan, const FirmwareOptions& optio
 
   // Radio.
   const std::string key = !options.radio_key.empty() ? options.radio_key
-                          : !fp.name.empty()        ? fp.name
-                                                    : std::string("sappo");
+                          : !fp.name.empty()         ? fp.name
+                                                     : std::string("sappo");
   model.radio = plan_radio(key, static_cast<int>(plan.beacons.size()), options.nrf_channel);
   for (std::size_t i = 0; i < model.beacons.size(); ++i) {
     model.beacons[i].address = model.radio.beacon_addresses[i];
@@ -323,12 +338,10 @@ FirmwareModel build(const geometry::PlanFile& plan, const FirmwareOptions& optio
   if (options.nrf_channel) {
     const int ch = *options.nrf_channel;
     if (overlaps_busy_wifi(ch)) {
-      cv.warn("(options)", "nRF24L01 channel " + std::to_string(ch) + " (" +
-                               std::to_string(2400 + ch) +
+      cv.warn("(options)", "nRF24L01 channel " + std::to_string(ch) + " (" + std::to_string(2400 + ch) +
                                " MHz) overlaps Wi-Fi channel 1, 6 or 11; 74..81 are clear");
     } else if (ch > 83) {
-      cv.warn("(options)", "nRF24L01 channel " + std::to_string(ch) + " (" +
-                               std::to_string(2400 + ch) +
+      cv.warn("(options)", "nRF24L01 channel " + std::to_string(ch) + " (" + std::to_string(2400 + ch) +
                                " MHz) is above the 2400-2483.5 MHz ISM band most countries allow");
     }
   }
@@ -337,11 +350,11 @@ FirmwareModel build(const geometry::PlanFile& plan, const FirmwareOptions& optio
 
 }  // namespace
 
-std::variant<FirmwareModel, geometry::Diagnostic> build_model(
-    const geometry::PlanFile& plan, const FirmwareOptions& options,
-    std::vector<geometry::Diagnostic>* warnings) {
+std::variant<FirmwareModel, geometry::Diagnostic> build_model(const geometry::PlanFile& plan,
+                                                              const FirmwareOptions& options,
+                                                              std::vector<geometry::Diagnostic>* warnings) {
   // The paths are the plan's ("beacons[3]", "floorplan.rooms[0]"): name the plan's file.
-  std::string file = !options.plan_label.empty() ? options.plan_label
+  std::string file = !options.plan_label.empty()      ? options.plan_label
                      : !plan.floorplan.source.empty() ? plan.floorplan.source
                                                       : std::string("(plan)");
   std::vector<Diagnostic> local;

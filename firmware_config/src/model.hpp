@@ -16,10 +16,10 @@
 namespace sappo::firmware_config::detail {
 
 struct BeaconModel {
-  std::uint8_t id = 0;         // radio id in its zone: plan index + 1 in a one-zone house
-  std::uint8_t zone = 0;       // its home zone: the zone of the room it is mounted in
-  std::string name;            // the plan's id
-  std::string file;            // beacon_<name>.h
+  std::uint8_t id = 0;    // radio id in its zone: plan index + 1 in a one-zone house
+  std::uint8_t zone = 0;  // its home zone: the zone of the room it is mounted in
+  std::string name;       // the plan's id
+  std::string file;       // beacon_<name>.h
   std::uint8_t room = 0;
   std::int32_t x_mm = 0;
   std::int32_t y_mm = 0;
@@ -30,7 +30,7 @@ struct BeaconModel {
   std::uint16_t cone_cdeg = 0;
   std::uint8_t transducers = 0;
   std::vector<std::uint16_t> axis_cdeg;  // each transducer's axis, floor plan frame
-  std::string transducer;      // "hc-sr04", ...
+  std::string transducer;                // "hc-sr04", ...
   std::uint32_t range_mm = 0;
   std::uint32_t beam_r0_um = 0;  // beam model: on-axis range R0 (given or calibrated, SPEC §14)
   double reach_m = 0.0;          // the longest slant it hears by the plan's model (the timeout's)
@@ -63,7 +63,7 @@ struct ObstacleModel {
   std::string name;
   std::uint8_t room = 0;
   std::uint16_t height_mm = 0;
-  std::uint16_t base_mm = 0;  // above the floor: hangs (a cabinet, a lamp)
+  std::uint16_t base_mm = 0;              // above the floor: hangs (a cabinet, a lamp)
   std::vector<std::int32_t> vertices_mm;  // x0, y0, x1, y1, ...
 };
 
@@ -72,9 +72,9 @@ struct ObstacleModel {
 // other zones that hear some of its floor (guests); member k has radio id k + 1 in it.
 struct ZoneModel {
   int channel = 0;
-  std::vector<std::uint8_t> rooms;     // the floor it covers, in floor plan order
-  std::vector<std::uint16_t> members;  // plan indices: home ones in plan order, then guests
-  std::size_t home = 0;                // members[0..home) are mounted in its rooms
+  std::vector<std::uint8_t> rooms;        // the floor it covers, in floor plan order
+  std::vector<std::uint16_t> members;     // plan indices: home ones in plan order, then guests
+  std::size_t home = 0;                   // members[0..home) are mounted in its rooms
   std::int32_t box_mm[4] = {0, 0, 0, 0};  // its rooms' bounding box: min x, min y, max x, max y
 };
 
@@ -115,16 +115,15 @@ struct FirmwareModel {
 
 // Checks the plan against the headers' integer types and converts it; the error names the
 // plan's file and path. Warnings (precision, radio overlaps) are appended.
-std::variant<FirmwareModel, geometry::Diagnostic> build_model(
-    const geometry::PlanFile& plan, const FirmwareOptions& options,
-    std::vector<geometry::Diagnostic>* warnings);
+std::variant<FirmwareModel, geometry::Diagnostic> build_model(const geometry::PlanFile& plan,
+                                                              const FirmwareOptions& options,
+                                                              std::vector<geometry::Diagnostic>* warnings);
 
 // Splits the beacons into radio zones when there are more than options.zone_max_beacons and
 // gives each beacon its zone, radio ids and each zone its channel (zones.cpp); else one zone of
 // every beacon, ids in plan order. model->beacons, rooms and radio must be filled. Returns the
 // plan path and the rule when a room alone needs more ids than a zone has, or the zones cannot
 // get distinct channels.
-std::optional<std::pair<std::string, std::string>> assign_zones(FirmwareModel* model,
-                                                                const FirmwareOptions& options);
+std::optional<std::pair<std::string, std::string>> assign_zones(FirmwareModel* model, const FirmwareOptions& options);
 
 }  // namespace sappo::firmware_config::detail

@@ -44,8 +44,7 @@ RadioPlan plan_radio(std::string_view key, int beacon_count, std::optional<int> 
   RadioPlan plan;
   const std::string k(key);
   const int span = kLastDerivedChannel - kFirstDerivedChannel + 1;
-  plan.nrf_channel = channel ? *channel
-                             : kFirstDerivedChannel + static_cast<int>(fnv1a64(k + "/channel") % span);
+  plan.nrf_channel = channel ? *channel : kFirstDerivedChannel + static_cast<int>(fnv1a64(k + "/channel") % span);
   const std::uint64_t house = fnv1a64(k + "/house");
   std::uint8_t prefix[3];
   for (int i = 0; i < 3; ++i) prefix[i] = good_byte_from(house >> (8 * i));

@@ -158,7 +158,8 @@ std::vector<std::set<std::uint16_t>> hearing_by_room(const FirmwareModel& m, cor
     const core::Vec2<double>* v = deployment->room_vertices(static_cast<int>(r));
     for (const auto& o : m.openings) {
       const Side side{{o.mm[0] / 1000.0, o.mm[1] / 1000.0}, {o.mm[2] / 1000.0, o.mm[3] / 1000.0}};
-      if (boxes[r].distance(side.a.x, side.a.y) > kNearOpeningM && boxes[r].distance(side.b.x, side.b.y) > kNearOpeningM) {
+      if (boxes[r].distance(side.a.x, side.a.y) > kNearOpeningM &&
+          boxes[r].distance(side.b.x, side.b.y) > kNearOpeningM) {
         continue;
       }
       for (int i = 0; i < count; ++i) {
@@ -248,13 +249,14 @@ std::optional<std::pair<std::string, std::string>> assign_zones(FirmwareModel* m
       return std::make_pair("beacons[" + std::to_string(mounted[r][cap]) + "]",
                             "beacon " + std::to_string(cap + 1) + " of " + std::to_string(mounted[r].size()) +
                                 ": radio ids are one byte (0 is the robot, 255 a broadcast), so a radio zone "
-                                "holds at most " + std::to_string(cap) + " beacons, and all of these are in room '" +
-                                m.rooms[r].id + "', which is never split between zones");
+                                "holds at most " +
+                                std::to_string(cap) + " beacons, and all of these are in room '" + m.rooms[r].id +
+                                "', which is never split between zones");
     }
     if (need[r].size() > cap) {
       return std::make_pair("floorplan.rooms[" + std::to_string(r) + "]",
-                            "room '" + m.rooms[r].id + "' needs " + std::to_string(need[r].size()) +
-                                " beacons (" + std::to_string(mounted[r].size()) +
+                            "room '" + m.rooms[r].id + "' needs " + std::to_string(need[r].size()) + " beacons (" +
+                                std::to_string(mounted[r].size()) +
                                 " mounted in it, the others hear it), more than the " + std::to_string(cap) +
                                 " radio ids of a zone (ids are one byte: 0 is the robot, 255 a broadcast)");
     }
@@ -311,7 +313,8 @@ std::optional<std::pair<std::string, std::string>> assign_zones(FirmwareModel* m
     const auto zone = static_cast<std::uint8_t>(m.zones.size());
     for (auto r : zone_rooms) m.room_zone[r] = zone;
     for (std::uint16_t b : table) {
-      if (m.beacons[b].room < rooms && std::find(zone_rooms.begin(), zone_rooms.end(), m.beacons[b].room) != zone_rooms.end()) {
+      if (m.beacons[b].room < rooms &&
+          std::find(zone_rooms.begin(), zone_rooms.end(), m.beacons[b].room) != zone_rooms.end()) {
         z.members.push_back(b);
       }
     }

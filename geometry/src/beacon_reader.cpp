@@ -42,8 +42,8 @@ bool arc_within(double start, double sweep, double lo, double width) {
 }
 
 Beacon read_beacon(const Node& node, const FloorPlan& plan) {
-  node.expect_object({"id", "room", "x", "y", "z", "yaw_deg", "arc_deg", "tilt_deg", "cone_deg",
-                      "range_m", "transducer", "power", "serves", "status"});
+  node.expect_object({"id", "room", "x", "y", "z", "yaw_deg", "arc_deg", "tilt_deg", "cone_deg", "range_m",
+                      "transducer", "power", "serves", "status"});
   const SystemParams& sys = plan.system;
   Beacon b;
   b.id = node.at("id").string();
@@ -59,13 +59,15 @@ Beacon read_beacon(const Node& node, const FloorPlan& plan) {
   }
   b.z = node.find("z") ? node.at("z").number() : sys.beacon_height_m;
   if (!(b.z > 0.0 && b.z <= sys.ceiling_height_m)) {
-    node.at("z").fail("must be above the floor and at most the ceiling height " +
-                      num(sys.ceiling_height_m) + " m, got " + num(b.z));
+    node.at("z").fail("must be above the floor and at most the ceiling height " + num(sys.ceiling_height_m) +
+                      " m, got " + num(b.z));
   }
   b.arc_deg = node.find("arc_deg") ? node.at("arc_deg").number() : sys.arc_deg;
   if (!(b.arc_deg > 0.0 && b.arc_deg <= 360.0) || std::fmod(b.arc_deg, 22.5) != 0.0) {
-    node.at("arc_deg").fail("must be a multiple of 22.5 in (0, 360] (one transducer per 22.5°), "
-                            "got " + num(b.arc_deg));
+    node.at("arc_deg").fail(
+        "must be a multiple of 22.5 in (0, 360] (one transducer per 22.5°), "
+        "got " +
+        num(b.arc_deg));
   }
   b.tilt_deg = node.find("tilt_deg") ? node.at("tilt_deg").number() : sys.tilt_deg;
   if (b.tilt_deg < -90.0 || b.tilt_deg > 90.0) {
@@ -108,7 +110,8 @@ Beacon read_beacon(const Node& node, const FloorPlan& plan) {
       const Node room = (*serves)[i];
       std::string id = room.string();
       if (plan.room_index(id) < 0) room.fail("unknown room '" + printable(id) + "'");
-      if (std::find(b.serves.begin(), b.serves.end(), id) != b.serves.end()) room.fail("room '" + printable(id) + "' is listed twice");
+      if (std::find(b.serves.begin(), b.serves.end(), id) != b.serves.end())
+        room.fail("room '" + printable(id) + "' is listed twice");
       b.serves.push_back(std::move(id));
     }
   }
@@ -131,16 +134,16 @@ Beacon read_beacon(const Node& node, const FloorPlan& plan) {
 std::vector<Beacon> detail::read_beacon_array(const Node& array, const FloorPlan& plan) {
   std::vector<Beacon> beacons;
   if (array.size() > limits::kMaxBeacons) {
-    array.fail(limits::over_limit("beacons", static_cast<double>(array.size()),
-                                  static_cast<double>(limits::kMaxBeacons)));
+    array.fail(
+        limits::over_limit("beacons", static_cast<double>(array.size()), static_cast<double>(limits::kMaxBeacons)));
   }
   for (std::size_t i = 0; i < array.size(); ++i) beacons.push_back(read_beacon(array[i], plan));
-  check_unique_ids(array, beacons, [](const Beacon& b) { return b.id; }, "beacon");
+  check_unique_ids(
+      array, beacons, [](const Beacon& b) { return b.id; }, "beacon");
   return beacons;
 }
 
-Result<std::vector<Beacon>> parse_beacons(std::string_view text, const std::string& source,
-                                          const FloorPlan& plan) {
+Result<std::vector<Beacon>> parse_beacons(std::string_view text, const std::string& source, const FloorPlan& plan) {
   return run_loader<std::vector<Beacon>>(text, source, [&](const Node& root) {
     check_format(root, "sappo-beacons");
     root.expect_object({"format", "version", "beacons"});
@@ -161,22 +164,20 @@ std::optional<std::string> check_beacon_placement(const FloorPlan& plan, const B
   const double to_wall = distance_to_ring_boundary(room.polygon, p);
   const bool inside = point_in_ring(room.polygon, p);
   if (!inside && to_wall > kOnWall_m) {
-    return "beacon " + point_text(p) + " lies outside its room '" + room.id + "' (" +
-           num(to_wall * 100.0) + " cm from its boundary)";
+    return "beacon " + point_text(p) + " lies outside its room '" + room.id + "' (" + num(to_wall * 100.0) +
+           " cm from its boundary)";
   }
   for (const auto& o : room.obstacles) {
     if (o.height_m >= b.z && o.base_m <= b.z && point_in_ring(o.polygon, p) &&
         distance_to_ring_boundary(o.polygon, p) > kOnWall_m) {
-      return "beacon " + point_text(p) + " is inside obstacle '" + o.name + "' (" +
-             num(o.height_m) + " m tall, the beacon hangs at " + num(b.z) + " m)";
+      return "beacon " + point_text(p) + " is inside obstacle '" + o.name + "' (" + num(o.height_m) +
+             " m tall, the beacon hangs at " + num(b.z) + " m)";
     }
   }
   for (const auto& o : plan.openings) {
     const Segment& s = o.segment;
-    if (distance_to_segment(p, s) <= kOnWall_m && distance(p, s.a) > kOnWall_m &&
-        distance(p, s.b) > kOnWall_m) {
-      return "beacon " + point_text(p) + " is on opening '" + o.id +
-             "'; beacons are never mounted on an opening";
+    if (distance_to_segment(p, s) <= kOnWall_m && distance(p, s.a) > kOnWall_m && distance(p, s.b) > kOnWall_m) {
+      return "beacon " + point_text(p) + " is on opening '" + o.id + "'; beacons are never mounted on an opening";
     }
   }
   if (to_wall > kOnWall_m) return std::nullopt;
@@ -211,9 +212,9 @@ std::optional<std::string> check_beacon_placement(const FloorPlan& plan, const B
     lo = bearing_deg(ring[(nearest_edge + 1) % n] - ring[nearest_edge]);
   }
   if (!arc_within(b.yaw_deg - b.arc_deg / 2.0, b.arc_deg, lo, width)) {
-    return "beacon on the wall of room '" + room.id + "' has its arc (yaw " + num(b.yaw_deg) +
-           "° ± " + num(b.arc_deg / 2.0) + "°) facing out of the room: here the arc must lie within " +
-           num(lo) + "°.." + num(std::fmod(lo + width, 360.0)) + "° (counter-clockwise)";
+    return "beacon on the wall of room '" + room.id + "' has its arc (yaw " + num(b.yaw_deg) + "° ± " +
+           num(b.arc_deg / 2.0) + "°) facing out of the room: here the arc must lie within " + num(lo) + "°.." +
+           num(std::fmod(lo + width, 360.0)) + "° (counter-clockwise)";
   }
   return std::nullopt;
 }

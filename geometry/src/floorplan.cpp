@@ -58,22 +58,22 @@ bool SystemParams::IsValid(geometry::FieldError* error) const {
     if (!std::isfinite(r.value)) return fail(error, r.name, "must be a finite number");
     const bool below = r.lo_open ? r.value <= r.lo : r.value < r.lo;
     if (below || r.value > r.hi) {
-      return fail(error, r.name, std::string("must be in ") + (r.lo_open ? "(" : "[") +
-                             fmt(r.lo) + ", " + fmt(r.hi) + "], got " + fmt(r.value));
+      return fail(error, r.name,
+                  std::string("must be in ") + (r.lo_open ? "(" : "[") + fmt(r.lo) + ", " + fmt(r.hi) + "], got " +
+                      fmt(r.value));
     }
   }
   if (std::fmod(arc_deg, 22.5) != 0.0) {
-    return fail(error, "arc_deg", "must be a multiple of 22.5 (one transducer per 22.5°), got " +
-                           fmt(arc_deg));
+    return fail(error, "arc_deg", "must be a multiple of 22.5 (one transducer per 22.5°), got " + fmt(arc_deg));
   }
   if (ring_sides != 0 && (ring_sides < 3 || ring_sides > 64)) {
-    return fail(error, "ring_sides", "must be 0 (point emitter) or 3..64, got " +
-                           std::to_string(ring_sides));
+    return fail(error, "ring_sides", "must be 0 (point emitter) or 3..64, got " + std::to_string(ring_sides));
   }
   // A point emitter has no sides: 0 with the default 4.5 cm sides is a typo, not a robot.
   if (ring_sides == 0 && (ring_side_m != 0.0 || ring_gap_m != 0.0)) {
-    return fail(error, "ring_sides", "0 (a point emitter) needs ring_side_m 0 and ring_gap_m 0, got " +
-                           fmt(ring_side_m) + " and " + fmt(ring_gap_m) + " (a ring has 3..64 sides)");
+    return fail(error, "ring_sides",
+                "0 (a point emitter) needs ring_side_m 0 and ring_gap_m 0, got " + fmt(ring_side_m) + " and " +
+                    fmt(ring_gap_m) + " (a ring has 3..64 sides)");
   }
   if (humidity_pct && !(*humidity_pct >= 0.0 && *humidity_pct <= 100.0)) {
     return fail(error, "humidity_pct", "must be in [0, 100], got " + fmt(*humidity_pct));
@@ -81,20 +81,18 @@ bool SystemParams::IsValid(geometry::FieldError* error) const {
   if (hearing_model != "sector" && hearing_model != "beam") {
     return fail(error, "hearing_model", "must be \"sector\" or \"beam\", got \"" + hearing_model + "\"");
   }
-  if (absorption_db_per_m && !(std::isfinite(*absorption_db_per_m) && *absorption_db_per_m >= 0.0 &&
-                               *absorption_db_per_m <= 100.0)) {
+  if (absorption_db_per_m &&
+      !(std::isfinite(*absorption_db_per_m) && *absorption_db_per_m >= 0.0 && *absorption_db_per_m <= 100.0)) {
     return fail(error, "absorption_db_per_m", "must be in [0, 100], got " + fmt(*absorption_db_per_m));
   }
   if (beam_r0_m && !(std::isfinite(*beam_r0_m) && *beam_r0_m > 0.0 && *beam_r0_m <= 1000.0)) {
     return fail(error, "beam_r0_m", "must be in (0, 1000], got " + fmt(*beam_r0_m));
   }
   if (!transducer_range_m(transducer)) {
-    return fail(error, "transducer", "unknown '" + transducer +
-                           "' (known: hc-sr04, srf02, long-range)");
+    return fail(error, "transducer", "unknown '" + transducer + "' (known: hc-sr04, srf02, long-range)");
   }
   if (beacon_height_m > ceiling_height_m) {
-    return fail(error, "beacon_height_m", fmt(beacon_height_m) +
-                           " is above ceiling_height_m " + fmt(ceiling_height_m));
+    return fail(error, "beacon_height_m", fmt(beacon_height_m) + " is above ceiling_height_m " + fmt(ceiling_height_m));
   }
   return true;
 }
@@ -113,8 +111,8 @@ std::string_view to_string(BeaconStatus status) {
 }
 
 std::optional<double> transducer_range_m(std::string_view transducer) {
-  if (transducer == "hc-sr04") return 9.0;   // seed §9.1: 4.5 m echo range, 9 m one way
-  if (transducer == "srf02") return 12.0;    // seed §9.1
+  if (transducer == "hc-sr04") return 9.0;      // seed §9.1: 4.5 m echo range, 9 m one way
+  if (transducer == "srf02") return 12.0;       // seed §9.1
   if (transducer == "long-range") return 14.0;  // seed §6.1: up to 14 m sensors
   return std::nullopt;
 }

@@ -59,9 +59,10 @@ void check_total_vertices(const Node& rooms) {
     }
   }
   if (total > limits::kMaxTotalVertices) {
-    rooms.fail("the rooms' and obstacles' polygons " +
-               limits::over_limit("vertices", static_cast<double>(total),
-                                  static_cast<double>(limits::kMaxTotalVertices)) + " in all");
+    rooms.fail(
+        "the rooms' and obstacles' polygons " +
+        limits::over_limit("vertices", static_cast<double>(total), static_cast<double>(limits::kMaxTotalVertices)) +
+        " in all");
   }
 }
 
@@ -74,14 +75,37 @@ Ring checked_ring(const Node& node) {
 
 SystemParams read_system(const Node& node) {
   SystemParams s;
-  node.expect_object({"beacon_height_m", "emitter_height_m", "arc_deg", "cone_deg", "tilt_deg",
-                      "emitter_cone_deg", "emitter_tilt_deg", "transducer", "range_m",
-                      "ring_sides", "ring_side_m", "ring_gap_m", "beacon_side_m", "latency_us",
-                      "sigma_tof_us", "outlier_share", "temperature_c", "humidity_pct",
-                      "min_cycle_ms", "robot_radius_m", "ceiling_height_m", "hdop_max",
-                      "target_fraction", "cable_reach_m", "route_half_width_m", "hearing_model",
-                      "beam_frequency_hz", "beam_piston_radius_m", "beam_floor_db",
-                      "absorption_db_per_m", "beam_r0_m"});
+  node.expect_object({"beacon_height_m",
+                      "emitter_height_m",
+                      "arc_deg",
+                      "cone_deg",
+                      "tilt_deg",
+                      "emitter_cone_deg",
+                      "emitter_tilt_deg",
+                      "transducer",
+                      "range_m",
+                      "ring_sides",
+                      "ring_side_m",
+                      "ring_gap_m",
+                      "beacon_side_m",
+                      "latency_us",
+                      "sigma_tof_us",
+                      "outlier_share",
+                      "temperature_c",
+                      "humidity_pct",
+                      "min_cycle_ms",
+                      "robot_radius_m",
+                      "ceiling_height_m",
+                      "hdop_max",
+                      "target_fraction",
+                      "cable_reach_m",
+                      "route_half_width_m",
+                      "hearing_model",
+                      "beam_frequency_hz",
+                      "beam_piston_radius_m",
+                      "beam_floor_db",
+                      "absorption_db_per_m",
+                      "beam_r0_m"});
   for (const auto& f : kSystemNumbers) {
     if (auto v = node.find(f.name)) s.*f.member = v->number();
   }
@@ -116,11 +140,10 @@ Obstacle read_obstacle(const Node& node, const Room& room) {
       b->fail("must be at least 0 and below height_m " + num(o.height_m) + ", got " + num(o.base_m));
     }
   }
-  const double outside =
-      difference(Region::from_ring(o.polygon), Region::from_ring(room.polygon)).area();
+  const double outside = difference(Region::from_ring(o.polygon), Region::from_ring(room.polygon)).area();
   if (outside > kAreaTolerance_m2) {
-    node.at("polygon").fail("obstacle '" + o.name + "' lies outside its room '" + room.id +
-                            "' (" + num(outside) + " m² outside)");
+    node.at("polygon").fail("obstacle '" + o.name + "' lies outside its room '" + room.id + "' (" + num(outside) +
+                            " m² outside)");
   }
   return o;
 }
@@ -179,12 +202,12 @@ Opening read_opening(const Node& node, const FloorPlan& plan) {
     node.at("segment").fail("does not lie on the boundary of its first room '" + first.id + "'");
   }
   if (!detail::segment_on_ring_boundary(second.polygon, opening_far_side(o, first), kOnWall_m)) {
-    node.at("segment").fail(
-        o.wall_thickness_m > 0
-            ? "its passage (" + num(o.wall_thickness_m) + " m through the wall) does not reach "
-                  "the boundary of room '" + second.id + "'"
-            : "does not lie on the boundary of room '" + second.id +
-                  "' (with wall_thickness_m 0 both rooms must touch along it)");
+    node.at("segment").fail(o.wall_thickness_m > 0 ? "its passage (" + num(o.wall_thickness_m) +
+                                                         " m through the wall) does not reach "
+                                                         "the boundary of room '" +
+                                                         second.id + "'"
+                                                   : "does not lie on the boundary of room '" + second.id +
+                                                         "' (with wall_thickness_m 0 both rooms must touch along it)");
   }
   return o;
 }
@@ -198,15 +221,14 @@ void check_overlaps(const Node& rooms_node, const FloorPlan& plan) {
   }
   for (std::size_t i = 0; i < plan.rooms.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
-      if (boxes[i].min.x >= boxes[j].max.x || boxes[j].min.x >= boxes[i].max.x ||
-          boxes[i].min.y >= boxes[j].max.y || boxes[j].min.y >= boxes[i].max.y) {
+      if (boxes[i].min.x >= boxes[j].max.x || boxes[j].min.x >= boxes[i].max.x || boxes[i].min.y >= boxes[j].max.y ||
+          boxes[j].min.y >= boxes[i].max.y) {
         continue;
       }
       const double overlap = intersection(regions[i], regions[j]).area();
       if (overlap > kAreaTolerance_m2) {
-        rooms_node[i].at("polygon").fail("room '" + plan.rooms[i].id + "' overlaps room '" +
-                                         plan.rooms[j].id + "' (rooms[" + std::to_string(j) +
-                                         "]) by " + num(overlap) + " m²");
+        rooms_node[i].at("polygon").fail("room '" + plan.rooms[i].id + "' overlaps room '" + plan.rooms[j].id +
+                                         "' (rooms[" + std::to_string(j) + "]) by " + num(overlap) + " m²");
       }
     }
   }
@@ -256,7 +278,8 @@ void read_stations(const Node& array, FloorPlan& plan) {
     if (s.id.empty()) node.at("id").fail("must not be empty");
     if (s.id == "centre") node.at("id").fail("\"centre\" names a room's centre among the ends of its routes");
     for (const auto& o : plan.openings) {
-      if (o.id == s.id) node.at("id").fail("opening '" + printable(o.id) + "' has this id: a route's end names one or the other");
+      if (o.id == s.id)
+        node.at("id").fail("opening '" + printable(o.id) + "' has this id: a route's end names one or the other");
     }
     const std::size_t r = room_of_point(node.at("room"), plan);
     s.room = plan.rooms[r].id;
@@ -264,7 +287,8 @@ void read_stations(const Node& array, FloorPlan& plan) {
     check_in_room(node.at("point"), s.point, plan.rooms[r]);
     plan.stations.push_back(std::move(s));
   }
-  check_unique_ids(array, plan.stations, [](const Station& s) { return s.id; }, "station");
+  check_unique_ids(
+      array, plan.stations, [](const Station& s) { return s.id; }, "station");
 }
 
 void read_routes(const Node& array, FloorPlan& plan) {
@@ -283,8 +307,10 @@ void read_routes(const Node& array, FloorPlan& plan) {
     if (m < 2) points.fail("a route needs at least two points, got " + std::to_string(m));
     total += m;
     if (total > limits::kMaxTotalVertices) {
-      points.fail("the routes' points " + limits::over_limit("points", static_cast<double>(total),
-                                                             static_cast<double>(limits::kMaxTotalVertices)) + " in all");
+      points.fail(
+          "the routes' points " +
+          limits::over_limit("points", static_cast<double>(total), static_cast<double>(limits::kMaxTotalVertices)) +
+          " in all");
     }
     for (std::size_t k = 0; k < m; ++k) {
       const Vec2 p = points[k].point();
@@ -294,7 +320,8 @@ void read_routes(const Node& array, FloorPlan& plan) {
     }
     plan.routes.push_back(std::move(route));
   }
-  check_unique_ids(array, plan.routes, [](const Route& r) { return r.id; }, "route");
+  check_unique_ids(
+      array, plan.routes, [](const Route& r) { return r.id; }, "route");
 }
 
 }  // namespace
@@ -302,8 +329,8 @@ void read_routes(const Node& array, FloorPlan& plan) {
 FloorPlan detail::read_floorplan(const Node& root) {
   // The format first: a file of another kind gets that one message, not its keys' warnings.
   check_format(root, "sappo-floorplan");
-  root.expect_object({"format", "version", "name", "north_deg", "rooms", "openings", "outlets", "stations", "routes",
-                      "system"});
+  root.expect_object(
+      {"format", "version", "name", "north_deg", "rooms", "openings", "outlets", "stations", "routes", "system"});
   FloorPlan plan;
   plan.name = root.find("name") ? checked_name(root.at("name")) : std::string("Floor plan");
   if (auto north = root.find("north_deg")) {
@@ -318,14 +345,16 @@ FloorPlan detail::read_floorplan(const Node& root) {
   bounded_size(rooms, limits::kMaxRooms, "rooms");
   check_total_vertices(rooms);
   for (std::size_t i = 0; i < rooms.size(); ++i) plan.rooms.push_back(read_room(rooms[i]));
-  check_unique_ids(rooms, plan.rooms, [](const Room& r) { return r.id; }, "room");
+  check_unique_ids(
+      rooms, plan.rooms, [](const Room& r) { return r.id; }, "room");
   check_overlaps(rooms, plan);
   if (auto openings = root.find("openings")) {
     const std::size_t n = bounded_size(*openings, limits::kMaxOpenings, "openings");
     for (std::size_t i = 0; i < n; ++i) {
       plan.openings.push_back(read_opening((*openings)[i], plan));
     }
-    check_unique_ids(*openings, plan.openings, [](const Opening& o) { return o.id; }, "opening");
+    check_unique_ids(
+        *openings, plan.openings, [](const Opening& o) { return o.id; }, "opening");
     check_opening_overlaps(*openings, plan);
   }
   if (auto outlets = root.find("outlets")) {
@@ -334,8 +363,7 @@ FloorPlan detail::read_floorplan(const Node& root) {
       const Vec2 p = (*outlets)[i].point();
       bool in_house = false;
       for (const auto& r : plan.rooms) {
-        in_house = in_house || point_in_ring(r.polygon, p) ||
-                   distance_to_ring_boundary(r.polygon, p) <= kOnWall_m;
+        in_house = in_house || point_in_ring(r.polygon, p) || distance_to_ring_boundary(r.polygon, p) <= kOnWall_m;
       }
       if (!in_house) (*outlets)[i].fail("outlet " + point_text(p) + " is not in any room");
       plan.outlets.push_back(p);

@@ -122,8 +122,7 @@ Result<std::string> read_input_file(const std::string& path, std::size_t max_byt
 namespace limits {
 
 std::string over_limit(std::string_view what, double value, double limit) {
-  return "has " + general(value, 12) + " " + std::string(what) + ", more than the limit of " +
-         general(limit, 12);
+  return "has " + general(value, 12) + " " + std::string(what) + ", more than the limit of " + general(limit, 12);
 }
 
 }  // namespace limits
@@ -137,10 +136,14 @@ std::size_t utf8_sequence(std::string_view text, std::size_t i) {
   if (c < 0x80) return 1;
   std::size_t n = 0;
   std::uint32_t cp = 0;
-  if ((c & 0xE0) == 0xC0) n = 2, cp = c & 0x1F;
-  else if ((c & 0xF0) == 0xE0) n = 3, cp = c & 0x0F;
-  else if ((c & 0xF8) == 0xF0) n = 4, cp = c & 0x07;
-  else return 0;
+  if ((c & 0xE0) == 0xC0)
+    n = 2, cp = c & 0x1F;
+  else if ((c & 0xF0) == 0xE0)
+    n = 3, cp = c & 0x0F;
+  else if ((c & 0xF8) == 0xF0)
+    n = 4, cp = c & 0x07;
+  else
+    return 0;
   if (i + n > text.size()) return 0;
   for (std::size_t k = 1; k < n; ++k) {
     const auto d = static_cast<unsigned char>(text[i + k]);
@@ -161,8 +164,7 @@ std::string name_problem(std::string_view name) {
     i += n;
   }
   if (name.size() > limits::kMaxNameBytes) {
-    return "a name of at most " + std::to_string(limits::kMaxNameBytes) + " bytes, got " +
-           std::to_string(name.size());
+    return "a name of at most " + std::to_string(limits::kMaxNameBytes) + " bytes, got " + std::to_string(name.size());
   }
   for (std::size_t i = 0; i < name.size(); ++i) {
     const auto c = static_cast<unsigned char>(name[i]);
@@ -171,7 +173,8 @@ std::string name_problem(std::string_view name) {
                     static_cast<unsigned char>(name[i + 1]) <= 0x9F;
     if (c < 0x20 || c == 0x7f || c1) {
       return "must not contain control characters (a newline, a tab or a terminal escape): "
-             "byte " + std::to_string(i) + " is " + printable(name.substr(i, c1 ? 2 : 1));
+             "byte " +
+             std::to_string(i) + " is " + printable(name.substr(i, c1 ? 2 : 1));
     }
   }
   return {};

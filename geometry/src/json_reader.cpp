@@ -33,9 +33,7 @@ class TrackingSax {
   bool boolean(bool v) { return scalar() && dom_.boolean(v); }
   bool number_integer(json::number_integer_t v) { return scalar() && dom_.number_integer(v); }
   bool number_unsigned(json::number_unsigned_t v) { return scalar() && dom_.number_unsigned(v); }
-  bool number_float(json::number_float_t v, const json::string_t& s) {
-    return scalar() && dom_.number_float(v, s);
-  }
+  bool number_float(json::number_float_t v, const json::string_t& s) { return scalar() && dom_.number_float(v, s); }
   bool string(json::string_t& v) { return scalar() && dom_.string(v); }
   bool binary(json::binary_t& v) { return scalar() && dom_.binary(v); }
   bool start_object(std::size_t n) {
@@ -136,8 +134,8 @@ void prescan(std::string_view text) {
       in_string = true;
     } else if (c == '[' || c == '{' || c == ',') {
       if (c != ',' && ++depth > limits::kMaxJsonDepth) {
-        throw InputError{line_column(text, i), "nested deeper than the limit of " +
-                                                   std::to_string(limits::kMaxJsonDepth) + " levels"};
+        throw InputError{line_column(text, i),
+                         "nested deeper than the limit of " + std::to_string(limits::kMaxJsonDepth) + " levels"};
       }
       if (++values > limits::kMaxJsonValues) {
         throw InputError{line_column(text, i), "the document holds more than the limit of " +
@@ -197,9 +195,7 @@ void Node::expect_object(std::initializer_list<std::string_view> keys) const {
   }
 }
 
-bool Node::has(std::string_view key) const {
-  return value_->is_object() && value_->contains(key);
-}
+bool Node::has(std::string_view key) const { return value_->is_object() && value_->contains(key); }
 
 Node Node::at(std::string_view key) const {
   if (!value_->is_object()) fail("must be an object");
@@ -251,8 +247,8 @@ bool Node::boolean() const {
 double Node::coordinate() const {
   const double v = number();
   if (!(std::abs(v) <= limits::kMaxCoordinate_m)) {
-    fail("outside the coordinate range: x and y must be within ±" + num(limits::kMaxCoordinate_m) +
-         " m, got " + general(v));
+    fail("outside the coordinate range: x and y must be within ±" + num(limits::kMaxCoordinate_m) + " m, got " +
+         general(v));
   }
   return v;
 }
@@ -265,8 +261,8 @@ Vec2 Node::point() const {
 Ring Node::ring() const {
   const std::size_t n = size();
   if (n > limits::kMaxRingVertices) {
-    fail("a polygon " + limits::over_limit("vertices", static_cast<double>(n),
-                                           static_cast<double>(limits::kMaxRingVertices)));
+    fail("a polygon " +
+         limits::over_limit("vertices", static_cast<double>(n), static_cast<double>(limits::kMaxRingVertices)));
   }
   Ring ring;
   ring.reserve(n);

@@ -30,8 +30,7 @@ nlohmann::json parse_json_strict(std::string_view text);
 
 class Node {
  public:
-  Node(const nlohmann::json& value, std::string path, std::vector<Diagnostic>* warnings,
-       const std::string* file)
+  Node(const nlohmann::json& value, std::string path, std::vector<Diagnostic>* warnings, const std::string* file)
       : value_(&value), path_(std::move(path)), warnings_(warnings), file_(file) {}
 
   const std::string& path() const { return path_; }
@@ -48,14 +47,14 @@ class Node {
   std::size_t size() const;  // requires an array
   Node operator[](std::size_t index) const;
 
-  double number() const;  // finite
+  double number() const;      // finite
   double coordinate() const;  // a finite x or y within the coordinate range (limits.hpp)
   int integer() const;
   std::string string() const;
   bool boolean() const;
-  Vec2 point() const;           // [x, y]
-  Ring ring() const;            // [[x, y], ...]; a repeated closing vertex is dropped
-  Segment segment() const;      // [[x, y], [x, y]]
+  Vec2 point() const;       // [x, y]
+  Ring ring() const;        // [[x, y], ...]; a repeated closing vertex is dropped
+  Segment segment() const;  // [[x, y], [x, y]]
 
  private:
   std::string child_path(std::string_view key) const;

@@ -18,8 +18,8 @@ using detail::run_loader;
 Result<PlanFile> parse_plan(std::string_view text, const std::string& source) {
   auto out = run_loader<PlanFile>(text, source, [&](const Node& root) {
     check_format(root, "sappo-plan");
-    root.expect_object({"format", "version", "tool_version", "floorplan_file", "floorplan",
-                        "settings", "beacons", "coverage", "rooms", "doorways", "house", "house_curve"});
+    root.expect_object({"format", "version", "tool_version", "floorplan_file", "floorplan", "settings", "beacons",
+                        "coverage", "rooms", "doorways", "house", "house_curve"});
     PlanFile plan;
     plan.floorplan = read_floorplan(root.at("floorplan"));
     plan.floorplan.source = source;
@@ -38,8 +38,6 @@ Result<PlanFile> parse_plan(std::string_view text, const std::string& source) {
   return out;
 }
 
-Result<PlanFile> load_plan(const std::string& path) {
-  return detail::load_file<PlanFile>(path, parse_plan);
-}
+Result<PlanFile> load_plan(const std::string& path) { return detail::load_file<PlanFile>(path, parse_plan); }
 
 }  // namespace sappo::geometry

@@ -50,8 +50,7 @@ FixedPath ring_to_fixed(const Ring& ring) {
   return path;
 }
 
-std::vector<FixedPath> boolean(const std::vector<FixedPath>& a, const std::vector<FixedPath>& b,
-                               cl::ClipType type) {
+std::vector<FixedPath> boolean(const std::vector<FixedPath>& a, const std::vector<FixedPath>& b, cl::ClipType type) {
   cl::Clipper clipper;
   clipper.AddPaths(to_clipper(a), cl::ptSubject, true);
   clipper.AddPaths(to_clipper(b), cl::ptClip, true);
@@ -296,8 +295,8 @@ Region Region::at_least(std::span<const Region> regions, int k) {
   }
   if (nonempty < k) return r;
   // Clockwise box, one unit larger than everything: winding −1 everywhere that matters.
-  const cl::Path box{cl::IntPoint(x0 - 1, y0 - 1), cl::IntPoint(x0 - 1, y1 + 1),
-                     cl::IntPoint(x1 + 1, y1 + 1), cl::IntPoint(x1 + 1, y0 - 1)};
+  const cl::Path box{cl::IntPoint(x0 - 1, y0 - 1), cl::IntPoint(x0 - 1, y1 + 1), cl::IntPoint(x1 + 1, y1 + 1),
+                     cl::IntPoint(x1 + 1, y0 - 1)};
   for (int i = 1; i < k; ++i) clipper.AddPath(box, cl::ptSubject, true);
   cl::Paths solution;
   clipper.Execute(cl::ctUnion, solution, cl::pftPositive, cl::pftPositive);
@@ -305,8 +304,7 @@ Region Region::at_least(std::span<const Region> regions, int k) {
   return r;
 }
 
-Region annular_sector(Vec2 centre, double r_in, double r_out, double start_rad, double sweep_rad,
-                      double max_step_rad) {
+Region annular_sector(Vec2 centre, double r_in, double r_out, double start_rad, double sweep_rad, double max_step_rad) {
   Region region;
   if (!(r_out > r_in) || !(sweep_rad > 0.0)) return region;
   const bool full = sweep_rad >= 2.0 * kPi - 1e-12;
@@ -359,9 +357,7 @@ Vec2 closest_point_on_segment(Vec2 p, const Segment& s) {
   return s.a + t * d;
 }
 
-double distance_to_segment(Vec2 p, const Segment& s) {
-  return distance(p, closest_point_on_segment(p, s));
-}
+double distance_to_segment(Vec2 p, const Segment& s) { return distance(p, closest_point_on_segment(p, s)); }
 
 double distance_to_ring_boundary(const Ring& ring, Vec2 p) {
   double best = std::numeric_limits<double>::infinity();

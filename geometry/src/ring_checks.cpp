@@ -15,8 +15,7 @@ __extension__ typedef __int128 i128;  // GCC/Clang extension: exact products of 
 // Orientation on the fixed-point grid with 128-bit products: exact, so a polygon is judged
 // simple or not without any tolerance.
 int orient(FixedPoint a, FixedPoint b, FixedPoint c) {
-  const i128 v = static_cast<i128>(b.x - a.x) * (c.y - a.y) -
-                     static_cast<i128>(b.y - a.y) * (c.x - a.x);
+  const i128 v = static_cast<i128>(b.x - a.x) * (c.y - a.y) - static_cast<i128>(b.y - a.y) * (c.x - a.x);
   return (v > 0) - (v < 0);
 }
 
@@ -40,7 +39,8 @@ Vec2 meeting_point(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   const double den = cross(r, s);
   if (std::abs(den) < 1e-18) {
     // Collinear overlap: report the first endpoint lying on the other segment.
-    for (Vec2 p : {c, d}) if (distance_to_segment(p, {a, b}) < 1e-9) return p;
+    for (Vec2 p : {c, d})
+      if (distance_to_segment(p, {a, b}) < 1e-9) return p;
     return a;
   }
   const double t = cross(c - a, s) / den;
@@ -131,8 +131,7 @@ std::optional<std::string> ring_problem(const Ring& ring) {
     // Adjacent edges share a vertex; they are wrong only when they fold back on each other.
     const FixedPoint c = q[(i + 2) % n];
     if (orient(a, b, c) == 0 &&
-        (static_cast<i128>(b.x - a.x) * (c.x - b.x) +
-         static_cast<i128>(b.y - a.y) * (c.y - b.y)) < 0) {
+        (static_cast<i128>(b.x - a.x) * (c.x - b.x) + static_cast<i128>(b.y - a.y) * (c.y - b.y)) < 0) {
       return "self-intersecting at vertex " + std::to_string((i + 1) % n) +
              ": the edges on either side of it fold back onto each other";
     }
@@ -141,9 +140,9 @@ std::optional<std::string> ring_problem(const Ring& ring) {
       const FixedPoint d0 = q[j], d1 = q[(j + 1) % n];
       if (segments_meet(a, b, d0, d1)) {
         const Vec2 at = meeting_point(ring[i], ring[(i + 1) % n], ring[j], ring[(j + 1) % n]);
-        return "self-intersecting at vertex " + std::to_string(j) + ": edge " +
-               std::to_string(j) + "-" + std::to_string((j + 1) % n) + " meets edge " +
-               std::to_string(i) + "-" + std::to_string((i + 1) % n) + " at " + point_text(at);
+        return "self-intersecting at vertex " + std::to_string(j) + ": edge " + std::to_string(j) + "-" +
+               std::to_string((j + 1) % n) + " meets edge " + std::to_string(i) + "-" + std::to_string((i + 1) % n) +
+               " at " + point_text(at);
       }
     }
   }

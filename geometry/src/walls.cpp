@@ -38,7 +38,8 @@ std::pair<double, double> cut_interval(const Segment& edge, const Segment& cut) 
 double segment_distance(const Segment& p, const Segment& q) {
   auto side = [](Vec2 a, Vec2 b, Vec2 c) { return cross(b - a, c - a); };
   const double d1 = side(p.a, p.b, q.a), d2 = side(p.a, p.b, q.b), d3 = side(q.a, q.b, p.a), d4 = side(q.a, q.b, p.b);
-  if (((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))) return 0.0;
+  if (((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0)))
+    return 0.0;
   return std::min({distance_to_segment(q.a, p), distance_to_segment(q.b, p), distance_to_segment(p.a, q),
                    distance_to_segment(p.b, q)});
 }
@@ -98,8 +99,7 @@ Segment opening_far_side(const Opening& o, const Room& first) {
   const Vec2 d = o.segment.b - o.segment.a;
   Vec2 n = (1.0 / norm(d)) * Vec2{d.y, -d.x};
   const Vec2 mid = 0.5 * (o.segment.a + o.segment.b);
-  if (point_in_ring(first.polygon, mid + 1e-3 * n) &&
-      distance_to_ring_boundary(first.polygon, mid + 1e-3 * n) > 1e-4) {
+  if (point_in_ring(first.polygon, mid + 1e-3 * n) && distance_to_ring_boundary(first.polygon, mid + 1e-3 * n) > 1e-4) {
     n = -1.0 * n;
   }
   return {o.segment.a + o.wall_thickness_m * n, o.segment.b + o.wall_thickness_m * n};

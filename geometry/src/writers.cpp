@@ -74,7 +74,8 @@ std::string floorplan_to_json(const FloorPlan& plan) {
   }
   if (!plan.routes.empty()) {
     doc["routes"] = oj::array();
-    for (const auto& r : plan.routes) doc["routes"].push_back({{"id", r.id}, {"room", r.room}, {"points", ring_json(r.points)}});
+    for (const auto& r : plan.routes)
+      doc["routes"].push_back({{"id", r.id}, {"room", r.room}, {"points", ring_json(r.points)}});
   }
   const SystemParams& s = plan.system;
   oj sys;

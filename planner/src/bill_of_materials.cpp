@@ -41,9 +41,8 @@ void write_bill_of_materials(std::ostream& md, const PlanResult& plan, int mains
     Part part;
     int count;
   };
-  std::vector<Line> lines = {{kReceiver, transducers}, {kLongRange, long_range}, {kRadio, n},
-                             {kSync, n},               {kMcu, n},               {kMains, mains_total},
-                             {kBattery, battery},      {kBoard, n}};
+  std::vector<Line> lines = {{kReceiver, transducers}, {kLongRange, long_range}, {kRadio, n}, {kSync, n}, {kMcu, n},
+                             {kMains, mains_total},    {kBattery, battery},      {kBoard, n}};
   const int ring = std::max(sys.ring_sides, 1);
   std::vector<Line> robot = {{kEmitter, ring}, {kRadio, 1}, {kSyncTx, 1}};
   md << "| item | count | unit | total | price from |\n|---|---|---|---|---|\n";
@@ -52,8 +51,8 @@ void write_bill_of_materials(std::ostream& md, const PlanResult& plan, int mains
     if (l.count == 0) return;
     const double t = l.part.unit_eur * l.count;
     total += t;
-    md << "| " << prefix << l.part.name << " | " << l.count << " | " << fixed(l.part.unit_eur, 2)
-       << " € | " << fixed(t, 2) << " € | " << (l.part.from_seed ? "seed §9" : "our estimate") << " |\n";
+    md << "| " << prefix << l.part.name << " | " << l.count << " | " << fixed(l.part.unit_eur, 2) << " € | "
+       << fixed(t, 2) << " € | " << (l.part.from_seed ? "seed §9" : "our estimate") << " |\n";
   };
   for (const auto& l : lines) line(l, "beacons: ");
   for (const auto& l : robot) line(l, "robot: ");

@@ -55,8 +55,8 @@ std::optional<Interval> blocked_by(const Segment& edge, const geometry::Obstacle
   const double len = geometry::norm(d);
   const Vec2 u = (1.0 / len) * d;
   const Vec2 inward{-u.y, u.x};  // rooms are counter-clockwise: the inside is on the left
-  const geometry::Region strip = geometry::Region::from_ring(
-      {edge.a, edge.b, edge.b + kAgainstWall_m * inward, edge.a + kAgainstWall_m * inward});
+  const geometry::Region strip =
+      geometry::Region::from_ring({edge.a, edge.b, edge.b + kAgainstWall_m * inward, edge.a + kAgainstWall_m * inward});
   const geometry::Region touching = intersection(strip, geometry::Region::from_ring(o.polygon));
   if (touching.area() < 1e-8) return std::nullopt;
   double t0 = len, t1 = 0.0;
@@ -136,9 +136,7 @@ CandidateSpace candidate_space(const FloorPlan& plan, std::size_t room_index, do
     if (width <= 0) width += 360.0;
     return std::pair<double, double>{out, width};
   };
-  auto is_corner = [&](std::size_t i) {
-    return std::abs(interior_angle(i).second - 180.0) > kStraight_deg;
-  };
+  auto is_corner = [&](std::size_t i) { return std::abs(interior_angle(i).second - 180.0) > kStraight_deg; };
 
   for (std::size_t i = 0; i < n; ++i) {
     // The corner at vertex i, if it is free on both walls and wide enough for the arc.
@@ -307,8 +305,8 @@ std::string describe_wall_position(const FloorPlan& plan, std::size_t room_index
   const Vec2 ref = horizontal ? (geometry::dot(a, east) <= geometry::dot(b, east) ? a : b)
                               : (geometry::dot(a, up) <= geometry::dot(b, up) ? a : b);
   char buf[128];
-  std::snprintf(buf, sizeof buf, "%s wall, %.2f m from the %s corner", side_name(outward),
-                geometry::distance(p, ref), horizontal ? "west" : "south");
+  std::snprintf(buf, sizeof buf, "%s wall, %.2f m from the %s corner", side_name(outward), geometry::distance(p, ref),
+                horizontal ? "west" : "south");
   return buf;
 }
 

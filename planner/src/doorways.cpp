@@ -13,8 +13,7 @@ using geometry::Vec2;
 
 }  // namespace
 
-std::vector<DoorwayCrossing> doorway_crossings(const geometry::FloorPlan& plan,
-                                               const coverage::CoverageGrid& grid) {
+std::vector<DoorwayCrossing> doorway_crossings(const geometry::FloorPlan& plan, const coverage::CoverageGrid& grid) {
   std::vector<DoorwayCrossing> crossings;
   for (const auto& o : plan.openings) {
     if (o.closed) continue;

@@ -23,8 +23,7 @@ bool same_pose(const Beacon& a, const Beacon& b) {
 
 }  // namespace
 
-RoomEvaluator::RoomEvaluator(const coverage::Scene& scene, std::size_t room, double cell_m,
-                             Criterion criterion)
+RoomEvaluator::RoomEvaluator(const coverage::Scene& scene, std::size_t room, double cell_m, Criterion criterion)
     : scene_(scene), room_(room), criterion_(criterion) {
   const auto& nav = scene.navigable(room);
   grid_ = coverage::grid_covering(scene.room_region(room).bounds(), cell_m);
@@ -83,7 +82,8 @@ RoomScore RoomEvaluator::score(std::span<const Beacon> beacons) {
                                                  const auto m = grid_.cell_of(mirror);
                                                  if (!m || !navigable_.test(*m)) return false;
                                                  for (int k = 0; k < n; ++k) {
-                                                   if (!masks[static_cast<std::size_t>(hearing[k])]->test(*m)) return false;
+                                                   if (!masks[static_cast<std::size_t>(hearing[k])]->test(*m))
+                                                     return false;
                                                  }
                                                  return true;
                                                });

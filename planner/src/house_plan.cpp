@@ -37,7 +37,9 @@ using Clock = std::chrono::steady_clock;
 class FinalGrid {
  public:
   FinalGrid(const coverage::Scene& scene, const PlannerOptions& options, const std::vector<geometry::Region>* corridors)
-      : scene_(scene), cells_(scene, options.final_cell_m), setup_(detail::house_setup(scene, cells_, options, corridors)) {
+      : scene_(scene),
+        cells_(scene, options.final_cell_m),
+        setup_(detail::house_setup(scene, cells_, options, corridors)) {
     pool_.set_rooms(scene.room_count());
     state_.emplace(scene, cells_, pool_, setup_.counted, setup_.goals);
   }
@@ -191,7 +193,9 @@ std::vector<Beacon> name_beacons(const std::vector<const PoolBeacon*>& chosen) {
       while (used.count("B" + std::to_string(next))) ++next;
       b.id = "B" + std::to_string(next++);
     }
-    b.status = !keeping ? geometry::BeaconStatus::none : c->kept ? geometry::BeaconStatus::kept : geometry::BeaconStatus::added;
+    b.status = !keeping  ? geometry::BeaconStatus::none
+               : c->kept ? geometry::BeaconStatus::kept
+                         : geometry::BeaconStatus::added;
     out.push_back(std::move(b));
   }
   return out;
@@ -258,7 +262,8 @@ void finish_on_final_grid(FinalGrid& fine, const HouseState& coarse, const Plann
   if (!any) return;
   HouseSearch search(state, search_settings(options));
   // A few cells short is most often a beacon a little off: the poses first, then more beacons.
-  detail::refine_poses(search, state, fine.pool(), fine.setup(), fine.scene(), fine.cells(), options, false, &short_rooms);
+  detail::refine_poses(search, state, fine.pool(), fine.setup(), fine.scene(), fine.cells(), options, false,
+                       &short_rooms);
   search.adopt_new_candidates();
   offer_candidates_for_short_rooms(fine, coarse);
   search.adopt_new_candidates();
@@ -284,7 +289,8 @@ std::tuple<long, std::size_t, int, double> final_rank(const FinalGrid& fine, dou
 // The per-room plans' beacons together (and the kept ones), pruned on the final grid for the
 // whole house: a plan the house search must beat, so that planning the house never needs more
 // beacons than planning it room by room. The better of the two stays in the final grid's state.
-void keep_the_better_of_room_plans(FinalGrid& fine, const PlannerOptions& options, const std::vector<RoomPlan>& room_plans) {
+void keep_the_better_of_room_plans(FinalGrid& fine, const PlannerOptions& options,
+                                   const std::vector<RoomPlan>& room_plans) {
   if (room_plans.empty()) return;
   HouseState& state = fine.state();
   const auto searched_rank = final_rank(fine, options.target);
@@ -309,7 +315,8 @@ void keep_the_better_of_room_plans(FinalGrid& fine, const PlannerOptions& option
   for (std::size_t r = 0; r < state.room_count(); ++r) {
     const auto cells = fine.setup().goals[r].cells;
     needs.push_back(state.goal(r).need);
-    state.set_need(r, std::min(state.localizable(r), static_cast<std::uint32_t>(std::ceil(options.target * cells - 1e-9))));
+    state.set_need(
+        r, std::min(state.localizable(r), static_cast<std::uint32_t>(std::ceil(options.target * cells - 1e-9))));
   }
   HouseSearch search(state, search_settings(options));
   search.prune();
@@ -372,9 +379,9 @@ void fall_back_on_room_plans(FinalGrid& fine, const HouseState& coarse, const co
 
 // The evidence that the count is minimal: the best house share found with one beacon fewer (the
 // curve's set of that size, or the search's best), on the final grid, and the rooms it leaves short.
-void one_fewer_evidence(FinalGrid& fine, const std::vector<const PoolBeacon*>& plan_set, const std::vector<std::uint32_t>& order,
-                        const std::vector<const PoolBeacon*>& searched, const HouseSetup& setup, const FloorPlan& plan,
-                        double target, HousePlan& house) {
+void one_fewer_evidence(FinalGrid& fine, const std::vector<const PoolBeacon*>& plan_set,
+                        const std::vector<std::uint32_t>& order, const std::vector<const PoolBeacon*>& searched,
+                        const HouseSetup& setup, const FloorPlan& plan, double target, HousePlan& house) {
   if (plan_set.size() < 2) return;
   std::vector<std::vector<const PoolBeacon*>> fewer(1);
   for (std::size_t i = 0; i + 1 < order.size(); ++i) fewer[0].push_back(plan_set[order[i]]);
@@ -461,7 +468,8 @@ PlanResult plan_whole_house(const FloorPlan& input, const PlannerOptions& option
   CandidatePool pool;
   pool.set_rooms(rooms);
   for (const Beacon& b : options.keep) {
-    PoolBeacon p = detail::pool_beacon(scene, cells, setup.counted, b, static_cast<std::size_t>(plan.room_index(b.room)));
+    PoolBeacon p =
+        detail::pool_beacon(scene, cells, setup.counted, b, static_cast<std::size_t>(plan.room_index(b.room)));
     p.kept = true;
     pool.add(std::move(p));
   }
@@ -531,7 +539,8 @@ PlanResult plan_whole_house(const FloorPlan& input, const PlannerOptions& option
   if (corridors) coverage::add_corridors(result.house, result.grid, *corridors);
   const auto serves = coverage::served_rooms(scene, result.exact, result.grid);
   for (std::size_t b = 0; b < result.beacons.size(); ++b) result.beacons[b].serves = serves[b];
-  room_results(result, fine, setup, corridors != nullptr, std::chrono::duration<double>(Clock::now() - started).count());
+  room_results(result, fine, setup, corridors != nullptr,
+               std::chrono::duration<double>(Clock::now() - started).count());
   result.doorways = doorway_crossings(result.floorplan, result.grid);
   return result;
 }

@@ -56,7 +56,8 @@ void site_poses(const FloorPlan& plan, const CandidateSpace& space, std::size_t 
     for (int k = 0; k < n; ++k) alongs.push_back(site.param_length * (k + 0.5) / n);
   }
   const double span = site.yaw_hi_deg - site.yaw_lo_deg;
-  const int turns = span > 1e-9 ? std::max(1, static_cast<int>(std::ceil(span / options.house_yaw_step_deg - 1e-9))) : 0;
+  const int turns =
+      span > 1e-9 ? std::max(1, static_cast<int>(std::ceil(span / options.house_yaw_step_deg - 1e-9))) : 0;
   for (const double along : alongs) {
     const double u = space.u_of(index, along);
     std::vector<double> vs;
@@ -92,7 +93,8 @@ HouseSetup house_setup(const coverage::Scene& scene, const HouseCells& cells, co
   setup.counted.assign(cells.size(), 0);
   for (std::size_t r = 0; r < rooms; ++r) {
     const auto& room = plan.rooms[r];
-    const bool kept_here = std::any_of(options.keep.begin(), options.keep.end(), [&](const Beacon& b) { return b.room == room.id; });
+    const bool kept_here =
+        std::any_of(options.keep.begin(), options.keep.end(), [&](const Beacon& b) { return b.room == room.id; });
     setup.planned[r] = !room.outdoor || options.include_outdoor || kept_here;
     if (!setup.planned[r]) continue;
     for (const double arc : options.arcs) {
@@ -153,8 +155,9 @@ void fill_pool(CandidatePool& pool, const coverage::Scene& scene, const HouseCel
             const auto& whole = space.sites[k];
             if (whole.edge != site.edge || whole.kind != site.kind) continue;
             const double along = geometry::distance(whole.span.a, p.beacon.position());
-            if (along <= whole.param_length + 1e-6 && (whole.kind == MountSite::Kind::corner ||
-                                                       geometry::distance_to_segment(p.beacon.position(), whole.span) < 1e-3)) {
+            if (along <= whole.param_length + 1e-6 &&
+                (whole.kind == MountSite::Kind::corner ||
+                 geometry::distance_to_segment(p.beacon.position(), whole.span) < 1e-3)) {
               p.u = space.u_of(k, whole.kind == MountSite::Kind::corner ? 0.5 * whole.param_length : along);
               break;
             }

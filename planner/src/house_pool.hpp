@@ -11,10 +11,10 @@
 namespace sappo::planner::detail {
 
 struct HouseSetup {
-  std::vector<std::uint8_t> planned;                 // per room: it has a target
-  std::vector<std::vector<CandidateSpace>> spaces;   // per room, one per arc; empty when unplanned
-  std::vector<std::uint8_t> counted;                 // per cell: it counts towards its room's share
-  std::vector<RoomGoal> goals;                       // per room
+  std::vector<std::uint8_t> planned;                // per room: it has a target
+  std::vector<std::vector<CandidateSpace>> spaces;  // per room, one per arc; empty when unplanned
+  std::vector<std::uint8_t> counted;                // per cell: it counts towards its room's share
+  std::vector<RoomGoal> goals;                      // per room
 };
 
 // Goals per room: every navigable cell of a planned room counts, or those of its corridor

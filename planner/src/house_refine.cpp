@@ -84,7 +84,8 @@ std::size_t refine_poses(HouseSearch& search, HouseState& state, CandidatePool& 
   for (const std::uint32_t c : chosen) {
     const PoolBeacon& here = pool[c];
     if (here.kept || setup.spaces[here.room].empty()) continue;
-    if (rooms && std::none_of(here.rooms.begin(), here.rooms.end(), [&](std::uint32_t r) { return (*rooms)[r] != 0; })) continue;
+    if (rooms && std::none_of(here.rooms.begin(), here.rooms.end(), [&](std::uint32_t r) { return (*rooms)[r] != 0; }))
+      continue;
     const CandidateSpace& space = setup.spaces[here.room][here.space];
     search.remove(c);
     Refinement job{scene, cells, setup, state, pool, space, c, budget_mode, 0.25, 0, 0, kInfeasible, std::nullopt, {}};

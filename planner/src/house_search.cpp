@@ -202,8 +202,9 @@ bool HouseSearch::fill(const std::vector<std::uint32_t>* tabu) {
       refresh(stale);
       first = false;
     }
-    candidates.erase(std::remove_if(candidates.begin(), candidates.end(), [&](std::uint32_t c) { return !(gain_[c] > 0.0); }),
-                     candidates.end());
+    candidates.erase(
+        std::remove_if(candidates.begin(), candidates.end(), [&](std::uint32_t c) { return !(gain_[c] > 0.0); }),
+        candidates.end());
     auto later = [&](std::uint32_t a, std::uint32_t b) { return ahead(b, a); };
     std::make_heap(candidates.begin(), candidates.end(), later);
     std::optional<std::uint32_t> best;
@@ -229,7 +230,8 @@ bool HouseSearch::fill(const std::vector<std::uint32_t>* tabu) {
     // Whether it makes any cell localizable, or only widens the floor heard once.
     bool localizes = false;
     for (const RoomDelta& d : state_.gain(*best, !settings_.budget_mode)) {
-      localizes = localizes || (settings_.budget_mode ? d.localizable > 0 : std::min(d.localizable, state_.deficit(d.room)) > 0);
+      localizes = localizes ||
+                  (settings_.budget_mode ? d.localizable > 0 : std::min(d.localizable, state_.deficit(d.room)) > 0);
     }
     guide_only = localizes ? 0 : guide_only + 1;
     if (guide_only > kGuideOnlyPicks) return false;
@@ -297,10 +299,12 @@ void HouseSearch::improve(int rounds, std::mt19937_64& rng) {
     std::vector<std::uint32_t> around;
     for (const std::uint32_t c : state_.chosen()) {
       const PoolBeacon& p = state_.pool()[c];
-      if (!p.kept && std::binary_search(p.rooms.begin(), p.rooms.end(), static_cast<std::uint32_t>(room))) around.push_back(c);
+      if (!p.kept && std::binary_search(p.rooms.begin(), p.rooms.end(), static_cast<std::uint32_t>(room)))
+        around.push_back(c);
     }
     if (around.empty()) continue;
-    const std::size_t out = std::uniform_int_distribution<std::size_t>(1, std::min<std::size_t>(kMostOut, around.size()))(rng);
+    const std::size_t out =
+        std::uniform_int_distribution<std::size_t>(1, std::min<std::size_t>(kMostOut, around.size()))(rng);
     std::shuffle(around.begin(), around.end(), rng);
     around.resize(out);
     const Rank before = rank();
@@ -321,8 +325,9 @@ void HouseSearch::improve(int rounds, std::mt19937_64& rng) {
     // Kept unless it needs more beacons (or leaves a room short): equal counts move the search
     // along the plateau, whatever their share, which the refinement raises afterwards.
     const Rank after = rank();
-    const bool keep = settings_.budget_mode ? !better(before, after)
-                                            : std::tie(after.deficit, after.beacons) <= std::tie(before.deficit, before.beacons);
+    const bool keep = settings_.budget_mode
+                          ? !better(before, after)
+                          : std::tie(after.deficit, after.beacons) <= std::tie(before.deficit, before.beacons);
     if (keep) continue;
     // Worse: back to the set before the round.
     const std::vector<std::uint32_t> now = state_.chosen();

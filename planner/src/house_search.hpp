@@ -24,10 +24,10 @@ namespace sappo::planner::detail {
 
 struct SearchSettings {
   bool budget_mode = false;
-  int budget = 0;              // budget mode: at most this many beacons
-  int max_per_room = 8;        // beacons mounted on one room's walls
+  int budget = 0;        // budget mode: at most this many beacons
+  int max_per_room = 8;  // beacons mounted on one room's walls
   double min_separation_m = 0.25;
-  double guide = 0.1;          // credit for a cell first heard, in cells
+  double guide = 0.1;  // credit for a cell first heard, in cells
   int threads = 1;
 };
 
@@ -68,14 +68,16 @@ class HouseSearch {
   const std::vector<double>& best_m2_by_count() const { return best_m2_; }
   const std::vector<std::uint32_t>& best_set(std::size_t n) const { return best_sets_[n]; }
   // The same, or nothing when no set of n beacons was seen.
-  std::vector<std::uint32_t> best_set_or_none(std::size_t n) const { return n < best_sets_.size() ? best_sets_[n] : std::vector<std::uint32_t>{}; }
+  std::vector<std::uint32_t> best_set_or_none(std::size_t n) const {
+    return n < best_sets_.size() ? best_sets_[n] : std::vector<std::uint32_t>{};
+  }
 
  private:
   double score(std::uint32_t candidate, const std::vector<RoomDelta>& delta) const;
   std::vector<std::uint32_t> options() const;  // the candidates a fill may pick from
   bool eligible(std::uint32_t candidate) const;
   void refresh(std::vector<std::uint32_t>& stale);  // recomputes their gains, clears the list
-  void touch(std::uint32_t candidate);  // marks the gains its rooms feed stale
+  void touch(std::uint32_t candidate);              // marks the gains its rooms feed stale
   void observe();
 
   HouseState& state_;

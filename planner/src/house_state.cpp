@@ -61,7 +61,8 @@ int HouseState::heard_by(std::uint32_t cell, int* candidates, int capacity) cons
   for (int k = 0; k < std::min(n, kInline); ++k) candidates[k] = static_cast<int>(candidate_of_slot_[inline_slots[k]]);
   if (n > kInline) {
     const auto& more = overflow_.at(cell);
-    for (int k = kInline; k < n; ++k) candidates[k] = static_cast<int>(candidate_of_slot_[more[static_cast<std::size_t>(k - kInline)]]);
+    for (int k = kInline; k < n; ++k)
+      candidates[k] = static_cast<int>(candidate_of_slot_[more[static_cast<std::size_t>(k - kInline)]]);
   }
   std::sort(candidates, candidates + n);
   return n;
@@ -71,8 +72,7 @@ bool HouseState::judge(std::uint32_t cell, const int* candidates, int n) const {
   if (n < 2) return false;
   const auto& sys = scene_.system();
   const auto verdict = coverage::judge_point(
-      cells_.centre(cell), true, pool_.beacons(), candidates, n, sys.emitter_height_m, sys.hdop_max,
-      [&](Vec2 mirror) {
+      cells_.centre(cell), true, pool_.beacons(), candidates, n, sys.emitter_height_m, sys.hdop_max, [&](Vec2 mirror) {
         const std::uint32_t m = cells_.lookup(mirror);
         if (m == kNoCell) return false;
         for (int k = 0; k < n; ++k) {

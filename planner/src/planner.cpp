@@ -37,8 +37,10 @@ bool PlannerOptions::IsValid(geometry::FieldError* error) const {
       return fail("arcs", "a wall beacon's arc is a multiple of 22.5 up to 180, got " + std::to_string(a));
     }
   }
-  if (!(search_cell_m >= 0.02 && search_cell_m <= 0.5)) return fail("search_cell_m", "must be in [0.02, 0.5] m, got " + geometry::general(search_cell_m));
-  if (!(final_cell_m >= 0.005 && final_cell_m <= 0.2)) return fail("final_cell_m", "must be in [0.005, 0.2] m, got " + geometry::general(final_cell_m));
+  if (!(search_cell_m >= 0.02 && search_cell_m <= 0.5))
+    return fail("search_cell_m", "must be in [0.02, 0.5] m, got " + geometry::general(search_cell_m));
+  if (!(final_cell_m >= 0.005 && final_cell_m <= 0.2))
+    return fail("final_cell_m", "must be in [0.005, 0.2] m, got " + geometry::general(final_cell_m));
   if (!detail::known_algorithm(global_algorithm) || !detail::known_algorithm(local_algorithm)) {
     return fail("algorithms", "unknown NLopt algorithm name");
   }
@@ -117,8 +119,8 @@ std::vector<RoomPlan> plan_rooms(const coverage::Scene& scene, const PlannerOpti
   return out;
 }
 
-PlanResult plan_house(const FloorPlan& input, const PlannerOptions& options,
-                      const PlanProgress& progress, const RoomDone& room_done) {
+PlanResult plan_house(const FloorPlan& input, const PlannerOptions& options, const PlanProgress& progress,
+                      const RoomDone& room_done) {
   if (options.whole_house()) return plan_whole_house(input, options, progress);
   PlanResult result;
   result.floorplan = planning_floorplan(input, options);
@@ -129,8 +131,7 @@ PlanResult plan_house(const FloorPlan& input, const PlannerOptions& options,
   result.beacons = detail::assign_beacon_ids(result.rooms);
   // The whole house with every beacon: sound through open doors helps the neighbours.
   result.exact = coverage::exact_coverage(scene, result.beacons);
-  result.grid = coverage::coverage_grid(scene, result.beacons, result.exact.beacon_regions,
-                                        options.final_cell_m);
+  result.grid = coverage::coverage_grid(scene, result.beacons, result.exact.beacon_regions, options.final_cell_m);
   result.house = coverage::summarize(scene, result.exact, result.grid, result.beacons, options.include_outdoor);
   const auto serves = coverage::served_rooms(scene, result.exact, result.grid);
   for (std::size_t b = 0; b < result.beacons.size(); ++b) result.beacons[b].serves = serves[b];

@@ -36,8 +36,7 @@ void write_room_summary(std::ostream& md, const PlanResult& plan) {
   if (missed.empty()) {
     md << "Every room reaches the target with its own beacons.\n";
   } else {
-    md << "**Rooms that do not reach the target** with up to " << o.max_per_room
-       << " beacons of their own:";
+    md << "**Rooms that do not reach the target** with up to " << o.max_per_room << " beacons of their own:";
     for (const auto& id : missed) md << " " << id;
     md << ". Their best layout is listed; see the table for how far it gets.\n";
   }
@@ -69,7 +68,6 @@ void write_rooms(std::ostream& md, const PlanResult& plan) {
   md << "\n`best with one fewer` is the best share the search found with one beacon less: "
         "the evidence that the count is the smallest that reaches the target. One beacon "
         "never localizes anything: two ranges are needed.\n";
-
 }
 
 void write_two_beacons(std::ostream& md, const PlanResult& plan) {
@@ -102,13 +100,12 @@ void write_two_beacons(std::ostream& md, const PlanResult& plan) {
        << " | " << rp.beacons.size() << " |\n";
   }
   md << "\n" << two_enough << " of " << plan.rooms.size() << " rooms reach the target with two beacons.\n";
-
 }
 
 void write_comparison(std::ostream& md, const PlanResult& plan, const ModelComparison& comparison) {
   const FloorPlan& fp = plan.floorplan;
   const auto& sys = fp.system;
-    auto name = [&](const std::string& id) { return room_name(fp, id); };
+  auto name = [&](const std::string& id) { return room_name(fp, id); };
   md << "\n## Sector and beam models\n\n";
   md << "The same house planned under both hearing models (the seed's sector, SPEC §3, and "
         "the beam link model, SPEC §14), and each plan judged by the other model: the "
@@ -124,9 +121,10 @@ void write_comparison(std::ostream& md, const PlanResult& plan, const ModelCompa
        << pct(r.share[0][1]) << " | " << pct(r.share[1][1]) << " | " << pct(r.share[1][0]) << " |\n";
   }
   const auto& h = comparison.house_share;
-  md << "| house | " << totals[0] << " | " << totals[1] << " | " << pct(h[0][0]) << " | " << pct(h[0][1])
-     << " | " << pct(h[1][1]) << " | " << pct(h[1][0]) << " |\n";
-  md << "\nThis plan was made under the **" << sys.hearing_model << "** model. The beam model's "
+  md << "| house | " << totals[0] << " | " << totals[1] << " | " << pct(h[0][0]) << " | " << pct(h[0][1]) << " | "
+     << pct(h[1][1]) << " | " << pct(h[1][0]) << " |\n";
+  md << "\nThis plan was made under the **" << sys.hearing_model
+     << "** model. The beam model's "
         "parameters are a model, not a measurement (docs/beam.md says how to measure them).\n";
 }
 
@@ -142,9 +140,9 @@ void write_mounting_list(std::ostream& md, const PlanResult& plan) {
                                                                            : "";
     md << "- **" << md_text(b.id) << "**" << status << ", " << md_text(fp.rooms[room].name) << ", "
        << describe_wall_position(fp, room, b.position()) << ", " << metres(b.z) << " high, facing "
-       << fixed(b.yaw_deg, 1) << "° (" << compass_point(b.yaw_deg, fp.north()) << "), "
-       << fixed(b.arc_deg, 0) << "° arc, " << (b.power == geometry::Power::mains ? "mains" : "battery")
-       << ". At (" << fixed(b.x, 3) << ", " << fixed(b.y, 3) << ").\n";
+       << fixed(b.yaw_deg, 1) << "° (" << compass_point(b.yaw_deg, fp.north()) << "), " << fixed(b.arc_deg, 0)
+       << "° arc, " << (b.power == geometry::Power::mains ? "mains" : "battery") << ". At (" << fixed(b.x, 3) << ", "
+       << fixed(b.y, 3) << ").\n";
   }
 }
 
@@ -157,16 +155,16 @@ void write_header(std::ostream& md, const PlanResult& plan, const std::string& f
   md << "# SAPPO deployment plan: " << md_text(fp.name) << "\n\n";
   md << "Made by sappo " << tool_version << " from `" << floorplan_file << "` (seed " << o.seed
      << "). Target: " << pct(o.target) << " of each room's navigable area "
-     << (o.simplified ? "heard by two or more beacons" : "localizable") << ", at most "
-     << o.max_per_room << " beacons per room, arcs";
+     << (o.simplified ? "heard by two or more beacons" : "localizable") << ", at most " << o.max_per_room
+     << " beacons per room, arcs";
   for (double a : o.arcs) md << " " << fixed(a, 0) << "°";
   md << ".\n\n";
-  md << "Model: beacons at " << metres(sys.beacon_height_m) << ", robot emitters at "
-     << metres(sys.emitter_height_m) << ", " << metres(sys.range_m) << " range ("
-     << sys.transducer << "), robot radius " << metres(sys.robot_radius_m) << ". Localizable: "
+  md << "Model: beacons at " << metres(sys.beacon_height_m) << ", robot emitters at " << metres(sys.emitter_height_m)
+     << ", " << metres(sys.range_m) << " range (" << sys.transducer << "), robot radius " << metres(sys.robot_radius_m)
+     << ". Localizable: "
      << "two or more beacons hear the robot, no mirror ambiguity, HDOP ≤ " << fixed(sys.hdop_max, 1)
-     << " (expected error ≤ " << fixed(sys.hdop_max * sigma_mm, 1) << " mm with "
-     << fixed(sys.sigma_tof_us, 0) << " µs of timing jitter).\n";
+     << " (expected error ≤ " << fixed(sys.hdop_max * sigma_mm, 1) << " mm with " << fixed(sys.sigma_tof_us, 0)
+     << " µs of timing jitter).\n";
   const bool beam = coverage::hearing_model(sys) == coverage::HearingModel::beam;
   md << "\nHearing model: **" << sys.hearing_model << "** "
      << (beam ? "(SPEC §14: a link margin from the transducers' piston directivity, spreading and air "
@@ -193,8 +191,9 @@ ModelComparison compare_models(const PlanResult& a, const PlanResult& b) {
       fp.system.hearing_model = judge == 0 ? "sector" : "beam";
       coverage::CoverageOptions same_rooms;
       same_rooms.include_outdoor = by_model[made]->options.include_outdoor;
-      judged[made][judge] = made == judge ? by_model[made]->house
-                                          : coverage::evaluate(coverage::Scene(fp), by_model[made]->beacons, same_rooms);
+      judged[made][judge] = made == judge
+                                ? by_model[made]->house
+                                : coverage::evaluate(coverage::Scene(fp), by_model[made]->beacons, same_rooms);
       c.house_share[made][judge] = judged[made][judge].house.localizable_fraction;
     }
   }
@@ -211,9 +210,8 @@ ModelComparison compare_models(const PlanResult& a, const PlanResult& b) {
   return c;
 }
 
-PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_file,
-                         const std::string& tool_version, const PowerModel& power,
-                         const ModelComparison* comparison) {
+PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_file, const std::string& tool_version,
+                         const PowerModel& power, const ModelComparison* comparison) {
   PlanOutputs out;
   const auto file = plan_file(plan, floorplan_file, tool_version);
   out.plan_json = geometry::plan_to_json(file);
@@ -263,14 +261,15 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
           "inside the other, every beacon of the house working.\n\n";
     md << "| opening | between | localizable | beacons heard | worst HDOP |\n|---|---|---|---|---|\n";
     for (const auto& d : plan.doorways) {
-      md << "| " << md_text(d.id) << " | " << room_name(fp, d.rooms[0]) << " – " << room_name(fp, d.rooms[1])
-         << " | " << pct(d.localizable_share) << " | " << d.min_heard << "–" << d.max_heard << " | "
+      md << "| " << md_text(d.id) << " | " << room_name(fp, d.rooms[0]) << " – " << room_name(fp, d.rooms[1]) << " | "
+         << pct(d.localizable_share) << " | " << d.min_heard << "–" << d.max_heard << " | "
          << (d.localizable_share > 0 ? fixed(d.worst_hdop, 2) : std::string("-")) << " |\n";
     }
   }
 
   md << "\n## Power\n\n";
-  md << "A beacon within " << metres(sys.cable_reach_m) << " of an outlet is mains-powered; the "
+  md << "A beacon within " << metres(sys.cable_reach_m)
+     << " of an outlet is mains-powered; the "
         "others run on batteries (seed §10.4-10.5).\n\n";
   const bool any_battery = mains_total < static_cast<int>(plan.beacons.size());
   if (any_battery) {
@@ -289,16 +288,16 @@ PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_fi
        << " ms (seed §10.4.1, §10.5) at " << fixed(power.mcu_awake_mA, 1) << " mA (seed Table 1, "
        << "idle at 16 MHz) plus " << fixed(power.radio_rx_mA, 1) << " mA for the nRF24L01 "
        << "receiving (datasheet): " << fixed(power.standby_mA(), 2) << " mA on average. While "
-       << "a robot is in reach the beacon stays awake with its receivers powered ("
-       << fixed(power.receiver_mA, 1) << " mA each, datasheet). The seed reports more than "
+       << "a robot is in reach the beacon stays awake with its receivers powered (" << fixed(power.receiver_mA, 1)
+       << " mA each, datasheet). The seed reports more than "
        << "four months on five AA cells in standby.\n";
   } else {
     md << "Every beacon is mains-powered.\n";
   }
 
   md << "\n## Update rate\n\n";
-  md << "The seed's two cycle algorithms (§11.1): waiting for the echo to die out ("
-     << fixed(sys.min_cycle_ms, 0) << " ms a cycle), or ending the cycle when the last "
+  md << "The seed's two cycle algorithms (§11.1): waiting for the echo to die out (" << fixed(sys.min_cycle_ms, 0)
+     << " ms a cycle), or ending the cycle when the last "
         "hearing beacon has confirmed (the longest flight plus one "
      << fixed(kReplySlot_ms, 1) << " ms radio reply per beacon, our assumption).\n\n";
   md << "| room | echo wait | confirmation, typical | confirmation, slowest spot |\n|---|---|---|---|\n";

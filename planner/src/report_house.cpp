@@ -41,20 +41,23 @@ void write_house_summary(std::ostream& md, const PlanResult& plan) {
   }
   if (h.budget > 0) {
     md << "Planned for a budget of " << h.budget << " beacons (`sappo plan --budget " << h.budget
-       << "`): the beacons go where they make the most floor localizable, every beacon of the house counting in every room.\n";
+       << "`): the beacons go where they make the most floor localizable, every beacon of the house counting in every "
+          "room.\n";
   } else {
     md << "Planned for the whole house at once (`sappo plan --house`): every beacon counts in every room it reaches, "
           "and the count is the fewest the search found that brings every room to the target.";
     if (plan.beacons.size() >= 2) {
       md << " The evidence: the best share found with " << plan.beacons.size() - 1 << " beacons is "
          << pct(h.best_with_one_fewer);
-      if (!h.one_fewer_short.empty()) md << ", which leaves " << id_list(h.one_fewer_short, &plan.floorplan) << " short";
+      if (!h.one_fewer_short.empty())
+        md << ", which leaves " << id_list(h.one_fewer_short, &plan.floorplan) << " short";
       md << ".";
     }
     md << "\n";
   }
   if (h.kept > 0) {
-    md << "\n" << h.kept << " beacons were already on the wall (`--keep`): they are kept as they are and marked "
+    md << "\n"
+       << h.kept << " beacons were already on the wall (`--keep`): they are kept as they are and marked "
        << "*kept*; the plan adds " << plan.beacons.size() - h.kept << " *new* ones.\n";
   }
   md << "\n";
@@ -92,12 +95,13 @@ void write_routes(std::ostream& md, const PlanResult& plan) {
   const auto& fp = plan.floorplan;
   md << "\n## Circulation routes\n\n";
   md << "`--cover routes`: the target applies to each room's corridor, its routes swept "
-     << metres(fp.system.route_half_width_m) << " either side on the navigable floor. A room's routes join its open "
+     << metres(fp.system.route_half_width_m)
+     << " either side on the navigable floor. A room's routes join its open "
         "doorways the robot fits through, its stations and its centre (the point farthest from walls and furniture), "
         "each the shortest way on its floor; a floor plan's own `routes` replace them. ";
   md << fixed(plan.house.house_corridor.area_m2, 1) << " m² of corridors, "
-     << pct(plan.house.house_corridor.localizable_fraction) << " localizable (the floor as a whole: "
-     << pct(plan.house.house.localizable_fraction) << ").\n\n";
+     << pct(plan.house.house_corridor.localizable_fraction)
+     << " localizable (the floor as a whole: " << pct(plan.house.house.localizable_fraction) << ").\n\n";
   md << "| room | corridor | localizable | routes |\n|---|---|---|---|\n";
   for (std::size_t r = 0; r < plan.rooms.size(); ++r) {
     const auto& routes = plan.routes[r];
@@ -127,7 +131,8 @@ void write_serving(std::ostream& md, const PlanResult& plan) {
   for (const auto& b : plan.beacons) {
     if (b.serves.empty()) idle.push_back(b.id);
   }
-  if (!idle.empty()) md << "\nBeacons that serve no room (kept ones the plan could not use): " << id_list(idle) << ".\n";
+  if (!idle.empty())
+    md << "\nBeacons that serve no room (kept ones the plan could not use): " << id_list(idle) << ".\n";
 }
 
 void write_house_curve(std::ostream& md, const PlanResult& plan) {

@@ -16,15 +16,15 @@ namespace sappo::planner {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+using detail::RoomSearch;
 using detail::round_to;
 using detail::rounded;
-using detail::RoomSearch;
 using detail::TopPoints;
 using geometry::Region;
 
 int mains_count(const std::vector<coverage::Beacon>& beacons) {
-  return static_cast<int>(std::count_if(beacons.begin(), beacons.end(),
-                                        [](const auto& b) { return b.power == geometry::Power::mains; }));
+  return static_cast<int>(
+      std::count_if(beacons.begin(), beacons.end(), [](const auto& b) { return b.power == geometry::Power::mains; }));
 }
 
 struct Candidate {
@@ -66,8 +66,8 @@ coverage::Beacon detail::rounded(const FloorPlan& plan, coverage::Beacon b) {
   return geometry::check_beacon_placement(plan, r) ? b : r;
 }
 
-RoomCheck check_room(const coverage::Scene& scene, std::size_t room,
-                     std::span<const coverage::Beacon> beacons, const PlannerOptions& options) {
+RoomCheck check_room(const coverage::Scene& scene, std::size_t room, std::span<const coverage::Beacon> beacons,
+                     const PlannerOptions& options) {
   RoomCheck out;
   if (beacons.size() < 2) return out;
   std::vector<Region> regions;
@@ -130,7 +130,8 @@ RoomPlan plan_room(const coverage::Scene& scene, std::size_t room, const Planner
   // The final-grid check of the best few layouts a search found.
   auto best_of = [&](const TopPoints& top, int k, int mains, Candidate& best) {
     bool have = false;
-    for (std::size_t i = 0; i < std::min<std::size_t>(static_cast<std::size_t>(options.final_checks), top.points().size()); ++i) {
+    for (std::size_t i = 0;
+         i < std::min<std::size_t>(static_cast<std::size_t>(options.final_checks), top.points().size()); ++i) {
       if (top.points()[i].second < -0.5) continue;  // a penalised (stacked) layout
       Candidate c;
       for (auto& b : search.decode(top.points()[i].first.data(), k, mains)) c.beacons.push_back(rounded(plan, b));

@@ -99,9 +99,8 @@ std::vector<std::vector<double>> RoomSearch::anchors(const std::vector<Candidate
     const double a = (static_cast<double>(s) + 0.5) / static_cast<double>(set.size());
     for (std::size_t i = 0; i < space.sites.size(); ++i) {
       const auto& site = space.sites[i];
-      const int points = site.kind == MountSite::Kind::corner
-                             ? 1
-                             : std::max(1, static_cast<int>(std::round(site.param_length / 1.0)));
+      const int points =
+          site.kind == MountSite::Kind::corner ? 1 : std::max(1, static_cast<int>(std::round(site.param_length / 1.0)));
       for (int p = 0; p < points; ++p) {
         const double along = site.param_length * (p + 0.5) / points;
         std::vector<double> anchor{space.u_of(i, along), 0.5};
@@ -135,7 +134,8 @@ void RoomSearch::seed_combinations(int k, int mains, TopPoints& top) {
   if (m == 0 || mains_anchors.empty()) return;
   const std::size_t kk = static_cast<std::size_t>(k);
   double combos = 1.0;
-  for (std::size_t i = 0; i < kk; ++i) combos = combos * static_cast<double>(m - std::min(m, i)) / static_cast<double>(i + 1);
+  for (std::size_t i = 0; i < kk; ++i)
+    combos = combos * static_cast<double>(m - std::min(m, i)) / static_cast<double>(i + 1);
   std::vector<double> x(kk * per_beacon_);
   auto evaluate = [&](const std::vector<const std::vector<double>*>& pick) {
     for (std::size_t i = 0; i < kk; ++i) {

@@ -57,11 +57,14 @@ class RoomSearch {
  public:
   // `spaces` holds one candidate space per allowed arc; `mains_spaces` the same spaces cut to
   // the cable reach of an outlet (some may be empty).
-  RoomSearch(const FloorPlan& plan, std::vector<CandidateSpace> spaces,
-             std::vector<CandidateSpace> mains_spaces, RoomEvaluator& evaluator,
-             const PlannerOptions& options, std::size_t room)
-      : plan_(plan), spaces_(std::move(spaces)), mains_spaces_(std::move(mains_spaces)),
-        evaluator_(evaluator), options_(options), room_(room),
+  RoomSearch(const FloorPlan& plan, std::vector<CandidateSpace> spaces, std::vector<CandidateSpace> mains_spaces,
+             RoomEvaluator& evaluator, const PlannerOptions& options, std::size_t room)
+      : plan_(plan),
+        spaces_(std::move(spaces)),
+        mains_spaces_(std::move(mains_spaces)),
+        evaluator_(evaluator),
+        options_(options),
+        room_(room),
         per_beacon_(spaces_.size() > 1 ? 3 : 2) {}
 
   bool can_reach_mains() const {

@@ -33,8 +33,7 @@ std::string percent_text(double share) { return geometry::percent(share, 1); }
 // marks are always on it.
 double auto_error_max(const ErrorSets& e) {
   const auto& basis = !e.localizable.empty() ? e.localizable : e.all;
-  const double want =
-      basis.empty() ? 0.0 : 1.1 * std::min(nearest_rank(basis, 99.0), 2.0 * nearest_rank(basis, 90.0));
+  const double want = basis.empty() ? 0.0 : 1.1 * std::min(nearest_rank(basis, 99.0), 2.0 * nearest_rank(basis, 90.0));
   for (const double v : {0.025, 0.03, 0.04, 0.05, 0.06, 0.08, 0.1, 0.12, 0.15, 0.2, 0.25, 0.3, 0.4, 0.5, 0.6, 0.8}) {
     if (v >= want) return v;
   }
@@ -62,13 +61,13 @@ RenderedMap render_error_cdf(MapRenderer& renderer, std::span<const TrackPoint> 
 
   const ErrorSets errors = error_sets(points);
   const CdfPalette colours = cdf_palette();
-  const Curve curves[] = {{"all", "all usable fixes", &errors.all, rgba(colours.all), false},
-                          {"localizable", "where the plan localizes", &errors.localizable, rgba(colours.localizable), false},
-                          {"settled", "of those, settled", &errors.settled, rgba(colours.settled), true}};
+  const Curve curves[] = {
+      {"all", "all usable fixes", &errors.all, rgba(colours.all), false},
+      {"localizable", "where the plan localizes", &errors.localizable, rgba(colours.localizable), false},
+      {"settled", "of those, settled", &errors.settled, rgba(colours.settled), true}};
   const double x_max = options.error_max_m > 0.0 ? options.error_max_m : auto_error_max(errors);
   const double x_max_mm = x_max * 1000.0;
-  const std::string axis_end =
-      format_number(x_max_mm, x_max_mm == std::round(x_max_mm) ? 0 : 1) + " mm";  // "40 mm"
+  const std::string axis_end = format_number(x_max_mm, x_max_mm == std::round(x_max_mm) ? 0 : 1) + " mm";  // "40 mm"
 
   const std::string title = options.title.empty() ? std::string("Error against the truth") : options.title;
   const std::string cycles = cycles_text(points.size(), options.log_cycles);
@@ -84,8 +83,8 @@ RenderedMap render_error_cdf(MapRenderer& renderer, std::span<const TrackPoint> 
 
   // Layout, in whole output pixels; CdfOptions' smallest size leaves a plot of 230 x 200.
   const int W = options.width, H = options.height;
-  const detail::PlotFrame frame =
-      detail::plot_frame(fonts, W, H, kLegendW, fonts.height(kNotePx, false) + 4, 0.0, x_max_mm);  // the marks' names above it
+  const detail::PlotFrame frame = detail::plot_frame(fonts, W, H, kLegendW, fonts.height(kNotePx, false) + 4, 0.0,
+                                                     x_max_mm);  // the marks' names above it
   const int plot_top = frame.top, plot_left = frame.left, plot_right = frame.right, plot_bottom = frame.bottom;
   const int legend_x = W - kPad - kLegendW;
   const int plot_w = plot_right - plot_left, plot_h = plot_bottom - plot_top;
@@ -107,7 +106,8 @@ RenderedMap render_error_cdf(MapRenderer& renderer, std::span<const TrackPoint> 
                              if (m > x_max) continue;
                              markers.push_back(m);
                              const double c = px(m * 1000.0, 0.0).x;
-                             for (const auto& d : dashes(std::vector<Vec2>{{c, B}, {c, T}}, 6.0, 4.0)) p.stroke(d, 1.2, kMarker);
+                             for (const auto& d : dashes(std::vector<Vec2>{{c, B}, {c, T}}, 6.0, 4.0))
+                               p.stroke(d, 1.2, kMarker);
                            }
                          });
   // The marks' names above the plot, where no curve runs under them; centred on their lines
@@ -193,8 +193,8 @@ RenderedMap render_error_cdf(MapRenderer& renderer, std::span<const TrackPoint> 
       } else {
         notes.push_back(std::to_string(e.size()) + (e.size() == 1 ? " fix" : " fixes") + ": median " +
                         mm_text(nearest_rank(e, 50.0)) + ", p99 " + mm_text(nearest_rank(e, 99.0)));
-        notes.push_back(percent_text(share_within(e, 0.010)) + " within 1 cm, " +
-                        percent_text(share_within(e, 0.020)) + " within 2 cm");
+        notes.push_back(percent_text(share_within(e, 0.010)) + " within 1 cm, " + percent_text(share_within(e, 0.020)) +
+                        " within 2 cm");
         const double beyond = 1.0 - share_within(e, x_max);
         if (beyond > 0.0) notes.push_back(percent_text(beyond) + " beyond the axis (" + axis_end + ")");
       }
@@ -223,7 +223,7 @@ RenderedMap render_error_cdf(MapRenderer& renderer, std::span<const TrackPoint> 
   for (const double m : markers) marks.push_back(sidecar_mm(m));
   j["markers_mm"] = std::move(marks);
   j["cycles"] = points.size();
-    if (options.log_cycles > points.size()) j["log_cycles"] = options.log_cycles;
+  if (options.log_cycles > points.size()) j["log_cycles"] = options.log_cycles;
   j["fixes"] = errors.all.size();
   j["curves"] = std::move(sidecar_curves);
   // Indented as the maps' sidecars, but a curve's hundreds of points one per line would bury

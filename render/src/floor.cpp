@@ -122,9 +122,7 @@ void floor_texels(const MapInputs& in, Layer layer, const GridSpec& samples, int
   }
   const std::vector<float> hdop = layer == Layer::count ? std::vector<float>() : hdop_field(in.grid, window);
   // HDOP at house-grid cell (a, b), in the window.
-  auto hdop_of = [&](int a, int b) {
-    return hdop[window.index(a - window.i0, b - window.j0)];
-  };
+  auto hdop_of = [&](int a, int b) { return hdop[window.index(a - window.i0, b - window.j0)]; };
   auto hdop_cell = [&](long c) {
     const auto nx = static_cast<long>(cg.nx);
     return hdop_of(static_cast<int>(c % nx), static_cast<int>(c / nx));
@@ -198,7 +196,7 @@ void floor_texels(const MapInputs& in, Layer layer, const GridSpec& samples, int
         // the sample: the engine's rule (localizable.hpp) at the map's resolution.
         const double h = hdop_at(i, j, c);
         texel = coverage::is_localizable(2, true, false, h, hdop_max) ? palette::for_hdop(h, hdop_max)
-                                                                       : palette::poor_geometry;
+                                                                      : palette::poor_geometry;
       });
     }
     if (hatch_period > 0 && has_ambiguity(r)) {

@@ -20,7 +20,8 @@ constexpr Rgba kPlan{0x1B, 0x1B, 0x1B};
 
 std::vector<Vec2> disc(Vec2 c, double r) {
   std::vector<Vec2> out;
-  for (int k = 0; k < 16; ++k) out.push_back(c + r * Vec2{std::cos(k * geometry::kPi / 8), std::sin(k * geometry::kPi / 8)});
+  for (int k = 0; k < 16; ++k)
+    out.push_back(c + r * Vec2{std::cos(k * geometry::kPi / 8), std::sin(k * geometry::kPi / 8)});
   return out;
 }
 
@@ -38,7 +39,8 @@ bool HouseCurveOptions::IsValid(geometry::FieldError* error) const {
   return true;
 }
 
-RenderedMap render_house_curve(MapRenderer& renderer, std::span<const HouseCurvePoint> curve, const HouseCurveOptions& options) {
+RenderedMap render_house_curve(MapRenderer& renderer, std::span<const HouseCurvePoint> curve,
+                               const HouseCurveOptions& options) {
   using Failure = RenderedMap::Failure;
   if (geometry::FieldError why; !options.IsValid(&why)) return failed(Failure::options, why.str());
   if (curve.empty()) return failed(Failure::options, "the curve has no points");
@@ -68,13 +70,15 @@ RenderedMap render_house_curve(MapRenderer& renderer, std::span<const HouseCurve
   p.clear(palette::background);
   int decimals = 0;
   std::vector<double> x_ticks = ticks(x_lo, x_hi, &decimals, 12.0);
-  x_ticks.erase(std::remove_if(x_ticks.begin(), x_ticks.end(), [](double t) { return t != std::round(t); }), x_ticks.end());
+  x_ticks.erase(std::remove_if(x_ticks.begin(), x_ticks.end(), [](double t) { return t != std::round(t); }),
+                x_ticks.end());
   detail::draw_plot_axes(p, labels, fonts, frame, H, x_ticks, 0, "beacons", "floor localizable (%)");
 
   const double target_y = px(0, options.target * 100.0).y;
   for (const auto& d : dashes(std::vector<Vec2>{{L, target_y}, {R, target_y}}, 7.0, 4.0)) p.stroke(d, 1.4, kTarget);
   std::vector<Vec2> line;
-  for (const auto& point : curve) line.push_back(px(static_cast<double>(point.beacons), point.localizable_fraction * 100.0));
+  for (const auto& point : curve)
+    line.push_back(px(static_cast<double>(point.beacons), point.localizable_fraction * 100.0));
   p.stroke(line, kCurvePx, kCurve);
   for (const Vec2 q : line) p.fill({disc(q, kDotPx)}, kCurve);
   const Vec2 at = line.back();
@@ -105,7 +109,8 @@ RenderedMap render_house_curve(MapRenderer& renderer, std::span<const HouseCurve
   j["target"] = options.target;
   nlohmann::ordered_json points = nlohmann::ordered_json::array();
   for (const auto& point : curve) {
-    points.push_back({point.beacons, std::round(point.localizable_fraction * 1e6) / 1e6, std::round(point.localizable_m2 * 1e6) / 1e6});
+    points.push_back({point.beacons, std::round(point.localizable_fraction * 1e6) / 1e6,
+                      std::round(point.localizable_m2 * 1e6) / 1e6});
   }
   j["points"] = std::move(points);
   out.sidecar_json = j.dump(2) + "\n";

@@ -14,9 +14,12 @@ namespace sappo::render {
 
 std::string_view to_string(Layer layer) {
   switch (layer) {
-    case Layer::count: return "count";
-    case Layer::hdop: return "hdop";
-    case Layer::error: return "error";
+    case Layer::count:
+      return "count";
+    case Layer::hdop:
+      return "hdop";
+    case Layer::error:
+      return "error";
   }
   return "count";
 }
@@ -56,9 +59,7 @@ MapPalette map_palette() {
   return p;
 }
 
-Colour hdop_colour(double hdop, double hdop_max) {
-  return colour(palette::for_hdop(hdop, hdop_max));
-}
+Colour hdop_colour(double hdop, double hdop_max) { return colour(palette::for_hdop(hdop, hdop_max)); }
 
 namespace {
 
@@ -75,11 +76,13 @@ int samples_for(const MapOptions& o) {
 bool MapOptions::IsValid(geometry::FieldError* error) const {
   if (!detail::scale_ok(px_per_m, "px_per_m", error)) return false;
   if (width < 64 || width > detail::kMaxSide || height < 64 || height > detail::kMaxSide) {
-    *error = geometry::FieldError{"width, height", "must be between 64 and " + std::to_string(detail::kMaxSide) + " pixels"};
+    *error =
+        geometry::FieldError{"width, height", "must be between 64 and " + std::to_string(detail::kMaxSide) + " pixels"};
     return false;
   }
   if (supersample < 0 || supersample > detail::kMaxSupersample) {
-    *error = geometry::FieldError{"supersample", "must be 0 (automatic) or 1 to " + std::to_string(detail::kMaxSupersample)};
+    *error =
+        geometry::FieldError{"supersample", "must be 0 (automatic) or 1 to " + std::to_string(detail::kMaxSupersample)};
     return false;
   }
   if (font_dir.empty()) {
@@ -161,11 +164,11 @@ RenderedMap RendererAccess::render(MapRenderer& renderer, const coverage::Scene&
     return fail(Failure::options);
   }
   if (const Failure why = impl.ready(options.font_dir, &out.error); why != Failure::none) return fail(why);
-  const coverage::CoverageReport own = report ? coverage::CoverageReport{} : coverage::summarize(scene, exact, grid, beacons, options.include_outdoor);
+  const coverage::CoverageReport own =
+      report ? coverage::CoverageReport{} : coverage::summarize(scene, exact, grid, beacons, options.include_outdoor);
   const MapInputs in{scene, beacons, exact, grid, report ? *report : own, impl.scratch};
-  out = options.view == View::top
-            ? draw_top_view(*impl.target, *impl.fonts, in, options, samples_for(options), overlay)
-            : draw_perspective_view(*impl.target, *impl.fonts, in, options, samples_for(options));
+  out = options.view == View::top ? draw_top_view(*impl.target, *impl.fonts, in, options, samples_for(options), overlay)
+                                  : draw_perspective_view(*impl.target, *impl.fonts, in, options, samples_for(options));
   if (!out.ok()) return out;
   out.png = encode_png(out.image);
   if (out.png.empty()) {
@@ -212,8 +215,8 @@ namespace {
 std::string file_safe(const std::string& id) {
   std::string out = id;
   for (char& c : out) {
-    const bool keep = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                      c == '-' || c == '_';
+    const bool keep =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
     if (!keep) c = '_';
   }
   return out.empty() ? std::string("_") : out;
@@ -275,7 +278,8 @@ PlanMaps render_plan_maps(const coverage::Scene& scene, std::span<const geometry
   // be drawn (`o` adjusted).
   auto fit = [&](const std::string& what, MapOptions& o, std::vector<std::string> stems) {
     if (!options.fit) return true;
-    const geometry::Box world = o.room ? geometry::bounds_of(scene.plan().rooms[*o.room].polygon) : house_box(scene.plan());
+    const geometry::Box world =
+        o.room ? geometry::bounds_of(scene.plan().rooms[*o.room].polygon) : house_box(scene.plan());
     const auto s = fitting_px_per_m(world, o.px_per_m, o.supersample);
     const std::string size = map_size_text(world);
     if (!s) {
@@ -284,8 +288,9 @@ PlanMaps render_plan_maps(const coverage::Scene& scene, std::span<const geometry
       return false;
     }
     if (*s < o.px_per_m) {
-      out.notes.push_back(what + ": drawn at " + geometry::fixed(*s, 1) + " px/m instead of " + geometry::general(o.px_per_m) +
-                          ", the largest scale at which " + size + " fits in a picture");
+      out.notes.push_back(what + ": drawn at " + geometry::fixed(*s, 1) + " px/m instead of " +
+                          geometry::general(o.px_per_m) + ", the largest scale at which " + size +
+                          " fits in a picture");
       o.px_per_m = *s;
     }
     return true;
@@ -318,7 +323,8 @@ PlanMaps render_plan_maps(const coverage::Scene& scene, std::span<const geometry
   for (std::size_t r = 0; r < scene.room_count(); ++r) {
     std::string stem = "room_" + file_safe(scene.plan().rooms[r].id);
     // Two ids that differ only in replaced characters still get two files.
-    for (int k = 2; taken.count(stem); ++k) stem = "room_" + file_safe(scene.plan().rooms[r].id) + "_" + std::to_string(k);
+    for (int k = 2; taken.count(stem); ++k)
+      stem = "room_" + file_safe(scene.plan().rooms[r].id) + "_" + std::to_string(k);
     taken.insert(stem);
     MapOptions room = house;
     room.layer = options.room_layer;

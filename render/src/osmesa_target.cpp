@@ -63,15 +63,13 @@ class OsmesaTarget final : public RenderTarget {
     library().get_integer(OSMESA_MAX_HEIGHT, &max_height);
     if (width < 1 || height < 1 || width > max_width || height > max_height) {
       *error = "a drawing of " + std::to_string(width) + " x " + std::to_string(height) +
-               " pixels is beyond OSMesa's " + std::to_string(max_width) + " x " +
-               std::to_string(max_height);
+               " pixels is beyond OSMesa's " + std::to_string(max_width) + " x " + std::to_string(max_height);
       return false;
     }
     // The drawing clears what it uses; keeping the buffer of the last size saves a reallocation.
     buffer_.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
     if (!library().make_current(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
-      *error = "OSMesa could not bind a " + std::to_string(width) + " x " + std::to_string(height) +
-               " buffer";
+      *error = "OSMesa could not bind a " + std::to_string(width) + " x " + std::to_string(height) + " buffer";
       return false;
     }
     return true;
@@ -105,8 +103,14 @@ std::unique_ptr<RenderTarget> make_osmesa_target(std::string* error) {
     return nullptr;
   }
   // Compatibility profile: the drawing code uses client-side arrays and the fixed pipeline.
-  const int attributes[] = {OSMESA_FORMAT,       OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
-                            OSMESA_STENCIL_BITS, 8,           OSMESA_PROFILE,    OSMESA_COMPAT_PROFILE,
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            24,
+                            OSMESA_STENCIL_BITS,
+                            8,
+                            OSMESA_PROFILE,
+                            OSMESA_COMPAT_PROFILE,
                             0};
   OSMesaContext context = lib.create(attributes, nullptr);
   if (!context) {

@@ -12,8 +12,10 @@ namespace {
 // Blending only for translucent colours: opaque ones are then written exactly.
 void set_colour(const GlApi& gl, Rgba c) {
   gl.Color4ub(c.r, c.g, c.b, c.a);
-  if (c.a == 255) gl.Disable(GL_BLEND);
-  else gl.Enable(GL_BLEND);
+  if (c.a == 255)
+    gl.Disable(GL_BLEND);
+  else
+    gl.Enable(GL_BLEND);
 }
 
 }  // namespace
@@ -45,7 +47,8 @@ Painter::Painter(RenderTarget& target, int width, int height, int supersample)
 }
 
 Painter::~Painter() {
-  if (!textures_.empty() && gl_.DeleteTextures) gl_.DeleteTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
+  if (!textures_.empty() && gl_.DeleteTextures)
+    gl_.DeleteTextures(static_cast<GLsizei>(textures_.size()), textures_.data());
 }
 
 void Painter::clear(Rgba c) {
@@ -76,8 +79,10 @@ void Painter::world_space(const Matrix4& clip_from_world) {
 }
 
 void Painter::set_depth(bool test, bool write) {
-  if (test) gl_.Enable(GL_DEPTH_TEST);
-  else gl_.Disable(GL_DEPTH_TEST);
+  if (test)
+    gl_.Enable(GL_DEPTH_TEST);
+  else
+    gl_.Disable(GL_DEPTH_TEST);
   gl_.DepthMask(write ? GL_TRUE : GL_FALSE);
 }
 
@@ -127,10 +132,9 @@ void Painter::stencil_rings(const Rings& rings, double z) {
 
 void Painter::quad(Vec2 p0, Vec2 p1, double z, const Texture* texture) {
   const auto zf = static_cast<float>(z);
-  const float corners[] = {static_cast<float>(p0.x), static_cast<float>(p0.y), zf,
-                           static_cast<float>(p1.x), static_cast<float>(p0.y), zf,
-                           static_cast<float>(p1.x), static_cast<float>(p1.y), zf,
-                           static_cast<float>(p0.x), static_cast<float>(p1.y), zf};
+  const float corners[] = {
+      static_cast<float>(p0.x), static_cast<float>(p0.y), zf, static_cast<float>(p1.x), static_cast<float>(p0.y), zf,
+      static_cast<float>(p1.x), static_cast<float>(p1.y), zf, static_cast<float>(p0.x), static_cast<float>(p1.y), zf};
   const float uv[] = {0.f, 0.f, 1.f, 0.f, 1.f, 1.f, 0.f, 1.f};
   if (texture) {
     gl_.Enable(GL_TEXTURE_2D);
@@ -166,16 +170,20 @@ void Painter::fill(const Rings& rings, Rgba colour, double z) {
 }
 
 void Painter::image(const Texture& texture, Vec2 p0, Vec2 p1, double z, bool blend) {
-  if (blend) gl_.Enable(GL_BLEND);
-  else gl_.Disable(GL_BLEND);
+  if (blend)
+    gl_.Enable(GL_BLEND);
+  else
+    gl_.Disable(GL_BLEND);
   quad(p0, p1, z, &texture);
   gl_.Disable(GL_BLEND);
 }
 
 void Painter::vertices(unsigned mode, std::span<const Vertex> vertices, bool blend) {
   if (vertices.empty()) return;
-  if (blend) gl_.Enable(GL_BLEND);
-  else gl_.Disable(GL_BLEND);
+  if (blend)
+    gl_.Enable(GL_BLEND);
+  else
+    gl_.Disable(GL_BLEND);
   gl_.EnableClientState(GL_COLOR_ARRAY);
   gl_.VertexPointer(3, GL_FLOAT, sizeof(Vertex), &vertices[0].x);
   gl_.ColorPointer(4, GL_UNSIGNED_BYTE, sizeof(Vertex), &vertices[0].colour);

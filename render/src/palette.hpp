@@ -12,18 +12,18 @@ inline constexpr Rgba unreachable{0xF1, 0xEC, 0xE2};  // in a room, beyond the r
 
 // Layer `count`: beacons hearing the robot, 0, 1, 2, 3 or more (ColorBrewer RdYlGn steps,
 // with grey for nothing: no beacon is a lack, not a bad value).
-inline constexpr std::array<Rgba, 4> count{{
-    {0xCF, 0xCF, 0xCF}, {0xFE, 0xE0, 0x8B}, {0x91, 0xCF, 0x60}, {0x1A, 0x98, 0x50}}};
+inline constexpr std::array<Rgba, 4> count{
+    {{0xCF, 0xCF, 0xCF}, {0xFE, 0xE0, 0x8B}, {0x91, 0xCF, 0x60}, {0x1A, 0x98, 0x50}}};
 
 // Layers `hdop` and `error`: why a point is not localizable, in neutral greys beside viridis.
 inline constexpr Rgba few_beacons{0xB4, 0xB4, 0xB4};    // heard by fewer than two
 inline constexpr Rgba poor_geometry{0xDC, 0xDC, 0xDC};  // HDOP above hdop_max
 inline constexpr Rgba ambiguous_base = poor_geometry;
-inline constexpr Rgba hatch{0x4A, 0x4A, 0x4A};          // mirror ambiguity, on any layer
+inline constexpr Rgba hatch{0x4A, 0x4A, 0x4A};  // mirror ambiguity, on any layer
 
 inline constexpr Rgba wall{0x22, 0x22, 0x22};
 inline constexpr Rgba door_mark{0x55, 0x55, 0x55};
-inline constexpr Rgba closed_door{0xA0, 0x67, 0x3A};    // a wooden leaf across the opening
+inline constexpr Rgba closed_door{0xA0, 0x67, 0x3A};  // a wooden leaf across the opening
 inline constexpr Rgba beacon{0xD6, 0x27, 0x28};
 inline constexpr Rgba beacon_edge{255, 255, 255};
 inline constexpr Rgba route{160, 32, 140};  // circulation routes: magenta, apart from every layer

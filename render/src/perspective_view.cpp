@@ -37,7 +37,9 @@ struct Mat4 {
   }
   std::array<double, 4> apply(Vec3 p) const {
     std::array<double, 4> out{};
-    for (int r = 0; r < 4; ++r) out[static_cast<std::size_t>(r)] = (*this)(r, 0) * p.x + (*this)(r, 1) * p.y + (*this)(r, 2) * p.z + (*this)(r, 3);
+    for (int r = 0; r < 4; ++r)
+      out[static_cast<std::size_t>(r)] =
+          (*this)(r, 0) * p.x + (*this)(r, 1) * p.y + (*this)(r, 2) * p.z + (*this)(r, 3);
     return out;
   }
   Matrix4 column_major() const {
@@ -187,7 +189,8 @@ std::array<Vec3, 8> beacon_box_corners(Vec2 at, double z, double yaw) {
   for (const double a : {0.0, kBeaconDepth}) {
     for (const double b : {-kBeaconHalfWidth, kBeaconHalfWidth}) {
       const Vec2 q = at + a * d + b * n;
-      for (const double dz : {-kBeaconHalfHeight, kBeaconHalfHeight}) out[static_cast<std::size_t>(k++)] = {q.x, q.y, z + dz};
+      for (const double dz : {-kBeaconHalfHeight, kBeaconHalfHeight})
+        out[static_cast<std::size_t>(k++)] = {q.x, q.y, z + dz};
     }
   }
   return out;
@@ -195,8 +198,8 @@ std::array<Vec3, 8> beacon_box_corners(Vec2 at, double z, double yaw) {
 
 }  // namespace
 
-RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, const MapInputs& in,
-                                  const MapOptions& o, int ss) {
+RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, const MapInputs& in, const MapOptions& o,
+                                  int ss) {
   const auto& plan = in.scene.plan();
   const auto& system = in.scene.system();
   const double ceiling = system.ceiling_height_m;
@@ -263,8 +266,8 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
     const Vec2 d{std::cos(g.yaw_rad), std::sin(g.yaw_rad)};
     const Vec2 c = b.position() + (kBeaconDepth / 2) * d;
     const geometry::Segment s{c - kBeaconHalfWidth * Vec2{-d.y, d.x}, c + kBeaconHalfWidth * Vec2{-d.y, d.x}};
-    wall_box(beacon_boxes, beacon_boxes, s, kBeaconDepth, b.z - kBeaconHalfHeight, b.z + kBeaconHalfHeight, palette::beacon,
-             palette::beacon);
+    wall_box(beacon_boxes, beacon_boxes, s, kBeaconDepth, b.z - kBeaconHalfHeight, b.z + kBeaconHalfHeight,
+             palette::beacon, palette::beacon);
   }
   p.triangles(beacon_boxes);
 
@@ -293,7 +296,8 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
     const auto g = coverage::hearing_geometry(b, system);
     if (g.hears_nothing()) continue;
     const double down = geometry::deg_to_rad(b.tilt_deg + b.cone_deg / 2);
-    const int bearings = std::max(4, static_cast<int>(std::ceil(std::min(g.arc_rad, 2 * kPi) / geometry::deg_to_rad(3.0))));
+    const int bearings =
+        std::max(4, static_cast<int>(std::ceil(std::min(g.arc_rad, 2 * kPi) / geometry::deg_to_rad(3.0))));
     constexpr int kRadial = 8;
     const double start = g.yaw_rad - std::min(g.arc_rad, 2 * kPi) / 2;
     const double sweep = std::min(g.arc_rad, 2 * kPi);
@@ -335,12 +339,15 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
   p.pixel_space();
   Labeller labels(p, fonts, in.scratch.labels);
   std::string title = o.title;
-  if (title.empty()) title = (plan.name.empty() ? std::string("Floor plan") : plan.name) + ": beacons that hear the robot, in 3D";
+  if (title.empty())
+    title = (plan.name.empty() ? std::string("Floor plan") : plan.name) + ": beacons that hear the robot, in 3D";
   labels.draw(title, kTitlePx, true, kPad, kPad, LabelBox::Kind::title, palette::text, 0);
-  labels.draw(std::to_string(in.beacons.size()) + " beacons at " + std::to_string(static_cast<int>(std::lround(system.beacon_height_m * 100))) +
+  labels.draw(std::to_string(in.beacons.size()) + " beacons at " +
+                  std::to_string(static_cast<int>(std::lround(system.beacon_height_m * 100))) +
                   " cm with their emission cones up to the first wall; walls " +
                   std::to_string(static_cast<int>(std::lround(ceiling * 100))) + " cm high, shown translucent",
-              kSubtitlePx, false, kPad, kPad + fonts.height(kTitlePx, true) + 2, LabelBox::Kind::title, palette::faint_text, 0);
+              kSubtitlePx, false, kPad, kPad + fonts.height(kTitlePx, true) + 2, LabelBox::Kind::title,
+              palette::faint_text, 0);
   // The title is drawn first and kept clear; then each beacon's box, as the camera sees it, is
   // a mark no label covers; then the legend; then the rooms' names and the beacons' ids go
   // where they are preferred when free, else to the nearest free place, tied back by a leader.
@@ -398,7 +405,8 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
     const auto box = layout.place(px, px, w, h, 0.0, diagonal / 4, 4.0);
     if (!box) continue;
     labels.draw(name, 14, true, static_cast<int>(box->min.x), static_cast<int>(box->min.y), LabelBox::Kind::room);
-    if (const auto tie = detail::leader(px, geometry::Box{px, px}, *box)) draw_leader(p, labels.boxes.back(), *tie, palette::faint_text);
+    if (const auto tie = detail::leader(px, geometry::Box{px, px}, *box))
+      draw_leader(p, labels.boxes.back(), *tie, palette::faint_text);
   }
   for (std::size_t i = 0; i < in.beacons.size(); ++i) {
     if (!mark_of[i]) continue;
@@ -416,7 +424,8 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
     if (!box) box = layout.place(preferred, centre, w, h, 4.0 * h + w, diagonal, 6.0);
     if (!box) continue;  // a picture full of labels: the beacon keeps its box, not its id
     const Rgba ink = palette::shaded(palette::beacon, 0.72);
-    labels.draw(b.id, 12, true, static_cast<int>(box->min.x), static_cast<int>(box->min.y), LabelBox::Kind::beacon, ink);
+    labels.draw(b.id, 12, true, static_cast<int>(box->min.x), static_cast<int>(box->min.y), LabelBox::Kind::beacon,
+                ink);
     if (const auto tie = detail::leader(centre, *mark_of[i], *box)) draw_leader(p, labels.boxes.back(), *tie, ink);
   }
 
@@ -434,10 +443,12 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
   sidecar["fov_y_deg"] = cam.fov_y_deg;
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   for (int r = 0; r < 4; ++r) {
-    rows.push_back({cam.clip_from_world(r, 0), cam.clip_from_world(r, 1), cam.clip_from_world(r, 2), cam.clip_from_world(r, 3)});
+    rows.push_back(
+        {cam.clip_from_world(r, 0), cam.clip_from_world(r, 1), cam.clip_from_world(r, 2), cam.clip_from_world(r, 3)});
   }
   sidecar["clip_from_world"] = rows;
-  sidecar["pixel"] = "column = (x/w + 1) / 2 * width, row = (1 - y/w) / 2 * height, (x, y, z, w) = clip_from_world * (X, Y, Z, 1)";
+  sidecar["pixel"] =
+      "column = (x/w + 1) / 2 * width, row = (1 - y/w) / 2 * height, (x, y, z, w) = clip_from_world * (X, Y, Z, 1)";
   out.sidecar_json = sidecar.dump(2) + "\n";
   return out;
 }

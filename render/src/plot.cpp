@@ -49,8 +49,8 @@ void draw_plot_axes(Painter& p, Labeller& labels, const Fonts& fonts, const Plot
   }
   const int plot_w = f.right - f.left, plot_h = f.bottom - f.top;
   const int xw = labels.size(x_caption, kPlotAxisPx, false, 0).first;
-  labels.draw(x_caption, kPlotAxisPx, false, f.left + (plot_w - xw) / 2, height - kPlotPad - fonts.height(kPlotAxisPx, false),
-              LabelBox::Kind::legend, palette::text, 0);
+  labels.draw(x_caption, kPlotAxisPx, false, f.left + (plot_w - xw) / 2,
+              height - kPlotPad - fonts.height(kPlotAxisPx, false), LabelBox::Kind::legend, palette::text, 0);
   const int yh = labels.size(y_caption, kPlotAxisPx, false, 0).first;  // its length, once turned upright
   labels.draw_up(y_caption, kPlotAxisPx, false, kPlotPad, f.top + (plot_h - yh) / 2, LabelBox::Kind::legend,
                  palette::text, 0);

@@ -163,8 +163,8 @@ TextBitmap Fonts::render(std::string_view utf8, int px, bool bold) const {
       for (int c = 0; c < static_cast<int>(bm.width); ++c) {
         const int x = x0 + c;
         if (x < 0 || x >= out.width) continue;
-        std::uint8_t& dst = out.alpha[static_cast<std::size_t>(y) * static_cast<std::size_t>(out.width) +
-                                      static_cast<std::size_t>(x)];
+        std::uint8_t& dst =
+            out.alpha[static_cast<std::size_t>(y) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(x)];
         dst = std::max(dst, bm.buffer[r * bm.pitch + c]);
       }
     }
@@ -185,8 +185,7 @@ TextBitmap halo_of(const TextBitmap& text, int radius) {
       for (int dy = -radius; dy <= radius; ++dy) {
         for (int dx = -radius; dx <= radius; ++dx) {
           if (dx * dx + dy * dy > radius * radius + radius) continue;
-          std::uint8_t& dst = out.alpha[static_cast<std::size_t>((y + radius + dy) * out.width +
-                                                                 (x + radius + dx))];
+          std::uint8_t& dst = out.alpha[static_cast<std::size_t>((y + radius + dy) * out.width + (x + radius + dx))];
           dst = std::max(dst, a);
         }
       }

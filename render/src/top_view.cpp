@@ -14,11 +14,11 @@
 namespace sappo::render {
 namespace {
 
+using detail::box_gap;
+using detail::boxes_overlap;
 using geometry::Box;
 using geometry::kPi;
 using geometry::Ring;
-using detail::box_gap;
-using detail::boxes_overlap;
 
 constexpr int kPad = 16;
 constexpr int kTitlePx = 18, kSubtitlePx = 12, kRoomPx = 13, kRoomNotePx = 11, kBeaconPx = 11;
@@ -44,7 +44,7 @@ bool left_out(const coverage::CoverageReport& report, const geometry::Room& room
 // Centre for a w × h label inside the room: clear of walls, obstacles and `blockers`, and
 // among equally clear places the one nearest the room's centroid; nothing when it fits nowhere.
 std::optional<Vec2> place_label(const Ring& room, const std::vector<Ring>& obstacles, const std::vector<Box>& blockers,
-                 double w, double h, double step) {
+                                double w, double h, double step) {
   const Box bounds = geometry::bounds_of(room);
   const Vec2 centroid = ring_centroid(room);
   std::optional<Vec2> best;
@@ -97,8 +97,8 @@ struct Layout {
 
 }  // namespace
 
-RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInputs& in,
-                          const MapOptions& o, int ss, const TopOverlay* overlay) {
+RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInputs& in, const MapOptions& o, int ss,
+                          const TopOverlay* overlay) {
   const auto& plan = in.scene.plan();
   const auto& system = in.scene.system();
   const double s = o.px_per_m;
@@ -127,15 +127,14 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
       fraction = rc.localizable_fraction;
       loc = rc.localizable_m2;
       nav = rc.navigable_m2;
-      beacons = static_cast<std::size_t>(std::count_if(in.beacons.begin(), in.beacons.end(), [&](const auto& b) {
-        return b.room == plan.rooms[*o.room].id;
-      }));
+      beacons = static_cast<std::size_t>(std::count_if(
+          in.beacons.begin(), in.beacons.end(), [&](const auto& b) { return b.room == plan.rooms[*o.room].id; }));
     }
     // The house's share by the one rule of SPEC §18: outdoor rooms without beacons left out.
     const bool left_out = !o.room && !in.report.left_out.empty();
-    subtitle = std::to_string(beacons) + (beacons == 1 ? " beacon" : " beacons") +
-               (o.room ? " in the room" : "") + ". The robot is localizable on " + percent(fraction) +
-               " of the floor it can reach (" + geometry::fixed(loc, 1) + " of " + geometry::fixed(nav, 1) + " m\u00b2" +
+    subtitle = std::to_string(beacons) + (beacons == 1 ? " beacon" : " beacons") + (o.room ? " in the room" : "") +
+               ". The robot is localizable on " + percent(fraction) + " of the floor it can reach (" +
+               geometry::fixed(loc, 1) + " of " + geometry::fixed(nav, 1) + " m\u00b2" +
                (left_out ? ", outdoor rooms without beacons left out" : "") + ").";
   }
 
@@ -168,10 +167,14 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
   for (const auto& b : in.beacons) {
     const double r = coverage::blind_radius(b, system);
     const double r0 = coverage::blind_radius(in.beacons.front(), system);
-    if (std::fabs(r - r0) > 0.005) spec.blind_radius_m = 0.0;
-    else if (spec.blind_radius_m > 0.0) spec.blind_radius_m = r0;
-    if (b.arc_deg != in.beacons.front().arc_deg) spec.arc_deg = 0.0;
-    else if (spec.arc_deg > 0.0) spec.arc_deg = b.arc_deg;
+    if (std::fabs(r - r0) > 0.005)
+      spec.blind_radius_m = 0.0;
+    else if (spec.blind_radius_m > 0.0)
+      spec.blind_radius_m = r0;
+    if (b.arc_deg != in.beacons.front().arc_deg)
+      spec.arc_deg = 0.0;
+    else if (spec.arc_deg > 0.0)
+      spec.arc_deg = b.arc_deg;
   }
   constexpr int kFooter = 40;
   const int title_w = std::max(fonts.width(title, kTitlePx, true), fonts.width(subtitle, kSubtitlePx, false));
@@ -182,10 +185,10 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
   // llvmpipe draws at most 16384 pixels a side, supersampling included.
   constexpr int kMaxDrawn = 16384;
   if (L.width * ss > kMaxDrawn || L.height * ss > kMaxDrawn) {
-    return failed(RenderedMap::Failure::options,
-                  "px_per_m: a map of " + std::to_string(L.width) + " x " + std::to_string(L.height) + " pixels at " +
-                      geometry::fixed(s, 0) + " px/m is larger than the " + std::to_string(kMaxDrawn / ss) +
-                      " pixels a side that can be drawn; use a smaller scale");
+    return failed(RenderedMap::Failure::options, "px_per_m: a map of " + std::to_string(L.width) + " x " +
+                                                     std::to_string(L.height) + " pixels at " + geometry::fixed(s, 0) +
+                                                     " px/m is larger than the " + std::to_string(kMaxDrawn / ss) +
+                                                     " pixels a side that can be drawn; use a smaller scale");
   }
   Painter p(target, L.width, L.height, ss);
   if (!p.ok()) return failed(RenderedMap::Failure::backend, p.error());
@@ -344,11 +347,18 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
     if (o.room && *o.room != r) continue;
     const auto& room = plan.rooms[r];
     const auto& rc = in.report.rooms[r];
-    RoomLabel label{r, room.name.empty() ? room.id : room.name,
+    RoomLabel label{r,
+                    room.name.empty() ? room.id : room.name,
                     left_out(in.report, room) ? "outdoor, no beacons"
-                    : rc.navigable_m2 > 0.0                  ? "localizable " + percent(rc.localizable_fraction)
-                                                             : "out of the robot's reach",
-                    0, 0, 0, 0, {}, {}, {}};
+                    : rc.navigable_m2 > 0.0   ? "localizable " + percent(rc.localizable_fraction)
+                                              : "out of the robot's reach",
+                    0,
+                    0,
+                    0,
+                    0,
+                    {},
+                    {},
+                    {}};
     std::tie(label.w1, label.h1) = labels.size(label.name, kRoomPx, true);
     std::tie(label.w2, label.h2) = labels.size(label.note, kRoomNotePx, false);
     const double w = std::max(label.w1, label.w2) + 4, h = label.h1 + label.h2;
@@ -396,7 +406,8 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
       if (w + 2 > b.max.x - b.min.x || h > b.max.y - b.min.y) continue;
       const int x = static_cast<int>(std::lround((b.min.x + b.max.x - w) / 2));
       const int y = static_cast<int>(std::lround((b.min.y + b.max.y - h) / 2));
-      const Box box{{static_cast<double>(x), static_cast<double>(y)}, {static_cast<double>(x + w), static_cast<double>(y + h)}};
+      const Box box{{static_cast<double>(x), static_cast<double>(y)},
+                    {static_cast<double>(x + w), static_cast<double>(y + h)}};
       if (!layout.free(box)) continue;
       layout.take(box);
       labels.draw(text, 10, false, x, y, LabelBox::Kind::obstacle, palette::text, 1);
@@ -418,7 +429,8 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
     if (!label.block) continue;  // nowhere free on the map
     const double cx = (label.block->min.x + label.block->max.x) / 2;
     const int y1 = static_cast<int>(label.block->min.y);
-    labels.draw(label.name, kRoomPx, true, static_cast<int>(std::lround(cx - label.w1 / 2.0)), y1, LabelBox::Kind::room);
+    labels.draw(label.name, kRoomPx, true, static_cast<int>(std::lround(cx - label.w1 / 2.0)), y1,
+                LabelBox::Kind::room);
     if (label.tie) draw_leader(p, labels.boxes.back(), *label.tie, palette::faint_text);
     if (label.note.empty()) continue;
     labels.draw(label.note, kRoomNotePx, false, static_cast<int>(std::lround(cx - label.w2 / 2.0)), y1 + label.h1 - 2,
@@ -459,11 +471,14 @@ RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInp
   RenderedMap out;
   out.image = p.finish();
   out.labels = std::move(labels.boxes);
-  for (std::size_t i = 0; i < in.beacons.size(); ++i) out.marks.push_back(detail::as_mark(in.beacons[i].id, mark_boxes[i]));
+  for (std::size_t i = 0; i < in.beacons.size(); ++i)
+    out.marks.push_back(detail::as_mark(in.beacons[i].id, mark_boxes[i]));
   nlohmann::ordered_json sidecar = sidecar_head(View::top, o.layer, out.image.width, out.image.height);
   // The origin is a whole pixel by construction; the scale is written as given.
-  if (s == std::round(s)) sidecar["px_per_m"] = static_cast<long>(s);
-  else sidecar["px_per_m"] = s;
+  if (s == std::round(s))
+    sidecar["px_per_m"] = static_cast<long>(s);
+  else
+    sidecar["px_per_m"] = s;
   sidecar["origin_px"] = {static_cast<long>(to.c0), static_cast<long>(to.r0)};
   sidecar["y_down"] = true;
   if (overlay && overlay->sidecar) overlay->sidecar(sidecar);

@@ -13,19 +13,19 @@ namespace {
 
 using geometry::kPi;
 
-constexpr double kFloorFade = 0.6;   // the count layer stays legible but gives way to the dots
-constexpr double kDotPx = 3.0;       // fix radius: a pixel holding the fix is wholly inside
-constexpr double kRimPx = 0.8;       // a darker rim parts dots that overlap
+constexpr double kFloorFade = 0.6;  // the count layer stays legible but gives way to the dots
+constexpr double kDotPx = 3.0;      // fix radius: a pixel holding the fix is wholly inside
+constexpr double kRimPx = 0.8;      // a darker rim parts dots that overlap
 constexpr double kPathPx = 1.4;
-constexpr double kThinPx = 0.25;     // path vertices closer than this to the last are dropped
-constexpr double kStationPx = 5.5;   // ring where the robot stood still, around its dots
+constexpr double kThinPx = 0.25;    // path vertices closer than this to the last are dropped
+constexpr double kStationPx = 5.5;  // ring where the robot stood still, around its dots
 constexpr Rgba kPath{0x1A, 0x1A, 0x1A};
 // Where the log says nothing about the way between two places no line joins them: after a
 // pause in the cycles longer than this (a grid path's drive between stations, lost cycles),
 // or a move faster than any robot (the core gates at 1 m/s by default).
 constexpr double kGapS = 1.0;
 constexpr double kJumpMps = 3.0;
-constexpr double kStillM = 0.01;     // a piece of path within this is a place the robot stood
+constexpr double kStillM = 0.01;  // a piece of path within this is a place the robot stood
 constexpr int kDiscSides = 20;
 
 // The truth at the cycles' times as pieces of polyline, broken where time goes back (the next
@@ -75,9 +75,7 @@ Rgba fix_colour(double error_m, double error_max_m) {
   return {c.r, c.g, c.b};
 }
 
-void draw_ring(Painter& p, Vec2 c) {
-  p.stroke(arc_points(c, kStationPx, 0.0, 2.0 * kPi, 0.2), 1.2, kPath, true);
-}
+void draw_ring(Painter& p, Vec2 c) { p.stroke(arc_points(c, kStationPx, 0.0, 2.0 * kPi, 0.2), 1.2, kPath, true); }
 
 }  // namespace
 
@@ -202,7 +200,8 @@ RenderedMap render_track_map(MapRenderer& renderer, const coverage::Scene& scene
     j["dots_drawn"] = shown.size();  // fewer than fixes where worse ones cover them
     // null without fixes: no statistic, rather than a number that means none.
     auto statistic = [&](double p) {
-      return errors.all.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(sidecar_mm(nearest_rank(errors.all, p)));
+      return errors.all.empty() ? nlohmann::ordered_json()
+                                : nlohmann::ordered_json(sidecar_mm(nearest_rank(errors.all, p)));
     };
     j["median_mm"] = statistic(50.0);
     j["p99_mm"] = statistic(99.0);

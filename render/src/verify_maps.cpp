@@ -12,7 +12,6 @@
 namespace sappo::render {
 namespace {
 
-
 bool font_dir_ok(const std::string& dir, geometry::FieldError* error) {
   if (!dir.empty()) return true;
   *error = geometry::FieldError{"font_dir", "must name the directory holding DejaVuSans.ttf"};
@@ -79,8 +78,8 @@ bool TrackMapOptions::IsValid(geometry::FieldError* error) const {
 
 bool CdfOptions::IsValid(geometry::FieldError* error) const {
   if (width < 640 || width > detail::kMaxSide || height < 360 || height > detail::kMaxSide) {
-    *error = geometry::FieldError{"width, height", "must be 640 to " + std::to_string(detail::kMaxSide) + " by 360 to " +
-             std::to_string(detail::kMaxSide) + " pixels"};
+    *error = geometry::FieldError{"width, height", "must be 640 to " + std::to_string(detail::kMaxSide) +
+                                                       " by 360 to " + std::to_string(detail::kMaxSide) + " pixels"};
     return false;
   }
   if (!(error_max_m == 0.0 || (std::isfinite(error_max_m) && error_max_m >= 0.001 && error_max_m <= 100.0))) {

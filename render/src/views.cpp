@@ -9,7 +9,8 @@ namespace sappo::render {
 
 Labeller::Labeller(Painter& painter, const Fonts& fonts, std::vector<Rgba>& layer)
     : painter_(painter), fonts_(fonts), layer_(layer) {
-  layer_.assign(static_cast<std::size_t>(painter.width()) * static_cast<std::size_t>(painter.height()), Rgba{0, 0, 0, 0});
+  layer_.assign(static_cast<std::size_t>(painter.width()) * static_cast<std::size_t>(painter.height()),
+                Rgba{0, 0, 0, 0});
 }
 
 void Labeller::composite(int x, int y, const TextBitmap& bitmap, Rgba colour) {
@@ -34,8 +35,8 @@ void Labeller::composite(int x, int y, const TextBitmap& bitmap, Rgba colour) {
   dirty_ = true;
 }
 
-LabelBox Labeller::draw(std::string_view text, int px, bool bold, int x, int y, LabelBox::Kind kind,
-                        Rgba colour, int halo) {
+LabelBox Labeller::draw(std::string_view text, int px, bool bold, int x, int y, LabelBox::Kind kind, Rgba colour,
+                        int halo) {
   const TextBitmap bitmap = fonts_.render(text, px, bold);
   if (halo > 0) composite(x, y, halo_of(bitmap, halo), palette::halo);
   composite(x + halo, y + halo, bitmap, colour);
@@ -44,8 +45,8 @@ LabelBox Labeller::draw(std::string_view text, int px, bool bold, int x, int y, 
   return box;
 }
 
-LabelBox Labeller::draw_up(std::string_view text, int px, bool bold, int x, int y, LabelBox::Kind kind,
-                           Rgba colour, int halo) {
+LabelBox Labeller::draw_up(std::string_view text, int px, bool bold, int x, int y, LabelBox::Kind kind, Rgba colour,
+                           int halo) {
   // Column c of the text becomes row (width − 1 − c) of the turned bitmap, row r its column r.
   auto turned = [](const TextBitmap& b) {
     TextBitmap t;
@@ -101,9 +102,12 @@ nlohmann::ordered_json sidecar_head(View view, Layer layer, int width, int heigh
 
 std::string layer_caption(Layer layer) {
   switch (layer) {
-    case Layer::count: return "beacons that hear the robot";
-    case Layer::hdop: return "HDOP where the robot is localizable";
-    case Layer::error: return "expected position error (1\u03c3)";
+    case Layer::count:
+      return "beacons that hear the robot";
+    case Layer::hdop:
+      return "HDOP where the robot is localizable";
+    case Layer::error:
+      return "expected position error (1\u03c3)";
   }
   return {};
 }
@@ -169,9 +173,7 @@ std::vector<std::vector<Vec2>> dashes(std::span<const Vec2> points, double dash,
   return out;
 }
 
-std::vector<Vec2> rect(double x0, double y0, double x1, double y1) {
-  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
-}
+std::vector<Vec2> rect(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
 
 std::string format_number(double v, int decimals) { return geometry::fixed(v, decimals); }
 
@@ -312,15 +314,15 @@ int legend(Painter* painter, Labeller* labeller, const Fonts& fonts, const Legen
     p->stroke(std::vector<Vec2>{{x0 + 5, m}, {x1 - 5, m}}, 4.0, palette::closed_door);
     p->stroke(std::vector<Vec2>{{x1 - 5, m}, {x1, m}}, 3.0, palette::wall);
   });
-  row("obstacle, darker is taller (0 to " + format_number(spec.ceiling_m, 1) + " m)",
-      [&](double x0, double y0, double x1, double y1) {
-        const int n = 4;
-        for (int i = 0; i < n; ++i) {
-          const double a = x0 + (x1 - x0) * i / n, b = x0 + (x1 - x0) * (i + 1) / n;
-          p->fill({rect(a, y0, b, y1)}, palette::obstacle(spec.ceiling_m * (i + 0.5) / n, spec.ceiling_m));
-        }
-        p->stroke(rect(x0, y0, x1, y1), 1.0, palette::shaded(palette::obstacle(spec.ceiling_m, spec.ceiling_m), 0.8), true);
-      });
+  row("obstacle, darker is taller (0 to " + format_number(spec.ceiling_m, 1) + " m)", [&](double x0, double y0,
+                                                                                          double x1, double y1) {
+    const int n = 4;
+    for (int i = 0; i < n; ++i) {
+      const double a = x0 + (x1 - x0) * i / n, b = x0 + (x1 - x0) * (i + 1) / n;
+      p->fill({rect(a, y0, b, y1)}, palette::obstacle(spec.ceiling_m * (i + 0.5) / n, spec.ceiling_m));
+    }
+    p->stroke(rect(x0, y0, x1, y1), 1.0, palette::shaded(palette::obstacle(spec.ceiling_m, spec.ceiling_m), 0.8), true);
+  });
   const std::string arc = spec.arc_deg > 0.0 ? format_number(spec.arc_deg, 0) + "\u00b0 arc" : "arc";
   row("beacon and its " + arc, [&](double x0, double /*y0*/, double x1, double y1) {
     std::vector<Vec2> symbol;

@@ -46,7 +46,7 @@ class Labeller;
 // What a picture other than a coverage map adds to the top view (the verification track,
 // verify_maps.cpp): the floor plan stays the same drawing, so the two cannot drift apart.
 struct TopOverlay {
-  std::string title;     // replace the layer's title and subtitle
+  std::string title;  // replace the layer's title and subtitle
   std::string subtitle;
   // The floor mixed this far towards white (0 keeps it), so that what is drawn over it stands
   // out; the legend's floor swatches are faded alike.
@@ -60,8 +60,8 @@ struct TopOverlay {
   std::function<void(nlohmann::ordered_json&)> sidecar;
 };
 
-RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInputs& in,
-                          const MapOptions& options, int supersample, const TopOverlay* overlay = nullptr);
+RenderedMap draw_top_view(RenderTarget& target, const Fonts& fonts, const MapInputs& in, const MapOptions& options,
+                          int supersample, const TopOverlay* overlay = nullptr);
 RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, const MapInputs& in,
                                   const MapOptions& options, int supersample);
 
@@ -131,14 +131,14 @@ using palette::kHdopFloor;
 struct LegendSpec {
   Layer layer = Layer::count;
   double hdop_max = 2.5;
-  double sigma_mm = 8.6;       // expected error per unit HDOP
+  double sigma_mm = 8.6;         // expected error per unit HDOP
   double blind_radius_m = 0.93;  // 0 when the beacons' differ
   bool blind_zones = true;       // false when no beacon has one (the beam model's defaults)
   bool routes = false;           // circulation routes are drawn
   double ceiling_m = 2.5;
-  double arc_deg = 90.0;         // 0 when the beacons' differ
-  bool plan_items = true;      // walls, doors, obstacles, beacons
-  double floor_fade = 0.0;     // floor swatches mixed this far towards white (TopOverlay)
+  double arc_deg = 90.0;    // 0 when the beacons' differ
+  bool plan_items = true;   // walls, doors, obstacles, beacons
+  double floor_fade = 0.0;  // floor swatches mixed this far towards white (TopOverlay)
   // Drawn first, above the floor's block (TopOverlay::legend_head).
   std::function<int(Painter*, Labeller*, const Fonts&, int x, int y)> head;
 };
@@ -148,8 +148,8 @@ struct LegendSpec {
 struct ColourBar {
   double lo = 0.0, hi = 1.0;
   std::function<Rgba(double t)> colour;
-  double fade = 0.0;          // mixed towards white, like a faded floor
-  std::string last_prefix;    // before the last tick's label when it is hi, e.g. "≥ "
+  double fade = 0.0;        // mixed towards white, like a faded floor
+  std::string last_prefix;  // before the last tick's label when it is hi, e.g. "≥ "
 };
 inline constexpr int kColourBarW = 200, kColourBarH = 14;
 // Draws it with its top-left corner at (x, y) and returns its height with the tick labels; with
@@ -215,8 +215,7 @@ struct RendererAccess {
 Vec2 ring_centroid(const geometry::Ring& ring);
 
 // Points of an arc (radians, counter-clockwise in the plane of `centre`), ends included.
-std::vector<Vec2> arc_points(Vec2 centre, double radius, double start, double sweep,
-                             double max_step = 0.05);
+std::vector<Vec2> arc_points(Vec2 centre, double radius, double start, double sweep, double max_step = 0.05);
 // A polyline cut into dashes.
 std::vector<std::vector<Vec2>> dashes(std::span<const Vec2> points, double dash, double gap);
 

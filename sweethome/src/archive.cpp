@@ -15,7 +15,9 @@
 namespace sappo::sweethome::detail {
 namespace {
 
-std::string mib(std::uint64_t bytes) { return geometry::general(static_cast<double>(bytes) / (1024.0 * 1024.0), 4) + " MiB"; }
+std::string mib(std::uint64_t bytes) {
+  return geometry::general(static_cast<double>(bytes) / (1024.0 * 1024.0), 4) + " MiB";
+}
 
 [[noreturn]] void corrupt(const std::string& source, const std::string& where, const std::string& why) {
   throw HomeError({source, where, "corrupt zip archive (" + why + ")"});
@@ -38,14 +40,16 @@ Fd open_regular(const std::string& path, std::uint64_t max_bytes, std::uint64_t*
   f.fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (f.fd < 0) throw HomeError({path, "(file)", std::string("cannot be read (") + std::strerror(errno) + ")"});
   struct stat st {};
-  if (::fstat(f.fd, &st) != 0) throw HomeError({path, "(file)", std::string("cannot be read (") + std::strerror(errno) + ")"});
+  if (::fstat(f.fd, &st) != 0)
+    throw HomeError({path, "(file)", std::string("cannot be read (") + std::strerror(errno) + ")"});
   if (S_ISDIR(st.st_mode)) throw HomeError({path, "(file)", "not a regular file (a directory)"});
   if (S_ISFIFO(st.st_mode)) throw HomeError({path, "(file)", "not a regular file (a FIFO)"});
   if (S_ISCHR(st.st_mode)) throw HomeError({path, "(file)", "not a regular file (a character device)"});
   if (!S_ISREG(st.st_mode)) throw HomeError({path, "(file)", "not a regular file"});
   if (static_cast<std::uint64_t>(st.st_size) > max_bytes) {
-    throw HomeError({path, "(file)", "the file has " + mib(static_cast<std::uint64_t>(st.st_size)) +
-                                         ", more than the limit of " + mib(max_bytes) + " for a home"});
+    throw HomeError({path, "(file)",
+                     "the file has " + mib(static_cast<std::uint64_t>(st.st_size)) + ", more than the limit of " +
+                         mib(max_bytes) + " for a home"});
   }
   ::fcntl(f.fd, F_SETFL, ::fcntl(f.fd, F_GETFL) & ~O_NONBLOCK);
   *size = static_cast<std::uint64_t>(st.st_size);
@@ -117,8 +121,9 @@ void Archive::list() {
   const zip_int64_t count = zip_get_num_entries(za, 0);
   if (count < 0) corrupt(source_, "zip", zip_strerror(za));
   if (static_cast<std::uint64_t>(count) > limits::kMaxZipEntries) {
-    throw HomeError({source_, "zip", geometry::limits::over_limit("entries", static_cast<double>(count),
-                                                                  static_cast<double>(limits::kMaxZipEntries))});
+    throw HomeError({source_, "zip",
+                     geometry::limits::over_limit("entries", static_cast<double>(count),
+                                                  static_cast<double>(limits::kMaxZipEntries))});
   }
   entries_.reserve(static_cast<std::size_t>(count));
   for (zip_int64_t i = 0; i < count; ++i) {
@@ -136,20 +141,22 @@ void Archive::list() {
     // What the directory claims is checked against what the file can hold before anything is
     // read: a stored entry holds what it declares, and no entry is larger than the archive.
     if (e.compressed_size > file_bytes_) {
-      corrupt(source_, entry_where(e), "it declares " + mib(e.compressed_size) + " of compressed data in a file of " +
-                                           mib(file_bytes_));
+      corrupt(source_, entry_where(e),
+              "it declares " + mib(e.compressed_size) + " of compressed data in a file of " + mib(file_bytes_));
     }
     if (e.stored && e.size != e.compressed_size) {
-      corrupt(source_, entry_where(e), "a stored entry that declares " + std::to_string(e.size) + " bytes but holds " +
-                                           std::to_string(e.compressed_size));
+      corrupt(source_, entry_where(e),
+              "a stored entry that declares " + std::to_string(e.size) + " bytes but holds " +
+                  std::to_string(e.compressed_size));
     }
     // Sweet Home 3D never encrypts; an encrypted entry could be neither read nor copied.
     if ((st.valid & ZIP_STAT_ENCRYPTION_METHOD) && st.encryption_method != ZIP_EM_NONE) {
       throw HomeError({source_, entry_where(e), "an encrypted entry: a Sweet Home 3D home holds none"});
     }
     if (e.size > limits::kMaxZipEntryBytes) {
-      throw HomeError({source_, entry_where(e), "declares " + mib(e.size) + " uncompressed, more than the limit of " +
-                                                    mib(limits::kMaxZipEntryBytes) + " for an entry"});
+      throw HomeError({source_, entry_where(e),
+                       "declares " + mib(e.size) + " uncompressed, more than the limit of " +
+                           mib(limits::kMaxZipEntryBytes) + " for an entry"});
     }
     entries_.push_back(std::move(e));
   }
@@ -183,8 +190,8 @@ void Archive::stream(std::size_t index, Sink&& sink) const {
     sink(std::string_view(chunk.data(), static_cast<std::size_t>(got)));
   }
   if (total != e.size) {
-    corrupt(source_, entry_where(e), "it holds " + std::to_string(total) + " bytes, not the " + std::to_string(e.size) +
-                                         " it declares");
+    corrupt(source_, entry_where(e),
+            "it holds " + std::to_string(total) + " bytes, not the " + std::to_string(e.size) + " it declares");
   }
 }
 
@@ -226,8 +233,9 @@ std::string read_xml_file(const std::string& path) {
   std::uint64_t size = 0;
   const Fd f = open_regular(path, limits::kMaxHomeFileBytes, &size);
   if (size > limits::kMaxHomeXmlBytes) {
-    throw HomeError({path, "(file)", "the file has " + mib(size) + ", more than the limit of " +
-                                         mib(limits::kMaxHomeXmlBytes) + " for a Home.xml"});
+    throw HomeError({path, "(file)",
+                     "the file has " + mib(size) + ", more than the limit of " + mib(limits::kMaxHomeXmlBytes) +
+                         " for a Home.xml"});
   }
   return read_fd(f, path, size);
 }

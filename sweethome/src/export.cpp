@@ -48,7 +48,8 @@ bool is_ours(const pugi::xml_node& node) {
   const std::string_view name = node.name();
   if (name == "pieceOfFurniture") {
     const std::string n = node.attribute("name").as_string();
-    return n.size() >= kBeaconSuffix.size() && n.compare(n.size() - kBeaconSuffix.size(), kBeaconSuffix.size(), kBeaconSuffix) == 0;
+    return n.size() >= kBeaconSuffix.size() &&
+           n.compare(n.size() - kBeaconSuffix.size(), kBeaconSuffix.size(), kBeaconSuffix) == 0;
   }
   if (name == "label") {
     for (const auto& p : node.children("property")) {
@@ -131,7 +132,8 @@ std::string export_xml(const std::string& xml, const std::string& source, const 
   // Labels go before the whitespace that ends the home, each on a line of its own.
   const pugi::xml_node tail = root.last_child().type() == pugi::node_pcdata ? root.last_child() : pugi::xml_node();
   auto append = [&](const char* element) {
-    pugi::xml_node indent = tail ? root.insert_child_before(pugi::node_pcdata, tail) : root.append_child(pugi::node_pcdata);
+    pugi::xml_node indent =
+        tail ? root.insert_child_before(pugi::node_pcdata, tail) : root.append_child(pugi::node_pcdata);
     indent.set_value("\n  ");
     return root.insert_child_after(element, indent);
   };
@@ -169,9 +171,9 @@ std::string export_xml(const std::string& xml, const std::string& source, const 
     piece.append_attribute("height") = number(kBoxHeight, 1).c_str();
     piece.append_attribute("movable") = "false";
     piece.append_attribute("color") = "FF1E64C8";
-    piece.append_attribute("description") =
-        (b.id + ": sappo beacon, " + number(b.arc_deg, 1) + "° arc facing " + number(b.yaw_deg, 1) + "°, " +
-         std::string(geometry::to_string(b.power))).c_str();
+    piece.append_attribute("description") = (b.id + ": sappo beacon, " + number(b.arc_deg, 1) + "° arc facing " +
+                                             number(b.yaw_deg, 1) + "°, " + std::string(geometry::to_string(b.power)))
+                                                .c_str();
     add_property(piece, "sappo.room", b.room);
     add_property(piece, "sappo.arc_deg", number(b.arc_deg, 4));
     add_property(piece, "sappo.tilt_deg", number(b.tilt_deg, 4));
@@ -203,8 +205,9 @@ std::string export_xml(const std::string& xml, const std::string& source, const 
 // outlines within a centimetre. Else its beacons would land in rooms the home does not have.
 void check_plan_belongs(const ImportedHome& home, const geometry::PlanFile& plan, const std::string& source) {
   const std::string where = home.summary.level.empty() ? "home" : "level '" + detail::shown(home.summary.level) + "'";
-  const std::string advice = ": the plan was made for another home or level (plan this home, or export into the home "
-                             "and level the plan was made from)";
+  const std::string advice =
+      ": the plan was made for another home or level (plan this home, or export into the home "
+      "and level the plan was made from)";
   auto room_list = [&] {
     std::string list;
     for (std::size_t i = 0; i < home.plan.rooms.size() && i < 10; ++i) list += (i ? ", " : "") + home.plan.rooms[i].id;
@@ -214,13 +217,16 @@ void check_plan_belongs(const ImportedHome& home, const geometry::PlanFile& plan
   for (const auto& room : plan.floorplan.rooms) {
     const int k = home.plan.room_index(room.id);
     if (k < 0) {
-      throw HomeError({source, where, "the plan's room '" + detail::shown(room.id) + "' is not one of its rooms (" +
-                                          room_list() + ")" + advice});
+      throw HomeError(
+          {source, where,
+           "the plan's room '" + detail::shown(room.id) + "' is not one of its rooms (" + room_list() + ")" + advice});
     }
     const geometry::Ring& ours = home.plan.rooms[static_cast<std::size_t>(k)].polygon;
     bool same = ours.size() == room.polygon.size();
     for (std::size_t i = 0; same && i < ours.size(); ++i) same = geometry::distance(ours[i], room.polygon[i]) <= 0.01;
-    if (!same) throw HomeError({source, where, "the plan's room '" + detail::shown(room.id) + "' has another outline here" + advice});
+    if (!same)
+      throw HomeError(
+          {source, where, "the plan's room '" + detail::shown(room.id) + "' has another outline here" + advice});
   }
   if (home.plan.rooms.size() != plan.floorplan.rooms.size()) {
     for (const auto& room : home.plan.rooms) {
@@ -243,10 +249,13 @@ std::string exported_xml(const std::string& xml_utf8, const std::string& source,
   std::string why = again.ok() ? "" : again.error->str();
   if (again.ok()) {
     auto beacons = geometry::parse_beacons(geometry::beacons_to_json(again.value->beacons), source, again.value->plan);
-    if (!beacons.ok()) why = beacons.error->str();
-    else if (beacons.value->size() != plan.beacons.size()) why = "the beacons read back are not the plan's";
+    if (!beacons.ok())
+      why = beacons.error->str();
+    else if (beacons.value->size() != plan.beacons.size())
+      why = "the beacons read back are not the plan's";
   }
-  if (!why.empty()) throw HomeError({source, "export", "the exported home would not read back (" + why + "); please report this home"});
+  if (!why.empty())
+    throw HomeError({source, "export", "the exported home would not read back (" + why + "); please report this home"});
   return out;
 }
 
@@ -258,8 +267,11 @@ void fill_archive(zip_t* dst, const detail::Archive* src, const std::string& xml
   // would be a bug.
   auto fail = [&](const std::string& name, bool copied) {
     const std::string source = src ? src->source() : "";
-    if (copied) throw HomeError({source, "zip entry '" + name + "'", "corrupt zip archive (" + std::string(zip_strerror(dst)) + ")"});
-    throw HomeError({source, "export", "cannot add the entry '" + name + "' (" + zip_strerror(dst) + "); please report this home"});
+    if (copied)
+      throw HomeError(
+          {source, "zip entry '" + name + "'", "corrupt zip archive (" + std::string(zip_strerror(dst)) + ")"});
+    throw HomeError(
+        {source, "export", "cannot add the entry '" + name + "' (" + zip_strerror(dst) + "); please report this home"});
   };
   auto add = [&](const std::string& name, zip_source_t* data, bool compress, std::time_t mtime, bool raw) {
     if (!data) fail(name, raw);
@@ -347,7 +359,8 @@ geometry::Result<std::string> export_home_bytes(std::string_view home_bytes, con
       home.archive.emplace(detail::Archive::open_bytes(home_bytes, source));
       home.xml = detail::home_xml_of(*home.archive);
     } else {
-      if (home_bytes.size() > limits::kMaxHomeXmlBytes) throw HomeError({source, "(file)", "more than 64 MiB for a Home.xml"});
+      if (home_bytes.size() > limits::kMaxHomeXmlBytes)
+        throw HomeError({source, "(file)", "more than 64 MiB for a Home.xml"});
       home.xml = std::string(home_bytes);
     }
     const std::string out = exported_xml(detail::utf8_home_xml(home.xml, source), source, plan, options);

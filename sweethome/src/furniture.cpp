@@ -15,9 +15,9 @@ namespace {
 using geometry::Vec2;
 
 // Outlets by name or catalog id, in the languages Sweet Home 3D's catalogs come in.
-constexpr std::array<const char*, 14> kOutletWords = {"outlet", "socket", "plug", "receptacle", "prise",
-                                                      "enchufe", "toma de corriente", "steckdose", "presa",
-                                                      "tomada", "stopcontact", "gniazdk", "розетк", "コンセント"};
+constexpr std::array<const char*, 14> kOutletWords = {
+    "outlet",    "socket", "plug",   "receptacle",  "prise",   "enchufe", "toma de corriente",
+    "steckdose", "presa",  "tomada", "stopcontact", "gniazdk", "розетк",  "コンセント"};
 
 // Pieces lower than this are rugs and mats: the robot drives over them and they hide nothing.
 constexpr double kFlat_m = 0.03;
@@ -28,7 +28,8 @@ constexpr double kPartitionShare = 0.6;
 
 bool is_outlet(const Piece& p) {
   const std::string text = lower(p.name + " " + p.catalog_id);
-  return std::any_of(kOutletWords.begin(), kOutletWords.end(), [&](const char* w) { return text.find(w) != std::string::npos; });
+  return std::any_of(kOutletWords.begin(), kOutletWords.end(),
+                     [&](const char* w) { return text.find(w) != std::string::npos; });
 }
 
 bool ends_with(const std::string& s, std::string_view tail) {
@@ -44,8 +45,8 @@ double property(const Context& ctx, const Piece& p, const std::string& name, dou
   char* end = nullptr;
   const double v = std::strtod(text, &end);
   if (end == text || *end != '\0' || !std::isfinite(v) || std::abs(v) > 1e6) {
-    throw HomeError({ctx.home.source, p.where.text(), "the property sappo." + name + "='" + shown(it->second) +
-                                                          "' is not a number"});
+    throw HomeError({ctx.home.source, p.where.text(),
+                     "the property sappo." + name + "='" + shown(it->second) + "' is not a number"});
   }
   return v;
 }
@@ -86,7 +87,8 @@ geometry::Beacon beacon_of(const Context& ctx, const Piece& p) {
     double nearest = 0.02;
     for (std::size_t i = 0; i < ctx.plan.rooms.size(); ++i) {
       const auto& ring = ctx.plan.rooms[i].polygon;
-      const double d = geometry::point_in_ring(ring, {b.x, b.y}) ? 0.0 : geometry::distance_to_ring_boundary(ring, {b.x, b.y});
+      const double d =
+          geometry::point_in_ring(ring, {b.x, b.y}) ? 0.0 : geometry::distance_to_ring_boundary(ring, {b.x, b.y});
       if (d < nearest) nearest = d, best = static_cast<int>(i);
     }
     if (best >= 0) b.room = ctx.plan.rooms[static_cast<std::size_t>(best)].id;
@@ -177,7 +179,8 @@ void map_furniture(Context& ctx) {
     // home (Sweet Home 3D draws it anyway), so it is listed rather than refusing the home. Pieces
     // above the level's height stay: a double-height room's uplight hides what it hides.
     if (top > geometry::limits::kMaxObstacleHeight_m) {
-      ctx.leave_out(p.where, "reaches " + geometry::general(top, 4) + " m up, higher than a floor plan's obstacles may (" +
+      ctx.leave_out(p.where, "reaches " + geometry::general(top, 4) +
+                                 " m up, higher than a floor plan's obstacles may (" +
                                  geometry::general(geometry::limits::kMaxObstacleHeight_m, 4) + " m)");
       continue;
     }

@@ -26,7 +26,8 @@ class Lines {
     }
   }
   int at(std::ptrdiff_t offset) const {
-    const auto it = std::lower_bound(breaks_.begin(), breaks_.end(), static_cast<std::size_t>(std::max<std::ptrdiff_t>(offset, 0)));
+    const auto it =
+        std::lower_bound(breaks_.begin(), breaks_.end(), static_cast<std::size_t>(std::max<std::ptrdiff_t>(offset, 0)));
     return static_cast<int>(it - breaks_.begin()) + 1;
   }
 
@@ -83,11 +84,13 @@ struct Reader {
   // summary, which show them escaped and cut.
   std::string name(const pugi::xml_node& node, const char* attribute) const {
     const std::string value = node.attribute(attribute).as_string();
-    if (const std::string why = geometry::name_problem(value); !why.empty()) fail(node, std::string(attribute) + ": " + why);
+    if (const std::string why = geometry::name_problem(value); !why.empty())
+      fail(node, std::string(attribute) + ": " + why);
     return value;
   }
   void count(const pugi::xml_node& node, std::size_t n, std::size_t limit, const char* what) const {
-    if (n > limit) fail(node, "the home " + geometry::limits::over_limit(what, static_cast<double>(n), static_cast<double>(limit)));
+    if (n > limit)
+      fail(node, "the home " + geometry::limits::over_limit(what, static_cast<double>(n), static_cast<double>(limit)));
   }
 };
 

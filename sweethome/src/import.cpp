@@ -33,7 +33,8 @@ std::string show(const std::string& name) { return geometry::printable(detail::s
 
 geometry::Result<ImportedHome> map_home(const detail::Home& home, const ImportOptions& options) {
   detail::Context ctx{home};
-  for (const auto& l : home.levels) ctx.summary.levels.push_back("'" + detail::shown(l.name) + "' (id " + detail::shown(l.id) + ")");
+  for (const auto& l : home.levels)
+    ctx.summary.levels.push_back("'" + detail::shown(l.name) + "' (id " + detail::shown(l.id) + ")");
   ctx.level = detail::choose_level(home, options);
   if (ctx.level) ctx.summary.level = ctx.level->name;
   // The plan's name is made here, from names each within the rules; joined, it may grow past
@@ -127,7 +128,8 @@ Looks looks(std::string_view head) {
   if (detail::is_zip(head)) return Looks::zip;
   std::string_view rest = head;
   if (rest.substr(0, 3) == "\xEF\xBB\xBF") rest.remove_prefix(3);
-  while (!rest.empty() && (rest[0] == ' ' || rest[0] == '\t' || rest[0] == '\n' || rest[0] == '\r')) rest.remove_prefix(1);
+  while (!rest.empty() && (rest[0] == ' ' || rest[0] == '\t' || rest[0] == '\n' || rest[0] == '\r'))
+    rest.remove_prefix(1);
   if (!rest.empty() && (rest[0] == '{' || rest[0] == '[')) return Looks::json;
   if (!rest.empty() && rest[0] == '<') return Looks::xml;
   if (head.find('\0') != std::string_view::npos && head.find('<') != std::string_view::npos) return Looks::xml;
@@ -145,10 +147,14 @@ bool is_home_file(const std::string& path) {
     return named_as_home(path);  // unreadable: the reader the name points to says why
   }
   switch (looks(head)) {
-    case Looks::zip: return true;
-    case Looks::json: return false;
-    case Looks::other: return named_as_home(path);
-    case Looks::xml: break;
+    case Looks::zip:
+      return true;
+    case Looks::json:
+      return false;
+    case Looks::other:
+      return named_as_home(path);
+    case Looks::xml:
+      break;
   }
   // XML: its root element decides, however long the prolog and whatever the encoding.
   try {

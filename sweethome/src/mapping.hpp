@@ -24,7 +24,7 @@ struct Context {
   const Home& home;
   const Level* level = nullptr;  // null: a home without levels, everything is taken
   geometry::FloorPlan plan;
-  std::vector<Region> regions;   // one per plan room, the same polygon
+  std::vector<Region> regions;  // one per plan room, the same polygon
   ImportSummary summary;
   std::vector<geometry::Beacon> beacons;
 

@@ -57,10 +57,10 @@ struct Room {
 struct Piece {
   enum class Kind { furniture, door_or_window, light } kind = Kind::furniture;
   std::string id, name, catalog_id, level, description;
-  Vec2 centre;  // cm, Sweet Home 3D frame
+  Vec2 centre;                                                        // cm, Sweet Home 3D frame
   double elevation = 0, width = 0, depth = 0, height = 0, angle = 0;  // cm, radians
   bool visible = true;
-  bool door_or_window_flag = false;  // the doorOrWindow attribute of a plain piece
+  bool door_or_window_flag = false;              // the doorOrWindow attribute of a plain piece
   double wall_thickness = 1, wall_distance = 0;  // fractions of the depth
   std::map<std::string, std::string> properties;
   Where where;
@@ -91,7 +91,6 @@ std::string shown(std::string_view text);
 
 // Sweet Home 3D's plan point (cm, y down) as a floor plan point (m, y north).
 inline Vec2 plan_point(Vec2 p) { return {p.x / 100.0, -p.y / 100.0}; }
-
 
 // Lower-case ASCII copy, for matching names and catalog ids.
 std::string lower(std::string_view s);

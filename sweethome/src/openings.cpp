@@ -15,7 +15,8 @@ using geometry::Segment;
 using geometry::Vec2;
 
 constexpr std::array<const char*, 8> kDoorWords = {"door", "porte", "puerta", "tür", "tuer", "porta", "deur", "gate"};
-constexpr std::array<const char*, 7> kWindowWords = {"window", "fenêtre", "fenetre", "ventana", "fenster", "finestra", "janela"};
+constexpr std::array<const char*, 7> kWindowWords = {"window",  "fenêtre",  "fenetre", "ventana",
+                                                     "fenster", "finestra", "janela"};
 
 bool mentions(const Piece& p, const auto& words) {
   const std::string text = lower(p.name + " " + p.catalog_id);
@@ -78,8 +79,10 @@ std::optional<Face> face_of(const Context& ctx, int room, const Frame& f, Vec2 d
     const double oa = geometry::dot(a - f.middle, dir), ob = geometry::dot(b - f.middle, dir);
     const double offset = (oa + ob) / 2;
     if (offset < -f.half_wall - 0.05 || offset > f.half_wall + 0.35) continue;
-    double lo = std::max(-f.half_width, std::min(geometry::dot(a - f.middle, f.along), geometry::dot(b - f.middle, f.along)));
-    double hi = std::min(f.half_width, std::max(geometry::dot(a - f.middle, f.along), geometry::dot(b - f.middle, f.along)));
+    double lo =
+        std::max(-f.half_width, std::min(geometry::dot(a - f.middle, f.along), geometry::dot(b - f.middle, f.along)));
+    double hi =
+        std::min(f.half_width, std::max(geometry::dot(a - f.middle, f.along), geometry::dot(b - f.middle, f.along)));
     if (hi - lo < 0.05) continue;
     if (!best || std::abs(offset - f.half_wall) < std::abs(best->offset - f.half_wall)) best = Face{offset, lo, hi};
   }
@@ -103,7 +106,9 @@ bool overlaps_opening(const Context& ctx, const Segment& s) {
     const Vec2 d = o.segment.b - o.segment.a;
     const double len = geometry::norm(d);
     const Vec2 u = (1.0 / len) * d;
-    if (std::abs(geometry::cross(u, s.a - o.segment.a)) > 1e-3 || std::abs(geometry::cross(u, s.b - o.segment.a)) > 1e-3) continue;
+    if (std::abs(geometry::cross(u, s.a - o.segment.a)) > 1e-3 ||
+        std::abs(geometry::cross(u, s.b - o.segment.a)) > 1e-3)
+      continue;
     const double t0 = geometry::dot(s.a - o.segment.a, u), t1 = geometry::dot(s.b - o.segment.a, u);
     if (std::min(std::max(t0, t1), len) - std::max(std::min(t0, t1), 0.0) > 1e-6) return true;
   }
@@ -159,7 +164,8 @@ void map_doors_and_windows(Context& ctx) {
         o.wall_thickness_m = std::max(0.0, fa->offset + fb->offset);
         const Segment far = on_face(f, to_b, fb->offset, lo, hi);
         if (hi - lo >= 0.10 && on_boundary(ctx.plan.rooms[static_cast<std::size_t>(a)].polygon, o.segment) &&
-            on_boundary(ctx.plan.rooms[static_cast<std::size_t>(b)].polygon, far) && !overlaps_opening(ctx, o.segment)) {
+            on_boundary(ctx.plan.rooms[static_cast<std::size_t>(b)].polygon, far) &&
+            !overlaps_opening(ctx, o.segment)) {
           ++next_id;
           ctx.plan.openings.push_back(std::move(o));
           ++ctx.summary.openings;
@@ -169,7 +175,8 @@ void map_doors_and_windows(Context& ctx) {
       // The rooms' walls do not face each other across the door: no passage we can state.
       const bool marked = mark_no_mount(ctx, back, f, -1.0 * f.across) | mark_no_mount(ctx, front, f, f.across);
       ctx.leave_out(p.where, std::string("the rooms' walls on either side do not face each other across it: "
-                                         "no opening") + (marked ? ", its wall stretches are no_mount" : ""));
+                                         "no opening") +
+                                 (marked ? ", its wall stretches are no_mount" : ""));
       continue;
     }
     if (door && back >= 0 && back == front) {

@@ -176,7 +176,8 @@ void cut_overlaps(const Home& home, std::vector<Floor>& floors) {
     vertices[k] = vertex_count(floors[k].region);
     by_left[k] = k;
   }
-  std::sort(by_left.begin(), by_left.end(), [&](std::size_t a, std::size_t b) { return boxes[a].min.x < boxes[b].min.x; });
+  std::sort(by_left.begin(), by_left.end(),
+            [&](std::size_t a, std::size_t b) { return boxes[a].min.x < boxes[b].min.x; });
   std::vector<std::vector<std::size_t>> later(n);  // the later floors whose boxes meet floor k's
   double crossings = 0;
   for (std::size_t a = 0; a < n; ++a) {
@@ -189,8 +190,9 @@ void cut_overlaps(const Home& home, std::vector<Floor>& floors) {
       if (crossings > kMaxOutlineCrossings) {
         const Floor& f = floors[std::max(i, j)];
         throw HomeError({home.source, f.where.text(),
-                         "rooms drawn over each other: their outlines may cross up to " + geometry::general(crossings, 4) +
-                             " times, more than the limit of " + geometry::general(kMaxOutlineCrossings, 4) +
+                         "rooms drawn over each other: their outlines may cross up to " +
+                             geometry::general(crossings, 4) + " times, more than the limit of " +
+                             geometry::general(kMaxOutlineCrossings, 4) +
                              " (a home's rooms lie side by side; draw these apart, or delete the copies)"});
       }
     }
@@ -234,8 +236,9 @@ void Context::add_polygon(const Where& where, std::size_t n) {
 
 void Context::check_count(const Where& where, std::size_t n, std::size_t limit, const std::string& what) const {
   if (n > limit) {
-    throw HomeError({home.source, where.text(), "the floor plan would have " + std::to_string(n) + " " + what +
-                                                    ", more than the limit of " + std::to_string(limit)});
+    throw HomeError({home.source, where.text(),
+                     "the floor plan would have " + std::to_string(n) + " " + what + ", more than the limit of " +
+                         std::to_string(limit)});
   }
 }
 
@@ -272,7 +275,8 @@ const Level* choose_level(const Home& home, const ImportOptions& options) {
       }
       list += (list.empty() ? "" : ", ") + ("'" + shown(l.name) + "' (id " + shown(l.id) + ")");
     }
-    throw HomeError({home.source, "--level", "no level named or with id '" + shown(options.level) + "'; the levels are " + list});
+    throw HomeError(
+        {home.source, "--level", "no level named or with id '" + shown(options.level) + "'; the levels are " + list});
   }
   // Default: the level with the most room floor area; ties go to the lower level.
   const Level* low = lowest(home);
@@ -290,7 +294,8 @@ const Level* choose_level(const Home& home, const ImportOptions& options) {
     const double a = area[&l];
     if (!best || a > area[best] + 1e-6 ||
         (std::abs(a - area[best]) <= 1e-6 &&
-         (l.elevation < best->elevation || (l.elevation == best->elevation && l.elevation_index < best->elevation_index)))) {
+         (l.elevation < best->elevation ||
+          (l.elevation == best->elevation && l.elevation_index < best->elevation_index)))) {
       best = &l;
     }
   }
@@ -304,7 +309,8 @@ Ring wall_footprint(const Wall& wall, const std::string& source) {
     // Sweet Home 3D's arc circle centre (Wall.getArcCircleCenter), in its own frame.
     const double extent = *wall.arc_extent;
     const double chord = geometry::distance(wall.start, wall.end);
-    const double to_centre_angle = std::abs(extent) > geometry::kPi ? -(geometry::kPi + extent) / 2 : (geometry::kPi - extent) / 2;
+    const double to_centre_angle =
+        std::abs(extent) > geometry::kPi ? -(geometry::kPi + extent) / 2 : (geometry::kPi - extent) / 2;
     const double centre_distance = -std::tan(to_centre_angle) * chord / 2;
     const Vec2 mid = 0.5 * (wall.start + wall.end);
     const double angle = std::atan2(wall.start.x - wall.end.x, wall.end.y - wall.start.y);
@@ -315,19 +321,21 @@ Ring wall_footprint(const Wall& wall, const std::string& source) {
     if (!(r + t <= limits::kMaxCoordinate_cm) || std::abs(c.x) + r + t > limits::kMaxCoordinate_cm ||
         std::abs(c.y) + r + t > limits::kMaxCoordinate_cm) {
       throw HomeError({source, wall.where.text(),
-                       "its arc (arcExtent " + geometry::general(extent, 8) + " rad over a " + geometry::general(chord, 6) +
-                           " cm chord) has a radius of " + geometry::general(r / 1e5, 4) +
+                       "its arc (arcExtent " + geometry::general(extent, 8) + " rad over a " +
+                           geometry::general(chord, 6) + " cm chord) has a radius of " + geometry::general(r / 1e5, 4) +
                            " km and leaves the ±10 km a floor plan may span"});
     }
     const double a0 = std::atan2(wall.start.y - c.y, wall.start.x - c.x);
     const double a1 = std::atan2(wall.end.y - c.y, wall.end.x - c.x);
     // The sweep from start to end whose size is the arc extent (either way round).
     double ccw = std::fmod(a1 - a0 + 4 * geometry::kPi, 2 * geometry::kPi);
-    double sweep = std::abs(ccw - std::abs(extent)) < std::abs((2 * geometry::kPi - ccw) - std::abs(extent)) ? ccw : ccw - 2 * geometry::kPi;
+    double sweep = std::abs(ccw - std::abs(extent)) < std::abs((2 * geometry::kPi - ccw) - std::abs(extent))
+                       ? ccw
+                       : ccw - 2 * geometry::kPi;
     // Chords of at most 5 cm, and never more than kMaxArcChords of them: the cost is bounded
     // whatever the radius (at the limit, a 30 m quarter circle has 6.5 cm chords).
-    const int steps = static_cast<int>(std::clamp(std::ceil(std::abs(sweep) * (r + t) / 5.0), 4.0,
-                                                  static_cast<double>(limits::kMaxArcChords)));
+    const int steps = static_cast<int>(
+        std::clamp(std::ceil(std::abs(sweep) * (r + t) / 5.0), 4.0, static_cast<double>(limits::kMaxArcChords)));
     std::vector<Vec2> outer, inner;
     for (int k = 0; k <= steps; ++k) {
       const double a = a0 + sweep * k / steps;
@@ -386,7 +394,8 @@ void map_rooms(Context& ctx) {
     bool outdoor = !r->ceiling_visible;
     if (outdoor && intersection(region, all_open_above).area() >= kUnderVoidShare * region.area()) {
       outdoor = false;
-      ctx.summary.left_out.push_back(r->where.text() + ": no ceiling, but under an open upper floor: a double-height room, not outdoor");
+      ctx.summary.left_out.push_back(r->where.text() +
+                                     ": no ceiling, but under an open upper floor: a double-height room, not outdoor");
     }
     floors.push_back({std::move(region), r->name, r->where, outdoor});
   }
@@ -415,7 +424,8 @@ void map_rooms(Context& ctx) {
                        "has no rooms and no walls that close an area: nothing to plan (draw the rooms, or "
                        "close the walls, in Sweet Home 3D)"});
     }
-    if (small > 0) ctx.summary.left_out.push_back(std::to_string(small) + " areas under 0.25 m² enclosed by walls (joints, shafts)");
+    if (small > 0)
+      ctx.summary.left_out.push_back(std::to_string(small) + " areas under 0.25 m² enclosed by walls (joints, shafts)");
     ctx.summary.rooms_from_walls = true;
     // Reading order: top to bottom, then left to right, so room-1 is where the eye starts.
     std::stable_sort(floors.begin(), floors.end(), [](const Floor& a, const Floor& b) {

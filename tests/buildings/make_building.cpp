@@ -16,9 +16,12 @@ int main(int argc, char** argv) {
   }
   const std::string kind = argv[1];
   const double n = std::atof(argv[2]);
-  if (kind == "grid" && n >= 1) std::cout << sappo::buildings::grid_building(static_cast<int>(n)).dump() << "\n";
-  else if (kind == "far" && n > 10) std::cout << sappo::buildings::far_apart(n).dump() << "\n";
-  else if (kind == "vertices" && n >= 4) std::cout << sappo::buildings::many_vertices(static_cast<int>(n)).dump() << "\n";
+  if (kind == "grid" && n >= 1)
+    std::cout << sappo::buildings::grid_building(static_cast<int>(n)).dump() << "\n";
+  else if (kind == "far" && n > 10)
+    std::cout << sappo::buildings::far_apart(n).dump() << "\n";
+  else if (kind == "vertices" && n >= 4)
+    std::cout << sappo::buildings::many_vertices(static_cast<int>(n)).dump() << "\n";
   else {
     std::cerr << "make_building: unknown kind or count out of range\n";
     return 2;

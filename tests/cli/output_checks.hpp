@@ -100,7 +100,8 @@ struct Inputs {
 };
 
 // A refused run: exit 2, `message` on stderr, nothing on stdout, the folder as before.
-inline void expect_nothing_written(const RunResult& r, const std::string& message, const std::string& dir, const Tree& before) {
+inline void expect_nothing_written(const RunResult& r, const std::string& message, const std::string& dir,
+                                   const Tree& before) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
   EXPECT_EQ(r.err.find("(Success)"), std::string::npos) << r.err;

@@ -21,16 +21,16 @@ std::size_t file_size(const std::string& path) { return static_cast<std::size_t>
 
 TEST(AllOrNone, SimulateUnderAFileSizeLimitWritesNeitherTheTruthNorTheLog) {
   Inputs in;
-  const std::vector<std::string> args{"simulate", in.floorplan, "--beacons", in.beacons, "--path", "grid:1",
-                                      "--bursts", "2", "-o", in.dir + "/logs/run.csv"};
+  const std::vector<std::string> args{"simulate", in.floorplan, "--beacons", in.beacons, "--path",
+                                      "grid:1",   "--bursts",   "2",         "-o",       in.dir + "/logs/run.csv"};
   ASSERT_EQ(run_sappo(args).exit_code, 0);
   const std::size_t log = file_size(in.dir + "/logs/run.csv"), truth = file_size(in.dir + "/logs/run.truth.csv");
   ASSERT_GT(log, truth + 1);
   fs::remove_all(in.dir + "/logs");
   // The truth fits under the limit, the log does not: logs/ must not appear at all.
   const Tree before = snapshot(in.dir);
-  expect_nothing_written(run_sappo_limited(args, truth + 1), in.dir + "/logs/run.csv: cannot be written (File too large)",
-                         in.dir, before);
+  expect_nothing_written(run_sappo_limited(args, truth + 1),
+                         in.dir + "/logs/run.csv: cannot be written (File too large)", in.dir, before);
   // The same with an earlier log in place: it stays as it was.
   fs::create_directories(in.dir + "/logs");
   write_file(in.dir + "/logs/run.csv", "an earlier log\n");
@@ -41,8 +41,8 @@ TEST(AllOrNone, SimulateUnderAFileSizeLimitWritesNeitherTheTruthNorTheLog) {
   std::vector<std::string> apart = args;
   apart.back() = in.dir + "/new/run.csv";
   apart.insert(apart.end(), {"--truth-out", in.dir + "/truths/run.truth.csv"});
-  expect_nothing_written(run_sappo_limited(apart, truth + 1), in.dir + "/new/run.csv: cannot be written (File too large)",
-                         in.dir, earlier);
+  expect_nothing_written(run_sappo_limited(apart, truth + 1),
+                         in.dir + "/new/run.csv: cannot be written (File too large)", in.dir, earlier);
 }
 
 TEST(AllOrNone, SimulateChecksTheLogsFolderBeforeWritingTheTruth) {
@@ -96,7 +96,8 @@ TEST(AllOrNone, FirmwareRolledBackWhenARenameFailsMidWay) {
     fs::copy_file(in.dir + "/other/" + name, to);
   }
   before = snapshot(in.dir);
-  expect_nothing_written(run_sappo({"firmware", plan, "-o", in.dir + "/out"}), "(Operation not permitted)", in.dir, before);
+  expect_nothing_written(run_sappo({"firmware", plan, "-o", in.dir + "/out"}), "(Operation not permitted)", in.dir,
+                         before);
 }
 
 TEST(AllOrNone, FirmwareReplacesAnEarlierRunAndLeavesNoTemporaryFolder) {
@@ -131,13 +132,14 @@ TEST(AllOrNone, ReadOnlyFoldersAreRefusedWithTheSystemsReason) {
   const std::string tool = in.dir + "/bin/sappo";
   fs::create_directories(in.dir + "/bin");
   fs::copy_file(SAPPO_BINARY, tool);
-  fs::permissions(tool, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
-                            fs::perms::others_read | fs::perms::others_exec);
+  fs::permissions(tool, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec | fs::perms::others_read |
+                            fs::perms::others_exec);
   const Tree before = snapshot(in.dir);
-  expect_nothing_written(run_sappo_limited({"firmware", plan, "-o", in.dir + "/ro/out"}, RLIM_INFINITY, "", nobody, tool),
-                         in.dir + "/ro/out: cannot create the output directory: directory " + in.dir +
-                             "/ro is not writable (Permission denied)",
-                         in.dir, before);
+  expect_nothing_written(
+      run_sappo_limited({"firmware", plan, "-o", in.dir + "/ro/out"}, RLIM_INFINITY, "", nobody, tool),
+      in.dir + "/ro/out: cannot create the output directory: directory " + in.dir +
+          "/ro is not writable (Permission denied)",
+      in.dir, before);
   expect_nothing_written(run_sappo_limited({"firmware", plan, "-o", in.dir + "/out"}, RLIM_INFINITY, "", nobody, tool),
                          "/out/sappo/core is not writable (Permission denied)", in.dir, before);
 }
@@ -149,10 +151,11 @@ TEST(AllOrNone, VerifyUnderAFileSizeLimitCreatesNoFolder) {
                 .exit_code,
             0);
   const Tree before = snapshot(in.dir);
-  expect_nothing_written(run_sappo_limited({"verify", in.floorplan, "--beacons", in.beacons, "--log", in.dir + "/log.csv",
-                                            "--truth", in.dir + "/log.truth.csv", "-o", in.dir + "/v"},
-                                           2048),
-                         "cannot be written (File too large)", in.dir, before);
+  expect_nothing_written(
+      run_sappo_limited({"verify", in.floorplan, "--beacons", in.beacons, "--log", in.dir + "/log.csv", "--truth",
+                         in.dir + "/log.truth.csv", "-o", in.dir + "/v"},
+                        2048),
+      "cannot be written (File too large)", in.dir, before);
 }
 
 TEST(AllOrNone, RenderWithADirectoryInTheWayOfItsSidecarWritesNoPicture) {

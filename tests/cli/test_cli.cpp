@@ -26,9 +26,9 @@ std::string substitute(std::string s, const std::string& dir) {
 void write_inputs(const json& c, const std::string& dir) {
   const json& base = corpus().at("base");
   write_file(dir + "/plan.json", c.contains("floorplan_text") ? c.at("floorplan_text").get<std::string>()
-                                 : c.value("floorplan", base.at("floorplan")).dump(2));
+                                                              : c.value("floorplan", base.at("floorplan")).dump(2));
   write_file(dir + "/beacons.json", c.contains("beacons_text") ? c.at("beacons_text").get<std::string>()
-                                    : c.value("beacons", base.at("beacons")).dump(2));
+                                                               : c.value("beacons", base.at("beacons")).dump(2));
 }
 
 class BadInput : public ::testing::TestWithParam<Record> {};
@@ -41,8 +41,8 @@ TEST_P(BadInput, ExitsWithTwoAndNamesThePlace) {
   const RunResult r = run_sappo({"coverage", plan, "--beacons", dir + "/beacons.json"});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(r.out, "");
-  const std::string where = dir + "/" + c.at("expect_file").get<std::string>() + ": " +
-                            c.at("expect_path").get<std::string>() + ": ";
+  const std::string where =
+      dir + "/" + c.at("expect_file").get<std::string>() + ": " + c.at("expect_path").get<std::string>() + ": ";
   EXPECT_NE(r.err.find(where), std::string::npos) << "expected '" << where << "' in: " << r.err;
   EXPECT_NE(r.err.find(c.at("expect_message").get<std::string>()), std::string::npos) << r.err;
   std::filesystem::remove_all(dir);

@@ -38,8 +38,8 @@ TEST(FirmwareCli, WritesBeaconHeadersTheRobotHeaderAndTheCore) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;
   EXPECT_NE(r.out.find("13 beacon headers"), std::string::npos) << r.out;
-  for (const char* f : {"beacon_L1.h", "beacon_S2.h", "sappo_deployment.h", "sappo/core/localizer.hpp",
-                        "sappo/core/core.hpp"}) {
+  for (const char* f :
+       {"beacon_L1.h", "beacon_S2.h", "sappo_deployment.h", "sappo/core/localizer.hpp", "sappo/core/core.hpp"}) {
     EXPECT_TRUE(fs::is_regular_file(dir + "/out/" + f)) << f;
   }
   EXPECT_EQ(count_files(dir + "/out"), 13 + 1 + core_headers());
@@ -55,8 +55,7 @@ TEST(FirmwareCli, WritesBeaconHeadersTheRobotHeaderAndTheCore) {
 TEST(FirmwareCli, TakesAFloorPlanAndBeaconsBeforeThePlannerExists) {
   const std::string dir = temp_dir("fw-cli");
   const auto r = run_sappo({"firmware", example_path("seed_room.json"), "--beacons",
-                            example_path("seed_room.beacons.json"), "-o", dir + "/out",
-                            "--channel", "80"});
+                            example_path("seed_room.beacons.json"), "-o", dir + "/out", "--channel", "80"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string b1 = read_file(dir + "/out/beacon_B1.h");
   EXPECT_NE(b1.find("#define SAPPO_NRF_CHANNEL        80U"), std::string::npos);
@@ -66,8 +65,7 @@ TEST(FirmwareCli, TakesAFloorPlanAndBeaconsBeforeThePlannerExists) {
 
 // Every refusal: exit 2, one message naming the file and the place, nothing on stdout,
 // nothing written.
-void expect_refused(const std::vector<std::string>& args, const std::string& out_dir,
-                    const std::string& message_part) {
+void expect_refused(const std::vector<std::string>& args, const std::string& out_dir, const std::string& message_part) {
   const auto r = run_sappo(args);
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
@@ -85,7 +83,8 @@ TEST(FirmwareCli, SplitsAHouseIntoRadioZonesBeyondTheCap) {
   EXPECT_NE(r.out.find("wrote 13 beacon headers in 2 radio zones (channels "), std::string::npos) << r.out;
   EXPECT_EQ(count_files(dir + "/out"), 13 + 1 + core_headers());
   EXPECT_NE(read_file(dir + "/out/sappo_deployment.h").find("#define SAPPO_ZONES "), std::string::npos);
-  expect_refused({"firmware", plan, "-o", dir + "/bad", "--zone-beacons", "1"}, dir + "/bad", "--zone-beacons: must be 2..254, got 1");
+  expect_refused({"firmware", plan, "-o", dir + "/bad", "--zone-beacons", "1"}, dir + "/bad",
+                 "--zone-beacons: must be 2..254, got 1");
   expect_refused({"firmware", plan, "-o", dir + "/bad", "--zone-beacons", "255"}, dir + "/bad", "must be 2..254");
   // 300 beacons: written in zones, and simulated as one house (test_zones_replay replays it).
   const std::string big = write_plan(dir, grid_plan(10, 10), "big.json");
@@ -113,8 +112,9 @@ TEST(FirmwareCli, PositionsBeyondTheHeadersIntegersAreRefused) {
   const std::string path = write_plan(dir, plan);
   // The reader's coordinate range (±10 km) refuses it before the headers' integers could.
   expect_refused({"firmware", path, "-o", dir + "/out"}, dir + "/out",
-                 path + ": floorplan.rooms[0].polygon[0][0]: outside the coordinate range: x and y must be within "
-                        "±10000 m, got 2.14748e+06");
+                 path +
+                     ": floorplan.rooms[0].polygon[0][0]: outside the coordinate range: x and y must be within "
+                     "±10000 m, got 2.14748e+06");
   fs::remove_all(dir);
 }
 
@@ -140,11 +140,9 @@ TEST(FirmwareCli, UnreadableOrInvalidPlansAreRefused) {
   write_file(dir + "/bad.json", "{\"format\": \"sappo-plan\", \"version\": 1,");
   expect_refused({"firmware", dir + "/bad.json", "-o", dir + "/out"}, dir + "/out", dir + "/bad.json: ");
   // A floor plan is not a plan.
-  expect_refused({"firmware", example_path("seed_room.json"), "-o", dir + "/out"}, dir + "/out",
-                 "seed_room.json");
+  expect_refused({"firmware", example_path("seed_room.json"), "-o", dir + "/out"}, dir + "/out", "seed_room.json");
   const std::string plan = write_plan(dir, example_plan());
-  expect_refused({"firmware", plan, "-o", dir + "/out", "--channel", "126"}, dir + "/out",
-                 "--channel: must be 0..125");
+  expect_refused({"firmware", plan, "-o", dir + "/out", "--channel", "126"}, dir + "/out", "--channel: must be 0..125");
   expect_refused({"firmware", plan, "-o", dir + "/out", "--filter", "lowpass"}, dir + "/out",
                  "--filter: must be none, ma, median, ema, kalman, track or motion, got 'lowpass'");
   expect_refused({"firmware", plan, "-o", dir + "/out", "--filter", "motion", "--motion-max-sigma", "-0.01"},

@@ -51,11 +51,15 @@ TEST(NotARegularFile, DevicesDirectoriesAndFifosAreRefusedAtOnce) {
   const std::string fifo = dir + "/fifo.json";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   const auto started = std::chrono::steady_clock::now();
-  expect_refused(run_sappo({"coverage", "/dev/zero", "--beacons", kBeacons}), "/dev/zero: (file): not a regular file (a character device)");
-  expect_refused(run_sappo({"coverage", kHouse, "--beacons", "/dev/urandom"}), "/dev/urandom: (file): not a regular file");
-  expect_refused(run_sappo({"coverage", dir, "--beacons", kBeacons}), dir + ": (file): not a regular file (a directory)");
+  expect_refused(run_sappo({"coverage", "/dev/zero", "--beacons", kBeacons}),
+                 "/dev/zero: (file): not a regular file (a character device)");
+  expect_refused(run_sappo({"coverage", kHouse, "--beacons", "/dev/urandom"}),
+                 "/dev/urandom: (file): not a regular file");
+  expect_refused(run_sappo({"coverage", dir, "--beacons", kBeacons}),
+                 dir + ": (file): not a regular file (a directory)");
   // A FIFO without a writer: opened without waiting, refused for what it is.
-  expect_refused(run_sappo({"coverage", fifo, "--beacons", kBeacons}), "fifo.json: (file): not a regular file (a FIFO)");
+  expect_refused(run_sappo({"coverage", fifo, "--beacons", kBeacons}),
+                 "fifo.json: (file): not a regular file (a FIFO)");
   expect_refused(run_sappo({"verify", kHouse, "--beacons", kBeacons, "--log", "/dev/zero", "-o", dir + "/v"}),
                  "/dev/zero: (file): not a regular file");
   expect_refused(run_sappo({"simulate", kHouse, "--beacons", kBeacons, "--path", fifo, "-o", dir + "/log.csv"}),
@@ -80,7 +84,8 @@ TEST(Limits, DeepNestingIsRefusedFastWithItsPlace) {
   const auto started = std::chrono::steady_clock::now();
   expect_refused(run_sappo({"coverage", dir + "/deep.json", "--beacons", kBeacons}),
                  "deep.json: line 1, column 65: nested deeper than the limit of 64 levels");
-  expect_refused(run_sappo({"coverage", dir + "/unclosed.json", "--beacons", kBeacons}), "nested deeper than the limit");
+  expect_refused(run_sappo({"coverage", dir + "/unclosed.json", "--beacons", kBeacons}),
+                 "nested deeper than the limit");
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 3.0);
   fs::remove_all(dir);
 }
@@ -93,8 +98,7 @@ TEST(Limits, TooManyJsonValuesAreRefusedBeforeTheyAreBuilt) {
   text += "[0,0]]}]}";
   write_file(dir + "/many.json", text);
   const auto started = std::chrono::steady_clock::now();
-  expect_refused(run_sappo({"coverage", dir + "/many.json", "--beacons", kBeacons}),
-                 "many.json: line 1, column ");
+  expect_refused(run_sappo({"coverage", dir + "/many.json", "--beacons", kBeacons}), "many.json: line 1, column ");
   expect_refused(run_sappo({"coverage", dir + "/many.json", "--beacons", kBeacons}),
                  ": the document holds more than the limit of 2000000 values");
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(), 3.0);
@@ -107,28 +111,33 @@ TEST(Limits, AGridOfTooManyCellsIsRefusedBeforeItIsMade) {
     "rooms": [{"id": "hall", "polygon": [[0, 0], [400, 0], [400, 400], [0, 400]]}]})");
   write_file(dir + "/b.json", R"({"format": "sappo-beacons", "version": 1,
     "beacons": [{"id": "B1", "room": "hall", "x": 0, "y": 0, "yaw_deg": 45}]})");
-  expect_refused(run_sappo({"coverage", dir + "/hall.json", "--beacons", dir + "/b.json", "--cell", "0.001"}),
-                 "--cell 0.001: the grid of 0.1 cm cells over the rooms has 160000800001 cells, more than the limit of 50000000");
+  expect_refused(
+      run_sappo({"coverage", dir + "/hall.json", "--beacons", dir + "/b.json", "--cell", "0.001"}),
+      "--cell 0.001: the grid of 0.1 cm cells over the rooms has 160000800001 cells, more than the limit of 50000000");
   // The seed room drawn in millimetres: the message says what is likely wrong.
   write_file(dir + "/mm.json", R"({"format": "sappo-floorplan", "version": 1,
     "rooms": [{"id": "seed", "polygon": [[0, 0], [10000, 0], [10000, 4500], [0, 4500]]}]})");
   write_file(dir + "/mmb.json", R"({"format": "sappo-beacons", "version": 1,
     "beacons": [{"id": "B1", "room": "seed", "x": 0, "y": 0, "yaw_deg": 45}]})");
-  expect_refused(run_sappo({"plan", dir + "/mm.json", "-o", dir + "/out"}),
-                 "mm.json: the grid of 2 cm cells over the rooms has 112500725001 cells, more than the limit of 50000000; "
-                 "room 'seed' spans 1e+04 m: are the coordinates in metres?");
-  expect_refused(run_sappo({"coverage", dir + "/mm.json", "--beacons", dir + "/mmb.json"}), "are the coordinates in metres?");
+  expect_refused(
+      run_sappo({"plan", dir + "/mm.json", "-o", dir + "/out"}),
+      "mm.json: the grid of 2 cm cells over the rooms has 112500725001 cells, more than the limit of 50000000; "
+      "room 'seed' spans 1e+04 m: are the coordinates in metres?");
+  expect_refused(run_sappo({"coverage", dir + "/mm.json", "--beacons", dir + "/mmb.json"}),
+                 "are the coordinates in metres?");
   fs::remove_all(dir);
 }
 
 TEST(Simulate, APlanWithoutBeaconsIsBadInput) {
   const std::string dir = temp_dir("hostile-empty");
   write_file(dir + "/none.json", R"({"format": "sappo-beacons", "version": 1, "beacons": []})");
-  expect_refused(run_sappo({"simulate", kHouse, "--beacons", dir + "/none.json", "--path", "grid:1", "-o", dir + "/l.csv"}),
-                 "the plan has no beacons");
+  expect_refused(
+      run_sappo({"simulate", kHouse, "--beacons", dir + "/none.json", "--path", "grid:1", "-o", dir + "/l.csv"}),
+      "the plan has no beacons");
   write_file(dir + "/l.csv", "cycle,t_s,robot,beacon,tof_us,temperature_c\n");
-  expect_refused(run_sappo({"verify", kHouse, "--beacons", dir + "/none.json", "--log", dir + "/l.csv", "-o", dir + "/v"}),
-                 "the plan has no beacons");
+  expect_refused(
+      run_sappo({"verify", kHouse, "--beacons", dir + "/none.json", "--log", dir + "/l.csv", "-o", dir + "/v"}),
+      "the plan has no beacons");
   EXPECT_FALSE(fs::exists(dir + "/v"));
   fs::remove_all(dir);
 }
@@ -138,8 +147,8 @@ TEST(Simulate, NoiselessBesideAnEffectFlagIsRefused) {
   const std::string dir = temp_dir("hostile-noiseless");
   for (const std::vector<std::string> effect :
        {std::vector<std::string>{"--jitter-us", "40"}, {"--outliers", "0.1"}, {"--no-reflections"}}) {
-    std::vector<std::string> args{"simulate", kHouse, "--beacons", kBeacons, "--path", "grid:1", "--noiseless", "-o",
-                                  dir + "/l.csv"};
+    std::vector<std::string> args{"simulate", kHouse,        "--beacons", kBeacons,      "--path",
+                                  "grid:1",   "--noiseless", "-o",        dir + "/l.csv"};
     args.insert(args.end(), effect.begin(), effect.end());
     expect_refused(run_sappo(args), "--noiseless: turns every effect off, so " + effect[0] + " would be ignored");
     EXPECT_FALSE(fs::exists(dir + "/l.csv"));
@@ -154,7 +163,8 @@ TEST(Simulate, PathsPastTheirRangesAreRefusedWithTheLine) {
     std::string message;
   };
   const Case cases[] = {
-      {"0,2,2,0\n1000000,2.1,2,0\n", "line 3: the path spans 1e+06 s from its first row, more than the limit of 86400 s"},
+      {"0,2,2,0\n1000000,2.1,2,0\n",
+       "line 3: the path spans 1e+06 s from its first row, more than the limit of 86400 s"},
       {"0,2,2,1e308\n10,2.1,2,0\n", "line 2: heading_deg: must be within ±1e+06 ° (the heading range), got 1e+308"},
       {"0,2,2,0\n10,2.1,2,nan\n", "line 3: heading_deg: must be finite"},
       {"0,1e308,2,0\n", "line 2: x: must be within ±10000 m (the coordinate range), got 1e+308"},
@@ -162,8 +172,9 @@ TEST(Simulate, PathsPastTheirRangesAreRefusedWithTheLine) {
   };
   for (const auto& c : cases) {
     write_file(dir + "/p.csv", "t_s,x,y,heading_deg\n" + c.rows);
-    expect_refused(run_sappo({"simulate", kHouse, "--beacons", kBeacons, "--path", dir + "/p.csv", "-o", dir + "/l.csv"}),
-                   "p.csv: " + c.message);
+    expect_refused(
+        run_sappo({"simulate", kHouse, "--beacons", kBeacons, "--path", dir + "/p.csv", "-o", dir + "/l.csv"}),
+        "p.csv: " + c.message);
     EXPECT_FALSE(fs::exists(dir + "/l.csv"));
   }
   fs::remove_all(dir);
@@ -172,14 +183,16 @@ TEST(Simulate, PathsPastTheirRangesAreRefusedWithTheLine) {
 TEST(Csv, AByteOrderMarkIsAccepted) {
   const std::string dir = temp_dir("hostile-bom");
   write_file(dir + "/p.csv", "\xEF\xBB\xBFt_s,x,y,heading_deg\n0,2,2,0\n1,2.2,2,0\n");
-  RunResult r = run_sappo({"--quiet", "simulate", kHouse, "--beacons", kBeacons, "--path", dir + "/p.csv", "-o", dir + "/l.csv"});
+  RunResult r =
+      run_sappo({"--quiet", "simulate", kHouse, "--beacons", kBeacons, "--path", dir + "/p.csv", "-o", dir + "/l.csv"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   write_file(dir + "/bom.csv", "\xEF\xBB\xBF" + read_file(dir + "/l.csv"));
-  r = run_sappo({"--quiet", "verify", kHouse, "--beacons", kBeacons, "--log", dir + "/bom.csv", "-o", dir + "/v", "--json"});
+  r = run_sappo(
+      {"--quiet", "verify", kHouse, "--beacons", kBeacons, "--log", dir + "/bom.csv", "-o", dir + "/v", "--json"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   // Every reading read: the same fixes as without the mark.
-  const RunResult plain = run_sappo({"--quiet", "verify", kHouse, "--beacons", kBeacons, "--log", dir + "/l.csv", "-o",
-                                     dir + "/w", "--json"});
+  const RunResult plain = run_sappo(
+      {"--quiet", "verify", kHouse, "--beacons", kBeacons, "--log", dir + "/l.csv", "-o", dir + "/w", "--json"});
   EXPECT_EQ(r.out, plain.out);
   EXPECT_EQ(read_file(dir + "/v/positions.csv"), read_file(dir + "/w/positions.csv"));
   fs::remove_all(dir);
@@ -208,8 +221,8 @@ TEST(Logs, TwoRobotsInOneLogAreReplayedEachOnItsOwn) {
   for (const auto& [t, row] : rows) merged += row + "\n";
   write_file(dir + "/merged.csv", merged);
   for (const std::string name : {"appended", "merged"}) {
-    const RunResult r = run_sappo({"--quiet", "verify", kHouse, "--beacons", kBeacons, "--log", dir + "/" + name + ".csv",
-                                   "-o", dir + "/" + name});
+    const RunResult r = run_sappo({"--quiet", "verify", kHouse, "--beacons", kBeacons, "--log",
+                                   dir + "/" + name + ".csv", "-o", dir + "/" + name});
     ASSERT_EQ(r.exit_code, 0) << name << ": " << r.err;
     const std::string positions = read_file(dir + "/" + name + "/positions.csv");
     EXPECT_TRUE(contains(positions, "\nR1,")) << name;

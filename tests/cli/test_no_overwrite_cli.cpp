@@ -45,8 +45,9 @@ TEST(NoOverwrite, SimulateOverItsPath) {
   write_file(path, kPath);
   expect_refused(in.dir, {"simulate", in.floorplan, "--beacons", in.beacons, "--path", path, "-o", path}, path, path);
   // The truth file, named explicitly, may not be the path either.
-  expect_refused(in.dir, {"simulate", in.floorplan, "--beacons", in.beacons, "--path", path, "-o",
-                          in.dir + "/log.csv", "--truth-out", path},
+  expect_refused(in.dir,
+                 {"simulate", in.floorplan, "--beacons", in.beacons, "--path", path, "-o", in.dir + "/log.csv",
+                  "--truth-out", path},
                  path, path);
 }
 
@@ -67,8 +68,8 @@ TEST(NoOverwrite, AHardLinkOrASymbolicLinkToAnInputCounts) {
   fs::create_symlink(path, in.dir + "/soft.csv");
   fs::create_directories(in.dir + "/sub");
   fs::create_directory_symlink(in.dir, in.dir + "/sub/up");  // the same folder under another name
-  for (const std::string& alias : {in.dir + "/hard.csv", in.dir + "/soft.csv", in.dir + "/sub/up/path.csv",
-                                  in.dir + "/sub/../path.csv"}) {
+  for (const std::string& alias :
+       {in.dir + "/hard.csv", in.dir + "/soft.csv", in.dir + "/sub/up/path.csv", in.dir + "/sub/../path.csv"}) {
     SCOPED_TRACE(alias);
     expect_refused(in.dir, {"simulate", in.floorplan, "--beacons", in.beacons, "--path", path, "-o", alias}, alias,
                    path);
@@ -95,7 +96,8 @@ TEST(NoOverwrite, PlanRefusesAnInputInsideTheFoldersItFills) {
   const Tree before = snapshot(in.dir);
   const RunResult r = run_sappo({"plan", floorplan, "-o", in.dir + "/out"});
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find(in.dir + "/out/maps: this command fills the folder, and the input " + floorplan), std::string::npos)
+  EXPECT_NE(r.err.find(in.dir + "/out/maps: this command fills the folder, and the input " + floorplan),
+            std::string::npos)
       << r.err;
   EXPECT_TRUE(snapshot(in.dir) == before) << names(snapshot(in.dir));
 }
@@ -119,14 +121,16 @@ TEST(NoOverwrite, VerifyOverTheTruthItReads) {
   fs::create_directories(in.dir + "/v");
   simulate_log(in, in.dir + "/log.csv", in.dir + "/v/track.json");
   const std::string truth = in.dir + "/v/track.json";
-  expect_refused(in.dir, {"verify", in.floorplan, "--beacons", in.beacons, "--log", in.dir + "/log.csv", "--truth",
-                          truth, "-o", in.dir + "/v"},
+  expect_refused(in.dir,
+                 {"verify", in.floorplan, "--beacons", in.beacons, "--log", in.dir + "/log.csv", "--truth", truth, "-o",
+                  in.dir + "/v"},
                  in.dir + "/v/track.json", truth);
   // Without -o the default folder counts too: LOG.verify/ beside the log.
   fs::create_directories(in.dir + "/log.verify");
   fs::rename(truth, in.dir + "/log.verify/error_cdf.png");
-  expect_refused(in.dir, {"verify", in.floorplan, "--beacons", in.beacons, "--log", in.dir + "/log.csv", "--truth",
-                          in.dir + "/log.verify/error_cdf.png"},
+  expect_refused(in.dir,
+                 {"verify", in.floorplan, "--beacons", in.beacons, "--log", in.dir + "/log.csv", "--truth",
+                  in.dir + "/log.verify/error_cdf.png"},
                  in.dir + "/log.verify/error_cdf.png", in.dir + "/log.verify/error_cdf.png");
 }
 

@@ -26,12 +26,13 @@ TEST(PlanCli, BuiltInHouseProducesTheFullOutputDirectory) {
   EXPECT_EQ(plan.value->floorplan.name, "Example house");
   const std::string report = read_file(dir + "/report.md");
   for (const auto& b : plan.value->beacons) EXPECT_NE(report.find("**" + b.id + "**"), std::string::npos) << b.id;
-  for (const char* section : {"## Rooms", "## Mounting list", "## Bill of materials", "## Power",
-                              "## Update rate", "## Crossing the doorways", "## Two beacons per room?"}) {
+  for (const char* section : {"## Rooms", "## Mounting list", "## Bill of materials", "## Power", "## Update rate",
+                              "## Crossing the doorways", "## Two beacons per room?"}) {
     EXPECT_NE(report.find(section), std::string::npos) << section;
   }
   // The beacons file is a valid sappo-beacons document for the same house.
-  const RunResult cov = run_sappo({"coverage", example_path("house.json"), "--beacons", dir + "/beacons.json", "--json"});
+  const RunResult cov =
+      run_sappo({"coverage", example_path("house.json"), "--beacons", dir + "/beacons.json", "--json"});
   EXPECT_EQ(cov.exit_code, 0) << cov.err;
   fs::remove_all(fs::path(dir).parent_path());
 }
@@ -66,20 +67,21 @@ TEST_P(PlanFlags, ExitTwoAndWriteNothing) {
 
 INSTANTIATE_TEST_SUITE_P(
     Rules, PlanFlags,
-    ::testing::Values(BadPlan{"no_output", {}, "--out is required"},
-                      BadPlan{"target_above_one", {"-o", "{out}", "--target", "1.5"}, "--target: must be in (0, 1]"},
-                      BadPlan{"target_zero", {"-o", "{out}", "--target", "0"}, "--target: must be in (0, 1]"},
-                      BadPlan{"no_beacons", {"-o", "{out}", "--max-per-room", "0"}, "--max-per-room"},
-                      BadPlan{"arc_all_round", {"-o", "{out}", "--arcs", "360"}, "--arcs"},
-                      BadPlan{"arc_not_a_number", {"-o", "{out}", "--arcs", "90,wide"}, "--arcs: 'wide'"},
-                      BadPlan{"threads_zero", {"-o", "{out}", "--threads", "0"}, "--threads"},
-                      BadPlan{"battery_zero", {"-o", "{out}", "--battery-mah", "0"}, "--battery-mah"},
-                      BadPlan{"output_is_a_file", {"-o", "{file}"}, "is not a directory"},
-                      BadPlan{"unknown_floorplan", {"missing.json", "-o", "{out}"}, "missing.json: (file): cannot be read"},
-                      BadPlan{"cover_unknown", {"-o", "{out}", "--cover", "hallways"}, "--cover: must be area or routes"},
-                      BadPlan{"budget_one", {"-o", "{out}", "--budget", "1"}, "--budget: must be in 2..10000"},
-                      BadPlan{"keep_missing", {"-o", "{out}", "--keep", "gone.json"}, "gone.json: (file): cannot be read"},
-                      BadPlan{"keep_a_text", {"-o", "{out}", "--keep", "{file}"}, "malformed JSON"}),
+    ::testing::Values(
+        BadPlan{"no_output", {}, "--out is required"},
+        BadPlan{"target_above_one", {"-o", "{out}", "--target", "1.5"}, "--target: must be in (0, 1]"},
+        BadPlan{"target_zero", {"-o", "{out}", "--target", "0"}, "--target: must be in (0, 1]"},
+        BadPlan{"no_beacons", {"-o", "{out}", "--max-per-room", "0"}, "--max-per-room"},
+        BadPlan{"arc_all_round", {"-o", "{out}", "--arcs", "360"}, "--arcs"},
+        BadPlan{"arc_not_a_number", {"-o", "{out}", "--arcs", "90,wide"}, "--arcs: 'wide'"},
+        BadPlan{"threads_zero", {"-o", "{out}", "--threads", "0"}, "--threads"},
+        BadPlan{"battery_zero", {"-o", "{out}", "--battery-mah", "0"}, "--battery-mah"},
+        BadPlan{"output_is_a_file", {"-o", "{file}"}, "is not a directory"},
+        BadPlan{"unknown_floorplan", {"missing.json", "-o", "{out}"}, "missing.json: (file): cannot be read"},
+        BadPlan{"cover_unknown", {"-o", "{out}", "--cover", "hallways"}, "--cover: must be area or routes"},
+        BadPlan{"budget_one", {"-o", "{out}", "--budget", "1"}, "--budget: must be in 2..10000"},
+        BadPlan{"keep_missing", {"-o", "{out}", "--keep", "gone.json"}, "gone.json: (file): cannot be read"},
+        BadPlan{"keep_a_text", {"-o", "{out}", "--keep", "{file}"}, "malformed JSON"}),
     [](const ::testing::TestParamInfo<BadPlan>& param) { return std::string(param.param.name); });
 
 // The whole-house plan as a user runs it: the files, the fields a later command reads back, the
@@ -126,8 +128,8 @@ TEST(PlanCli, AStationTheRobotCannotReachIsRefusedWithRoutes) {
   EXPECT_NE(r.err.find(dir + "/house.json: stations[0].point: station 'dock' is not on the floor"), std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(dir + "/out"));
-  const RunResult c = run_sappo({"coverage", dir + "/house.json", "--beacons", example_path("house.beacons.json"),
-                                 "--cover", "routes"});
+  const RunResult c = run_sappo(
+      {"coverage", dir + "/house.json", "--beacons", example_path("house.beacons.json"), "--cover", "routes"});
   EXPECT_EQ(c.exit_code, 2) << c.err;
   fs::remove_all(dir);
 }

@@ -49,10 +49,13 @@ TEST(PlanOutputs, PlanWithADirectoryInTheWayOfOneMapWritesNothing) {
 // Two rooms, 4 × 3 m at the origin and 3 × 3 m at (x, y).
 std::string far_apart(const std::string& dir, double x, double y) {
   const std::string path = dir + "/far.json";
-  const std::string x0 = std::to_string(x), x1 = std::to_string(x + 3.0), y0 = std::to_string(y), y1 = std::to_string(y + 3.0);
+  const std::string x0 = std::to_string(x), x1 = std::to_string(x + 3.0), y0 = std::to_string(y),
+                    y1 = std::to_string(y + 3.0);
   write_file(path, R"({"format": "sappo-floorplan", "version": 1, "name": "Far apart", "rooms": [
     {"id": "here", "polygon": [[0, 0], [4, 0], [4, 3], [0, 3]]},
-    {"id": "there", "polygon": [[)" + x0 + ", " + y0 + "], [" + x1 + ", " + y0 + "], [" + x1 + ", " + y1 + "], [" + x0 + ", " + y1 + "]]}]}");
+    {"id": "there", "polygon": [[)" +
+                       x0 + ", " + y0 + "], [" + x1 + ", " + y0 + "], [" + x1 + ", " + y1 + "], [" + x0 + ", " + y1 +
+                       "]]}]}");
   return path;
 }
 
@@ -97,12 +100,14 @@ TEST(PlanOutputs, FarApartRoomsGetHouseMapsAtTheScaleThatFits) {
   const RunResult shrunk = run_sappo({"render", far, "--beacons", beacons, "-o", in.dir + "/top.png"});
   ASSERT_EQ(shrunk.exit_code, 0) << shrunk.err;
   EXPECT_EQ(drawn_scale(in.dir + "/top.json"), s);
-  EXPECT_NE(shrunk.err.find("note: drawn at " + geometry::fixed(s, 1) + " px/m instead of 50"), std::string::npos) << shrunk.err;
+  EXPECT_NE(shrunk.err.find("note: drawn at " + geometry::fixed(s, 1) + " px/m instead of 50"), std::string::npos)
+      << shrunk.err;
   const Tree before = snapshot(in.dir);
-  expect_nothing_written(run_sappo({"render", far, "--beacons", beacons, "-o", in.dir + "/big.png", "--px-per-m", "30"}),
-                         "--px-per-m 30: the house (503 x 3 m) does not fit in a picture at that scale; at most " +
-                             geometry::fixed(s, 1) + " px/m fits it",
-                         in.dir, before);
+  expect_nothing_written(
+      run_sappo({"render", far, "--beacons", beacons, "-o", in.dir + "/big.png", "--px-per-m", "30"}),
+      "--px-per-m 30: the house (503 x 3 m) does not fit in a picture at that scale; at most " + geometry::fixed(s, 1) +
+          " px/m fits it",
+      in.dir, before);
 }
 
 TEST(PlanOutputs, RoomsKilometresApartKeepTheirRoomMapsAndThePlan) {
@@ -120,8 +125,9 @@ TEST(PlanOutputs, RoomsKilometresApartKeepTheirRoomMapsAndThePlan) {
   }
   EXPECT_FALSE(fs::exists(in.dir + "/out/maps/house_error.png"));
   EXPECT_EQ(read_file(in.dir + "/out/maps/house_count.png"), "from an earlier plan");
-  EXPECT_NE(r.err.find("house_count.png, house_error.png: left out; 1203 x 1003 m does not fit in a picture even at 5 px/m"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find("house_count.png, house_error.png: left out; 1203 x 1003 m does not fit in a picture even at 5 px/m"),
+      std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("/out/maps/house_count.png is from an earlier run, not this plan"), std::string::npos) << r.err;
   EXPECT_TRUE(geometry::load_plan(in.dir + "/out/plan.json").ok());
@@ -134,8 +140,8 @@ TEST(PlanOutputs, AScaleTheUserSetThatCannotDrawIsRefusedBeforePlanning) {
   auto args = plan_args(far, in.dir + "/out");
   args.insert(args.end(), {"--px-per-m", "30"});
   const RunResult r = run_sappo(args);
-  expect_nothing_written(r, "--px-per-m 30: the house (503 x 3 m) does not fit in a picture at that scale; at most ", in.dir,
-                         before);
+  expect_nothing_written(r, "--px-per-m 30: the house (503 x 3 m) does not fit in a picture at that scale; at most ",
+                         in.dir, before);
   // Refused before any planning: no room was planned.
   EXPECT_EQ(r.err.find("planned room"), std::string::npos) << r.err;
   // A 15 m hall at 400 px/m: 6 000 pixels and the margins and legend, three samples each, more
@@ -146,7 +152,8 @@ TEST(PlanOutputs, AScaleTheUserSetThatCannotDrawIsRefusedBeforePlanning) {
   const Tree with_hall = snapshot(in.dir);
   auto rooms = plan_args(hall, in.dir + "/out");
   rooms.insert(rooms.end(), {"--room-px-per-m", "400"});
-  expect_nothing_written(run_sappo(rooms), "--room-px-per-m 400: room hall (15 x 2 m) does not fit in a picture at that scale; at most 3",
+  expect_nothing_written(run_sappo(rooms),
+                         "--room-px-per-m 400: room hall (15 x 2 m) does not fit in a picture at that scale; at most 3",
                          in.dir, with_hall);
   auto range = plan_args(in.floorplan, in.dir + "/out");
   range.insert(range.end(), {"--px-per-m", "2"});

@@ -73,8 +73,8 @@ std::vector<std::string> words(const std::string& command) {
 // What this test runs, by the command's start; the rest are named with why not.
 const char* const kRun[] = {"plan examples/seed_room.json", "coverage examples/seed_room.json", "plan -o out/rooms",
                             "plan --house -o out/house"};
-const char* const kNotRun[] = {"simulate ", "verify ", "import Studio.sh3d", "plan Studio.sh3d", "export ",
-                               "coverage Studio-planned.sh3d"};
+const char* const kNotRun[] = {"simulate ",        "verify ", "import Studio.sh3d",
+                               "plan Studio.sh3d", "export ", "coverage Studio-planned.sh3d"};
 
 TEST(Readme, ItsCommandsPrintWhatItShows) {
   const auto commands = shown_commands(read_file(std::string(SAPPO_SOURCE_DIR) + "/README.md"));
@@ -82,8 +82,10 @@ TEST(Readme, ItsCommandsPrintWhatItShows) {
   int ran = 0;
   const std::string dir = temp_dir("readme");
   for (const auto& shown : commands) {
-    const bool run = std::any_of(std::begin(kRun), std::end(kRun), [&](const char* p) { return shown.command.rfind(p, 0) == 0; });
-    const bool skipped = std::any_of(std::begin(kNotRun), std::end(kNotRun), [&](const char* p) { return shown.command.rfind(p, 0) == 0; });
+    const bool run =
+        std::any_of(std::begin(kRun), std::end(kRun), [&](const char* p) { return shown.command.rfind(p, 0) == 0; });
+    const bool skipped = std::any_of(std::begin(kNotRun), std::end(kNotRun),
+                                     [&](const char* p) { return shown.command.rfind(p, 0) == 0; });
     EXPECT_TRUE(run || skipped) << "a README command this test neither runs nor names: " << shown.command;
     if (!run) continue;
     std::vector<std::string> args;
@@ -105,7 +107,8 @@ TEST(Readme, ItsCommandsPrintWhatItShows) {
     }
     for (const auto& line : shown.lines) {
       EXPECT_NE(std::find(printed.begin(), printed.end(), normalised(line)), printed.end())
-          << "README shows `" << line << "` under `" << shown.command << "`; the tool printed:\n" << r.out << r.err;
+          << "README shows `" << line << "` under `" << shown.command << "`; the tool printed:\n"
+          << r.out << r.err;
     }
     ++ran;
   }

@@ -26,8 +26,8 @@ const std::string kBeacons = example_path("house.beacons.json");
 // part: exit 2 naming the file and the line, and nothing left (no folder, no staging).
 TEST(StreamingCli, ABadRowLateInALongLogLeavesNothing) {
   const std::string dir = temp_dir("stream-late-row");
-  auto r = run_sappo({"simulate", kHouse, "--beacons", kBeacons, "--path", "grid:0.5", "--bursts", "40", "-o",
-                      dir + "/log.csv"});
+  auto r = run_sappo(
+      {"simulate", kHouse, "--beacons", kBeacons, "--path", "grid:0.5", "--bursts", "40", "-o", dir + "/log.csv"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::string log = read_file(dir + "/log.csv");
   std::size_t lines = 0;
@@ -44,7 +44,8 @@ TEST(StreamingCli, ABadRowLateInALongLogLeavesNothing) {
     }
     r = run_sappo(args);
     EXPECT_EQ(r.exit_code, 2) << r.err;
-    EXPECT_NE(r.err.find("bad.csv: line " + std::to_string(lines + 1) + ": t_s: must be within"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("bad.csv: line " + std::to_string(lines + 1) + ": t_s: must be within"), std::string::npos)
+        << r.err;
     EXPECT_FALSE(fs::exists(dir + "/v")) << "verify left its output folder";
     EXPECT_TRUE(leftovers(dir).empty()) << leftovers(dir).front();
   }
@@ -58,7 +59,8 @@ TEST(StreamingCli, ABadRowLateInALongLogLeavesNothing) {
   r = run_sappo({"verify", kHouse, "--beacons", kBeacons, "--log", dir + "/log.csv", "--truth", dir + "/bad.truth.csv",
                  "-o", dir + "/v"});
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("bad.truth.csv: line " + std::to_string(truth_lines + 2) + ": t_s: must be within"), std::string::npos)
+  EXPECT_NE(r.err.find("bad.truth.csv: line " + std::to_string(truth_lines + 2) + ": t_s: must be within"),
+            std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(dir + "/v"));
   EXPECT_TRUE(leftovers(dir).empty());
@@ -69,16 +71,16 @@ TEST(StreamingCli, ABadRowLateInALongLogLeavesNothing) {
 // bursts passes 256 kB) is exit 2 with the reason, and neither file nor folder is left.
 TEST(StreamingCli, ASimulationThatCannotBeWrittenLeavesNothing) {
   const std::string dir = temp_dir("stream-fsize");
-  const auto m = run_measured({"simulate", kHouse, "--beacons", kBeacons, "--path", "grid:0.5", "--bursts", "20", "-o",
-                               dir + "/out/log.csv"},
-                              256 * 1024);
+  const auto m = run_measured(
+      {"simulate", kHouse, "--beacons", kBeacons, "--path", "grid:0.5", "--bursts", "20", "-o", dir + "/out/log.csv"},
+      256 * 1024);
   EXPECT_EQ(m.exit_code, 2) << m.err;
   EXPECT_NE(m.err.find("cannot be written (File too large); nothing was written"), std::string::npos) << m.err;
   EXPECT_FALSE(fs::exists(dir + "/out")) << "simulate left its output folder";
   EXPECT_TRUE(leftovers(dir).empty()) << leftovers(dir).front();
   // Without the limit the same run writes both files (the limit was the cause).
-  const auto ok = run_measured({"simulate", kHouse, "--beacons", kBeacons, "--path", "grid:0.5", "--bursts", "20", "-o",
-                                dir + "/out/log.csv"});
+  const auto ok = run_measured(
+      {"simulate", kHouse, "--beacons", kBeacons, "--path", "grid:0.5", "--bursts", "20", "-o", dir + "/out/log.csv"});
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
   EXPECT_GT(fs::file_size(dir + "/out/log.csv"), 256u * 1024u);
   EXPECT_TRUE(fs::exists(dir + "/out/log.truth.csv"));

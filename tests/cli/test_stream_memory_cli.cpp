@@ -30,7 +30,8 @@ TEST(StreamingCli, TenTimesTheBurstsTakeAboutTheSameMemory) {
     runs[k][0] = run_measured({"simulate", kHouse, "--beacons", kBeacons, "--path", "grid:0.5", "--bursts", bursts[k],
                                "-o", sub + "/log.csv"});
     ASSERT_EQ(runs[k][0].exit_code, 0) << runs[k][0].err;
-    runs[k][1] = run_measured({"verify", kHouse, "--beacons", kBeacons, "--log", sub + "/log.csv", "-o", sub + "/v", "--json"});
+    runs[k][1] =
+        run_measured({"verify", kHouse, "--beacons", kBeacons, "--log", sub + "/log.csv", "-o", sub + "/v", "--json"});
     ASSERT_EQ(runs[k][1].exit_code, 0) << runs[k][1].err;
     runs[k][2] = run_measured({"verify", kHouse, "--beacons", kBeacons, "--log", sub + "/log.csv", "--truth",
                                sub + "/log.truth.csv", "-o", sub + "/vt", "--json"});

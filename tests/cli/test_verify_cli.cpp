@@ -19,8 +19,8 @@ TEST(VerifyCli, WithoutAnOutputDirectoryItWritesBesideTheLog) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto before = fs::current_path();
   fs::current_path(dir);  // the tool runs from here; nothing may land in it
-  r = run_sappo({"verify", floorplan, "--beacons", beacons, "--log", "logs/static.csv", "--truth",
-                 "logs/static.truth.csv"});
+  r = run_sappo(
+      {"verify", floorplan, "--beacons", beacons, "--log", "logs/static.csv", "--truth", "logs/static.truth.csv"});
   fs::current_path(before);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(fs::is_regular_file(dir + "/logs/static.verify/positions.csv"));

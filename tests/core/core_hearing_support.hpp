@@ -72,8 +72,8 @@ double edge_distance(const geometry::Region& region, geometry::Vec2 p) {
   double best = 1e300;
   for (const auto& path : region.paths()) {
     for (std::size_t i = 0; i < path.size(); ++i) {
-      best = std::min(best, geometry::distance_to_segment(p, {geometry::from_fixed(path[i]),
-                                                              geometry::from_fixed(path[(i + 1) % path.size()])}));
+      best = std::min(best, geometry::distance_to_segment(
+                                p, {geometry::from_fixed(path[i]), geometry::from_fixed(path[(i + 1) % path.size()])}));
     }
   }
   return region.empty() ? 1e300 : best;

@@ -112,7 +112,8 @@ TEST(BeamModel, TheHearingSlackCoversEveryPointThatNearUnderTheBeam) {
   int widened_more = 0, narrowed_less = 0, heard = 0;
   for (int k = 0; k < 20000; ++k) {
     const Vec2<double> p{uniform(-11.0, 11.0), uniform(-3.0, 11.0)};
-    const double m = d.link_margin_db(0, p), wide = d.link_margin_db(0, p, slack), narrow = d.link_margin_db(0, p, -slack);
+    const double m = d.link_margin_db(0, p), wide = d.link_margin_db(0, p, slack),
+                 narrow = d.link_margin_db(0, p, -slack);
     ASSERT_GE(wide, m) << p.x << ", " << p.y;
     ASSERT_LE(narrow, m) << p.x << ", " << p.y;
     heard += m >= 0.0;

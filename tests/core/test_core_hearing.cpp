@@ -33,7 +33,8 @@ struct Tally {
 // Random points of every room; for each, every beacon's verdict by `host(b, p)` and by `robot`.
 template <class Robot>
 void compare(const GeneratedScene& s, const coverage::Scene& scene, const std::vector<geometry::Beacon>& beacons,
-             Robot&& robot_hears, const std::vector<geometry::Region>& regions, Draw& draw, Tally& t, const char* kind) {
+             Robot&& robot_hears, const std::vector<geometry::Region>& regions, Draw& draw, Tally& t,
+             const char* kind) {
   for (std::size_t r = 0; r < s.plan.rooms.size(); ++r) {
     const auto& ring = s.plan.rooms[r].polygon;
     const auto box = geometry::bounds_of(ring);
@@ -53,9 +54,9 @@ void compare(const GeneratedScene& s, const coverage::Scene& scene, const std::v
         }
         ++t.outside_band;
         if (t.outside_band <= 5) {
-          std::cout << kind << ": scene " << s.seed << ", " << beacons[b].id << " at (" << p.x << ", "
-                        << p.y << "): the plan says " << (host ? "heard" : "deaf") << ", the robot's core "
-                        << (robot ? "heard" : "deaf") << ", " << edge * 1000 << " mm from the region's edge\n";
+          std::cout << kind << ": scene " << s.seed << ", " << beacons[b].id << " at (" << p.x << ", " << p.y
+                    << "): the plan says " << (host ? "heard" : "deaf") << ", the robot's core "
+                    << (robot ? "heard" : "deaf") << ", " << edge * 1000 << " mm from the region's edge\n";
         }
       }
     }
@@ -118,7 +119,8 @@ TEST(CoreHearing, AgreesWithTheDefinitionOnRandomScenesInFloatAndDouble) {
   // Enough of both verdicts that the comparison means something.
   EXPECT_GT(dbl.heard, dbl.compared / 5);
   EXPECT_LT(dbl.heard, dbl.compared * 4 / 5);
-  EXPECT_LE(rounding.heard * kVerdictsPerRoundingFlip, rounding.compared) << rounding.heard << " of " << rounding.compared;
+  EXPECT_LE(rounding.heard * kVerdictsPerRoundingFlip, rounding.compared)
+      << rounding.heard << " of " << rounding.compared;
   std::cout << scenes << " scenes, " << dbl.compared << " verdicts each; differing within the band: worst "
             << dbl.worst_inside_band * 1000 << " mm (double), " << flt.worst_inside_band * 1000
             << " mm (float); beyond it " << dbl.outside_band << " (double), " << flt.outside_band

@@ -166,7 +166,8 @@ void probe_boundary(const GeneratedScene& s, const std::vector<geometry::Beacon>
           const double near = std::max(at - kWindow_m, 0.0), far = at + kWindow_m;
           double offset = 1e300;
           const bool heard_near = core_hears(near);
-          if (heard_near == (host(near) >= 0.0) && core_hears(far) == (host(far) >= 0.0) && heard_near != core_hears(far)) {
+          if (heard_near == (host(near) >= 0.0) && core_hears(far) == (host(far) >= 0.0) &&
+              heard_near != core_hears(far)) {
             double clo = near, chi = far;
             while (chi - clo > 1e-9) ((core_hears(0.5 * (clo + chi)) == heard_near) ? clo : chi) = 0.5 * (clo + chi);
             offset = std::abs(0.5 * (clo + chi) - at);
@@ -193,8 +194,8 @@ void probe_boundary(const GeneratedScene& s, const std::vector<geometry::Beacon>
           // A root, not a jump: the host's margin moves by less than 0.1 dB over 0.2 mm.
           if (std::abs(host(at + 1e-4) - host(std::max(at - 1e-4, 0.0))) < 0.1) {
             const geometry::Vec2 p = g.position + at * u;
-            const double core_db = static_cast<double>(
-                dep.link_margin_db(i, core::Vec2<T>{static_cast<T>(p.x), static_cast<T>(p.y)}));
+            const double core_db =
+                static_cast<double>(dep.link_margin_db(i, core::Vec2<T>{static_cast<T>(p.x), static_cast<T>(p.y)}));
             t.worst_db = std::max(t.worst_db, std::abs(core_db));
           }
         }
@@ -256,13 +257,13 @@ TEST(CoreHearing, BeamModelAgreesWithTheHostOnRandomScenesInFloatAndDouble) {
     // Enough of both verdicts that the comparison means something.
     EXPECT_GT(dbl[r].heard, dbl[r].compared / 10) << r;
     EXPECT_LT(dbl[r].heard, dbl[r].compared * 9 / 10) << r;
-    std::cout << (r ? "random links: " : "default link: ") << dbl[r].compared << " verdicts each, "
-              << dbl[r].heard << " heard; the link's verdict differs within " << kBeamBand_dB << " dB at "
-              << dbl[r].margin_differences << " (double, worst " << dbl[r].worst_margin_db << " dB), "
-              << flt[r].margin_differences << " (float, worst " << flt[r].worst_margin_db
-              << " dB), beyond it at " << dbl[r].margin_outside_band << " and " << flt[r].margin_outside_band
-              << "; line of sight alone at " << dbl[r].sight_differences << " and " << flt[r].sight_differences
-              << ", beyond 1 mm of an edge " << dbl[r].sight_outside_band << " and " << flt[r].sight_outside_band << "\n";
+    std::cout << (r ? "random links: " : "default link: ") << dbl[r].compared << " verdicts each, " << dbl[r].heard
+              << " heard; the link's verdict differs within " << kBeamBand_dB << " dB at " << dbl[r].margin_differences
+              << " (double, worst " << dbl[r].worst_margin_db << " dB), " << flt[r].margin_differences
+              << " (float, worst " << flt[r].worst_margin_db << " dB), beyond it at " << dbl[r].margin_outside_band
+              << " and " << flt[r].margin_outside_band << "; line of sight alone at " << dbl[r].sight_differences
+              << " and " << flt[r].sight_differences << ", beyond 1 mm of an edge " << dbl[r].sight_outside_band
+              << " and " << flt[r].sight_outside_band << "\n";
   }
 }
 

@@ -50,7 +50,8 @@ struct Bench {
   double tof_us(int beacon, double x, double y, double emitter_apothem = -1.0) const {
     const BeaconSite<T>& b = deployment.beacon(beacon);
     const double a_r = emitter_apothem >= 0 ? emitter_apothem : double(deployment.ring.mean_projected_apothem());
-    const double h = double(deployment.model_floor_distance_m(beacon, {T(x), T(y)}, T(a_r), LocalizerOptions<T>().arc_margin_rad));
+    const double h =
+        double(deployment.model_floor_distance_m(beacon, {T(x), T(y)}, T(a_r), LocalizerOptions<T>().arc_margin_rad));
     const double dh = double(b.z_m) - double(deployment.emitter_z_m);
     return flight_from_horizontal_us(h, dh, double(b.latency_us), speed_of_sound(temperature_c));
   }
@@ -160,9 +161,8 @@ TEST(Localizer, RmseOf10000NoisyFixesIsWithin10PercentOfTheCramerRaoBound) {
     std::vector<int> set;
     Vec2<double> p;
   };
-  const std::vector<Case> cases = {{{0, 2}, {5.0, 2.5}},     {{0, 1}, {4.0, 2.25}},
-                                   {{0, 1, 2}, {3.0, 1.5}},  {{1, 2, 3}, {6.0, 2.0}},
-                                   {{0, 1, 2, 3}, {5.0, 2.25}}, {{0, 1, 2, 3}, {2.5, 3.0}}};
+  const std::vector<Case> cases = {{{0, 2}, {5.0, 2.5}},    {{0, 1}, {4.0, 2.25}},       {{0, 1, 2}, {3.0, 1.5}},
+                                   {{1, 2, 3}, {6.0, 2.0}}, {{0, 1, 2, 3}, {5.0, 2.25}}, {{0, 1, 2, 3}, {2.5, 3.0}}};
   for (const auto& k : cases) {
     const Bounds b = bounds(s, k.set, k.p, sigma);
     ASSERT_LE(b.hdop_spec, 2.5) << "pick points that SPEC §3 calls localizable";
@@ -178,11 +178,11 @@ TEST(Localizer, RmseOf10000NoisyFixesIsWithin10PercentOfTheCramerRaoBound) {
       sum2 += squared_norm(fix.position - k.p);
     }
     const double rmse = std::sqrt(sum2 / trials);
-    std::printf("%zu beacons at (%.2f, %.2f): HDOP %.2f, RMSE %.2f mm, bound %.2f mm, ratio %.3f\n",
-                k.set.size(), k.p.x, k.p.y, b.hdop_spec, rmse * 1e3, b.crb_m * 1e3, rmse / b.crb_m);
+    std::printf("%zu beacons at (%.2f, %.2f): HDOP %.2f, RMSE %.2f mm, bound %.2f mm, ratio %.3f\n", k.set.size(),
+                k.p.x, k.p.y, b.hdop_spec, rmse * 1e3, b.crb_m * 1e3, rmse / b.crb_m);
     EXPECT_NEAR(rmse / b.crb_m, 1.0, 0.10)
-        << k.set.size() << " beacons at (" << k.p.x << ", " << k.p.y << "): RMSE " << rmse * 1e3
-        << " mm, bound " << b.crb_m * 1e3 << " mm, HDOP·σ " << b.hdop_spec * sigma * 1e3 << " mm";
+        << k.set.size() << " beacons at (" << k.p.x << ", " << k.p.y << "): RMSE " << rmse * 1e3 << " mm, bound "
+        << b.crb_m * 1e3 << " mm, HDOP·σ " << b.hdop_spec * sigma * 1e3 << " mm";
     EXPECT_NEAR(b.crb_m / (b.hdop_spec * sigma), 1.0, 0.05);  // SPEC's HDOP is that bound
   }
 }
@@ -254,7 +254,8 @@ TEST(Localizer, AfterCrossingTheBeaconsLineTheSideIsUnknownUntilEvidenceSaysIt) 
     for (double y = 1.6; y >= 0.4; y -= 0.009, t += 0.03) {
       const auto f = run(loc, s.readings({0, 1}, 4.0, y), t);
       if (f.usable()) {
-        EXPECT_LT(norm(f.position - Vec2<double>{4.0, y}), 0.03) << "y " << y << ", filter " << int(filter);  // the median lags
+        EXPECT_LT(norm(f.position - Vec2<double>{4.0, y}), 0.03)
+            << "y " << y << ", filter " << int(filter);  // the median lags
         ok_north += y > 1.2;
       }
       if (y < 0.8) {
@@ -294,7 +295,8 @@ TEST(Localizer, ALastFixDoesNotVouchForARootItsBeaconsCannotHear) {
   s.add({4, 4.5, 270, 180});
   s.add({8, 4.5, 270, 180});
   const Vec2<double> cabinet[4] = {{2.9, 0.6}, {3.1, 0.6}, {3.1, 0.8}, {2.9, 0.8}};
-  ASSERT_TRUE(s.deployment.add_obstacle_with(4, [&](int i) { return cabinet[i]; }, 2.0));
+  ASSERT_TRUE(s.deployment.add_obstacle_with(
+      4, [&](int i) { return cabinet[i]; }, 2.0));
   Localizer<double> loc(s.deployment, at_once<double>());
   const auto before = run(loc, s.readings({1, 2, 3}, 4.0, 0.4), 0.0);
   ASSERT_TRUE(before.usable());
@@ -533,8 +535,8 @@ TEST(Localizer, MotionFilterHoldsTwoBeaconFixesBetterThanARangeFilter) {
   }
   const double rmse_raw = std::sqrt(sq_raw / n), rmse_track = std::sqrt(sq_track / n),
                rmse_motion = std::sqrt(sq_motion / n);
-  std::printf("%d usable fixes of %d; RMSE raw %.2f mm, track %.2f mm, motion %.2f mm; along %.3f mm\n", n,
-              seeds * 570, rmse_raw * 1e3, rmse_track * 1e3, rmse_motion * 1e3, along / n * 1e3);
+  std::printf("%d usable fixes of %d; RMSE raw %.2f mm, track %.2f mm, motion %.2f mm; along %.3f mm\n", n, seeds * 570,
+              rmse_raw * 1e3, rmse_track * 1e3, rmse_motion * 1e3, along / n * 1e3);
   // About 233 of each drive's 570 fixes after the first 30 are usable (200 to 253 over 40
   // seeds): the filter's 1σ on these HDOP-2 fixes lies about the 1.15 cm limit, a little wider
   // for allowing for late detections (one reading in ten, by default), which this log has
@@ -1101,7 +1103,7 @@ TEST(Localizer, ATrackerStartsFromTheMedianOfItsBeaconsFirstThreeReadings) {
   const Vec2<double> p{4.0, 2.0};
   const auto exact = s.readings({0, 1}, p.x, p.y);
   auto late = exact;
-  late[0].tof_us += 5 * 25.0;  // five carrier cycles late, 43 mm
+  late[0].tof_us += 5 * 25.0;                     // five carrier cycles late, 43 mm
   const auto before = s.readings({1}, p.x, p.y);  // beacon 0 not yet in reach
   Localizer<double> loc(s.deployment, LocalizerOptions<double>());
   EXPECT_EQ(run(loc, before, 0.0).reading_status[0], ReadingStatus::kUsed);  // the first cycle: at once
@@ -1136,7 +1138,7 @@ TEST(Localizer, AStartingTrackPassesItsOwnReadingToAMovingRobotsFix) {
     SCOPED_TRACE(late_third ? "late third reading" : "exact readings");
     Localizer<double> loc(s.deployment, LocalizerOptions<double>());
     auto at = [](int k) { return Vec2<double>{4.0 + 0.009 * k, 2.0}; };  // 0.3 m/s, 30 ms apart
-    run(loc, s.readings({1}, at(0).x, at(0).y), 0.0);  // beacon 0 not yet in reach
+    run(loc, s.readings({1}, at(0).x, at(0).y), 0.0);                    // beacon 0 not yet in reach
     for (int k = 1; k <= 2; ++k) {
       EXPECT_EQ(run(loc, s.readings({0, 1}, at(k).x, at(k).y), 0.03 * k).reading_status[0], ReadingStatus::kUntracked);
     }
@@ -1304,8 +1306,10 @@ TEST(Localizer, TwoSetsOfEchoesThatExplainTheReadingsEquallyAreAmbiguous) {
   auto s = seed_room<double>();
   const Vec2<double> left[4] = {{2.2, 1.2}, {2.6, 1.2}, {2.6, 3.3}, {2.2, 3.3}};
   const Vec2<double> right[4] = {{7.4, 1.2}, {7.8, 1.2}, {7.8, 3.3}, {7.4, 3.3}};
-  ASSERT_TRUE(s.deployment.add_obstacle_with(4, [&](int i) { return left[i]; }, 2.5));
-  ASSERT_TRUE(s.deployment.add_obstacle_with(4, [&](int i) { return right[i]; }, 2.5));
+  ASSERT_TRUE(s.deployment.add_obstacle_with(
+      4, [&](int i) { return left[i]; }, 2.5));
+  ASSERT_TRUE(s.deployment.add_obstacle_with(
+      4, [&](int i) { return right[i]; }, 2.5));
   ASSERT_TRUE(s.deployment.hears(0, {7.0, 2.25}) && !s.deployment.hears(0, {3.0, 2.25}));
   ASSERT_TRUE(s.deployment.hears(2, {3.0, 2.25}) && !s.deployment.hears(2, {7.0, 2.25}));
   auto r = s.readings({0, 1}, 7.0, 2.25);
@@ -1354,10 +1358,10 @@ TEST(Localizer, EveryBadReadingHasItsStatus) {
   const auto s = seed_room<double>();
   Localizer<double> loc(s.deployment, at_once<double>());
   auto r = s.readings({0, 1, 2}, 5.0, 2.0);
-  r.push_back({7, 9000.0, 20.0});                     // no such beacon
-  r.push_back({0, 9000.0, 20.0});                     // beacon 0 again
-  r.push_back({3, std::nan(""), 20.0});               // not a number
-  r[2].tof_us = 300.0;                                // 0.1 m slant < 0.25 m of height
+  r.push_back({7, 9000.0, 20.0});        // no such beacon
+  r.push_back({0, 9000.0, 20.0});        // beacon 0 again
+  r.push_back({3, std::nan(""), 20.0});  // not a number
+  r[2].tof_us = 300.0;                   // 0.1 m slant < 0.25 m of height
   const auto fix = run(loc, r);
   EXPECT_EQ(fix.reading_status[0], ReadingStatus::kUsed);
   EXPECT_EQ(fix.reading_status[2], ReadingStatus::kBelowHeight);
@@ -1446,7 +1450,6 @@ TEST(Deployment, CapacitiesAndIdsAreChecked) {
   EXPECT_EQ(d.room_at({0.5, 0.5}), 0);
   EXPECT_EQ(d.room_at({5, 5}), -1);
 }
-
 
 // --- Echoes of the previous burst (the seed's confirmation cycle, §11.1.2) ---
 
@@ -1628,7 +1631,5 @@ TEST(Localizer, ATrackStartsOnlyFromThreeReadingsThatAgree) {
   }
 }
 
-
 }  // namespace
 }  // namespace sappo::core
-

@@ -72,9 +72,9 @@ TEST(Apothem, Equations20And21ForTheSeedsRings) {
 // from the centre, with the half interior angle (180° − w)/2 at that vertex, w = 360°/n:
 // a = sqrt(b² + c² − 2bc·cos((180° − w)/2)) = sqrt(b² + c² − 2bc·sin(w/2)).
 double modified_apothem_eq25(int sides, double side, double gap) {
-  const double c = polygon_circumradius(sides, side) + gap / 2;  // eq. 22
-  const double b = side / 2;                                     // eq. 23
-  const double w = 2 * kPi<double> / sides;                      // eq. 24
+  const double c = polygon_circumradius(sides, side) + gap / 2;   // eq. 22
+  const double b = side / 2;                                      // eq. 23
+  const double w = 2 * kPi<double> / sides;                       // eq. 24
   return std::sqrt(b * b + c * c - 2 * b * c * std::sin(w / 2));  // eq. 25
 }
 
@@ -154,13 +154,11 @@ TEST(Apothem, ShortestFlightPicksTheNearestPairAndMatchesTheErrorModel) {
   const RingGeometry<double> ring{8, 0.045, 0.0};
   const ReceiverArray<double> point{16, 0.0};
   const Vec2<double> beacon = 4.0 * unit_vector(7.5 * kDeg);
-  const double flight = shortest_flight_m(ring, Vec2<double>{}, 0.0, 1.45, point, beacon, 1.45,
-                                          0.0, 2 * kPi<double>, 1);
-  EXPECT_NEAR(flight + ring.apothem() - 4.0,
-              apothem_correction_error(ring.apothem(), 0.0, 4.0, 15 * kDeg, 0.0), 1e-12);
+  const double flight =
+      shortest_flight_m(ring, Vec2<double>{}, 0.0, 1.45, point, beacon, 1.45, 0.0, 2 * kPi<double>, 1);
+  EXPECT_NEAR(flight + ring.apothem() - 4.0, apothem_correction_error(ring.apothem(), 0.0, 4.0, 15 * kDeg, 0.0), 1e-12);
   // With heights, the slant: projecting it (eq. 14) gives the same horizontal flight.
-  const double slant = shortest_flight_m(ring, Vec2<double>{}, 0.0, 1.45, point, beacon, 1.70,
-                                         0.0, 2 * kPi<double>, 1);
+  const double slant = shortest_flight_m(ring, Vec2<double>{}, 0.0, 1.45, point, beacon, 1.70, 0.0, 2 * kPi<double>, 1);
   double b = 0;
   ASSERT_TRUE(project_to_floor(slant, 0.25, &b));
   EXPECT_NEAR(b, flight, 1e-12);
@@ -192,10 +190,10 @@ TEST(Apothem, ProjectedApothemsFollowTheFlightAtAnyHeadingAndBearing) {
       const int headings = 720;
       for (int k = 0; k < headings; ++k) {
         double floor = 0;  // the flight's part on the floor (eq. 14)
-        ASSERT_TRUE(project_to_floor(shortest_flight_m(d.ring, p, 2 * kPi<double> * k / headings, d.emitter_z_m,
-                                                       d.receivers, b.position_m, b.z_m, b.yaw_rad, b.arc_rad,
-                                                       b.transducers),
-                                     dh, &floor));
+        ASSERT_TRUE(
+            project_to_floor(shortest_flight_m(d.ring, p, 2 * kPi<double> * k / headings, d.emitter_z_m, d.receivers,
+                                               b.position_m, b.z_m, b.yaw_rad, b.arc_rad, b.transducers),
+                             dh, &floor));
         flight += floor / headings;
       }
       const double plain = std::abs(r - d.ring.apothem() - d.receivers.apothem() - flight);

@@ -34,7 +34,8 @@ bool inside(const Ring& ring, Vec2 p) {  // even-odd; samples never sit on an ed
 
 double ring_distance(const Ring& ring, Vec2 p) {
   double best = 1e300;
-  for (std::size_t i = 0; i < ring.size(); ++i) best = std::min(best, seg_distance(p, ring[i], ring[(i + 1) % ring.size()]));
+  for (std::size_t i = 0; i < ring.size(); ++i)
+    best = std::min(best, seg_distance(p, ring[i], ring[(i + 1) % ring.size()]));
   return best;
 }
 
@@ -129,7 +130,8 @@ double region_edge_distance(const geometry::Region& region, Vec2 p) {
   double best = 1e300;
   for (const auto& path : region.paths()) {
     for (std::size_t i = 0; i < path.size(); ++i) {
-      best = std::min(best, seg_distance(p, geometry::from_fixed(path[i]), geometry::from_fixed(path[(i + 1) % path.size()])));
+      best = std::min(
+          best, seg_distance(p, geometry::from_fixed(path[i]), geometry::from_fixed(path[(i + 1) % path.size()])));
     }
   }
   return best;
@@ -160,8 +162,8 @@ DifferentialResult compare_with_definition(const GeneratedScene& scene, const Di
   const auto& beacons = scene.loaded_beacons;
   const coverage::Scene engine(plan);
   const auto exact = coverage::exact_coverage(engine, beacons);
-  const auto report = coverage::summarize(
-      engine, exact, coverage::coverage_grid(engine, beacons, exact.beacon_regions, 0.02), beacons);
+  const auto report =
+      coverage::summarize(engine, exact, coverage::coverage_grid(engine, beacons, exact.beacon_regions, 0.02), beacons);
   const Reference ref(plan);
   const double ze = plan.system.emitter_height_m, cell = options.cell_m;
   Draw jitter(scene.seed ^ 0xD1B54A32D192ED03ull);
@@ -184,9 +186,9 @@ DifferentialResult compare_with_definition(const GeneratedScene& scene, const Di
             region_edge_distance(engine.navigable(r), p) > options.boundary_band_m) {
           ++result.region_mismatches;
           if (result.problems.size() < 8) {
-            result.problems.push_back("room " + room.id + ": navigable region says " +
-                                      (is_nav ? "no" : "yes") + " at (" + fmt(p.x) + ", " + fmt(p.y) +
-                                      "), the definition " + (is_nav ? "yes" : "no"));
+            result.problems.push_back("room " + room.id + ": navigable region says " + (is_nav ? "no" : "yes") +
+                                      " at (" + fmt(p.x) + ", " + fmt(p.y) + "), the definition " +
+                                      (is_nav ? "yes" : "no"));
           }
         }
         if (!is_nav) continue;
@@ -213,7 +215,8 @@ DifferentialResult compare_with_definition(const GeneratedScene& scene, const Di
         // Ambiguous: the hearing beacons on one line, the mirror image of p across it
         // navigable somewhere in the house and heard by all of them.
         bool ambiguous = false;
-        const Vec2 a = heard[0]->position(), u = (1.0 / geometry::distance(a, heard[1]->position())) * (heard[1]->position() - a);
+        const Vec2 a = heard[0]->position(),
+                   u = (1.0 / geometry::distance(a, heard[1]->position())) * (heard[1]->position() - a);
         bool collinear = true;
         for (const auto* bc : heard) collinear = collinear && std::abs(geometry::cross(u, bc->position() - a)) <= 1e-6;
         if (collinear) {
@@ -245,7 +248,8 @@ DifferentialResult compare_with_definition(const GeneratedScene& scene, const Di
       }
     };
     check_area("navigable", cmp.navigable_exact, cmp.navigable_reference);
-    for (int l = 0; l < 3; ++l) check_area("covered-" + std::to_string(l + 1), cmp.covered_exact[l], cmp.covered_reference[l]);
+    for (int l = 0; l < 3; ++l)
+      check_area("covered-" + std::to_string(l + 1), cmp.covered_exact[l], cmp.covered_reference[l]);
     if (cmp.navigable_exact >= options.min_share_area_m2 &&
         std::abs(cmp.share_grid - cmp.share_reference) > options.share_tolerance) {
       result.problems.push_back("room " + room.id + ": localizable share on the grid " + fmt(cmp.share_grid) +

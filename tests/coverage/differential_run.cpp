@@ -18,10 +18,14 @@ int main(int argc, char** argv) {
   sappo::test::DifferentialOptions options;
   std::string model;  // --model beam: the scenes heard by SPEC §14's link model
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--scenes")) scenes = std::atol(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--first")) first = std::strtoull(argv[i + 1], nullptr, 10);
-    else if (!std::strcmp(argv[i], "--cell")) options.cell_m = std::atof(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--model")) model = argv[i + 1];
+    if (!std::strcmp(argv[i], "--scenes"))
+      scenes = std::atol(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--first"))
+      first = std::strtoull(argv[i + 1], nullptr, 10);
+    else if (!std::strcmp(argv[i], "--cell"))
+      options.cell_m = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--model"))
+      model = argv[i + 1];
     else {
       std::cerr << "usage: differential_run [--scenes N] [--first SEED] [--cell M] [--model sector|beam]\n";
       return 2;
@@ -43,7 +47,8 @@ int main(int argc, char** argv) {
     for (const auto& room : r.rooms) {
       ++rooms;
       auto area = [&](double e, double f) {
-        worst_area = std::max(worst_area, std::abs(e - f) / std::max(options.area_relative * e, options.area_absolute_m2));
+        worst_area =
+            std::max(worst_area, std::abs(e - f) / std::max(options.area_relative * e, options.area_absolute_m2));
       };
       area(room.navigable_exact, room.navigable_reference);
       for (int l = 0; l < 3; ++l) area(room.covered_exact[l], room.covered_reference[l]);
@@ -58,8 +63,8 @@ int main(int argc, char** argv) {
     std::cout << "  record: " << sappo::test::scene_to_json(scene).dump() << "\n";
   }
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::cout << scenes << " scenes (" << rooms << " rooms) from seed " << first << ", " << samples
-            << " samples, " << failed << " disagree; worst area difference " << worst_area
-            << " of its bar, worst share difference " << worst_share << "; " << s << " s\n";
+  std::cout << scenes << " scenes (" << rooms << " rooms) from seed " << first << ", " << samples << " samples, "
+            << failed << " disagree; worst area difference " << worst_area << " of its bar, worst share difference "
+            << worst_share << "; " << s << " s\n";
   return failed ? 1 : 0;
 }

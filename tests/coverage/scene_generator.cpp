@@ -17,9 +17,7 @@ std::uint64_t Draw::next() {
   return z ^ (z >> 31);
 }
 
-double Draw::uniform(double lo, double hi) {
-  return lo + (hi - lo) * static_cast<double>(next() >> 11) * 0x1.0p-53;
-}
+double Draw::uniform(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
 int Draw::integer(int lo, int hi) {
   const auto span = static_cast<std::uint64_t>(hi - lo + 1);
@@ -269,7 +267,8 @@ std::optional<Ring> draw_obstacle(Draw& d, const Draft& draft, const RoomDraft& 
     return box_on(c - 0.5 * s * u - 0.5 * t * left_normal(u), u, left_normal(u), s, t);
   }
   // Touching another obstacle along part of one of its edges, outside it.
-  const Ring& other = room.obstacle_rings[static_cast<std::size_t>(d.integer(0, static_cast<int>(room.obstacle_rings.size()) - 1))];
+  const Ring& other =
+      room.obstacle_rings[static_cast<std::size_t>(d.integer(0, static_cast<int>(room.obstacle_rings.size()) - 1))];
   const std::size_t e = static_cast<std::size_t>(d.integer(0, static_cast<int>(other.size()) - 1));
   const Vec2 a = other[e], c = other[(e + 1) % other.size()];
   const double len = geometry::distance(a, c);
@@ -340,14 +339,18 @@ void emit(const Draft& draft, const Motion& m, GeneratedScene& out) {
   for (auto& o : openings) {
     for (auto& v : o["segment"]) v = point_json(m, {v[0].get<double>(), v[1].get<double>()});
   }
-  out.floorplan = {{"format", "sappo-floorplan"}, {"version", 1}, {"name", "generated " + std::to_string(out.seed)},
-                   {"rooms", rooms}, {"openings", openings}, {"system", draft.system}};
+  out.floorplan = {{"format", "sappo-floorplan"},
+                   {"version", 1},
+                   {"name", "generated " + std::to_string(out.seed)},
+                   {"rooms", rooms},
+                   {"openings", openings},
+                   {"system", draft.system}};
   out.beacons = json::array();
   int id = 1;
   for (const auto& b : draft.beacons) {
     const Vec2 p = m.apply(b.p);
-    json j = {{"id", "B" + std::to_string(id++)}, {"room", b.room}, {"x", p.x}, {"y", p.y},
-              {"yaw_deg", m.yaw(b.yaw)}, {"arc_deg", b.arc}};
+    json j = {{"id", "B" + std::to_string(id++)}, {"room", b.room},  {"x", p.x}, {"y", p.y},
+              {"yaw_deg", m.yaw(b.yaw)},          {"arc_deg", b.arc}};
     for (const auto& [k, v] : b.extra.items()) j[k] = v;
     out.beacons.push_back(j);
   }

@@ -14,8 +14,8 @@
 namespace sappo::test {
 namespace {
 
-using nlohmann::json;
 using coverage::Scene;
+using nlohmann::json;
 
 constexpr double kPi = geometry::kPi;
 constexpr double kDeg = kPi / 180.0;
@@ -23,11 +23,13 @@ constexpr double kDeg = kPi / 180.0;
 // One 12 × 12 m room, robot radius 0, a beacon in the middle of the south wall facing north.
 json room_doc(json system, json obstacles = json::array()) {
   system["robot_radius_m"] = 0.0;
-  return {{"format", "sappo-floorplan"},
-          {"version", 1},
-          {"rooms", json::array({{{"id", "r"}, {"polygon", {{0, 0}, {12, 0}, {12, 12}, {0, 12}}},
-                                  {"obstacles", std::move(obstacles)}}})},
-          {"system", std::move(system)}};
+  return {
+      {"format", "sappo-floorplan"},
+      {"version", 1},
+      {"rooms",
+       json::array(
+           {{{"id", "r"}, {"polygon", {{0, 0}, {12, 0}, {12, 12}, {0, 12}}}, {"obstacles", std::move(obstacles)}}})},
+      {"system", std::move(system)}};
 }
 
 json beacon_at(double x, double y, double yaw, json extra = json::object()) {
@@ -64,8 +66,9 @@ struct Definition {
 
 Definition definition_of(const coverage::HearingGeometry& g, int ring_sides, double tilt_deg) {
   const auto& l = g.beam;
-  return {l.k_a, l.floor_db, l.absorption_db_m, l.r0_m, kPi / ring_sides, tilt_deg * kDeg,
-          g.beacon_z - g.emitter_z, l.receivers};
+  return {
+      l.k_a,      l.floor_db, l.absorption_db_m, l.r0_m, kPi / ring_sides, tilt_deg * kDeg, g.beacon_z - g.emitter_z,
+      l.receivers};
 }
 
 // The heard area of a beacon at (6, 0) facing north in the 12 × 12 room, by the midpoint rule in
@@ -116,7 +119,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Case{"defaults", json::object(), json::object()},
                       Case{"deep floor", {{"beam_floor_db", -35.0}}, json::object()},
                       Case{"tilted half circle", json::object(), {{"tilt_deg", 10.0}, {"arc_deg", 180.0}}},
-                      Case{"short R0, hot and dry", {{"beam_r0_m", 5.0}, {"temperature_c", 35.0}, {"humidity_pct", 10.0}},
+                      Case{"short R0, hot and dry",
+                           {{"beam_r0_m", 5.0}, {"temperature_c", 35.0}, {"humidity_pct", 10.0}},
                            json::object()},
                       Case{"beacon below the emitter", {{"emitter_height_m", 2.2}}, {{"arc_deg", 45.0}}}),
     [](const auto& param_info) {
@@ -178,7 +182,8 @@ TEST(BeamModel, BrickWallMarginReproducesTheSectorsAreas) {
       const auto profile = coverage::polar_profile(
           [&](double d, double bearing) {
             const double t = g.yaw_rad + bearing;
-            return coverage::heard_ignoring_sight(g, g.position + d * geometry::Vec2{std::cos(t), std::sin(t)}) ? 1.0 : -1.0;
+            return coverage::heard_ignoring_sight(g, g.position + d * geometry::Vec2{std::cos(t), std::sin(t)}) ? 1.0
+                                                                                                                : -1.0;
           },
           g.d_max, step);
       const double polar = coverage::profile_region(profile, g.position, g.yaw_rad).area();

@@ -19,8 +19,7 @@ double distance_to_boundary(const geometry::Region& region, Vec2 p) {
   double best = 1e300;
   for (const auto& path : region.paths()) {
     for (std::size_t i = 0, n = path.size(); i < n; ++i) {
-      best = std::min(best, geometry::distance_to_segment(
-                                p, {from_fixed(path[i]), from_fixed(path[(i + 1) % n])}));
+      best = std::min(best, geometry::distance_to_segment(p, {from_fixed(path[i]), from_fixed(path[(i + 1) % n])}));
     }
   }
   return best;

@@ -23,7 +23,8 @@ void expect_agrees(const GeneratedScene& scene) {
     std::string why;
     for (const auto& p : r.problems) why += "\n  " + p;
     ADD_FAILURE() << "scene " << scene.seed << " (" << scene.layout << ") disagrees with the definition:" << why
-                  << "\nas a regression record:\n" << scene_to_json(scene).dump();
+                  << "\nas a regression record:\n"
+                  << scene_to_json(scene).dump();
   }
 }
 
@@ -76,7 +77,8 @@ TEST(Generator, DrawsEveryKindOfScene) {
   // The differential test is only as good as what it draws: every layout, every arc, openings
   // of each kind, obstacles of many heights, beacons off the default height and tilt.
   std::map<std::string, int> layouts;
-  int open = 0, closed = 0, thick = 0, obstacles = 0, tall = 0, low = 0, arcs360 = 0, arcs180 = 0, tilted = 0, moved_z = 0;
+  int open = 0, closed = 0, thick = 0, obstacles = 0, tall = 0, low = 0, arcs360 = 0, arcs180 = 0, tilted = 0,
+      moved_z = 0;
   for (std::uint64_t seed = 1; seed <= 300; ++seed) {
     const auto s = generate_scene(seed);
     ++layouts[s.layout];

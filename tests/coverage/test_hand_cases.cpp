@@ -8,8 +8,8 @@
 namespace sappo::test {
 namespace {
 
-using nlohmann::json;
 using coverage::Scene;
+using nlohmann::json;
 
 constexpr double kPi = geometry::kPi;
 
@@ -17,8 +17,11 @@ constexpr double kPi = geometry::kPi;
 json simplified() { return {{"emitter_height_m", 1.70}, {"robot_radius_m", 0.0}}; }
 
 json plan_doc(json rooms, json openings = json::array(), json system = simplified()) {
-  return {{"format", "sappo-floorplan"}, {"version", 1}, {"rooms", std::move(rooms)},
-          {"openings", std::move(openings)}, {"system", std::move(system)}};
+  return {{"format", "sappo-floorplan"},
+          {"version", 1},
+          {"rooms", std::move(rooms)},
+          {"openings", std::move(openings)},
+          {"system", std::move(system)}};
 }
 
 const coverage::RoomCoverage& room(const coverage::CoverageReport& r, const std::string& id) {
@@ -32,10 +35,10 @@ TEST(HandCases, ReflexCornerOfAnLShapedRoomHidesATriangle) {
   // L: the 6 × 3 bottom arm plus the 3 × 3 upper-left arm (27 m²). A beacon in the bottom-right
   // corner facing 135° sees all of it (farthest point (0, 6) is 8.49 m away) except the part
   // of the upper arm behind the reflex corner (3, 3): the triangle (3,3)-(3,6)-(0,6), 4.5 m².
-  const FloorPlan plan = plan_from_json(plan_doc(
-      json::array({{{"id", "l"}, {"polygon", {{0, 0}, {6, 0}, {6, 3}, {3, 3}, {3, 6}, {0, 6}}}}})));
-  const auto beacons = beacons_from_json(
-      json::array({{{"id", "B"}, {"room", "l"}, {"x", 6}, {"y", 0}, {"yaw_deg", 135}}}), plan);
+  const FloorPlan plan = plan_from_json(
+      plan_doc(json::array({{{"id", "l"}, {"polygon", {{0, 0}, {6, 0}, {6, 3}, {3, 3}, {3, 6}, {0, 6}}}}})));
+  const auto beacons =
+      beacons_from_json(json::array({{{"id", "B"}, {"room", "l"}, {"x", 6}, {"y", 0}, {"yaw_deg", 135}}}), plan);
   const Scene scene(plan);
   const auto report = coverage::evaluate(scene, beacons);
   EXPECT_NEAR(room(report, "l").covered_m2[0], 22.5, 22.5 * 1e-4);
@@ -52,8 +55,8 @@ TEST(HandCases, PillarCastsAFullShadow) {
       {{{"id", "r"},
         {"polygon", {{0, 0}, {10, 0}, {10, 10}, {0, 10}}},
         {"obstacles", json::array({{{"name", "pillar"}, {"polygon", {{4, 4}, {5, 4}, {5, 5}, {4, 5}}}}})}}})));
-  const auto beacons = beacons_from_json(
-      json::array({{{"id", "B"}, {"room", "r"}, {"x", 0}, {"y", 0}, {"yaw_deg", 45}}}), plan);
+  const auto beacons =
+      beacons_from_json(json::array({{{"id", "B"}, {"room", "r"}, {"x", 0}, {"y", 0}, {"yaw_deg", 45}}}), plan);
   const Scene scene(plan);
   const double wedge = std::atan2(5.0, 4.0) - std::atan2(4.0, 5.0);
   const double shadow = 81.0 * wedge / 2.0 - 5.0;
@@ -73,8 +76,8 @@ TEST(HandCases, LowSofaBlocksNothing) {
   auto doc = [](bool with_sofa) {
     json room = {{"id", "r"}, {"polygon", {{0, 0}, {10, 0}, {10, 10}, {0, 10}}}};
     if (with_sofa) {
-      room["obstacles"] = json::array(
-          {{{"name", "sofa"}, {"polygon", {{3, 3}, {5, 3}, {5, 4}, {3, 4}}}, {"height_m", 0.8}}});
+      room["obstacles"] =
+          json::array({{{"name", "sofa"}, {"polygon", {{3, 3}, {5, 3}, {5, 4}, {3, 4}}}, {"height_m", 0.8}}});
     }
     return plan_doc(json::array({room}), json::array(), default_heights());
   };
@@ -82,8 +85,7 @@ TEST(HandCases, LowSofaBlocksNothing) {
   const json b = json::array({{{"id", "B"}, {"room", "r"}, {"x", 0}, {"y", 0}, {"yaw_deg", 45}}});
   const Scene sw(with), so(without);
   const auto bw = beacons_from_json(b, with);
-  EXPECT_NEAR(sw.covered_region(bw[0]).area(), so.covered_region(beacons_from_json(b, without)[0]).area(),
-              1e-9);
+  EXPECT_NEAR(sw.covered_region(bw[0]).area(), so.covered_region(beacons_from_json(b, without)[0]).area(), 1e-9);
   EXPECT_TRUE(sw.hears(bw[0], {6.0, 5.0}));  // straight over the sofa
 }
 
@@ -92,15 +94,15 @@ TEST(HandCases, CabinetShadowEndsWhereTheRayClearsItsTop) {
   // spanning x 2..2.5 across the beam. The ray to a point at distance D passes over the
   // cabinet's far edge (2.5 m out) at height 1.70 − 0.25·2.5/D, which clears 1.60 m when
   // D > 2.5 · 0.25 / 0.10 = 6.25 m.
-  const FloorPlan plan = plan_from_json(plan_doc(
-      json::array({{{"id", "r"},
-                    {"polygon", {{0, 0}, {10, 0}, {10, 10}, {0, 10}}},
-                    {"obstacles", json::array({{{"name", "cabinet"},
-                                                {"polygon", {{2, 4.5}, {2.5, 4.5}, {2.5, 5.5}, {2, 5.5}}},
-                                                {"height_m", 1.6}}})}}}),
-      json::array(), default_heights()));
-  const auto beacons = beacons_from_json(
-      json::array({{{"id", "B"}, {"room", "r"}, {"x", 0}, {"y", 5}, {"yaw_deg", 0}}}), plan);
+  const FloorPlan plan = plan_from_json(
+      plan_doc(json::array({{{"id", "r"},
+                             {"polygon", {{0, 0}, {10, 0}, {10, 10}, {0, 10}}},
+                             {"obstacles", json::array({{{"name", "cabinet"},
+                                                         {"polygon", {{2, 4.5}, {2.5, 4.5}, {2.5, 5.5}, {2, 5.5}}},
+                                                         {"height_m", 1.6}}})}}}),
+               json::array(), default_heights()));
+  const auto beacons =
+      beacons_from_json(json::array({{{"id", "B"}, {"room", "r"}, {"x", 0}, {"y", 5}, {"yaw_deg", 0}}}), plan);
   const Scene scene(plan);
   EXPECT_FALSE(scene.hears(beacons[0], {2.7, 5.0}));
   EXPECT_FALSE(scene.hears(beacons[0], {6.24, 5.0}));
@@ -116,13 +118,12 @@ TEST(HandCases, CabinetShadowEndsWhereTheRayClearsItsTop) {
 
 TEST(HandCases, SoundPassesAnOpenDoorAndNotAClosedOne) {
   auto doc = [](bool closed) {
-    return plan_doc(json::array({{{"id", "a"}, {"polygon", {{0, 0}, {5, 0}, {5, 5}, {0, 5}}}},
-                                 {{"id", "b"}, {"polygon", {{5, 0}, {10, 0}, {10, 5}, {5, 5}}}}}),
-                    json::array({{{"id", "door"}, {"rooms", {"a", "b"}},
-                                  {"segment", {{5, 2}, {5, 3}}}, {"closed", closed}}}));
+    return plan_doc(
+        json::array({{{"id", "a"}, {"polygon", {{0, 0}, {5, 0}, {5, 5}, {0, 5}}}},
+                     {{"id", "b"}, {"polygon", {{5, 0}, {10, 0}, {10, 5}, {5, 5}}}}}),
+        json::array({{{"id", "door"}, {"rooms", {"a", "b"}}, {"segment", {{5, 2}, {5, 3}}}, {"closed", closed}}}));
   };
-  const json b = json::array({{{"id", "B"}, {"room", "a"}, {"x", 0}, {"y", 2.5},
-                               {"yaw_deg", 0}, {"arc_deg", 180}}});
+  const json b = json::array({{{"id", "B"}, {"room", "a"}, {"x", 0}, {"y", 2.5}, {"yaw_deg", 0}, {"arc_deg", 180}}});
   const FloorPlan open = plan_from_json(doc(false)), shut = plan_from_json(doc(true));
   const Scene so(open), ss(shut);
   const auto bo = beacons_from_json(b, open), bs = beacons_from_json(b, shut);
@@ -137,11 +138,11 @@ TEST(HandCases, SoundPassesAnOpenDoorAndNotAClosedOne) {
 
 TEST(HandCases, BlindZoneWithDefaultHeights) {
   // Δh = 0.25 m and 15° half cones: the beacon cannot hear closer than 0.25 / tan 15°.
-  const FloorPlan plan = plan_from_json(plan_doc(
-      json::array({{{"id", "r"}, {"polygon", {{0, 0}, {12, 0}, {12, 12}, {0, 12}}}}}), json::array(),
-      default_heights()));
-  const auto beacons = beacons_from_json(
-      json::array({{{"id", "B"}, {"room", "r"}, {"x", 0}, {"y", 0}, {"yaw_deg", 45}}}), plan);
+  const FloorPlan plan =
+      plan_from_json(plan_doc(json::array({{{"id", "r"}, {"polygon", {{0, 0}, {12, 0}, {12, 12}, {0, 12}}}}}),
+                              json::array(), default_heights()));
+  const auto beacons =
+      beacons_from_json(json::array({{{"id", "B"}, {"room", "r"}, {"x", 0}, {"y", 0}, {"yaw_deg", 45}}}), plan);
   const Scene scene(plan);
   const double blind = 0.25 / std::tan(kPi / 12.0);
   EXPECT_NEAR(coverage::blind_radius(beacons[0], plan.system), 0.933, 0.0005);
@@ -158,17 +159,17 @@ TEST(HandCases, MirrorAmbiguityDependsOnTheLayout) {
   // Two beacons on one wall: every mirror image lies behind that wall, never ambiguous.
   // Beacons in opposite corners: the mirror across the diagonal is in the room and heard by
   // both, so most of the two-beacon area is ambiguous.
-  const FloorPlan plan = plan_from_json(plan_doc(
-      json::array({{{"id", "r"}, {"polygon", {{0, 0}, {10, 0}, {10, 4.5}, {0, 4.5}}}}})));
+  const FloorPlan plan =
+      plan_from_json(plan_doc(json::array({{{"id", "r"}, {"polygon", {{0, 0}, {10, 0}, {10, 4.5}, {0, 4.5}}}}})));
   const Scene scene(plan);
-  const auto same_wall = beacons_from_json(
-      json::array({{{"id", "A"}, {"room", "r"}, {"x", 0}, {"y", 0}, {"yaw_deg", 45}},
-                   {{"id", "B"}, {"room", "r"}, {"x", 0}, {"y", 4.5}, {"yaw_deg", -45}}}),
-      plan);
-  const auto diagonal = beacons_from_json(
-      json::array({{{"id", "A"}, {"room", "r"}, {"x", 0}, {"y", 0}, {"yaw_deg", 45}},
-                   {{"id", "B"}, {"room", "r"}, {"x", 10}, {"y", 4.5}, {"yaw_deg", 225}}}),
-      plan);
+  const auto same_wall =
+      beacons_from_json(json::array({{{"id", "A"}, {"room", "r"}, {"x", 0}, {"y", 0}, {"yaw_deg", 45}},
+                                     {{"id", "B"}, {"room", "r"}, {"x", 0}, {"y", 4.5}, {"yaw_deg", -45}}}),
+                        plan);
+  const auto diagonal =
+      beacons_from_json(json::array({{{"id", "A"}, {"room", "r"}, {"x", 0}, {"y", 0}, {"yaw_deg", 45}},
+                                     {{"id", "B"}, {"room", "r"}, {"x", 10}, {"y", 4.5}, {"yaw_deg", 225}}}),
+                        plan);
   const auto r1 = room(coverage::evaluate(scene, same_wall), "r");
   const auto r2 = room(coverage::evaluate(scene, diagonal), "r");
   EXPECT_EQ(r1.ambiguous_m2, 0.0);
@@ -185,19 +186,19 @@ TEST(HandCases, AWallCabinetShadesOnlyWhereTheRayPassesBetweenItsBaseAndTop) {
   // the cabinet's near side x = 2, i.e. for D > 2.5 m: everything beyond the cabinet is
   // shaded, the robot under it (the ray already below 1.50 m at x = 2) is heard. The robot
   // passes under it: the navigable area keeps its footprint.
-  const FloorPlan plan = plan_from_json(plan_doc(
-      json::array({{{"id", "r"},
-                    {"polygon", {{0, 0}, {6, 0}, {6, 3}, {0, 3}}},
-                    {"obstacles", json::array({{{"name", "cabinet"},
-                                                {"polygon", {{2, 1}, {2.5, 1}, {2.5, 2}, {2, 2}}},
-                                                {"height_m", 2.2},
-                                                {"base_m", 1.5}}})}}}),
-      json::array(), json::object()));
+  const FloorPlan plan = plan_from_json(
+      plan_doc(json::array({{{"id", "r"},
+                             {"polygon", {{0, 0}, {6, 0}, {6, 3}, {0, 3}}},
+                             {"obstacles", json::array({{{"name", "cabinet"},
+                                                         {"polygon", {{2, 1}, {2.5, 1}, {2.5, 2}, {2, 2}}},
+                                                         {"height_m", 2.2},
+                                                         {"base_m", 1.5}}})}}}),
+               json::array(), json::object()));
   ASSERT_DOUBLE_EQ(plan.rooms[0].obstacles[0].base_m, 1.5);
-  const auto beacons = beacons_from_json(
-      json::array({{{"id", "B"}, {"room", "r"}, {"x", 0}, {"y", 1.5}, {"yaw_deg", 0}}}), plan);
+  const auto beacons =
+      beacons_from_json(json::array({{{"id", "B"}, {"room", "r"}, {"x", 0}, {"y", 1.5}, {"yaw_deg", 0}}}), plan);
   const Scene scene(plan);
-  EXPECT_TRUE(scene.hears(beacons[0], {2.3, 1.5}));   // under the cabinet: below its base
+  EXPECT_TRUE(scene.hears(beacons[0], {2.3, 1.5}));  // under the cabinet: below its base
   EXPECT_TRUE(scene.hears(beacons[0], {2.45, 1.5}));
   EXPECT_FALSE(scene.hears(beacons[0], {2.6, 1.5}));  // D > 2.5: through the cabinet
   EXPECT_FALSE(scene.hears(beacons[0], {5.0, 1.5}));

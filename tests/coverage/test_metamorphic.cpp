@@ -31,8 +31,8 @@ Areas areas_of(const FloorPlan& plan, const std::vector<Beacon>& beacons) {
   for (std::size_t r = 0; r < scene.room_count(); ++r) {
     a.room.push_back(scene.room_region(r).area());
     a.navigable.push_back(scene.navigable(r).area());
-    a.covered.push_back({exact.room_levels[r][0].area(), exact.room_levels[r][1].area(),
-                         exact.room_levels[r][2].area()});
+    a.covered.push_back(
+        {exact.room_levels[r][0].area(), exact.room_levels[r][1].area(), exact.room_levels[r][2].area()});
   }
   return a;
 }
@@ -57,18 +57,16 @@ TEST_P(Motions, LeaveEveryAreaUnchanged) {
     expect_close(before.room[r], after.room[r], id + " area");
     expect_close(before.navigable[r], after.navigable[r], id + " navigable");
     for (std::size_t k = 0; k < 3; ++k) {
-      expect_close(before.covered[r][k], after.covered[r][k],
-                   id + " covered-" + std::to_string(k + 1));
+      expect_close(before.covered[r][k], after.covered[r][k], id + " covered-" + std::to_string(k + 1));
     }
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    ExampleHouse, Motions,
-    ::testing::Values(Motion{0.0, false, {1234.5, -987.25}}, Motion{90.0, false, {0.0, 0.0}},
-                      Motion{17.3, false, {0.0, 0.0}}, Motion{123.456, false, {-3.0, 7.0}},
-                      Motion{271.9, false, {50.0, 50.0}}, Motion{0.0, true, {0.0, 0.0}},
-                      Motion{33.0, true, {-12.0, 4.0}}));
+INSTANTIATE_TEST_SUITE_P(ExampleHouse, Motions,
+                         ::testing::Values(Motion{0.0, false, {1234.5, -987.25}}, Motion{90.0, false, {0.0, 0.0}},
+                                           Motion{17.3, false, {0.0, 0.0}}, Motion{123.456, false, {-3.0, 7.0}},
+                                           Motion{271.9, false, {50.0, 50.0}}, Motion{0.0, true, {0.0, 0.0}},
+                                           Motion{33.0, true, {-12.0, 4.0}}));
 
 TEST(Metamorphic, AddingABeaconNeverLowersCoveredOne) {
   const FloorPlan house = example_house();

@@ -43,9 +43,11 @@ void expect_same_floor(const geometry::FloorPlan& plan, const std::string& what)
     const auto& ring = plan.rooms[i].polygon;
     for (std::size_t k = 0; k < ring.size(); ++k) perimeter += geometry::distance(ring[k], ring[(k + 1) % ring.size()]);
     for (const auto& o : plan.rooms[i].obstacles) {
-      for (std::size_t k = 0; k < o.polygon.size(); ++k) perimeter += geometry::distance(o.polygon[k], o.polygon[(k + 1) % o.polygon.size()]);
+      for (std::size_t k = 0; k < o.polygon.size(); ++k)
+        perimeter += geometry::distance(o.polygon[k], o.polygon[(k + 1) % o.polygon.size()]);
     }
-    EXPECT_LE(apart, 2.0 * 1e-5 * perimeter + 1e-9) << what << ", room " << plan.rooms[i].id << ": " << apart << " m² apart";
+    EXPECT_LE(apart, 2.0 * 1e-5 * perimeter + 1e-9)
+        << what << ", room " << plan.rooms[i].id << ": " << apart << " m² apart";
     EXPECT_NEAR(fast.area(), slow.area(), 2.0 * 1e-5 * perimeter + 1e-9) << what << ", room " << plan.rooms[i].id;
   }
 }
@@ -104,7 +106,8 @@ std::vector<geometry::Segment> house_walls_brute_force(const geometry::FloorPlan
     for (std::size_t v = 0; v < vertices.size(); ++v) {
       if (v == a || v == b) continue;
       const double t = geometry::dot(vertices[v] - s.a, d) / geometry::dot(d, d);
-      if (t > 0.0 && t < 1.0 && geometry::distance_to_segment(vertices[v], s) <= geometry::kWeld_m) cuts.emplace_back(t, v);
+      if (t > 0.0 && t < 1.0 && geometry::distance_to_segment(vertices[v], s) <= geometry::kWeld_m)
+        cuts.emplace_back(t, v);
     }
     std::sort(cuts.begin(), cuts.end());
     for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
@@ -129,7 +132,8 @@ void expect_same_walls(const geometry::FloorPlan& plan, const std::string& what)
 }
 
 TEST(HouseWalls, TheGridWeldsAndSplitsAsTheBruteForceDoes) {
-  for (std::uint64_t seed = 62000; seed < 62150; ++seed) expect_same_walls(generate_scene(seed).plan, "seed " + std::to_string(seed));
+  for (std::uint64_t seed = 62000; seed < 62150; ++seed)
+    expect_same_walls(generate_scene(seed).plan, "seed " + std::to_string(seed));
   expect_same_walls(example_house(), "example house");
   // Rooms whose copies of a shared wall lie a fraction of a millimetre apart, and vertices of
   // one room on the middle of another's wall: what the weld and the split exist for.

@@ -34,8 +34,7 @@ TEST_P(Reference, ReproducesTheSeed) {
   const auto report = coverage::evaluate(scene, beacons);
   for (const auto& e : c.at("expect")) {
     const std::string room = e.at("room");
-    const auto it = std::find_if(report.rooms.begin(), report.rooms.end(),
-                                 [&](const auto& r) { return r.id == room; });
+    const auto it = std::find_if(report.rooms.begin(), report.rooms.end(), [&](const auto& r) { return r.id == room; });
     ASSERT_NE(it, report.rooms.end()) << room;
     const double expected = e.at("value");
     const double got = quantity(*it, e.at("quantity"));

@@ -146,11 +146,14 @@ TEST(RoomGrid, FarApartRoomsCostTheirOwnCells) {
 
 TEST(RoomGrid, AGridPastTheLimitIsRefusedNamingTheRoom) {
   // A 1 km square room: 2.5e9 cells at 2 cm.
-  const coverage::Scene scene(plan_from_json(
-      {{"format", "sappo-floorplan"}, {"version", 1}, {"name", "km"},
-       {"rooms", {{{"id", "small"}, {"polygon", {{-5, 0}, {-1, 0}, {-1, 3}, {-5, 3}}}},
-                  {{"id", "km"}, {"polygon", {{0, 0}, {1000, 0}, {1000, 1000}, {0, 1000}}}}}}},
-      "km.json"));
+  const coverage::Scene scene(
+      plan_from_json({{"format", "sappo-floorplan"},
+                      {"version", 1},
+                      {"name", "km"},
+                      {"rooms",
+                       {{{"id", "small"}, {"polygon", {{-5, 0}, {-1, 0}, {-1, 3}, {-5, 3}}}},
+                        {{"id", "km"}, {"polygon", {{0, 0}, {1000, 0}, {1000, 1000}, {0, 1000}}}}}}},
+                     "km.json"));
   const auto too_big = coverage::check_grid_cells(scene, 0.02);
   ASSERT_TRUE(too_big.has_value());
   EXPECT_EQ(too_big->room, 1u);

@@ -84,7 +84,8 @@ TEST(FirmwareGenerator, PipeAddressesAreUniqueAndAvoidPreambleBytes) {
   const auto files = files_of(out);
   std::set<std::string> addresses;
   std::string robot;
-  static const std::regex bytes(R"(\{(0x[0-9A-F]{2})U, (0x[0-9A-F]{2})U, (0x[0-9A-F]{2})U, (0x[0-9A-F]{2})U, (0x[0-9A-F]{2})U\})");
+  static const std::regex bytes(
+      R"(\{(0x[0-9A-F]{2})U, (0x[0-9A-F]{2})U, (0x[0-9A-F]{2})U, (0x[0-9A-F]{2})U, (0x[0-9A-F]{2})U\})");
   for (const auto& [name, text] : files) {
     if (name.rfind("beacon_", 0) != 0) continue;
     const auto d = defines(text);
@@ -118,7 +119,7 @@ TEST(FirmwareGenerator, ChannelIsClearOfWifiAndDerivedFromTheHouse) {
     EXPECT_FALSE(firmware_config::overlaps_busy_wifi(radio.nrf_channel));
     EXPECT_EQ(radio.nrf_channel, firmware_config::plan_radio(key, 3, std::nullopt).nrf_channel);
   }
-  EXPECT_TRUE(firmware_config::overlaps_busy_wifi(37));   // Wi-Fi channel 6's centre
+  EXPECT_TRUE(firmware_config::overlaps_busy_wifi(37));  // Wi-Fi channel 6's centre
   EXPECT_FALSE(firmware_config::overlaps_busy_wifi(74));
   // Another key, another identity.
   FirmwareOptions options;
@@ -140,7 +141,8 @@ TEST(FirmwareGenerator, ChannelIsClearOfWifiAndDerivedFromTheHouse) {
   options.nrf_channel = 126;
   out = generate_firmware(example_plan(), options);
   ASSERT_FALSE(out.ok());
-  EXPECT_EQ(out.error->path + ": " + out.error->message, "(options) nrf_channel: must be 0..125 (2400..2525 MHz), got 126");
+  EXPECT_EQ(out.error->path + ": " + out.error->message,
+            "(options) nrf_channel: must be 0..125 (2400..2525 MHz), got 126");
   options.nrf_channel.reset();
   options.filter = core::RangeFilter::kMotion;
   out = generate_firmware(example_plan(), options);
@@ -202,12 +204,10 @@ TEST(FirmwareGenerator, RobotHeaderListsBeaconsRoomsWakeListsAndTheRing) {
   // Every beacon's row, and per room the battery beacons to wake and the open doors.
   const auto g = golden();
   for (const auto& b : g["beacons"]) {
-    const std::string row = "{" + std::to_string(b["id"].get<int>()) + "U, " +
-                            std::to_string(b["room"].get<int>()) + "U, " +
-                            (b["battery"] ? "SAPPO_POWER_BATTERY" : "SAPPO_POWER_MAINS") + ", " +
-                            std::to_string(b["transducers"].get<int>()) + "U, " +
-                            std::to_string(b["x_mm"].get<int>()) + "L, " +
-                            std::to_string(b["y_mm"].get<int>()) + "L, 1700, " +
+    const std::string row = "{" + std::to_string(b["id"].get<int>()) + "U, " + std::to_string(b["room"].get<int>()) +
+                            "U, " + (b["battery"] ? "SAPPO_POWER_BATTERY" : "SAPPO_POWER_MAINS") + ", " +
+                            std::to_string(b["transducers"].get<int>()) + "U, " + std::to_string(b["x_mm"].get<int>()) +
+                            "L, " + std::to_string(b["y_mm"].get<int>()) + "L, 1700, " +
                             std::to_string(b["yaw_cdeg"].get<int>()) + "U, ";
     EXPECT_NE(robot.find(row), std::string::npos) << row;
   }
@@ -219,8 +219,10 @@ TEST(FirmwareGenerator, RobotHeaderListsBeaconsRoomsWakeListsAndTheRing) {
       links += (links.empty() ? "" : ", ") + std::to_string(house.room_index(n)) + "U";
     }
   }
-  EXPECT_NE(robot.find("sappo_wake_ids[] SAPPO_PROGMEM SAPPO_UNUSED =\n    {" + wakes + "};"), std::string::npos) << wakes;
-  EXPECT_NE(robot.find("sappo_room_neighbours[] SAPPO_PROGMEM SAPPO_UNUSED =\n    {" + links + "};"), std::string::npos) << links;
+  EXPECT_NE(robot.find("sappo_wake_ids[] SAPPO_PROGMEM SAPPO_UNUSED =\n    {" + wakes + "};"), std::string::npos)
+      << wakes;
+  EXPECT_NE(robot.find("sappo_room_neighbours[] SAPPO_PROGMEM SAPPO_UNUSED =\n    {" + links + "};"), std::string::npos)
+      << links;
   EXPECT_NE(robot.find("{0L, 0L}, {7500L, 0L}, {7500L, 5000L}, {0L, 5000L}"), std::string::npos);
 }
 

@@ -60,12 +60,14 @@ TEST_F(FirmwareTargets, EveryBeaconHeaderBuildsForTheAtmega328AndLeavesItsRamAlo
     const std::string work = scratch("avr-" + name);
     write_file(work + "/config.h", "#include \"" + name + "\"\n");
     // As C, the way the beacon firmware is written...
-    auto r = shell(std::string(kAvrGcc.path) + flags + " -std=gnu11 -pedantic -I" + q(work) + " " +
-                       q(source) + " -o " + q(work + "/beacon.elf"), work);
+    auto r = shell(std::string(kAvrGcc.path) + flags + " -std=gnu11 -pedantic -I" + q(work) + " " + q(source) + " -o " +
+                       q(work + "/beacon.elf"),
+                   work);
     ASSERT_EQ(r.exit_code, 0) << name << ":\n" << r.output;
     // ...and as C++, the way an Arduino sketch includes it.
-    r = shell(std::string(kAvrGxx.path) + flags + " -std=gnu++11 -x c++ -I" + q(work) + " " +
-                  q(source) + " -o " + q(work + "/sketch.elf"), work);
+    r = shell(std::string(kAvrGxx.path) + flags + " -std=gnu++11 -x c++ -I" + q(work) + " " + q(source) + " -o " +
+                  q(work + "/sketch.elf"),
+              work);
     ASSERT_EQ(r.exit_code, 0) << name << " as C++:\n" << r.output;
     // Static RAM = .data + .bss (avr-size's Berkeley format: text data bss dec hex file).
     r = shell(std::string(kAvrSize.path) + " " + q(work + "/beacon.elf"), work);
@@ -93,13 +95,13 @@ TEST_F(FirmwareTargets, RobotHeaderAndCoreBuildForCortexM4WithoutHeapOrDoubles) 
   auto r = shell(std::string(kArmGxx.path) + target +
                      " -std=c++17 -fno-exceptions -fno-rtti -Os -nostdinc++"
                      " -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wdouble-promotion -Werror"
-                     " -ffunction-sections -fdata-sections -I" + q(fw()) + " -c " +
-                     q(std::string(SAPPO_FIRMWARE_TARGETS) + "/robot_main.cpp") + " -o " + q(object),
+                     " -ffunction-sections -fdata-sections -I" +
+                     q(fw()) + " -c " + q(std::string(SAPPO_FIRMWARE_TARGETS) + "/robot_main.cpp") + " -o " + q(object),
                  work);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  r = shell(std::string(kArmGcc.path) + target + " -Wl,--gc-sections --specs=nosys.specs " + q(object) +
-                " -lm -o " + q(elf),
-            work);
+  r = shell(
+      std::string(kArmGcc.path) + target + " -Wl,--gc-sections --specs=nosys.specs " + q(object) + " -lm -o " + q(elf),
+      work);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = shell(std::string(kArmNm.path) + " " + q(elf), work);
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -115,11 +117,10 @@ TEST_F(FirmwareTargets, RobotHeaderAndCoreBuildForCortexM4WithoutHeapOrDoubles) 
 
 // robot_main.cpp built on the host against the headers in `headers` and run: its exit code.
 void build_and_run_robot(const std::string& headers, const std::string& work) {
-  const auto built = shell(std::string(SAPPO_HOST_CXX) +
-                               " -std=c++17 -O1 -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror -I" +
-                               q(headers) + " " + q(std::string(SAPPO_FIRMWARE_TARGETS) + "/robot_main.cpp") +
-                               " -o " + q(work + "/robot"),
-                           work);
+  const auto built = shell(
+      std::string(SAPPO_HOST_CXX) + " -std=c++17 -O1 -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Werror -I" +
+          q(headers) + " " + q(std::string(SAPPO_FIRMWARE_TARGETS) + "/robot_main.cpp") + " -o " + q(work + "/robot"),
+      work);
   ASSERT_EQ(built.exit_code, 0) << built.output;
   const auto ran = shell(q(work + "/robot"), work);
   EXPECT_EQ(ran.exit_code, 0) << "robot_main exit codes: 1 load failed, 2 wrong fix, 3 wrong room, "
@@ -148,8 +149,9 @@ long cortex_m4_flash(const std::string& headers, const std::string& work) {
   auto r = shell(std::string(kArmGxx.path) + target +
                      " -std=c++17 -fno-exceptions -fno-rtti -Os -nostdinc++"
                      " -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wdouble-promotion -Werror"
-                     " -ffunction-sections -fdata-sections -I" + q(headers) + " -c " +
-                     q(std::string(SAPPO_FIRMWARE_TARGETS) + "/robot_main.cpp") + " -o " + q(work + "/robot.o"),
+                     " -ffunction-sections -fdata-sections -I" +
+                     q(headers) + " -c " + q(std::string(SAPPO_FIRMWARE_TARGETS) + "/robot_main.cpp") + " -o " +
+                     q(work + "/robot.o"),
                  work);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   r = shell(std::string(kArmGcc.path) + target + " -Wl,--gc-sections --specs=nosys.specs " + q(work + "/robot.o") +
@@ -188,10 +190,10 @@ class FirmwareTargetsBeam : public FirmwareTargets {
 
 TEST_F(FirmwareTargetsBeam, TheRobotCoreHearsByTheBeamFromTheHeaderAsTheToolDoes) {
   const std::string work = scratch("beam-hearing");
-  const auto built = shell(std::string(SAPPO_HOST_CXX) + " -std=c++17 -O1 -Wall -Wextra -Werror -I" + q(fw_beam()) +
-                               " " + q(std::string(SAPPO_FIRMWARE_TARGETS) + "/robot_hearing_main.cpp") + " -o " +
-                               q(work + "/hearing"),
-                           work);
+  const auto built =
+      shell(std::string(SAPPO_HOST_CXX) + " -std=c++17 -O1 -Wall -Wextra -Werror -I" + q(fw_beam()) + " " +
+                q(std::string(SAPPO_FIRMWARE_TARGETS) + "/robot_hearing_main.cpp") + " -o " + q(work + "/hearing"),
+            work);
   ASSERT_EQ(built.exit_code, 0) << built.output;
   const auto ran = shell(q(work + "/hearing"), work);
   ASSERT_EQ(ran.exit_code, 0) << ran.output.substr(0, 2000);

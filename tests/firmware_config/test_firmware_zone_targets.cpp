@@ -39,14 +39,18 @@ TEST(FirmwareTargetsZones, TheRobotLocalizesAcrossZoneBordersAndFitsACortexM4) {
   }
   ASSERT_FALSE(guest.empty()) << "no beacon is a guest of another zone";
   write_file(dir + "/config.h", "#include \"" + guest + "\"\n");
-  write_file(dir + "/reports.c",
-             "#include \"" + guest + "\"\nvolatile uint8_t radio;\nint main(void) {\n"
-             "  for (uint8_t k = 0; k < SAPPO_BEACON_REPORTS; ++k) {\n"
-             "    radio = pgm_read_byte(&sappo_reports[k][0]);\n    radio = pgm_read_byte(&sappo_reports[k][1]);\n  }\n"
-             "  return SAPPO_BEACON_ZONE < SAPPO_ZONES ? 0 : 1;\n}\n");
-  const std::string avr = std::string(kAvrGcc.path) + " -mmcu=atmega328p -Os -Wall -Wextra -Werror -std=gnu11 -pedantic -I" +
-                          q(dir + "/fw") + " -I" + q(dir) + " ";
-  auto b = shell(avr + q(std::string(SAPPO_FIRMWARE_TARGETS) + "/beacon_main.c") + " -o " + q(dir + "/beacon.elf"), dir);
+  write_file(
+      dir + "/reports.c",
+      "#include \"" + guest +
+          "\"\nvolatile uint8_t radio;\nint main(void) {\n"
+          "  for (uint8_t k = 0; k < SAPPO_BEACON_REPORTS; ++k) {\n"
+          "    radio = pgm_read_byte(&sappo_reports[k][0]);\n    radio = pgm_read_byte(&sappo_reports[k][1]);\n  }\n"
+          "  return SAPPO_BEACON_ZONE < SAPPO_ZONES ? 0 : 1;\n}\n");
+  const std::string avr = std::string(kAvrGcc.path) +
+                          " -mmcu=atmega328p -Os -Wall -Wextra -Werror -std=gnu11 -pedantic -I" + q(dir + "/fw") +
+                          " -I" + q(dir) + " ";
+  auto b =
+      shell(avr + q(std::string(SAPPO_FIRMWARE_TARGETS) + "/beacon_main.c") + " -o " + q(dir + "/beacon.elf"), dir);
   ASSERT_EQ(b.exit_code, 0) << guest << ":\n" << b.output;
   b = shell(avr + q(dir + "/reports.c") + " -o " + q(dir + "/reports.elf"), dir);
   ASSERT_EQ(b.exit_code, 0) << guest << ":\n" << b.output;
@@ -56,8 +60,8 @@ TEST(FirmwareTargetsZones, TheRobotLocalizesAcrossZoneBordersAndFitsACortexM4) {
   auto r = shell(std::string(kArmGxx.path) + target +
                      " -std=c++17 -fno-exceptions -fno-rtti -Os -nostdinc++"
                      " -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wdouble-promotion -Werror"
-                     " -ffunction-sections -fdata-sections -I" + q(dir + "/fw") + " -c " + q(source) + " -o " +
-                     q(dir + "/robot.o"),
+                     " -ffunction-sections -fdata-sections -I" +
+                     q(dir + "/fw") + " -c " + q(source) + " -o " + q(dir + "/robot.o"),
                  dir);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = shell(std::string(kArmGcc.path) + target + " -Wl,--gc-sections --specs=nosys.specs " + q(dir + "/robot.o") +
@@ -71,7 +75,8 @@ TEST(FirmwareTargetsZones, TheRobotLocalizesAcrossZoneBordersAndFitsACortexM4) {
   EXPECT_FALSE(std::regex_search(r.output, m, forbidden)) << "found " << m.str();
   // The robot's RAM: one zone's Deployment and Localizer (the_zones), reported for the notes.
   static const std::regex zones_symbol(R"(([0-9a-f]+) ([0-9a-f]+) [bBdD] \(anonymous namespace\)::the_zones)");
-  ASSERT_TRUE(std::regex_search(r.output, m, zones_symbol)) << r.output.substr(r.output.size() > 3000 ? r.output.size() - 3000 : 0);
+  ASSERT_TRUE(std::regex_search(r.output, m, zones_symbol))
+      << r.output.substr(r.output.size() > 3000 ? r.output.size() - 3000 : 0);
   const long zone_ram = std::stol(m[2].str(), nullptr, 16);
   std::cout << "Cortex-M4: sappo_deployment::Zones<float> takes " << zone_ram << " bytes of RAM\n";
   EXPECT_LT(zone_ram, 160 * 1024) << "one zone's core must fit a 192 KB Cortex-M4 beside the firmware";
@@ -85,10 +90,11 @@ TEST(FirmwareTargetsZones, TheRobotLocalizesAcrossZoneBordersAndFitsACortexM4) {
   ASSERT_EQ(built.exit_code, 0) << built.output;
   const auto ran = shell(q(dir + "/walk"), dir);
   std::cout << ran.output;
-  EXPECT_EQ(ran.exit_code, 0) << ran.output
-                              << "robot_zones_main exit codes: 1 load failed, 2 no usable fix, 3 a beacon heard the "
-                                 "robot off its zone's channel, 4 a fix more than 5 mm off, 5 too few zone switches, 6 poor "
-                                 "geometry in more than 5 % of the cycles";
+  EXPECT_EQ(ran.exit_code, 0)
+      << ran.output
+      << "robot_zones_main exit codes: 1 load failed, 2 no usable fix, 3 a beacon heard the "
+         "robot off its zone's channel, 4 a fix more than 5 mm off, 5 too few zone switches, 6 poor "
+         "geometry in more than 5 % of the cycles";
   fs::remove_all(dir);
 }
 

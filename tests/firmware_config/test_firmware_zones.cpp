@@ -157,7 +157,8 @@ TEST(FirmwareZones, EveryBeaconHeaderCarriesAUniqueZoneAndIdAndItsReports) {
       if (grid().beacons[i].id == b) index = static_cast<int>(i);
     }
     ASSERT_GE(index, 0) << name;
-    std::string expected = "{" + std::to_string(zones[static_cast<std::size_t>(zone)].channel) + "U, " + std::to_string(id) + "U}";
+    std::string expected =
+        "{" + std::to_string(zones[static_cast<std::size_t>(zone)].channel) + "U, " + std::to_string(id) + "U}";
     int reports = 1;
     for (std::size_t z = 0; z < zones.size(); ++z) {
       const auto& m = zones[z].members;

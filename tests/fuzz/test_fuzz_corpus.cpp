@@ -53,7 +53,8 @@ TEST(FuzzCorpus, SeedsAreLegalInputsTheirHarnessAccepts) {
     const auto home = sweethome::import_home_bytes(read_file(f.string()), "seed", {});
     ASSERT_TRUE(home.ok()) << f << ": " << home.error->str();
     EXPECT_FALSE(home.value->plan.rooms.empty()) << f;
-    EXPECT_TRUE(geometry::parse_beacons(geometry::beacons_to_json(home.value->beacons), "seed", home.value->plan).ok()) << f;
+    EXPECT_TRUE(geometry::parse_beacons(geometry::beacons_to_json(home.value->beacons), "seed", home.value->plan).ok())
+        << f;
     beacons += static_cast<int>(home.value->beacons.size());
   }
   EXPECT_GT(beacons, 0);
@@ -99,12 +100,14 @@ TEST(FuzzCorpus, MostDrawnHousesAreLegalAndEvaluate) {
     for (char& c : bytes) c = static_cast<char>(rng.integer(0, 255));
     const auto drawn = fuzz::house_from_bytes(bytes);
     const auto plan = geometry::parse_floorplan(geometry::floorplan_to_json(drawn.floorplan), "f.json");
-    if (plan.ok() && geometry::parse_beacons(geometry::beacons_to_json(drawn.beacons), "b.json", *plan.value).ok()) ++legal;
+    if (plan.ok() && geometry::parse_beacons(geometry::beacons_to_json(drawn.beacons), "b.json", *plan.value).ok())
+      ++legal;
     if (i < 40) EXPECT_EQ(fuzz::check_coverage(bytes), "") << "bytes of seed " << 7000 + i;
   }
   EXPECT_GT(legal, runs / 3);  // measured: 149 of 300
   std::cout << legal << " of " << runs << " drawn houses legal\n";
-  for (const auto& f : files_in(kFuzz / "seeds" / "coverage")) EXPECT_EQ(fuzz::check_coverage(read_file(f.string())), "") << f;
+  for (const auto& f : files_in(kFuzz / "seeds" / "coverage"))
+    EXPECT_EQ(fuzz::check_coverage(read_file(f.string())), "") << f;
 }
 
 }  // namespace

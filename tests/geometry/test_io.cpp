@@ -14,9 +14,11 @@ namespace {
 using nlohmann::json;
 
 json one_room(json polygon, json system = json::object()) {
-  return {{"format", "sappo-floorplan"}, {"version", 1},
+  return {{"format", "sappo-floorplan"},
+          {"version", 1},
           {"rooms", json::array({{{"id", "r"}, {"polygon", std::move(polygon)}}})},
-          {"outlets", json::array({{0, 1}})}, {"system", std::move(system)}};
+          {"outlets", json::array({{0, 1}})},
+          {"system", std::move(system)}};
 }
 
 TEST(Loading, ClockwiseRingsBecomeCounterClockwise) {
@@ -31,14 +33,19 @@ TEST(Loading, AClosingVertexIsTheSamePolygon) {
 }
 
 TEST(Loading, BeaconsTakeTheirDefaultsFromTheSystemBlock) {
-  const FloorPlan plan = plan_from_json(one_room({{0, 0}, {5, 0}, {5, 4}, {0, 4}},
-                                                 {{"beacon_height_m", 1.8}, {"transducer", "srf02"}}));
+  const FloorPlan plan =
+      plan_from_json(one_room({{0, 0}, {5, 0}, {5, 4}, {0, 4}}, {{"beacon_height_m", 1.8}, {"transducer", "srf02"}}));
   EXPECT_DOUBLE_EQ(plan.system.range_m, 12.0);  // follows the transducer
-  const auto b = beacons_from_json(
-      json::array({{{"id", "A"}, {"room", "r"}, {"x", 0}, {"y", 0}, {"yaw_deg", 45}},
-                   {{"id", "B"}, {"room", "r"}, {"x", 5}, {"y", 4}, {"yaw_deg", 225},
-                    {"transducer", "long-range"}, {"z", 1.6}, {"arc_deg", 90}}}),
-      plan);
+  const auto b = beacons_from_json(json::array({{{"id", "A"}, {"room", "r"}, {"x", 0}, {"y", 0}, {"yaw_deg", 45}},
+                                                {{"id", "B"},
+                                                 {"room", "r"},
+                                                 {"x", 5},
+                                                 {"y", 4},
+                                                 {"yaw_deg", 225},
+                                                 {"transducer", "long-range"},
+                                                 {"z", 1.6},
+                                                 {"arc_deg", 90}}}),
+                                   plan);
   EXPECT_DOUBLE_EQ(b[0].z, 1.8);
   EXPECT_DOUBLE_EQ(b[0].range_m, 12.0);
   EXPECT_DOUBLE_EQ(b[0].arc_deg, 90.0);
@@ -50,8 +57,8 @@ TEST(Loading, BeaconsTakeTheirDefaultsFromTheSystemBlock) {
 }
 
 TEST(Loading, ARangeGivenExplicitlyWins) {
-  const FloorPlan plan = plan_from_json(one_room({{0, 0}, {5, 0}, {5, 4}, {0, 4}},
-                                                 {{"transducer", "srf02"}, {"range_m", 10.5}}));
+  const FloorPlan plan =
+      plan_from_json(one_room({{0, 0}, {5, 0}, {5, 4}, {0, 4}}, {{"transducer", "srf02"}, {"range_m", 10.5}}));
   EXPECT_DOUBLE_EQ(plan.system.range_m, 10.5);
 }
 
@@ -177,7 +184,8 @@ TEST(Limits, CountsPastTheirLimitsAreRefusedWithTheCountAndTheLimit) {
   const FloorPlan room = plan_from_json(one_room({{0, 0}, {5, 0}, {5, 4}, {0, 4}}));
   json beacons = json::array();
   for (int b = 0; b <= 10000; ++b) {
-    beacons.push_back({{"id", "B" + std::to_string(b)}, {"room", "r"}, {"x", 2}, {"y", 2}, {"yaw_deg", 0}, {"arc_deg", 360}});
+    beacons.push_back(
+        {{"id", "B" + std::to_string(b)}, {"room", "r"}, {"x", 2}, {"y", 2}, {"yaw_deg", 0}, {"arc_deg", 360}});
   }
   const json doc = {{"format", "sappo-beacons"}, {"version", 1}, {"beacons", beacons}};
   const auto r = geometry::parse_beacons(doc.dump(), "b.json", room);

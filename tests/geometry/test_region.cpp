@@ -45,7 +45,8 @@ TEST(Region, SectorsKeepTheirExactArea) {
   EXPECT_NEAR(annular_sector({3, 4}, 0.0, r, 1.0, 2 * kPi, kPi / 360).area(), kPi * r * r, 1e-8 * kPi * r * r);
   EXPECT_NEAR(annular_sector({0, 0}, 1.0, r, 0.3, kPi / 2, kPi / 360).area(), kPi * (r * r - 1) / 4,
               1e-8 * kPi * (r * r - 1) / 4);
-  EXPECT_NEAR(annular_sector({0, 0}, 1.0, r, 0.3, 2 * kPi, kPi / 360).area(), kPi * (r * r - 1), 1e-8 * kPi * (r * r - 1));
+  EXPECT_NEAR(annular_sector({0, 0}, 1.0, r, 0.3, 2 * kPi, kPi / 360).area(), kPi * (r * r - 1),
+              1e-8 * kPi * (r * r - 1));
 }
 
 TEST(Region, HolesSurviveAndContainmentIsExact) {
@@ -77,7 +78,6 @@ TEST(Grid, RasterCountsMatchAreas) {
   const auto right = coverage::rasterize(square(5, 0, 5), grid);
   EXPECT_EQ(left.count() + right.count(), 500u * 250u);
 }
-
 
 // from_simple_paths skips Clipper's strictly-simple pass: on sectors of every shape (what
 // annular_sector gives it), and on simple rings with collinear runs, its points must be

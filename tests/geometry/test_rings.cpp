@@ -22,7 +22,8 @@ int orient(P a, P b, P c) {
   return (v > 0) - (v < 0);
 }
 bool on_segment(P a, P b, P p) {
-  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y && p.y <= std::max(a.y, b.y);
+  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
+         p.y <= std::max(a.y, b.y);
 }
 bool meet(P a, P b, P c, P d) {
   const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
@@ -62,8 +63,11 @@ TEST(RingRule, TheReaderFindsTheCrossingsTheBruteForceFinds) {
       q.push_back(p);
     }
     std::string polygon;
-    for (const P& p : q) polygon += (polygon.empty() ? "" : ", ") + std::string("[") + std::to_string(static_cast<double>(p.x) / 100.0) + ", " + std::to_string(static_cast<double>(p.y) / 100.0) + "]";
-    const std::string text = R"({"format": "sappo-floorplan", "version": 1, "rooms": [{"id": "r", "polygon": [)" + polygon + "]}]}";
+    for (const P& p : q)
+      polygon += (polygon.empty() ? "" : ", ") + std::string("[") + std::to_string(static_cast<double>(p.x) / 100.0) +
+                 ", " + std::to_string(static_cast<double>(p.y) / 100.0) + "]";
+    const std::string text =
+        R"({"format": "sappo-floorplan", "version": 1, "rooms": [{"id": "r", "polygon": [)" + polygon + "]}]}";
     const auto r = geometry::parse_floorplan(text, "ring.json");
     const bool crossing_refused = !r.ok() && (r.error->message.find("self-intersecting") != std::string::npos ||
                                               r.error->message.find("repeats vertex") != std::string::npos);
@@ -72,8 +76,9 @@ TEST(RingRule, TheReaderFindsTheCrossingsTheBruteForceFinds) {
     if (ring.size() > 3 && ring.front().x == ring.back().x && ring.front().y == ring.back().y) ring.pop_back();
     const bool fault = brute_force_fault(ring);
     // A ring of fewer than three distinct points or on one line is refused before crossings.
-    if (!r.ok() && !crossing_refused && (r.error->message.find("distinct") != std::string::npos ||
-                                         r.error->message.find("zero area") != std::string::npos)) {
+    if (!r.ok() && !crossing_refused &&
+        (r.error->message.find("distinct") != std::string::npos ||
+         r.error->message.find("zero area") != std::string::npos)) {
       continue;
     }
     EXPECT_EQ(crossing_refused, fault) << "seed " << seed << ": " << text << "\n"

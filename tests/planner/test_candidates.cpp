@@ -14,8 +14,11 @@ json room_doc(json extra_room = json::object(), json openings = json::array(), j
   json room = {{"id", "r"}, {"polygon", {{0, 0}, {6, 0}, {6, 4}, {0, 4}}}};
   room.update(extra_room);
   json other = {{"id", "next"}, {"polygon", {{6, 0}, {9, 0}, {9, 4}, {6, 4}}}};
-  return {{"format", "sappo-floorplan"}, {"version", 1}, {"rooms", {room, other}},
-          {"openings", openings}, {"outlets", outlets}};
+  return {{"format", "sappo-floorplan"},
+          {"version", 1},
+          {"rooms", {room, other}},
+          {"openings", openings},
+          {"outlets", outlets}};
 }
 
 double stretch_length(const planner::CandidateSpace& s) {
@@ -42,11 +45,12 @@ TEST(Candidates, RectangleHasFourCornersAndFourWalls) {
 }
 
 TEST(Candidates, DoorsNoMountAndTallFurnitureAreNotMountable) {
-  const FloorPlan plan = plan_from_json(room_doc(
-      {{"no_mount", {{{1, 0}, {2, 0}}}},
-       {"obstacles", {{{"name", "wardrobe"}, {"polygon", {{3, 3.4}, {4, 3.4}, {4, 4}, {3, 4}}}, {"height_m", 2.0}},
-                      {{"name", "sideboard"}, {"polygon", {{3, 0}, {4, 0}, {4, 0.5}, {3, 0.5}}}, {"height_m", 0.9}}}}},
-      {{{"id", "d"}, {"rooms", {"r", "next"}}, {"segment", {{6, 1}, {6, 2}}}}}));
+  const FloorPlan plan = plan_from_json(
+      room_doc({{"no_mount", {{{1, 0}, {2, 0}}}},
+                {"obstacles",
+                 {{{"name", "wardrobe"}, {"polygon", {{3, 3.4}, {4, 3.4}, {4, 4}, {3, 4}}}, {"height_m", 2.0}},
+                  {{"name", "sideboard"}, {"polygon", {{3, 0}, {4, 0}, {4, 0.5}, {3, 0.5}}}, {"height_m", 0.9}}}}},
+               {{{"id", "d"}, {"rooms", {"r", "next"}}, {"segment", {{6, 1}, {6, 2}}}}}));
   const auto space = planner::candidate_space(plan, 0, 90.0);
   const double clearance = 2 * planner::kMountClearance_m;
   // Lost: the no-mount stretch, the door, the wardrobe's metre of wall, each with clearance.
@@ -62,9 +66,10 @@ TEST(Candidates, DoorsNoMountAndTallFurnitureAreNotMountable) {
 }
 
 TEST(Candidates, ReflexCornersTakeWideArcs) {
-  const FloorPlan plan = plan_from_json(
-      {{"format", "sappo-floorplan"}, {"version", 1},
-       {"rooms", {{{"id", "l"}, {"polygon", {{0, 0}, {6, 0}, {6, 3}, {3, 3}, {3, 6}, {0, 6}}}}}}});
+  const FloorPlan plan =
+      plan_from_json({{"format", "sappo-floorplan"},
+                      {"version", 1},
+                      {"rooms", {{{"id", "l"}, {"polygon", {{0, 0}, {6, 0}, {6, 3}, {3, 3}, {3, 6}, {0, 6}}}}}}});
   const auto space = planner::candidate_space(plan, 0, 90.0);
   bool reflex = false;
   for (const auto& s : space.sites) {

@@ -20,7 +20,8 @@ using planner::detail::HouseState;
 using planner::detail::RoomGoal;
 
 // Per room, the engine's localizable cells and the state's, after adding every beacon.
-void expect_same_counts(const FloorPlan& plan, const std::vector<Beacon>& beacons, double cell_m, const std::string& what) {
+void expect_same_counts(const FloorPlan& plan, const std::vector<Beacon>& beacons, double cell_m,
+                        const std::string& what) {
   const coverage::Scene scene(plan);
   const HouseCells cells(scene, cell_m);
   std::vector<std::uint8_t> counted(cells.size(), 0);
@@ -41,7 +42,8 @@ void expect_same_counts(const FloorPlan& plan, const std::vector<Beacon>& beacon
   const auto report = coverage::summarize(scene, exact, grid, beacons);
   for (std::size_t r = 0; r < plan.rooms.size(); ++r) {
     EXPECT_EQ(goals[r].cells, report.rooms[r].cells) << what << " room " << plan.rooms[r].id;
-    const auto engine = static_cast<std::uint32_t>(std::llround(report.rooms[r].localizable_fraction * static_cast<double>(report.rooms[r].cells)));
+    const auto engine = static_cast<std::uint32_t>(
+        std::llround(report.rooms[r].localizable_fraction * static_cast<double>(report.rooms[r].cells)));
     EXPECT_EQ(state.localizable(r), engine) << what << " room " << plan.rooms[r].id;
   }
   // Taking the beacons out again in another order leaves nothing.

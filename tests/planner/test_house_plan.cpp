@@ -219,7 +219,8 @@ TEST(HousePlan, KeptBeaconsComeBackUnchangedAndTheTotalStaysWithinTheRoomPlan) {
   EXPECT_LE(plan.beacons.size(), rooms.beacons.size());
   std::size_t kept = 0;
   for (const auto& k : o.keep) {
-    const auto it = std::find_if(plan.beacons.begin(), plan.beacons.end(), [&](const Beacon& b) { return b.id == k.id; });
+    const auto it =
+        std::find_if(plan.beacons.begin(), plan.beacons.end(), [&](const Beacon& b) { return b.id == k.id; });
     ASSERT_NE(it, plan.beacons.end()) << k.id;
     EXPECT_EQ(it->status, geometry::BeaconStatus::kept);
     EXPECT_EQ(it->x, k.x);
@@ -254,7 +255,7 @@ class GridFloor {
     std::priority_queue<Item, std::vector<Item>, std::greater<>> q;
     dist[static_cast<std::size_t>(s)] = 0;
     q.push({0, s});
-    const int moves[16][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1},
+    const int moves[16][2] = {{1, 0}, {-1, 0}, {0, 1},  {0, -1},  {1, 1}, {1, -1}, {-1, 1}, {-1, -1},
                               {2, 1}, {2, -1}, {-2, 1}, {-2, -1}, {1, 2}, {1, -2}, {-1, 2}, {-1, -2}};
     while (!q.empty()) {
       const auto [d, u] = q.top();
@@ -330,7 +331,8 @@ TEST(HousePlan, RoutesAreShortestOnTheFloorAndTheirCorridorsReachTheTarget) {
             on = on || geometry::distance_to_ring_boundary(poly.outer, p) < 1e-3;
             for (const auto& h : poly.holes) on = on || geometry::distance_to_ring_boundary(h, p) < 1e-3;
           }
-          EXPECT_TRUE(on) << plan.rooms[r].id << " " << route.from << "-" << route.to << " at (" << p.x << ", " << p.y << ")";
+          EXPECT_TRUE(on) << plan.rooms[r].id << " " << route.from << "-" << route.to << " at (" << p.x << ", " << p.y
+                          << ")";
         }
       }
       const double grid = grid_floor.path(route.points.front(), route.points.back());
@@ -338,7 +340,8 @@ TEST(HousePlan, RoutesAreShortestOnTheFloorAndTheirCorridorsReachTheTarget) {
     }
     // The centre is within 1 cm of the largest clearance: a 4 cm grid over the floor, refined
     // in millimetres round its best point.
-    const auto centre = std::find_if(routes.ends.begin(), routes.ends.end(), [](const auto& e) { return e.name == "centre"; });
+    const auto centre =
+        std::find_if(routes.ends.begin(), routes.ends.end(), [](const auto& e) { return e.name == "centre"; });
     ASSERT_NE(centre, routes.ends.end());
     auto clearance = [&](Vec2 p) {
       double d = 1e300;

@@ -18,7 +18,8 @@ using nlohmann::json;
 using planner::PlannerOptions;
 
 json one_room(json polygon, json obstacles = json::array()) {
-  return {{"format", "sappo-floorplan"}, {"version", 1},
+  return {{"format", "sappo-floorplan"},
+          {"version", 1},
           {"rooms", {{{"id", "r"}, {"polygon", std::move(polygon)}, {"obstacles", std::move(obstacles)}}}}};
 }
 
@@ -160,10 +161,13 @@ INSTANTIATE_TEST_SUITE_P(
 
 FloorPlan two_rooms() {
   return plan_from_json(
-      {{"format", "sappo-floorplan"}, {"version", 1},
-       {"rooms", {{{"id", "a"}, {"polygon", {{0, 0}, {4, 0}, {4, 3}, {0, 3}}}},
-                  {{"id", "b"}, {"polygon", {{4, 0}, {7, 0}, {7, 3}, {4, 3}}},
-                   {"obstacles", {{{"name", "shelf"}, {"polygon", {{6.6, 0}, {7, 0}, {7, 1}, {6.6, 1}}}, {"height_m", 2.0}}}}}}},
+      {{"format", "sappo-floorplan"},
+       {"version", 1},
+       {"rooms",
+        {{{"id", "a"}, {"polygon", {{0, 0}, {4, 0}, {4, 3}, {0, 3}}}},
+         {{"id", "b"},
+          {"polygon", {{4, 0}, {7, 0}, {7, 3}, {4, 3}}},
+          {"obstacles", {{{"name", "shelf"}, {"polygon", {{6.6, 0}, {7, 0}, {7, 1}, {6.6, 1}}}, {"height_m", 2.0}}}}}}},
        {"openings", {{{"id", "door"}, {"rooms", {"a", "b"}}, {"segment", {{4, 1}, {4, 2}}}}}},
        {"outlets", {{0, 1.5}, {7, 2.5}}}});
 }

@@ -22,7 +22,10 @@ json room_json(const std::string& id, json polygon, json obstacles) {
   return {{"id", id}, {"polygon", std::move(polygon)}, {"obstacles", std::move(obstacles)}};
 }
 json floorplan(json rooms, json openings = json::array()) {
-  return {{"format", "sappo-floorplan"}, {"version", 1}, {"name", "t"}, {"rooms", std::move(rooms)},
+  return {{"format", "sappo-floorplan"},
+          {"version", 1},
+          {"name", "t"},
+          {"rooms", std::move(rooms)},
           {"openings", std::move(openings)}};
 }
 json tall(const std::string& name, json polygon, double height) {
@@ -46,7 +49,8 @@ std::vector<std::pair<std::string, json>> furnished_rooms() {
   };
 }
 
-void expect_stated_matches_definition(const std::string& name, const FloorPlan& plan, const planner::PlanResult& result) {
+void expect_stated_matches_definition(const std::string& name, const FloorPlan& plan,
+                                      const planner::PlanResult& result) {
   GeneratedScene scene;
   scene.seed = std::hash<std::string>{}(name);
   scene.plan = result.floorplan;

@@ -52,11 +52,11 @@ struct Case {
 // A 6 × 4 m room with two corner beacons on its south wall, facing the diagonals.
 inline const Case& two_beacon_room() {
   static const Case c = [] {
-    const auto plan = plan_from_json({{"format", "sappo-floorplan"},
-                                      {"version", 1},
-                                      {"name", "Test room"},
-                                      {"rooms", {{{"id", "box"}, {"name", "Box"},
-                                                  {"polygon", {{0, 0}, {6, 0}, {6, 4}, {0, 4}}}}}}});
+    const auto plan =
+        plan_from_json({{"format", "sappo-floorplan"},
+                        {"version", 1},
+                        {"name", "Test room"},
+                        {"rooms", {{{"id", "box"}, {"name", "Box"}, {"polygon", {{0, 0}, {6, 0}, {6, 4}, {0, 4}}}}}}});
     auto beacons = beacons_from_json({{{"id", "A"}, {"room", "box"}, {"x", 0}, {"y", 0}, {"yaw_deg", 45}},
                                       {{"id", "B"}, {"room", "box"}, {"x", 6}, {"y", 0}, {"yaw_deg", 135}}},
                                      plan);
@@ -70,7 +70,8 @@ struct Picture {
   int height = 0;
   std::vector<std::uint8_t> rgb;
   render::Colour at(int c, int r) const {
-    const std::size_t i = (static_cast<std::size_t>(r) * static_cast<std::size_t>(width) + static_cast<std::size_t>(c)) * 3;
+    const std::size_t i =
+        (static_cast<std::size_t>(r) * static_cast<std::size_t>(width) + static_cast<std::size_t>(c)) * 3;
     return {rgb[i], rgb[i + 1], rgb[i + 2]};
   }
 };

@@ -56,17 +56,14 @@ Case crowded_house(std::uint64_t seed) {
     for (int i = 0; i < columns; ++i) {
       const std::string id = "r" + std::to_string(i) + "_" + std::to_string(j);
       const double x0 = xs[i], x1 = xs[i + 1], y0 = ys[j], y1 = ys[j + 1];
-      nlohmann::json room{{"id", id},
-                          {"name", names[rng.integer(0, 5)]},
-                          {"polygon", {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}}};
+      nlohmann::json room{
+          {"id", id}, {"name", names[rng.integer(0, 5)]}, {"polygon", {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}}};
       const double ox = rng.uniform(x0 + 0.3, x1 - 0.7), oy = rng.uniform(y0 + 0.3, y1 - 0.7);
       room["obstacles"] = {{{"name", "box"},
                             {"polygon", {{ox, oy}, {ox + 0.4, oy}, {ox + 0.4, oy + 0.4}, {ox, oy + 0.4}}},
                             {"height_m", rng.uniform(0.5, 2.4)}}};
       rooms.push_back(room);
-      const struct {
-        double x, y, yaw;
-      } corners[] = {{x0, y0, 45}, {x1, y0, 135}, {x1, y1, 225}, {x0, y1, 315}};
+      const struct { double x, y, yaw; } corners[] = {{x0, y0, 45}, {x1, y0, 135}, {x1, y1, 225}, {x0, y1, 315}};
       const int start = rng.integer(0, 3), count = rng.integer(2, 4);
       for (int k = 0; k < count; ++k) {
         const auto& c = corners[(start + k) % 4];
@@ -80,7 +77,8 @@ Case crowded_house(std::uint64_t seed) {
       }
     }
   }
-  const auto plan = plan_from_json({{"format", "sappo-floorplan"}, {"version", 1}, {"name", "Crowded"}, {"rooms", rooms}});
+  const auto plan =
+      plan_from_json({{"format", "sappo-floorplan"}, {"version", 1}, {"name", "Crowded"}, {"rooms", rooms}});
   auto placed = beacons_from_json(beacons, plan);
   return Case(plan, placed);
 }
@@ -94,7 +92,8 @@ void expect_tidy(const Case& c, const render::RenderedMap& map, const std::strin
     for (std::size_t j = i + 1; j < labels.size(); ++j) {
       // A room's share is drawn just under its name, their halos touching.
       const bool name_and_share = j == i + 1 && labels[i].kind == LabelBox::Kind::room &&
-                                  labels[j].kind == LabelBox::Kind::room && shared_rows(of(labels[i]), of(labels[j])) <= 4;
+                                  labels[j].kind == LabelBox::Kind::room &&
+                                  shared_rows(of(labels[i]), of(labels[j])) <= 4;
       if (name_and_share) continue;
       EXPECT_FALSE(overlap(of(labels[i]), of(labels[j])))
           << "'" << labels[i].text << "' covers '" << labels[j].text << "'";
@@ -107,14 +106,18 @@ void expect_tidy(const Case& c, const render::RenderedMap& map, const std::strin
   for (const auto& label : labels) {
     if (label.kind != LabelBox::Kind::beacon) continue;
     ++ids;
-    const auto mark = std::find_if(map.marks.begin(), map.marks.end(), [&](const MarkBox& m) { return m.beacon == label.text; });
+    const auto mark =
+        std::find_if(map.marks.begin(), map.marks.end(), [&](const MarkBox& m) { return m.beacon == label.text; });
     ASSERT_NE(mark, map.marks.end()) << "no mark for " << label.text;
     if (gap(of(label), of(*mark)) > 12.0) {
-      ASSERT_TRUE(label.leader.has_value()) << label.text << " is " << gap(of(label), of(*mark)) << " px from its beacon";
+      ASSERT_TRUE(label.leader.has_value())
+          << label.text << " is " << gap(of(label), of(*mark)) << " px from its beacon";
     }
     if (label.leader) {
-      EXPECT_TRUE(near_box(of(*mark), label.leader->x0, label.leader->y0, 12.0)) << label.text << "'s leader starts elsewhere";
-      EXPECT_TRUE(near_box(of(label), label.leader->x1, label.leader->y1, 1.0)) << label.text << "'s leader ends elsewhere";
+      EXPECT_TRUE(near_box(of(*mark), label.leader->x0, label.leader->y0, 12.0))
+          << label.text << "'s leader starts elsewhere";
+      EXPECT_TRUE(near_box(of(label), label.leader->x1, label.leader->y1, 1.0))
+          << label.text << "'s leader ends elsewhere";
     }
   }
   if (!complete) return;
@@ -137,7 +140,8 @@ TEST(RenderLabels, CrowdedHousesKeepEveryLabelClear) {
       o.px_per_m = scale;
       const auto map = renderer.render(c.scene, c.beacons, c.exact, c.grid, o);
       ASSERT_TRUE(map.ok()) << map.error;
-      expect_tidy(c, map, "seed " + std::to_string(seed) + ", top view at " + std::to_string(scale) + " px/m", scale >= 50.0);
+      expect_tidy(c, map, "seed " + std::to_string(seed) + ", top view at " + std::to_string(scale) + " px/m",
+                  scale >= 50.0);
     }
     render::MapOptions o;
     o.view = render::View::perspective;

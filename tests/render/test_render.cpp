@@ -27,9 +27,13 @@ const Case& two_rooms() {
         {{"format", "sappo-floorplan"},
          {"version", 1},
          {"name", "Two rooms"},
-         {"rooms", {{{"id", "west"}, {"polygon", {{0, 0}, {4, 0}, {4, 3}, {0, 3}}}},
-                    {{"id", "east wing"}, {"name", "East wing"}, {"polygon", {{4, 0}, {7, 0}, {7, 3}, {4, 3}}},
-                     {"obstacles", {{{"name", "cabinet"}, {"polygon", {{6.2, 2.4}, {7, 2.4}, {7, 3}, {6.2, 3}}}, {"height_m", 1.6}}}}}}},
+         {"rooms",
+          {{{"id", "west"}, {"polygon", {{0, 0}, {4, 0}, {4, 3}, {0, 3}}}},
+           {{"id", "east wing"},
+            {"name", "East wing"},
+            {"polygon", {{4, 0}, {7, 0}, {7, 3}, {4, 3}}},
+            {"obstacles",
+             {{{"name", "cabinet"}, {"polygon", {{6.2, 2.4}, {7, 2.4}, {7, 3}, {6.2, 3}}}, {"height_m", 1.6}}}}}}},
          {"openings", {{{"id", "d"}, {"rooms", {"west", "east wing"}}, {"segment", {{4, 1}, {4, 2}}}}}}});
     auto beacons = beacons_from_json({{{"id", "W"}, {"room", "west"}, {"x", 0}, {"y", 0}, {"yaw_deg", 45}},
                                       {{"id", "E"}, {"room", "east wing"}, {"x", 7}, {"y", 0}, {"yaw_deg", 135}}},
@@ -129,9 +133,9 @@ TEST(RenderTopView, ErrorLayerColoursLocalizablePointsByHdop) {
       for (int dj = -2; dj <= 2 && uniform; ++dj) {
         for (int di = -2; di <= 2 && uniform; ++di) {
           const auto o = g.at(g.grid.index(i + di, j + dj));
-          uniform = o.navigable && o.localizable == cell.localizable && o.count == cell.count &&
-                    (!cell.localizable || render::hdop_colour(o.hdop, hdop_max) ==
-                                              render::hdop_colour(cell.hdop, hdop_max));
+          uniform =
+              o.navigable && o.localizable == cell.localizable && o.count == cell.count &&
+              (!cell.localizable || render::hdop_colour(o.hdop, hdop_max) == render::hdop_colour(cell.hdop, hdop_max));
         }
       }
       const Vec2 p = g.grid.centre(i, j);
@@ -319,14 +323,15 @@ TEST(RenderPlanMaps, EveryFileNamedAndDecodable) {
   ASSERT_TRUE(maps.ok()) << maps.error;
   std::vector<std::string> names;
   for (const auto& f : maps.files) names.push_back(f.name);
-  const std::vector<std::string> expected{"house_count.png", "house_count.json", "house_error.png",
-                                          "house_error.json", "house_3d.png",    "house_3d.json",
-                                          "room_west.png",   "room_west.json",   "room_east_wing.png",
-                                          "room_east_wing.json"};
+  const std::vector<std::string> expected{
+      "house_count.png", "house_count.json", "house_error.png", "house_error.json",   "house_3d.png",
+      "house_3d.json",   "room_west.png",    "room_west.json",  "room_east_wing.png", "room_east_wing.json"};
   EXPECT_EQ(names, expected);
   for (const auto& f : maps.files) {
-    if (f.name.ends_with(".png")) EXPECT_GT(decode(f.bytes).width, 100) << f.name;
-    else EXPECT_TRUE(nlohmann::json::accept(f.bytes)) << f.name;
+    if (f.name.ends_with(".png"))
+      EXPECT_GT(decode(f.bytes).width, 100) << f.name;
+    else
+      EXPECT_TRUE(nlohmann::json::accept(f.bytes)) << f.name;
   }
   EXPECT_EQ(maps.named_bytes().size(), maps.files.size());
 }
@@ -356,7 +361,8 @@ struct Files {
 TEST(RenderCli, WritesThePictureAndItsSidecar) {
   Files f;
   fs::create_directories(f.dir + "/out");
-  const auto r = run_sappo({"render", f.plan, "--beacons", f.beacons, "-o", f.dir + "/out/map.png", "--layer", "error"});
+  const auto r =
+      run_sappo({"render", f.plan, "--beacons", f.beacons, "-o", f.dir + "/out/map.png", "--layer", "error"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(f.outputs(), (std::vector<std::string>{"map.json", "map.png"}));
   const auto png = read_file(f.dir + "/out/map.png");
@@ -366,7 +372,8 @@ TEST(RenderCli, WritesThePictureAndItsSidecar) {
 
   // Again, with llvmpipe on one thread: the same bytes.
   ::setenv("LP_NUM_THREADS", "1", 1);
-  const auto again = run_sappo({"render", f.plan, "--beacons", f.beacons, "-o", f.dir + "/out/again.png", "--layer", "error"});
+  const auto again =
+      run_sappo({"render", f.plan, "--beacons", f.beacons, "-o", f.dir + "/out/again.png", "--layer", "error"});
   ::unsetenv("LP_NUM_THREADS");
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_TRUE(read_file(f.dir + "/out/again.png") == png);

@@ -83,8 +83,8 @@ TEST(TrackMap, FixDotHasTheColourItsErrorGivesOnTheScale) {
     const auto px = t.pixel(at);
     ASSERT_FALSE(in_any_label(map, px, 2)) << "a label covers the fix at " << at.x;
     const Colour want = render::track_error_colour(error, 0.05);
-    EXPECT_EQ(pic.at(px.first, px.second), want) << "fix of " << error * 1000 << " mm: "
-                                                 << to_text(pic.at(px.first, px.second));
+    EXPECT_EQ(pic.at(px.first, px.second), want)
+        << "fix of " << error * 1000 << " mm: " << to_text(pic.at(px.first, px.second));
   }
   // Beyond the scale: the colour of its end, yellow; the scale's start is dark.
   EXPECT_EQ(render::track_error_colour(0.080, 0.05), render::track_error_colour(0.05, 0.05));
@@ -174,8 +174,8 @@ TEST(TrackMap, SidecarHoldsTheTransformAndTheStatistics) {
   EXPECT_EQ(j.at("fixes").get<int>(), 10);
   EXPECT_DOUBLE_EQ(j.at("median_mm").get<double>(), 5.0);
   EXPECT_DOUBLE_EQ(j.at("p99_mm").get<double>(), 10.0);
-  EXPECT_TRUE(has_label_starting(map, "10 usable fixes in " + std::to_string(points.size()) +
-                                          " cycles: error median 5.0 mm, p99 10.0 mm"));
+  EXPECT_TRUE(has_label_starting(
+      map, "10 usable fixes in " + std::to_string(points.size()) + " cycles: error median 5.0 mm, p99 10.0 mm"));
 
   // Another scale.
   render::TrackMapOptions options;
@@ -262,7 +262,8 @@ TEST(ErrorCdf, ImageOfTheAskedSizeCrossingHalfAtTheMedian) {
   }
   EXPECT_LT(best, 30) << "no pixel of the curve's colour near (" << col << ", " << row << ")";
   // Three quarters along the error axis and 5 % up, under every curve: the white of the plot.
-  const Colour under = pic.at(static_cast<int>(left + 0.75 * (right - left)) + 3, static_cast<int>(bottom - 0.05 * (bottom - top)));
+  const Colour under =
+      pic.at(static_cast<int>(left + 0.75 * (right - left)) + 3, static_cast<int>(bottom - 0.05 * (bottom - top)));
   EXPECT_GT(darkest(under), 0xD0) << to_text(under);
 }
 
@@ -408,11 +409,11 @@ TEST(VerifyCli, WithTheTruthWritesTrackAndCdfBesidePositions) {
   const std::string out = run.dir + "/out";
   const auto r = run_sappo({"verify", run.plan, "--log", run.log, "--truth", run.dir + "/log.truth.csv", "-o", out});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(run.files(out), (std::vector<std::string>{"error_cdf.json", "error_cdf.png", "positions.csv",
-                                                      "track.json", "track.png"}));
-  EXPECT_NE(r.err.find("sappo verify: wrote " + out + "/positions.csv, " + out + "/track.png, " + out +
-                       "/error_cdf.png\n"),
-            std::string::npos)
+  EXPECT_EQ(run.files(out),
+            (std::vector<std::string>{"error_cdf.json", "error_cdf.png", "positions.csv", "track.json", "track.png"}));
+  EXPECT_NE(
+      r.err.find("sappo verify: wrote " + out + "/positions.csv, " + out + "/track.png, " + out + "/error_cdf.png\n"),
+      std::string::npos)
       << r.err;
   const auto track = nlohmann::json::parse(read_file(out + "/track.json"));
   EXPECT_EQ(decode(read_file(out + "/track.png")).width, track.at("width").get<int>());
@@ -448,8 +449,8 @@ TEST(VerifyCli, WithoutTheTruthOnlyPositions) {
 TEST(VerifyCli, PicturesThatCannotBeDrawnWriteNothing) {
   SimulatedLog run;
   const std::string out = run.dir + "/out";
-  const auto r = run_sappo({"verify", run.plan, "--log", run.log, "--truth", run.dir + "/log.truth.csv", "-o", out,
-                            "--font-dir", run.dir});
+  const auto r = run_sappo(
+      {"verify", run.plan, "--log", run.log, "--truth", run.dir + "/log.truth.csv", "-o", out, "--font-dir", run.dir});
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("track.png: font " + run.dir + "/DejaVuSans.ttf cannot be read"), std::string::npos) << r.err;
   EXPECT_TRUE(run.files(out).empty());

@@ -34,9 +34,8 @@ inline std::string wall(const std::string& id, double x0, double y0, double x1, 
 
 inline std::string piece(const std::string& name, double x, double y, double w, double d, double h,
                          const std::string& attrs = "", const std::string& element = "pieceOfFurniture") {
-  return "  <" + element + " name='" + name + "' x='" + std::to_string(x) + "' y='" + std::to_string(y) +
-         "' width='" + std::to_string(w) + "' depth='" + std::to_string(d) + "' height='" + std::to_string(h) + "' " +
-         attrs + "/>\n";
+  return "  <" + element + " name='" + name + "' x='" + std::to_string(x) + "' y='" + std::to_string(y) + "' width='" +
+         std::to_string(w) + "' depth='" + std::to_string(d) + "' height='" + std::to_string(h) + "' " + attrs + "/>\n";
 }
 
 inline std::string home(const std::string& body, const std::string& attrs = "") {

@@ -44,7 +44,8 @@ std::string plan_for(const std::string& home_path) {
   if (!imported.ok()) throw std::runtime_error(imported.error->str());
   geometry::PlanFile plan;
   plan.floorplan = imported.value->plan;
-  plan.beacons = beacons_from_json(nlohmann::json::parse(geometry::beacons_to_json(corner_beacons()))["beacons"], plan.floorplan);
+  plan.beacons =
+      beacons_from_json(nlohmann::json::parse(geometry::beacons_to_json(corner_beacons()))["beacons"], plan.floorplan);
   return geometry::plan_to_json(plan);
 }
 
@@ -53,8 +54,10 @@ TEST(ImportCommand, WritesTheFloorPlanAndSaysWhatItTook) {
   write_file(dir + "/small.sh3d", zip_of({{"Home.xml", small_home()}}));
   const RunResult r = run_sappo({"import", dir + "/small.sh3d", "-o", dir + "/small.json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("imported: 2 rooms, 1 door between rooms, 0 doors to the outside and 1 window (no_mount), 1 obstacle, 1 outlet"),
-            std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("imported: 2 rooms, 1 door between rooms, 0 doors to the outside and 1 window (no_mount), 1 "
+                       "obstacle, 1 outlet"),
+            std::string::npos)
+      << r.err;
   const FloorPlan plan = plan_from_text(read_file(dir + "/small.json"));
   EXPECT_EQ(plan.rooms.size(), 2u);
   EXPECT_EQ(plan.openings.size(), 1u);
@@ -73,7 +76,8 @@ TEST(ImportCommand, HomesGoWhereverAFloorPlanGoesWithTheirLevel) {
   for (auto& b : in_hall) b.room = "hall";
   write_file(dir + "/beacons.json", geometry::beacons_to_json(in_hall));
   // Bare Home.xml, recognised by its content; --level (a global flag) picks the ground floor.
-  RunResult r = run_sappo({"coverage", dir + "/Home.xml", "--beacons", dir + "/beacons.json", "--level", "Ground", "--json"});
+  RunResult r =
+      run_sappo({"coverage", dir + "/Home.xml", "--beacons", dir + "/beacons.json", "--level", "Ground", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["rooms"][0]["name"], "Hall");
   EXPECT_NE(r.err.find("imported level 'Ground' (of 2)"), std::string::npos) << r.err;
@@ -88,7 +92,9 @@ TEST(Export, RoundTripGivesTheSameFloorPlanAndTheBeaconsBack) {
   const std::string dir = temp_dir("sh3d-export");
   const std::string original = small_home();
   // As Sweet Home 3D 6 saves: the serialized Home first, then Home.xml and the content.
-  write_file(dir + "/small.sh3d", zip_of({{"Home", "\xac\xed serialized"}, {"Home.xml", original}, {"0", "model bytes"},
+  write_file(dir + "/small.sh3d", zip_of({{"Home", "\xac\xed serialized"},
+                                          {"Home.xml", original},
+                                          {"0", "model bytes"},
                                           {"ContentDigests", "digests"}}));
   write_file(dir + "/plan.json", plan_for(dir + "/small.sh3d"));
   RunResult r = run_sappo({"export", dir + "/plan.json", "--into", dir + "/small.sh3d", "-o", dir + "/planned.sh3d"});
@@ -192,22 +198,50 @@ void PrintTo(const BadHome& b, std::ostream* os) { *os << b.name; }
 std::vector<BadHome> bad_homes() {
   const std::string ok = home(room("Den", rect(0, 0, 300, 300)));
   return {
-      {"SerializedOnly", "old.sh3d", zip_of({{"Home", "\xac\xed serialized"}, {"0", "model"}}), {}, "zip",
+      {"SerializedOnly",
+       "old.sh3d",
+       zip_of({{"Home", "\xac\xed serialized"}, {"0", "model"}}),
+       {},
+       "zip",
        "re-save|save it again with Sweet Home 3D 5.3 or later"},
       {"ZipWithoutHomeXml", "other.sh3d", zip_of({{"readme.txt", "hello"}}), {}, "zip", "holds no Home.xml entry"},
       {"CorruptZip", "broken.sh3d", zip_of({{"Home.xml", ok}}).substr(0, 60), {}, "zip", "corrupt zip archive"},
-      {"MalformedXml", "Home.xml", "<?xml version='1.0'?>\n<home>\n  <room name='Den'>\n  <point x='0' y='0'/>\n</home>\n", {},
-       "line 5", "malformed XML"},
-      {"NotANumber", "Home.xml", home(room("Den", points({{0, 0}, {300, 0}, {300, 300}}) + "<point x='abc' y='1'/>")), {},
-       "point (line 3)", "x='abc' is not a number"},
-      {"UnknownLevel", "Home.xml",
+      {"MalformedXml",
+       "Home.xml",
+       "<?xml version='1.0'?>\n<home>\n  <room name='Den'>\n  <point x='0' y='0'/>\n</home>\n",
+       {},
+       "line 5",
+       "malformed XML"},
+      {"NotANumber",
+       "Home.xml",
+       home(room("Den", points({{0, 0}, {300, 0}, {300, 300}}) + "<point x='abc' y='1'/>")),
+       {},
+       "point (line 3)",
+       "x='abc' is not a number"},
+      {"UnknownLevel",
+       "Home.xml",
        home("  <level id='l0' name='Ground' elevation='0' floorThickness='12' height='250'/>\n" +
             room("Den", rect(0, 0, 300, 300), "level='l0'")),
-       {"--level", "Cellar"}, "--level", "the levels are 'Ground' (id l0)"},
-      {"NothingToPlan", "Home.xml", home(wall("w1", 0, 0, 300, 0, 10)), {}, "home", "no rooms and no walls that close an area"},
-      {"RoomWithTwoPoints", "Home.xml", home(room("Slit", points({{0, 0}, {300, 0}}), "id='r7'")), {}, "room 'r7' (line 3)",
+       {"--level", "Cellar"},
+       "--level",
+       "the levels are 'Ground' (id l0)"},
+      {"NothingToPlan",
+       "Home.xml",
+       home(wall("w1", 0, 0, 300, 0, 10)),
+       {},
+       "home",
+       "no rooms and no walls that close an area"},
+      {"RoomWithTwoPoints",
+       "Home.xml",
+       home(room("Slit", points({{0, 0}, {300, 0}}), "id='r7'")),
+       {},
+       "room 'r7' (line 3)",
        "cannot be made a valid room: it has 2 distinct points"},
-      {"RoomWithoutArea", "Home.xml", home(room("Line", points({{0, 0}, {100, 0}, {300, 0}}))), {}, "room 'Line' (line 3)",
+      {"RoomWithoutArea",
+       "Home.xml",
+       home(room("Line", points({{0, 0}, {100, 0}, {300, 0}}))),
+       {},
+       "room 'Line' (line 3)",
        "its points enclose no area"},
   };
 }

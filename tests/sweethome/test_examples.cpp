@@ -32,9 +32,11 @@ std::pair<double, int> drawn_area(const std::string& name) {
   for (const auto& room : doc.document_element().children("room")) {
     if (std::string_view(room.attribute("floorVisible").as_string("true")) == "false") continue;
     std::vector<std::pair<double, double>> p;
-    for (const auto& pt : room.children("point")) p.emplace_back(pt.attribute("x").as_double(), pt.attribute("y").as_double());
+    for (const auto& pt : room.children("point"))
+      p.emplace_back(pt.attribute("x").as_double(), pt.attribute("y").as_double());
     double a = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) a += p[i].first * p[(i + 1) % p.size()].second - p[(i + 1) % p.size()].first * p[i].second;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      a += p[i].first * p[(i + 1) % p.size()].second - p[(i + 1) % p.size()].first * p[i].second;
     total += std::abs(a) / 2 / 1e4;
     ++rooms;
   }
@@ -95,7 +97,8 @@ TEST(Examples, StudioPlansExportsAndReadsBack) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto again = nlohmann::json::parse(r.out);
   EXPECT_EQ(again["beacons"].get<std::size_t>(), beacons.size());
-  EXPECT_NEAR(again["house"]["localizable_fraction"].get<double>(), coverage["house"]["localizable_fraction"].get<double>(), 1e-3);
+  EXPECT_NEAR(again["house"]["localizable_fraction"].get<double>(),
+              coverage["house"]["localizable_fraction"].get<double>(), 1e-3);
   fs::remove_all(dir);
 }
 

@@ -24,9 +24,9 @@ namespace fs = std::filesystem;
 // alternatives is not used here: each rule is one fragment of the message).
 struct Refused {
   std::string name;
-  std::string file;                                // its file name
-  std::function<std::string()> bytes;              // made when the test runs
-  std::string place;                               // e.g. "room 'Den' (line 3)"
+  std::string file;                    // its file name
+  std::function<std::string()> bytes;  // made when the test runs
+  std::string place;                   // e.g. "room 'Den' (line 3)"
   std::string rule;
 };
 void PrintTo(const Refused& r, std::ostream* os) { *os << r.name; }
@@ -50,13 +50,22 @@ std::vector<Refused> refused_homes() {
   using craft::deflated_fill;
   using craft::zip;
   return {
-      {"GroupsNested20000Deep", "deep.sh3d", [] { return zip_of({{"Home.xml", deep_groups(20000)}}); },
+      {"GroupsNested20000Deep", "deep.sh3d",
+       [] {
+         return zip_of({{"Home.xml", deep_groups(20000)}});
+       },
        "furnitureGroup 'g' (line 4)", "furniture groups nested deeper than the limit of 100"},
       {"ArcAHairShortOfAFullTurn", "arc.sh3d",
-       [] { return zip_of({{"Home.xml", home(room("Den", rect(0, 0, 300, 300)) + wall("w1", 50, 50, 250, 50, 10, "arcExtent='6.2831850'"))}}); },
+       [] {
+         return zip_of({{"Home.xml", home(room("Den", rect(0, 0, 300, 300)) +
+                                          wall("w1", 50, 50, 250, 50, 10, "arcExtent='6.2831850'"))}});
+       },
        "wall 'w1' (line 4)", "km and leaves the ±10 km a floor plan may span"},
       {"WallOf200km", "long.sh3d",
-       [] { return zip_of({{"Home.xml", home(room("Den", rect(0, 0, 300, 300)) + wall("w1", 0, 0, 2e7, 0, 10, "arcExtent='1'"))}}); },
+       [] {
+         return zip_of(
+             {{"Home.xml", home(room("Den", rect(0, 0, 300, 300)) + wall("w1", 0, 0, 2e7, 0, 10, "arcExtent='1'"))}});
+       },
        "wall 'w1' (line 4)", "xEnd='20000000.000000' is outside ±1e+06 cm (10 km, the limit for coordinates)"},
       {"ZipClaims3GBForHomeXml", "claims.sh3d",
        [] {
@@ -72,8 +81,9 @@ std::vector<Refused> refused_homes() {
          return zip({e});
        },
        "zip entry 'Home.xml'", "more than the limit of 64 MiB for a Home.xml"},
-      {"HomeXmlOf1GiBOfSpaces", "spaces.sh3d", [] { return zip({deflated_fill("Home.xml", std::uint64_t{1} << 30, ' ')}); },
-       "zip entry 'Home.xml'", "declares 1024 MiB, more than the limit of 64 MiB for a Home.xml"},
+      {"HomeXmlOf1GiBOfSpaces", "spaces.sh3d",
+       [] { return zip({deflated_fill("Home.xml", std::uint64_t{1} << 30, ' ')}); }, "zip entry 'Home.xml'",
+       "declares 1024 MiB, more than the limit of 64 MiB for a Home.xml"},
       {"HomeXmlHoldsMoreThanItDeclares", "bomb.sh3d",
        [] {
          auto e = deflated_fill("Home.xml", std::uint64_t{200} << 20, ' ');
@@ -88,12 +98,21 @@ std::vector<Refused> refused_homes() {
          return zip({e});
        },
        "zip entry 'Home.xml'", "CRC error"},
-      {"InvalidUtf8InARoomName", "Home.xml", [] { return home(room("Bad\xff" "name", rect(0, 0, 300, 300))); },
+      {"InvalidUtf8InARoomName", "Home.xml",
+       [] {
+         return home(
+             room("Bad\xff"
+                  "name",
+                  rect(0, 0, 300, 300)));
+       },
        "room 'Bad\\xffname' (line 3)", "name: must be valid UTF-8 text: byte 3 is \\xff"},
       {"InvalidUtf8InAPieceName", "Home.xml",
        [] { return home(room("Den", rect(0, 0, 300, 300)) + piece("Sofa\xc3", 100, 100, 80, 80, 80)); },
        "pieceOfFurniture 'Sofa\\xc3' (line 4)", "must be valid UTF-8 text: byte 4 is \\xc3"},
-      {"PointAt1e308", "Home.xml", [] { return home(room("Den", points({{0, 0}, {300, 0}, {300, 300}}) + "<point x='1e308' y='1'/>")); },
+      {"PointAt1e308", "Home.xml",
+       [] {
+         return home(room("Den", points({{0, 0}, {300, 0}, {300, 300}}) + "<point x='1e308' y='1'/>"));
+       },
        "point (line 3)", "x='1e308' is outside ±1e+06 cm"},
       {"PointAt20km", "Home.xml", [] { return home(room("Den", rect(0, 0, 2000000, 300))); }, "point (line 3)",
        "x='2000000.000000' is outside ±1e+06 cm"},
@@ -101,8 +120,8 @@ std::vector<Refused> refused_homes() {
        "room '\\x1b]0;pwned\\x07\\x1b[2J' (line 3)", "must not contain control characters"},
       {"MegabyteRoomName", "Home.xml", [] { return home(room(std::string(1 << 20, 'A'), rect(0, 0, 300, 300))); },
        "room 'AAAAAAAAAA", "… (1048576 bytes)' (line 3): name: a name of at most 200 bytes, got 1048576"},
-      {"ObstaclesOverTheRoomLimit", "Home.xml", [] { return crowded_room(5934); }, "pieceOfFurniture 'Chair 1000' (line 1004)",
-       "more than the limit of 1000"},
+      {"ObstaclesOverTheRoomLimit", "Home.xml", [] { return crowded_room(5934); },
+       "pieceOfFurniture 'Chair 1000' (line 1004)", "more than the limit of 1000"},
       {"RoomsOverTheLimit", "Home.xml", [] { return many_rooms(6000); }, "room 'R5000' (line 5003)",
        "the home has 5001 rooms, more than the limit of 5000"},
       {"HundredThousandRooms", "Home.xml", [] { return many_rooms(100000); }, "room 'R5000' (line 5003)",
@@ -111,18 +130,21 @@ std::vector<Refused> refused_homes() {
        "rooms drawn over each other: their outlines may cross up to"},
       {"BeaconPropertyNotANumber", "Home.xml",
        [] {
-         return home(room("Den", rect(0, 0, 300, 300)) +
-                     "  <pieceOfFurniture name='B1 sappo beacon' x='2' y='150' width='8' depth='4' height='6' elevation='167'>"
-                     "<property name='sappo.arc_deg' value='1.5abc'/></pieceOfFurniture>\n");
+         return home(
+             room("Den", rect(0, 0, 300, 300)) +
+             "  <pieceOfFurniture name='B1 sappo beacon' x='2' y='150' width='8' depth='4' height='6' elevation='167'>"
+             "<property name='sappo.arc_deg' value='1.5abc'/></pieceOfFurniture>\n");
        },
        "pieceOfFurniture 'B1 sappo beacon' (line 4)", "the property sappo.arc_deg='1.5abc' is not a number"},
       {"BeaconTransducerNotUtf8", "Home.xml",
        [] {
-         return home(room("Den", rect(0, 0, 300, 300)) +
-                     "  <pieceOfFurniture name='B1 sappo beacon' x='2' y='150' width='8' depth='4' height='6' elevation='167'>"
-                     "<property name='sappo.transducer' value='hc\xfe'/></pieceOfFurniture>\n");
+         return home(
+             room("Den", rect(0, 0, 300, 300)) +
+             "  <pieceOfFurniture name='B1 sappo beacon' x='2' y='150' width='8' depth='4' height='6' elevation='167'>"
+             "<property name='sappo.transducer' value='hc\xfe'/></pieceOfFurniture>\n");
        },
-       "pieceOfFurniture 'B1 sappo beacon' (line 4)", "the property sappo.transducer must be valid UTF-8 text: byte 2 is \\xfe"},
+       "pieceOfFurniture 'B1 sappo beacon' (line 4)",
+       "the property sappo.transducer must be valid UTF-8 text: byte 2 is \\xfe"},
   };
 }
 

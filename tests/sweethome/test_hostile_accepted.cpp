@@ -31,16 +31,21 @@ std::size_t count_of(const std::string& text, const std::string& what) {
 }
 
 void expect_no_raw_escape(const Outcome& r) {
-  for (const char raw : {'\x1b', '\x07'}) EXPECT_EQ((r.out + r.err).find(raw), std::string::npos) << r.err.substr(0, 500);
+  for (const char raw : {'\x1b', '\x07'})
+    EXPECT_EQ((r.out + r.err).find(raw), std::string::npos) << r.err.substr(0, 500);
 }
 
 TEST(HostileAccepted, APieceHigherThanAFloorPlanHoldsIsLeftOutAndListed) {
   const std::string dir = temp_dir("hostile-high");
-  write_file(dir + "/Home.xml", home(room("Den", rect(0, 0, 300, 300)) + piece("Kite", 150, 150, 50, 50, 50, "elevation='20000'")));
+  write_file(dir + "/Home.xml",
+             home(room("Den", rect(0, 0, 300, 300)) + piece("Kite", 150, 150, 50, 50, 50, "elevation='20000'")));
   const Outcome r = run({"import", dir + "/Home.xml", "-o", dir + "/plan.json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("pieceOfFurniture 'Kite' (line 4): reaches 200.5 m up, higher than a floor plan's obstacles may (100 m)"),
-            std::string::npos) << r.err;
+  EXPECT_NE(
+      r.err.find(
+          "pieceOfFurniture 'Kite' (line 4): reaches 200.5 m up, higher than a floor plan's obstacles may (100 m)"),
+      std::string::npos)
+      << r.err;
   EXPECT_TRUE(plan_from_text(read_file(dir + "/plan.json")).rooms.at(0).obstacles.empty());
   fs::remove_all(dir);
 }
@@ -71,7 +76,8 @@ TEST(HostileAccepted, EveryCommandTellsAHomeByItsContent) {
     r = run({"coverage", dir + "/" + name, "--beacons", dir + "/" + name + "-plan/beacons.json", "--json"});
     EXPECT_EQ(r.exit_code, 0) << r.err;
     // Exported as UTF-8, its declaration saying so, and read back with the plan's beacons.
-    r = run({"export", dir + "/" + name + "-plan/plan.json", "--into", dir + "/" + name, "-o", dir + "/" + name + ".sh3d"});
+    r = run(
+        {"export", dir + "/" + name + "-plan/plan.json", "--into", dir + "/" + name, "-o", dir + "/" + name + ".sh3d"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     r = run({"coverage", dir + "/" + name + ".sh3d", "--json"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -87,16 +93,17 @@ TEST(HostileAccepted, NamesAreShownEscapedAndCutAndWhatIsLeftOutIsCounted) {
   for (int k = 0; k < 100; ++k) rugs += piece("Rug " + std::to_string(k), 50 + 2 * k, 150, 40, 40, 1, "level='l0'");
   // A piece's id only reaches messages: an escape in it is shown, not refused.
   rugs = piece("Ghost", 100, 100, 40, 40, 90, "level='l0' id='\x1b[2Jghost' visible='false'") + rugs;
-  write_file(dir + "/Home.xml",
-             home("  <level id='l0' name='\x1b]0;pwned\x07' elevation='0' height='250'/>\n"
-                  "  <level id='l1' name='" + std::string(1 << 20, 'L') + "' elevation='300' height='250'/>\n" +
-                  room("Den", rect(0, 0, 300, 300), "level='l0'") + rugs));
+  write_file(dir + "/Home.xml", home("  <level id='l0' name='\x1b]0;pwned\x07' elevation='0' height='250'/>\n"
+                                     "  <level id='l1' name='" +
+                                     std::string(1 << 20, 'L') + "' elevation='300' height='250'/>\n" +
+                                     room("Den", rect(0, 0, 300, 300), "level='l0'") + rugs));
   Outcome r = run({"import", dir + "/Home.xml", "-o", dir + "/plan.json"});
   ASSERT_EQ(r.exit_code, 0) << r.err.substr(0, 500);
   expect_no_raw_escape(r);
   EXPECT_NE(r.err.find("imported level '\\x1b]0;pwned\\x07' (of 2)"), std::string::npos) << r.err.substr(0, 500);
   EXPECT_NE(r.err.find("left out (101):"), std::string::npos) << r.err.substr(0, 500);
-  EXPECT_NE(r.err.find("  pieceOfFurniture '\\x1b[2Jghost' (line 6): invisible\n"), std::string::npos) << r.err.substr(0, 500);
+  EXPECT_NE(r.err.find("  pieceOfFurniture '\\x1b[2Jghost' (line 6): invisible\n"), std::string::npos)
+      << r.err.substr(0, 500);
   EXPECT_NE(r.err.find("  ... and 71 more\n"), std::string::npos) << r.err.substr(0, 3000);
   EXPECT_LT(r.err.size(), 6000u);
   // The long level, chosen: its name is cut in the summary and in the floor plan's name.
@@ -130,9 +137,10 @@ std::vector<Stat> stats_of(const std::string& path) {
 // A gigabyte model nothing reads: never decompressed, on import or export, and copied as it is.
 TEST(HostileAccepted, AnUnusedGigabyteIsNeverLoaded) {
   const std::string dir = temp_dir("hostile-model");
-  write_file(dir + "/big.sh3d", craft::zip({craft::deflated("Home.xml", two_rooms_home()),
-                                            craft::deflated_fill("models/huge.obj", std::uint64_t{1} << 30, '\0'),
-                                            craft::stored("../outside.txt", "escape"), craft::stored("/absolute.txt", "abs")}));
+  write_file(dir + "/big.sh3d",
+             craft::zip({craft::deflated("Home.xml", two_rooms_home()),
+                         craft::deflated_fill("models/huge.obj", std::uint64_t{1} << 30, '\0'),
+                         craft::stored("../outside.txt", "escape"), craft::stored("/absolute.txt", "abs")}));
   Outcome r = run({"import", dir + "/big.sh3d", "-o", dir + "/floorplan.json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_LT(r.peak_mib, 300.0);
@@ -167,7 +175,8 @@ TEST(HostileAccepted, ADamagedStoredModelStopsOnlyTheExportNamingIt) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = run({"export", dir + "/plan/plan.json", "--into", dir + "/home.sh3d", "-o", dir + "/out.sh3d"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find(dir + "/home.sh3d: zip entry 'models/chair.obj': corrupt zip archive (CRC error)"), std::string::npos)
+  EXPECT_NE(r.err.find(dir + "/home.sh3d: zip entry 'models/chair.obj': corrupt zip archive (CRC error)"),
+            std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(dir + "/out.sh3d"));
   fs::remove_all(dir);
@@ -186,7 +195,8 @@ TEST(HostileAccepted, AnEarlierExportsBeaconInsideAGroupIsReplaced) {
   const std::string dir = temp_dir("hostile-group");
   write_file(dir + "/home.sh3d", zip_of({{"Home.xml", two_rooms_home()}}));
   ASSERT_EQ(run({"plan", dir + "/home.sh3d", "-o", dir + "/plan", "--threads", "1"}).exit_code, 0);
-  const std::size_t beacons = geometry::parse_plan(read_file(dir + "/plan/plan.json"), "plan.json").value->beacons.size();
+  const std::size_t beacons =
+      geometry::parse_plan(read_file(dir + "/plan/plan.json"), "plan.json").value->beacons.size();
   ASSERT_GT(beacons, 0u);
   Outcome r = run({"export", dir + "/plan/plan.json", "--into", dir + "/home.sh3d", "-o", dir + "/planned.sh3d"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -222,7 +232,8 @@ TEST(HostileAccepted, ExportRefusesAPlanMadeForAnotherHome) {
   write_file(dir + "/c.xml", home(two_rooms() + room("Annex", rect(0, 310, 300, 600))));
   ASSERT_EQ(run({"plan", dir + "/a.xml", "-o", dir + "/plan", "--threads", "1"}).exit_code, 0);
   for (const auto& [into, rule] : std::vector<std::pair<std::string, std::string>>{
-           {"b.xml", "home: the plan's room 'left' is not one of its rooms (kitchen): the plan was made for another home"},
+           {"b.xml",
+            "home: the plan's room 'left' is not one of its rooms (kitchen): the plan was made for another home"},
            {"c.xml", "home: its room 'annex' is not in the plan: the plan was made for another home"}}) {
     const Outcome r = run({"export", dir + "/plan/plan.json", "--into", dir + "/" + into, "-o", dir + "/out.sh3d"});
     EXPECT_EQ(r.exit_code, 2) << r.err;
@@ -237,7 +248,8 @@ TEST(HostileAccepted, EntitiesAreNeverExpanded) {
   const std::string dir = temp_dir("hostile-entities");
   std::string doctype = "<!DOCTYPE home [\n <!ENTITY lol \"lol\">\n";
   for (int k = 1; k <= 9; ++k) {
-    doctype += " <!ENTITY lol" + std::to_string(k) + " \"" + std::string("&lol") + (k > 1 ? std::to_string(k - 1) : "") + ";";
+    doctype +=
+        " <!ENTITY lol" + std::to_string(k) + " \"" + std::string("&lol") + (k > 1 ? std::to_string(k - 1) : "") + ";";
     for (int i = 0; i < 9; ++i) doctype += std::string("&lol") + (k > 1 ? std::to_string(k - 1) : "") + ";";
     doctype += "\">\n";
   }

@@ -60,8 +60,8 @@ TEST(Units, CentimetresBecomeMetresAndYIsFlippedNotMirrored) {
   EXPECT_NEAR(b.min.y, -3.0, 1e-9);  // down the screen is south
   EXPECT_NEAR(b.max.y, 0.0, 1e-9);
   const Box t = geometry::bounds_of(den.obstacles.at(0).polygon);
-  EXPECT_NEAR(t.min.x, 0.0, 1e-9);   // still on the west side: not mirrored
-  EXPECT_NEAR(t.max.y, 0.0, 1e-9);   // still on the north side
+  EXPECT_NEAR(t.min.x, 0.0, 1e-9);  // still on the west side: not mirrored
+  EXPECT_NEAR(t.max.y, 0.0, 1e-9);  // still on the north side
   EXPECT_NEAR(t.min.y, -1.0, 1e-9);
   EXPECT_NEAR(den.obstacles[0].height_m, 0.75, 1e-9);
 }
@@ -71,13 +71,14 @@ TEST(North, CompassNorthDirectionBecomesNorthDeg) {
   // Without a compass the plan says nothing (north is +y, the top of the screen).
   EXPECT_FALSE(imported(home(body)).plan.north_deg.has_value());
   auto north = [&](double radians) {
-    return *imported(home("  <compass x='0' y='0' diameter='100' northDirection='" + std::to_string(radians) + "'/>\n" + body))
+    return *imported(home("  <compass x='0' y='0' diameter='100' northDirection='" + std::to_string(radians) + "'/>\n" +
+                          body))
                 .plan.north_deg;
   };
-  EXPECT_NEAR(north(0.0), 90.0, 1e-3);                 // north up the screen: +y
-  EXPECT_NEAR(north(geometry::kPi / 2), 0.0, 1e-3);    // turned clockwise a quarter: east on screen, +x
-  EXPECT_NEAR(north(geometry::kPi), 270.0, 1e-3);      // down the screen: -y
-  EXPECT_NEAR(north(2.9146998), 283.0, 1e-3);          // the Studio example's compass
+  EXPECT_NEAR(north(0.0), 90.0, 1e-3);               // north up the screen: +y
+  EXPECT_NEAR(north(geometry::kPi / 2), 0.0, 1e-3);  // turned clockwise a quarter: east on screen, +x
+  EXPECT_NEAR(north(geometry::kPi), 270.0, 1e-3);    // down the screen: -y
+  EXPECT_NEAR(north(2.9146998), 283.0, 1e-3);        // the Studio example's compass
 }
 
 const std::string kLevels =
@@ -97,8 +98,8 @@ TEST(Levels, DefaultIsTheLevelWithMostFloorAreaAndLevelPicksAnother) {
 }
 
 TEST(Levels, TiesGoToTheLowerLevel) {
-  const std::string xml = home(kLevels + room("Up", rect(0, 0, 300, 300), "level='l1'") +
-                               room("Down", rect(0, 0, 300, 300), "level='l0'"));
+  const std::string xml =
+      home(kLevels + room("Up", rect(0, 0, 300, 300), "level='l1'") + room("Down", rect(0, 0, 300, 300), "level='l0'"));
   EXPECT_EQ(imported(xml).summary.level, "Ground");
 }
 
@@ -177,7 +178,8 @@ TEST(Rooms, ARoomAroundAnotherIsCutAroundItsHoleAndStaysOpen) {
 
 TEST(Rooms, ManyPointRoomsStayAsDrawn) {
   std::vector<std::pair<double, double>> circle;
-  for (int k = 0; k < 64; ++k) circle.emplace_back(200 + 150 * std::cos(k * geometry::kPi / 32), 200 + 150 * std::sin(k * geometry::kPi / 32));
+  for (int k = 0; k < 64; ++k)
+    circle.emplace_back(200 + 150 * std::cos(k * geometry::kPi / 32), 200 + 150 * std::sin(k * geometry::kPi / 32));
   const auto h = imported(home(room("Round", points(circle))));
   EXPECT_EQ(h.plan.rooms.at(0).polygon.size(), 64u);
 }
@@ -225,18 +227,19 @@ TEST(Doors, ADoorBetweenTwoRoomsIsAnOpeningAsThickAsTheGap) {
 TEST(Doors, WallThicknessAndDistanceAreFractionsOfTheDepth) {
   // A door with a deep frame: 1 m deep, its wall part the back tenth (10 cm), the piece's
   // centre 45 cm into the left room.
-  const auto h = imported(home(two_rooms(piece("Door", 260, 150, 90, 100, 210,
-                                               "angle='1.5707964' wallThickness='0.1' wallDistance='0'", "doorOrWindow"))));
+  const auto h = imported(home(two_rooms(piece(
+      "Door", 260, 150, 90, 100, 210, "angle='1.5707964' wallThickness='0.1' wallDistance='0'", "doorOrWindow"))));
   ASSERT_EQ(h.plan.openings.size(), 1u);
   EXPECT_NEAR(h.plan.openings[0].wall_thickness_m, 0.10, 1e-6);
   EXPECT_NEAR(h.plan.openings[0].segment.a.x, 3.0, 1e-6);
 }
 
 TEST(Doors, ADoorToTheOutsideAndWindowsAreNoMount) {
-  const auto h = imported(home(two_rooms(piece("Front door", 615, 150, 90, 10, 210, "angle='1.5707964'", "doorOrWindow") +
-                                         piece("Window", 150, -5, 100, 10, 120, "elevation='90'", "doorOrWindow") +
-                                         // Named like nothing, but it reaches the floor: a door.
-                                         piece("Garden", 150, 305, 80, 10, 200, "", "doorOrWindow"))));
+  const auto h =
+      imported(home(two_rooms(piece("Front door", 615, 150, 90, 10, 210, "angle='1.5707964'", "doorOrWindow") +
+                              piece("Window", 150, -5, 100, 10, 120, "elevation='90'", "doorOrWindow") +
+                              // Named like nothing, but it reaches the floor: a door.
+                              piece("Garden", 150, 305, 80, 10, 200, "", "doorOrWindow"))));
   EXPECT_TRUE(h.plan.openings.empty());
   const auto& left = room_named(h.plan, "Left");
   const auto& right = room_named(h.plan, "Right");
@@ -249,7 +252,8 @@ TEST(Doors, ADoorToTheOutsideAndWindowsAreNoMount) {
 }
 
 TEST(Doors, AWindowReachingTheFloorIsStillAWindow) {
-  const auto h = imported(home(two_rooms(piece("French window", 305, 150, 90, 10, 210, "angle='1.5707964'", "doorOrWindow"))));
+  const auto h =
+      imported(home(two_rooms(piece("French window", 305, 150, 90, 10, 210, "angle='1.5707964'", "doorOrWindow"))));
   EXPECT_TRUE(h.plan.openings.empty());
   EXPECT_EQ(h.summary.windows, 1);
   EXPECT_EQ(room_named(h.plan, "Left").no_mount.size(), 1u);
@@ -257,9 +261,9 @@ TEST(Doors, AWindowReachingTheFloorIsStillAWindow) {
 }
 
 TEST(Furniture, ObstaclesHaveTheirRotatedFootprintAndVerticalExtent) {
-  const auto h = imported(home(room("Den", rect(0, 0, 400, 400)) +
-                               piece("Desk", 200, 200, 100, 50, 75, "angle='0.78539816'") +
-                               piece("Cabinet", 100, 30, 80, 40, 70, "elevation='150'")));
+  const auto h =
+      imported(home(room("Den", rect(0, 0, 400, 400)) + piece("Desk", 200, 200, 100, 50, 75, "angle='0.78539816'") +
+                    piece("Cabinet", 100, 30, 80, 40, 70, "elevation='150'")));
   const auto& den = h.plan.rooms.at(0);
   ASSERT_EQ(den.obstacles.size(), 2u);
   const auto& desk = den.obstacles[0];
@@ -273,7 +277,8 @@ TEST(Furniture, ObstaclesHaveTheirRotatedFootprintAndVerticalExtent) {
 }
 
 TEST(Furniture, PiecesAboveTheBandAreKeptWithTheirBase) {
-  const auto h = imported(home(room("Den", rect(0, 0, 400, 400)) + piece("Pendant", 200, 200, 40, 40, 30, "elevation='200'", "light")));
+  const auto h = imported(
+      home(room("Den", rect(0, 0, 400, 400)) + piece("Pendant", 200, 200, 40, 40, 30, "elevation='200'", "light")));
   const auto& lamp = h.plan.rooms.at(0).obstacles.at(0);
   EXPECT_NEAR(lamp.base_m, 2.0, 1e-9);
   EXPECT_NEAR(lamp.height_m, 2.3, 1e-9);
@@ -283,8 +288,9 @@ TEST(Furniture, GroupsAreFlattenedInvisiblePiecesAndRugsSkipped) {
   const std::string group = "  <furnitureGroup name='Dining' x='200' y='200' width='200' height='100' depth='200'>\n" +
                             piece("Table", 200, 200, 120, 80, 75) + piece("Chair", 200, 130, 40, 40, 90) +
                             "  </furnitureGroup>\n";
-  const auto h = imported(home(room("Den", rect(0, 0, 400, 400)) + group + piece("Ghost", 50, 50, 40, 40, 90, "visible='false'") +
-                               piece("Carpet", 200, 300, 200, 100, 1)));
+  const auto h =
+      imported(home(room("Den", rect(0, 0, 400, 400)) + group + piece("Ghost", 50, 50, 40, 40, 90, "visible='false'") +
+                    piece("Carpet", 200, 300, 200, 100, 1)));
   const auto& den = h.plan.rooms.at(0);
   ASSERT_EQ(den.obstacles.size(), 2u);
   EXPECT_EQ(den.obstacles[0].name, "Table");
@@ -310,7 +316,8 @@ TEST(Furniture, AWallInsideARoomIsAnObstacleOfItsHeight) {
 }
 
 TEST(Furniture, TheWallsAroundARoomAreNoObstacles) {
-  const auto h = imported(home(room("Den", rect(0, 0, 300, 300)) + wall("w1", 0, -5, 300, -5, 10) + wall("w2", -5, 0, -5, 300, 10)));
+  const auto h = imported(
+      home(room("Den", rect(0, 0, 300, 300)) + wall("w1", 0, -5, 300, -5, 10) + wall("w2", -5, 0, -5, 300, 10)));
   EXPECT_TRUE(h.plan.rooms.at(0).obstacles.empty());
 }
 

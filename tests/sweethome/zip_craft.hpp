@@ -15,10 +15,10 @@ namespace sappo::test::craft {
 
 struct Entry {
   std::string name;
-  std::string data;           // the bytes as stored in the archive (deflated or not)
-  std::uint16_t method = 8;   // 0 stored, 8 deflated
-  std::uint32_t crc = 0;      // as the headers state it
-  std::uint32_t size = 0;     // uncompressed, as the headers state it
+  std::string data;          // the bytes as stored in the archive (deflated or not)
+  std::uint16_t method = 8;  // 0 stored, 8 deflated
+  std::uint32_t crc = 0;     // as the headers state it
+  std::uint32_t size = 0;    // uncompressed, as the headers state it
 };
 
 // Raw deflate (no zlib header), fed in chunks by `next` until it returns an empty view; the
@@ -35,7 +35,9 @@ std::string deflate_stream(Next next, std::uint32_t& crc, std::uint64_t& size) {
     std::string_view in = next();
     more = !in.empty();
     // Not with an empty chunk: crc32 given a null buffer returns the initial value, not crc.
-    if (more) crc = static_cast<std::uint32_t>(crc32(crc, reinterpret_cast<const Bytef*>(in.data()), static_cast<uInt>(in.size())));
+    if (more)
+      crc = static_cast<std::uint32_t>(
+          crc32(crc, reinterpret_cast<const Bytef*>(in.data()), static_cast<uInt>(in.size())));
     size += in.size();
     z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
     z.avail_in = static_cast<uInt>(in.size());
@@ -55,11 +57,13 @@ inline Entry deflated(std::string name, std::string_view data) {
   e.name = std::move(name);
   bool given = false;
   std::uint64_t size = 0;
-  e.data = deflate_stream([&]() -> std::string_view {
-    if (given) return {};
-    given = true;
-    return data;
-  }, e.crc, size);
+  e.data = deflate_stream(
+      [&]() -> std::string_view {
+        if (given) return {};
+        given = true;
+        return data;
+      },
+      e.crc, size);
   e.size = static_cast<std::uint32_t>(size);
   return e;
 }
@@ -68,7 +72,8 @@ inline Entry stored(std::string name, std::string data) {
   Entry e;
   e.name = std::move(name);
   e.method = 0;
-  e.crc = static_cast<std::uint32_t>(crc32(0L, reinterpret_cast<const Bytef*>(data.data()), static_cast<uInt>(data.size())));
+  e.crc = static_cast<std::uint32_t>(
+      crc32(0L, reinterpret_cast<const Bytef*>(data.data()), static_cast<uInt>(data.size())));
   e.size = static_cast<std::uint32_t>(data.size());
   e.data = std::move(data);
   return e;
@@ -80,11 +85,13 @@ inline Entry deflated_fill(std::string name, std::uint64_t bytes, char fill) {
   e.name = std::move(name);
   const std::string chunk(1 << 20, fill);
   std::uint64_t left = bytes, size = 0;
-  e.data = deflate_stream([&]() -> std::string_view {
-    const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(left, chunk.size()));
-    left -= n;
-    return std::string_view(chunk.data(), n);
-  }, e.crc, size);
+  e.data = deflate_stream(
+      [&]() -> std::string_view {
+        const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(left, chunk.size()));
+        left -= n;
+        return std::string_view(chunk.data(), n);
+      },
+      e.crc, size);
   e.size = static_cast<std::uint32_t>(size);
   return e;
 }

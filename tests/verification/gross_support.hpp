@@ -25,10 +25,10 @@ namespace sappo::test {
 inline constexpr double kGross_m = 0.25;
 
 inline const std::vector<core::RangeFilter>& every_filter() {
-  static const std::vector<core::RangeFilter> filters = {
-      core::RangeFilter::kNone, core::RangeFilter::kMovingAverage, core::RangeFilter::kMedian,
-      core::RangeFilter::kEma,  core::RangeFilter::kKalman,        core::RangeFilter::kTrack,
-      core::RangeFilter::kMotion};
+  static const std::vector<core::RangeFilter> filters = {core::RangeFilter::kNone,   core::RangeFilter::kMovingAverage,
+                                                         core::RangeFilter::kMedian, core::RangeFilter::kEma,
+                                                         core::RangeFilter::kKalman, core::RangeFilter::kTrack,
+                                                         core::RangeFilter::kMotion};
   return filters;
 }
 
@@ -81,8 +81,8 @@ inline core::LocalizerOptions<float> robot_options(const geometry::PlanFile& pla
 }
 
 // The tool's replay (double), as `sappo verify` runs it.
-inline std::vector<CycleFix> replay_double(const geometry::PlanFile& plan, const std::vector<verification::LogRow>& rows,
-                                           core::RangeFilter filter) {
+inline std::vector<CycleFix> replay_double(const geometry::PlanFile& plan,
+                                           const std::vector<verification::LogRow>& rows, core::RangeFilter filter) {
   verification::VerifyOptions options;
   options.filter = filter;
   std::vector<CycleFix> out;
@@ -112,7 +112,8 @@ inline std::vector<CycleFix> replay_float(const geometry::PlanFile& plan, const 
     readings.clear();
     std::size_t j = i;
     for (; j < rows.size() && rows[j].cycle == rows[i].cycle; ++j) {
-      readings.push_back({rows[j].beacon, static_cast<float>(rows[j].tof_us), static_cast<float>(rows[j].temperature_c)});
+      readings.push_back(
+          {rows[j].beacon, static_cast<float>(rows[j].tof_us), static_cast<float>(rows[j].temperature_c)});
     }
     localizer->update({static_cast<float>(rows[i].t_s), readings.data(), static_cast<int>(readings.size())}, fix.get());
     out.push_back({rows[i].cycle, rows[i].t_s, fix->usable(), static_cast<double>(fix->position.x),

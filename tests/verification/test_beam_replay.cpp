@@ -81,9 +81,9 @@ class BeamReplay : public ::testing::Test {
   static std::vector<Row> verify(const std::string& model) {
     const std::string out = *dir_ + "/" + model;
     fs::create_directories(out);
-    const auto v = run_sappo({"verify", example_path("house.json"), "--beacons", example_path("house.beacons.json"),
-                              "--model", model, "--log", *dir_ + "/beam.csv", "--truth", *dir_ + "/beam.truth.csv",
-                              "--json", "-o", out});
+    const auto v =
+        run_sappo({"verify", example_path("house.json"), "--beacons", example_path("house.beacons.json"), "--model",
+                   model, "--log", *dir_ + "/beam.csv", "--truth", *dir_ + "/beam.truth.csv", "--json", "-o", out});
     EXPECT_EQ(v.exit_code, 0) << v.err;
     return read_positions(out + "/positions.csv");
   }
@@ -133,13 +133,14 @@ TEST_F(BeamReplay, EveryBurstTheToolLocalizesIsFixedExactlyButWhereTheCoreIsKnow
       bool heard = heard_at(*mirror);
       bool near_navigable = core->navigable({mirror->x, mirror->y}, r0);
       for (int k = 0; k < 8; ++k) {
-        const geometry::Vec2 q{mirror->x + r0 * std::cos(k * 0.7853981633974483), mirror->y + r0 * std::sin(k * 0.7853981633974483)};
+        const geometry::Vec2 q{mirror->x + r0 * std::cos(k * 0.7853981633974483),
+                               mirror->y + r0 * std::sin(k * 0.7853981633974483)};
         heard = heard || heard_at(q);
         near_navigable = near_navigable || core->navigable({q.x, q.y}, 0.0);
       }
-      EXPECT_TRUE(heard && near_navigable) << "ambiguous at (" << p.x << ", " << p.y << "): mirror (" << mirror->x
-                                           << ", " << mirror->y << ") heard " << heard << ", within the tolerance "
-                                           << near_navigable;
+      EXPECT_TRUE(heard && near_navigable)
+          << "ambiguous at (" << p.x << ", " << p.y << "): mirror (" << mirror->x << ", " << mirror->y << ") heard "
+          << heard << ", within the tolerance " << near_navigable;
       cautious_mirror += heard && near_navigable;
       continue;
     }

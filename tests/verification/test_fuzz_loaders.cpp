@@ -21,17 +21,36 @@ namespace sappo::test {
 namespace {
 
 // What a careless or hostile edit puts where a number was.
-const char* const kExtremes[] = {"1e308", "-1e308", "-0", "\"NaN\"", "nan", "1e400", "-1e-320", "99999999999999999999999",
-                                 "-9223372036854775809", "4294967296", "0", "1e9", "-1", "\"\"", "null", "[]", "{}",
-                                 "true", "1e12", "0.0000001"};
+const char* const kExtremes[] = {"1e308",
+                                 "-1e308",
+                                 "-0",
+                                 "\"NaN\"",
+                                 "nan",
+                                 "1e400",
+                                 "-1e-320",
+                                 "99999999999999999999999",
+                                 "-9223372036854775809",
+                                 "4294967296",
+                                 "0",
+                                 "1e9",
+                                 "-1",
+                                 "\"\"",
+                                 "null",
+                                 "[]",
+                                 "{}",
+                                 "true",
+                                 "1e12",
+                                 "0.0000001"};
 // Characters that matter to JSON and CSV, and a few that should never be there.
-const char kFlips[] = {'{', '}', '[', ']', ',', ':', '"', '\\', '\n', '\r', '\t', '\0', '\x1b', '-', '.', 'e', '0',
-                       '9', ' ', '\x7f', '\xff'};
+const char kFlips[] = {'{',  '}',    '[', ']', ',', ':', '"', '\\', '\n',   '\r',  '\t',
+                       '\0', '\x1b', '-', '.', 'e', '0', '9', ' ',  '\x7f', '\xff'};
 
 // Positions of the numbers in `text` (a digit or minus starting a run of number characters).
 std::vector<std::pair<std::size_t, std::size_t>> numbers_in(const std::string& text) {
   std::vector<std::pair<std::size_t, std::size_t>> out;
-  auto is_num = [](char c) { return (c >= '0' && c <= '9') || c == '.' || c == 'e' || c == 'E' || c == '-' || c == '+'; };
+  auto is_num = [](char c) {
+    return (c >= '0' && c <= '9') || c == '.' || c == 'e' || c == 'E' || c == '-' || c == '+';
+  };
   for (std::size_t i = 0; i < text.size();) {
     if ((text[i] >= '0' && text[i] <= '9') || text[i] == '-') {
       std::size_t j = i;
@@ -72,7 +91,8 @@ std::string mutate(std::string text, PortableRandom& rng) {
       case 5: {  // deeper nesting, around a value or unbalanced
         const int depth = rng.integer(1, 200);
         text.insert(at, std::string(static_cast<std::size_t>(depth), rng.uniform() < 0.5 ? '[' : '{'));
-        if (rng.uniform() < 0.5) text.insert(std::min(text.size(), at + depth + len), std::string(static_cast<std::size_t>(depth), ']'));
+        if (rng.uniform() < 0.5)
+          text.insert(std::min(text.size(), at + depth + len), std::string(static_cast<std::size_t>(depth), ']'));
         break;
       }
       case 6:  // cut short

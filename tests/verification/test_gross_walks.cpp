@@ -47,7 +47,9 @@ struct Tally {
   double worst_m = 0.0;
   std::string worst;
   long localizable = 0, usable_localizable = 0;
-  double usable_share() const { return localizable ? static_cast<double>(usable_localizable) / static_cast<double>(localizable) : 0.0; }
+  double usable_share() const {
+    return localizable ? static_cast<double>(usable_localizable) / static_cast<double>(localizable) : 0.0;
+  }
 };
 
 void walk(const geometry::PlanFile& plan, const coverage::Scene& scene, std::uint64_t seed, double duration_s,
@@ -112,11 +114,13 @@ TEST_P(GrossWalks, NoUsableFixIsMoreThanAQuarterMetreOffAndNoneIsWithheldToGetTh
   const int walks = full ? kLongWalks : kCiWalks;
   const std::uint64_t first = full ? kLongFirstSeed : kCiFirstSeed;
   Tally tally;
-  for (int i = 0; i < walks; ++i) walk(plan, scene, first + static_cast<std::uint64_t>(i), full ? 600.0 : kCiDuration_s, &tally);
-  std::printf("[ gross    ] %s: %d walks, %ld cycles, %ld usable fixes replayed (every filter, double; none and "
-              "motion, float), %ld gross; usable where the plan localizes %.4f (%ld of %ld)\n",
-              GetParam().name, tally.walks, tally.cycles, tally.fixes, tally.gross, tally.usable_share(),
-              tally.usable_localizable, tally.localizable);
+  for (int i = 0; i < walks; ++i)
+    walk(plan, scene, first + static_cast<std::uint64_t>(i), full ? 600.0 : kCiDuration_s, &tally);
+  std::printf(
+      "[ gross    ] %s: %d walks, %ld cycles, %ld usable fixes replayed (every filter, double; none and "
+      "motion, float), %ld gross; usable where the plan localizes %.4f (%ld of %ld)\n",
+      GetParam().name, tally.walks, tally.cycles, tally.fixes, tally.gross, tally.usable_share(),
+      tally.usable_localizable, tally.localizable);
   EXPECT_EQ(tally.gross, 0) << "the worst: " << tally.worst;
   ASSERT_GT(tally.localizable, 0);
   const double before = full ? GetParam().share_before_long : GetParam().share_before_ci;

@@ -87,7 +87,8 @@ double segment_distance(double px, double py, const geometry::Vec2& a, const geo
 
 // Whether the robot's centre may be at (x, y) as far as the room's furniture goes: `margin`
 // clear of every piece in its way (reaching below its emitter ring).
-bool clear_of_furniture(const geometry::Room& room, const geometry::SystemParams& sys, double margin, double x, double y) {
+bool clear_of_furniture(const geometry::Room& room, const geometry::SystemParams& sys, double margin, double x,
+                        double y) {
   for (const geometry::Obstacle& o : room.obstacles) {
     if (!o.in_the_robots_way(sys.emitter_height_m)) continue;
     if (inside(o.polygon, x, y)) return false;
@@ -137,7 +138,8 @@ std::vector<vf::PathPoint> lawn_mower(const Rect& r, const geometry::Room& room,
 // SPEC §3's "b hears p", from the definition, inside one room: the slant within range, the
 // bearing within the arc, both cones, and the straight path inside the room's polygon and
 // clear of its furniture (the ray's height going from the beacon's to the emitter's).
-bool hears(const geometry::Beacon& b, const geometry::SystemParams& sys, const geometry::Room& room, double x, double y) {
+bool hears(const geometry::Beacon& b, const geometry::SystemParams& sys, const geometry::Room& room, double x,
+           double y) {
   if (!hears_in_the_open(b, sys, x, y)) return false;
   const double d = std::hypot(x - b.x, y - b.y);
   for (double s = 0.01; s < d; s += 0.01) {
@@ -173,8 +175,10 @@ DriveLog write_log(const geometry::PlanFile& plan, const std::vector<int>& pair,
       const geometry::Beacon& beacon = plan.beacons[static_cast<std::size_t>(b)];
       if (!hears(beacon, sys, room, p.x, p.y)) continue;
       const double dh = beacon.z - sys.emitter_height_m;
-      const double slant = std::sqrt((p.x - beacon.x) * (p.x - beacon.x) + (p.y - beacon.y) * (p.y - beacon.y) + dh * dh);
-      log.rows.push_back({static_cast<long long>(k), p.t_s, "R1", b, slant / c * 1e6 + rng.normal(0.0, kJitter_us), 20.0});
+      const double slant =
+          std::sqrt((p.x - beacon.x) * (p.x - beacon.x) + (p.y - beacon.y) * (p.y - beacon.y) + dh * dh);
+      log.rows.push_back(
+          {static_cast<long long>(k), p.t_s, "R1", b, slant / c * 1e6 + rng.normal(0.0, kJitter_us), 20.0});
       ++heard;
     }
     log.two_heard += heard == 2;
@@ -230,7 +234,8 @@ long replay_drive(const geometry::PlanFile& plan, const DriveLog& log, const std
   long usable = 0;
   for (const bool robot : {false, true}) {
     for (const core::RangeFilter filter : every_filter()) {
-      const std::vector<CycleFix> out = robot ? replay_float(plan, log.rows, filter) : replay_double(plan, log.rows, filter);
+      const std::vector<CycleFix> out =
+          robot ? replay_float(plan, log.rows, filter) : replay_double(plan, log.rows, filter);
       const Gross g = gross_errors(out, truth_at);
       if (!robot && filter == core::RangeFilter::kNone) {
         for (const CycleFix& f : out) usable += f.usable && localizable[static_cast<std::size_t>(f.cycle)];
@@ -266,7 +271,8 @@ TEST_P(MirrorLock, DrivesAcrossTheLineOfEveryPairOfARoomsBeaconsGiveNoFixOnTheMi
       for (std::size_t j = i + 1; j < mounted.size(); ++j) {
         // The house with these two beacons alone: what the robot hears, all there is.
         geometry::PlanFile duo = plan;
-        duo.beacons = {plan.beacons[static_cast<std::size_t>(mounted[i])], plan.beacons[static_cast<std::size_t>(mounted[j])]};
+        duo.beacons = {plan.beacons[static_cast<std::size_t>(mounted[i])],
+                       plan.beacons[static_cast<std::size_t>(mounted[j])]};
         const geometry::Beacon& a = duo.beacons[0];
         const geometry::Beacon& b = duo.beacons[1];
         ++pairs;
@@ -275,10 +281,14 @@ TEST_P(MirrorLock, DrivesAcrossTheLineOfEveryPairOfARoomsBeaconsGiveNoFixOnTheMi
             const std::vector<vf::PathPoint> poses = lawn_mower(slab, room, plan.floorplan.system, margin, along_x);
             if (poses.empty()) continue;
             // Whether this drive crosses the beacons' line: their cross product changes sign.
-            auto side = [&](const vf::PathPoint& p) { return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x) > 0; };
-            crossing += std::any_of(poses.begin(), poses.end(), [&](const auto& p) { return side(p) != side(poses[0]); });
+            auto side = [&](const vf::PathPoint& p) {
+              return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x) > 0;
+            };
+            crossing +=
+                std::any_of(poses.begin(), poses.end(), [&](const auto& p) { return side(p) != side(poses[0]); });
             const DriveLog log = write_log(duo, {0, 1}, room, poses, ++seed);
-            const std::string what = room.id + ", " + a.id + " and " + b.id + (along_x ? ", lanes along x" : ", lanes along y");
+            const std::string what =
+                room.id + ", " + a.id + " and " + b.id + (along_x ? ", lanes along x" : ", lanes along y");
             // Where the plan's own definition (SPEC §3, the point evaluation) localizes the robot
             // with the two: not ambiguous there, so a core that withheld those fixes would fail.
             std::vector<bool> localizable(poses.size());
@@ -293,16 +303,18 @@ TEST_P(MirrorLock, DrivesAcrossTheLineOfEveryPairOfARoomsBeaconsGiveNoFixOnTheMi
             // switched off, as the issue found it: the robot's tables hold every beacon.
             DriveLog in_house = log;
             for (vf::LogRow& r : in_house.rows) r.beacon = r.beacon == 0 ? mounted[i] : mounted[j];
-            replay_drive(plan, in_house, std::vector<bool>(poses.size(), false), what + ", the house's other beacons off");
+            replay_drive(plan, in_house, std::vector<bool>(poses.size(), false),
+                         what + ", the house's other beacons off");
             keep_log(GetParam() + std::string("-house-") + name, plan, in_house);
           }
         }
       }
     }
   }
-  std::printf("[ mirror   ] %s: %d pairs, %d drives crossing their line; where the pair localizes the robot, %ld "
-              "bursts, %ld usable fixes (filter none, double)\n",
-              GetParam(), pairs, crossing, two_localizable, usable);
+  std::printf(
+      "[ mirror   ] %s: %d pairs, %d drives crossing their line; where the pair localizes the robot, %ld "
+      "bursts, %ld usable fixes (filter none, double)\n",
+      GetParam(), pairs, crossing, two_localizable, usable);
   EXPECT_GE(pairs, 5);
   EXPECT_GE(crossing, 4);
   // Not by refusing fixes: where the plan says two beacons localize the robot, they do.

@@ -49,12 +49,13 @@ constexpr double kRadius = 0.2;  // robot_radius_m: the centre keeps this far of
 // planner places the same four beacons), through the real loaders.
 geometry::PlanFile seed_room_plan() {
   geometry::PlanFile plan;
-  plan.floorplan = plan_from_json({{"format", "sappo-floorplan"},
-                                   {"version", 1},
-                                   {"name", "Seed test room"},
-                                   {"rooms", {{{"id", "living"}, {"polygon", {{0, 0}, {kRoomX, 0}, {kRoomX, kRoomY}, {0, kRoomY}}}}}},
-                                   {"system", {{"ring_side_m", 0}, {"beacon_side_m", 0}}}},
-                                  "seed_room.json");
+  plan.floorplan = plan_from_json(
+      {{"format", "sappo-floorplan"},
+       {"version", 1},
+       {"name", "Seed test room"},
+       {"rooms", {{{"id", "living"}, {"polygon", {{0, 0}, {kRoomX, 0}, {kRoomX, kRoomY}, {0, kRoomY}}}}}},
+       {"system", {{"ring_side_m", 0}, {"beacon_side_m", 0}}}},
+      "seed_room.json");
   plan.beacons = beacons_from_json({{{"id", "B1"}, {"room", "living"}, {"x", 0.0}, {"y", 0.0}, {"yaw_deg", 45.0}},
                                     {{"id", "B2"}, {"room", "living"}, {"x", 1.623}, {"y", 4.5}, {"yaw_deg", 310.9}},
                                     {{"id", "B3"}, {"room", "living"}, {"x", 8.329}, {"y", 0.0}, {"yaw_deg", 130.2}},
@@ -89,7 +90,8 @@ std::vector<Pose> lawn_mower(bool along_x) {
   }
   std::vector<double> at{0.0};  // arc length at each corner
   for (std::size_t i = 1; i < corners.size(); ++i) {
-    at.push_back(at.back() + std::hypot(corners[i].first - corners[i - 1].first, corners[i].second - corners[i - 1].second));
+    at.push_back(at.back() +
+                 std::hypot(corners[i].first - corners[i - 1].first, corners[i].second - corners[i - 1].second));
   }
   std::vector<Pose> out;
   std::size_t seg = 1;
@@ -170,11 +172,13 @@ NoiselessLog write_log(const geometry::PlanFile& plan, const std::vector<Pose>& 
       const geometry::Beacon& beacon = plan.beacons[b];
       if (!hears(beacon, sys, p.x, p.y)) continue;
       const double dh = beacon.z - sys.emitter_height_m;
-      const double slant = std::sqrt((p.x - beacon.x) * (p.x - beacon.x) + (p.y - beacon.y) * (p.y - beacon.y) + dh * dh);
+      const double slant =
+          std::sqrt((p.x - beacon.x) * (p.x - beacon.x) + (p.y - beacon.y) * (p.y - beacon.y) + dh * dh);
       const double tof_us = slant / c * 1e6;
       std::snprintf(buf, sizeof buf, "%zu,%s,R1,%s,%.17g,20\n", k, t_text, beacon.id.c_str(), tof_us);
       csv << buf;
-      log.rows.push_back({static_cast<long long>(k), t_s, "R1", static_cast<int>(b), tof_us, 20.0});  // as the row reads back
+      log.rows.push_back(
+          {static_cast<long long>(k), t_s, "R1", static_cast<int>(b), tof_us, 20.0});  // as the row reads back
       ++heard;
     }
     log.two_heard += heard >= 2;
@@ -213,7 +217,8 @@ struct Judge {
   }
 };
 
-Outcome replay_double(const geometry::PlanFile& plan, const NoiselessLog& log, core::RangeFilter filter, double settle_s = 0) {
+Outcome replay_double(const geometry::PlanFile& plan, const NoiselessLog& log, core::RangeFilter filter,
+                      double settle_s = 0) {
   vf::VerifyOptions options;
   options.filter = filter;
   Judge judge{log, settle_s, {}};
@@ -226,7 +231,8 @@ Outcome replay_double(const geometry::PlanFile& plan, const NoiselessLog& log, c
 
 // The robot's core: float, its deployment filled from the plan's values (one room, no openings
 // or obstacles here), the plan's options.
-Outcome replay_float(const geometry::PlanFile& plan, const NoiselessLog& log, core::RangeFilter filter, double settle_s = 0) {
+Outcome replay_float(const geometry::PlanFile& plan, const NoiselessLog& log, core::RangeFilter filter,
+                     double settle_s = 0) {
   using Limits = core::DefaultLimits;
   const auto& sys = plan.floorplan.system;
   auto deployment = std::make_unique<core::Deployment<float, Limits>>();
@@ -275,8 +281,8 @@ Outcome replay_float(const geometry::PlanFile& plan, const NoiselessLog& log, co
 }
 
 std::string describe(const Outcome& o) {
-  return std::to_string(o.usable) + " usable of " + std::to_string(o.cycles) + " cycles, " + std::to_string(o.over_1mm) +
-         " more than 1 mm off; worst " + o.worst;
+  return std::to_string(o.usable) + " usable of " + std::to_string(o.cycles) + " cycles, " +
+         std::to_string(o.over_1mm) + " more than 1 mm off; worst " + o.worst;
 }
 
 struct Drive {
@@ -291,7 +297,8 @@ TEST_P(NoiselessReplay, EveryUsableFixIsWithinAMillimetre) {
   const geometry::PlanFile plan = seed_room_plan();
   const NoiselessLog log = write_log(plan, GetParam().poses());
   for (const Pose& p : log.poses) {
-    ASSERT_TRUE(p.x >= kRadius - 1e-9 && p.x <= kRoomX - kRadius + 1e-9 && p.y >= kRadius - 1e-9 && p.y <= kRoomY - kRadius + 1e-9)
+    ASSERT_TRUE(p.x >= kRadius - 1e-9 && p.x <= kRoomX - kRadius + 1e-9 && p.y >= kRadius - 1e-9 &&
+                p.y <= kRoomY - kRadius + 1e-9)
         << "the path leaves the navigable region at (" << p.x << ", " << p.y << ")";
   }
   ASSERT_GT(log.two_heard, 9000);
@@ -299,11 +306,13 @@ TEST_P(NoiselessReplay, EveryUsableFixIsWithinAMillimetre) {
   // fixes. (Float: a 10 m coordinate holds 1 µm; the fixes come within 0.01 mm.)
   for (const bool robot : {false, true}) {
     SCOPED_TRACE(robot ? "float" : "double");
-    const Outcome o = robot ? replay_float(plan, log, core::RangeFilter::kNone) : replay_double(plan, log, core::RangeFilter::kNone);
+    const Outcome o =
+        robot ? replay_float(plan, log, core::RangeFilter::kNone) : replay_double(plan, log, core::RangeFilter::kNone);
     EXPECT_LE(o.max_error, 1e-3) << describe(o);
     // Not by withholding: nearly every burst that two beacons hear gives a usable fix (the
     // rest have two beacons nearly in line with the robot, kPoorGeometry).
-    EXPECT_GE(o.usable, static_cast<int>(0.98 * log.two_heard)) << describe(o) << "; " << log.two_heard << " heard by two";
+    EXPECT_GE(o.usable, static_cast<int>(0.98 * log.two_heard))
+        << describe(o) << "; " << log.two_heard << " heard by two";
   }
 }
 
@@ -328,17 +337,17 @@ TEST_P(NoiselessReplay, TheMotionFilterIsExactOnStraightDrivesAndLagsTurnsBounde
       EXPECT_LE(o.max_error_settled, 1e-3) << describe(o);
     }
     EXPECT_LE(o.max_error, lawn ? 0.025 : 0.005) << describe(o);
-    EXPECT_GE(o.usable, static_cast<int>(0.97 * log.two_heard)) << describe(o) << "; " << log.two_heard << " heard by two";
+    EXPECT_GE(o.usable, static_cast<int>(0.97 * log.two_heard))
+        << describe(o) << "; " << log.two_heard << " heard by two";
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Drives, NoiselessReplay,
-    ::testing::Values(Drive{"LawnMowerAlongX", [] { return lawn_mower(true); }},
-                      Drive{"LawnMowerAlongY", [] { return lawn_mower(false); }},
-                      Drive{"SmoothWalkSeed1", [] { return smooth_walk(1, 300.0); }},
-                      Drive{"SmoothWalkSeed2", [] { return smooth_walk(2, 300.0); }}),
-    [](const ::testing::TestParamInfo<Drive>& p) { return std::string(p.param.name); });
+INSTANTIATE_TEST_SUITE_P(Drives, NoiselessReplay,
+                         ::testing::Values(Drive{"LawnMowerAlongX", [] { return lawn_mower(true); }},
+                                           Drive{"LawnMowerAlongY", [] { return lawn_mower(false); }},
+                                           Drive{"SmoothWalkSeed1", [] { return smooth_walk(1, 300.0); }},
+                                           Drive{"SmoothWalkSeed2", [] { return smooth_walk(2, 300.0); }}),
+                         [](const ::testing::TestParamInfo<Drive>& p) { return std::string(p.param.name); });
 
 // As the user replays such a log: `sappo verify --filter none` on the files, every fix within
 // 1 mm, the same fixes as the library's replay.

@@ -37,10 +37,18 @@ TEST(StreamingStats, BinnedPercentilesAreWithinOnePartIn4096OfTheExactOnes) {
     for (int i = 0; i < 200000; ++i) {
       double e = 0.0;
       switch (shape) {
-        case 0: e = std::abs(normal(rng)); break;
-        case 1: e = tail(rng); break;
-        case 2: e = 0.001 * static_cast<double>(rng() % 7); break;  // few values, zeros among them
-        default: e = i % 3 == 0 ? 0.0 : std::abs(normal(rng)) * 1e-6; break;
+        case 0:
+          e = std::abs(normal(rng));
+          break;
+        case 1:
+          e = tail(rng);
+          break;
+        case 2:
+          e = 0.001 * static_cast<double>(rng() % 7);
+          break;  // few values, zeros among them
+        default:
+          e = i % 3 == 0 ? 0.0 : std::abs(normal(rng)) * 1e-6;
+          break;
       }
       values.push_back(e);
       acc.add(e, 0.0);
@@ -98,9 +106,10 @@ TEST(StreamingStats, GrossErrorsAreCountedInTheJsonAndTheText) {
     const std::string text = vf::verification_text(v, "none");
     if (any) {
       EXPECT_DOUBLE_EQ(j["gross_error_m"]["worst"].get<double>(), 1.87);
-      EXPECT_NE(text.find("Gross errors (usable fixes more than 0.25 m off): 2, the worst 1.87 m; 1 of them where the plan "
-                          "localizes."),
-                std::string::npos)
+      EXPECT_NE(
+          text.find("Gross errors (usable fixes more than 0.25 m off): 2, the worst 1.87 m; 1 of them where the plan "
+                    "localizes."),
+          std::string::npos)
           << text;
     } else {
       EXPECT_TRUE(j["gross_error_m"]["worst"].is_null());
@@ -144,8 +153,8 @@ TEST(StreamingReader, AFileReadInChunksGivesTheRowsOfTheWholeText) {
   for (std::size_t i = 0; i < read.value->size(); ++i) {
     const auto& a = (*read.value)[i];
     const auto& b = (*whole.value)[i];
-    ASSERT_TRUE(a.cycle == b.cycle && a.t_s == b.t_s && a.robot == b.robot && a.beacon == b.beacon && a.tof_us == b.tof_us &&
-                a.temperature_c == b.temperature_c)
+    ASSERT_TRUE(a.cycle == b.cycle && a.t_s == b.t_s && a.robot == b.robot && a.beacon == b.beacon &&
+                a.tof_us == b.tof_us && a.temperature_c == b.temperature_c)
         << "row " << i;
   }
   // A bad row past the second megabyte.

@@ -47,8 +47,9 @@ class Verify : public ::testing::Test {
     return verify(name, verify_flags);
   }
   static json verify(const std::string& name, const std::vector<std::string>& verify_flags = {}) {
-    std::vector<std::string> ver = {"verify", plan(), "--log", path(name + ".csv"), "--truth",
-                                    path(name + ".truth.csv"), "--json", "-o", path(name + "-out")};
+    std::vector<std::string> ver = {
+        "verify",           plan(), "--log", path(name + ".csv"), "--truth", path(name + ".truth.csv"), "--json", "-o",
+        path(name + "-out")};
     ver.insert(ver.end(), verify_flags.begin(), verify_flags.end());
     fs::create_directories(path(name + "-out"));
     const auto v = run_sappo(ver);
@@ -73,8 +74,8 @@ TEST_F(Verify, NoiselessLogGivesEveryLocalizableFixWithinAMillimetre) {
 
 TEST_F(Verify, JitterOnlyRmseIsWithinTenPercentOfTheCramerRaoBound) {
   // No outliers, reflections or losses; the real transducer geometry stays on.
-  const json r = simulate_and_verify("jitter", {"--path", "grid:0.5", "--outliers", "0", "--losses", "0",
-                                                "--no-reflections"});
+  const json r =
+      simulate_and_verify("jitter", {"--path", "grid:0.5", "--outliers", "0", "--losses", "0", "--no-reflections"});
   const json& loc = r["localizable"];
   ASSERT_GT(loc["fixes"].get<int>(), 3000);
   EXPECT_LE(ratio(loc), 1.1) << loc.dump();
@@ -165,7 +166,8 @@ WhereTheFixesAre where_the_fixes_are(const std::string& positions_csv) {
   WhereTheFixesAre w;
   std::istringstream lines(read_file(positions_csv));
   std::string line;
-  std::getline(lines, line);  // robot,cycle,t_s,status,x,y,hdop,used,room,truth_x,truth_y,error_m,plan_localizable,settled
+  std::getline(lines,
+               line);  // robot,cycle,t_s,status,x,y,hdop,used,room,truth_x,truth_y,error_m,plan_localizable,settled
   while (std::getline(lines, line)) {
     std::vector<std::string> f;
     std::istringstream fields(line);
@@ -194,8 +196,8 @@ TEST_F(Verify, FreshWalksKeepEveryFixWithinFiveCentimetres) {
   double p99_sum = 0.0, p50_sum = 0.0;
   for (const std::string& seed : kFreshWalkSeeds) {
     const std::string name = "fresh-" + seed;
-    const json r = simulate_and_verify(name, {"--path", "walk:0.3", "--duration", "600", "--seed", seed},
-                                       {"--filter", "motion"});
+    const json r =
+        simulate_and_verify(name, {"--path", "walk:0.3", "--duration", "600", "--seed", seed}, {"--filter", "motion"});
     const json& l = r["localizable"];
     if (l["fixes"].get<int>() == 0) continue;
     const WhereTheFixesAre w = where_the_fixes_are(path(name + "-out/positions.csv"));
@@ -224,8 +226,8 @@ TEST_F(Verify, FreshWalksNeverLockOntoAnEchosSolution) {
   int walks = 0;
   for (const std::string& seed : kFreshWalkSeeds) {
     const std::string name = "echo-" + seed;
-    const json r = simulate_and_verify(name, {"--path", "walk:0.3", "--duration", "600", "--seed", seed},
-                                       {"--filter", "track"});
+    const json r =
+        simulate_and_verify(name, {"--path", "walk:0.3", "--duration", "600", "--seed", seed}, {"--filter", "track"});
     const json& l = r["localizable"];
     if (l["fixes"].get<int>() == 0) continue;
     ++walks;
@@ -253,7 +255,8 @@ TEST(RandomWalk, DrivesLikeARobotBrakingAndTurningOnTheSpotAtWalls) {
     const double step = std::hypot(b.x - a.x, b.y - a.y);
     const double speed = step / dt;
     EXPECT_LE(speed, 0.3 + 1e-9) << "at " << b.t_s;
-    EXPECT_LE(std::abs(speed - previous_speed), 0.5 * dt + 1e-9) << "at " << b.t_s << " " << speed << " " << previous_speed;
+    EXPECT_LE(std::abs(speed - previous_speed), 0.5 * dt + 1e-9)
+        << "at " << b.t_s << " " << speed << " " << previous_speed;
     EXPECT_FALSE(scene.wall_between({a.x, a.y}, {b.x, b.y}, 0.0)) << "at " << b.t_s;
     const double turn = std::abs(std::remainder(b.heading_deg - a.heading_deg, 360.0));
     if (step < 1e-12) {
@@ -273,12 +276,17 @@ TEST(RandomWalk, DrivesLikeARobotBrakingAndTurningOnTheSpotAtWalls) {
 // a direct path, by the same height rule: a tall box on the south bounce's first leg leaves the
 // north one; the same box lower than the emitter does not.
 std::vector<double> bounce_flights_m(double box_height_m) {
-  nlohmann::json room = {{"id", "r"}, {"polygon", {{0, 0}, {6, 0}, {6, 3}, {0, 3}}},
-                         {"obstacles", {{{"name", "pillar"}, {"polygon", {{2.3, 0.8}, {2.7, 0.8}, {2.7, 1.2}, {2.3, 1.2}}}, {"height_m", 3.0}},
-                                        {{"name", "box"}, {"polygon", {{1.15, 0.3}, {1.35, 0.3}, {1.35, 0.7}, {1.15, 0.7}}}, {"height_m", box_height_m}}}}};
+  nlohmann::json room = {
+      {"id", "r"},
+      {"polygon", {{0, 0}, {6, 0}, {6, 3}, {0, 3}}},
+      {"obstacles",
+       {{{"name", "pillar"}, {"polygon", {{2.3, 0.8}, {2.7, 0.8}, {2.7, 1.2}, {2.3, 1.2}}}, {"height_m", 3.0}},
+        {{"name", "box"},
+         {"polygon", {{1.15, 0.3}, {1.35, 0.3}, {1.35, 0.7}, {1.15, 0.7}}},
+         {"height_m", box_height_m}}}}};
   geometry::PlanFile plan;
-  plan.floorplan = plan_from_json({{"format", "sappo-floorplan"}, {"version", 1}, {"name", "bounce"}, {"rooms", {room}}},
-                                  "bounce.json");
+  plan.floorplan = plan_from_json(
+      {{"format", "sappo-floorplan"}, {"version", 1}, {"name", "bounce"}, {"rooms", {room}}}, "bounce.json");
   plan.beacons = beacons_from_json({{{"id", "A"}, {"room", "r"}, {"x", 0}, {"y", 1}, {"yaw_deg", 0}}}, plan.floorplan);
   const coverage::Scene scene(plan.floorplan);
   verification::SimulationOptions o = verification::SimulationOptions::noiseless();
@@ -309,9 +317,9 @@ TEST(Simulate, FurnitureOnAReflectionsLegBlocksItLikeADirectPath) {
 
 TEST_F(Verify, SimulateIsReproducibleBySeed) {
   for (const char* seed : {"7", "7", "8"}) {
-    const auto r = run_sappo({"simulate", plan(), "--path", "grid:1.0", "--bursts", "2", "--seed", seed, "-o",
-                              path(std::string("seed") + seed + "-" + std::to_string(fs::exists(path("seed7-0.csv"))) + ".csv"),
-                              "--quiet"});
+    const auto r = run_sappo(
+        {"simulate", plan(), "--path", "grid:1.0", "--bursts", "2", "--seed", seed, "-o",
+         path(std::string("seed") + seed + "-" + std::to_string(fs::exists(path("seed7-0.csv"))) + ".csv"), "--quiet"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   const std::string a = read_file(path("seed7-0.csv")), b = read_file(path("seed7-1.csv"));
@@ -332,7 +340,8 @@ TEST_F(Verify, AWalksTruthThroughADoorwayIsAPathSimulateAccepts) {
   int in_doorway = 0;
   for (const auto& at : *truth.value) {
     bool in_room = false;
-    for (std::size_t k = 0; k < scene.room_count(); ++k) in_room = in_room || scene.room_region(k).contains({at.x, at.y});
+    for (std::size_t k = 0; k < scene.room_count(); ++k)
+      in_room = in_room || scene.room_region(k).contains({at.x, at.y});
     in_doorway += in_room ? 0 : 1;
   }
   EXPECT_GT(in_doorway, 0);
@@ -351,8 +360,11 @@ TEST_F(Verify, AWalksTruthThroughADoorwayIsAPathSimulateAccepts) {
   write_file(path("on-sofa.csv"), "t_s,x,y,heading_deg\n0,2.0,2.0,0\n1,2.0,1.0,0\n");
   r = run_sappo({"simulate", plan(), "--path", path("on-sofa.csv"), "-o", path("on-sofa-log.csv")});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("on-sofa.csv: line 3: (2.000, 1.000) is inside obstacle 'sofa' of room 'living': no robot can be there"),
-            std::string::npos) << r.err;
+  EXPECT_NE(
+      r.err.find(
+          "on-sofa.csv: line 3: (2.000, 1.000) is inside obstacle 'sofa' of room 'living': no robot can be there"),
+      std::string::npos)
+      << r.err;
   EXPECT_FALSE(fs::exists(path("on-sofa-log.csv")));
 }
 
@@ -384,12 +396,14 @@ TEST_F(Verify, BurstsIntoThePreviousBurstsEchoesAreWarnedOf) {
       EXPECT_EQ(r.err.find("Warning"), std::string::npos) << r.err;
       // Replayed through a range filter the robot did not run, its fixes lag a little: still
       // no warning.
-      r = run_sappo({"verify", plan(), "--log", path(name + ".csv"), "--json", "--filter", "ma", "-o",
-                     path(name + "-ma")});
+      r = run_sappo(
+          {"verify", plan(), "--log", path(name + ".csv"), "--json", "--filter", "ma", "-o", path(name + "-ma")});
       ASSERT_EQ(r.exit_code, 0) << r.err;
       EXPECT_FALSE(json::parse(r.out)["echo_overlap"].get<bool>()) << cycle;
-      if (std::string(cycle) == "echo") EXPECT_NEAR(j["median_cycle_ms"].get<double>(), 30.0, 1e-3);
-      else EXPECT_LT(j["median_cycle_ms"].get<double>(), 28.0);
+      if (std::string(cycle) == "echo")
+        EXPECT_NEAR(j["median_cycle_ms"].get<double>(), 30.0, 1e-3);
+      else
+        EXPECT_LT(j["median_cycle_ms"].get<double>(), 28.0);
     }
   }
 }
@@ -414,8 +428,8 @@ TEST_F(Verify, TheQuietCycleBurstsSoonerThanTheEchoWaitAndKeepsEveryFixWithinFiv
   EXPECT_LT(quiet["median_cycle_ms"].get<double>(), 28.0);
   EXPECT_FALSE(quiet["echo_overlap"].get<bool>());
   // A random wait after the replies belongs to the confirmation cycles; the echo wait refuses it.
-  const auto r = run_sappo({"simulate", plan(), "--path", "walk:0.3", "--duration", "5", "--dither-ms", "5", "-o",
-                            path("dither-echo.csv")});
+  const auto r = run_sappo(
+      {"simulate", plan(), "--path", "walk:0.3", "--duration", "5", "--dither-ms", "5", "-o", path("dither-echo.csv")});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--dither-ms: applies to --cycle confirm or quiet"), std::string::npos) << r.err;
 }
@@ -454,7 +468,8 @@ TEST_F(Verify, JsonHasTheSpecKeysAndPositionsHaveTheirColumns) {
   ASSERT_EQ(r["rooms"].size(), 6u);
   EXPECT_EQ(r["rooms"][0]["id"], "living");
   const std::string csv = read_file(path("keys-out/positions.csv"));
-  EXPECT_EQ(csv.rfind("robot,cycle,t_s,status,x,y,hdop,used,room,truth_x,truth_y,error_m,plan_localizable,settled\n", 0), 0u);
+  EXPECT_EQ(
+      csv.rfind("robot,cycle,t_s,status,x,y,hdop,used,room,truth_x,truth_y,error_m,plan_localizable,settled\n", 0), 0u);
   // One row per cycle, each with the header's 14 fields.
   std::istringstream lines(csv);
   std::string line;
@@ -467,7 +482,9 @@ TEST_F(Verify, JsonHasTheSpecKeysAndPositionsHaveTheirColumns) {
 }
 
 TEST_F(Verify, WithoutTruthItReplaysAndSaysThereIsNothingToCompare) {
-  ASSERT_EQ(run_sappo({"simulate", plan(), "--path", "grid:1.0", "--bursts", "2", "-o", path("nt.csv"), "--quiet"}).exit_code, 0);
+  ASSERT_EQ(
+      run_sappo({"simulate", plan(), "--path", "grid:1.0", "--bursts", "2", "-o", path("nt.csv"), "--quiet"}).exit_code,
+      0);
   const std::string out = path("nt-out");
   fs::create_directories(out);
   const auto r = run_sappo({"verify", plan(), "--log", path("nt.csv"), "-o", out});
@@ -510,7 +527,8 @@ TEST_F(Verify, ALogWrittenByAnotherProgramGivesTheExpectedAccuracy) {
       if (heard == 0) continue;
       log << rows.str();
       // The truth holds still around each burst (stations 2 s apart: no gating, no filtering).
-      truth << 2.0 * cycle - 0.5 << ',' << x << ',' << y << ",0\n" << 2.0 * cycle + 0.5 << ',' << x << ',' << y << ",0\n";
+      truth << 2.0 * cycle - 0.5 << ',' << x << ',' << y << ",0\n"
+            << 2.0 * cycle + 0.5 << ',' << x << ',' << y << ",0\n";
       ++cycle;
     }
   }
@@ -534,8 +552,8 @@ TEST_F(Verify, ALogWrittenByAnotherProgramGivesTheExpectedAccuracy) {
 
 struct BadLog {
   const char* name;
-  const char* rows;        // after the header
-  const char* message;     // the rule, after "log.csv: line N: "
+  const char* rows;     // after the header
+  const char* message;  // the rule, after "log.csv: line N: "
   int line;
 };
 
@@ -560,7 +578,8 @@ INSTANTIATE_TEST_SUITE_P(
     Rules, BadLogs,
     ::testing::Values(
         BadLog{"too_few_fields", "1,0.0,R1,L1,5000\n", "expected 6 fields", 2},
-        BadLog{"unknown_beacon", "1,0.0,R1,L1,5000,20\n1,0.0,R1,Z9,5000,20\n", "beacon: 'Z9' is not a beacon of the plan", 3},
+        BadLog{"unknown_beacon", "1,0.0,R1,L1,5000,20\n1,0.0,R1,Z9,5000,20\n",
+               "beacon: 'Z9' is not a beacon of the plan", 3},
         BadLog{"time_backwards", "1,1.0,R1,L1,5000,20\n2,0.5,R1,L1,5000,20\n", "t_s of robot 'R1' goes backwards", 3},
         BadLog{"not_finite", "1,0.0,R1,L1,nan,20\n", "tof_us: must be finite", 2},
         BadLog{"not_a_number", "1,0.0,R1,L1,5 ms,20\n", "tof_us: '5 ms' is not a number", 2},
@@ -598,10 +617,12 @@ TEST_F(Verify, BadHeaderAndBadTruthAreRefusedWithTheirLine) {
   r = run_sappo({"verify", plan(), "--log", dir + "/log.csv", "--filter", "motion", "--motion-q", "-1", "-o", dir});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--motion-q: must be in (0, 100]"), std::string::npos) << r.err;
-  r = run_sappo({"verify", plan(), "--log", dir + "/log.csv", "--filter", "motion", "--motion-max-sigma", "2", "-o", dir});
+  r = run_sappo(
+      {"verify", plan(), "--log", dir + "/log.csv", "--filter", "motion", "--motion-max-sigma", "2", "-o", dir});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--motion-max-sigma: must be in [0, 1] m"), std::string::npos) << r.err;
-  r = run_sappo({"verify", plan(), "--log", dir + "/log.csv", "--filter", "motion", "--motion-late-share", "-0.1", "-o", dir});
+  r = run_sappo(
+      {"verify", plan(), "--log", dir + "/log.csv", "--filter", "motion", "--motion-late-share", "-0.1", "-o", dir});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--motion-late-share: must be in [0, 0.5]"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir + "/positions.csv"));

@@ -33,11 +33,12 @@ std::vector<vf::PathPoint> border_walk(int cols, int rows, double speed) {
   std::vector<vf::PathPoint> path;
   double t = 0.0;
   for (std::size_t k = 0; k < corners.size(); ++k) {
-    const double heading = k + 1 < corners.size()
-                               ? std::atan2(corners[k + 1].second - corners[k].second, corners[k + 1].first - corners[k].first) *
-                                     180.0 / 3.14159265358979323846
-                               : 90.0;
-    if (k > 0) t += std::hypot(corners[k].first - corners[k - 1].first, corners[k].second - corners[k - 1].second) / speed;
+    const double heading = k + 1 < corners.size() ? std::atan2(corners[k + 1].second - corners[k].second,
+                                                               corners[k + 1].first - corners[k].first) *
+                                                        180.0 / 3.14159265358979323846
+                                                  : 90.0;
+    if (k > 0)
+      t += std::hypot(corners[k].first - corners[k - 1].first, corners[k].second - corners[k - 1].second) / speed;
     path.push_back({t, corners[k].first, corners[k].second, heading});
   }
   return path;
@@ -86,7 +87,8 @@ TEST(ZonesReplay, ANoiselessWalkAcrossZoneBordersFixesExactlyAndSwitchesZones) {
   ASSERT_TRUE(sim.ok()) << sim.error->str();
   auto replayer = vf::Replayer::make(plan, vf::VerifyOptions{});
   ASSERT_TRUE(replayer.ok()) << replayer.error->str();
-  EXPECT_EQ((*replayer.value)->zones(), static_cast<std::size_t>(*std::max_element(zoned.room_zone.begin(), zoned.room_zone.end()) + 1));
+  EXPECT_EQ((*replayer.value)->zones(),
+            static_cast<std::size_t>(*std::max_element(zoned.room_zone.begin(), zoned.room_zone.end()) + 1));
   const auto& log = sim.value->log;
   std::size_t fixes = 0, cycles = 0, worst_index = 0;
   double worst = 0.0;
@@ -112,8 +114,8 @@ TEST(ZonesReplay, ANoiselessWalkAcrossZoneBordersFixesExactlyAndSwitchesZones) {
   // The tables hold every beacon that hears their floor: no reading is off the channel.
   EXPECT_EQ((*replayer.value)->unheard(), 0u);
   EXPECT_LT(worst, 1e-3) << "at t " << log[worst_index].t_s;
-  std::cout << cycles << " cycles, " << fixes << " usable fixes, worst " << worst << " m, zones visited " << visited.size()
-            << ", switches " << (*replayer.value)->zone_switches() << "\n";
+  std::cout << cycles << " cycles, " << fixes << " usable fixes, worst " << worst << " m, zones visited "
+            << visited.size() << ", switches " << (*replayer.value)->zone_switches() << "\n";
   // Bursts without a usable fix: only poor geometry in the doorways (HDOP over the plan's limit),
   // as in the firmware's walk.
   EXPECT_GE(fixes, cycles * 98 / 100) << fixes << " of " << cycles;
@@ -128,10 +130,12 @@ TEST(ZonesReplay, SimulateAndVerifyAZonedPlanThroughTheBinary) {
   write_file(dir + "/plan.json", geometry::plan_to_json(plan));
   std::string path = "t_s,x,y,heading_deg\n";
   for (const auto& p : border_walk(10, 10, 0.5)) {
-    path += std::to_string(p.t_s) + "," + std::to_string(p.x) + "," + std::to_string(p.y) + "," + std::to_string(p.heading_deg) + "\n";
+    path += std::to_string(p.t_s) + "," + std::to_string(p.x) + "," + std::to_string(p.y) + "," +
+            std::to_string(p.heading_deg) + "\n";
   }
   write_file(dir + "/walk.csv", path);
-  auto r = run_sappo({"simulate", dir + "/plan.json", "--path", dir + "/walk.csv", "--noiseless", "-o", dir + "/log.csv"});
+  auto r =
+      run_sappo({"simulate", dir + "/plan.json", "--path", dir + "/walk.csv", "--noiseless", "-o", dir + "/log.csv"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // Every beacon that heard the robot is in the log, under its plan id: beyond 254 of them.
   std::set<std::string> ids;
@@ -146,17 +150,19 @@ TEST(ZonesReplay, SimulateAndVerifyAZonedPlanThroughTheBinary) {
       at = end + 1;
     }
   }
-  EXPECT_TRUE(ids.count("B300") || ids.count("B298") || ids.count("B299")) << "the last room's beacons heard the walk's end";
+  EXPECT_TRUE(ids.count("B300") || ids.count("B298") || ids.count("B299"))
+      << "the last room's beacons heard the walk's end";
   int previous_switches = -1;
   for (const char* cap : {"254", "60"}) {
-    r = run_sappo({"verify", dir + "/plan.json", "--log", dir + "/log.csv", "--truth", dir + "/log.truth.csv", "--zone-beacons",
-                   cap, "-o", dir + "/v" + cap, "--json"});
+    r = run_sappo({"verify", dir + "/plan.json", "--log", dir + "/log.csv", "--truth", dir + "/log.truth.csv",
+                   "--zone-beacons", cap, "-o", dir + "/v" + cap, "--json"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     ASSERT_TRUE(j.contains("radio_zones")) << r.out;
     const auto& z = j["radio_zones"];
     std::cout << "--zone-beacons " << cap << ": " << z.dump() << ", localizable max error "
-              << j["localizable"]["error_m"]["max"] << " m, " << j["fixes"] << " fixes of " << j["cycles"] << " cycles\n";
+              << j["localizable"]["error_m"]["max"] << " m, " << j["fixes"] << " fixes of " << j["cycles"]
+              << " cycles\n";
     EXPECT_GE(z["zones"].get<int>(), 2) << cap;
     EXPECT_GE(z["switches"].get<int>(), 1) << cap;
     EXPECT_EQ(z["unheard_readings"].get<int>(), 0) << cap;

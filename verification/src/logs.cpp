@@ -152,7 +152,8 @@ bool CsvLines::next(std::string_view* line, std::size_t* number) {
     out = std::string_view(buffer_).substr(start_, end - start_);
     start_ = std::min(end + 1, buffer_.size());
   }
-  if (out.size() > kMaxLineBytes) throw ReadError("line longer than " + std::to_string(kMaxLineBytes) + " bytes: not a CSV row");
+  if (out.size() > kMaxLineBytes)
+    throw ReadError("line longer than " + std::to_string(kMaxLineBytes) + " bytes: not a CSV row");
   ++number_;
   // A UTF-8 byte order mark, as some spreadsheets write it, is not part of the header.
   if (number_ == 1 && out.substr(0, 3) == "\xEF\xBB\xBF") out.remove_prefix(3);
@@ -168,7 +169,8 @@ void check_header(CsvLines& lines, std::string_view header) {
   std::string_view line;
   std::size_t number = 0;
   if (!lines.next(&line, &number)) throw LineError{1, "empty file: expected the header '" + std::string(header) + "'"};
-  if (line != header) throw LineError{1, "header must be '" + std::string(header) + "', got '" + std::string(line) + "'"};
+  if (line != header)
+    throw LineError{1, "header must be '" + std::string(header) + "', got '" + std::string(line) + "'"};
 }
 
 // The next data line: false at the end; a row past `max_rows` is refused (the work a file
@@ -181,7 +183,8 @@ bool data_line(CsvLines& lines, std::size_t rows_so_far, std::size_t max_rows, s
     throw LineError{*number, e.what()};
   }
   if (rows_so_far >= max_rows) {
-    throw LineError{*number, "the file has more rows than the limit of " + geometry::general(static_cast<double>(max_rows), 12)};
+    throw LineError{*number,
+                    "the file has more rows than the limit of " + geometry::general(static_cast<double>(max_rows), 12)};
   }
   return true;
 }
@@ -259,8 +262,8 @@ bool LogReader::next(LogRow* out) {
       const State::Last& before = last->second;
       const std::string whose = " of robot '" + r.robot + "'";
       if (r.t_s < before.t_s) {
-        throw LineError{line, "t_s" + whose + " goes backwards (" + fixed(r.t_s, 6) + " after " +
-                                  fixed(before.t_s, 6) + ")"};
+        throw LineError{line,
+                        "t_s" + whose + " goes backwards (" + fixed(r.t_s, 6) + " after " + fixed(before.t_s, 6) + ")"};
       }
       if (r.cycle < before.cycle) {
         throw LineError{line, "cycle" + whose + " goes backwards (" + std::to_string(r.cycle) + " after " +
@@ -274,7 +277,8 @@ bool LogReader::next(LogRow* out) {
       }
       // A cycle is the consecutive rows of one robot: one split by another robot's rows
       // would be replayed as two bursts.
-      if (r.cycle == before.cycle && st.has_previous && (st.previous_robot != r.robot || st.previous_cycle != r.cycle)) {
+      if (r.cycle == before.cycle && st.has_previous &&
+          (st.previous_robot != r.robot || st.previous_cycle != r.cycle)) {
         throw LineError{line, "cycle " + std::to_string(r.cycle) + whose +
                                   " is split by other rows: a cycle's rows must be consecutive"};
       }
@@ -348,7 +352,8 @@ PathReader::PathReader(std::unique_ptr<CsvLines> lines, Kind kind) : lines_(std:
 PathReader::~PathReader() = default;
 
 Result<std::unique_ptr<PathReader>> PathReader::open(const std::string& path, Kind kind) {
-  auto lines = CsvLines::open(path, kind == Kind::truth ? geometry::limits::kMaxLogFileBytes : geometry::limits::kMaxCsvFileBytes);
+  auto lines = CsvLines::open(
+      path, kind == Kind::truth ? geometry::limits::kMaxLogFileBytes : geometry::limits::kMaxCsvFileBytes);
   if (!lines.ok()) return Result<std::unique_ptr<PathReader>>::failure(*lines.error);
   return Result<std::unique_ptr<PathReader>>::success(std::make_unique<PathReader>(std::move(*lines.value), kind));
 }
@@ -364,7 +369,8 @@ bool PathReader::next(PathPoint* out) {
       header_ = true;
     }
     std::string_view content;
-    const std::size_t max_rows = kind_ == Kind::truth ? geometry::limits::kMaxLogRows : geometry::limits::kMaxPathPoints;
+    const std::size_t max_rows =
+        kind_ == Kind::truth ? geometry::limits::kMaxLogRows : geometry::limits::kMaxPathPoints;
     if (!data_line(*lines_, rows_, max_rows, &content, &line)) {
       if (rows_ == 0) throw LineError{1, "no points after the header"};
       return false;
@@ -486,8 +492,8 @@ PathPoint path_at(const std::vector<PathPoint>& path, double t_s) {
   if (path.empty()) return {};
   if (t_s <= path.front().t_s) return path.front();
   if (t_s >= path.back().t_s) return path.back();
-  const auto it = std::upper_bound(path.begin(), path.end(), t_s,
-                                   [](double t, const PathPoint& p) { return t < p.t_s; });
+  const auto it =
+      std::upper_bound(path.begin(), path.end(), t_s, [](double t, const PathPoint& p) { return t < p.t_s; });
   const PathPoint& b = *it;
   const PathPoint& a = *(it - 1);
   const double f = (t_s - a.t_s) / (b.t_s - a.t_s);

@@ -7,10 +7,10 @@
 
 namespace sappo::verification {
 
+using firmware_config::build_deployment;
 using firmware_config::HostDeployment;
 using firmware_config::HostFix;
 using firmware_config::HostLocalizer;
-using firmware_config::build_deployment;
 using firmware_config::localizer_options;
 
 namespace {
@@ -23,10 +23,10 @@ constexpr double kQuietSlack_s = 3e-4;
 
 struct RadioHouse::Impl {
   std::vector<std::unique_ptr<HostDeployment>> tables;  // zone z's table
-  std::vector<std::vector<int>> members;                 // zone z's members, plan indices
-  std::vector<std::vector<int>> index_in;                // [z][plan index]: index in z's table, -1
-  std::vector<int> room_zone;                            // floor plan room -> its zone
-  std::vector<std::pair<int, int>> home;                 // plan index -> (zone, index in its table)
+  std::vector<std::vector<int>> members;                // zone z's members, plan indices
+  std::vector<std::vector<int>> index_in;               // [z][plan index]: index in z's table, -1
+  std::vector<int> room_zone;                           // floor plan room -> its zone
+  std::vector<std::pair<int, int>> home;                // plan index -> (zone, index in its table)
 };
 
 RadioHouse::~RadioHouse() = default;
@@ -38,7 +38,8 @@ const HostDeployment& RadioHouse::home_table(int beacon, int* index) const {
   return *impl->tables[static_cast<std::size_t>(zone)];
 }
 
-geometry::Result<std::shared_ptr<const RadioHouse>> RadioHouse::make(const geometry::PlanFile& plan, int zone_max_beacons) {
+geometry::Result<std::shared_ptr<const RadioHouse>> RadioHouse::make(const geometry::PlanFile& plan,
+                                                                     int zone_max_beacons) {
   using Out = geometry::Result<std::shared_ptr<const RadioHouse>>;
   auto house = std::make_shared<RadioHouse>();
   house->impl = std::make_unique<Impl>();
@@ -120,7 +121,8 @@ void Robot::update(double t_s, const LogRow* rows, std::size_t count, HostFix* f
   localizer_->update(core::Cycle<double>{t_s, readings_.data(), static_cast<int>(readings_.size())}, fix);
   fix_beacons->clear();
   for (int k = 0; k < fix->reading_count; ++k) {
-    if (fix->reading_status[k] == core::ReadingStatus::kUsed) fix_beacons->push_back(plan_index_[static_cast<std::size_t>(k)]);
+    if (fix->reading_status[k] == core::ReadingStatus::kUsed)
+      fix_beacons->push_back(plan_index_[static_cast<std::size_t>(k)]);
   }
   const int zones = static_cast<int>(m.tables.size());
   if (zones <= 1) return;  // no zones: the core alone, as in a house of one zone
@@ -152,7 +154,8 @@ struct Replayer::State {
 
 Replayer::~Replayer() = default;
 
-geometry::Result<std::unique_ptr<Replayer>> Replayer::make(const geometry::PlanFile& plan, const VerifyOptions& options) {
+geometry::Result<std::unique_ptr<Replayer>> Replayer::make(const geometry::PlanFile& plan,
+                                                           const VerifyOptions& options) {
   using Out = geometry::Result<std::unique_ptr<Replayer>>;
   auto house = RadioHouse::make(plan, options.zone_max_beacons);
   if (!house.ok()) return Out::failure(*house.error);

@@ -22,10 +22,10 @@
 namespace sappo::verification {
 
 // The plan as the robot's core has it: the firmware headers' own conversion.
+using firmware_config::build_deployment;
 using firmware_config::HostDeployment;
 using firmware_config::HostFix;
 using firmware_config::HostLocalizer;
-using firmware_config::build_deployment;
 using firmware_config::localizer_options;
 namespace {
 
@@ -129,18 +129,27 @@ bool SimulationOptions::IsValid(geometry::FieldError* error) const {
     if (error) *error = {field, rule};
     return false;
   };
-  if (!(jitter_us >= 0.0 && jitter_us <= 1e4)) return fail("jitter_us", "must be in [0, 10000], got " + geometry::general(jitter_us));
-  if (!(outlier_share >= 0.0 && outlier_share <= 1.0)) return fail("outlier_share", "must be in [0, 1], got " + geometry::general(outlier_share));
-  if (max_slip_cycles < 1 || max_slip_cycles > 100) return fail("max_slip_cycles", "must be in 1..100, got " + std::to_string(max_slip_cycles));
-  if (!(loss_share >= 0.0 && loss_share <= 1.0)) return fail("loss_share", "must be in [0, 1], got " + geometry::general(loss_share));
-  if (!(reflection_loss_db >= 0.0)) return fail("reflection_loss_db", "must be >= 0, got " + geometry::general(reflection_loss_db));
-  if (!(absorption_db_per_m >= 0.0)) return fail("absorption_db_per_m", "must be >= 0, got " + geometry::general(absorption_db_per_m));
+  if (!(jitter_us >= 0.0 && jitter_us <= 1e4))
+    return fail("jitter_us", "must be in [0, 10000], got " + geometry::general(jitter_us));
+  if (!(outlier_share >= 0.0 && outlier_share <= 1.0))
+    return fail("outlier_share", "must be in [0, 1], got " + geometry::general(outlier_share));
+  if (max_slip_cycles < 1 || max_slip_cycles > 100)
+    return fail("max_slip_cycles", "must be in 1..100, got " + std::to_string(max_slip_cycles));
+  if (!(loss_share >= 0.0 && loss_share <= 1.0))
+    return fail("loss_share", "must be in [0, 1], got " + geometry::general(loss_share));
+  if (!(reflection_loss_db >= 0.0))
+    return fail("reflection_loss_db", "must be >= 0, got " + geometry::general(reflection_loss_db));
+  if (!(absorption_db_per_m >= 0.0))
+    return fail("absorption_db_per_m", "must be >= 0, got " + geometry::general(absorption_db_per_m));
   if (!std::isfinite(drift_c_per_min) || std::abs(drift_c_per_min) > 10.0) {
     return fail("drift_c_per_min", "must be within ±10 °C per minute, got " + geometry::general(drift_c_per_min));
   }
-  if (!(reply_slot_ms >= 0.0 && reply_slot_ms <= 100.0)) return fail("reply_slot_ms", "must be in [0, 100], got " + geometry::general(reply_slot_ms));
-  if (!(dither_ms >= 0.0 && dither_ms <= 100.0)) return fail("dither_ms", "must be in [0, 100], got " + geometry::general(dither_ms));
-  if (zone_max_beacons < 2 || zone_max_beacons > 254) return fail("zone_max_beacons", "must be 2..254, got " + std::to_string(zone_max_beacons));
+  if (!(reply_slot_ms >= 0.0 && reply_slot_ms <= 100.0))
+    return fail("reply_slot_ms", "must be in [0, 100], got " + geometry::general(reply_slot_ms));
+  if (!(dither_ms >= 0.0 && dither_ms <= 100.0))
+    return fail("dither_ms", "must be in [0, 100], got " + geometry::general(dither_ms));
+  if (zone_max_beacons < 2 || zone_max_beacons > 254)
+    return fail("zone_max_beacons", "must be 2..254, got " + std::to_string(zone_max_beacons));
   if (robot.empty() || robot.find(',') != std::string::npos) return fail("robot", "a name without commas");
   // It goes into every row of the log: a newline would start a row of its own.
   if (auto problem = geometry::name_problem(robot); !problem.empty()) return fail("robot", problem);
@@ -215,7 +224,7 @@ geometry::Result<SimulationSummary> simulate(const coverage::Scene& scene, const
   Random rng(o.seed);
   const double humidity = sys.humidity_pct.value_or(-1.0);
   std::vector<std::vector<double>> echoes(beacons.size());  // previous burst's reflections
-  std::vector<LogRow> rows;  // one burst's, handed to the sink
+  std::vector<LogRow> rows;                                 // one burst's, handed to the sink
   double previous_t = -1e9;
   long long cycle = 0;
 
@@ -234,13 +243,12 @@ geometry::Result<SimulationSummary> simulate(const coverage::Scene& scene, const
       if (scene.hears(b, p)) {
         if (o.transducer_geometry) {
           slant = core::shortest_flight_m(deployment->ring, core::Vec2<double>{p.x, p.y}, heading,
-                                          deployment->emitter_z_m, deployment->receivers,
-                                          m.site.position_m, m.site.z_m, m.site.yaw_rad,
-                                          m.site.arc_rad, m.site.transducers);
+                                          deployment->emitter_z_m, deployment->receivers, m.site.position_m, m.site.z_m,
+                                          m.site.yaw_rad, m.site.arc_rad, m.site.transducers);
         } else {
           // The core's own model: both apothems projected on the line between the centres.
-          const double floor_m = m.table->model_floor_distance_m(m.index, core::Vec2<double>{p.x, p.y},
-                                                                 ring_apothem, arc_margin);
+          const double floor_m =
+              m.table->model_floor_distance_m(m.index, core::Vec2<double>{p.x, p.y}, ring_apothem, arc_margin);
           slant = std::hypot(std::max(floor_m, 0.0), dz);
         }
       }
@@ -290,9 +298,9 @@ geometry::Result<SimulationSummary> simulate(const coverage::Scene& scene, const
   // The callers bound the bursts beforehand; confirmation cycles shorter than min_cycle_ms
   // could still exceed that bound, and time follows the bursts: stop at the limit.
   auto too_many = [&] {
-    return Out::failure(
-        {"(simulation)", "bursts", "the trajectory needs more than the limit of " +
-                                       std::to_string(geometry::limits::kMaxBursts) + " bursts for one simulation"});
+    return Out::failure({"(simulation)", "bursts",
+                         "the trajectory needs more than the limit of " + std::to_string(geometry::limits::kMaxBursts) +
+                             " bursts for one simulation"});
   };
   if (trajectory.stations) {
     for (const auto& station : trajectory.path) {

@@ -18,11 +18,11 @@
 namespace sappo::verification {
 
 // The plan as the robot's core has it: the firmware headers' own conversion.
+using firmware_config::build_deployment;
 using firmware_config::HostDeployment;
 using firmware_config::HostFix;
 using firmware_config::HostLimits;
 using firmware_config::HostLocalizer;
-using firmware_config::build_deployment;
 using firmware_config::localizer_options;
 using firmware_config::motion_late_share_in_range;
 using firmware_config::motion_max_sigma_in_range;
@@ -44,8 +44,10 @@ nlohmann::ordered_json stats_json(const ErrorStats& s) {
     for (const char* key : {"error_m", "within_1cm", "within_2cm", "rmse_m", "crlb_rmse_m"}) j[key] = nullptr;
     return j;
   }
-  j["error_m"] = {{"mean", rounded(s.mean, 1e-6)}, {"p50", rounded(s.p50, 1e-6)},
-                  {"p90", rounded(s.p90, 1e-6)},   {"p99", rounded(s.p99, 1e-6)},
+  j["error_m"] = {{"mean", rounded(s.mean, 1e-6)},
+                  {"p50", rounded(s.p50, 1e-6)},
+                  {"p90", rounded(s.p90, 1e-6)},
+                  {"p99", rounded(s.p99, 1e-6)},
                   {"max", rounded(s.max, 1e-6)}};
   j["within_1cm"] = rounded(s.within_1cm, 1e-6);
   j["within_2cm"] = rounded(s.within_2cm, 1e-6);
@@ -61,18 +63,30 @@ std::string pct(double f) { return geometry::percent(f, 1); }
 
 std::string status_name(core::FixStatus s) {
   switch (s) {
-    case core::FixStatus::kOk: return "ok";
-    case core::FixStatus::kNotConverged: return "not_converged";
-    case core::FixStatus::kAmbiguous: return "ambiguous";
-    case core::FixStatus::kTooFewReadings: return "too_few_readings";
-    case core::FixStatus::kNoIntersection: return "no_intersection";
-    case core::FixStatus::kNoFeasibleRoot: return "no_feasible_root";
-    case core::FixStatus::kSingular: return "singular";
-    case core::FixStatus::kInvalidSetup: return "invalid_setup";
-    case core::FixStatus::kPoorGeometry: return "poor_geometry";
-    case core::FixStatus::kContradicted: return "contradicted";
-    case core::FixStatus::kTentative: return "tentative";
-    case core::FixStatus::kUncertain: return "uncertain";
+    case core::FixStatus::kOk:
+      return "ok";
+    case core::FixStatus::kNotConverged:
+      return "not_converged";
+    case core::FixStatus::kAmbiguous:
+      return "ambiguous";
+    case core::FixStatus::kTooFewReadings:
+      return "too_few_readings";
+    case core::FixStatus::kNoIntersection:
+      return "no_intersection";
+    case core::FixStatus::kNoFeasibleRoot:
+      return "no_feasible_root";
+    case core::FixStatus::kSingular:
+      return "singular";
+    case core::FixStatus::kInvalidSetup:
+      return "invalid_setup";
+    case core::FixStatus::kPoorGeometry:
+      return "poor_geometry";
+    case core::FixStatus::kContradicted:
+      return "contradicted";
+    case core::FixStatus::kTentative:
+      return "tentative";
+    case core::FixStatus::kUncertain:
+      return "uncertain";
   }
   return "unknown";
 }
@@ -84,17 +98,27 @@ bool VerifyOptions::IsValid(geometry::FieldError* error) const {
   };
   // 0 would gate every reading of a robot that moves at all: a top speed is above 0.
   if (zone_max_beacons < 2 || zone_max_beacons > firmware_config::kMaxBeacons) {
-    return fail("zone_max_beacons", "must be 2.." + std::to_string(firmware_config::kMaxBeacons) + ", got " + std::to_string(zone_max_beacons));
+    return fail("zone_max_beacons", "must be 2.." + std::to_string(firmware_config::kMaxBeacons) + ", got " +
+                                        std::to_string(zone_max_beacons));
   }
-  if (!(max_speed_mps > 0.0 && max_speed_mps <= 20.0)) return fail("max_speed_mps", "must be in (0, 20] m/s, got " + geometry::general(max_speed_mps));
-  if (window < 1 || window > HostLimits::kMaxWindow) return fail("window", "must be in 1..16, got " + std::to_string(window));
-  if (!(ema_alpha > 0.0 && ema_alpha <= 1.0)) return fail("ema_alpha", "must be in (0, 1], got " + geometry::general(ema_alpha));
-  if (!(kalman_q_m2 >= 0.0 && kalman_q_m2 <= 1.0)) return fail("kalman_q_m2", "must be in [0, 1] m², got " + geometry::general(kalman_q_m2));
-  if (!(track_alpha > 0.0 && track_alpha <= 1.0)) return fail("track_alpha", "must be in (0, 1], got " + geometry::general(track_alpha));
-  if (!(track_beta >= 0.0 && track_beta <= 1.0)) return fail("track_beta", "must be in [0, 1], got " + geometry::general(track_beta));
-  if (!(motion_accel_psd > 0.0 && motion_accel_psd <= 100.0)) return fail("motion_accel_psd", "must be in (0, 100] m²/s³, got " + geometry::general(motion_accel_psd));
-  if (!motion_max_sigma_in_range(motion_max_sigma_m)) return fail("motion_max_sigma_m", "must be in [0, 1] m, got " + geometry::general(motion_max_sigma_m));
-  if (!motion_late_share_in_range(motion_late_share)) return fail("motion_late_share", "must be in [0, 0.5], got " + geometry::general(motion_late_share));
+  if (!(max_speed_mps > 0.0 && max_speed_mps <= 20.0))
+    return fail("max_speed_mps", "must be in (0, 20] m/s, got " + geometry::general(max_speed_mps));
+  if (window < 1 || window > HostLimits::kMaxWindow)
+    return fail("window", "must be in 1..16, got " + std::to_string(window));
+  if (!(ema_alpha > 0.0 && ema_alpha <= 1.0))
+    return fail("ema_alpha", "must be in (0, 1], got " + geometry::general(ema_alpha));
+  if (!(kalman_q_m2 >= 0.0 && kalman_q_m2 <= 1.0))
+    return fail("kalman_q_m2", "must be in [0, 1] m², got " + geometry::general(kalman_q_m2));
+  if (!(track_alpha > 0.0 && track_alpha <= 1.0))
+    return fail("track_alpha", "must be in (0, 1], got " + geometry::general(track_alpha));
+  if (!(track_beta >= 0.0 && track_beta <= 1.0))
+    return fail("track_beta", "must be in [0, 1], got " + geometry::general(track_beta));
+  if (!(motion_accel_psd > 0.0 && motion_accel_psd <= 100.0))
+    return fail("motion_accel_psd", "must be in (0, 100] m²/s³, got " + geometry::general(motion_accel_psd));
+  if (!motion_max_sigma_in_range(motion_max_sigma_m))
+    return fail("motion_max_sigma_m", "must be in [0, 1] m, got " + geometry::general(motion_max_sigma_m));
+  if (!motion_late_share_in_range(motion_late_share))
+    return fail("motion_late_share", "must be in [0, 0.5], got " + geometry::general(motion_late_share));
   return true;
 }
 
@@ -103,15 +127,16 @@ namespace {
 // Whether the plan localizes p, in cell: the grid's verdict of the cell's centre, except near
 // the edge of the localizable area (a neighbouring cell differs), where a point a centimetre
 // from the centre may lie on the other side: there, SPEC §3 decides at p itself.
-bool plan_localizes(const geometry::PlanFile& plan, const coverage::Scene& scene,
-                    const coverage::CoverageGrid& grid, geometry::Vec2 p, std::size_t cell) {
+bool plan_localizes(const geometry::PlanFile& plan, const coverage::Scene& scene, const coverage::CoverageGrid& grid,
+                    geometry::Vec2 p, std::size_t cell) {
   auto at = [&](std::size_t c) {
     const auto sample = grid.at(c);
     return sample.localizable && sample.navigable;
   };
   const bool here = at(cell);
   const int nx = grid.grid.nx, ny = grid.grid.ny;
-  const int i = static_cast<int>(cell % static_cast<std::size_t>(nx)), j = static_cast<int>(cell / static_cast<std::size_t>(nx));
+  const int i = static_cast<int>(cell % static_cast<std::size_t>(nx)),
+            j = static_cast<int>(cell / static_cast<std::size_t>(nx));
   for (int dj = -1; dj <= 1; ++dj) {
     for (int di = -1; di <= 1; ++di) {
       const int a = i + di, b = j + dj;
@@ -189,8 +214,12 @@ ErrorStats ErrorAccumulator::stats() const {
 
 Evaluator::Evaluator(const geometry::PlanFile& plan, const coverage::Scene& scene, const coverage::CoverageGrid& grid,
                      bool with_truth)
-    : plan_(plan), scene_(scene), grid_(grid), with_truth_(with_truth),
-      sigma_(localizer_options(plan).sigma_range_m), ze_(plan.floorplan.system.emitter_height_m),
+    : plan_(plan),
+      scene_(scene),
+      grid_(grid),
+      with_truth_(with_truth),
+      sigma_(localizer_options(plan).sigma_range_m),
+      ze_(plan.floorplan.system.emitter_height_m),
       rooms_(scene.room_count()) {
   v_.min_cycle_ms = plan.floorplan.system.min_cycle_ms;
 }
@@ -217,8 +246,8 @@ Evaluator::Compared Evaluator::add(const FixRecord& f, const PathPoint* truth) {
   if (!f.usable()) return c;
   c.error = std::hypot(f.x - at.x, f.y - at.y);
   // Cramér–Rao at the true position for the beacons this fix used: (σ·HDOP)², SPEC §3.
-  const double hdop = coverage::hdop_at({at.x, at.y}, plan_.beacons, f.beacons.data(),
-                                        static_cast<int>(f.beacons.size()), ze_);
+  const double hdop =
+      coverage::hdop_at({at.x, at.y}, plan_.beacons, f.beacons.data(), static_cast<int>(f.beacons.size()), ze_);
   const double var = std::isfinite(hdop) ? sigma_ * sigma_ * hdop * hdop : 0.0;
   all_.add(c.error, var);
   if (c.localizable) localizable_.add(c.error, var);
@@ -265,7 +294,8 @@ Verification evaluate_fixes(const geometry::PlanFile& plan, const coverage::Scen
   return v;
 }
 
-const char* const kPositionsHeader = "robot,cycle,t_s,status,x,y,hdop,used,room,truth_x,truth_y,error_m,plan_localizable,settled";
+const char* const kPositionsHeader =
+    "robot,cycle,t_s,status,x,y,hdop,used,room,truth_x,truth_y,error_m,plan_localizable,settled";
 
 void append_position_row(const FixRecord& f, const Evaluator::Compared& c, std::string* out) {
   char buf[256];
@@ -333,8 +363,9 @@ std::string verification_json(const Verification& v) {
     j["crlb_rmse_m"] = s["crlb_rmse_m"];
     // The fixes more than gross_error_m.over off, and the worst of them (null: none).
     j["gross_errors"] = v.all->gross;
-    j["gross_error_m"] = {{"over", kGrossError_m},
-                          {"worst", v.all->gross ? nlohmann::ordered_json(rounded(v.all->max, 1e-6)) : nlohmann::ordered_json()}};
+    j["gross_error_m"] = {
+        {"over", kGrossError_m},
+        {"worst", v.all->gross ? nlohmann::ordered_json(rounded(v.all->max, 1e-6)) : nlohmann::ordered_json()}};
     j["localizable"] = stats_json(*v.localizable);
     j["settled"] = stats_json(*v.settled);
     j["rooms"] = nlohmann::ordered_json::array();
@@ -349,8 +380,8 @@ std::string verification_json(const Verification& v) {
   nlohmann::ordered_json statuses;
   for (const auto& [name, n] : v.statuses) statuses[name] = n;
   j["statuses"] = statuses;
-  j["median_cycle_ms"] = v.median_cycle_ms ? nlohmann::ordered_json(std::round(*v.median_cycle_ms * 1e3) / 1e3)
-                                           : nlohmann::ordered_json();
+  j["median_cycle_ms"] =
+      v.median_cycle_ms ? nlohmann::ordered_json(std::round(*v.median_cycle_ms * 1e3) / 1e3) : nlohmann::ordered_json();
   j["min_cycle_ms"] = v.min_cycle_ms;
   j["bursts_into_echoes"] = std::round(v.into_echoes_share() * 1e6) / 1e6;
   j["echo_overlap"] = v.echo_overlap();
@@ -362,8 +393,8 @@ std::string verification_json(const Verification& v) {
 
 std::string verification_text(const Verification& v, const std::string& filter) {
   std::ostringstream os;
-  os << "Replayed " << v.cycles << " cycles through the localization core (filter: " << filter
-     << "): " << v.fixes << " usable fixes.\n";
+  os << "Replayed " << v.cycles << " cycles through the localization core (filter: " << filter << "): " << v.fixes
+     << " usable fixes.\n";
   os << "Cycle outcomes:";
   for (const auto& [name, n] : v.statuses) os << " " << name << " " << n << ";";
   if (v.echo_overlap()) os << "\n" << echo_overlap_warning(v);
@@ -388,14 +419,16 @@ std::string verification_text(const Verification& v, const std::string& filter) 
                   pct(s.within_1cm).c_str(), pct(s.within_2cm).c_str(), mm(s.rmse).c_str(), mm(s.crlb_rmse).c_str());
     os << buf;  // the last column unpadded: no trailing blanks
   };
-  os << "\nError against the truth (mm)   fixes     p50    p90    p99    max    mean   ≤ 1 cm   ≤ 2 cm    RMSE / CRLB\n";
+  os << "\nError against the truth (mm)   fixes     p50    p90    p99    max    mean   ≤ 1 cm   ≤ 2 cm    RMSE / "
+        "CRLB\n";
   row("all fixes", *v.all);
   row("where the plan localizes", *v.localizable);
   row("  of those, settled", *v.settled);
   for (const auto& r : v.rooms) row(("room " + geometry::printable(r.id)).c_str(), r.stats);
   os << "\nGross errors (usable fixes more than " << geometry::fixed(kGrossError_m, 2) << " m off): " << v.all->gross;
   if (v.all->gross) {
-    os << ", the worst " << geometry::fixed(v.all->max, 2) << " m; " << v.localizable->gross << " of them where the plan localizes";
+    os << ", the worst " << geometry::fixed(v.all->max, 2) << " m; " << v.localizable->gross
+       << " of them where the plan localizes";
   }
   os << ".\n";
   os << "CRLB: the Cramér–Rao bound at the true positions for the beacons each fix used, as an RMSE.\n";

@@ -18,8 +18,8 @@ volatile Real sink;  // keeps the results alive without I/O
 // projected on the line between the centres).
 Real flight_us(int beacon, Vec2<Real> p, Real ring_apothem) {
   const sappo::core::BeaconSite<Real>& b = the_deployment.beacon(beacon);
-  const Real d = the_deployment.model_floor_distance_m(beacon, p, ring_apothem,
-                                                       sappo_deployment::options<Real>().arc_margin_rad);
+  const Real d =
+      the_deployment.model_floor_distance_m(beacon, p, ring_apothem, sappo_deployment::options<Real>().arc_margin_rad);
   return sappo::core::flight_from_horizontal_us(d, b.z_m - the_deployment.emitter_z_m, b.latency_us,
                                                 sappo::core::speed_of_sound(Real(20)));
 }
@@ -81,11 +81,12 @@ int main() {
         // for a fraction of a millimetre of the apothems' model; the core calls them ambiguous
         // before it gets to their HDOP, which is far above the limit there.
         if (fix.status == sappo::core::FixStatus::kAmbiguous &&
-            hdop_at(p, heard, count) > Real(SAPPO_HDOP_MAX_MILLI) / Real(1000)) continue;
+            hdop_at(p, heard, count) > Real(SAPPO_HDOP_MAX_MILLI) / Real(1000))
+          continue;
         if (fix.status == sappo::core::FixStatus::kAmbiguous) {
           // Two beacons and both mirror roots in reach: the truth must be one of them.
-          if (sappo::core::norm(fix.position - p) > Real(1e-3) &&
-              sappo::core::norm(fix.alternative - p) > Real(1e-3)) return 2;
+          if (sappo::core::norm(fix.position - p) > Real(1e-3) && sappo::core::norm(fix.alternative - p) > Real(1e-3))
+            return 2;
           ++good_here;
           continue;
         }

@@ -41,7 +41,8 @@ int walk() {
   for (int z = 0; z < static_cast<int>(SAPPO_ZONES); ++z) {
     if (!sappo_deployment::load_zone(&truth[z], z)) return 1;
     for (int i = 0; i < static_cast<int>(SAPPO_DEPLOYMENT_BEACONS); ++i) member_index[z][i] = -1;
-    for (int k = 0; k < sappo_zones[z].member_count; ++k) member_index[z][sappo_zone_members[sappo_zones[z].first_member + k]] = k;
+    for (int k = 0; k < sappo_zones[z].member_count; ++k)
+      member_index[z][sappo_zone_members[sappo_zones[z].first_member + k]] = k;
   }
   if (!the_zones.enter(0, sappo_deployment::options<Real>())) return 1;
   const double ring_apothem = truth[0].ring.mean_projected_apothem();
@@ -80,8 +81,8 @@ int walk() {
       }
       if (!fix.usable()) {
         if (started) {
-          printf("cycle %d at (%.3f, %.3f), zone %d: no usable fix (status %d, %d readings)\n", cycle, p.x, p.y,
-                 zone, static_cast<int>(fix.status), count);
+          printf("cycle %d at (%.3f, %.3f), zone %d: no usable fix (status %d, %d readings)\n", cycle, p.x, p.y, zone,
+                 static_cast<int>(fix.status), count);
           return 2;
         }
         continue;
@@ -93,8 +94,10 @@ int walk() {
       if (e > worst) worst = e, worst_cycle = cycle;
     }
   }
-  printf("walk: %d cycles, %d usable fixes, %d of poor geometry, %d zone switches, %d readings missed, worst fix "
-         "%.4f m off (cycle %d)\n", cycle, fixes, poor, switches, missed, worst, worst_cycle);
+  printf(
+      "walk: %d cycles, %d usable fixes, %d of poor geometry, %d zone switches, %d readings missed, worst fix "
+      "%.4f m off (cycle %d)\n",
+      cycle, fixes, poor, switches, missed, worst, worst_cycle);
   if (missed > 0) return 3;
   if (worst > 0.005) return 4;
   if (switches < WALK_MIN_SWITCHES) return 5;

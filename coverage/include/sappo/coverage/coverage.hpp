@@ -40,10 +40,10 @@ ExactCoverage exact_coverage(const Scene& scene, std::span<const Beacon> beacons
 struct RoomCells {
   std::size_t room = 0;
   GridSpec grid;
-  CellMask mine;       // centre in this room (the first room that claims it)
-  CellMask navigable;  // centre navigable, in this room or a neighbour whose box meets it
-  std::vector<std::uint8_t> count;   // k(p), saturating at 255
-  std::vector<float> hdop;           // +inf where k < 2 or the geometry is singular
+  CellMask mine;                    // centre in this room (the first room that claims it)
+  CellMask navigable;               // centre navigable, in this room or a neighbour whose box meets it
+  std::vector<std::uint8_t> count;  // k(p), saturating at 255
+  std::vector<float> hdop;          // +inf where k < 2 or the geometry is singular
   std::vector<std::uint8_t> ambiguous;
   std::vector<std::uint8_t> localizable;
 };
@@ -86,8 +86,7 @@ struct GridLimitError {
   double total_cells = 0.0;  // all rooms up to and including it
   std::size_t limit = kMaxGridCells;
 };
-std::optional<GridLimitError> check_grid_cells(const Scene& scene, double cell_m,
-                                               std::size_t limit = kMaxGridCells);
+std::optional<GridLimitError> check_grid_cells(const Scene& scene, double cell_m, std::size_t limit = kMaxGridCells);
 // The same from the rooms' polygons, before a scene is built.
 std::optional<GridLimitError> check_grid_cells(const geometry::FloorPlan& plan, double cell_m,
                                                std::size_t limit = kMaxGridCells);
@@ -95,9 +94,8 @@ std::optional<GridLimitError> check_grid_cells(const geometry::FloorPlan& plan, 
 // `only_room` restricts the work to one room's cells (the planner's checks): then the cost
 // follows that room and what its beacons reach. Throws std::length_error past kMaxGridCells
 // (callers check first with check_grid_cells).
-CoverageGrid coverage_grid(const Scene& scene, std::span<const Beacon> beacons,
-                           std::span<const Region> beacon_regions, double cell_m,
-                           std::optional<std::size_t> only_room = std::nullopt);
+CoverageGrid coverage_grid(const Scene& scene, std::span<const Beacon> beacons, std::span<const Region> beacon_regions,
+                           double cell_m, std::optional<std::size_t> only_room = std::nullopt);
 
 // SPEC §18's serving: beacon b serves room r when some cell of r localizable on `grid` is one
 // that b hears. Per beacon, the ids of the rooms it serves, in floor plan order.
@@ -120,9 +118,9 @@ struct RoomCoverage {
   double ambiguous_m2 = 0.0;           // grid share × exact navigable area
   double localizable_m2 = 0.0;         // grid share × exact navigable area
   double localizable_fraction = 0.0;
-  Percentiles hdop;                    // over localizable cells
-  Percentiles expected_error_m;        // HDOP · c · σ_t over localizable cells
-  std::size_t cells = 0;               // navigable grid cells behind the grid figures
+  Percentiles hdop;              // over localizable cells
+  Percentiles expected_error_m;  // HDOP · c · σ_t over localizable cells
+  std::size_t cells = 0;         // navigable grid cells behind the grid figures
 };
 
 // A room's circulation corridor (SPEC §18, --cover routes): its area and the share of it that
@@ -149,9 +147,9 @@ struct CoverageReport {
   std::string hearing_model = "sector";  // which rule heard: SPEC §3's sector or §14's beam
   double cell_m = 0.0;
   std::vector<RoomCoverage> rooms;
-  HouseCoverage house;                 // over the rooms the house's share counts (SPEC §18)
-  std::vector<std::string> left_out;   // ids of the rooms it does not: outdoor, no beacon of their own
-  HouseCoverage every_room;            // the same totals over every room
+  HouseCoverage house;                // over the rooms the house's share counts (SPEC §18)
+  std::vector<std::string> left_out;  // ids of the rooms it does not: outdoor, no beacon of their own
+  HouseCoverage every_room;           // the same totals over every room
   // With --cover routes: per room (in room order) and over the rooms counted.
   std::vector<CorridorCoverage> corridors;
   CorridorCoverage house_corridor;
@@ -173,8 +171,7 @@ HouseCoverage house_totals(std::span<const RoomCoverage> rooms, const std::vecto
 CoverageReport summarize(const Scene& scene, const ExactCoverage& exact, const CoverageGrid& grid,
                          std::span<const Beacon> beacons, bool include_outdoor = false);
 
-CoverageReport evaluate(const Scene& scene, std::span<const Beacon> beacons,
-                        const CoverageOptions& options = {});
+CoverageReport evaluate(const Scene& scene, std::span<const Beacon> beacons, const CoverageOptions& options = {});
 
 // SPEC §7 JSON (stable key order) and a readable table.
 std::string to_json(const CoverageReport& report);

@@ -29,9 +29,7 @@ struct GridSpec {
   std::size_t index(int i, int j) const {
     return static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i);
   }
-  Vec2 centre(int i, int j) const {
-    return {origin.x + ((i0 + i) + 0.5) * cell, origin.y + ((j0 + j) + 0.5) * cell};
-  }
+  Vec2 centre(int i, int j) const { return {origin.x + ((i0 + i) + 0.5) * cell, origin.y + ((j0 + j) + 0.5) * cell}; }
   // The cell whose square contains p, if inside the grid.
   std::optional<std::size_t> cell_of(Vec2 p) const;
 };

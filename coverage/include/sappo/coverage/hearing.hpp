@@ -18,22 +18,22 @@
 namespace sappo::coverage {
 
 using geometry::Beacon;
+using geometry::Region;
 using geometry::SystemParams;
 using geometry::Vec2;
-using geometry::Region;
 
 enum class HearingModel { sector, beam };
 HearingModel hearing_model(const SystemParams& system);  // "sector" | "beam"
 
 // The link of SPEC §14 for one beacon: what the margin needs besides the geometry.
 struct BeamLink {
-  double k_a = 0.0;              // wavenumber × piston radius
+  double k_a = 0.0;  // wavenumber × piston radius
   double floor_db = -20.0;
   double absorption_db_m = 0.0;  // α_air
   double r0_m = 0.0;             // on-axis range (given, or calibrated from range and cone)
   double cos_emitter = 1.0;      // cos δ_t: the ring's worst heading, 180°/ring_sides off
   double cos_tilt = 1.0, sin_tilt = 0.0;
-  int receivers = 4;             // arc / 22.5°, axes 22.5° apart centred on the yaw
+  int receivers = 4;  // arc / 22.5°, axes 22.5° apart centred on the yaw
 };
 
 // A heard set in polar coordinates about the beacon: at each bearing (radians relative to the
@@ -50,13 +50,13 @@ struct PolarProfile {
 
 struct HearingGeometry {
   HearingModel model = HearingModel::sector;
-  BeamLink beam;                                  // beam only
-  std::shared_ptr<const PolarProfile> profile;    // beam only: shared by every equal beacon
+  BeamLink beam;                                // beam only
+  std::shared_ptr<const PolarProfile> profile;  // beam only: shared by every equal beacon
   Vec2 position;
   double beacon_z = 0.0;
   double emitter_z = 0.0;
   double yaw_rad = 0.0;
-  double arc_rad = 0.0;        // full horizontal arc; ≥ 2π means all around
+  double arc_rad = 0.0;  // full horizontal arc; ≥ 2π means all around
   // Sector: the blind radius from the vertical cones, and min(horizontal range, outer cone
   // limit), < d_min when deaf. Beam: the radius round the foot within which no bearing of the
   // arc is heard (0 with the default floor), and the farthest distance heard at any bearing.

@@ -28,8 +28,8 @@ struct CirculationRoute {
 struct RoomRoutes {
   std::vector<RouteEnd> ends;
   std::vector<CirculationRoute> routes;
-  bool given = false;        // the floor plan's own routes
-  Region corridor;           // the routes swept by route_half_width_m, on the navigable floor
+  bool given = false;  // the floor plan's own routes
+  Region corridor;     // the routes swept by route_half_width_m, on the navigable floor
   double corridor_m2 = 0.0;
 };
 

@@ -54,10 +54,12 @@ geometry::Result<std::vector<RadioZone>> radio_zones(const geometry::PlanFile& p
 // every room, and the zone's members, index k with radio id k + 1. Defined for HostDeployment
 // and RobotDeployment.
 template <class T>
-std::optional<geometry::Diagnostic> build_zone_deployment(const geometry::PlanFile& plan, const FirmwareOptions& options,
-                                                          int zone, core::Deployment<T, HostLimits>* out);
+std::optional<geometry::Diagnostic> build_zone_deployment(const geometry::PlanFile& plan,
+                                                          const FirmwareOptions& options, int zone,
+                                                          core::Deployment<T, HostLimits>* out);
 // Every zone's, zone z in (*out)[z] (the zones worked out once).
-std::optional<geometry::Diagnostic> build_zone_deployments(const geometry::PlanFile& plan, const FirmwareOptions& options,
+std::optional<geometry::Diagnostic> build_zone_deployments(const geometry::PlanFile& plan,
+                                                           const FirmwareOptions& options,
                                                            std::vector<std::unique_ptr<HostDeployment>>* out);
 
 // Options matching the plan: sigma_range_m = c(temperature_c)·sigma_tof_us, its humidity.

@@ -18,27 +18,27 @@ namespace sappo::geometry {
 // The physical model's parameters (SPEC §2). A floor plan's `system` block overrides them
 // by these exact names.
 struct SystemParams {
-  double beacon_height_m = 1.70;    // seed §6.1
-  double emitter_height_m = 1.45;   // seed §6.1, §11.2
-  double arc_deg = 90.0;            // 4 transducers of 22.5° each
-  double cone_deg = 30.0;           // full vertical cone of a beacon transducer
-  double tilt_deg = 0.0;            // beacon tilt down from horizontal
-  double emitter_cone_deg = 30.0;   // full vertical cone of the robot's ring transducers
-  double emitter_tilt_deg = 0.0;    // elevation of the ring transducers' axis (0 = horizontal)
+  double beacon_height_m = 1.70;   // seed §6.1
+  double emitter_height_m = 1.45;  // seed §6.1, §11.2
+  double arc_deg = 90.0;           // 4 transducers of 22.5° each
+  double cone_deg = 30.0;          // full vertical cone of a beacon transducer
+  double tilt_deg = 0.0;           // beacon tilt down from horizontal
+  double emitter_cone_deg = 30.0;  // full vertical cone of the robot's ring transducers
+  double emitter_tilt_deg = 0.0;   // elevation of the ring transducers' axis (0 = horizontal)
   std::string transducer = "hc-sr04";
-  double range_m = 9.0;             // slant range; follows `transducer` unless given
-  int ring_sides = 12;              // seed §12: DANI 12, RODI 8
+  double range_m = 9.0;  // slant range; follows `transducer` unless given
+  int ring_sides = 12;   // seed §12: DANI 12, RODI 8
   double ring_side_m = 0.045;
   double ring_gap_m = 0.0;
   double beacon_side_m = 0.045;
   double latency_us = 0.0;
-  double sigma_tof_us = 25.0;       // seed §13
-  double outlier_share = 0.10;      // seed §13
+  double sigma_tof_us = 25.0;   // seed §13
+  double outlier_share = 0.10;  // seed §13
   double temperature_c = 20.0;
   std::optional<double> humidity_pct;
-  double min_cycle_ms = 30.0;       // seed §5, §11.1.1
+  double min_cycle_ms = 30.0;  // seed §5, §11.1.1
   double robot_radius_m = 0.20;
-  double ceiling_height_m = 2.50;   // seed §3
+  double ceiling_height_m = 2.50;  // seed §3
   double hdop_max = 2.5;
   double target_fraction = 0.95;
   double cable_reach_m = 1.5;
@@ -47,9 +47,9 @@ struct SystemParams {
   // Which rule says a beacon hears the robot (SPEC §3 conditions 1-3, or the link margin of
   // SPEC §14); line of sight applies to both. The beam_* numbers only matter for "beam".
   std::string hearing_model = "sector";
-  double beam_frequency_hz = 40000.0;     // the transducers' carrier
-  double beam_piston_radius_m = 0.0063;   // 16 mm cans
-  double beam_floor_db = -20.0;           // gain never below this off axis
+  double beam_frequency_hz = 40000.0;         // the transducers' carrier
+  double beam_piston_radius_m = 0.0063;       // 16 mm cans
+  double beam_floor_db = -20.0;               // gain never below this off axis
   std::optional<double> absorption_db_per_m;  // else ISO 9613-1 from temperature, humidity
   std::optional<double> beam_r0_m;            // on-axis range; else calibrated from range_m, cone_deg
 
@@ -63,9 +63,9 @@ inline constexpr double kReplySlot_ms = 0.5;
 
 struct Obstacle {
   std::string name;
-  Ring polygon;            // counter-clockwise
-  double height_m = 3.0;   // its top; default: floor to ceiling, e.g. a pillar
-  double base_m = 0.0;     // its bottom: a wall cabinet or a pendant lamp hangs above the floor
+  Ring polygon;           // counter-clockwise
+  double height_m = 3.0;  // its top; default: floor to ceiling, e.g. a pillar
+  double base_m = 0.0;    // its bottom: a wall cabinet or a pendant lamp hangs above the floor
   // Whether the robot's centre must keep clear of it: anything reaching below the robot's
   // emitter ring (its top) is in the robot's way; a cabinet above it is not.
   bool in_the_robots_way(double emitter_height_m) const { return base_m < emitter_height_m; }
@@ -74,10 +74,10 @@ struct Obstacle {
 struct Room {
   std::string id;
   std::string name;
-  Ring polygon;                    // counter-clockwise
+  Ring polygon;  // counter-clockwise
   std::vector<Obstacle> obstacles;
-  std::vector<Segment> no_mount;   // wall stretches where no beacon may go
-  bool outdoor = false;            // a terrace or balcony: planned only when asked
+  std::vector<Segment> no_mount;  // wall stretches where no beacon may go
+  bool outdoor = false;           // a terrace or balcony: planned only when asked
 };
 
 struct Opening {

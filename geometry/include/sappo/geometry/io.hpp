@@ -24,8 +24,7 @@ Result<FloorPlan> parse_floorplan(std::string_view text, const std::string& sour
 // Beacons are checked against the floor plan they will be evaluated in; missing fields take
 // the plan's `system` values and SPEC §2 defaults, power follows the outlets when not given.
 Result<std::vector<Beacon>> load_beacons(const std::string& path, const FloorPlan& plan);
-Result<std::vector<Beacon>> parse_beacons(std::string_view text, const std::string& source,
-                                          const FloorPlan& plan);
+Result<std::vector<Beacon>> parse_beacons(std::string_view text, const std::string& source, const FloorPlan& plan);
 
 // The geometric rules for one beacon (in its room, not inside an obstacle taller than it,
 // not on an opening, arc facing into the room when on a wall). Returns the broken rule.

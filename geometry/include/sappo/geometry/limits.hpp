@@ -13,9 +13,9 @@
 namespace sappo::geometry::limits {
 
 // Files.
-inline constexpr std::size_t kMaxJsonFileBytes = 64u << 20;   // floor plans, beacons, plans
-inline constexpr std::size_t kMaxCsvFileBytes = 512u << 20;   // logs and paths
-inline constexpr int kMaxJsonDepth = 64;                       // nested objects and arrays
+inline constexpr std::size_t kMaxJsonFileBytes = 64u << 20;  // floor plans, beacons, plans
+inline constexpr std::size_t kMaxCsvFileBytes = 512u << 20;  // logs and paths
+inline constexpr int kMaxJsonDepth = 64;                     // nested objects and arrays
 // Values in one JSON document (a 200-room plan holds some 35 000): the DOM stays near 100 MB.
 inline constexpr std::size_t kMaxJsonValues = 2000000;
 
@@ -26,8 +26,8 @@ inline constexpr double kMaxCoordinate_m = 10000.0;
 
 // A floor plan.
 inline constexpr std::size_t kMaxRooms = 5000;
-inline constexpr std::size_t kMaxRingVertices = 5000;       // one room's or obstacle's polygon
-inline constexpr std::size_t kMaxTotalVertices = 200000;    // every polygon of the plan
+inline constexpr std::size_t kMaxRingVertices = 5000;     // one room's or obstacle's polygon
+inline constexpr std::size_t kMaxTotalVertices = 200000;  // every polygon of the plan
 inline constexpr std::size_t kMaxObstaclesPerRoom = 1000;
 inline constexpr std::size_t kMaxOpenings = 20000;
 inline constexpr std::size_t kMaxOutlets = 20000;
@@ -37,7 +37,7 @@ inline constexpr double kMaxObstacleHeight_m = 100.0;
 // Beacons (a plan or a beacon file).
 inline constexpr std::size_t kMaxBeacons = 10000;
 inline constexpr double kMaxBeaconRange_m = 100.0;  // the same cap as system.range_m
-inline constexpr double kMaxYaw_deg = 720.0;         // yaw_deg within ±720: two turns either way
+inline constexpr double kMaxYaw_deg = 720.0;        // yaw_deg within ±720: two turns either way
 
 // Paths, logs and simulations.
 inline constexpr std::size_t kMaxPathPoints = 1000000;
@@ -48,7 +48,7 @@ inline constexpr double kMaxHeading_deg = 1e6;
 // `simulate` and `verify` stream: memory follows the house and the robots, not the bursts or
 // the rows. These bound the time and the disk a file or a flag can ask for: kMaxBursts on the
 // example house is a simulation of 2.3 min of CPU and a log of 1 GB (README).
-inline constexpr std::size_t kMaxBursts = 10000000;  // one simulation: over 3 days at 30 ms a burst
+inline constexpr std::size_t kMaxBursts = 10000000;    // one simulation: over 3 days at 30 ms a burst
 inline constexpr std::size_t kMaxLogRows = 200000000;  // a log or a truth: 20 readings a burst of the largest
 inline constexpr std::size_t kMaxLogFileBytes = std::size_t{16} << 30;  // 16 GiB: a log or a truth
 inline constexpr std::size_t kMaxLogRobots = 64;

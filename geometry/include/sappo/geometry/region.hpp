@@ -88,11 +88,10 @@ inline Vec2 from_fixed(FixedPoint p) {
 // cut into equal chords of at most max_step_rad, placed on a slightly larger radius so that
 // every chord triangle has exactly the area of its circular sector: whole arcs keep their
 // exact area, and a region cut by a straight wall errs by less than one chord's sagitta.
-Region annular_sector(Vec2 centre, double r_in, double r_out, double start_rad, double sweep_rad,
-                      double max_step_rad);
+Region annular_sector(Vec2 centre, double r_in, double r_out, double start_rad, double sweep_rad, double max_step_rad);
 
 // Ring helpers on plain doubles.
-double signed_area(const Ring& ring);  // positive when counter-clockwise
+double signed_area(const Ring& ring);          // positive when counter-clockwise
 bool point_in_ring(const Ring& ring, Vec2 p);  // boundary counts as inside
 double distance_to_segment(Vec2 p, const Segment& s);
 Vec2 closest_point_on_segment(Vec2 p, const Segment& s);

@@ -19,8 +19,8 @@ using geometry::Vec2;
 // A mountable place: a straight stretch of wall, or a corner (a single point).
 struct MountSite {
   enum class Kind { stretch, corner } kind = Kind::stretch;
-  Segment span;          // the stretch (a == b for a corner)
-  std::size_t edge = 0;  // room polygon edge the stretch lies on (for a corner: the edge leaving it)
+  Segment span;             // the stretch (a == b for a corner)
+  std::size_t edge = 0;     // room polygon edge the stretch lies on (for a corner: the edge leaving it)
   double yaw_lo_deg = 0.0;  // allowed yaw interval for the arc, counter-clockwise
   double yaw_hi_deg = 0.0;
   double param_length = 0.0;  // share of the parameter line [0, 1) the site takes, in metres

@@ -17,15 +17,14 @@ namespace sappo::planner {
 struct DoorwayCrossing {
   std::string id;
   std::array<std::string, 2> rooms;
-  std::size_t samples = 0;       // navigable samples on the crossing
+  std::size_t samples = 0;  // navigable samples on the crossing
   double localizable_share = 0.0;
   int min_heard = 0;
   int max_heard = 0;
-  double worst_hdop = 0.0;       // over localizable samples
+  double worst_hdop = 0.0;  // over localizable samples
 };
 
 // One crossing per open doorway of `plan`, in its order, sampled on the house's `grid`.
-std::vector<DoorwayCrossing> doorway_crossings(const geometry::FloorPlan& plan,
-                                               const coverage::CoverageGrid& grid);
+std::vector<DoorwayCrossing> doorway_crossings(const geometry::FloorPlan& plan, const coverage::CoverageGrid& grid);
 
 }  // namespace sappo::planner

@@ -25,10 +25,10 @@ namespace sappo::planner {
 using geometry::FloorPlan;
 
 struct PlannerOptions {
-  double target = 0.95;       // share of each room's navigable area to make localizable
+  double target = 0.95;  // share of each room's navigable area to make localizable
   int max_per_room = 8;
-  std::uint64_t seed = 1;     // seeds the discrete sampling; runs are deterministic per seed
-  int threads = 1;            // rooms planned in parallel
+  std::uint64_t seed = 1;          // seeds the discrete sampling; runs are deterministic per seed
+  int threads = 1;                 // rooms planned in parallel
   std::vector<double> arcs{90.0};  // arc variants a beacon may use
   // The seed's simplified mode: beacon and emitter at the same height, a robot of no size,
   // and two-beacon coverage (not localizability) as the criterion, to compare with its claims.
@@ -36,8 +36,8 @@ struct PlannerOptions {
   // Rooms marked outdoor (terraces, balconies) get beacons only when asked: a terrace can take a
   // fifth of a house's beacons for a robot that never goes there.
   bool include_outdoor = false;
-  double search_cell_m = 0.10;  // grid the optimiser scores on
-  double final_cell_m = 0.02;   // grid the chosen layouts are checked and reported on
+  double search_cell_m = 0.10;     // grid the optimiser scores on
+  double final_cell_m = 0.02;      // grid the chosen layouts are checked and reported on
   int global_evals_per_dim = 250;  // DIRECT-L budget per optimisation variable
   int local_evals_per_dim = 80;    // Sbplx budget per variable and start
   int seed_combinations = 2500;    // discrete layouts tried before the continuous search
@@ -62,7 +62,7 @@ struct PlannerOptions {
   // ... and at most this many in all: a large building's rounds each reach a few rooms of many,
   // and past some thousands they find little (the 200-room building: docs/spec.md §8b).
   int house_max_rounds = 3000;
-  int house_refine_evals = 30;       // Sbplx evaluations refining each beacon's pose
+  int house_refine_evals = 30;  // Sbplx evaluations refining each beacon's pose
   // --cover routes plans the whole house too: a corridor crosses rooms' doorways.
   bool whole_house() const { return house || budget > 0 || !keep.empty() || cover == Cover::routes; }
 
@@ -75,13 +75,13 @@ struct RoomPlan {
   std::string id;
   std::vector<coverage::Beacon> beacons;  // ids assigned by plan_house
   bool target_met = false;
-  double fraction = 0.0;            // on the final grid, this room's beacons alone
+  double fraction = 0.0;  // on the final grid, this room's beacons alone
   double p95_hdop = 0.0;
-  double best_with_one_fewer = 0.0; // best share found with one beacon less
-  std::vector<double> best_by_count;  // best share found with 1, 2, … beacons
-  std::size_t evaluations = 0;      // objective evaluations on the search grid
-  double seconds = 0.0;             // wall time (reported on stderr, never in files)
-  std::string note;                 // why a room has no plan, if it has none
+  double best_with_one_fewer = 0.0;    // best share found with one beacon less
+  std::vector<double> best_by_count;   // best share found with 1, 2, … beacons
+  std::size_t evaluations = 0;         // objective evaluations on the search grid
+  double seconds = 0.0;                // wall time (reported on stderr, never in files)
+  std::string note;                    // why a room has no plan, if it has none
   std::vector<std::string> served_by;  // every beacon of the house that serves it (SPEC §18)
   // Per-room plans: the room's share with the other rooms' beacons alone, when it has beacons
   // of its own (the report names the rooms the neighbours already bring to the target).
@@ -100,9 +100,9 @@ struct HousePlan {
   bool enabled = false;
   int budget = 0;
   std::size_t kept = 0;
-  std::size_t candidates = 0;  // wall poses the search chose from
-  std::size_t rounds = 0;      // destroy-and-repair rounds run
-  std::size_t evaluations = 0; // gains, losses and refined poses scored on the search grid
+  std::size_t candidates = 0;   // wall poses the search chose from
+  std::size_t rounds = 0;       // destroy-and-repair rounds run
+  std::size_t evaluations = 0;  // gains, losses and refined poses scored on the search grid
   // With --cover routes: the corridors' area and localizable share over the rooms planned.
   double corridor_m2 = 0.0;
   double corridor_share = 0.0;
@@ -131,8 +131,8 @@ struct PlanResult {
 };
 
 // Called as rooms and beacon counts progress (from the planning threads, serialised).
-using PlanProgress = std::function<void(std::size_t rooms_done, std::size_t rooms_total,
-                                        const std::string& room, int beacons)>;
+using PlanProgress =
+    std::function<void(std::size_t rooms_done, std::size_t rooms_total, const std::string& room, int beacons)>;
 
 // Called once per room as it is finished, with how many are (from the planning threads,
 // serialised): the CLI's progress lines when stderr is not a terminal.
@@ -142,8 +142,8 @@ using RoomDone = std::function<void(std::size_t rooms_done, std::size_t rooms_to
 FloorPlan planning_floorplan(const FloorPlan& plan, const PlannerOptions& options);
 
 // Plans room by room (SPEC §8), or the whole house at once when options.whole_house().
-PlanResult plan_house(const FloorPlan& plan, const PlannerOptions& options,
-                      const PlanProgress& progress = {}, const RoomDone& room_done = {});
+PlanResult plan_house(const FloorPlan& plan, const PlannerOptions& options, const PlanProgress& progress = {},
+                      const RoomDone& room_done = {});
 
 // The whole-house planner (SPEC §18): plan_house calls it for options.whole_house().
 PlanResult plan_whole_house(const FloorPlan& plan, const PlannerOptions& options, const PlanProgress& progress = {});
@@ -162,7 +162,7 @@ struct RoomCheck {
   double fraction = 0.0;
   double p95_hdop = 0.0;
 };
-RoomCheck check_room(const coverage::Scene& scene, std::size_t room,
-                     std::span<const coverage::Beacon> beacons, const PlannerOptions& options);
+RoomCheck check_room(const coverage::Scene& scene, std::size_t room, std::span<const coverage::Beacon> beacons,
+                     const PlannerOptions& options);
 
 }  // namespace sappo::planner

@@ -38,9 +38,8 @@ ModelComparison compare_models(const PlanResult& a, const PlanResult& b);
 
 // Everything sappo plan writes about the plan itself (maps and firmware come from their own
 // stages). `floorplan_file` is recorded as given; `tool_version` names the tool.
-PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_file,
-                         const std::string& tool_version, const PowerModel& power,
-                         const ModelComparison* comparison = nullptr);
+PlanOutputs plan_outputs(const PlanResult& plan, const std::string& floorplan_file, const std::string& tool_version,
+                         const PowerModel& power, const ModelComparison* comparison = nullptr);
 
 // The PlanFile (as sappo-plan v1 reads back) for a result.
 geometry::PlanFile plan_file(const PlanResult& plan, const std::string& floorplan_file,

@@ -15,8 +15,8 @@ struct Image {
   std::vector<std::uint8_t> rgb;  // rows top first, 3 bytes per pixel
 
   std::array<std::uint8_t, 3> at(int column, int row) const {
-    const std::size_t i = (static_cast<std::size_t>(row) * static_cast<std::size_t>(width) +
-                           static_cast<std::size_t>(column)) * 3;
+    const std::size_t i =
+        (static_cast<std::size_t>(row) * static_cast<std::size_t>(width) + static_cast<std::size_t>(column)) * 3;
     return {rgb[i], rgb[i + 1], rgb[i + 2]};
   }
 };

@@ -49,12 +49,12 @@ struct Colour {
   friend bool operator==(Colour, Colour) = default;
 };
 struct MapPalette {
-  Colour background;             // outside the house
-  Colour unreachable;            // in a room, beyond the robot's reach
-  std::array<Colour, 4> count;   // layer count: heard by 0, 1, 2, 3 or more beacons
-  Colour few_beacons;            // layers hdop, error: heard by fewer than two
-  Colour poor_geometry;          // layers hdop, error: HDOP above hdop_max
-  Colour hatch;                  // mirror ambiguity, on every layer
+  Colour background;            // outside the house
+  Colour unreachable;           // in a room, beyond the robot's reach
+  std::array<Colour, 4> count;  // layer count: heard by 0, 1, 2, 3 or more beacons
+  Colour few_beacons;           // layers hdop, error: heard by fewer than two
+  Colour poor_geometry;         // layers hdop, error: HDOP above hdop_max
+  Colour hatch;                 // mirror ambiguity, on every layer
   Colour wall;
   Colour closed_door;
   Colour beacon;
@@ -69,14 +69,14 @@ inline constexpr const char* kDefaultFontDir = "/usr/share/fonts/truetype/dejavu
 struct MapOptions {
   Layer layer = Layer::count;
   View view = View::top;
-  double px_per_m = 50.0;            // top view scale
-  int width = 1280;                  // 3D view size in pixels (a top view sizes itself)
+  double px_per_m = 50.0;  // top view scale
+  int width = 1280;        // 3D view size in pixels (a top view sizes itself)
   int height = 960;
   // Samples per pixel side for anti-aliasing (the picture is drawn this many times larger and
   // box-filtered down); 0 picks 3 for a top view and 2 for the 3D view.
   int supersample = 0;
-  std::optional<std::size_t> room;   // top view of this room only (index into the floor plan)
-  std::string title;                 // empty: "<floor plan name>: <what the layer shows>"
+  std::optional<std::size_t> room;         // top view of this room only (index into the floor plan)
+  std::string title;                       // empty: "<floor plan name>: <what the layer shows>"
   std::string font_dir = kDefaultFontDir;  // DejaVuSans.ttf and DejaVuSans-Bold.ttf
   // The house's share in the subtitle counts outdoor rooms without beacons (SPEC §18).
   bool include_outdoor = false;
@@ -113,10 +113,10 @@ struct RenderedMap {
   // GL backend.
   enum class Failure { none, options, font, backend };
   Failure failure = Failure::none;
-  std::string error;            // empty on success
+  std::string error;  // empty on success
   Image image;
-  std::string png;              // image, encoded
-  std::string sidecar_json;     // the transform (SPEC §9), see docs/render.md
+  std::string png;           // image, encoded
+  std::string sidecar_json;  // the transform (SPEC §9), see docs/render.md
   std::vector<LabelBox> labels;
   std::vector<MarkBox> marks;
   bool ok() const { return failure == Failure::none; }
@@ -179,15 +179,15 @@ RenderedMap render_house_curve(MapRenderer& renderer, std::span<const HouseCurve
 
 // The maps `sappo plan` writes.
 struct PlanMapOptions {
-  double px_per_m = 50.0;          // house maps
-  double room_px_per_m = 100.0;    // one map per room
+  double px_per_m = 50.0;        // house maps
+  double room_px_per_m = 100.0;  // one map per room
   // A top view too large to draw at its scale is drawn at the largest that fits
   // (fitting_px_per_m), and said in PlanMaps::notes; false: it fails, as an explicit scale must.
   bool fit = true;
   Layer room_layer = Layer::error;
-  bool include_outdoor = false;  // as the plan: its house share counts outdoor rooms
+  bool include_outdoor = false;                     // as the plan: its house share counts outdoor rooms
   std::vector<std::vector<geometry::Vec2>> routes;  // drawn on the top views (MapOptions::routes)
-  std::vector<HouseCurvePoint> curve;  // a whole-house plan's curve: house_curve.png when given
+  std::vector<HouseCurvePoint> curve;               // a whole-house plan's curve: house_curve.png when given
   double target = 0.95;
   int width_3d = 1280;
   int height_3d = 960;
@@ -196,7 +196,7 @@ struct PlanMapOptions {
 };
 
 struct RenderedFile {
-  std::string name;   // relative file name, e.g. "house_count.png"
+  std::string name;  // relative file name, e.g. "house_count.png"
   std::string bytes;
 };
 

@@ -74,8 +74,7 @@ RenderedMap render_track_map(MapRenderer& renderer, const coverage::Scene& scene
                              std::span<const geometry::Beacon> beacons, const coverage::ExactCoverage& exact,
                              const coverage::CoverageGrid& grid, std::span<const TrackPoint> points,
                              const TrackMapOptions& options = {});
-RenderedMap render_error_cdf(MapRenderer& renderer, std::span<const TrackPoint> points,
-                             const CdfOptions& options = {});
+RenderedMap render_error_cdf(MapRenderer& renderer, std::span<const TrackPoint> points, const CdfOptions& options = {});
 
 struct VerifyMapOptions {
   double px_per_m = 50.0;

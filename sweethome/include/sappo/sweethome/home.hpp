@@ -23,16 +23,16 @@ inline constexpr std::uint64_t kMaxHomeFileBytes = std::uint64_t{4} << 30;  // t
 inline constexpr std::uint64_t kMaxZipEntries = 20000;                      // models, textures, icons
 inline constexpr std::uint64_t kMaxZipEntryBytes = std::uint64_t{4} << 30;  // any entry, as declared
 inline constexpr std::uint64_t kMaxHomeXmlBytes = std::uint64_t{64} << 20;  // Home.xml, like a JSON input
-inline constexpr int kMaxGroupDepth = 100;              // furniture groups inside groups
-inline constexpr std::size_t kMaxRooms = 5000;          // <room> elements, every level
-inline constexpr std::size_t kMaxRoomPoints = 5000;     // points of one room
-inline constexpr std::size_t kMaxPoints = 200000;       // points of every room
+inline constexpr int kMaxGroupDepth = 100;                                  // furniture groups inside groups
+inline constexpr std::size_t kMaxRooms = 5000;                              // <room> elements, every level
+inline constexpr std::size_t kMaxRoomPoints = 5000;                         // points of one room
+inline constexpr std::size_t kMaxPoints = 200000;                           // points of every room
 inline constexpr std::size_t kMaxWalls = 20000;
-inline constexpr std::size_t kMaxPieces = 50000;        // furniture, doors, windows and lights, grouped or not
+inline constexpr std::size_t kMaxPieces = 50000;  // furniture, doors, windows and lights, grouped or not
 inline constexpr std::size_t kMaxLevels = 1000;
-inline constexpr double kMaxCoordinate_cm = 1e6;        // every x, y: ±10 km
-inline constexpr double kMaxSize_cm = 1e6;              // widths, depths, heights, thicknesses, elevations
-inline constexpr int kMaxArcChords = 720;               // an arc wall's outline, whatever its extent or radius
+inline constexpr double kMaxCoordinate_cm = 1e6;  // every x, y: ±10 km
+inline constexpr double kMaxSize_cm = 1e6;        // widths, depths, heights, thicknesses, elevations
+inline constexpr int kMaxArcChords = 720;         // an arc wall's outline, whatever its extent or radius
 // What the import summary prints: names cut to this many bytes, and at most this many lines of
 // what was left out (then a count of the rest).
 inline constexpr std::size_t kMaxShownNameBytes = 80;
@@ -49,21 +49,21 @@ struct ImportSummary {
   std::string level;                // the level imported ("" for a home without levels)
   int rooms = 0;                    // rooms of the floor plan (pieces of cut rooms counted)
   std::vector<std::string> outdoor_rooms;
-  int openings = 0;                 // doors between two rooms
-  int doors_outside = 0;            // doors to the outside: no_mount stretches
-  int windows = 0;                  // windows: no_mount stretches
-  int obstacles = 0;                // obstacles (furniture and partition walls)
+  int openings = 0;       // doors between two rooms
+  int doors_outside = 0;  // doors to the outside: no_mount stretches
+  int windows = 0;        // windows: no_mount stretches
+  int obstacles = 0;      // obstacles (furniture and partition walls)
   int outlets = 0;
-  int beacons = 0;                  // pieces named "... sappo beacon"
-  bool rooms_from_walls = false;    // no rooms in the home: found between the walls
+  int beacons = 0;                    // pieces named "... sappo beacon"
+  bool rooms_from_walls = false;      // no rooms in the home: found between the walls
   std::vector<std::string> left_out;  // one line per thing not taken, with the reason
   // A few lines for stderr: "imported level 'Level 0': 5 rooms (1 outdoor: Balcony), ...".
   std::string text() const;
 };
 
 struct ImportedHome {
-  geometry::FloorPlan plan;              // validated by the floor plan reader
-  std::vector<geometry::Beacon> beacons; // sappo beacons found in the home (exported ones)
+  geometry::FloorPlan plan;               // validated by the floor plan reader
+  std::vector<geometry::Beacon> beacons;  // sappo beacons found in the home (exported ones)
   ImportSummary summary;
 };
 

@@ -39,14 +39,14 @@ struct SimulationOptions {
   // centres less both apothems as the core projects them, exactly the core's model
   // (Deployment::model_floor_distance_m: a noiseless log then gives exact fixes).
   bool transducer_geometry = true;
-  double jitter_us = 25.0;          // 1σ Gaussian timing noise (seed §13); 0: off
-  double outlier_share = 0.10;      // readings detected late (seed §13: about 10 %); 0: off
-  int max_slip_cycles = 6;          // a late detection slips 1..this many 25 µs carrier cycles
-  bool reflections = true;          // first-order wall reflections where the direct path is blocked
-  double reflection_loss_db = 3.0;  // lost at each wall bounce
-  double absorption_db_per_m = 1.3;  // air at 40 kHz, 20 °C, 50 % RH (ISO 9613-1)
-  double loss_share = 0.02;         // reply packets lost on the radio; 0: off
-  double drift_c_per_min = 0.0;     // temperature drift; 0: off
+  double jitter_us = 25.0;                         // 1σ Gaussian timing noise (seed §13); 0: off
+  double outlier_share = 0.10;                     // readings detected late (seed §13: about 10 %); 0: off
+  int max_slip_cycles = 6;                         // a late detection slips 1..this many 25 µs carrier cycles
+  bool reflections = true;                         // first-order wall reflections where the direct path is blocked
+  double reflection_loss_db = 3.0;                 // lost at each wall bounce
+  double absorption_db_per_m = 1.3;                // air at 40 kHz, 20 °C, 50 % RH (ISO 9613-1)
+  double loss_share = 0.02;                        // reply packets lost on the radio; 0: off
+  double drift_c_per_min = 0.0;                    // temperature drift; 0: off
   double reply_slot_ms = geometry::kReplySlot_ms;  // one reply with its ACK (confirmation cycles)
   // Confirmation cycles: after the last reply the robot waits a random 0..dither_ms more, so
   // that an echo of the previous burst does not land at the same range burst after burst.

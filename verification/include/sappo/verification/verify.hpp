@@ -31,7 +31,7 @@ struct VerifyOptions {
   int window = kCore.window;                   // moving average
   double ema_alpha = kCore.ema_alpha;
   double kalman_q_m2 = kCore.kalman_q_m2;
-  double track_alpha = kCore.track_alpha;      // the range tracker's gains (gate and track filter)
+  double track_alpha = kCore.track_alpha;  // the range tracker's gains (gate and track filter)
   double track_beta = kCore.track_beta;
   double motion_accel_psd = kCore.motion_accel_psd;
   double motion_max_sigma_m = kCore.motion_max_sigma_m;  // 0: no fix withheld as uncertain
@@ -52,15 +52,13 @@ struct FixRecord {
   double y = 0.0;
   double hdop = 0.0;
   int used = 0;
-  bool settled = false;         // every used reading's filter had warmed up (core Fix::settled)
-  int room = -1;                // the core's room of the fix, -1 when none
+  bool settled = false;  // every used reading's filter had warmed up (core Fix::settled)
+  int room = -1;         // the core's room of the fix, -1 when none
   // The burst came sooner after the robot's previous one than the quiet cycle allows: a wall
   // bounce of that one could still beat a beacon's direct path (core Localizer::quiet_delay_s).
   bool into_echoes = false;
-  std::vector<int> beacons;     // plan indices of the readings the fix used
-  bool usable() const {
-    return status == core::FixStatus::kOk || status == core::FixStatus::kNotConverged;
-  }
+  std::vector<int> beacons;  // plan indices of the readings the fix used
+  bool usable() const { return status == core::FixStatus::kOk || status == core::FixStatus::kNotConverged; }
 };
 
 // The robot's localizer over the plan's radio zones, as its header has it: in a house of one
@@ -160,7 +158,7 @@ struct ErrorStats {
 
 struct Verification {
   std::size_t cycles = 0;
-  std::size_t fixes = 0;  // usable fixes
+  std::size_t fixes = 0;                        // usable fixes
   std::map<std::string, std::size_t> statuses;  // cycles by outcome
   // The median time between a robot's bursts, and the spacing the plan keeps for a burst's
   // echoes to die out (min_cycle_ms).
@@ -176,7 +174,9 @@ struct Verification {
   // and the readings left out because their beacon does not report on the zone's channel the
   // robot listened to then. One zone: 1, 0, 0 (and the JSON and text say nothing of zones).
   std::size_t zones = 1, zone_switches = 0, unheard_readings = 0;
-  double into_echoes_share() const { return cycles ? static_cast<double>(bursts_into_echoes) / static_cast<double>(cycles) : 0.0; }
+  double into_echoes_share() const {
+    return cycles ? static_cast<double>(bursts_into_echoes) / static_cast<double>(cycles) : 0.0;
+  }
   bool echo_overlap() const { return into_echoes_share() > 0.05; }
   // With truth: every usable fix, and those whose true position the plan calls localizable.
   std::optional<ErrorStats> all;
