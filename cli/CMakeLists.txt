@@ -4,7 +4,7 @@ sappo_embed_text(HOUSE_SRC example_house ${PROJECT_SOURCE_DIR}/examples/house.js
 sappo_embed_text(HOUSE_BEACONS_SRC example_house_beacons ${PROJECT_SOURCE_DIR}/examples/house.beacons.json)
 
 file(GLOB SAPPO_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_command.cpp)
-add_executable(sappo main.cpp common.cpp outputs.cpp ${SAPPO_COMMAND_SOURCES} ${HOUSE_SRC} ${HOUSE_BEACONS_SRC})
+add_executable(sappo main.cpp common.cpp outputs.cpp plan_steps.cpp ${SAPPO_COMMAND_SOURCES} ${HOUSE_SRC} ${HOUSE_BEACONS_SRC})
 target_include_directories(sappo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sappo PRIVATE sappo::coverage sappo::planner sappo::render sappo::firmware_config
                                     sappo::verification sappo::sweethome CLI11::CLI11)

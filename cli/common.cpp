@@ -26,13 +26,6 @@ const char* example_house_beacons();
 namespace sappo::cli {
 namespace {
 
-template <class T>
-T take(geometry::Result<T>&& loaded) {
-  for (const auto& w : loaded.warnings) std::cerr << "sappo: warning: " << w.str() << "\n";
-  if (!loaded.ok()) throw UsageError(loaded.error->str());
-  return std::move(*loaded.value);
-}
-
 GlobalOptions& globals() {
   static GlobalOptions options;
   return options;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <stdexcept>
+#include <iostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,6 +27,14 @@ struct GlobalOptions {
 
 // Makes the global flags known to the loaders below (main calls it once after parsing).
 void set_global_options(const GlobalOptions& global);
+
+// The value of a library's Result: its warnings on stderr, its error the user's (exit 2).
+template <class T>
+T take(geometry::Result<T>&& loaded) {
+  for (const auto& w : loaded.warnings) std::cerr << "sappo: warning: " << w.str() << "\n";
+  if (!loaded.ok()) throw UsageError(loaded.error->str());
+  return std::move(*loaded.value);
+}
 
 // Loads a floor plan, or the built-in example house when `path` is empty. Warnings go to
 // stderr; an error throws UsageError with the file, JSON path and rule. A Sweet Home 3D home

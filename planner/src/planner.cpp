@@ -13,6 +13,7 @@
 #include "sappo/geometry/limits.hpp"
 #include "sappo/geometry/text.hpp"
 #include "room_search.hpp"
+#include "sappo/coverage/routes.hpp"
 #include "sappo/planner/doorways.hpp"
 
 namespace sappo::planner {
@@ -116,6 +117,46 @@ std::vector<RoomPlan> plan_rooms(const coverage::Scene& scene, const PlannerOpti
   worker();
   for (auto& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
+  return out;
+}
+
+geometry::Result<bool> check_plannable(const FloorPlan& floorplan, const PlannerOptions& options,
+                                       const std::string& source) {
+  using Checked = geometry::Result<bool>;
+  const FloorPlan planned = planning_floorplan(floorplan, options);
+  std::vector<std::size_t> rooms;
+  for (std::size_t r = 0; r < planned.rooms.size(); ++r) {
+    if (!planned.rooms[r].outdoor || options.include_outdoor) rooms.push_back(r);
+  }
+  if (rooms.empty()) {
+    return Checked::failure(
+        {source, "every room is marked outdoor and --include-outdoor is not given", "no room to plan"});
+  }
+  const coverage::Scene scene(planned);
+  // --cover routes: a station off the robot's floor is the floor plan's error, said now.
+  if (options.cover == PlannerOptions::Cover::routes) {
+    const auto routes = coverage::circulation_routes(scene);
+    if (!routes.ok()) {
+      geometry::Diagnostic d = *routes.error;
+      d.file = source;
+      return Checked::failure(d);
+    }
+  }
+  std::string without_floor;
+  std::size_t empty = 0;
+  for (const std::size_t r : rooms) {
+    if (scene.navigable(r).area() > 0.0) continue;
+    ++empty;
+    without_floor += (without_floor.empty() ? "" : ", ") + geometry::printable(planned.rooms[r].id);
+  }
+  const std::string radius = "system.robot_radius_m " + geometry::general(planned.system.robot_radius_m) + " m";
+  if (empty == rooms.size()) {
+    return Checked::failure({source, radius + " leaves no floor the robot can reach in any room", "no room to plan"});
+  }
+  Checked out = Checked::success(true);
+  if (empty > 0)
+    out.warnings.push_back(
+        {source, radius + " leaves no floor the robot can reach in " + without_floor, "no beacons there"});
   return out;
 }
 

@@ -141,6 +141,13 @@ using RoomDone = std::function<void(std::size_t rooms_done, std::size_t rooms_to
 // The floor plan the planner works on: unchanged, or in the seed's simplified mode.
 FloorPlan planning_floorplan(const FloorPlan& plan, const PlannerOptions& options);
 
+// Whether there is anything to plan, said before any planning (otherwise the first thing to
+// notice would be the firmware, naming a plan.json never written): an error when every room is
+// outdoor and not included, when a --cover routes station lies off the robot's floor, or when
+// the robot's radius leaves it no floor in any room; a warning naming the rooms it leaves
+// without floor. `source` names the floor plan in the messages.
+geometry::Result<bool> check_plannable(const FloorPlan& plan, const PlannerOptions& options, const std::string& source);
+
 // Plans room by room (SPEC §8), or the whole house at once when options.whole_house().
 PlanResult plan_house(const FloorPlan& plan, const PlannerOptions& options, const PlanProgress& progress = {},
                       const RoomDone& room_done = {});
