@@ -3,10 +3,29 @@
 #include <nlopt.hpp>
 
 #include <exception>
+#include <new>
 #include <random>
+#include <stdexcept>
 
 namespace sappo::planner::detail {
 namespace {
+
+// Runs one NLopt stage. NLopt reports a stage that stopped short (roundoff_limited,
+// forced_stop, a generic failure) by throwing a runtime_error; the best points are tracked in
+// `top` either way, so the search so far stands. Out of memory and an invalid argument (a bug)
+// are no such stop and go on up.
+template <class Stage>
+void run_stage(Stage&& stage) {
+  try {
+    stage();
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::invalid_argument&) {
+    throw;
+  } catch (const std::runtime_error& stopped) {
+    static_cast<void>(stopped);  // the points found so far are the stage's result
+  }
+}
 
 // Beacons of one room closer than this are treated as stacked and penalised.
 constexpr double kMinSeparation_m = 0.25;
@@ -51,9 +70,8 @@ TopPoints RoomSearch::run(int k, int mains, const TopPoints* fewer) {
     auto* c = static_cast<Context*>(data);
     return c->search->objective(x, c->k, c->mains, *c->top);
   };
-  // Global stage over all k poses. NLopt may stop by throwing (e.g. roundoff_limited);
-  // the best points are tracked in `top` either way.
-  try {
+  // Global stage over all k poses, then a local polish from the best few points found.
+  run_stage([&] {
     nlopt::opt global(options_.global_algorithm.c_str(), static_cast<unsigned>(dims));
     global.set_lower_bounds(std::vector<double>(dims, 0.0));
     global.set_upper_bounds(std::vector<double>(dims, 1.0));
@@ -62,12 +80,10 @@ TopPoints RoomSearch::run(int k, int mains, const TopPoints* fewer) {
     std::vector<double> x(dims, 0.5);
     double fx = 0.0;
     global.optimize(x, fx);
-  } catch (const std::exception&) {
-  }
-  // Local polish from the best few points found so far.
+  });
   const auto starts = top.points();
   for (std::size_t s = 0; s < std::min<std::size_t>(3, starts.size()); ++s) {
-    try {
+    run_stage([&] {
       nlopt::opt local(options_.local_algorithm.c_str(), static_cast<unsigned>(dims));
       local.set_lower_bounds(std::vector<double>(dims, 0.0));
       local.set_upper_bounds(std::vector<double>(dims, 1.0));
@@ -78,8 +94,7 @@ TopPoints RoomSearch::run(int k, int mains, const TopPoints* fewer) {
       std::vector<double> x = starts[s].first;
       double fx = 0.0;
       local.optimize(x, fx);
-    } catch (const std::exception&) {
-    }
+    });
   }
   return top;
 }

@@ -22,9 +22,11 @@ struct Tool {
 };
 
 // A missing cross compiler fails the test: setup.sh installs them for this suite.
-void require(const Tool& tool) {
-  ASSERT_TRUE(tool.path[0] != '\0' && fs::exists(tool.path))
-      << "not found: install " << tool.package << " (sh setup.sh test does)";
+// Whether the tool is there, as an assertion result: a test says ASSERT_TRUE(found(tool)) so
+// that it stops at a missing cross-compiler (an ASSERT inside a helper would stop the helper only).
+[[nodiscard]] inline ::testing::AssertionResult found(const Tool& tool) {
+  if (tool.path[0] != '\0' && fs::exists(tool.path)) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "not found: install " << tool.package << " (sh setup.sh test does)";
 }
 
 const Tool kAvrGcc{SAPPO_AVR_GCC, "gcc-avr avr-libc"};

@@ -47,9 +47,9 @@ class FirmwareTargets : public ::testing::Test {
 std::string* FirmwareTargets::dir_ = nullptr;
 
 TEST_F(FirmwareTargets, EveryBeaconHeaderBuildsForTheAtmega328AndLeavesItsRamAlone) {
-  require(kAvrGcc);
-  require(kAvrGxx);
-  require(kAvrSize);
+  ASSERT_TRUE(found(kAvrGcc));
+  ASSERT_TRUE(found(kAvrGxx));
+  ASSERT_TRUE(found(kAvrSize));
   const std::string source = std::string(SAPPO_FIRMWARE_TARGETS) + "/beacon_main.c";
   const std::string flags = " -mmcu=atmega328p -Os -Wall -Wextra -Werror -I" + q(fw());
   int beacons = 0;
@@ -83,9 +83,9 @@ TEST_F(FirmwareTargets, EveryBeaconHeaderBuildsForTheAtmega328AndLeavesItsRamAlo
 }
 
 TEST_F(FirmwareTargets, RobotHeaderAndCoreBuildForCortexM4WithoutHeapOrDoubles) {
-  require(kArmGcc);
-  require(kArmGxx);
-  require(kArmNm);
+  ASSERT_TRUE(found(kArmGcc));
+  ASSERT_TRUE(found(kArmGxx));
+  ASSERT_TRUE(found(kArmNm));
   const std::string work = scratch("arm");
   const std::string object = work + "/robot.o";
   const std::string elf = work + "/robot.elf";
@@ -240,9 +240,9 @@ TEST_F(FirmwareTargetsBeam, TheRobotCoreHearsByTheBeamFromTheHeaderAsTheToolDoes
 // The beam's margin in the robot's image: built for the Cortex-M4 like the sector's, without
 // heap or doubles; the flash it adds is measured against the sector plan's image.
 TEST_F(FirmwareTargetsBeam, RobotHeaderAndCoreBuildForCortexM4UnderTheBeamWithoutHeapOrDoubles) {
-  require(kArmGcc);
-  require(kArmGxx);
-  require(kArmNm);
+  ASSERT_TRUE(found(kArmGcc));
+  ASSERT_TRUE(found(kArmGxx));
+  ASSERT_TRUE(found(kArmNm));
   const long sector = cortex_m4_flash(fw(), scratch("arm-sector"));
   const long beam = cortex_m4_flash(fw_beam(), scratch("arm-beam"));
   ASSERT_GT(sector, 0);

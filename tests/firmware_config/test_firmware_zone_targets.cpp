@@ -17,9 +17,9 @@ namespace {
 // machinery builds for the Cortex-M4 without heap or doubles, and on the host it localizes
 // along a walk across the whole grid, through the zone borders, with every fix right.
 TEST(FirmwareTargetsZones, TheRobotLocalizesAcrossZoneBordersAndFitsACortexM4) {
-  require(kArmGcc);
-  require(kArmGxx);
-  require(kArmNm);
+  ASSERT_TRUE(found(kArmGcc));
+  ASSERT_TRUE(found(kArmGxx));
+  ASSERT_TRUE(found(kArmNm));
   const std::string dir = temp_dir("fw-zones");
   write_file(dir + "/plan.json", geometry::plan_to_json(grid_plan(20, 10)));
   const auto made = run_sappo({"firmware", dir + "/plan.json", "-o", dir + "/fw"});
@@ -28,7 +28,7 @@ TEST(FirmwareTargetsZones, TheRobotLocalizesAcrossZoneBordersAndFitsACortexM4) {
   EXPECT_NE(made.out.find(" radio zones (channels "), std::string::npos) << made.out;
   // A beacon that reports to more than one zone builds for the ATmega328 as before, and the
   // report loop over its {channel, id} rows (flash) with it.
-  require(kAvrGcc);
+  ASSERT_TRUE(found(kAvrGcc));
   std::string guest;
   for (const auto& entry : fs::directory_iterator(dir + "/fw")) {
     const std::string name = entry.path().filename().string();
