@@ -1,7 +1,10 @@
 # The localization core on its own: its models (ranging, apothems, trilateration, filters)
 # and the Localizer, cycle by cycle.
 sappo_add_test(test_core_models SOURCES test_core_models.cpp LIBS sappo::core GTest::gtest)
-sappo_add_test(test_core_localizer SOURCES test_core_localizer.cpp LIBS sappo::core GTest::gtest)
+# The Localizer, by concern, with the shared bench in localizer_support.hpp.
+sappo_add_test(test_core_localizer
+               SOURCES test_core_roots.cpp test_core_gates.cpp test_core_motion.cpp test_core_echoes.cpp
+               LIBS sappo::core GTest::gtest)
 target_include_directories(test_core_localizer PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # random.hpp
 # The core's hearing rule against the host's on the random scenes of tests/coverage, through
 # the headers' own conversion of a plan.

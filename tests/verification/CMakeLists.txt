@@ -1,6 +1,7 @@
 # `sappo simulate` and `sappo verify` (docs/verify.md): what the replayed fixes show against the
 # truth, and every malformed log refused.
 sappo_add_test(test_verify SOURCES test_verify.cpp LIBS sappo::verification sappo_test_support LABELS slow)
+sappo_add_test(test_verify_logs SOURCES test_verify_logs.cpp LIBS sappo::verification sappo_test_support)
 # A noiseless log the test writes itself (its own paths, hearing and flights): every fix exact.
 sappo_add_test(test_noiseless_replay SOURCES test_noiseless_replay.cpp LIBS sappo::verification sappo_test_support)
 # Every reader on thousands of mutated example files: a value or a Diagnostic, never an exception.
