@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "views.hpp"
 
@@ -85,6 +86,52 @@ std::vector<CellLine> cell_lines(double sample_origin, double sample_cell, int s
   return out;
 }
 
+// The window of the house grid `cg` that samples on `col` × `row` read, 4 cells more each side
+// (hdop_field); offsets relative to the house grid, whose own i0/j0 are 0.
+GridSpec read_window(const GridSpec& cg, const std::vector<CellLine>& col, const std::vector<CellLine>& row) {
+  int a0 = cg.nx, a1 = -1, b0 = cg.ny, b1 = -1;
+  for (const auto& x : col) {
+    a0 = std::min({a0, x.first, x.cell < 0 ? a0 : x.cell});
+    a1 = std::max({a1, x.first + 1, x.cell});
+  }
+  for (const auto& y : row) {
+    b0 = std::min({b0, y.first, y.cell < 0 ? b0 : y.cell});
+    b1 = std::max({b1, y.first + 1, y.cell});
+  }
+  a0 = std::max(0, a0 - 4);
+  b0 = std::max(0, b0 - 4);
+  a1 = std::min(cg.nx - 1, a1 + 4);
+  b1 = std::min(cg.ny - 1, b1 + 4);
+  GridSpec window;
+  window.i0 = a0;
+  window.j0 = b0;
+  window.nx = std::max(0, a1 - a0 + 1);
+  window.ny = std::max(0, b1 - b0 + 1);
+  return window;
+}
+
+// The samples under a box: a sub-grid of the same lattice, its first column and row on the
+// full grid (not in the sub-grid's own i0/j0, which coverage::rasterize reads).
+struct SubGrid {
+  GridSpec grid;
+  int i0 = 0, j0 = 0;
+};
+std::optional<SubGrid> samples_under(const GridSpec& samples, const geometry::Box& b) {
+  const int i0 = std::clamp(static_cast<int>(std::floor((b.min.x - samples.origin.x) / samples.cell)), 0, samples.nx);
+  const int i1 = std::clamp(static_cast<int>(std::ceil((b.max.x - samples.origin.x) / samples.cell)), 0, samples.nx);
+  const int j0 = std::clamp(static_cast<int>(std::floor((b.min.y - samples.origin.y) / samples.cell)), 0, samples.ny);
+  const int j1 = std::clamp(static_cast<int>(std::ceil((b.max.y - samples.origin.y) / samples.cell)), 0, samples.ny);
+  if (i1 <= i0 || j1 <= j0) return std::nullopt;
+  SubGrid sub;
+  sub.grid.origin = {samples.origin.x + i0 * samples.cell, samples.origin.y + j0 * samples.cell};
+  sub.grid.cell = samples.cell;
+  sub.grid.nx = i1 - i0;
+  sub.grid.ny = j1 - j0;
+  sub.i0 = i0;
+  sub.j0 = j0;
+  return sub;
+}
+
 }  // namespace
 
 void floor_texels(const MapInputs& in, Layer layer, const GridSpec& samples, int hatch_period, int hatch_width,
@@ -98,28 +145,7 @@ void floor_texels(const MapInputs& in, Layer layer, const GridSpec& samples, int
     return a < 0 || b < 0 ? -1 : static_cast<long>(cg.index(a, b));
   };
   const double hdop_max = in.scene.system().hdop_max;
-  // The house-grid cells the samples read, 4 cells more each side (hdop_field).
-  GridSpec window;
-  {
-    int a0 = cg.nx, a1 = -1, b0 = cg.ny, b1 = -1;
-    for (const auto& x : col) {
-      a0 = std::min({a0, x.first, x.cell < 0 ? a0 : x.cell});
-      a1 = std::max({a1, x.first + 1, x.cell});
-    }
-    for (const auto& y : row) {
-      b0 = std::min({b0, y.first, y.cell < 0 ? b0 : y.cell});
-      b1 = std::max({b1, y.first + 1, y.cell});
-    }
-    a0 = std::max(0, a0 - 4);
-    b0 = std::max(0, b0 - 4);
-    a1 = std::min(cg.nx - 1, a1 + 4);
-    b1 = std::min(cg.ny - 1, b1 + 4);
-    // Offsets relative to the house grid, whose own i0/j0 are 0.
-    window.i0 = a0;
-    window.j0 = b0;
-    window.nx = std::max(0, a1 - a0 + 1);
-    window.ny = std::max(0, b1 - b0 + 1);
-  }
+  const GridSpec window = read_window(cg, col, row);
   const std::vector<float> hdop = layer == Layer::count ? std::vector<float>() : hdop_field(in.grid, window);
   // HDOP at house-grid cell (a, b), in the window.
   auto hdop_of = [&](int a, int b) { return hdop[window.index(a - window.i0, b - window.j0)]; };
@@ -152,18 +178,10 @@ void floor_texels(const MapInputs& in, Layer layer, const GridSpec& samples, int
   };
 
   for (std::size_t r = 0; r < in.scene.room_count(); ++r) {
-    // Only the samples under the room's box: a sub-grid of the same lattice.
-    const geometry::Box b = in.scene.room_region(r).bounds();
-    const int i0 = std::clamp(static_cast<int>(std::floor((b.min.x - samples.origin.x) / samples.cell)), 0, samples.nx);
-    const int i1 = std::clamp(static_cast<int>(std::ceil((b.max.x - samples.origin.x) / samples.cell)), 0, samples.nx);
-    const int j0 = std::clamp(static_cast<int>(std::floor((b.min.y - samples.origin.y) / samples.cell)), 0, samples.ny);
-    const int j1 = std::clamp(static_cast<int>(std::ceil((b.max.y - samples.origin.y) / samples.cell)), 0, samples.ny);
-    if (i1 <= i0 || j1 <= j0) continue;
-    GridSpec sub;
-    sub.origin = {samples.origin.x + i0 * samples.cell, samples.origin.y + j0 * samples.cell};
-    sub.cell = samples.cell;
-    sub.nx = i1 - i0;
-    sub.ny = j1 - j0;
+    const std::optional<SubGrid> under = samples_under(samples, in.scene.room_region(r).bounds());
+    if (!under) continue;
+    const GridSpec& sub = under->grid;
+    const int i0 = under->i0, j0 = under->j0;
     // Calls paint(texel, i, j) for the samples inside the region, (i, j) on the full grid.
     auto each = [&](const geometry::Region& region, auto&& paint) {
       if (region.empty()) return;

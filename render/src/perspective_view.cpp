@@ -14,6 +14,8 @@ namespace {
 
 using geometry::kPi;
 
+constexpr int kPad = 16, kTitlePx = 20, kSubtitlePx = 13;
+
 // Row-major 4 × 4 for readable algebra; GL gets the transpose.
 struct Mat4 {
   std::array<double, 16> m{};
@@ -196,46 +198,28 @@ std::array<Vec3, 8> beacon_box_corners(Vec2 at, double z, double yaw) {
   return out;
 }
 
-}  // namespace
+// The floor, as a texture of 1 cm texels filtered bilinearly: a perspective view has no fixed
+// scale to sample at. A house wider than 40.96 m gets coarser texels, at most 4096 a side:
+// what llvmpipe takes as a texture, and a bounded memory for rooms kilometres apart.
+void draw_floor(Painter& p, const MapInputs& in) {
+  constexpr int kMaxTexels = 4096;
+  const geometry::Box b = in.scene.bounds();
+  const double cell = std::max(0.01, std::max(b.max.x - b.min.x, b.max.y - b.min.y) / kMaxTexels);
+  coverage::GridSpec samples;
+  samples.cell = cell;
+  samples.origin = b.min;
+  samples.nx = std::min(kMaxTexels, std::max(1, static_cast<int>(std::ceil((b.max.x - b.min.x) / cell))));
+  samples.ny = std::min(kMaxTexels, std::max(1, static_cast<int>(std::ceil((b.max.y - b.min.y) / cell))));
+  // Hatch lines 14 cm apart, 3 cm wide across x, in texels.
+  const int hatch_period = std::max(2, static_cast<int>(std::lround(0.14 / cell)));
+  const int hatch_width = std::max(1, static_cast<int>(std::lround(0.03 / cell)));
+  floor_texels(in, Layer::count, samples, hatch_period, hatch_width, Rgba{255, 255, 255, 0}, in.scratch.floor);
+  const Texture floor = p.upload(samples.nx, samples.ny, in.scratch.floor, true);
+  p.image(floor, samples.origin, samples.origin + Vec2{samples.nx * cell, samples.ny * cell}, 0.0, true);
+}
 
-RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, const MapInputs& in, const MapOptions& o,
-                                  int ss) {
-  const auto& plan = in.scene.plan();
-  const auto& system = in.scene.system();
-  const double ceiling = system.ceiling_height_m;
-  constexpr int kPad = 16, kTitlePx = 20, kSubtitlePx = 13;
-  const int title_h = kPad + fonts.height(kTitlePx, true) + fonts.height(kSubtitlePx, false) + 8;
-  const Camera cam = frame_house(in.scene.bounds(), ceiling, o.width, o.height, title_h);
-
-  Painter p(target, o.width, o.height, ss);
-  if (!p.ok()) return failed(RenderedMap::Failure::backend, p.error());
-  p.clear(palette::background);
-  p.world_space(cam.clip_from_world.column_major());
-
-  // The floor first, without depth (everything else stands on it), as a texture of 1 cm texels
-  // filtered bilinearly: a perspective view has no fixed scale to sample at. A house wider
-  // than 40.96 m gets coarser texels, at most 4096 a side: what llvmpipe takes as a texture,
-  // and a bounded memory for rooms kilometres apart.
-  p.set_depth(false, false);
-  {
-    constexpr int kMaxTexels = 4096;
-    const geometry::Box b = in.scene.bounds();
-    const double cell = std::max(0.01, std::max(b.max.x - b.min.x, b.max.y - b.min.y) / kMaxTexels);
-    coverage::GridSpec samples;
-    samples.cell = cell;
-    samples.origin = b.min;
-    samples.nx = std::min(kMaxTexels, std::max(1, static_cast<int>(std::ceil((b.max.x - b.min.x) / cell))));
-    samples.ny = std::min(kMaxTexels, std::max(1, static_cast<int>(std::ceil((b.max.y - b.min.y) / cell))));
-    // Hatch lines 14 cm apart, 3 cm wide across x, in texels.
-    const int hatch_period = std::max(2, static_cast<int>(std::lround(0.14 / cell)));
-    const int hatch_width = std::max(1, static_cast<int>(std::lround(0.03 / cell)));
-    floor_texels(in, Layer::count, samples, hatch_period, hatch_width, Rgba{255, 255, 255, 0}, in.scratch.floor);
-    const Texture floor = p.upload(samples.nx, samples.ny, in.scratch.floor, true);
-    p.image(floor, samples.origin, samples.origin + Vec2{samples.nx * cell, samples.ny * cell}, 0.0, true);
-  }
-  p.set_depth(true, true);
-
-  // Obstacles as prisms shaded by height, from their base (a wall cabinet hangs) to their top.
+// Obstacles as prisms shaded by height, from their base (a wall cabinet hangs) to their top.
+void draw_obstacles(Painter& p, const geometry::FloorPlan& plan, double ceiling) {
   std::vector<Vertex> solid;
   for (const auto& room : plan.rooms) {
     for (const auto& ob : room.obstacles) {
@@ -258,11 +242,13 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
       p.fill({ob.polygon}, palette::obstacle(ob.height_m, ceiling), std::min(ob.height_m, ceiling));
     }
   }
+}
 
-  // Beacons: small red boxes on their walls.
+// Beacons: small red boxes on their walls.
+void draw_beacon_boxes(Painter& p, const MapInputs& in) {
   std::vector<Vertex> beacon_boxes;
   for (const auto& b : in.beacons) {
-    const auto g = coverage::hearing_geometry(b, system);
+    const auto g = coverage::hearing_geometry(b, in.scene.system());
     const Vec2 d{std::cos(g.yaw_rad), std::sin(g.yaw_rad)};
     const Vec2 c = b.position() + (kBeaconDepth / 2) * d;
     const geometry::Segment s{c - kBeaconHalfWidth * Vec2{-d.y, d.x}, c + kBeaconHalfWidth * Vec2{-d.y, d.x}};
@@ -270,15 +256,17 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
              palette::beacon, palette::beacon);
   }
   p.triangles(beacon_boxes);
+}
 
-  // Wall tops opaque, so that the plan reads; wall faces translucent, so that the floor behind
-  // them shows.
+// Wall tops opaque, so that the plan reads; wall faces and closed doors translucent, so that
+// the floor behind them shows. Leaves depth writes off for what is translucent after them.
+void draw_walls(Painter& p, const MapInputs& in, double ceiling) {
   std::vector<Vertex> wall_sides, wall_tops;
   constexpr Rgba kWallSide{0xF2, 0xF0, 0xEC, 80}, kWallTop{0x3C, 0x3C, 0x3C};
   for (const auto& w : in.scene.walls()) wall_box(wall_sides, wall_tops, w, 0.07, 0.0, ceiling, kWallSide, kWallTop);
   std::vector<Vertex> doors, door_tops;
   constexpr Rgba kDoor{palette::closed_door.r, palette::closed_door.g, palette::closed_door.b, 200};
-  for (const auto& op : plan.openings) {
+  for (const auto& op : in.scene.plan().openings) {
     if (!op.closed) continue;
     wall_box(doors, door_tops, op.segment, 0.09, 0.0, std::min(2.05, ceiling), kDoor, kDoor);
   }
@@ -287,13 +275,15 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
   p.triangles(doors, true);
   p.triangles(door_tops, true);
   p.triangles(wall_sides, true);
+}
 
-  // Emission cones: the beacon's vertical cone swept over its arc, to the first wall.
+// Emission cones: the beacon's vertical cone swept over its arc, to the first wall.
+void draw_cones(Painter& p, const MapInputs& in, double ceiling) {
   std::vector<Vertex> cones, cone_edges;
   constexpr Rgba kCone{palette::beacon.r, palette::beacon.g, palette::beacon.b, 14};
   constexpr Rgba kConeEdge{palette::beacon.r, palette::beacon.g, palette::beacon.b, 150};
   for (const auto& b : in.beacons) {
-    const auto g = coverage::hearing_geometry(b, system);
+    const auto g = coverage::hearing_geometry(b, in.scene.system());
     if (g.hears_nothing()) continue;
     const double down = geometry::deg_to_rad(b.tilt_deg + b.cone_deg / 2);
     const int bearings =
@@ -334,30 +324,31 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
   }
   p.triangles(cones, true);
   p.lines(cone_edges, 1.0, true);
+}
 
-  // Overlays in pixels: room names, beacon ids, title, legend.
-  p.pixel_space();
-  Labeller labels(p, fonts, in.scratch.labels);
+void draw_titles(Labeller& labels, const Fonts& fonts, const MapInputs& in, const MapOptions& o) {
+  const auto& plan = in.scene.plan();
+  const auto& system = in.scene.system();
   std::string title = o.title;
   if (title.empty())
     title = (plan.name.empty() ? std::string("Floor plan") : plan.name) + ": beacons that hear the robot, in 3D";
   labels.draw(title, kTitlePx, true, kPad, kPad, LabelBox::Kind::title, palette::text, 0);
-  labels.draw(std::to_string(in.beacons.size()) + " beacons at " +
-                  std::to_string(static_cast<int>(std::lround(system.beacon_height_m * 100))) +
-                  " cm with their emission cones up to the first wall; walls " +
-                  std::to_string(static_cast<int>(std::lround(ceiling * 100))) + " cm high, shown translucent",
-              kSubtitlePx, false, kPad, kPad + fonts.height(kTitlePx, true) + 2, LabelBox::Kind::title,
-              palette::faint_text, 0);
-  // The title is drawn first and kept clear; then each beacon's box, as the camera sees it, is
-  // a mark no label covers; then the legend; then the rooms' names and the beacons' ids go
-  // where they are preferred when free, else to the nearest free place, tied back by a leader.
-  const geometry::Box picture{{0.0, 0.0}, {static_cast<double>(o.width), static_cast<double>(o.height)}};
-  detail::LabelLayout layout(picture);
-  // Each beacon's box as the camera sees it; none behind the camera.
+  labels.draw(
+      std::to_string(in.beacons.size()) + " beacons at " +
+          std::to_string(static_cast<int>(std::lround(system.beacon_height_m * 100))) +
+          " cm with their emission cones up to the first wall; walls " +
+          std::to_string(static_cast<int>(std::lround(system.ceiling_height_m * 100))) + " cm high, shown translucent",
+      kSubtitlePx, false, kPad, kPad + fonts.height(kTitlePx, true) + 2, LabelBox::Kind::title, palette::faint_text, 0);
+}
+
+// Each beacon's box as the camera sees it, taken in `layout` as a mark no label covers; none
+// for a beacon behind the camera.
+std::vector<std::optional<geometry::Box>> beacon_marks(const MapInputs& in, const Camera& cam, const MapOptions& o,
+                                                       detail::LabelLayout& layout) {
   std::vector<std::optional<geometry::Box>> mark_of(in.beacons.size());
   for (std::size_t i = 0; i < in.beacons.size(); ++i) {
     const auto& b = in.beacons[i];
-    const auto c = beacon_box_corners(b.position(), b.z, coverage::hearing_geometry(b, system).yaw_rad);
+    const auto c = beacon_box_corners(b.position(), b.z, coverage::hearing_geometry(b, in.scene.system()).yaw_rad);
     std::vector<Vec2> seen;
     for (const Vec3& q : c) {
       Vec2 px;
@@ -367,7 +358,13 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
     mark_of[i] = detail::mark_around(seen);
     layout.take(*mark_of[i]);
   }
-  // The legend goes in the first corner where it hides no beacon (the house fills the picture).
+  return mark_of;
+}
+
+// The legend, in the first corner where it hides no beacon (the house fills the picture), else
+// where it hides the fewest; it and every label drawn so far are then taken in `layout`.
+void draw_legend(Painter& p, Labeller& labels, const Fonts& fonts, const MapOptions& o,
+                 const std::vector<std::optional<geometry::Box>>& mark_of, detail::LabelLayout& layout) {
   LegendSpec spec;
   spec.layer = Layer::count;
   spec.plan_items = false;
@@ -393,9 +390,14 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
                  {static_cast<double>(box.x1), static_cast<double>(box.y1)}});
   }
   layout.take(legend_box(corners[corner]));
+}
+
+// Each room's name at its centroid on the floor (a point of the room when the centroid is
+// outside it), else in the nearest free place, tied back by a leader.
+void draw_room_names(Painter& p, Labeller& labels, const MapInputs& in, const Camera& cam, const MapOptions& o,
+                     detail::LabelLayout& layout) {
   const double diagonal = std::hypot(o.width, o.height);
-  for (std::size_t r = 0; r < plan.rooms.size(); ++r) {
-    const auto& room = plan.rooms[r];
+  for (const auto& room : in.scene.plan().rooms) {
     Vec2 c = ring_centroid(room.polygon);
     if (!geometry::point_in_ring(room.polygon, c)) c = room.polygon.front();
     Vec2 px;
@@ -408,12 +410,17 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
     if (const auto tie = detail::leader(px, geometry::Box{px, px}, *box))
       draw_leader(p, labels.boxes.back(), *tie, palette::faint_text);
   }
+}
+
+// Each seen beacon's id, preferred above a point a little into the room, so that beacons back
+// to back on one wall keep their ids apart; else the nearest free place, tied back by a leader.
+void draw_beacon_ids(Painter& p, Labeller& labels, const MapInputs& in, const Camera& cam, const MapOptions& o,
+                     const std::vector<std::optional<geometry::Box>>& mark_of, detail::LabelLayout& layout) {
+  const double diagonal = std::hypot(o.width, o.height);
   for (std::size_t i = 0; i < in.beacons.size(); ++i) {
     if (!mark_of[i]) continue;
     const auto& b = in.beacons[i];
     const Vec2 centre = 0.5 * (mark_of[i]->min + mark_of[i]->max);
-    // Preferred above a point a little into the room, so that beacons back to back on one
-    // wall keep their ids apart.
     const double yaw = geometry::deg_to_rad(b.yaw_deg);
     const Vec3 at{b.x + 0.3 * std::cos(yaw), b.y + 0.3 * std::sin(yaw), b.z + 0.12};
     Vec2 want;
@@ -428,14 +435,10 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
                 ink);
     if (const auto tie = detail::leader(centre, *mark_of[i], *box)) draw_leader(p, labels.boxes.back(), *tie, ink);
   }
+}
 
-  labels.flush();
-  RenderedMap out;
-  out.image = p.finish();
-  out.labels = std::move(labels.boxes);
-  for (std::size_t i = 0; i < in.beacons.size(); ++i) {
-    if (mark_of[i]) out.marks.push_back(detail::as_mark(in.beacons[i].id, *mark_of[i]));
-  }
+// The sidecar: the camera, and the matrix that takes a world point to its pixel.
+std::string perspective_sidecar(const Camera& cam, const MapOptions& o) {
   nlohmann::ordered_json sidecar = sidecar_head(View::perspective, Layer::count, o.width, o.height);
   sidecar["eye"] = {cam.eye.x, cam.eye.y, cam.eye.z};
   sidecar["target"] = {cam.target.x, cam.target.y, cam.target.z};
@@ -449,7 +452,51 @@ RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, cons
   sidecar["clip_from_world"] = rows;
   sidecar["pixel"] =
       "column = (x/w + 1) / 2 * width, row = (1 - y/w) / 2 * height, (x, y, z, w) = clip_from_world * (X, Y, Z, 1)";
-  out.sidecar_json = sidecar.dump(2) + "\n";
+  return sidecar.dump(2) + "\n";
+}
+
+}  // namespace
+
+RenderedMap draw_perspective_view(RenderTarget& target, const Fonts& fonts, const MapInputs& in, const MapOptions& o,
+                                  int ss) {
+  const double ceiling = in.scene.system().ceiling_height_m;
+  const int title_h = kPad + fonts.height(kTitlePx, true) + fonts.height(kSubtitlePx, false) + 8;
+  const Camera cam = frame_house(in.scene.bounds(), ceiling, o.width, o.height, title_h);
+
+  Painter p(target, o.width, o.height, ss);
+  if (!p.ok()) return failed(RenderedMap::Failure::backend, p.error());
+  p.clear(palette::background);
+  p.world_space(cam.clip_from_world.column_major());
+  // The floor first, without depth: everything else stands on it.
+  p.set_depth(false, false);
+  draw_floor(p, in);
+  p.set_depth(true, true);
+  draw_obstacles(p, in.scene.plan(), ceiling);
+  draw_beacon_boxes(p, in);
+  draw_walls(p, in, ceiling);
+  draw_cones(p, in, ceiling);
+
+  // Overlays in pixels: room names, beacon ids, title, legend. The title is drawn first and
+  // kept clear; then each beacon's box, as the camera sees it, is a mark no label covers; then
+  // the legend; then the rooms' names and the beacons' ids go where they are preferred when
+  // free, else to the nearest free place, tied back by a leader.
+  p.pixel_space();
+  Labeller labels(p, fonts, in.scratch.labels);
+  draw_titles(labels, fonts, in, o);
+  detail::LabelLayout layout(geometry::Box{{0.0, 0.0}, {static_cast<double>(o.width), static_cast<double>(o.height)}});
+  const std::vector<std::optional<geometry::Box>> mark_of = beacon_marks(in, cam, o, layout);
+  draw_legend(p, labels, fonts, o, mark_of, layout);
+  draw_room_names(p, labels, in, cam, o, layout);
+  draw_beacon_ids(p, labels, in, cam, o, mark_of, layout);
+
+  labels.flush();
+  RenderedMap out;
+  out.image = p.finish();
+  out.labels = std::move(labels.boxes);
+  for (std::size_t i = 0; i < in.beacons.size(); ++i) {
+    if (mark_of[i]) out.marks.push_back(detail::as_mark(in.beacons[i].id, *mark_of[i]));
+  }
+  out.sidecar_json = perspective_sidecar(cam, o);
   return out;
 }
 
