@@ -280,37 +280,19 @@ void OutputSet::add_in(const std::string& dir, std::vector<std::pair<std::string
   for (auto& [name, bytes] : files) add((fs::path(dir) / name).string(), std::move(bytes));
 }
 
-void OutputSet::commit() {
-  std::vector<File> files = std::move(files_);
-  files_.clear();
-  expected_.clear();
-  // The streams' folders go whatever happens below: their files are moved into the stage.
-  struct Cleanup {
-    OutputSet* set;
-    ~Cleanup() { set->remove_streams(); }
-  } cleanup{this};
-  // Over a file-size limit (ulimit -f) the kernel would kill the tool mid-way with SIGXFSZ; ignored,
-  // the write fails with EFBIG, which is reported and rolled back like a full disk.
-  std::signal(SIGXFSZ, SIG_IGN);
+// commit()'s work on the files it took from the set, step by step: check the targets again,
+// group them by the directory they are staged in, stage them, put them in place (or put the
+// previous files back).
+class OutputSet::Commit {
+ public:
+  Commit(const OutputSet& set, std::vector<File> files) : set_(set), files_(std::move(files)) {}
+  void check_targets();
+  void plan_moves();
+  void stage();
+  void place();
+  void finish() const;
 
-  // Everything is checked again: the filesystem may have changed during the work.
-  std::set<std::string> targets;
-  std::vector<fs::path> abs(files.size());
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    check_writable_file(files[i].shown);
-    abs[i] = absolute_path(files[i].shown);
-    if (!targets.insert(abs[i].string()).second)
-      throw UsageError(files[i].shown + ": would be written twice by this command");
-  }
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    for (fs::path up = abs[i].parent_path(); up != up.parent_path(); up = up.parent_path()) {
-      if (targets.count(up.string())) {
-        throw UsageError(up.string() + ": this command would write it both as a file and as a folder of " +
-                         files[i].shown);
-      }
-    }
-  }
-
+ private:
   // One temporary folder in each deepest existing directory above the targets: a rename from
   // it never crosses a filesystem, and a folder that does not exist yet is moved in whole.
   struct Group {
@@ -323,48 +305,86 @@ void OutputSet::commit() {
     std::string shown;
     bool is_dir = false, replaced = false, backup_by_link = false, placed = false;
   };
-  std::vector<Group> groups;
+  void stage_file(std::size_t i);
+  int put_in_place(std::size_t k);
+  std::string roll_back(std::size_t count);
+  void remove_stages() const;
+  [[noreturn]] void fail(const std::string& shown, const std::string& what, int err) const;
+
+  const OutputSet& set_;
+  std::vector<File> files_;
+  std::vector<fs::path> abs_;
+  std::vector<Group> groups_;
+  std::vector<Move> moves_;
+  std::vector<std::pair<std::size_t, fs::path>> staged_;  // (group, path relative to it)
+};
+
+// Everything is checked again: the filesystem may have changed during the work.
+void OutputSet::Commit::check_targets() {
+  std::set<std::string> targets;
+  abs_.resize(files_.size());
+  for (std::size_t i = 0; i < files_.size(); ++i) {
+    set_.check_writable_file(files_[i].shown);
+    abs_[i] = absolute_path(files_[i].shown);
+    if (!targets.insert(abs_[i].string()).second)
+      throw UsageError(files_[i].shown + ": would be written twice by this command");
+  }
+  for (std::size_t i = 0; i < files_.size(); ++i) {
+    for (fs::path up = abs_[i].parent_path(); up != up.parent_path(); up = up.parent_path()) {
+      if (targets.count(up.string())) {
+        throw UsageError(up.string() + ": this command would write it both as a file and as a folder of " +
+                         files_[i].shown);
+      }
+    }
+  }
+}
+
+// The groups, where each file is staged in its group, and the moves that put them in place:
+// one per name below a group's directory (a folder not there yet is one move).
+void OutputSet::Commit::plan_moves() {
   std::map<std::string, std::size_t> group_of;
-  std::vector<Move> moves;
   std::map<std::string, std::size_t> move_of;
-  std::vector<std::pair<std::size_t, fs::path>> staged(files.size());  // (group, path relative to it)
-  for (std::size_t i = 0; i < files.size(); ++i) {
-    const fs::path dir = existing_ancestor(abs[i], files[i].shown, "cannot be written");
-    const auto [at, fresh] = group_of.emplace(dir.string(), groups.size());
-    if (fresh) groups.push_back({dir, {}, files[i].shown});
-    const fs::path rel = abs[i].lexically_relative(dir);
-    staged[i] = {at->second, rel};
+  staged_.resize(files_.size());
+  for (std::size_t i = 0; i < files_.size(); ++i) {
+    const fs::path dir = existing_ancestor(abs_[i], files_[i].shown, "cannot be written");
+    const auto [at, fresh] = group_of.emplace(dir.string(), groups_.size());
+    if (fresh) groups_.push_back({dir, {}, files_[i].shown});
+    const fs::path rel = abs_[i].lexically_relative(dir);
+    staged_[i] = {at->second, rel};
     const fs::path first = *rel.begin();
     const std::string key = (dir / first).string();
     if (move_of.count(key)) continue;
-    move_of[key] = moves.size();
+    move_of[key] = moves_.size();
     Move m;
     m.group = at->second;
     m.to = dir / first;
     m.is_dir = rel.begin() != rel.end() && std::next(rel.begin()) != rel.end();
-    fs::path shown = fs::path(files[i].shown).lexically_normal();
+    fs::path shown = fs::path(files_[i].shown).lexically_normal();
     for (auto it = std::next(rel.begin()); it != rel.end(); ++it) shown = shown.parent_path();
     m.shown = shown.string();
-    moves.push_back(std::move(m));
+    moves_.push_back(std::move(m));
   }
+}
 
-  auto remove_stages = [&] {
-    for (const auto& g : groups) {
-      std::error_code ec;
-      if (!g.stage.empty()) fs::remove_all(g.stage, ec);
-      if (ec)
-        std::cerr << "sappo: warning: " << g.stage.string() << ": temporary folder left behind (" << ec.message()
-                  << ")\n";
-    }
-  };
-  auto fail = [&](const std::string& shown, const std::string& what, int err) {
-    remove_stages();
-    throw UsageError(shown + ": " + what + " (" + reason(err) + "); nothing was written");
-  };
+void OutputSet::Commit::remove_stages() const {
+  for (const auto& g : groups_) {
+    std::error_code ec;
+    if (!g.stage.empty()) fs::remove_all(g.stage, ec);
+    if (ec)
+      std::cerr << "sappo: warning: " << g.stage.string() << ": temporary folder left behind (" << ec.message()
+                << ")\n";
+  }
+}
 
-  // Stage every file.
+void OutputSet::Commit::fail(const std::string& shown, const std::string& what, int err) const {
+  remove_stages();
+  throw UsageError(shown + ": " + what + " (" + reason(err) + "); nothing was written");
+}
+
+// Stage every file: on any failure nothing staged is left.
+void OutputSet::Commit::stage() {
   try {
-    for (auto& g : groups) {
+    for (auto& g : groups_) {
       std::string name = (g.dir / ".sappo-staging-XXXXXX").string();
       if (::mkdtemp(name.data()) == nullptr) {
         const int err = errno;
@@ -372,100 +392,135 @@ void OutputSet::commit() {
       }
       g.stage = name;
     }
-    for (std::size_t i = 0; i < files.size(); ++i) {
-      const auto& [group, rel] = staged[i];
-      const fs::path stage = groups[group].stage / "new";
-      if (const int err = make_dirs(groups[group].stage, "new" / rel.parent_path()))
-        fail(files[i].shown, "cannot be written", err);
-      if (files[i].stream) {
-        // Written already: finished, then moved into the stage with the others.
-        try {
-          files[i].stream->finish();
-        } catch (const UsageError&) {
-          remove_stages();
-          throw;
-        }
-        if (::rename(files[i].stream->file.c_str(), (stage / rel).c_str()) != 0)
-          fail(files[i].shown, "cannot be written", errno);
-      } else if (const int err = write_new_file(stage / rel, files[i].bytes)) {
-        fail(files[i].shown, "cannot be written", err);
-      }
-    }
+    for (std::size_t i = 0; i < files_.size(); ++i) stage_file(i);
   } catch (const UsageError&) {
     throw;
   } catch (...) {
     remove_stages();
     throw;
   }
+}
 
-  // Put them in place, in order; the file each replaces is kept aside until all are in place.
-  auto roll_back = [&](std::size_t count) {
-    std::string note;
-    for (std::size_t k = count; k-- > 0;) {
-      Move& m = moves[k];
-      if (!m.placed) continue;
-      int bad = 0;
-      if (m.is_dir) {
-        std::error_code ec;
-        if (::rename(m.to.c_str(), m.from.c_str()) != 0 && fs::remove_all(m.to, ec) == static_cast<std::uintmax_t>(-1))
-          bad = ec.value();
-      } else if (m.replaced) {
-        if (::rename(m.backup.c_str(), m.to.c_str()) != 0) bad = errno;
-      } else if (::unlink(m.to.c_str()) != 0) {
-        bad = errno;
-      }
-      if (bad != 0) {
-        note += "; " + m.shown + " could not be restored (" + reason(bad) + ")";
-        if (m.replaced) note += ", its previous content is in " + m.backup.string();
-      }
+void OutputSet::Commit::stage_file(std::size_t i) {
+  const File& file = files_[i];
+  const auto& [group, rel] = staged_[i];
+  const fs::path stage = groups_[group].stage / "new";
+  if (const int err = make_dirs(groups_[group].stage, "new" / rel.parent_path()))
+    fail(file.shown, "cannot be written", err);
+  if (file.stream) {
+    // Written already: finished, then moved into the stage with the others.
+    try {
+      file.stream->finish();
+    } catch (const UsageError&) {
+      remove_stages();
+      throw;
     }
-    return note;
-  };
-  for (std::size_t k = 0; k < moves.size(); ++k) {
-    Move& m = moves[k];
-    const Group& g = groups[m.group];
-    // The new files under stage/new/, the replaced ones under stage/old/: no name can clash.
-    m.from = g.stage / "new" / m.to.filename();
-    int err = 0;
-    struct stat st {};
-    const bool exists = ::lstat(m.to.c_str(), &st) == 0;
-    if (m.is_dir && exists) {
-      err = EEXIST;  // it appeared during the work; a rename would replace it if empty
-    } else if (exists && S_ISDIR(st.st_mode)) {
-      err = EISDIR;  // the same: a directory must never go into the backups that are deleted
-    } else if (exists) {
-      m.backup = g.stage / "old" / std::to_string(k);
-      if (::mkdir((g.stage / "old").c_str(), 0700) != 0 && errno != EEXIST) err = errno;
-    }
-    if (err == 0 && exists) {
-      if (::link(m.to.c_str(), m.backup.c_str()) == 0) {
-        m.backup_by_link = true;
-        m.replaced = true;
-      } else if (::rename(m.to.c_str(), m.backup.c_str()) == 0) {
-        m.replaced = true;
-      } else {
-        err = errno;
-      }
-    }
-    if (err == 0 && ::rename(m.from.c_str(), m.to.c_str()) != 0) {
-      err = errno;
-      if (m.replaced && !m.backup_by_link && ::rename(m.backup.c_str(), m.to.c_str()) != 0) {
-        const std::string note =
-            "; " + m.shown + " could not be restored, its previous content is in " + m.backup.string();
-        const std::string rest = roll_back(k);
-        throw UsageError(m.shown + ": cannot be put in place (" + reason(err) + ")" + note + rest);
-      }
-    }
-    if (err != 0) {
+    if (::rename(file.stream->file.c_str(), (stage / rel).c_str()) != 0) fail(file.shown, "cannot be written", errno);
+  } else if (const int err = write_new_file(stage / rel, file.bytes)) {
+    fail(file.shown, "cannot be written", err);
+  }
+}
+
+// Put them in place, in order; the file each replaces is kept aside until all are in place.
+void OutputSet::Commit::place() {
+  for (std::size_t k = 0; k < moves_.size(); ++k) {
+    if (const int err = put_in_place(k)) {
+      const Move& m = moves_[k];
       const std::string note = roll_back(k);
       if (!note.empty()) throw UsageError(m.shown + ": cannot be put in place (" + reason(err) + ")" + note);
       remove_stages();
       throw UsageError(m.shown + ": cannot be put in place (" + reason(err) + "); nothing was written");
     }
-    m.placed = true;
+    moves_[k].placed = true;
   }
+}
+
+// Move k into place, the file it replaces kept aside: errno when it cannot be (its target as it
+// was); throws when the target can be neither replaced nor restored.
+int OutputSet::Commit::put_in_place(std::size_t k) {
+  Move& m = moves_[k];
+  const Group& g = groups_[m.group];
+  // The new files under stage/new/, the replaced ones under stage/old/: no name can clash.
+  m.from = g.stage / "new" / m.to.filename();
+  int err = 0;
+  struct stat st {};
+  const bool exists = ::lstat(m.to.c_str(), &st) == 0;
+  if (m.is_dir && exists) {
+    err = EEXIST;  // it appeared during the work; a rename would replace it if empty
+  } else if (exists && S_ISDIR(st.st_mode)) {
+    err = EISDIR;  // the same: a directory must never go into the backups that are deleted
+  } else if (exists) {
+    m.backup = g.stage / "old" / std::to_string(k);
+    if (::mkdir((g.stage / "old").c_str(), 0700) != 0 && errno != EEXIST) err = errno;
+  }
+  if (err == 0 && exists) {
+    if (::link(m.to.c_str(), m.backup.c_str()) == 0) {
+      m.backup_by_link = true;
+      m.replaced = true;
+    } else if (::rename(m.to.c_str(), m.backup.c_str()) == 0) {
+      m.replaced = true;
+    } else {
+      err = errno;
+    }
+  }
+  if (err == 0 && ::rename(m.from.c_str(), m.to.c_str()) != 0) {
+    err = errno;
+    if (m.replaced && !m.backup_by_link && ::rename(m.backup.c_str(), m.to.c_str()) != 0) {
+      const std::string note =
+          "; " + m.shown + " could not be restored, its previous content is in " + m.backup.string();
+      const std::string rest = roll_back(k);
+      throw UsageError(m.shown + ": cannot be put in place (" + reason(err) + ")" + note + rest);
+    }
+  }
+  return err;
+}
+
+// The first `count` moves undone, last first: what could not be restored, for the message.
+std::string OutputSet::Commit::roll_back(std::size_t count) {
+  std::string note;
+  for (std::size_t k = count; k-- > 0;) {
+    Move& m = moves_[k];
+    if (!m.placed) continue;
+    int bad = 0;
+    if (m.is_dir) {
+      std::error_code ec;
+      if (::rename(m.to.c_str(), m.from.c_str()) != 0 && fs::remove_all(m.to, ec) == static_cast<std::uintmax_t>(-1))
+        bad = ec.value();
+    } else if (m.replaced) {
+      if (::rename(m.backup.c_str(), m.to.c_str()) != 0) bad = errno;
+    } else if (::unlink(m.to.c_str()) != 0) {
+      bad = errno;
+    }
+    if (bad != 0) {
+      note += "; " + m.shown + " could not be restored (" + reason(bad) + ")";
+      if (m.replaced) note += ", its previous content is in " + m.backup.string();
+    }
+  }
+  return note;
+}
+
+void OutputSet::Commit::finish() const {
   remove_stages();  // with the previous files kept aside
-  for (const auto& g : groups) sync_dir(g.dir);
+  for (const auto& g : groups_) sync_dir(g.dir);
+}
+
+void OutputSet::commit() {
+  Commit work(*this, std::move(files_));
+  files_.clear();
+  expected_.clear();
+  // The streams' folders go whatever happens below: their files are moved into the stage.
+  struct Cleanup {
+    OutputSet* set;
+    ~Cleanup() { set->remove_streams(); }
+  } cleanup{this};
+  // Over a file-size limit (ulimit -f) the kernel would kill the tool mid-way with SIGXFSZ; ignored,
+  // the write fails with EFBIG, which is reported and rolled back like a full disk.
+  std::signal(SIGXFSZ, SIG_IGN);
+  work.check_targets();
+  work.plan_moves();
+  work.stage();
+  work.place();
+  work.finish();
 }
 
 }  // namespace sappo::cli

@@ -104,6 +104,7 @@ class OutputSet {
   std::vector<File> files_;
   std::vector<std::unique_ptr<Stream>> streams_;
   void remove_streams();
+  class Commit;  // commit()'s steps (outputs.cpp)
 };
 
 }  // namespace sappo::cli

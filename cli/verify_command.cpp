@@ -4,14 +4,13 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <optional>
-#include <set>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include "commands.hpp"
 #include "flags.hpp"
 #include "sappo/firmware_config/deployment.hpp"
-#include "sappo/geometry/text.hpp"
 #include "sappo/verification/verify.hpp"
 #include "sappo/render/verify_maps.hpp"
 
@@ -42,6 +41,48 @@ struct TrackSample {
     stride *= 2;
   }
 };
+
+// The replay's fixes as it goes: into the staged positions.csv (OutputSet::Stream) and, with a
+// truth, the track map's sample.
+struct Recorder : verification::FixSink {
+  OutputSet::Stream* positions = nullptr;
+  TrackSample* sample = nullptr;  // null without a truth
+  void fix(const verification::FixRecord& fix, const verification::Evaluator::Compared& compared) override {
+    verification::append_position_row(fix, compared, &positions->buffer());
+    positions->written();
+    if (sample) {
+      sample->add({fix.t_s, fix.x, fix.y, fix.usable(), compared.error, compared.truth_x, compared.truth_y,
+                   compared.localizable != 0, fix.settled});
+    }
+  }
+};
+
+using NamedFiles = std::vector<std::pair<std::string, std::string>>;
+
+// The track map and the error's CDF of a replay against the truth, with their sidecars.
+NamedFiles draw_maps(const coverage::Scene& scene, const geometry::PlanFile& plan,
+                     const verification::StreamedVerification& r, const TrackSample& sample,
+                     render::VerifyMapOptions options) {
+  options.log_cycles = sample.stride > 1 ? r.verification.cycles : 0;
+  const auto maps = render::render_verify_maps(scene, plan.beacons, *r.exact, *r.grid, sample.points, options);
+  if (!maps.ok()) {
+    if (maps.failure == render::RenderedMap::Failure::backend) throw std::runtime_error(maps.error);
+    throw UsageError(maps.error);
+  }
+  NamedFiles files;
+  for (auto& [name, bytes] : maps.named_bytes()) files.emplace_back(name, std::move(bytes));
+  return files;
+}
+
+// What the summary line names: the pictures, not their sidecars, are what a person opens.
+std::string written_names(const std::string& out_dir, const NamedFiles& files) {
+  std::string names = out_dir + "/positions.csv";
+  for (const auto& [name, bytes] : files) {
+    if (name.size() > 5 && name.compare(name.size() - 5, 5, ".json") == 0) continue;
+    names += ", " + out_dir + "/" + name;
+  }
+  return names;
+}
 
 Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
   struct Args {
@@ -114,110 +155,32 @@ Runner add_verify_command(CLI::App& app, const GlobalOptions& global) {
     }
     auto plan = load_plan_or_beacons(args->plan, args->beacons);
     apply_model(plan.floorplan.system, args->model);
+    const verification::VerifyInputs inputs{args->log, args->truth};
+    // The localizable map against the truth: its grid is counted before it is made.
+    if (!inputs.truth.empty()) check_grid_cells(plan.floorplan, verification::kTruthGridCell_m, args->plan);
+    const coverage::Scene scene(plan.floorplan);
     // Read, replayed and written cycle by cycle: memory follows the house and the robots,
     // not the log. A bad row found late still leaves nothing (the outputs are staged).
-    auto log = verification::LogReader::open(args->log, plan);
-    if (!log.ok()) throw UsageError(log.error->str());
-    std::optional<verification::TruthCursor> truth;
-    if (!args->truth.empty()) {
-      auto reader = verification::PathReader::open(args->truth, verification::PathReader::Kind::truth);
-      if (!reader.ok()) throw UsageError(reader.error->str());
-      truth.emplace(std::move(*reader.value));
-      check_grid_cells(plan.floorplan, 0.02, args->plan);  // the localizable map below
-    }
-    const coverage::Scene scene(plan.floorplan);
-    // Where the plan localizes matters only against the truth: without it, no coverage grid.
-    std::optional<coverage::ExactCoverage> exact;
-    std::optional<coverage::CoverageGrid> grid;
-    if (truth) {
-      exact = coverage::exact_coverage(scene, plan.beacons);
-      grid = coverage::coverage_grid(scene, plan.beacons, exact->beacon_regions, 0.02);
-    }
-    auto replayer = verification::Replayer::make(plan, options);
-    if (!replayer.ok()) throw UsageError(replayer.error->str());
-    const coverage::CoverageGrid no_grid;
-    verification::Evaluator evaluator(plan, scene, grid ? *grid : no_grid, truth.has_value());
-    OutputSet::Stream& positions = out.stream(out_dir + "/positions.csv");
-    positions.write(std::string(verification::kPositionsHeader) + "\n");
     TrackSample sample;
-    verification::CycleReader cycles(**log.value);
-    std::vector<verification::LogRow> rows;
-    verification::FixRecord fix;
-    std::string first_robot;
-    constexpr double kSlack_s = 1e-6;  // the files' times are written to the microsecond
-    std::size_t readings = 0, outside = 0;
-    double log_first_t = 0.0, log_last_t = 0.0;
-    while (cycles.next(&rows)) {
-      const verification::LogRow& row = rows.front();
-      if (readings == 0) log_first_t = row.t_s;
-      log_last_t = row.t_s;
-      readings += rows.size();
-      verification::PathPoint at;
-      if (truth) {
-        // One truth is one robot's path: a log of several robots cannot be compared with it.
-        if (first_robot.empty()) first_robot = row.robot;
-        if (row.robot != first_robot) {
-          throw UsageError(args->log + ": the log holds robots " + first_robot + " and " + row.robot +
-                           " (at least), and --truth " + args->truth +
-                           " is one robot's path: verify each robot's rows in a log of its own with its truth");
-        }
-        if (!truth->at(row.t_s, &at)) throw UsageError(truth->error()->str());
-        const auto last = truth->last_t();
-        if (row.t_s < *truth->first_t() - kSlack_s || (last && row.t_s > *last + kSlack_s)) outside += rows.size();
-      }
-      (*replayer.value)->cycle(rows.data(), rows.size(), &fix);
-      const auto compared = evaluator.add(fix, truth ? &at : nullptr);
-      verification::append_position_row(fix, compared, &positions.buffer());
-      positions.written();
-      if (truth) {
-        sample.add({fix.t_s, fix.x, fix.y, fix.usable(), compared.error, compared.truth_x, compared.truth_y,
-                    compared.localizable != 0, fix.settled});
-      }
-    }
-    if ((*log.value)->error()) throw UsageError((*log.value)->error()->str());
-    // Every row of the truth is checked, and its end known, also past the log's last time.
-    if (truth && !truth->finish()) throw UsageError(truth->error()->str());
-    if (truth && readings > 0 && !global.quiet) {
-      const double first = *truth->first_t(), last = *truth->last_t();
-      if (outside > 0) {
-        // A truth that covers only part of the log compares the rest with its first or last
-        // point: not an error (a truth may be cut to a stretch on purpose), but worth saying.
-        std::cerr << "sappo verify: warning: " << args->truth << " covers " << geometry::general(last - first, 4)
-                  << " s (" << geometry::general(first, 8) << " to " << geometry::general(last, 8) << " s) of "
-                  << args->log << "'s " << geometry::general(log_last_t - log_first_t, 4) << " s; " << outside
-                  << " of its " << readings
-                  << " readings lie outside it and are compared with the truth's first or last point\n";
-      }
-    }
-    auto v = evaluator.finish();
-    v.zones = (*replayer.value)->zones();
-    v.zone_switches = (*replayer.value)->zone_switches();
-    v.unheard_readings = (*replayer.value)->unheard();
-    std::vector<std::pair<std::string, std::string>> files;
+    Recorder recorder;
+    recorder.positions = &out.stream(out_dir + "/positions.csv");
+    recorder.positions->write(std::string(verification::kPositionsHeader) + "\n");
+    if (!inputs.truth.empty()) recorder.sample = &sample;
+    auto run = verification::verify_stream(plan, scene, inputs, options, recorder);
+    if (!run.ok()) throw UsageError(run.error->str());
+    const verification::StreamedVerification& r = *run.value;
+    const std::string warning = verification::truth_span_warning(r, inputs);
+    if (!warning.empty() && !global.quiet) std::cerr << "sappo verify: warning: " << warning << "\n";
+    const verification::Verification& v = r.verification;
     // The pictures go in the same atomic write: a failure to draw leaves nothing behind.
-    if (truth) {
-      render::VerifyMapOptions drawn = map_options;
-      drawn.log_cycles = sample.stride > 1 ? v.cycles : 0;
-      const auto maps = render::render_verify_maps(scene, plan.beacons, *exact, *grid, sample.points, drawn);
-      if (!maps.ok()) {
-        if (maps.failure == render::RenderedMap::Failure::backend) throw std::runtime_error(maps.error);
-        throw UsageError(maps.error);
-      }
-      for (auto& [name, bytes] : maps.named_bytes()) files.emplace_back(name, std::move(bytes));
-    }
+    const auto files = r.grid ? draw_maps(scene, plan, r, sample, map_options) : NamedFiles{};
     out.add_in(out_dir, files);
     out.commit();
     std::cout << (args->json ? verification::verification_json(v) : verification::verification_text(v, args->filter));
     if (args->json && v.echo_overlap() && !global.quiet)
       std::cerr << "sappo verify: " << verification::echo_overlap_warning(v) << "\n";
     if (!global.quiet && !args->json) {
-      // The pictures, not their sidecars, are what a person opens.
-      std::string names = out_dir + "/positions.csv";
-      for (const auto& [name, bytes] : files) {
-        if (name.size() > 5 && name.compare(name.size() - 5, 5, ".json") == 0) continue;
-        names += ", " + out_dir + "/" + name;
-      }
-      std::cerr << "sappo verify: wrote " << names << "\n";
+      std::cerr << "sappo verify: wrote " << written_names(out_dir, files) << "\n";
     }
     return 0;
   };

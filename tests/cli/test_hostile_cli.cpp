@@ -145,7 +145,7 @@ TEST(Simulate, APlanWithoutBeaconsIsBadInput) {
 // --noiseless turns every effect off: a flag for one of them beside it would be dropped unsaid.
 TEST(Simulate, NoiselessBesideAnEffectFlagIsRefused) {
   const std::string dir = temp_dir("hostile-noiseless");
-  for (const std::vector<std::string> effect :
+  for (const std::vector<std::string>& effect :
        {std::vector<std::string>{"--jitter-us", "40"}, {"--outliers", "0.1"}, {"--no-reflections"}}) {
     std::vector<std::string> args{"simulate", kHouse,        "--beacons", kBeacons,      "--path",
                                   "grid:1",   "--noiseless", "-o",        dir + "/l.csv"};

@@ -15,10 +15,9 @@
 
 namespace sappo::test {
 
-class Verify : public ::testing::Test {
- public:
-  using json = nlohmann::json;
+using nlohmann::json;
 
+class Verify : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new std::string(temp_dir("verify"));

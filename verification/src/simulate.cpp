@@ -156,8 +156,10 @@ bool SimulationOptions::IsValid(geometry::FieldError* error) const {
   return true;
 }
 
-SimulationOptions SimulationOptions::noiseless() {
-  SimulationOptions o;
+SimulationOptions SimulationOptions::noiseless() { return SimulationOptions{}.without_effects(); }
+
+SimulationOptions SimulationOptions::without_effects() const {
+  SimulationOptions o = *this;
   o.transducer_geometry = false;
   o.jitter_us = 0.0;
   o.outlier_share = 0.0;
@@ -407,6 +409,30 @@ double grid_station_cells(const coverage::Scene& scene, double spacing) {
   const auto box = scene.bounds();
   if (box.empty()) return 0.0;
   return (std::ceil((box.max.x - box.min.x) / spacing) + 1.0) * (std::ceil((box.max.y - box.min.y) / spacing) + 1.0);
+}
+
+bool TrajectoryOptions::IsValid(geometry::FieldError* error) const {
+  auto fail = [&](const std::string& field, const std::string& rule) {
+    if (error) *error = {field, rule};
+    return false;
+  };
+  if (bursts_per_station < 1 || bursts_per_station > kMaxBurstsPerStation)
+    return fail("bursts_per_station", "must be in 1.." + std::to_string(kMaxBurstsPerStation));
+  if (!(duration_s > 0.0 && duration_s <= geometry::limits::kMaxPathSpan_s))
+    return fail("duration_s", "must be in (0, " + geometry::general(geometry::limits::kMaxPathSpan_s) + "] s");
+  return true;
+}
+
+std::string grid_stations_problem(const coverage::Scene& scene, double spacing_m) {
+  const double cells = grid_station_cells(scene, spacing_m);
+  if (!(cells > geometry::limits::kMaxGridCells)) return "";
+  return "the grid over the house " + geometry::limits::over_limit("cells", cells, geometry::limits::kMaxGridCells);
+}
+
+std::string bursts_problem(double bursts) {
+  if (!(bursts > static_cast<double>(geometry::limits::kMaxBursts))) return "";
+  return "needs about " + geometry::general(bursts, 4) + " bursts, more than the limit of " +
+         std::to_string(geometry::limits::kMaxBursts) + " for one simulation";
 }
 
 Trajectory grid_stations(const coverage::Scene& scene, double spacing, int bursts, std::uint64_t seed) {

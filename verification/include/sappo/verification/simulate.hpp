@@ -59,6 +59,9 @@ struct SimulationOptions {
   bool IsValid(geometry::FieldError* error) const;
   // Every effect off: jitter, outliers, reflections, losses, drift, transducer geometry.
   static SimulationOptions noiseless();
+  // These options with every effect off as noiseless() has them; the rest kept as they are
+  // (seed, cycle, robot, dither, zones).
+  SimulationOptions without_effects() const;
 };
 
 // Where the robot is: a path followed in time, or stations held for a number of bursts each
@@ -114,5 +117,27 @@ Trajectory grid_stations(const coverage::Scene& scene, double spacing_m, int bur
 // How many cells grid_stations lays over the house at this spacing, counted without making them.
 double grid_station_cells(const coverage::Scene& scene, double spacing_m);
 Trajectory random_walk(const coverage::Scene& scene, double speed_mps, double duration_s, std::uint64_t seed);
+
+// What the generated trajectories may ask for (sappo simulate --path grid:SPACING with
+// --bursts, walk:SPEED with --duration), checked before any is made.
+struct TrajectoryOptions {
+  int bursts_per_station = 20;  // grid_stations: 1..kMaxBurstsPerStation
+  double duration_s = 120.0;    // random_walk: (0, geometry::limits::kMaxPathSpan_s], a path file's span
+  static constexpr int kMaxBurstsPerStation = 100000;
+  static constexpr double kMinSpacing_m = 0.01, kMaxSpacing_m = 100.0;  // grid_stations
+  static constexpr double kMinSpeed_mps = 1e-3, kMaxSpeed_mps = 20.0;   // random_walk
+  bool IsValid(geometry::FieldError* error) const;
+};
+
+// The size of one simulation, bounded before anything is made: what is too large, for a
+// message that starts with what asked for it, or an empty string when nothing is.
+// Stations `spacing_m` apart over the house (grid_station_cells) past geometry::limits::kMaxGridCells:
+// "the grid over the house has N cells, more than the limit of M".
+std::string grid_stations_problem(const coverage::Scene& scene, double spacing_m);
+// About `bursts` bursts (stations × bursts, or a path's span over the shortest cycle: the echo
+// wait's exactly; the confirmation cycles are rarely shorter, and simulate() stops at the limit
+// if they are) past geometry::limits::kMaxBursts: "needs about N bursts, more than the limit of M
+// for one simulation".
+std::string bursts_problem(double bursts);
 
 }  // namespace sappo::verification

@@ -81,7 +81,7 @@ class RadioHouse {
   struct Impl;
   std::unique_ptr<Impl> impl;
 };
-inline constexpr int kZoneSearchCycles = 20;  // SAPPO_ZONE_SEARCH_CYCLES (firmware_config/src/generate.cpp)
+inline constexpr int kZoneSearchCycles = 20;  // SAPPO_ZONE_SEARCH_CYCLES (firmware_config/src/robot_header.cpp)
 
 class Robot {
  public:
@@ -255,6 +255,47 @@ void append_position_row(const FixRecord& fix, const Evaluator::Compared& c, std
 Verification evaluate_fixes(const geometry::PlanFile& plan, const coverage::Scene& scene,
                             const coverage::CoverageGrid& grid, const std::vector<FixRecord>& fixes,
                             const std::vector<PathPoint>* truth);
+
+// The cell of the coverage grid that says where the plan localizes a true position (verify_stream).
+inline constexpr double kTruthGridCell_m = 0.02;
+
+// What verify_stream() reads: a log and, when given, the truth of the one robot in it.
+struct VerifyInputs {
+  std::string log;    // LOG.csv, read as LogReader reads it
+  std::string truth;  // PATH.csv (PathReader::Kind::truth); empty: no truth
+};
+
+// Each cycle's fix as verify_stream() makes it, with its comparison with the truth (NaN
+// without one), handed on at once and not kept (sappo verify writes positions.csv from them).
+struct FixSink {
+  virtual ~FixSink() = default;
+  virtual void fix(const FixRecord& fix, const Evaluator::Compared& compared) = 0;
+};
+
+struct StreamedVerification {
+  Verification verification;  // Evaluator::finish(), with the replay's zones
+  // With a truth: the plan's coverage (its grid of kTruthGridCell_m) that said where a true
+  // position is localizable, for the pictures.
+  std::optional<coverage::ExactCoverage> exact;
+  std::optional<coverage::CoverageGrid> grid;
+  std::size_t readings = 0;
+  std::size_t outside_truth = 0;  // readings before the truth's first time or after its last
+  double log_first_t_s = 0.0, log_last_t_s = 0.0;
+  double truth_first_t_s = 0.0, truth_last_t_s = 0.0;  // with a truth and a reading
+};
+
+// The log read and replayed cycle by cycle as the robot would (Replayer), each fix compared
+// with the truth at its time (TruthCursor) and handed to `sink`: memory follows the house and
+// the robots, not the log. With a truth the log must be one robot's, and every row of the
+// truth is checked, also past the log's last time. Or the first bad row of either file, or
+// why the plan does not fit the robot's header.
+geometry::Result<StreamedVerification> verify_stream(const geometry::PlanFile& plan, const coverage::Scene& scene,
+                                                     const VerifyInputs& inputs, const VerifyOptions& options,
+                                                     FixSink& sink);
+// When the truth covers only part of the log (not an error: a truth may be cut to a stretch
+// on purpose, but worth saying), the warning that says so: the readings outside it were
+// compared with its first or last point. Empty when it covers the whole log.
+std::string truth_span_warning(const StreamedVerification& s, const VerifyInputs& inputs);
 
 std::string status_name(core::FixStatus status);
 std::string positions_csv(const std::vector<FixRecord>& fixes, const Verification& v);
