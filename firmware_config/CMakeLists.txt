@@ -37,7 +37,8 @@ sappo_embed_text(robot_zones_source firmware_robot_zones ${CMAKE_CURRENT_SOURCE_
 
 # ---- sappo::firmware_config: the generator ----------------------------------------------------
 sappo_add_library(firmware_config
-  SOURCES src/generate.cpp src/model.cpp src/radio.cpp src/deployment.cpp src/zones.cpp src/c_text.cpp
+  SOURCES src/generate.cpp src/robot_header.cpp src/model.cpp src/radio.cpp src/deployment.cpp src/zones.cpp
+          src/c_text.cpp
           ${core_table_source} ${core_sources} ${prelude_source} ${robot_core_source} ${robot_zones_source}
   PUBLIC_DEPS sappo::geometry sappo::core
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

@@ -12,6 +12,7 @@
 
 #include "sappo/firmware_config/firmware.hpp"
 #include "sappo/firmware_config/radio.hpp"
+#include "sappo/geometry/result.hpp"
 
 namespace sappo::firmware_config::detail {
 
@@ -88,7 +89,7 @@ struct FirmwareModel {
   std::int16_t emitter_tilt_cdeg = 0;
   // The hearing model the robot's core judges by (core::HearingModel: 0 sector, 1 beam) and
   // the beam link's constants (each beacon has its R0).
-  std::uint8_t hearing_model = 0;
+  geometry::HearingModel hearing_model = geometry::HearingModel::sector;
   std::uint32_t beam_ka_micro = 0;
   std::int32_t beam_floor_mdb = 0;
   std::uint32_t beam_absorption_udb_m = 0;
@@ -121,9 +122,9 @@ std::variant<FirmwareModel, geometry::Diagnostic> build_model(const geometry::Pl
 
 // Splits the beacons into radio zones when there are more than options.zone_max_beacons and
 // gives each beacon its zone, radio ids and each zone its channel (zones.cpp); else one zone of
-// every beacon, ids in plan order. model->beacons, rooms and radio must be filled. Returns the
-// plan path and the rule when a room alone needs more ids than a zone has, or the zones cannot
-// get distinct channels.
-std::optional<std::pair<std::string, std::string>> assign_zones(FirmwareModel* model, const FirmwareOptions& options);
+// every beacon, ids in plan order. model->beacons, rooms and radio must be filled. Fails, naming
+// `file` (the plan's) and the plan path, when a room alone needs more ids than a zone has, or
+// the zones cannot get distinct channels.
+geometry::Result<bool> assign_zones(FirmwareModel* model, const FirmwareOptions& options, const std::string& file);
 
 }  // namespace sappo::firmware_config::detail

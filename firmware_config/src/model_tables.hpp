@@ -17,9 +17,13 @@ struct ModelTables {
   const std::vector<std::uint16_t>* members = nullptr;
 
   core::TableRobot robot() const {
-    return {m.emitter_z_mm,     m.ring_sides,      m.ring_side_um,         m.ring_gap_um,       m.receiver_faces,
-            m.receiver_side_um, m.robot_radius_mm, m.emitter_cone_cdeg,    m.emitter_tilt_cdeg, m.hearing_model,
-            m.beam_ka_micro,    m.beam_floor_mdb,  m.beam_absorption_udb_m};
+    return {m.emitter_z_mm,         m.ring_sides,
+            m.ring_side_um,         m.ring_gap_um,
+            m.receiver_faces,       m.receiver_side_um,
+            m.robot_radius_mm,      m.emitter_cone_cdeg,
+            m.emitter_tilt_cdeg,    static_cast<std::uint8_t>(m.hearing_model),
+            m.beam_ka_micro,        m.beam_floor_mdb,
+            m.beam_absorption_udb_m};
   }
   int openings() const { return static_cast<int>(m.openings.size()); }
   const std::int32_t* opening_mm(int i) const { return m.openings[static_cast<std::size_t>(i)].mm; }

@@ -12,11 +12,11 @@
 #include <memory>
 #include <set>
 #include <string>
-
 #include "model.hpp"
 #include "model_tables.hpp"
 #include "sappo/core/deployment.hpp"
 #include "sappo/core/tables.hpp"
+#include "sappo/geometry/result.hpp"
 
 namespace sappo::firmware_config::detail {
 namespace {
@@ -201,36 +201,39 @@ struct Centre {
   double x, y;
 };
 
-}  // namespace
+using Assigned = geometry::Result<bool>;
 
-std::optional<std::pair<std::string, std::string>> assign_zones(FirmwareModel* model, const FirmwareOptions& options) {
+// One zone: the house's channel, ids in plan order (what the headers always were).
+void one_zone(FirmwareModel* model) {
   FirmwareModel& m = *model;
-  const std::size_t rooms = m.rooms.size();
-  const auto cap = static_cast<std::size_t>(options.zone_max_beacons);
-  m.zones.clear();
-  m.room_zone.assign(rooms, 0);
-  if (m.beacons.size() <= cap) {
-    // One zone: the house's channel, ids in plan order (what the headers always were).
-    ZoneModel z;
-    z.channel = m.radio.nrf_channel;
-    for (std::size_t r = 0; r < rooms; ++r) z.rooms.push_back(static_cast<std::uint8_t>(r));
-    for (std::size_t i = 0; i < m.beacons.size(); ++i) {
-      z.members.push_back(static_cast<std::uint16_t>(i));
-      m.beacons[i].id = static_cast<std::uint8_t>(i + 1);
-      m.beacons[i].zone = 0;
-    }
-    z.home = z.members.size();
-    m.zones.push_back(std::move(z));
-    return std::nullopt;
+  ZoneModel z;
+  z.channel = m.radio.nrf_channel;
+  for (std::size_t r = 0; r < m.rooms.size(); ++r) z.rooms.push_back(static_cast<std::uint8_t>(r));
+  for (std::size_t i = 0; i < m.beacons.size(); ++i) {
+    z.members.push_back(static_cast<std::uint16_t>(i));
+    m.beacons[i].id = static_cast<std::uint8_t>(i + 1);
+    m.beacons[i].zone = 0;
   }
+  z.home = z.members.size();
+  m.zones.push_back(std::move(z));
+}
 
-  // What each room needs: its own beacons and those that hear it.
+// What a zone's table must hold for each room: its own beacons and those that hear it; and
+// where the rooms are, for growing zones.
+struct RoomNeeds {
+  std::vector<std::set<std::uint16_t>> need;
+  std::vector<Centre> centre;
+};
+
+// Fails when a room alone needs more ids than a zone has: its beacons share one zone's ids.
+geometry::Result<RoomNeeds> room_needs(const FirmwareModel& m, std::size_t cap, const std::string& file) {
+  using Needs = geometry::Result<RoomNeeds>;
+  const std::size_t rooms = m.rooms.size();
   core::TableError refused;
   std::vector<std::set<std::uint16_t>> need = hearing_by_room(m, &refused);
   if (refused.why) {
-    return std::make_pair(std::string("floorplan"), std::string("the house is too large to work out which beacons "
-                                                                "hear which rooms for radio zones: ") +
-                                                        refused.why);
+    const std::string rule = "the house is too large to work out which beacons hear which rooms for radio zones: ";
+    return Needs::failure({file, "floorplan", rule + refused.why});
   }
   std::vector<std::vector<std::uint16_t>> mounted(rooms);
   for (std::size_t i = 0; i < m.beacons.size(); ++i) {
@@ -246,99 +249,133 @@ std::optional<std::pair<std::string, std::string>> assign_zones(FirmwareModel* m
     centre[r] = {sx / n / 1000.0, sy / n / 1000.0};
     if (mounted[r].size() > cap) {
       // A room is never split between zones: its beacons share its zone's id space.
-      return std::make_pair("beacons[" + std::to_string(mounted[r][cap]) + "]",
-                            "beacon " + std::to_string(cap + 1) + " of " + std::to_string(mounted[r].size()) +
-                                ": radio ids are one byte (0 is the robot, 255 a broadcast), so a radio zone "
-                                "holds at most " +
-                                std::to_string(cap) + " beacons, and all of these are in room '" + m.rooms[r].id +
-                                "', which is never split between zones");
+      return Needs::failure({file, "beacons[" + std::to_string(mounted[r][cap]) + "]",
+                             "beacon " + std::to_string(cap + 1) + " of " + std::to_string(mounted[r].size()) +
+                                 ": radio ids are one byte (0 is the robot, 255 a broadcast), so a radio zone "
+                                 "holds at most " +
+                                 std::to_string(cap) + " beacons, and all of these are in room '" + m.rooms[r].id +
+                                 "', which is never split between zones"});
     }
     if (need[r].size() > cap) {
-      return std::make_pair("floorplan.rooms[" + std::to_string(r) + "]",
-                            "room '" + m.rooms[r].id + "' needs " + std::to_string(need[r].size()) + " beacons (" +
-                                std::to_string(mounted[r].size()) +
-                                " mounted in it, the others hear it), more than the " + std::to_string(cap) +
-                                " radio ids of a zone (ids are one byte: 0 is the robot, 255 a broadcast)");
+      return Needs::failure({file, "floorplan.rooms[" + std::to_string(r) + "]",
+                             "room '" + m.rooms[r].id + "' needs " + std::to_string(need[r].size()) + " beacons (" +
+                                 std::to_string(mounted[r].size()) +
+                                 " mounted in it, the others hear it), more than the " + std::to_string(cap) +
+                                 " radio ids of a zone (ids are one byte: 0 is the robot, 255 a broadcast)"});
     }
   }
+  return Needs::success({std::move(need), std::move(centre)});
+}
 
-  // Rooms grouped greedily: a zone starts at the lowest, leftmost room left and takes the room
-  // nearest its start among those an open opening leads to (else the nearest of all), as long
-  // as its table stays within the cap: zones come out compact, bordering few others.
-  std::vector<bool> taken(rooms, false);
-  std::size_t left = rooms;
-  while (left > 0) {
-    std::size_t seed = rooms;
+// The lowest, leftmost room not yet in a zone: where the next zone starts.
+std::size_t lowest_room(const std::vector<Centre>& centre, const std::vector<bool>& taken) {
+  const std::size_t rooms = centre.size();
+  std::size_t seed = rooms;
+  for (std::size_t r = 0; r < rooms; ++r) {
+    if (taken[r]) continue;
+    if (seed == rooms || centre[r].y < centre[seed].y - 1e-9 ||
+        (std::fabs(centre[r].y - centre[seed].y) <= 1e-9 && centre[r].x < centre[seed].x)) {
+      seed = r;
+    }
+  }
+  return seed;
+}
+
+// A zone's rooms (sorted) and its table, the beacons they need.
+struct ZoneDraft {
+  std::vector<std::uint8_t> rooms;
+  std::set<std::uint16_t> table;
+};
+
+// Grows a zone from `seed`: it takes the room nearest the seed among those an open opening leads
+// to (else the nearest of all) while its table stays within the cap, so that zones come out
+// compact, bordering few others. Marks its rooms taken.
+ZoneDraft grow_zone(const FirmwareModel& m, const RoomNeeds& needs, std::size_t cap, std::size_t seed,
+                    std::vector<bool>* taken_rooms) {
+  const std::size_t rooms = m.rooms.size();
+  const auto& need = needs.need;
+  const auto& centre = needs.centre;
+  std::vector<bool>& taken = *taken_rooms;
+  std::vector<std::uint8_t> zone_rooms{static_cast<std::uint8_t>(seed)};
+  std::set<std::uint16_t> table = need[seed];
+  std::vector<bool> linked(rooms, false);  // reached through an open opening from the zone
+  taken[seed] = true;
+  for (auto n : m.rooms[seed].neighbours) linked[n] = true;
+  for (;;) {
+    std::vector<std::size_t> order;
     for (std::size_t r = 0; r < rooms; ++r) {
-      if (taken[r]) continue;
-      if (seed == rooms || centre[r].y < centre[seed].y - 1e-9 ||
-          (std::fabs(centre[r].y - centre[seed].y) <= 1e-9 && centre[r].x < centre[seed].x)) {
-        seed = r;
-      }
+      if (!taken[r]) order.push_back(r);
     }
-    std::vector<std::uint8_t> zone_rooms{static_cast<std::uint8_t>(seed)};
-    std::set<std::uint16_t> table = need[seed];
-    std::vector<bool> linked(rooms, false);  // reached through an open opening from the zone
-    taken[seed] = true;
-    --left;
-    for (auto n : m.rooms[seed].neighbours) linked[n] = true;
-    for (;;) {
-      std::vector<std::size_t> order;
-      for (std::size_t r = 0; r < rooms; ++r) {
-        if (!taken[r]) order.push_back(r);
-      }
-      auto dist = [&](std::size_t r) { return std::hypot(centre[r].x - centre[seed].x, centre[r].y - centre[seed].y); };
-      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-        if (linked[a] != linked[b]) return static_cast<bool>(linked[a]);
-        return dist(a) < dist(b);
-      });
-      bool grew = false;
-      for (std::size_t r : order) {
-        std::size_t extra = 0;
-        for (auto b : need[r]) extra += table.count(b) ? 0 : 1;
-        if (table.size() + extra > cap) continue;
-        table.insert(need[r].begin(), need[r].end());
-        zone_rooms.push_back(static_cast<std::uint8_t>(r));
-        taken[r] = true;
-        --left;
-        for (auto n : m.rooms[r].neighbours) linked[n] = true;
-        grew = true;
-        break;
-      }
-      if (!grew) break;
+    auto dist = [&](std::size_t r) { return std::hypot(centre[r].x - centre[seed].x, centre[r].y - centre[seed].y); };
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      if (linked[a] != linked[b]) return static_cast<bool>(linked[a]);
+      return dist(a) < dist(b);
+    });
+    bool grew = false;
+    for (std::size_t r : order) {
+      std::size_t extra = 0;
+      for (auto b : need[r]) extra += table.count(b) ? 0 : 1;
+      if (table.size() + extra > cap) continue;
+      table.insert(need[r].begin(), need[r].end());
+      zone_rooms.push_back(static_cast<std::uint8_t>(r));
+      taken[r] = true;
+      for (auto n : m.rooms[r].neighbours) linked[n] = true;
+      grew = true;
+      break;
     }
-    std::sort(zone_rooms.begin(), zone_rooms.end());
-    ZoneModel z;
-    z.rooms = zone_rooms;
-    const auto zone = static_cast<std::uint8_t>(m.zones.size());
-    for (auto r : zone_rooms) m.room_zone[r] = zone;
-    for (std::uint16_t b : table) {
-      if (m.beacons[b].room < rooms &&
-          std::find(zone_rooms.begin(), zone_rooms.end(), m.beacons[b].room) != zone_rooms.end()) {
-        z.members.push_back(b);
-      }
-    }
-    z.home = z.members.size();
-    for (std::uint16_t b : table) {
-      if (std::find(z.members.begin(), z.members.end(), b) == z.members.end()) z.members.push_back(b);
-    }
-    Box box;
-    for (auto r : zone_rooms) {
-      const auto& v = m.rooms[r].vertices_mm;
-      for (std::size_t i = 0; i + 1 < v.size(); i += 2) box.add(v[i], v[i + 1]);
-    }
-    z.box_mm[0] = static_cast<std::int32_t>(box.lo_x);
-    z.box_mm[1] = static_cast<std::int32_t>(box.lo_y);
-    z.box_mm[2] = static_cast<std::int32_t>(box.hi_x);
-    z.box_mm[3] = static_cast<std::int32_t>(box.hi_y);
-    m.zones.push_back(std::move(z));
+    if (!grew) break;
   }
-  if (m.zones.size() > 255) {
-    return std::make_pair(std::string("beacons"), "the house needs " + std::to_string(m.zones.size()) +
-                                                      " radio zones; the headers number at most 255");
-  }
+  std::sort(zone_rooms.begin(), zone_rooms.end());
+  return {std::move(zone_rooms), std::move(table)};
+}
 
-  // Ids: member k of a zone has id k + 1 there.
+// The zone of a draft: its members, those mounted in its rooms first (in plan order), then the
+// guests; and its rooms' bounding box.
+ZoneModel make_zone(const FirmwareModel& m, ZoneDraft draft) {
+  const std::size_t rooms = m.rooms.size();
+  const std::vector<std::uint8_t>& zone_rooms = draft.rooms;
+  const std::set<std::uint16_t>& table = draft.table;
+  ZoneModel z;
+  z.rooms = zone_rooms;
+  for (std::uint16_t b : table) {
+    if (m.beacons[b].room < rooms &&
+        std::find(zone_rooms.begin(), zone_rooms.end(), m.beacons[b].room) != zone_rooms.end()) {
+      z.members.push_back(b);
+    }
+  }
+  z.home = z.members.size();
+  for (std::uint16_t b : table) {
+    if (std::find(z.members.begin(), z.members.end(), b) == z.members.end()) z.members.push_back(b);
+  }
+  Box box;
+  for (auto r : zone_rooms) {
+    const auto& v = m.rooms[r].vertices_mm;
+    for (std::size_t i = 0; i + 1 < v.size(); i += 2) box.add(v[i], v[i + 1]);
+  }
+  z.box_mm[0] = static_cast<std::int32_t>(box.lo_x);
+  z.box_mm[1] = static_cast<std::int32_t>(box.lo_y);
+  z.box_mm[2] = static_cast<std::int32_t>(box.hi_x);
+  z.box_mm[3] = static_cast<std::int32_t>(box.hi_y);
+  return z;
+}
+
+// Rooms grouped greedily into zones, from the lowest, leftmost room left on.
+void group_rooms(FirmwareModel* model, const RoomNeeds& needs, std::size_t cap) {
+  FirmwareModel& m = *model;
+  std::vector<bool> taken(m.rooms.size(), false);
+  std::size_t left = m.rooms.size();
+  while (left > 0) {
+    ZoneDraft draft = grow_zone(m, needs, cap, lowest_room(needs.centre, taken), &taken);
+    left -= draft.rooms.size();
+    const auto zone = static_cast<std::uint8_t>(m.zones.size());
+    for (auto r : draft.rooms) m.room_zone[r] = zone;
+    m.zones.push_back(make_zone(m, std::move(draft)));
+  }
+}
+
+// Ids: member k of a zone has id k + 1 there.
+void assign_ids(FirmwareModel* model) {
+  FirmwareModel& m = *model;
   for (auto& b : m.beacons) b.guest_of.clear();
   for (std::size_t z = 0; z < m.zones.size(); ++z) {
     const ZoneModel& zone = m.zones[z];
@@ -352,10 +389,13 @@ std::optional<std::pair<std::string, std::string>> assign_zones(FirmwareModel* m
       }
     }
   }
-  // Two zones border each other when one's table holds the other's beacon, or an open opening
-  // joins their rooms: they must not share a channel, or the robot would take a beacon of one
-  // for the other's beacon of the same id. Zones apart share channels safely: no beacon of
-  // one hears any floor of the other (it would be a guest there, and the zones would border).
+}
+
+// Two zones border each other when one's table holds the other's beacon, or an open opening
+// joins their rooms: they must not share a channel, or the robot would take a beacon of one
+// for the other's beacon of the same id. Zones apart share channels safely: no beacon of
+// one hears any floor of the other (it would be a guest there, and the zones would border).
+std::vector<std::set<std::size_t>> zone_borders(const FirmwareModel& m) {
   const std::size_t zones = m.zones.size();
   std::vector<std::set<std::size_t>> borders(zones);
   for (std::size_t z = 0; z < zones; ++z) {
@@ -373,18 +413,31 @@ std::optional<std::pair<std::string, std::string>> assign_zones(FirmwareModel* m
       }
     }
   }
-  // Channels: the house's own first (--channel or the derived one), then the other derived
-  // channels from it on, then 82 and 83, the last inside the ISM band.
-  std::vector<int> channels{m.radio.nrf_channel};
+  return borders;
+}
+
+// Channels: the house's own first (--channel or the derived one), then the other derived
+// channels from it on, then 82 and 83, the last inside the ISM band.
+std::vector<int> channel_order(const RadioPlan& radio) {
+  std::vector<int> channels{radio.nrf_channel};
   const int span = kLastDerivedChannel - kFirstDerivedChannel + 1;
-  const int start = std::clamp(m.radio.nrf_channel, kFirstDerivedChannel, kLastDerivedChannel) - kFirstDerivedChannel;
+  const int start = std::clamp(radio.nrf_channel, kFirstDerivedChannel, kLastDerivedChannel) - kFirstDerivedChannel;
   for (int i = 0; i < span; ++i) {
     const int ch = kFirstDerivedChannel + (start + i) % span;
-    if (ch != m.radio.nrf_channel) channels.push_back(ch);
+    if (ch != radio.nrf_channel) channels.push_back(ch);
   }
   for (int ch : {82, 83}) {
-    if (ch != m.radio.nrf_channel) channels.push_back(ch);
+    if (ch != radio.nrf_channel) channels.push_back(ch);
   }
+  return channels;
+}
+
+// Each zone the first channel in channel_order() that no zone it borders took before it.
+Assigned assign_channels(FirmwareModel* model, const std::string& file) {
+  FirmwareModel& m = *model;
+  const std::size_t zones = m.zones.size();
+  const std::vector<std::set<std::size_t>> borders = zone_borders(m);
+  const std::vector<int> channels = channel_order(m.radio);
   for (std::size_t z = 0; z < zones; ++z) {
     std::set<int> used;
     for (std::size_t other : borders[z]) {
@@ -392,15 +445,38 @@ std::optional<std::pair<std::string, std::string>> assign_zones(FirmwareModel* m
     }
     auto free = std::find_if(channels.begin(), channels.end(), [&](int ch) { return used.count(ch) == 0; });
     if (free == channels.end()) {
-      return std::make_pair("floorplan.rooms[" + std::to_string(m.zones[z].rooms.front()) + "]",
-                            "radio zone " + std::to_string(z) + " borders zones on all " +
-                                std::to_string(channels.size()) +
-                                " channels it may use (74..83): allow more beacons per zone "
-                                "(sappo firmware --zone-beacons) so that fewer zones meet");
+      return Assigned::failure({file, "floorplan.rooms[" + std::to_string(m.zones[z].rooms.front()) + "]",
+                                "radio zone " + std::to_string(z) + " borders zones on all " +
+                                    std::to_string(channels.size()) +
+                                    " channels it may use (74..83): allow more beacons per zone "
+                                    "(sappo firmware --zone-beacons) so that fewer zones meet"});
     }
     m.zones[z].channel = *free;
   }
-  return std::nullopt;
+  return Assigned::success(true);
+}
+
+}  // namespace
+
+Assigned assign_zones(FirmwareModel* model, const FirmwareOptions& options, const std::string& file) {
+  FirmwareModel& m = *model;
+  const auto cap = static_cast<std::size_t>(options.zone_max_beacons);
+  m.zones.clear();
+  m.room_zone.assign(m.rooms.size(), 0);
+  if (m.beacons.size() <= cap) {
+    one_zone(&m);
+    return Assigned::success(true);
+  }
+  geometry::Result<RoomNeeds> needs = room_needs(m, cap, file);
+  if (!needs.ok()) return Assigned::failure(*needs.error);
+  group_rooms(&m, *needs.value, cap);
+  if (m.zones.size() > 255) {
+    return Assigned::failure(
+        {file, "beacons",
+         "the house needs " + std::to_string(m.zones.size()) + " radio zones; the headers number at most 255"});
+  }
+  assign_ids(&m);
+  return assign_channels(&m, file);
 }
 
 }  // namespace sappo::firmware_config::detail
