@@ -54,14 +54,14 @@ BENCHMARK(BM_ExactCoverage)->Unit(benchmark::kMillisecond);
 void BM_ExactCoverageByModel(benchmark::State& state) {
   auto plan = geometry::load_floorplan(SAPPO_EXAMPLES "/house.json");
   geometry::FloorPlan fp = *plan.value;
-  fp.system.hearing_model = state.range(0) ? "beam" : "sector";
+  fp.system.hearing_model = state.range(0) ? geometry::HearingModel::beam : geometry::HearingModel::sector;
   const coverage::Scene scene(fp);
   const auto beacons = *geometry::load_beacons(SAPPO_EXAMPLES "/house.beacons.json", fp).value;
   for (auto _ : state) {
     auto exact = coverage::exact_coverage(scene, beacons);
     benchmark::DoNotOptimize(exact);
   }
-  state.SetLabel(fp.system.hearing_model);
+  state.SetLabel(std::string(geometry::to_string(fp.system.hearing_model)));
 }
 BENCHMARK(BM_ExactCoverageByModel)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 

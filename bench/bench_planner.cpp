@@ -49,7 +49,7 @@ BENCHMARK(BM_PlanHouse2Threads)->Unit(benchmark::kSecond)->Iterations(1)->UseRea
 //   ./build/bench/bench_planner --benchmark_filter=Model
 void BM_PlanHouseByModel(benchmark::State& state) {
   auto house = load("house.json");
-  house.system.hearing_model = state.range(0) ? "beam" : "sector";
+  house.system.hearing_model = state.range(0) ? geometry::HearingModel::beam : geometry::HearingModel::sector;
   planner::PlannerOptions options;
   options.threads = 2;
   planner::PlanResult result;
@@ -58,7 +58,7 @@ void BM_PlanHouseByModel(benchmark::State& state) {
     benchmark::DoNotOptimize(result);
   }
   state.counters["beacons"] = static_cast<double>(result.beacons.size());
-  state.SetLabel(house.system.hearing_model);
+  state.SetLabel(std::string(geometry::to_string(house.system.hearing_model)));
 }
 BENCHMARK(BM_PlanHouseByModel)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);
 

@@ -72,7 +72,8 @@ inline CLI::Option* add_model_flag(CLI::App* command, std::string& model) {
       ->check(CLI::IsMember({"sector", "beam"}));
 }
 inline void apply_model(geometry::SystemParams& system, const std::string& model) {
-  if (!model.empty()) system.hearing_model = model;
+  // CLI::IsMember has checked the name.
+  if (!model.empty()) system.hearing_model = *geometry::hearing_model_named(model);
 }
 
 }  // namespace sappo::cli

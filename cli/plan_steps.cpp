@@ -80,14 +80,14 @@ planner::PlannerOptions options_from(const planner::PlannerOptions& flagged, con
 OtherModel compare_with_other_model(const planner::PlanResult& result, const geometry::FloorPlan& plan,
                                     const planner::PlannerOptions& options) {
   geometry::FloorPlan other_plan = plan;
-  other_plan.system.hearing_model = plan.system.hearing_model == "beam" ? "sector" : "beam";
+  other_plan.system.hearing_model = geometry::other_model(plan.system.hearing_model);
   const auto started = std::chrono::steady_clock::now();
   const auto other = planner::plan_house(other_plan, options);
   OtherModel out;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   out.comparison = planner::compare_models(result, other);
   for (const auto& r : out.comparison.rooms)
-    out.beacons += r.beacons[result.floorplan.system.hearing_model == "beam" ? 0 : 1];
+    out.beacons += r.beacons[static_cast<std::size_t>(geometry::other_model(result.floorplan.system.hearing_model))];
   return out;
 }
 
@@ -111,7 +111,7 @@ void check_planned(const planner::PlanResult& result, const planner::PlannerOpti
 // The table and the line `plan` prints on stderr: per room, then the house.
 void print_summary(const planner::PlanResult& result, double seconds) {
   const auto& house = result.house;
-  const std::string model = result.floorplan.system.hearing_model;
+  const std::string model(geometry::to_string(result.floorplan.system.hearing_model));
   std::string share = geometry::fixed(house.house.localizable_fraction * 100.0, 1) + "% localizable";
   if (!house.left_out.empty()) {
     share += " in the rooms planned (" + geometry::fixed(house.every_room.localizable_fraction * 100.0, 1) +

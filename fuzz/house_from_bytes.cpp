@@ -121,7 +121,7 @@ DrawnHouse house_from_bytes(std::string_view bytes) {
   auto& system = plan.system;
   system.robot_radius_m = in.range(0.05, 0.4);
   if (in.flag()) {
-    system.hearing_model = "beam";
+    system.hearing_model = geometry::HearingModel::beam;
     system.beam_floor_db = in.range(-40.0, -6.0);
     if (in.flag()) system.beam_piston_radius_m = in.range(0.003, 0.012);
     if (in.flag()) system.humidity_pct = in.range(0.0, 100.0);

@@ -44,10 +44,6 @@ void distance_interval(double dz, double lo, double hi, double& d_lo, double& d_
 
 }  // namespace
 
-HearingModel hearing_model(const SystemParams& system) {
-  return system.hearing_model == "beam" ? HearingModel::beam : HearingModel::sector;
-}
-
 namespace {
 
 // SPEC §14's link for beacon b: k from the carrier and the speed of sound at the plan's

@@ -44,7 +44,7 @@ std::string to_json(const CoverageReport& report) {
   ordered_json doc;
   doc["name"] = report.name;
   doc["beacons"] = report.beacons;
-  doc["hearing_model"] = report.hearing_model;
+  doc["hearing_model"] = std::string(geometry::to_string(report.hearing_model));
   doc["cell_m"] = report.cell_m;
   doc["rooms"] = ordered_json::array();
   for (const auto& r : report.rooms) {
@@ -89,8 +89,9 @@ std::string to_json(const CoverageReport& report) {
 std::string to_text(const CoverageReport& report) {
   std::ostringstream os;
   os << "Coverage of \"" << report.name << "\" by " << report.beacons << " beacon" << (report.beacons == 1 ? "" : "s")
-     << ", " << report.hearing_model << " model (areas exact; HDOP, ambiguity and localizable on a "
-     << fixed(report.cell_m * 100.0, 1) << " cm grid)\n\n";
+     << ", " << geometry::to_string(report.hearing_model)
+     << " model (areas exact; HDOP, ambiguity and localizable on a " << fixed(report.cell_m * 100.0, 1)
+     << " cm grid)\n\n";
   const std::vector<std::pair<std::string, std::size_t>> columns = {
       {"room", 14},  {"area m²", 9},    {"navig. m²", 10},   {"k≥1 m²", 9},        {"k≥2 m²", 9},
       {"k≥3 m²", 9}, {"ambig. m²", 10}, {"localizable", 18}, {"HDOP p50/p95", 14}, {"error p50/p95 mm", 18}};

@@ -6,6 +6,15 @@
 #include <sstream>
 
 namespace sappo::geometry {
+
+std::string_view to_string(HearingModel model) { return model == HearingModel::beam ? "beam" : "sector"; }
+
+std::optional<HearingModel> hearing_model_named(std::string_view name) {
+  for (const HearingModel m : kHearingModels) {
+    if (to_string(m) == name) return m;
+  }
+  return std::nullopt;
+}
 namespace {
 
 bool fail(FieldError* error, const std::string& field, const std::string& rule) {
@@ -77,9 +86,6 @@ bool SystemParams::IsValid(geometry::FieldError* error) const {
   }
   if (humidity_pct && !(*humidity_pct >= 0.0 && *humidity_pct <= 100.0)) {
     return fail(error, "humidity_pct", "must be in [0, 100], got " + fmt(*humidity_pct));
-  }
-  if (hearing_model != "sector" && hearing_model != "beam") {
-    return fail(error, "hearing_model", "must be \"sector\" or \"beam\", got \"" + hearing_model + "\"");
   }
   if (absorption_db_per_m &&
       !(std::isfinite(*absorption_db_per_m) && *absorption_db_per_m >= 0.0 && *absorption_db_per_m <= 100.0)) {

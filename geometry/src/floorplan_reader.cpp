@@ -112,7 +112,12 @@ SystemParams read_system(const Node& node) {
   if (auto v = node.find("transducer")) s.transducer = v->string();
   if (auto v = node.find("ring_sides")) s.ring_sides = v->integer();
   if (auto v = node.find("humidity_pct")) s.humidity_pct = v->number();
-  if (auto v = node.find("hearing_model")) s.hearing_model = v->string();
+  if (auto v = node.find("hearing_model")) {
+    const std::string name = v->string();
+    const auto model = hearing_model_named(name);
+    if (!model) v->fail("must be \"sector\" or \"beam\", got \"" + name + "\"");
+    s.hearing_model = *model;
+  }
   if (auto v = node.find("absorption_db_per_m")) s.absorption_db_per_m = v->number();
   if (auto v = node.find("beam_r0_m")) s.beam_r0_m = v->number();
   // The range follows the transducer unless it is given (SPEC §2).

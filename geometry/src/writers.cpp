@@ -83,7 +83,7 @@ std::string floorplan_to_json(const FloorPlan& plan) {
   sys["transducer"] = s.transducer;
   sys["ring_sides"] = s.ring_sides;
   if (s.humidity_pct) sys["humidity_pct"] = *s.humidity_pct;
-  sys["hearing_model"] = s.hearing_model;
+  sys["hearing_model"] = std::string(to_string(s.hearing_model));
   if (s.absorption_db_per_m) sys["absorption_db_per_m"] = *s.absorption_db_per_m;
   if (s.beam_r0_m) sys["beam_r0_m"] = *s.beam_r0_m;
   doc["system"] = std::move(sys);

@@ -123,7 +123,7 @@ void write_comparison(std::ostream& md, const PlanResult& plan, const ModelCompa
   const auto& h = comparison.house_share;
   md << "| house | " << totals[0] << " | " << totals[1] << " | " << pct(h[0][0]) << " | " << pct(h[0][1]) << " | "
      << pct(h[1][1]) << " | " << pct(h[1][0]) << " |\n";
-  md << "\nThis plan was made under the **" << sys.hearing_model
+  md << "\nThis plan was made under the **" << geometry::to_string(sys.hearing_model)
      << "** model. The beam model's "
         "parameters are a model, not a measurement (docs/beam.md says how to measure them).\n";
 }
@@ -166,7 +166,7 @@ void write_header(std::ostream& md, const PlanResult& plan, const std::string& f
      << " (expected error ≤ " << fixed(sys.hdop_max * sigma_mm, 1) << " mm with " << fixed(sys.sigma_tof_us, 0)
      << " µs of timing jitter).\n";
   const bool beam = coverage::hearing_model(sys) == coverage::HearingModel::beam;
-  md << "\nHearing model: **" << sys.hearing_model << "** "
+  md << "\nHearing model: **" << geometry::to_string(sys.hearing_model) << "** "
      << (beam ? "(SPEC §14: a link margin from the transducers' piston directivity, spreading and air "
                 "absorption; line of sight as in §3)"
               : "(SPEC §3: range, the beacon's arc and both ends' vertical cones; line of sight)")
@@ -188,7 +188,7 @@ ModelComparison compare_models(const PlanResult& a, const PlanResult& b) {
   for (int made = 0; made < 2; ++made) {
     for (int judge = 0; judge < 2; ++judge) {
       FloorPlan fp = by_model[made]->floorplan;
-      fp.system.hearing_model = judge == 0 ? "sector" : "beam";
+      fp.system.hearing_model = geometry::kHearingModels[judge];
       coverage::CoverageOptions same_rooms;
       same_rooms.include_outdoor = by_model[made]->options.include_outdoor;
       judged[made][judge] = made == judge

@@ -41,7 +41,7 @@ constexpr double kBeamBand_dB = 0.01;
 void draw_beam(Draw& draw, geometry::FloorPlan& plan, const std::vector<geometry::Beacon>& beacons) {
   auto& s = plan.system;
   auto log_uniform = [&](double lo, double hi) { return lo * std::pow(hi / lo, draw.uniform(0.0, 1.0)); };
-  s.hearing_model = "beam";
+  s.hearing_model = geometry::HearingModel::beam;
   s.beam_frequency_hz = log_uniform(1000.0, 500000.0);
   s.beam_piston_radius_m = log_uniform(1e-4, 0.1);
   s.beam_floor_db = draw.uniform(-200.0, 0.0);
@@ -215,7 +215,7 @@ TEST(CoreHearing, BeamModelAgreesWithTheHostOnRandomScenesInFloatAndDouble) {
   for (std::uint64_t seed = first; seed < first + count; ++seed) {
     GeneratedScene s = generate_scene(seed);
     const bool random_link = seed % 2 == 0;
-    s.plan.system.hearing_model = "beam";
+    s.plan.system.hearing_model = geometry::HearingModel::beam;
     Draw link_draw(seed * 104729u);
     if (random_link) draw_beam(link_draw, s.plan, s.loaded_beacons);
     Deployments tables;

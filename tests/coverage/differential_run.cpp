@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   for (long k = 0; k < scenes; ++k) {
     auto scene = sappo::test::generate_scene(first + static_cast<std::uint64_t>(k));
     if (!model.empty()) {
-      scene.plan.system.hearing_model = model;
+      scene.plan.system.hearing_model = *sappo::geometry::hearing_model_named(model);
       scene.floorplan["system"]["hearing_model"] = model;
     }
     const auto r = sappo::test::compare_with_definition(scene, options);

@@ -241,7 +241,7 @@ TEST(BeamModel, MirroredBeaconsHearMirroredRegions) {
 }
 
 TEST(BeamModel, SectorStaysTheDefaultAndTheFloorPlanSaysWhichModel) {
-  EXPECT_EQ(plan_from_json(room_doc(json::object())).system.hearing_model, "sector");
+  EXPECT_EQ(plan_from_json(room_doc(json::object())).system.hearing_model, geometry::HearingModel::sector);
   EXPECT_THROW(plan_from_json(room_doc({{"hearing_model", "cone"}})), std::exception);
   EXPECT_THROW(plan_from_json(room_doc({{"beam_floor_db", 3.0}})), std::exception);
   EXPECT_THROW(plan_from_json(room_doc({{"beam_r0_m", -1.0}})), std::exception);

@@ -50,7 +50,7 @@ constexpr int kBeamBlocks = 2;
 
 GeneratedScene beam_scene(std::uint64_t seed) {
   GeneratedScene scene = generate_scene(seed);
-  scene.plan.system.hearing_model = "beam";
+  scene.plan.system.hearing_model = geometry::HearingModel::beam;
   scene.floorplan["system"]["hearing_model"] = "beam";
   scene.layout += " (beam)";
   return scene;

@@ -336,7 +336,7 @@ TEST(FirmwareGenerator, RobotHeaderCarriesTheHearingModelAndTheBeamsConstants) {
   EXPECT_EQ(sector.at("SAPPO_HEARING_MODEL"), "SAPPO_HEARING_SECTOR");
   EXPECT_EQ(sector.at("SAPPO_BEAM_KA_MICRO"), "0");
   PlanFile plan = example_plan();
-  plan.floorplan.system.hearing_model = "beam";
+  plan.floorplan.system.hearing_model = geometry::HearingModel::beam;
   const auto out = generate_firmware(plan);
   ASSERT_TRUE(out.ok()) << out.error->str();
   for (const auto& w : out.warnings) EXPECT_EQ(w.message.find("sector"), std::string::npos) << w.str();
@@ -362,7 +362,7 @@ TEST(FirmwareGenerator, RobotHeaderCarriesTheHearingModelAndTheBeamsConstants) {
 // a −200 dB floor and air that absorbs nothing would calibrate R0 to 10²⁰ m.
 TEST(FirmwareGenerator, ACalibratedR0BeyondTheHeaderIsRefusedWithWhatToGive) {
   PlanFile plan = example_plan();
-  plan.floorplan.system.hearing_model = "beam";
+  plan.floorplan.system.hearing_model = geometry::HearingModel::beam;
   plan.floorplan.system.beam_piston_radius_m = 0.05;
   plan.floorplan.system.beam_floor_db = -200.0;
   plan.floorplan.system.absorption_db_per_m = 0.0;

@@ -178,7 +178,7 @@ class FirmwareTargetsBeam : public FirmwareTargets {
   static void SetUpTestSuite() {
     FirmwareTargets::SetUpTestSuite();
     geometry::PlanFile plan = example_plan();
-    plan.floorplan.system.hearing_model = "beam";
+    plan.floorplan.system.hearing_model = geometry::HearingModel::beam;
     write_file(*dir_ + "/beam.json", geometry::plan_to_json(plan));
     const auto r = run_sappo({"firmware", *dir_ + "/beam.json", "-o", *dir_ + "/fw-beam"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -206,7 +206,7 @@ TEST_F(FirmwareTargetsBeam, TheRobotCoreHearsByTheBeamFromTheHeaderAsTheToolDoes
   // The tool's own hearing of the same plan: the example house is drawn in whole millimetres
   // and hundredths of a degree, so the header's rounding moves nothing but the link constants.
   geometry::PlanFile plan = example_plan();
-  plan.floorplan.system.hearing_model = "beam";
+  plan.floorplan.system.hearing_model = geometry::HearingModel::beam;
   const coverage::Scene scene(plan.floorplan);
   std::vector<coverage::HearingGeometry> geometries;
   for (const auto& b : plan.beacons) geometries.push_back(coverage::hearing_geometry(b, plan.floorplan.system));

@@ -102,7 +102,9 @@ TEST(FuzzCorpus, MostDrawnHousesAreLegalAndEvaluate) {
     const auto plan = geometry::parse_floorplan(geometry::floorplan_to_json(drawn.floorplan), "f.json");
     if (plan.ok() && geometry::parse_beacons(geometry::beacons_to_json(drawn.beacons), "b.json", *plan.value).ok())
       ++legal;
-    if (i < 40) EXPECT_EQ(fuzz::check_coverage(bytes), "") << "bytes of seed " << 7000 + i;
+    if (i < 40) {
+      EXPECT_EQ(fuzz::check_coverage(bytes), "") << "bytes of seed " << 7000 + i;
+    }
   }
   EXPECT_GT(legal, runs / 3);  // measured: 149 of 300
   std::cout << legal << " of " << runs << " drawn houses legal\n";

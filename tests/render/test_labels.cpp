@@ -159,7 +159,7 @@ TEST(RenderLabels, TheLegendListsABlindZoneOnlyWhereThereIsOne) {
   render::MapRenderer renderer;
   auto legend_says = [&](const std::string& model) {
     geometry::FloorPlan plan = two_beacon_room().scene.plan();
-    plan.system.hearing_model = model;
+    plan.system.hearing_model = *geometry::hearing_model_named(model);
     const Case c(plan, two_beacon_room().beacons);
     const auto map = renderer.render(c.scene, c.beacons, c.exact, c.grid, {});
     EXPECT_TRUE(map.ok()) << map.error;

@@ -97,7 +97,7 @@ TEST_F(BeamReplay, EveryBurstTheToolLocalizesIsFixedExactlyButWhereTheCoreIsKnow
   auto house = geometry::load_floorplan(example_path("house.json"));
   ASSERT_TRUE(house.ok()) << house.error->str();
   plan.floorplan = *house.value;
-  plan.floorplan.system.hearing_model = "beam";
+  plan.floorplan.system.hearing_model = geometry::HearingModel::beam;
   auto beacons = geometry::load_beacons(example_path("house.beacons.json"), plan.floorplan);
   ASSERT_TRUE(beacons.ok()) << beacons.error->str();
   plan.beacons = *beacons.value;

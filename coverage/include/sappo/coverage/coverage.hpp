@@ -144,7 +144,7 @@ struct HouseCoverage {
 struct CoverageReport {
   std::string name;
   std::size_t beacons = 0;
-  std::string hearing_model = "sector";  // which rule heard: SPEC §3's sector or §14's beam
+  geometry::HearingModel hearing_model = geometry::HearingModel::sector;  // which rule heard
   double cell_m = 0.0;
   std::vector<RoomCoverage> rooms;
   HouseCoverage house;                // over the rooms the house's share counts (SPEC §18)

@@ -22,8 +22,8 @@ using geometry::Region;
 using geometry::SystemParams;
 using geometry::Vec2;
 
-enum class HearingModel { sector, beam };
-HearingModel hearing_model(const SystemParams& system);  // "sector" | "beam"
+using geometry::HearingModel;
+inline HearingModel hearing_model(const SystemParams& system) { return system.hearing_model; }
 
 // The link of SPEC §14 for one beacon: what the margin needs besides the geometry.
 struct BeamLink {

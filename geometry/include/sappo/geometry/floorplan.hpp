@@ -17,6 +17,17 @@ namespace sappo::geometry {
 
 // The physical model's parameters (SPEC §2). A floor plan's `system` block overrides them
 // by these exact names.
+// The rule that says a beacon hears the robot: SPEC §3's sector or §14's beam. Named in files and
+// on the command line as "sector" and "beam", read and written only through the two functions
+// below; the values index what is kept per model ([sector, beam]).
+enum class HearingModel { sector = 0, beam = 1 };
+inline constexpr HearingModel kHearingModels[] = {HearingModel::sector, HearingModel::beam};
+std::string_view to_string(HearingModel model);
+std::optional<HearingModel> hearing_model_named(std::string_view name);
+inline HearingModel other_model(HearingModel model) {
+  return model == HearingModel::beam ? HearingModel::sector : HearingModel::beam;
+}
+
 struct SystemParams {
   double beacon_height_m = 1.70;   // seed §6.1
   double emitter_height_m = 1.45;  // seed §6.1, §11.2
@@ -45,8 +56,8 @@ struct SystemParams {
   // Half the width of the corridor a circulation route sweeps (SPEC §18, plan --cover routes).
   double route_half_width_m = 0.30;
   // Which rule says a beacon hears the robot (SPEC §3 conditions 1-3, or the link margin of
-  // SPEC §14); line of sight applies to both. The beam_* numbers only matter for "beam".
-  std::string hearing_model = "sector";
+  // SPEC §14); line of sight applies to both. The beam_* numbers only matter for beam.
+  HearingModel hearing_model = HearingModel::sector;
   double beam_frequency_hz = 40000.0;         // the transducers' carrier
   double beam_piston_radius_m = 0.0063;       // 16 mm cans
   double beam_floor_db = -20.0;               // gain never below this off axis
