@@ -37,7 +37,8 @@ if [ "$mode" = run ]; then
   echo "== the plan is in out/: report.md for the installer, plan.json, beacons.json, the maps in maps/, the firmware headers in firmware/"
 else
   # The code is formatted (.clang-format), and a warning fails the build: both are CI's rules.
-  find . -path ./build -prune -o -path ./build-fuzz -prune -o -path ./.git -prune -o \
+  # The sources' folders only: out/ (sh setup.sh run) and the build trees hold generated files.
+  find bench cli core coverage examples firmware_config fuzz geometry planner render sweethome tests verification \
     \( -name '*.cpp' -o -name '*.hpp' -o -name '*.h' \) -print | xargs clang-format-14 --dry-run --Werror
   cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DSAPPO_BUILD_TESTS=ON -DSAPPO_BUILD_BENCHMARKS=ON -DSAPPO_WERROR=ON
   cmake --build build -j"$jobs"
