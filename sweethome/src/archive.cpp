@@ -223,6 +223,30 @@ std::string home_xml_of(const Archive& archive) {
   throw HomeError({archive.source(), "zip", "holds no Home.xml entry: not a Sweet Home 3D home"});
 }
 
+OpenedHome open_home_file(const std::string& path) {
+  OpenedHome home;
+  if (is_zip(read_head(path, 4))) {
+    home.archive.emplace(Archive::open_file(path));
+    home.xml = home_xml_of(*home.archive);
+  } else {
+    home.xml = read_xml_file(path);
+  }
+  return home;
+}
+
+OpenedHome open_home_bytes(std::string_view bytes, const std::string& source) {
+  OpenedHome home;
+  if (is_zip(bytes)) {
+    home.archive.emplace(Archive::open_bytes(bytes, source));
+    home.xml = home_xml_of(*home.archive);
+  } else if (bytes.size() > limits::kMaxHomeXmlBytes) {
+    throw HomeError({source, "(file)", "more than the limit of " + mib(limits::kMaxHomeXmlBytes) + " for a Home.xml"});
+  } else {
+    home.xml = std::string(bytes);
+  }
+  return home;
+}
+
 std::string read_head(const std::string& path, std::size_t n) {
   std::uint64_t size = 0;
   const Fd f = open_regular(path, limits::kMaxHomeFileBytes, &size);

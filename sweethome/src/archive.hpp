@@ -65,6 +65,15 @@ class Archive {
 // serialized Home only).
 std::string home_xml_of(const Archive& archive);
 
+// A home as every command opens it: its archive (none for a bare Home.xml) and its Home.xml,
+// under the same limits and checks, from a file or from bytes in memory (which must outlive it).
+struct OpenedHome {
+  std::optional<Archive> archive;
+  std::string xml;
+};
+OpenedHome open_home_file(const std::string& path);
+OpenedHome open_home_bytes(std::string_view bytes, const std::string& source);
+
 // The first bytes of a file (at most `n`), for telling a home from JSON by its content; throws
 // HomeError with the reason when it cannot be opened or is not a regular file.
 std::string read_head(const std::string& path, std::size_t n);

@@ -321,25 +321,12 @@ void write_archive(zip_t* dst, const detail::Archive* src, const std::string& xm
   }
 }
 
-// The home to export from: its archive (none for a bare Home.xml) and its Home.xml, under the
-// same checks as an import.
-struct HomeSource {
-  std::optional<detail::Archive> archive;
-  std::string xml;
-};
-
 }  // namespace
 
 geometry::Result<int> export_home(const std::string& home_path, const geometry::PlanFile& plan,
                                   const ImportOptions& options, const std::string& out_path) {
   try {
-    HomeSource home;
-    if (detail::is_zip(detail::read_head(home_path, 4))) {
-      home.archive.emplace(detail::Archive::open_file(home_path));
-      home.xml = detail::home_xml_of(*home.archive);
-    } else {
-      home.xml = detail::read_xml_file(home_path);
-    }
+    const detail::OpenedHome home = detail::open_home_file(home_path);
     const std::string out = exported_xml(detail::utf8_home_xml(home.xml, home_path), home_path, plan, options);
     int code = 0;
     zip_t* dst = zip_open(out_path.c_str(), ZIP_CREATE | ZIP_TRUNCATE, &code);
@@ -354,15 +341,7 @@ geometry::Result<int> export_home(const std::string& home_path, const geometry::
 geometry::Result<std::string> export_home_bytes(std::string_view home_bytes, const std::string& source,
                                                 const geometry::PlanFile& plan, const ImportOptions& options) {
   try {
-    HomeSource home;
-    if (detail::is_zip(home_bytes)) {
-      home.archive.emplace(detail::Archive::open_bytes(home_bytes, source));
-      home.xml = detail::home_xml_of(*home.archive);
-    } else {
-      if (home_bytes.size() > limits::kMaxHomeXmlBytes)
-        throw HomeError({source, "(file)", "more than 64 MiB for a Home.xml"});
-      home.xml = std::string(home_bytes);
-    }
+    const detail::OpenedHome home = detail::open_home_bytes(home_bytes, source);
     const std::string out = exported_xml(detail::utf8_home_xml(home.xml, source), source, plan, options);
     zip_error_t error;
     zip_error_init(&error);

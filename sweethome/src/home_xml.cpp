@@ -156,12 +156,16 @@ void read_pieces(Reader& r, const pugi::xml_node& top, Home& home) {
 
 }  // namespace
 
+std::string_view utf8_prefix(std::string_view text, std::size_t n) {
+  if (text.size() <= n) return text;
+  // Not inside a UTF-8 sequence: back to the start of the character.
+  while (n > 0 && (static_cast<unsigned char>(text[n]) & 0xC0) == 0x80) --n;
+  return text.substr(0, n);
+}
+
 std::string shown(std::string_view text) {
   if (text.size() <= limits::kMaxShownNameBytes) return std::string(text);
-  std::size_t cut = limits::kMaxShownNameBytes;
-  // Not inside a UTF-8 sequence: back to the start of the character.
-  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
-  return std::string(text.substr(0, cut)) + "… (" + std::to_string(text.size()) + " bytes)";
+  return std::string(utf8_prefix(text, limits::kMaxShownNameBytes)) + "… (" + std::to_string(text.size()) + " bytes)";
 }
 
 std::string Where::text() const {

@@ -21,11 +21,8 @@ using detail::HomeError;
 // `name` within the floor plan's name rules: control characters and invalid UTF-8 (a file
 // name) shown as escapes, then cut to 200 bytes at a character boundary.
 std::string fitted_name(const std::string& name) {
-  std::string s = geometry::name_problem(name).empty() ? name : geometry::printable(name);
-  if (s.size() <= geometry::limits::kMaxNameBytes) return s;
-  std::size_t cut = geometry::limits::kMaxNameBytes;
-  while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;
-  return s.substr(0, cut);
+  const std::string s = geometry::name_problem(name).empty() ? name : geometry::printable(name);
+  return std::string(detail::utf8_prefix(s, geometry::limits::kMaxNameBytes));
 }
 
 // A printed name: control characters escaped, cut to a few dozen bytes.
@@ -180,14 +177,7 @@ geometry::Result<ImportedHome> import_home_xml(std::string_view xml, const std::
 geometry::Result<ImportedHome> import_home_bytes(std::string_view bytes, const std::string& source,
                                                  const ImportOptions& options) {
   try {
-    if (!detail::is_zip(bytes)) {
-      if (bytes.size() > limits::kMaxHomeXmlBytes) {
-        throw HomeError({source, "(file)", "more than the limit of 64 MiB for a Home.xml"});
-      }
-      return import_home_xml(bytes, source, options);
-    }
-    const detail::Archive archive = detail::Archive::open_bytes(bytes, source);
-    return import_home_xml(detail::home_xml_of(archive), source, options);
+    return import_home_xml(detail::open_home_bytes(bytes, source).xml, source, options);
   } catch (const HomeError& e) {
     return geometry::Result<ImportedHome>::failure(e.diagnostic);
   }
@@ -195,11 +185,7 @@ geometry::Result<ImportedHome> import_home_bytes(std::string_view bytes, const s
 
 geometry::Result<ImportedHome> import_home(const std::string& path, const ImportOptions& options) {
   try {
-    if (detail::is_zip(detail::read_head(path, 4))) {
-      const detail::Archive archive = detail::Archive::open_file(path);
-      return import_home_xml(detail::home_xml_of(archive), path, options);
-    }
-    return import_home_xml(detail::read_xml_file(path), path, options);
+    return import_home_xml(detail::open_home_file(path).xml, path, options);
   } catch (const HomeError& e) {
     return geometry::Result<ImportedHome>::failure(e.diagnostic);
   }

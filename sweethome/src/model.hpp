@@ -88,6 +88,8 @@ Home parse_home_xml(std::string_view xml, const std::string& source);
 std::string utf8_home_xml(std::string_view xml, const std::string& source);
 // A name as messages and the summary show it: cut to a few dozen bytes, with its length.
 std::string shown(std::string_view text);
+// At most `n` bytes of `text`, never cutting a UTF-8 sequence in two.
+std::string_view utf8_prefix(std::string_view text, std::size_t n);
 
 // Sweet Home 3D's plan point (cm, y down) as a floor plan point (m, y north).
 inline Vec2 plan_point(Vec2 p) { return {p.x / 100.0, -p.y / 100.0}; }
